@@ -1,0 +1,209 @@
+// Flag table and checks for celvk-render.
+#include "render/render_options.h"
+
+#include <cstdio>
+#include <functional>
+#include <sstream>
+
+#include "common/parse.h"
+#include "scene/builtin_meshes.h"
+
+namespace celvk {
+namespace {
+
+std::string formatVec3(const glm::vec3& v) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "%g,%g,%g", v.x, v.y, v.z);
+  return text;
+}
+
+std::string pipelineList() {
+  std::string list;
+  for (const ShadingInfo& info : kShadings)
+    list += (list.empty() ? "" : ", ") + std::string(info.name);
+  return list;
+}
+
+std::string modelList() {
+  std::string list;
+  for (const BuiltinMeshInfo& info : builtinMeshes())
+    list += (list.empty() ? "builtin:" : ", builtin:") + std::string(info.name);
+  return list;
+}
+
+glm::vec3 colorValue(const std::string& flag, const std::string& value) {
+  const std::optional<glm::vec3> color = parseVec3(value);
+  if (!color || glm::any(glm::lessThan(*color, glm::vec3(0.0f))) ||
+      glm::any(glm::greaterThan(*color, glm::vec3(1.0f))))
+    throw UsageError(flag + ": '" + value + "' is not a colour r,g,b with each channel in 0..1");
+  return *color;
+}
+
+struct Flag {
+  const char* name;
+  const char* valueName;  // nullptr for a switch
+  const char* help;
+  std::function<std::string(const RenderOptions&)> defaultValue;
+  std::function<void(RenderOptions&, const std::string& flag, const std::string& value)> apply;
+};
+
+const std::vector<Flag>& flags() {
+  static const std::vector<Flag> table = {
+      {"--model", "builtin:NAME", "model to render", [](auto& o) { return o.model; },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::string prefix = "builtin:";
+         const std::string name = value.rfind(prefix, 0) == 0 ? value.substr(prefix.size()) : "";
+         bool known = false;
+         for (const BuiltinMeshInfo& info : builtinMeshes()) known = known || info.name == name;
+         if (!known)
+           throw UsageError(flag + ": unknown model '" + value + "' (known: " + modelList() + ")");
+         o.model = value;
+       }},
+      {"--detail", "N", "tessellation of built-in meshes, 0 for the default",
+       [](auto& o) { return std::to_string(o.detail); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<std::uint32_t> detail = parseUnsigned(value);
+         if (!detail || *detail > 1024)
+           throw UsageError(flag + ": '" + value + "' is not an integer in 0..1024");
+         o.detail = *detail;
+       }},
+      {"--pipeline", "NAME", nullptr, [](auto& o) { return std::string(shadingName(o.shading)); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<Shading> shading = findShading(value);
+         if (!shading)
+           throw UsageError(flag + ": unknown pipeline '" + value + "' (known: " + pipelineList() +
+                            ")");
+         o.shading = *shading;
+       }},
+      {"--levels", "M", "number of cel shading levels (bands), 1..255",
+       [](auto& o) { return std::to_string(o.levels); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<std::uint32_t> levels = parseUnsigned(value);
+         if (!levels || *levels < 1 || *levels > kMaxLevels)
+           throw UsageError(flag + ": '" + value + "' is not an integer in 1.." +
+                            std::to_string(kMaxLevels));
+         o.levels = *levels;
+       }},
+      {"--size", "WxH", "image size in pixels",
+       [](auto& o) { return std::to_string(o.size.width) + "x" + std::to_string(o.size.height); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<VkExtent2D> size = parseExtent(value);
+         if (!size)
+           throw UsageError(flag + ": '" + value + "' is not WIDTHxHEIGHT with both at least 1");
+         if (size->width > kMaxImageSide || size->height > kMaxImageSide)
+           throw UsageError(flag + ": '" + value + "' is larger than " +
+                            std::to_string(kMaxImageSide) + " pixels per side");
+         o.size = *size;
+       }},
+      {"--out", "FILE", "PNG file to write (written whole or not at all)",
+       [](auto& o) { return o.out; },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": the file name is empty");
+         o.out = value;
+       }},
+      {"--light-pos", "x,y,z", "world-space position of the point light",
+       [](auto& o) { return formatVec3(o.lightPosition); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<glm::vec3> position = parseVec3(value);
+         if (!position) throw UsageError(flag + ": '" + value + "' is not three numbers x,y,z");
+         o.lightPosition = *position;
+       }},
+      {"--light-diffuse", "r,g,b", "diffuse colour of the light",
+       [](auto& o) { return formatVec3(o.lightDiffuse); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.lightDiffuse = colorValue(flag, value);
+       }},
+      {"--material-diffuse", "r,g,b", "diffuse colour of the material",
+       [](auto& o) { return formatVec3(o.materialDiffuse); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.materialDiffuse = colorValue(flag, value);
+       }},
+      {"--background", "r,g,b", "clear colour", [](auto& o) { return formatVec3(o.background); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.background = colorValue(flag, value);
+       }},
+      {"--device", "SELECTOR", "Vulkan device by index or name substring (or CELVK_DEVICE)",
+       [](auto& o) { return o.device.empty() ? std::string("automatic") : o.device; },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": the selector is empty");
+         o.device = value;
+       }},
+      {"--shader-dir", "DIR", "folder of the compiled SPIR-V (or CELVK_SHADER_DIR)",
+       [](auto& o) { return o.shaderDir.empty() ? std::string("the build's") : o.shaderDir; },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": the folder name is empty");
+         o.shaderDir = value;
+       }},
+      {"--validation", nullptr, "enable the Khronos validation layer (or CELVK_VALIDATION=1)",
+       [](auto& o) { return std::string(o.validation ? "on" : "off"); },
+       [](RenderOptions& o, const std::string&, const std::string&) { o.validation = true; }},
+      {"--help", nullptr, "print this help and exit", [](auto&) { return std::string(); },
+       [](RenderOptions& o, const std::string&, const std::string&) { o.help = true; }},
+  };
+  return table;
+}
+
+}  // namespace
+
+RenderOptions parseRenderOptions(const std::vector<std::string>& arguments) {
+  RenderOptions options;
+  for (size_t i = 0; i < arguments.size(); ++i) {
+    std::string name = arguments[i];
+    std::optional<std::string> inlineValue;
+    if (const size_t equals = name.find('=');
+        name.rfind("--", 0) == 0 && equals != std::string::npos) {
+      inlineValue = name.substr(equals + 1);
+      name = name.substr(0, equals);
+    }
+    if (name == "-h") name = "--help";
+    const Flag* flag = nullptr;
+    for (const Flag& candidate : flags())
+      if (name == candidate.name) flag = &candidate;
+    if (!flag) {
+      if (name.rfind("-", 0) == 0) throw UsageError(name + ": unknown flag (see --help)");
+      throw UsageError("'" + name + "': unexpected argument (see --help)");
+    }
+    std::string value;
+    if (flag->valueName) {
+      if (inlineValue) {
+        value = *inlineValue;
+      } else {
+        if (i + 1 >= arguments.size())
+          throw UsageError(name + ": missing value " + flag->valueName);
+        value = arguments[++i];
+      }
+    } else if (inlineValue) {
+      throw UsageError(name + ": takes no value");
+    }
+    flag->apply(options, name, value);
+  }
+  return options;
+}
+
+std::string renderUsage() {
+  const RenderOptions defaults;
+  std::ostringstream text;
+  text << "usage: celvk-render [flags]\n"
+          "Renders a model headless with one of celvk's shading pipelines and writes a PNG.\n\n";
+  for (const Flag& flag : flags()) {
+    std::string left =
+        std::string(flag.name) + (flag.valueName ? std::string(" ") + flag.valueName : "");
+    text << "  " << left << std::string(left.size() < 28 ? 28 - left.size() : 1, ' ');
+    if (flag.help) {
+      text << flag.help;
+    } else {
+      text << "shading pipeline: " << pipelineList();
+    }
+    const std::string value = flag.defaultValue(defaults);
+    if (!value.empty()) text << " (default " << value << ")";
+    text << "\n";
+  }
+  text << "\nModels: " << modelList() << "\nPipelines:\n";
+  for (const ShadingInfo& info : kShadings)
+    text << "  " << info.name << std::string(12 - info.name.size(), ' ') << info.description
+         << "\n";
+  text << "\nExit codes: 0 success, 1 rendering failed, 2 bad flag or value.\n";
+  return text.str();
+}
+
+}  // namespace celvk

@@ -1,0 +1,51 @@
+// celvk-render's command line: every flag, its default and its checks. Parsing is a pure
+// function so the unit tests can check each error message without a GPU.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+#include <glm/glm.hpp>
+
+#include "scene/shading.h"
+
+namespace celvk {
+
+// A bad flag or value; what() is one line naming the flag. The app exits with code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Larger images than this are refused before any GPU work: 16384 is the most any common
+// driver allows (lavapipe's maxImageDimension2D), and the device limit is checked too.
+inline constexpr std::uint32_t kMaxImageSide = 16384;
+inline constexpr std::uint32_t kMaxLevels = 255;  // more bands than 8-bit output can show
+
+struct RenderOptions {
+  std::string model = "builtin:knot";
+  std::uint32_t detail = 0;  // tessellation of built-in meshes; 0: the mesh's default
+  Shading shading = Shading::Cel;
+  std::uint32_t levels = 4;
+  VkExtent2D size{512, 512};
+  std::string out = "celvk-render.png";
+  glm::vec3 lightPosition{2.0f, 2.0f, 3.0f};
+  glm::vec3 lightDiffuse{1.0f, 1.0f, 1.0f};
+  glm::vec3 materialDiffuse{0.25f, 0.55f, 0.9f};
+  glm::vec3 background{0.05f, 0.05f, 0.08f};
+  std::string device;     // empty: CELVK_DEVICE or automatic
+  std::string shaderDir;  // empty: CELVK_SHADER_DIR or the build's
+  bool validation = false;
+  bool help = false;
+};
+
+// Throws UsageError. `arguments` excludes the program name.
+RenderOptions parseRenderOptions(const std::vector<std::string>& arguments);
+
+// The --help text: every flag with its default.
+std::string renderUsage();
+
+}  // namespace celvk

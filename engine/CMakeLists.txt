@@ -1,0 +1,25 @@
+# The engine library: Vulkan core, CPU scene data, GPU scene, renderer and image I/O.
+# No windowing here: everything runs headless.
+add_library(celvk_engine STATIC
+  core/barriers.cpp
+  core/check.cpp
+  core/context.cpp
+  core/memory.cpp
+  core/shader_module.cpp
+  io/image_file.cpp
+  render/gpu_scene.cpp
+  render/renderer.cpp
+  render/shading_pipelines.cpp
+  scene/builtin_meshes.cpp
+  scene/builtin_scene.cpp
+  scene/camera.cpp
+  scene/mesh.cpp)
+
+target_include_directories(celvk_engine PUBLIC
+  "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${PROJECT_SOURCE_DIR}/shaders")
+target_link_libraries(celvk_engine PUBLIC Vulkan::Vulkan glm::glm PRIVATE PkgConfig::OpenImageIO)
+target_compile_definitions(celvk_engine PRIVATE
+  CELVK_BUILD_SHADER_DIR="${CELVK_SHADER_OUTPUT_DIR}"
+  CELVK_VALIDATION_DEFAULT=$<BOOL:${CELVK_ENABLE_VALIDATION}>)
+add_dependencies(celvk_engine celvk_shaders)

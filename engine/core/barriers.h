@@ -1,0 +1,39 @@
+// Synchronization2 barriers, the one place layouts and hazards are spelled out (rule 5).
+// Callers name both sides of each dependency: stage and access before, stage and access
+// after. Layouts change at pass boundaries only.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+namespace celvk {
+
+struct ImageState {
+  VkPipelineStageFlags2 stage;
+  VkAccessFlags2 access;
+  VkImageLayout layout;
+};
+
+// Common states of celvk's images, named after what the next or previous pass does.
+namespace image_state {
+inline constexpr ImageState kUndefined{VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0,
+                                       VK_IMAGE_LAYOUT_UNDEFINED};
+inline constexpr ImageState kColorAttachment{VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                             VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                                             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+inline constexpr ImageState kDepthAttachment{
+    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL};
+inline constexpr ImageState kTransferSource{
+    VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
+}  // namespace image_state
+
+// Transition the whole image (one mip, one layer) from `before` to `after`.
+void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags aspect,
+                     const ImageState& before, const ImageState& after);
+
+// Make transfer writes to `buffer` visible to host reads after the submission's fence.
+void transferWriteToHostRead(VkCommandBuffer commands, VkBuffer buffer);
+
+}  // namespace celvk

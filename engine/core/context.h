@@ -1,0 +1,88 @@
+// The Vulkan instance, the optional validation messenger, the chosen physical device,
+// the logical device and its graphics queue. Owns nothing else; every other object is
+// owned by whoever created it from this context and must die before it.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace celvk {
+
+struct ContextOptions {
+  // Khronos validation layer plus a debug-utils messenger that counts what it reports.
+  // The default comes from the CMake option CELVK_ENABLE_VALIDATION; the environment
+  // variable CELVK_VALIDATION=0/1 overrides it (see defaultContextOptions()).
+  bool validation = false;
+  // Adds synchronization validation (hazards between passes) to the layer.
+  bool synchronizationValidation = true;
+  // Picks a physical device by index ("1") or case-insensitive name substring
+  // ("llvmpipe"); empty picks a real GPU when present, lavapipe otherwise.
+  std::string deviceSelector;
+  // Extra extensions a presenting app needs (surface, swapchain); the engine needs none.
+  std::vector<const char*> instanceExtensions;
+  std::vector<const char*> deviceExtensions;
+};
+
+// Options from the build defaults and the environment: CELVK_VALIDATION, CELVK_DEVICE.
+ContextOptions defaultContextOptions();
+
+// What the messenger saw; shared with the callback, so it outlives the instance.
+struct ValidationCounters {
+  std::atomic<unsigned> warnings{0};
+  std::atomic<unsigned> errors{0};
+  unsigned total() const { return warnings.load() + errors.load(); }
+};
+
+// One line per physical device, as shown when the selector matches none.
+std::vector<std::string> describePhysicalDevices(VkInstance instance);
+
+class Context {
+ public:
+  explicit Context(const ContextOptions& options);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  VkInstance instance() const { return instance_; }
+  VkPhysicalDevice physicalDevice() const { return physicalDevice_; }
+  VkDevice device() const { return device_; }
+  VkQueue graphicsQueue() const { return graphicsQueue_; }
+  uint32_t graphicsQueueFamily() const { return graphicsQueueFamily_; }
+  const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  const VkPhysicalDeviceMemoryProperties& memoryProperties() const { return memoryProperties_; }
+  // Bits of each timestamp that are meaningful on the graphics queue; 0: no timestamps.
+  uint32_t timestampValidBits() const { return timestampValidBits_; }
+  bool wireframeSupported() const { return wireframeSupported_; }
+  bool validationEnabled() const { return validationEnabled_; }
+  const ValidationCounters& validationCounters() const { return *counters_; }
+
+  // Records with `record` into a one-time command buffer, submits it and waits for it.
+  // For uploads and other set-up work, never inside a frame loop.
+  void submitAndWait(const std::function<void(VkCommandBuffer)>& record) const;
+
+ private:
+  void destroy() noexcept;
+
+  // Declared in creation order; the destructor tears down in reverse, instance last, so
+  // the validation layer can still report anything leaked.
+  std::unique_ptr<ValidationCounters> counters_;
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue graphicsQueue_ = VK_NULL_HANDLE;
+  VkCommandPool uploadPool_ = VK_NULL_HANDLE;
+  uint32_t graphicsQueueFamily_ = 0;
+  uint32_t timestampValidBits_ = 0;
+  bool wireframeSupported_ = false;
+  bool validationEnabled_ = false;
+  VkPhysicalDeviceProperties properties_{};
+  VkPhysicalDeviceMemoryProperties memoryProperties_{};
+};
+
+}  // namespace celvk

@@ -1,0 +1,43 @@
+// Compile-time proof that the C++ view of shared/interface.h matches the GLSL layouts
+// (std140 for UBOs, the push-constant block's offsets, the tightly packed vertex).
+// Include this instead of the interface header wherever C++ fills GPU-visible memory.
+#pragma once
+
+#include <cstddef>
+
+#include "shared/interface.h"
+
+namespace celvk::gpu {
+
+static_assert(offsetof(FrameUniforms, view) == 0);
+static_assert(offsetof(FrameUniforms, projection) == 64);
+static_assert(offsetof(FrameUniforms, shading) == 128);
+static_assert(sizeof(FrameUniforms) == 144);
+
+static_assert(offsetof(Light, eyePosition) == 0);
+static_assert(offsetof(Light, ambient) == 16);
+static_assert(offsetof(Light, diffuse) == 32);
+static_assert(offsetof(Light, specular) == 48);
+static_assert(offsetof(Light, type) == 64);
+static_assert(sizeof(Light) == 80);  // a multiple of 16: std140 array stride
+
+static_assert(offsetof(LightsUniforms, count) == 0);
+static_assert(offsetof(LightsUniforms, lights) == 16);
+static_assert(sizeof(LightsUniforms) == 16 + MAX_LIGHTS * 80);
+
+static_assert(offsetof(MaterialUniforms, ambient) == 0);
+static_assert(offsetof(MaterialUniforms, diffuse) == 16);
+static_assert(offsetof(MaterialUniforms, specular) == 32);
+static_assert(offsetof(MaterialUniforms, params) == 48);
+static_assert(sizeof(MaterialUniforms) == 64);
+
+static_assert(offsetof(DrawConstants, model) == 0);
+static_assert(offsetof(DrawConstants, normalMatrix) == 64);
+static_assert(sizeof(DrawConstants) == 112);
+static_assert(sizeof(DrawConstants) <= 128, "Vulkan guarantees only 128 bytes of push constants");
+
+static_assert(offsetof(Vertex, position) == 0);
+static_assert(offsetof(Vertex, normal) == 12);
+static_assert(sizeof(Vertex) == 24);
+
+}  // namespace celvk::gpu

@@ -1,0 +1,121 @@
+// The scene pass (dynamic rendering, clear, draw every object) and the readback copy.
+#include "render/renderer.h"
+
+#include <cstring>
+#include <string>
+
+#include "core/barriers.h"
+#include "core/check.h"
+#include "core/context.h"
+#include "render/gpu_scene.h"
+#include "render/shading_pipelines.h"
+#include "scene/scene.h"
+
+namespace celvk {
+
+void validateExtent(const Context& context, VkExtent2D extent) {
+  const uint32_t limit = context.properties().limits.maxImageDimension2D;
+  if (extent.width == 0 || extent.height == 0)
+    throw Error("image size " + std::to_string(extent.width) + "x" + std::to_string(extent.height) +
+                " is empty");
+  if (extent.width > limit || extent.height > limit)
+    throw Error("image size " + std::to_string(extent.width) + "x" + std::to_string(extent.height) +
+                " exceeds the device limit of " + std::to_string(limit) + " pixels per side");
+}
+
+Renderer::Renderer(const Context& context, const ShadingPipelines& pipelines, VkExtent2D extent)
+    : context_(context), pipelines_(pipelines), extent_(extent) {
+  validateExtent(context, extent);
+  color_ = createImage(context, extent, pipelines.formats().color,
+                       VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                       VK_IMAGE_ASPECT_COLOR_BIT);
+  depth_ = createImage(context, extent, pipelines.formats().depth,
+                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
+  readback_ = createBuffer(context, VkDeviceSize(extent.width) * extent.height * 4,
+                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+}
+
+void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
+                           const glm::vec3& background, const FrameSettings& settings) const {
+  recordScenePass(commands, scene, slot, background, settings);
+}
+
+void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
+                               const glm::vec3& background, const FrameSettings& settings) const {
+  // Previous contents are cleared, so the old layout can be UNDEFINED; the source stage
+  // covers the previous frame's readback or blit of the same image.
+  transitionImage(
+      commands, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+      {VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED},
+      image_state::kColorAttachment);
+  transitionImage(commands, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
+                  {image_state::kDepthAttachment.stage, image_state::kDepthAttachment.access,
+                   VK_IMAGE_LAYOUT_UNDEFINED},
+                  image_state::kDepthAttachment);
+
+  const VkRenderingAttachmentInfo colorAttachment{
+      .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+      .imageView = color_.view.get(),
+      .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+      .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+      .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+      .clearValue = {.color = {{background.r, background.g, background.b, 1.0f}}}};
+  const VkRenderingAttachmentInfo depthAttachment{
+      .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+      .imageView = depth_.view.get(),
+      .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+      .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+      .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+      .clearValue = {.depthStencil = {1.0f, 0}}};
+  const VkRenderingInfo renderingInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                                      .renderArea = {{0, 0}, extent_},
+                                      .layerCount = 1,
+                                      .colorAttachmentCount = 1,
+                                      .pColorAttachments = &colorAttachment,
+                                      .pDepthAttachment = &depthAttachment};
+  vkCmdBeginRendering(commands, &renderingInfo);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                    pipelines_.pipeline(settings.shading));
+  const VkViewport viewport{.width = float(extent_.width),
+                            .height = float(extent_.height),
+                            .minDepth = 0.0f,
+                            .maxDepth = 1.0f};
+  const VkRect2D scissor{{0, 0}, extent_};
+  vkCmdSetViewport(commands, 0, 1, &viewport);
+  vkCmdSetScissor(commands, 0, 1, &scissor);
+  vkCmdSetCullMode(commands, settings.cullBackFaces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE);
+  vkCmdSetFrontFace(commands, settings.clockwiseFrontFaces ? VK_FRONT_FACE_CLOCKWISE
+                                                           : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+  scene.draw(commands, slot, pipelines_.layout());
+  vkCmdEndRendering(commands);
+
+  transitionImage(commands, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, image_state::kColorAttachment,
+                  image_state::kTransferSource);
+}
+
+void Renderer::recordReadback(VkCommandBuffer commands) const {
+  const VkBufferImageCopy region{
+      .imageSubresource = {.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .layerCount = 1},
+      .imageExtent = {extent_.width, extent_.height, 1}};
+  vkCmdCopyImageToBuffer(commands, color_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                         readback_.get(), 1, &region);
+  transferWriteToHostRead(commands, readback_.get());
+}
+
+RgbaImage Renderer::renderToImage(GpuScene& gpuScene, const Scene& scene,
+                                  const FrameSettings& settings) {
+  if (settings.levels < 1) throw Error("the number of shading levels M must be at least 1");
+  gpuScene.updateFrame(0, scene, float(extent_.width) / float(extent_.height), settings.levels);
+  context_.submitAndWait([&](VkCommandBuffer commands) {
+    recordFrame(commands, gpuScene, 0, scene.background, settings);
+    recordReadback(commands);
+  });
+  RgbaImage image;
+  image.width = extent_.width;
+  image.height = extent_.height;
+  image.pixels.resize(readback_.size);
+  std::memcpy(image.pixels.data(), readback_.mapped, readback_.size);
+  return image;
+}
+
+}  // namespace celvk

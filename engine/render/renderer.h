@@ -1,0 +1,61 @@
+// The frame as a list of passes into images the renderer owns (STYLE: headless first).
+// Today: the scene pass into a colour and a depth target, then a copy of the colour target
+// to the host. An app that presents records the same passes and blits the colour target.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "core/handle.h"
+#include "core/memory.h"
+#include "io/image_file.h"
+#include "scene/shading.h"
+
+namespace celvk {
+
+class Context;
+class GpuScene;
+class ShadingPipelines;
+struct Scene;
+
+struct FrameSettings {
+  Shading shading = Shading::Cel;
+  uint32_t levels = 4;  // M, >= 1
+  bool cullBackFaces = true;
+  bool clockwiseFrontFaces = false;  // the paper's counter-clockwise / clockwise toggle
+};
+
+class Renderer {
+ public:
+  // Throws celvk::Error when `extent` is zero or beyond the device's image limit.
+  Renderer(const Context& context, const ShadingPipelines& pipelines, VkExtent2D extent);
+
+  // Records the frame's passes for `slot` of `scene`; the colour target ends as a transfer
+  // source, ready for readback or a blit. updateFrame() on `scene` must precede it.
+  void recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
+                   const glm::vec3& background, const FrameSettings& settings) const;
+
+  // Headless: updates slot 0, records, submits, waits and reads the colour target back.
+  RgbaImage renderToImage(GpuScene& gpuScene, const Scene& scene, const FrameSettings& settings);
+
+  VkExtent2D extent() const { return extent_; }
+  const Image& colorTarget() const { return color_; }
+
+ private:
+  void recordScenePass(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
+                       const glm::vec3& background, const FrameSettings& settings) const;
+  void recordReadback(VkCommandBuffer commands) const;
+
+  const Context& context_;
+  const ShadingPipelines& pipelines_;
+  VkExtent2D extent_;
+  Image color_;
+  Image depth_;
+  Buffer readback_;
+};
+
+// Throws celvk::Error unless 1 <= levels and the extent fits the device.
+void validateExtent(const Context& context, VkExtent2D extent);
+
+}  // namespace celvk

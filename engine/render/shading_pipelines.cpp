@@ -1,0 +1,184 @@
+// Descriptor-set layouts (set 0 per frame, set 1 per material), the push-constant range,
+// and one graphics pipeline per Shading for dynamic rendering into the scene targets.
+#include "render/shading_pipelines.h"
+
+#include <string>
+
+#include "core/check.h"
+#include "core/context.h"
+#include "core/shader_module.h"
+#include "render/gpu_layout.h"
+
+namespace celvk {
+namespace {
+
+struct StageFiles {
+  const char* vertex;
+  const char* fragment;
+};
+
+// Indexed by Shading; the file names are the build's outputs for the shaders/ sources.
+constexpr std::array<StageFiles, kShadings.size()> kStageFiles{{
+    {"mesh.vert.spv", "flat.frag.spv"},
+    {"gouraud.vert.spv", "color.frag.spv"},
+    {"mesh.vert.spv", "phong.frag.spv"},
+    {"cel.vert.spv", "cel.frag.spv"},
+    {"cel_vertex.vert.spv", "color.frag.spv"},
+}};
+
+DescriptorSetLayoutHandle createSetLayout(
+    VkDevice device, std::initializer_list<VkDescriptorSetLayoutBinding> bindings) {
+  const VkDescriptorSetLayoutCreateInfo layoutInfo{
+      .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+      .bindingCount = static_cast<uint32_t>(bindings.size()),
+      .pBindings = bindings.begin()};
+  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorSetLayout(device, &layoutInfo, nullptr, &layout));
+  return DescriptorSetLayoutHandle(device, layout);
+}
+
+}  // namespace
+
+ShadingPipelines::ShadingPipelines(const Context& context,
+                                   const std::filesystem::path& shaderDirectory,
+                                   TargetFormats formats)
+    : formats_(formats) {
+  VkDevice device = context.device();
+  constexpr VkShaderStageFlags kBothStages =
+      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  frameSetLayout_ = createSetLayout(device, {{.binding = BINDING_FRAME_UNIFORMS,
+                                              .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                              .descriptorCount = 1,
+                                              .stageFlags = kBothStages},
+                                             {.binding = BINDING_LIGHTS,
+                                              .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                              .descriptorCount = 1,
+                                              .stageFlags = kBothStages}});
+  materialSetLayout_ =
+      createSetLayout(device, {{.binding = BINDING_MATERIAL,
+                                .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                .descriptorCount = 1,
+                                .stageFlags = kBothStages}});
+
+  std::array<VkDescriptorSetLayout, 2> setLayouts{};
+  setLayouts[SET_FRAME] = frameSetLayout_.get();
+  setLayouts[SET_MATERIAL] = materialSetLayout_.get();
+  const VkPushConstantRange pushRange{
+      .stageFlags = VK_SHADER_STAGE_VERTEX_BIT, .offset = 0, .size = sizeof(gpu::DrawConstants)};
+  const VkPipelineLayoutCreateInfo layoutInfo{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+      .setLayoutCount = setLayouts.size(),
+      .pSetLayouts = setLayouts.data(),
+      .pushConstantRangeCount = 1,
+      .pPushConstantRanges = &pushRange};
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+  layout_ = PipelineLayoutHandle(device, layout);
+
+  const VkPipelineCacheCreateInfo cacheInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+  VkPipelineCache cache = VK_NULL_HANDLE;
+  VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
+  cache_ = PipelineCacheHandle(device, cache);
+
+  // State shared by every shading pipeline.
+  const VkVertexInputBindingDescription vertexBinding{
+      .binding = 0, .stride = sizeof(gpu::Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
+  const std::array<VkVertexInputAttributeDescription, 2> vertexAttributes{{
+      {.location = LOCATION_POSITION,
+       .binding = 0,
+       .format = VK_FORMAT_R32G32B32_SFLOAT,
+       .offset = offsetof(gpu::Vertex, position)},
+      {.location = LOCATION_NORMAL,
+       .binding = 0,
+       .format = VK_FORMAT_R32G32B32_SFLOAT,
+       .offset = offsetof(gpu::Vertex, normal)},
+  }};
+  const VkPipelineVertexInputStateCreateInfo vertexInput{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
+      .vertexBindingDescriptionCount = 1,
+      .pVertexBindingDescriptions = &vertexBinding,
+      .vertexAttributeDescriptionCount = vertexAttributes.size(),
+      .pVertexAttributeDescriptions = vertexAttributes.data()};
+  const VkPipelineInputAssemblyStateCreateInfo inputAssembly{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
+      .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
+  const VkPipelineViewportStateCreateInfo viewport{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO,
+      .viewportCount = 1,
+      .scissorCount = 1};
+  // Cull mode and front face are dynamic so the paper's clockwise/counter-clockwise toggle
+  // needs no extra pipelines.
+  const VkPipelineRasterizationStateCreateInfo rasterization{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
+      .polygonMode = VK_POLYGON_MODE_FILL,
+      .cullMode = VK_CULL_MODE_BACK_BIT,
+      .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
+      .lineWidth = 1.0f};
+  // One sample, no blending: every pixel is the background or exactly one fragment's
+  // value, which is what makes the cel output's colour set exactly predictable.
+  const VkPipelineMultisampleStateCreateInfo multisample{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
+      .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
+  const VkPipelineDepthStencilStateCreateInfo depthStencil{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
+      .depthTestEnable = VK_TRUE,
+      .depthWriteEnable = VK_TRUE,
+      .depthCompareOp = VK_COMPARE_OP_LESS};
+  const VkPipelineColorBlendAttachmentState blendAttachment{
+      .blendEnable = VK_FALSE,
+      .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                        VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
+  const VkPipelineColorBlendStateCreateInfo colorBlend{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
+      .attachmentCount = 1,
+      .pAttachments = &blendAttachment};
+  const std::array<VkDynamicState, 4> dynamicStates{
+      VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
+      VK_DYNAMIC_STATE_FRONT_FACE};
+  const VkPipelineDynamicStateCreateInfo dynamicState{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
+      .dynamicStateCount = dynamicStates.size(),
+      .pDynamicStates = dynamicStates.data()};
+  const VkPipelineRenderingCreateInfo renderingInfo{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
+      .colorAttachmentCount = 1,
+      .pColorAttachmentFormats = &formats_.color,
+      .depthAttachmentFormat = formats_.depth};
+
+  for (const ShadingInfo& info : kShadings) {
+    const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
+    const ShaderModuleHandle vertexModule =
+        createShaderModule(device, shaderDirectory / files.vertex);
+    const ShaderModuleHandle fragmentModule =
+        createShaderModule(device, shaderDirectory / files.fragment);
+    const std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
+        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+         .stage = VK_SHADER_STAGE_VERTEX_BIT,
+         .module = vertexModule.get(),
+         .pName = "main"},
+        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+         .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
+         .module = fragmentModule.get(),
+         .pName = "main"},
+    }};
+    const VkGraphicsPipelineCreateInfo pipelineInfo{
+        .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+        .pNext = &renderingInfo,
+        .stageCount = stages.size(),
+        .pStages = stages.data(),
+        .pVertexInputState = &vertexInput,
+        .pInputAssemblyState = &inputAssembly,
+        .pViewportState = &viewport,
+        .pRasterizationState = &rasterization,
+        .pMultisampleState = &multisample,
+        .pDepthStencilState = &depthStencil,
+        .pColorBlendState = &colorBlend,
+        .pDynamicState = &dynamicState,
+        .layout = layout_.get()};
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateGraphicsPipelines(device, cache_.get(), 1, &pipelineInfo, nullptr, &pipeline));
+    pipelines_[static_cast<std::size_t>(info.shading)] = PipelineHandle(device, pipeline);
+  }
+}
+
+}  // namespace celvk

@@ -1,0 +1,19 @@
+// The paper's Results set-up as a Scene: one model, one point light, a camera framing it.
+// Used by celvk-render when no scene file is given and by the golden-image tests.
+#pragma once
+
+#include "scene/scene.h"
+
+namespace celvk {
+
+// Points `camera` at `center` from its current viewing direction, far enough that a sphere
+// of `radius` fits the vertical field of view with a small margin, with near and far planes
+// hugging the sphere (the paper's "automatically center on a specified Model").
+void frameSphere(Camera& camera, const glm::vec3& center, float radius);
+
+// The smallest sphere around the bounds' centre that holds every vertex of `mesh`.
+float boundingRadius(const Mesh& mesh, const glm::vec3& center);
+
+Scene makeSingleModelScene(Mesh mesh, const Material& material, const Light& light);
+
+}  // namespace celvk

@@ -1,0 +1,29 @@
+// View and projection matrices for Vulkan's clip space.
+#include "scene/camera.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace celvk {
+
+glm::mat4 Camera::view() const {
+  return glm::lookAt(eye, target, up);
+}
+
+glm::mat4 Camera::projection(float aspect) const {
+  // GLM_FORCE_DEPTH_ZERO_TO_ONE (set by the build) gives Vulkan's 0..1 depth; flipping y
+  // turns OpenGL's y-up clip space into Vulkan's y-down framebuffer.
+  glm::mat4 projection =
+      glm::perspective(glm::radians(verticalFovDegrees), aspect, nearPlane, farPlane);
+  projection[1][1] *= -1.0f;
+  return projection;
+}
+
+glm::vec3 toEyeSpace(const glm::mat4& view, const glm::vec3& worldPosition) {
+  return glm::vec3(view * glm::vec4(worldPosition, 1.0f));
+}
+
+glm::mat3 eyeNormalMatrix(const glm::mat4& view, const glm::mat4& model) {
+  return glm::transpose(glm::inverse(glm::mat3(view * model)));
+}
+
+}  // namespace celvk

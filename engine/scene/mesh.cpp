@@ -1,0 +1,21 @@
+// Mesh helpers that only read a Mesh: its axis-aligned bounds. Generators live in
+// builtin_meshes.cpp, file loaders in io/.
+#include "scene/mesh.h"
+
+#include <glm/common.hpp>
+
+namespace celvk {
+
+Bounds computeBounds(const Mesh& mesh) {
+  // An empty mesh keeps the default zero box: callers frame the camera on center() and
+  // radius(), and infinities from an "inverted" box would poison those.
+  if (mesh.vertices.empty()) return Bounds{};
+  Bounds bounds{mesh.vertices.front().position, mesh.vertices.front().position};
+  for (const Vertex& vertex : mesh.vertices) {
+    bounds.min = glm::min(bounds.min, vertex.position);
+    bounds.max = glm::max(bounds.max, vertex.position);
+  }
+  return bounds;
+}
+
+}  // namespace celvk

@@ -1,0 +1,15 @@
+// cel, fragment stage: the paper's toonify() on the interpolated intensity.
+// Final colour is (r, g, b) * intensity_discrete in that order (the paper's formula lists
+// red, blue, green: a typo), alpha untouched.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+#include "lighting.glsl"
+
+layout(location = 0) in vec4 inBaseColor;
+layout(location = 1) in float inIntensity;
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  outColor = vec4(inBaseColor.rgb * toonify(inIntensity, frame.shading.x), inBaseColor.a);
+}

@@ -1,0 +1,24 @@
+// Resource declarations shared by every celvk shader; the structs and binding numbers
+// come from shared/interface.h, the same header the C++ side compiles.
+#ifndef CELVK_COMMON_GLSL
+#define CELVK_COMMON_GLSL
+
+#include "shared/interface.h"
+
+layout(std140, set = SET_FRAME, binding = BINDING_FRAME_UNIFORMS) uniform FrameBlock {
+  FrameUniforms frame;
+};
+
+layout(std140, set = SET_FRAME, binding = BINDING_LIGHTS) uniform LightsBlock {
+  LightsUniforms lighting;
+};
+
+layout(std140, set = SET_MATERIAL, binding = BINDING_MATERIAL) uniform MaterialBlock {
+  MaterialUniforms material;
+};
+
+layout(push_constant) uniform DrawBlock {
+  DrawConstants draw;
+};
+
+#endif

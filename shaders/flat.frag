@@ -1,0 +1,10 @@
+// flat: unlit material diffuse, the baseline every performance ratio divides by.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+
+layout(location = 0) in vec3 inEyePosition;
+layout(location = 1) in vec3 inEyeNormal;
+layout(location = 0) out vec4 outColor;
+
+void main() { outColor = material.diffuse; }

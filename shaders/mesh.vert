@@ -1,0 +1,14 @@
+// Passes eye-space position and normal on for per-fragment shading (phong, flat).
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+#include "transform.glsl"
+
+layout(location = 0) out vec3 outEyePosition;
+layout(location = 1) out vec3 outEyeNormal;
+
+void main() {
+  EyeVertex v = transformVertex();
+  outEyePosition = v.position;
+  outEyeNormal = v.normal;
+}

@@ -1,0 +1,87 @@
+// The CPU/GPU interface of celvk, written once and included by both C++ and GLSL.
+// Every struct the GPU reads and every descriptor set, binding, vertex location and
+// limit lives here; the C++ side static_asserts each offset (engine/render/gpu_layout.h).
+// UBOs are std140: vec4-sized members only, no vec3, no scalar arrays, named padding.
+#ifndef CELVK_SHADERS_SHARED_INTERFACE_H
+#define CELVK_SHADERS_SHARED_INTERFACE_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace celvk::gpu {
+using vec3 = glm::vec3;
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using mat4 = glm::mat4;
+// GLSL mat3x4 is three columns of vec4: the std140/std430 layout of a mat3, without
+// the C++ side having to pad a glm::mat3 by hand.
+using mat3x4 = glm::mat3x4;
+using uint = std::uint32_t;
+#endif
+
+// Descriptor sets, split by update frequency (lavapipe has no descriptor indexing).
+#define SET_FRAME 0     // per frame: camera matrices, shading settings, lights
+#define SET_MATERIAL 1  // per material: the paper's material
+#define BINDING_FRAME_UNIFORMS 0
+#define BINDING_LIGHTS 1
+#define BINDING_MATERIAL 0
+
+// Vertex input locations.
+#define LOCATION_POSITION 0
+#define LOCATION_NORMAL 1
+
+// The paper has one light; the array leaves room for the scene issue's several lights.
+#define MAX_LIGHTS 8
+
+#define LIGHT_TYPE_POINT 0u
+
+// Per-frame camera and shading settings (set SET_FRAME, binding BINDING_FRAME_UNIFORMS).
+struct FrameUniforms {
+  mat4 view;        // world -> eye
+  mat4 projection;  // eye -> clip, Vulkan depth 0..1, y down
+  // x: M, the number of shading levels (>= 1), chosen by the application at run time.
+  // y, z, w: unused, zero.
+  uvec4 shading;
+};
+
+// One light, already transformed into eye coordinates on the CPU once per frame
+// (the paper: positions are in eye coordinates before any lighting is computed).
+struct Light {
+  vec4 eyePosition;  // xyz: position in eye space, w: 1
+  vec4 ambient;      // rgb, a unused
+  vec4 diffuse;      // rgb, a unused
+  vec4 specular;     // rgb, a unused
+  uvec4 type;        // x: LIGHT_TYPE_*, y, z, w: unused
+};
+
+// All lights of the scene (set SET_FRAME, binding BINDING_LIGHTS).
+struct LightsUniforms {
+  uvec4 count;  // x: number of lights in use, 1..MAX_LIGHTS
+  Light lights[MAX_LIGHTS];
+};
+
+// The paper's material (set SET_MATERIAL, binding BINDING_MATERIAL).
+struct MaterialUniforms {
+  vec4 ambient;   // rgb, a unused
+  vec4 diffuse;   // rgb; a is the alpha the cel shader passes through untouched
+  vec4 specular;  // rgb, a unused
+  vec4 params;    // x: Phong shininess exponent, y, z, w: unused
+};
+
+// Per-draw push constants (112 of the 128 bytes every Vulkan device guarantees).
+struct DrawConstants {
+  mat4 model;           // object -> world
+  mat3x4 normalMatrix;  // object normal -> eye normal: inverse transpose of (view * model)
+};
+
+// The vertex the GPU reads, binding 0, tightly packed (vertex input is not std140).
+struct Vertex {
+  vec3 position;
+  vec3 normal;
+};
+
+#ifdef __cplusplus
+}  // namespace celvk::gpu
+#endif
+
+#endif  // CELVK_SHADERS_SHARED_INTERFACE_H
