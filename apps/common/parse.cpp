@@ -3,17 +3,18 @@
 
 #include <charconv>
 #include <cmath>
-#include <string>
 
 namespace celvk {
 
 std::optional<float> parseFloat(std::string_view text) {
-  if (text.empty()) return std::nullopt;
-  // std::from_chars for float is in libstdc++ 11+, but keep strtof for "+1" and locale-free C.
-  const std::string copy(text);
-  char* end = nullptr;
-  const float value = std::strtof(copy.c_str(), &end);
-  if (end != copy.c_str() + copy.size() || !std::isfinite(value)) return std::nullopt;
+  // from_chars: locale-independent, no leading spaces, no hex; one '+' is allowed; the whole text
+  // counts.
+  if (text.size() > 1 && text[0] == '+' && text[1] != '-') text.remove_prefix(1);
+  float value = 0.0f;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
+      !std::isfinite(value))
+    return std::nullopt;
   return value;
 }
 

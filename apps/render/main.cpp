@@ -45,7 +45,9 @@ int run(const celvk::RenderOptions& options) {
   Light light;
   light.position = options.lightPosition;
   light.diffuse = options.lightDiffuse;
-  Scene scene = makeSingleModelScene(*makeBuiltinMesh(meshName, options.detail), material, light);
+  const float aspect = float(options.size.width) / float(options.size.height);
+  Scene scene =
+      makeSingleModelScene(*makeBuiltinMesh(meshName, options.detail), material, light, aspect);
   scene.background = options.background;
 
   const ShadingPipelines pipelines(context, resolveShaderDirectory(options.shaderDir), {});

@@ -13,13 +13,15 @@ float boundingRadius(const Mesh& mesh, const glm::vec3& center) {
   return radius;
 }
 
-void frameSphere(Camera& camera, const glm::vec3& center, float sphereRadius) {
+void frameSphere(Camera& camera, const glm::vec3& center, float sphereRadius, float aspect) {
   const float radius = std::max(sphereRadius, 1e-3f);
   glm::vec3 direction = camera.eye - camera.target;
   if (glm::length(direction) < 1e-6f) direction = {0.0f, 0.0f, 1.0f};
   direction = glm::normalize(direction);
   constexpr float kMargin = 1.08f;
-  const float halfFov = glm::radians(camera.verticalFovDegrees) * 0.5f;
+  const float halfFovY = glm::radians(camera.verticalFovDegrees) * 0.5f;
+  const float halfFovX = std::atan(std::tan(halfFovY) * aspect);
+  const float halfFov = std::min(halfFovY, halfFovX);
   const float distance = kMargin * radius / std::sin(halfFov);
   camera.target = center;
   camera.eye = camera.target + direction * distance;
@@ -28,7 +30,7 @@ void frameSphere(Camera& camera, const glm::vec3& center, float sphereRadius) {
   camera.farPlane = distance + 2.0f * radius;
 }
 
-Scene makeSingleModelScene(Mesh mesh, const Material& material, const Light& light) {
+Scene makeSingleModelScene(Mesh mesh, const Material& material, const Light& light, float aspect) {
   Scene scene;
   const glm::vec3 center = computeBounds(mesh).center();
   const float radius = boundingRadius(mesh, center);
@@ -39,7 +41,7 @@ Scene makeSingleModelScene(Mesh mesh, const Material& material, const Light& lig
   // Slightly from above, so flat models lying in the XZ plane (the torus, the knot) show
   // their shape instead of their edge.
   scene.camera.eye = glm::vec3(0.0f, 1.5f, 4.0f);
-  frameSphere(scene.camera, center, radius);
+  frameSphere(scene.camera, center, radius, aspect);
   return scene;
 }
 

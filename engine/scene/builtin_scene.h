@@ -7,13 +7,15 @@
 namespace celvk {
 
 // Points `camera` at `center` from its current viewing direction, far enough that a sphere
-// of `radius` fits the vertical field of view with a small margin, with near and far planes
-// hugging the sphere (the paper's "automatically center on a specified Model").
-void frameSphere(Camera& camera, const glm::vec3& center, float radius);
+// of `radius` fits the field of view with a small margin, with near and far planes hugging
+// the sphere (the paper's "automatically center on a specified Model"). `aspect` is the
+// target's width / height: a portrait target is fitted by its narrower horizontal fov.
+void frameSphere(Camera& camera, const glm::vec3& center, float radius, float aspect = 1.0f);
 
 // The smallest sphere around the bounds' centre that holds every vertex of `mesh`.
 float boundingRadius(const Mesh& mesh, const glm::vec3& center);
 
-Scene makeSingleModelScene(Mesh mesh, const Material& material, const Light& light);
+Scene makeSingleModelScene(Mesh mesh, const Material& material, const Light& light,
+                           float aspect = 1.0f);
 
 }  // namespace celvk

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs celvk's Debian 12 packages when any is missing. Idempotent: does nothing (and
+# needs no network) when all are present. Works as root or through sudo; otherwise it
+# prints the command to run and exits non-zero.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  cmake ninja-build g++ pkg-config
+  # Vulkan: loader and headers, Mesa's lavapipe (software Vulkan 1.3), the Khronos
+  # validation layer, GLSL -> SPIR-V compiler and the SPIR-V validator
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools spirv-tools
+  # libraries
+  libglm-dev libglfw3-dev libtinygltf-dev libtinyobjloader-dev libopenimageio-dev
+  nlohmann-json3-dev
+  # tests
+  libgtest-dev
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$package" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$package")
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+
+echo "celvk: installing missing Debian packages: ${missing[*]}" >&2
+if [[ $(id -u) -eq 0 ]]; then
+  run=()
+elif command -v sudo >/dev/null && sudo -n true 2>/dev/null; then
+  run=(sudo)
+else
+  echo "celvk: cannot install packages without root. Run:" >&2
+  echo "  sudo apt-get update && sudo apt-get install -y ${missing[*]}" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+"${run[@]}" apt-get update -q
+"${run[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,132 @@
+// celvk-render as a user runs it: exit codes, one-line errors naming the flag, the printed
+// output path, and no output file (or leftover temporary) when anything is wrong.
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "io/image_file.h"
+
+namespace celvk::test {
+namespace {
+
+struct ProcessResult {
+  int exitCode = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+class RenderCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    folder_ = std::filesystem::path(CELVK_TEST_OUTPUT_DIR) / ("cli-" + name);
+    std::filesystem::remove_all(folder_);
+    std::filesystem::create_directories(folder_);
+  }
+
+  // Runs celvk-render with `arguments` (already shell-quoted where needed).
+  ProcessResult runRender(const std::string& arguments, const std::string& environment = "") const {
+    const std::filesystem::path out = folder_ / "stdout.txt";
+    const std::filesystem::path err = folder_ / "stderr.txt";
+    const std::string command = environment + " '" + std::string(CELVK_RENDER_EXE) + "' " +
+                                arguments + " >'" + out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    ProcessResult result;
+    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = slurp(out);
+    result.err = slurp(err);
+    std::filesystem::remove(out);
+    std::filesystem::remove(err);
+    return result;
+  }
+
+  // A bad value: exit code 2, one line on stderr naming `flag`, no output file at all.
+  void expectUsageError(const std::string& arguments, const std::string& flag) const {
+    const std::filesystem::path target = folder_ / "never.png";
+    const ProcessResult result = runRender(arguments + " --out '" + target.string() + "'");
+    EXPECT_EQ(result.exitCode, 2) << arguments << "\n" << result.err;
+    EXPECT_NE(result.err.find(flag), std::string::npos) << result.err;
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    EXPECT_TRUE(std::filesystem::is_empty(folder_)) << "left files behind for " << arguments;
+  }
+
+  std::filesystem::path folder_;
+};
+
+TEST_F(RenderCliTest, RendersAPngAndPrintsItsPath) {
+  const std::filesystem::path target = folder_ / "knot.png";
+  const ProcessResult result =
+      runRender("--validation --size 96x64 --levels 3 --out '" + target.string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.out, std::filesystem::absolute(target).string() + "\n");
+  EXPECT_EQ(result.err, "") << "expected no validation or other messages";
+  const RgbaImage image = readImage(target);
+  EXPECT_EQ(image.width, 96u);
+  EXPECT_EQ(image.height, 64u);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder_), {}), 1)
+      << "a temporary file was left beside the output";
+}
+
+TEST_F(RenderCliTest, HelpListsEveryFlagWithDefaults) {
+  const ProcessResult result = runRender("--help");
+  EXPECT_EQ(result.exitCode, 0);
+  for (const char* flag : {"--model", "--pipeline", "--levels", "--size", "--out", "--light-pos",
+                           "--light-diffuse", "--material-diffuse", "--background", "--help"})
+    EXPECT_NE(result.out.find(flag), std::string::npos) << flag;
+  EXPECT_NE(result.out.find("(default 4)"), std::string::npos);
+  EXPECT_NE(result.out.find("cel-vertex"), std::string::npos);
+}
+
+TEST_F(RenderCliTest, BadLevels) {
+  expectUsageError("--levels 0", "--levels");
+}
+TEST_F(RenderCliTest, BadSize) {
+  expectUsageError("--size 0x0", "--size");
+}
+TEST_F(RenderCliTest, AbsurdSize) {
+  expectUsageError("--size 100000x100000", "--size");
+}
+TEST_F(RenderCliTest, UnknownPipeline) {
+  expectUsageError("--pipeline toon", "--pipeline");
+}
+TEST_F(RenderCliTest, UnknownModel) {
+  expectUsageError("--model builtin:teapot", "--model");
+}
+TEST_F(RenderCliTest, BadColor) {
+  expectUsageError("--light-diffuse 1,2", "--light-diffuse");
+}
+TEST_F(RenderCliTest, UnknownFlag) {
+  expectUsageError("--bogus", "--bogus");
+}
+
+TEST_F(RenderCliTest, UnwritableOutput) {
+  const ProcessResult result = runRender("--out /nonexistent-folder/x.png");
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("--out"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("/nonexistent-folder"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists("/nonexistent-folder"));
+}
+
+TEST_F(RenderCliTest, MissingShadersNameTheFile) {
+  const std::filesystem::path target = folder_ / "never.png";
+  const ProcessResult result =
+      runRender("--out '" + target.string() + "'", "CELVK_SHADER_DIR=/nonexistent-spirv");
+  EXPECT_EQ(result.exitCode, 1);
+  EXPECT_NE(result.err.find("/nonexistent-spirv/"), std::string::npos) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(target));
+}
+
+}  // namespace
+}  // namespace celvk::test

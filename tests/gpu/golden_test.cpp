@@ -1,0 +1,50 @@
+// Every shading pipeline on the built-in sphere and knot at 256x256 against golden PNGs.
+#include <iostream>
+
+#include "support/gpu_environment.h"
+#include "support/image_compare.h"
+
+namespace celvk::test {
+namespace {
+
+struct GoldenCase {
+  Shading shading;
+  const char* mesh;
+};
+
+class GoldenTest : public GpuTest, public ::testing::WithParamInterface<GoldenCase> {};
+
+TEST_P(GoldenTest, MatchesGolden) {
+  const GoldenCase& golden = GetParam();
+  BuiltinRender request;
+  request.mesh = golden.mesh;
+  request.shading = golden.shading;
+  request.levels = 4;  // the paper's Results figure
+  request.material.diffuse = {0.25f, 0.55f, 0.9f};
+  request.light.position = {2.0f, 2.0f, 3.0f};
+  const RgbaImage image = render(request);
+  const std::string name =
+      std::string(golden.mesh) + "-" + std::string(shadingName(golden.shading));
+  const ::testing::AssertionResult result = matchesGolden(name, image);
+  std::cout << result.message() << "\n";
+  EXPECT_TRUE(result);
+}
+
+std::vector<GoldenCase> allCases() {
+  std::vector<GoldenCase> cases;
+  for (const char* mesh : {"sphere", "knot"})
+    for (const ShadingInfo& info : kShadings) cases.push_back({info.shading, mesh});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Builtins, GoldenTest, ::testing::ValuesIn(allCases()),
+                         [](const ::testing::TestParamInfo<GoldenCase>& param) {
+                           std::string name = std::string(param.param.mesh) + "_" +
+                                              std::string(shadingName(param.param.shading));
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace celvk::test

@@ -1,0 +1,54 @@
+// The shared test context and the validation-message fixture.
+#include "support/gpu_environment.h"
+
+#include <cstdlib>
+#include <memory>
+
+#include "core/check.h"
+#include "core/shader_module.h"
+#include "render/gpu_scene.h"
+#include "render/renderer.h"
+#include "scene/builtin_meshes.h"
+#include "scene/builtin_scene.h"
+
+namespace celvk::test {
+
+ContextOptions testContextOptions() {
+  ContextOptions options;
+  options.validation = true;
+  options.synchronizationValidation = true;
+  if (const char* device = std::getenv("CELVK_DEVICE")) options.deviceSelector = device;
+  return options;
+}
+
+GpuEnvironment::GpuEnvironment()
+    : context(testContextOptions()), pipelines(context, resolveShaderDirectory(), {}) {}
+
+GpuEnvironment& gpu() {
+  // Destroyed at exit, pipelines before context; the layer then reports any leak.
+  static GpuEnvironment environment;
+  return environment;
+}
+
+void GpuTest::SetUp() {
+  messagesBefore_ = gpu().context.validationCounters().total();
+}
+
+void GpuTest::TearDown() {
+  EXPECT_EQ(gpu().context.validationCounters().total(), messagesBefore_)
+      << "the Vulkan validation layer reported messages during this test (see stderr)";
+}
+
+RgbaImage render(const BuiltinRender& request) {
+  GpuEnvironment& environment = gpu();
+  std::optional<Mesh> mesh = makeBuiltinMesh(request.mesh);
+  if (!mesh) throw Error("unknown built-in mesh " + request.mesh);
+  Scene scene = makeSingleModelScene(std::move(*mesh), request.material, request.light);
+  scene.background = request.background;
+  GpuScene gpuScene(environment.context, environment.pipelines, scene);
+  Renderer renderer(environment.context, environment.pipelines, request.size);
+  return renderer.renderToImage(gpuScene, scene,
+                                {.shading = request.shading, .levels = request.levels});
+}
+
+}  // namespace celvk::test

@@ -1,0 +1,90 @@
+// Pixel statistics, diff images and the golden-file workflow.
+#include "support/image_compare.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "core/check.h"
+
+namespace celvk::test {
+namespace {
+
+unsigned pixelDifference(const uint8_t* a, const uint8_t* b) {
+  unsigned difference = 0;
+  for (int c = 0; c < 4; ++c) difference = std::max(difference, unsigned(std::abs(a[c] - b[c])));
+  return difference;
+}
+
+}  // namespace
+
+ImageDifference compareImages(const RgbaImage& actual, const RgbaImage& expected,
+                              unsigned channelTolerance) {
+  ImageDifference result;
+  if (actual.width != expected.width || actual.height != expected.height) {
+    result.sizesMatch = false;
+    result.differingFraction = 1.0;
+    return result;
+  }
+  const std::size_t pixels = std::size_t(actual.width) * actual.height;
+  for (std::size_t i = 0; i < pixels; ++i) {
+    const unsigned difference = pixelDifference(&actual.pixels[i * 4], &expected.pixels[i * 4]);
+    result.maxChannelDifference = std::max(result.maxChannelDifference, difference);
+    if (difference > channelTolerance) result.differingPixels++;
+  }
+  result.differingFraction = pixels ? double(result.differingPixels) / double(pixels) : 0.0;
+  return result;
+}
+
+RgbaImage differenceImage(const RgbaImage& actual, const RgbaImage& expected,
+                          unsigned channelTolerance) {
+  RgbaImage diff = expected;
+  if (actual.width != expected.width || actual.height != expected.height) return actual;
+  for (std::size_t i = 0; i < diff.pixels.size() / 4; ++i) {
+    uint8_t* out = &diff.pixels[i * 4];
+    if (pixelDifference(&actual.pixels[i * 4], &expected.pixels[i * 4]) > channelTolerance) {
+      out[0] = 255, out[1] = 0, out[2] = 0;
+    } else {
+      out[0] = uint8_t(out[0] / 4), out[1] = uint8_t(out[1] / 4), out[2] = uint8_t(out[2] / 4);
+    }
+    out[3] = 255;
+  }
+  return diff;
+}
+
+::testing::AssertionResult matchesGolden(const std::string& name, const RgbaImage& actual) {
+  const std::filesystem::path golden = std::filesystem::path(CELVK_GOLDEN_DIR) / (name + ".png");
+  const char* update = std::getenv("CELVK_UPDATE_GOLDENS");
+  if (update && std::string(update) == "1") {
+    writePng(golden, actual);
+    return ::testing::AssertionSuccess() << "updated " << golden.string();
+  }
+  if (!std::filesystem::exists(golden))
+    return ::testing::AssertionFailure()
+           << "no golden " << golden.string()
+           << " (create it with scripts/update-goldens.sh and commit it with a reason)";
+  const RgbaImage expected = readImage(golden);
+  const ImageDifference difference = compareImages(actual, expected);
+  std::ostringstream stats;
+  stats << name << ": max channel difference " << difference.maxChannelDifference << "/255, "
+        << difference.differingPixels << " pixels (" << 100.0 * difference.differingFraction
+        << "%) differ by more than " << kChannelTolerance << "/255; allowed "
+        << 100.0 * kMaxDifferingFraction << "%";
+  if (difference.sizesMatch && difference.differingFraction <= kMaxDifferingFraction)
+    return ::testing::AssertionSuccess() << stats.str();
+
+  const std::filesystem::path output(CELVK_TEST_OUTPUT_DIR);
+  std::filesystem::create_directories(output);
+  writePng(output / (name + "-actual.png"), actual);
+  writePng(output / (name + "-diff.png"), differenceImage(actual, expected));
+  if (!difference.sizesMatch)
+    return ::testing::AssertionFailure()
+           << name << ": size " << actual.width << "x" << actual.height << " but the golden is "
+           << expected.width << "x" << expected.height << "; wrote " << (output / name).string()
+           << "-actual.png";
+  return ::testing::AssertionFailure()
+         << stats.str() << "; wrote " << (output / name).string() << "-actual.png and -diff.png";
+}
+
+}  // namespace celvk::test

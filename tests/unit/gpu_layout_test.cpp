@@ -1,0 +1,109 @@
+// Runtime checks of the CPU/GPU interface beyond the offsets gpu_layout.h static_asserts:
+// std140 size rules, the limits and set numbers, and the mat3 -> mat3x4 packing the shader
+// reads back with mat3(draw.normalMatrix). Including gpu_layout.h compiles its static_asserts.
+#include "render/gpu_layout.h"
+
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <type_traits>
+
+#include <glm/glm.hpp>
+
+#include "scene/camera.h"
+#include "scene/mesh.h"
+
+namespace celvk {
+namespace {
+
+constexpr std::size_t kStd140Alignment = 16;  // a UBO struct's base alignment is vec4's
+
+TEST(GpuLayout, UniformStructSizesAreStd140Multiples) {
+  // std140 rounds a struct up to a multiple of 16, so a C++ size that is not one means the
+  // buffer the CPU fills is shorter than the block the GPU reads (or an array stride is off).
+  EXPECT_EQ(sizeof(gpu::FrameUniforms) % kStd140Alignment, 0u);
+  EXPECT_EQ(sizeof(gpu::Light) % kStd140Alignment, 0u);
+  EXPECT_EQ(sizeof(gpu::LightsUniforms) % kStd140Alignment, 0u);
+  EXPECT_EQ(sizeof(gpu::MaterialUniforms) % kStd140Alignment, 0u);
+}
+
+TEST(GpuLayout, MembersAreVec4Sized) {
+  // No vec3, no scalars: every UBO member the C++ side declares is a whole vec4 or mat4.
+  EXPECT_EQ(sizeof(gpu::vec4), 16u);
+  EXPECT_EQ(sizeof(gpu::uvec4), 16u);
+  EXPECT_EQ(sizeof(gpu::mat4), 64u);
+  EXPECT_EQ(sizeof(gpu::mat3x4), 48u);  // three vec4 columns: std140's mat3
+  EXPECT_EQ(sizeof(gpu::FrameUniforms), 2 * sizeof(gpu::mat4) + sizeof(gpu::uvec4));
+  EXPECT_EQ(sizeof(gpu::Light), 5 * sizeof(gpu::vec4));
+  EXPECT_EQ(sizeof(gpu::MaterialUniforms), 4 * sizeof(gpu::vec4));
+}
+
+TEST(GpuLayout, LightArrayMatchesMaxLights) {
+  EXPECT_GE(MAX_LIGHTS, 1);
+  constexpr std::size_t arrayLength = std::extent_v<decltype(gpu::LightsUniforms::lights)>;
+  EXPECT_EQ(arrayLength, static_cast<std::size_t>(MAX_LIGHTS));
+  EXPECT_EQ(sizeof(gpu::LightsUniforms),
+            offsetof(gpu::LightsUniforms, lights) + arrayLength * sizeof(gpu::Light));
+  // The array stride is the struct size: consecutive lights are 80 bytes apart.
+  gpu::LightsUniforms lights{};
+  const auto* base = reinterpret_cast<const std::byte*>(&lights);
+  EXPECT_EQ(reinterpret_cast<const std::byte*>(&lights.lights[1]) - base,
+            static_cast<std::ptrdiff_t>(16 + sizeof(gpu::Light)));
+}
+
+TEST(GpuLayout, SetsAndBindingsAreDistinct) {
+  EXPECT_NE(SET_FRAME, SET_MATERIAL);
+  // Two bindings in the same set must differ.
+  EXPECT_NE(BINDING_FRAME_UNIFORMS, BINDING_LIGHTS);
+  EXPECT_NE(LOCATION_POSITION, LOCATION_NORMAL);
+}
+
+TEST(GpuLayout, DrawConstantsFitGuaranteedPushConstants) {
+  EXPECT_LE(sizeof(gpu::DrawConstants), 128u);
+  EXPECT_EQ(sizeof(gpu::DrawConstants) % 4, 0u);  // push-constant ranges are multiples of 4
+}
+
+TEST(GpuLayout, VertexIsTightlyPackedAndTheMeshVertex) {
+  // gpu_scene uploads Mesh::vertices byte for byte with the pipeline's stride sizeof(gpu::Vertex).
+  EXPECT_TRUE((std::is_same_v<Vertex, gpu::Vertex>));
+  EXPECT_EQ(sizeof(gpu::Vertex), 6 * sizeof(float));
+  EXPECT_TRUE(std::is_trivially_copyable_v<gpu::Vertex>);
+}
+
+TEST(GpuLayout, Mat3x4FromMat3KeepsTheUpperRows) {
+  // The shader reads mat3(draw.normalMatrix): rows 0..2 of each column. glm::mat3x4(mat3) must
+  // put m[c][r] at [c][r] and zero the padding row.
+  glm::mat3 m;
+  for (int column = 0; column < 3; ++column)
+    for (int row = 0; row < 3; ++row)
+      m[column][row] = static_cast<float>(1 + 3 * column + row);  // 1..9, all distinct
+  const gpu::mat3x4 packed(m);
+  for (int column = 0; column < 3; ++column) {
+    for (int row = 0; row < 3; ++row)
+      EXPECT_EQ(packed[column][row], m[column][row]) << "column " << column << " row " << row;
+    EXPECT_EQ(packed[column][3], 0.0f) << "column " << column;
+  }
+  // And the bytes: column c starts at 16 c, as std140 lays out a mat3.
+  const auto* floats = reinterpret_cast<const float*>(&packed);
+  EXPECT_EQ(floats[4], m[1][0]);
+  EXPECT_EQ(floats[8], m[2][0]);
+  EXPECT_EQ(floats[9], m[2][1]);
+  // Round trip: the GLSL mat3() of it is the original.
+  EXPECT_EQ(glm::mat3(packed), m);
+}
+
+TEST(GpuLayout, DrawConstantsCarryTheEyeNormalMatrix) {
+  // What gpu_scene writes for a non-uniform scale: diag(2,1,1) -> normal matrix diag(0.5,1,1).
+  const glm::mat4 model(glm::vec4(2, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0),
+                        glm::vec4(0, 0, 0, 1));
+  const gpu::DrawConstants draw{
+      .model = model, .normalMatrix = glm::mat3x4(eyeNormalMatrix(glm::mat4(1.0f), model))};
+  EXPECT_FLOAT_EQ(draw.normalMatrix[0][0], 0.5f);
+  EXPECT_FLOAT_EQ(draw.normalMatrix[1][1], 1.0f);
+  EXPECT_FLOAT_EQ(draw.normalMatrix[2][2], 1.0f);
+  EXPECT_EQ(draw.normalMatrix[0][3], 0.0f);
+  EXPECT_EQ(draw.model[0][0], 2.0f);
+}
+
+}  // namespace
+}  // namespace celvk

@@ -1,0 +1,274 @@
+// Unit tests for celvk-render's flag parsing: the defaults, every flag in both the "--flag value"
+// and "--flag=value" forms, one-line UsageError messages that name the flag, and the --help text.
+// Pure CPU: parseRenderOptions never touches Vulkan.
+#include "render/render_options.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace celvk {
+namespace {
+
+using Arguments = std::vector<std::string>;
+
+// The message of the UsageError that parsing `arguments` throws; fails the test if none.
+std::string usageError(const Arguments& arguments) {
+  try {
+    parseRenderOptions(arguments);
+  } catch (const UsageError& error) {
+    return error.what();
+  } catch (const std::exception& error) {
+    ADD_FAILURE() << "not a UsageError: " << error.what();
+    return {};
+  }
+  ADD_FAILURE() << "no error thrown";
+  return {};
+}
+
+std::string joined(const Arguments& arguments) {
+  std::string text;
+  for (const std::string& argument : arguments) text += argument + " ";
+  return text;
+}
+
+// The error names `flag`, contains each of `fragments`, and is a single line.
+void expectUsageError(const Arguments& arguments, const std::string& flag,
+                      const std::vector<std::string>& fragments = {}) {
+  SCOPED_TRACE(joined(arguments));
+  const std::string message = usageError(arguments);
+  EXPECT_NE(message.find(flag), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  for (const std::string& fragment : fragments)
+    EXPECT_NE(message.find(fragment), std::string::npos) << "'" << fragment << "' in " << message;
+}
+
+TEST(RenderOptions, Defaults) {
+  const RenderOptions options = parseRenderOptions({});
+  EXPECT_EQ(options.model, "builtin:knot");
+  EXPECT_EQ(options.detail, 0u);
+  EXPECT_EQ(options.shading, Shading::Cel);
+  EXPECT_EQ(options.levels, 4u);
+  EXPECT_EQ(options.size.width, 512u);
+  EXPECT_EQ(options.size.height, 512u);
+  EXPECT_EQ(options.out, "celvk-render.png");
+  EXPECT_EQ(options.lightPosition, glm::vec3(2, 2, 3));
+  EXPECT_EQ(options.lightDiffuse, glm::vec3(1, 1, 1));
+  EXPECT_TRUE(options.device.empty());
+  EXPECT_TRUE(options.shaderDir.empty());
+  EXPECT_FALSE(options.validation);
+  EXPECT_FALSE(options.help);
+}
+
+// Each flag with a non-default value, in the separate-argument form or the --flag=value form.
+RenderOptions parseEveryFlag(bool inlineValues) {
+  const std::vector<std::pair<std::string, std::string>> flagValues = {
+      {"--model", "builtin:torus"},
+      {"--detail", "17"},
+      {"--pipeline", "gouraud"},
+      {"--levels", "7"},
+      {"--size", "640x480"},
+      {"--out", "some dir/out.png"},
+      {"--light-pos", "-1,2.5,3e1"},
+      {"--light-diffuse", "0.5,0.25,1"},
+      {"--material-diffuse", "0,1,0.75"},
+      {"--background", "0.125,0,1"},
+      {"--device", "llvmpipe"},
+      {"--shader-dir", "/tmp/spirv"},
+  };
+  Arguments arguments;
+  for (const auto& [flag, value] : flagValues) {
+    if (inlineValues) {
+      arguments.push_back(flag + "=" + value);
+    } else {
+      arguments.push_back(flag);
+      arguments.push_back(value);
+    }
+  }
+  arguments.push_back("--validation");
+  return parseRenderOptions(arguments);
+}
+
+void expectEveryFlagApplied(const RenderOptions& options) {
+  EXPECT_EQ(options.model, "builtin:torus");
+  EXPECT_EQ(options.detail, 17u);
+  EXPECT_EQ(options.shading, Shading::Gouraud);
+  EXPECT_EQ(options.levels, 7u);
+  EXPECT_EQ(options.size.width, 640u);
+  EXPECT_EQ(options.size.height, 480u);
+  EXPECT_EQ(options.out, "some dir/out.png");
+  EXPECT_EQ(options.lightPosition, glm::vec3(-1, 2.5f, 30));
+  EXPECT_EQ(options.lightDiffuse, glm::vec3(0.5f, 0.25f, 1));
+  EXPECT_EQ(options.materialDiffuse, glm::vec3(0, 1, 0.75f));
+  EXPECT_EQ(options.background, glm::vec3(0.125f, 0, 1));
+  EXPECT_EQ(options.device, "llvmpipe");
+  EXPECT_EQ(options.shaderDir, "/tmp/spirv");
+  EXPECT_TRUE(options.validation);
+  EXPECT_FALSE(options.help);
+}
+
+TEST(RenderOptions, EveryFlagParsesItsValue) {
+  expectEveryFlagApplied(parseEveryFlag(false));
+}
+
+TEST(RenderOptions, EveryFlagParsesItsInlineValue) {
+  expectEveryFlagApplied(parseEveryFlag(true));
+}
+
+TEST(RenderOptions, EveryPipelineByName) {
+  for (const ShadingInfo& info : kShadings) {
+    EXPECT_EQ(parseRenderOptions({"--pipeline", std::string(info.name)}).shading, info.shading);
+    EXPECT_EQ(parseRenderOptions({"--pipeline=" + std::string(info.name)}).shading, info.shading);
+  }
+}
+
+TEST(RenderOptions, EveryBuiltinModel) {
+  for (const char* model : {"builtin:sphere", "builtin:torus", "builtin:cube", "builtin:knot"})
+    EXPECT_EQ(parseRenderOptions({"--model", model}).model, model);
+}
+
+TEST(RenderOptions, LevelRangeEnds) {
+  EXPECT_EQ(parseRenderOptions({"--levels", "1"}).levels, 1u);
+  EXPECT_EQ(parseRenderOptions({"--levels", "255"}).levels, 255u);
+}
+
+TEST(RenderOptions, SizeRangeEnds) {
+  const RenderOptions smallest = parseRenderOptions({"--size", "1x1"});
+  EXPECT_EQ(smallest.size.width, 1u);
+  EXPECT_EQ(smallest.size.height, 1u);
+  const RenderOptions largest = parseRenderOptions({"--size", "16384x16384"});
+  EXPECT_EQ(largest.size.width, kMaxImageSide);
+  EXPECT_EQ(largest.size.height, kMaxImageSide);
+}
+
+TEST(RenderOptions, InlineValueKeepsLaterEqualsSigns) {
+  EXPECT_EQ(parseRenderOptions({"--out=a=b.png"}).out, "a=b.png");
+}
+
+TEST(RenderOptions, LaterFlagWins) {
+  EXPECT_EQ(parseRenderOptions({"--levels", "3", "--levels=9"}).levels, 9u);
+}
+
+TEST(RenderOptions, ValueMayStartWithADash) {
+  // The light may sit at negative coordinates: the next argument is the value, whatever it is.
+  EXPECT_EQ(parseRenderOptions({"--light-pos", "-1,-2,-3"}).lightPosition, glm::vec3(-1, -2, -3));
+}
+
+TEST(RenderOptions, HelpSwitch) {
+  EXPECT_TRUE(parseRenderOptions({"--help"}).help);
+  EXPECT_TRUE(parseRenderOptions({"-h"}).help);
+  EXPECT_TRUE(parseRenderOptions({"--levels", "3", "--help"}).help);
+}
+
+TEST(RenderOptionsErrors, Levels) {
+  for (const char* value : {"0", "-3", "256", "abc", "", "2.5"})
+    expectUsageError({"--levels", value}, "--levels", {"1..255"});
+  expectUsageError({"--levels=0"}, "--levels");
+}
+
+TEST(RenderOptionsErrors, Size) {
+  expectUsageError({"--size", "0x0"}, "--size");
+  expectUsageError({"--size", "100000x10"}, "--size", {"16384"});
+  expectUsageError({"--size", "10x16385"}, "--size", {"16384"});
+  expectUsageError({"--size", "12"}, "--size");
+  expectUsageError({"--size=12"}, "--size");
+}
+
+TEST(RenderOptionsErrors, UnknownPipelineListsTheKnownOnes) {
+  expectUsageError({"--pipeline", "toon"}, "--pipeline",
+                   {"toon", "flat", "gouraud", "phong", "cel", "cel-vertex"});
+  expectUsageError({"--pipeline", "CEL"}, "--pipeline");
+}
+
+TEST(RenderOptionsErrors, UnknownModelListsTheKnownOnes) {
+  const std::vector<std::string> known = {"builtin:sphere", "builtin:torus", "builtin:cube",
+                                          "builtin:knot"};
+  for (const char* model : {"builtin:nope", "foo.gltf", "knot", "builtin:", ""}) {
+    std::vector<std::string> fragments = known;
+    fragments.push_back(model);
+    expectUsageError({"--model", model}, "--model", fragments);
+  }
+}
+
+TEST(RenderOptionsErrors, ColoursMustBeInZeroToOne) {
+  expectUsageError({"--light-diffuse", "2,0,0"}, "--light-diffuse", {"2,0,0", "0..1"});
+  expectUsageError({"--light-diffuse", "0,-0.1,0"}, "--light-diffuse");
+  expectUsageError({"--material-diffuse", "1,1,1.5"}, "--material-diffuse");
+  expectUsageError({"--background", "1,2"}, "--background");
+}
+
+TEST(RenderOptionsErrors, LightPositionNeedsThreeNumbers) {
+  expectUsageError({"--light-pos", "1,2"}, "--light-pos", {"1,2"});
+  expectUsageError({"--light-pos", "1,2,x"}, "--light-pos");
+}
+
+TEST(RenderOptionsErrors, Detail) {
+  expectUsageError({"--detail", "-1"}, "--detail");
+  expectUsageError({"--detail", "1025"}, "--detail");
+}
+
+TEST(RenderOptionsErrors, EmptyStrings) {
+  expectUsageError({"--out="}, "--out");
+  expectUsageError({"--device", ""}, "--device");
+  expectUsageError({"--shader-dir="}, "--shader-dir");
+}
+
+TEST(RenderOptionsErrors, MissingValueAtTheEnd) {
+  expectUsageError({"--out"}, "--out", {"missing"});
+  expectUsageError({"--levels", "3", "--size"}, "--size", {"missing"});
+}
+
+TEST(RenderOptionsErrors, UnknownFlag) {
+  expectUsageError({"--bogus"}, "--bogus", {"unknown flag"});
+  expectUsageError({"--bogus=1"}, "--bogus");
+  expectUsageError({"-x"}, "-x");
+}
+
+TEST(RenderOptionsErrors, StrayPositionalArgument) {
+  expectUsageError({"model.gltf"}, "model.gltf", {"unexpected argument"});
+  // A value that a flag did not consume is positional too.
+  expectUsageError({"--levels", "3", "4"}, "'4'", {"unexpected argument"});
+}
+
+TEST(RenderOptionsErrors, SwitchTakesNoValue) {
+  expectUsageError({"--validation=1"}, "--validation", {"no value"});
+  expectUsageError({"--help=yes"}, "--help");
+}
+
+TEST(RenderOptionsErrors, MessagesStayOneLineForMultiLineValues) {
+  // The message quotes the user's value; a value with a newline must not break the one-line
+  // contract (the app prints what() as one line and exits 2).
+  const std::string message = usageError({"--levels", "3\n4"});
+  EXPECT_NE(message.find("--levels"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+TEST(RenderUsage, MentionsEveryFlag) {
+  const std::string usage = renderUsage();
+  for (const char* flag : {"--model", "--detail", "--pipeline", "--levels", "--size", "--out",
+                           "--light-pos", "--light-diffuse", "--material-diffuse", "--background",
+                           "--device", "--shader-dir", "--validation", "--help"})
+    EXPECT_NE(usage.find(std::string("  ") + flag + " "), std::string::npos) << flag;
+}
+
+TEST(RenderUsage, ShowsTheDefaults) {
+  const std::string usage = renderUsage();
+  for (const char* shown : {"(default 4)", "(default cel)", "(default builtin:knot)",
+                            "(default 512x512)", "(default celvk-render.png)", "(default 2,2,3)",
+                            "(default 1,1,1)", "(default 0)", "(default off)"})
+    EXPECT_NE(usage.find(shown), std::string::npos) << shown;
+}
+
+TEST(RenderUsage, ListsPipelinesAndModels) {
+  const std::string usage = renderUsage();
+  for (const ShadingInfo& info : kShadings) {
+    EXPECT_NE(usage.find(std::string(info.name)), std::string::npos) << info.name;
+    EXPECT_NE(usage.find(std::string(info.description)), std::string::npos) << info.name;
+  }
+  for (const char* model : {"builtin:sphere", "builtin:torus", "builtin:cube", "builtin:knot"})
+    EXPECT_NE(usage.find(model), std::string::npos) << model;
+}
+
+}  // namespace
+}  // namespace celvk
