@@ -1,9 +1,23 @@
 # Thin executables over the engine. celvk_apps holds their testable parts (flag parsing).
 add_library(celvk_apps STATIC
+  common/output_path.cpp
   common/parse.cpp
-  render/render_options.cpp)
+  render/render_options.cpp
+  render/render_scene.cpp
+  render/render_profile.cpp)
 target_include_directories(celvk_apps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(celvk_apps PUBLIC celvk_engine)
 
 add_executable(celvk-render render/main.cpp)
 target_link_libraries(celvk-render PRIVATE celvk_apps)
+
+# celvk-bench: the sweep, its analysis and its reports are a library so the tests reach them.
+add_library(celvk_bench STATIC
+  bench/bench_analysis.cpp
+  bench/bench_options.cpp
+  bench/bench_report.cpp
+  bench/bench_sweep.cpp)
+target_link_libraries(celvk_bench PUBLIC celvk_apps)
+
+add_executable(celvk-bench bench/main.cpp)
+target_link_libraries(celvk-bench PRIVATE celvk_bench)

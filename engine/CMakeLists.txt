@@ -6,19 +6,37 @@ add_library(celvk_engine STATIC
   core/context.cpp
   core/memory.cpp
   core/shader_module.cpp
+  io/atomic_file.cpp
+  io/csv.cpp
+  io/gltf_accessors.cpp
+  io/gltf_images.cpp
+  io/gltf_loader.cpp
+  io/gltf_materials.cpp
+  io/gltf_primitives.cpp
   io/image_file.cpp
+  io/model_file.cpp
+  io/obj_loader.cpp
+  io/profile_report.cpp
+  io/scene_file.cpp
+  render/frame_loop.cpp
+  render/gpu_profiler.cpp
   render/gpu_scene.cpp
+  render/gpu_texture.cpp
   render/renderer.cpp
   render/shading_pipelines.cpp
+  render/timing_stats.cpp
   scene/builtin_meshes.cpp
   scene/builtin_scene.cpp
   scene/camera.cpp
-  scene/mesh.cpp)
+  scene/mesh.cpp
+  scene/mesh_processing.cpp
+  scene/scene.cpp)
 
 target_include_directories(celvk_engine PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}"
   "${PROJECT_SOURCE_DIR}/shaders")
-target_link_libraries(celvk_engine PUBLIC Vulkan::Vulkan glm::glm PRIVATE PkgConfig::OpenImageIO)
+target_link_libraries(celvk_engine PUBLIC Vulkan::Vulkan glm::glm PRIVATE PkgConfig::OpenImageIO
+  nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)
 target_compile_definitions(celvk_engine PRIVATE
   CELVK_BUILD_SHADER_DIR="${CELVK_SHADER_OUTPUT_DIR}"
   CELVK_VALIDATION_DEFAULT=$<BOOL:${CELVK_ENABLE_VALIDATION}>)

@@ -6,7 +6,8 @@ set(CELVK_SHADER_SOURCES
     gouraud.vert
     cel.vert
     cel_vertex.vert
-    color.frag
+    gouraud.frag
+    textured_color.frag
     phong.frag
     cel.frag
     flat.frag)

@@ -1,6 +1,6 @@
 // cel, fragment stage: the paper's toonify() on the interpolated intensity.
 // Final colour is (r, g, b) * intensity_discrete in that order (the paper's formula lists
-// red, blue, green: a typo), alpha untouched.
+// red, blue, green: a typo), alpha untouched. A base colour texture multiplies c.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
@@ -8,8 +8,10 @@
 
 layout(location = 0) in vec4 inBaseColor;
 layout(location = 1) in float inIntensity;
+layout(location = 2) in vec2 inTexcoord;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  outColor = vec4(inBaseColor.rgb * toonify(inIntensity, frame.shading.x), inBaseColor.a);
+  vec4 c = inBaseColor * texture(baseColorTexture, inTexcoord);
+  outColor = vec4(c.rgb * toonify(inIntensity, frame.shading.x), c.a);
 }

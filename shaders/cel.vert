@@ -7,8 +7,13 @@
 
 layout(location = 0) out vec4 outBaseColor;
 layout(location = 1) out float outIntensity;
+layout(location = 2) out vec2 outTexcoord;
 
 void main() {
   EyeVertex v = transformVertex();
-  celInputs(v.position, v.normal, outBaseColor, outIntensity);
+  vec4 diffuse = vertexDiffuse(vertexMaterial());
+  vec3 baseColor;
+  celInputs(v.position, v.normal, diffuse.rgb, baseColor, outIntensity);
+  outBaseColor = vec4(baseColor, diffuse.a);
+  outTexcoord = inTexcoord;
 }

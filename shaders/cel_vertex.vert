@@ -7,11 +7,14 @@
 #include "transform.glsl"
 
 layout(location = 0) out vec4 outColor;
+layout(location = 1) out vec2 outTexcoord;
 
 void main() {
   EyeVertex v = transformVertex();
-  vec4 baseColor;
+  vec4 diffuse = vertexDiffuse(vertexMaterial());
+  vec3 baseColor;
   float intensity;
-  celInputs(v.position, v.normal, baseColor, intensity);
-  outColor = vec4(baseColor.rgb * toonify(intensity, frame.shading.x), baseColor.a);
+  celInputs(v.position, v.normal, diffuse.rgb, baseColor, intensity);
+  outColor = vec4(baseColor * toonify(intensity, frame.shading.x), diffuse.a);
+  outTexcoord = inTexcoord;
 }

@@ -13,9 +13,12 @@ layout(std140, set = SET_FRAME, binding = BINDING_LIGHTS) uniform LightsBlock {
   LightsUniforms lighting;
 };
 
-layout(std140, set = SET_MATERIAL, binding = BINDING_MATERIAL) uniform MaterialBlock {
-  MaterialUniforms material;
+layout(std140, set = SET_MATERIAL, binding = BINDING_MATERIALS) uniform MaterialsBlock {
+  MaterialsUniforms materials;
 };
+
+// White (1x1) for materials without a base colour texture, so every path samples.
+layout(set = SET_MATERIAL, binding = BINDING_BASE_COLOR_TEXTURE) uniform sampler2D baseColorTexture;
 
 layout(push_constant) uniform DrawBlock {
   DrawConstants draw;

@@ -5,9 +5,18 @@
 #include "lighting.glsl"
 #include "transform.glsl"
 
-layout(location = 0) out vec4 outColor;
+layout(location = 0) out vec3 outDiffuse;  // light diffuse * N.L * material diffuse
+layout(location = 1) out vec3 outRest;     // ambient + specular
+layout(location = 2) out vec2 outTexcoord;
+layout(location = 3) out float outAlpha;
 
 void main() {
   EyeVertex v = transformVertex();
-  outColor = vec4(phongIlluminationAllLights(v.position, normalize(v.normal)), material.diffuse.a);
+  MaterialUniforms material = vertexMaterial();
+  vec4 diffuse = vertexDiffuse(material);
+  PhongTerms terms = phongTerms(v.position, normalize(v.normal), material);
+  outDiffuse = terms.diffuseLight * diffuse.rgb;
+  outRest = terms.rest;
+  outTexcoord = inTexcoord;
+  outAlpha = diffuse.a;
 }

@@ -3,27 +3,44 @@
 #ifndef CELVK_LIGHTING_GLSL
 #define CELVK_LIGHTING_GLSL
 
-// Phong illumination of one light: ambient + diffuse + specular with shininess.
-// eyePosition and normal are in eye space; normal is unit length.
-vec3 phongIllumination(vec3 eyePosition, vec3 normal, Light light) {
-  vec3 toLight = normalize(light.eyePosition.xyz - eyePosition);
-  vec3 toViewer = normalize(-eyePosition);  // the eye sits at the origin of eye space
-  float diffuseTerm = max(dot(normal, toLight), 0.0);
-  // No highlight on faces turned away from the light, or it bleeds around the terminator.
-  float specularTerm = diffuseTerm > 0.0
-      ? pow(max(dot(reflect(-toLight, normal), toViewer), 0.0), material.params.x)
-      : 0.0;
-  return light.ambient.rgb * material.ambient.rgb +
-         light.diffuse.rgb * material.diffuse.rgb * diffuseTerm +
-         light.specular.rgb * material.specular.rgb * specularTerm;
+// Unit vector from an eye-space point to the light.
+vec3 directionToLight(Light light, vec3 eyePosition) {
+  return normalize(light.eyePosition.xyz - eyePosition);
 }
 
-// The sum over all lights of the scene.
-vec3 phongIlluminationAllLights(vec3 eyePosition, vec3 normal) {
-  vec3 color = vec3(0.0);
-  for (uint i = 0u; i < lighting.count.x; ++i)
-    color += phongIllumination(eyePosition, normal, lighting.lights[i]);
-  return color;
+// 1 for point lights; for spot lights pow(cos(angle to the axis), exponent) inside the
+// cone and 0 outside it (the classic OpenGL spot light).
+float spotFactor(Light light, vec3 toLight) {
+  if (light.type.x != LIGHT_TYPE_SPOT) return 1.0;
+  float cosAngle = dot(-toLight, light.eyeDirection.xyz);
+  return cosAngle >= light.eyeDirection.w ? pow(max(cosAngle, 0.0), light.spot.x) : 0.0;
+}
+
+// Phong illumination of one light, split so that a texture can multiply the diffuse part
+// per fragment: diffuseLight is the light's diffuse colour times N.L (times the spot factor),
+// rest is ambient + specular, both already times the material's colours.
+struct PhongTerms {
+  vec3 diffuseLight;
+  vec3 rest;
+};
+
+PhongTerms phongTerms(vec3 eyePosition, vec3 normal, MaterialUniforms material) {
+  PhongTerms terms = PhongTerms(vec3(0.0), vec3(0.0));
+  vec3 toViewer = normalize(-eyePosition);  // the eye sits at the origin of eye space
+  for (uint i = 0u; i < lighting.count.x; ++i) {
+    Light light = lighting.lights[i];
+    vec3 toLight = directionToLight(light, eyePosition);
+    float spot = spotFactor(light, toLight);
+    float diffuseTerm = max(dot(normal, toLight), 0.0);
+    // No highlight on faces turned away from the light, or it bleeds around the terminator.
+    float specularTerm = diffuseTerm > 0.0
+        ? pow(max(dot(reflect(-toLight, normal), toViewer), 0.0), material.params.x)
+        : 0.0;
+    terms.diffuseLight += light.diffuse.rgb * diffuseTerm * spot;
+    terms.rest += light.ambient.rgb * material.ambient.rgb +
+                  light.specular.rgb * material.specular.rgb * specularTerm * spot;
+  }
+  return terms;
 }
 
 // The paper's toonify(): ceil(intensity * M) / M. The paper says intensity lies in [0, 1],
@@ -33,13 +50,36 @@ float toonify(float intensity, uint levels) {
   return ceil(clamp(intensity, 0.0, 1.0) * m) / m;
 }
 
-// The paper's cel inputs for one vertex, from the scene's first light (the paper has one):
-// c = diffuse_light * diffuse_material, intensity = L.N with L and N normalized in eye space.
-void celInputs(vec3 eyePosition, vec3 eyeNormal, out vec4 baseColor, out float intensity) {
-  Light light = lighting.lights[0];
-  baseColor = vec4(light.diffuse.rgb * material.diffuse.rgb, material.diffuse.a);
-  vec3 toLight = normalize(light.eyePosition.xyz - eyePosition);
-  intensity = dot(toLight, normalize(eyeNormal));
+// The paper's cel inputs for one vertex: c = diffuse_light * diffuse_material and
+// intensity = L.N with L and N normalized in eye space.
+// Several lights (the paper has one): c is the sum of the lights' c, and intensity is the
+// mean of their clamped L.N (times their spot factors) weighted by each light's brightness,
+// so c * intensity approximates the sum of the lights' c * L.N while c stays constant over
+// a material: quantizing the one intensity keeps exactly M flat bands, without the seams
+// that stepping each light separately leaves. With one light both reduce to the paper
+// exactly (a separate branch, so not even rounding differs).
+void celInputs(vec3 eyePosition, vec3 eyeNormal, vec3 materialDiffuse, out vec3 baseColor,
+               out float intensity) {
+  vec3 normal = normalize(eyeNormal);
+  if (lighting.count.x == 1u) {
+    Light light = lighting.lights[0];
+    vec3 toLight = directionToLight(light, eyePosition);
+    baseColor = light.diffuse.rgb * materialDiffuse;
+    intensity = dot(toLight, normal) * spotFactor(light, toLight);
+    return;
+  }
+  baseColor = vec3(0.0);
+  float weightedSum = 0.0;
+  float weights = 0.0;
+  for (uint i = 0u; i < lighting.count.x; ++i) {
+    Light light = lighting.lights[i];
+    vec3 toLight = directionToLight(light, eyePosition);
+    float weight = dot(light.diffuse.rgb, vec3(0.2126, 0.7152, 0.0722));  // brightness
+    baseColor += light.diffuse.rgb * materialDiffuse;
+    weightedSum += weight * clamp(dot(toLight, normal), 0.0, 1.0) * spotFactor(light, toLight);
+    weights += weight;
+  }
+  intensity = weights > 0.0 ? weightedSum / weights : 0.0;
 }
 
 #endif

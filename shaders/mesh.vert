@@ -6,9 +6,15 @@
 
 layout(location = 0) out vec3 outEyePosition;
 layout(location = 1) out vec3 outEyeNormal;
+layout(location = 2) out vec2 outTexcoord;
+layout(location = 3) out vec4 outColor;
+layout(location = 4) flat out uint outMaterial;
 
 void main() {
   EyeVertex v = transformVertex();
   outEyePosition = v.position;
   outEyeNormal = v.normal;
+  outTexcoord = inTexcoord;
+  outColor = inColor;
+  outMaterial = inMaterial;
 }

@@ -6,9 +6,14 @@
 
 layout(location = 0) in vec3 inEyePosition;
 layout(location = 1) in vec3 inEyeNormal;
+layout(location = 2) in vec2 inTexcoord;
+layout(location = 3) in vec4 inColor;
+layout(location = 4) flat in uint inMaterial;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  vec3 color = phongIlluminationAllLights(inEyePosition, normalize(inEyeNormal));
-  outColor = vec4(color, material.diffuse.a);
+  MaterialUniforms material = materials.items[inMaterial];
+  vec4 diffuse = material.diffuse * inColor * texture(baseColorTexture, inTexcoord);
+  PhongTerms terms = phongTerms(inEyePosition, normalize(inEyeNormal), material);
+  outColor = vec4(terms.rest + terms.diffuseLight * diffuse.rgb, diffuse.a);
 }

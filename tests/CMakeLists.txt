@@ -9,13 +9,27 @@ set(CELVK_TEST_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY "${CELVK_TEST_OUTPUT_DIR}")
 
 add_executable(celvk_unit_tests
+  unit/bench_test.cpp
   unit/builtin_meshes_test.cpp
   unit/camera_test.cpp
+  unit/gltf_edge_cases_test.cpp
+  unit/gltf_loader_test.cpp
   unit/gpu_layout_test.cpp
+  unit/model_file_test.cpp
+  unit/obj_loader_test.cpp
   unit/parse_test.cpp
   unit/render_options_test.cpp
+  unit/scene_file_test.cpp
+  unit/timing_stats_test.cpp
   unit/toonify_test.cpp)
 target_link_libraries(celvk_unit_tests PRIVATE celvk_apps GTest::gtest_main)
+target_link_libraries(celvk_unit_tests PRIVATE celvk_bench nlohmann_json::nlohmann_json)
+# Model and scene file tests: small files in tests/data, the example scenes, and the shared
+# third-party assets (CELVK_ASSETS_DIR, overridable by the environment variable).
+target_compile_definitions(celvk_unit_tests PRIVATE
+  CELVK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  CELVK_ASSETS_DIR="${CELVK_ASSETS_DIR}")
 gtest_discover_tests(celvk_unit_tests PROPERTIES LABELS unit)
 
 add_library(celvk_test_support STATIC
@@ -28,11 +42,16 @@ target_compile_definitions(celvk_test_support PUBLIC
   CELVK_TEST_OUTPUT_DIR="${CELVK_TEST_OUTPUT_DIR}")
 
 add_executable(celvk_gpu_tests
+  gpu/asset_render_test.cpp
   gpu/cel_colors_test.cpp
   gpu/context_test.cpp
   gpu/golden_test.cpp
+  gpu/profiler_test.cpp
   gpu/shader_loading_test.cpp)
-target_link_libraries(celvk_gpu_tests PRIVATE celvk_test_support GTest::gtest_main)
+target_link_libraries(celvk_gpu_tests PRIVATE celvk_test_support celvk_apps GTest::gtest_main)
+target_compile_definitions(celvk_gpu_tests PRIVATE
+  CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  CELVK_ASSETS_DIR="${CELVK_ASSETS_DIR}")
 gtest_discover_tests(celvk_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 
 add_executable(celvk_cli_tests cli/render_cli_test.cpp)
@@ -41,3 +60,13 @@ target_compile_definitions(celvk_cli_tests PRIVATE
   CELVK_RENDER_EXE="$<TARGET_FILE:celvk-render>")
 add_dependencies(celvk_cli_tests celvk-render)
 gtest_discover_tests(celvk_cli_tests PROPERTIES LABELS cli)
+
+# celvk-render --profile and celvk-bench as a user runs them.
+add_executable(celvk_bench_cli_tests cli/bench_cli_test.cpp)
+target_link_libraries(celvk_bench_cli_tests PRIVATE celvk_test_support
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(celvk_bench_cli_tests PRIVATE
+  CELVK_RENDER_EXE="$<TARGET_FILE:celvk-render>"
+  CELVK_BENCH_EXE="$<TARGET_FILE:celvk-bench>")
+add_dependencies(celvk_bench_cli_tests celvk-render celvk-bench)
+gtest_discover_tests(celvk_bench_cli_tests PROPERTIES LABELS cli)

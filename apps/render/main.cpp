@@ -6,11 +6,15 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/output_path.h"
 #include "core/check.h"
 #include "core/context.h"
 #include "core/shader_module.h"
 #include "render/gpu_scene.h"
+#include "render/frame_loop.h"
 #include "render/render_options.h"
+#include "render/render_profile.h"
+#include "render/render_scene.h"
 #include "render/renderer.h"
 #include "render/shading_pipelines.h"
 #include "scene/builtin_meshes.h"
@@ -32,6 +36,7 @@ void checkWritable(const std::filesystem::path& out) {
 int run(const celvk::RenderOptions& options) {
   using namespace celvk;
   checkWritable(options.out);
+  if (!options.profile.empty()) checkWritableOutput("--profile", options.profile);
 
   ContextOptions contextOptions = defaultContextOptions();
   contextOptions.validation = contextOptions.validation || options.validation;
@@ -39,24 +44,30 @@ int run(const celvk::RenderOptions& options) {
   Context context(contextOptions);
   validateExtent(context, options.size);
 
-  const std::string meshName = options.model.substr(std::string("builtin:").size());
-  Material material;
-  material.diffuse = options.materialDiffuse;
-  Light light;
-  light.position = options.lightPosition;
-  light.diffuse = options.lightDiffuse;
   const float aspect = float(options.size.width) / float(options.size.height);
-  Scene scene =
-      makeSingleModelScene(*makeBuiltinMesh(meshName, options.detail), material, light, aspect);
-  scene.background = options.background;
+  RenderScene built = buildRenderScene(options, aspect);
+  for (const std::string& warning : built.warnings) std::cerr << "celvk-render: warning: " << warning << "\n";
+  const Scene& scene = built.scene;
 
   const ShadingPipelines pipelines(context, resolveShaderDirectory(options.shaderDir), {});
-  GpuScene gpuScene(context, pipelines, scene);
+  GpuScene gpuScene(context, pipelines, scene, kFramesInFlight);
   Renderer renderer(context, pipelines, options.size);
-  const FrameSettings settings{.shading = options.shading, .levels = options.levels};
-  const RgbaImage image = renderer.renderToImage(gpuScene, scene, settings);
-  writePng(options.out, image);
+  const FrameSettings settings{.shading = built.shading, .levels = built.levels};
+  FrameLoop loop(context, kFramesInFlight);
+  if (!options.profile.empty() && !loop.profiler().enabled())
+    std::cerr << "celvk-render: " << loop.profiler().disabledReason() << "\n";
+  const FrameLoopResult frames = loop.run(renderer, gpuScene, scene, settings,
+                                          {.warmupFrames = options.warmup,
+                                           .measuredFrames = options.frames,
+                                           .readback = Readback::EveryFrame});
+  writePng(options.out, frames.image);
   std::cout << std::filesystem::absolute(options.out).string() << "\n";
+  if (!options.profile.empty()) {
+    writeProfile(options.profile,
+                 makeRenderProfile(context, loop, options, settings, gpuScene.triangleCount(),
+                                   frames));
+    std::cout << std::filesystem::absolute(options.profile).string() << "\n";
+  }
   if (context.validationCounters().total() > 0) {
     std::cerr << "celvk-render: " << context.validationCounters().total()
               << " Vulkan validation message(s)\n";

@@ -1,11 +1,14 @@
 // Flag table and checks for celvk-render.
 #include "render/render_options.h"
 
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <sstream>
 
 #include "common/parse.h"
+#include "io/profile_report.h"
 #include "scene/builtin_meshes.h"
 
 namespace celvk {
@@ -49,15 +52,32 @@ struct Flag {
 
 const std::vector<Flag>& flags() {
   static const std::vector<Flag> table = {
-      {"--model", "builtin:NAME", "model to render", [](auto& o) { return o.model; },
+      {"--model", "builtin:NAME|FILE", "model: a built-in, or a .gltf, .glb or .obj file",
+       [](auto& o) { return o.model; },
        [](RenderOptions& o, const std::string& flag, const std::string& value) {
          const std::string prefix = "builtin:";
-         const std::string name = value.rfind(prefix, 0) == 0 ? value.substr(prefix.size()) : "";
-         bool known = false;
-         for (const BuiltinMeshInfo& info : builtinMeshes()) known = known || info.name == name;
-         if (!known)
-           throw UsageError(flag + ": unknown model '" + value + "' (known: " + modelList() + ")");
+         if (value.rfind(prefix, 0) == 0) {
+           const std::string name = value.substr(prefix.size());
+           bool known = false;
+           for (const BuiltinMeshInfo& info : builtinMeshes()) known = known || info.name == name;
+           if (!known)
+             throw UsageError(flag + ": unknown model '" + value + "' (known: " + modelList() +
+                              ", or a .gltf, .glb or .obj file)");
+         } else {
+           std::string extension = std::filesystem::path(value).extension().string();
+           for (char& c : extension)
+             c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+           if (extension != ".gltf" && extension != ".glb" && extension != ".obj")
+             throw UsageError(flag + ": unknown model '" + value + "' (known: " + modelList() +
+                              ", or a .gltf, .glb or .obj file)");
+         }
          o.model = value;
+       }},
+      {"--scene", "FILE", "JSON scene file (see README: Scene files); replaces --model",
+       [](auto& o) { return o.scene.empty() ? std::string("none") : o.scene; },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": the file name is empty");
+         o.scene = value;
        }},
       {"--detail", "N", "tessellation of built-in meshes, 0 for the default",
        [](auto& o) { return std::to_string(o.detail); },
@@ -134,6 +154,31 @@ const std::vector<Flag>& flags() {
          if (value.empty()) throw UsageError(flag + ": the folder name is empty");
          o.shaderDir = value;
        }},
+      {"--frames", "N", "frames to render and time after the warm-up; the PNG is the last",
+       [](auto& o) { return std::to_string(o.frames); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<std::uint32_t> frames = parseUnsigned(value);
+         if (!frames || *frames < 1 || *frames > kMaxFrames)
+           throw UsageError(flag + ": '" + value + "' is not an integer in 1.." +
+                            std::to_string(kMaxFrames));
+         o.frames = *frames;
+       }},
+      {"--warmup", "N", "frames rendered before the timed ones, left out of the statistics",
+       [](auto& o) { return std::to_string(o.warmup); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<std::uint32_t> warmup = parseUnsigned(value);
+         if (!warmup || *warmup > kMaxFrames)
+           throw UsageError(flag + ": '" + value + "' is not an integer in 0.." +
+                            std::to_string(kMaxFrames));
+         o.warmup = *warmup;
+       }},
+      {"--profile", "FILE", "write per-pass GPU times and CPU frame times (.json or .csv)",
+       [](auto& o) { return o.profile.empty() ? std::string("none") : o.profile; },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         if (!profileFormatFor(value))
+           throw UsageError(flag + ": '" + value + "' must end in .json or .csv");
+         o.profile = value;
+       }},
       {"--validation", nullptr, "enable the Khronos validation layer (or CELVK_VALIDATION=1)",
        [](auto& o) { return std::string(o.validation ? "on" : "off"); },
        [](RenderOptions& o, const std::string&, const std::string&) { o.validation = true; }},
@@ -176,6 +221,14 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& arguments) {
       throw UsageError(name + ": takes no value");
     }
     flag->apply(options, name, value);
+    options.given.insert(name);
+  }
+  if (!options.scene.empty()) {
+    for (const char* conflicting :
+         {"--model", "--detail", "--light-pos", "--light-diffuse", "--material-diffuse"})
+      if (options.given.contains(conflicting))
+        throw UsageError(std::string(conflicting) +
+                         ": not used with --scene (set it in the scene file instead)");
   }
   return options;
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,10 +40,12 @@ class UsageError : public std::runtime_error {
 // driver allows (lavapipe's maxImageDimension2D), and the device limit is checked too.
 inline constexpr std::uint32_t kMaxImageSide = 16384;
 inline constexpr std::uint32_t kMaxLevels = 255;  // more bands than 8-bit output can show
+inline constexpr std::uint32_t kMaxFrames = 1000000;
 
 struct RenderOptions {
-  std::string model = "builtin:knot";
-  std::uint32_t detail = 0;  // tessellation of built-in meshes; 0: the mesh's default
+  std::string model = "builtin:knot";  // builtin:NAME or a .gltf, .glb or .obj file
+  std::string scene;                   // a JSON scene file; excludes --model and light flags
+  std::uint32_t detail = 0;            // tessellation of built-in meshes; 0: the mesh's default
   Shading shading = Shading::Cel;
   std::uint32_t levels = 4;
   VkExtent2D size{512, 512};
@@ -54,7 +57,11 @@ struct RenderOptions {
   std::string device;     // empty: CELVK_DEVICE or automatic
   std::string shaderDir;  // empty: CELVK_SHADER_DIR or the build's
   bool validation = false;
+  std::uint32_t frames = 1;  // measured frames; the PNG is the last one
+  std::uint32_t warmup = 0;  // frames rendered before the measured ones
+  std::string profile;       // .json or .csv file for per-pass timings; empty: none
   bool help = false;
+  std::set<std::string> given;  // the flags present on the command line
 };
 
 // Throws UsageError. `arguments` excludes the program name.

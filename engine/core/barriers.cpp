@@ -39,4 +39,20 @@ void transferWriteToHostRead(VkCommandBuffer commands, VkBuffer buffer) {
   vkCmdPipelineBarrier2(commands, &dependency);
 }
 
+void transferWriteAfterTransferWrite(VkCommandBuffer commands, VkBuffer buffer) {
+  const VkBufferMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
+                                       .srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT,
+                                       .srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                       .dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT,
+                                       .dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                       .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                       .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                       .buffer = buffer,
+                                       .size = VK_WHOLE_SIZE};
+  const VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
+                                    .bufferMemoryBarrierCount = 1,
+                                    .pBufferMemoryBarriers = &barrier};
+  vkCmdPipelineBarrier2(commands, &dependency);
+}
+
 }  // namespace celvk

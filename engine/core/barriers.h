@@ -27,6 +27,12 @@ inline constexpr ImageState kDepthAttachment{
 inline constexpr ImageState kTransferSource{
     VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
+inline constexpr ImageState kTransferDestination{VK_PIPELINE_STAGE_2_COPY_BIT,
+                                                 VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL};
+inline constexpr ImageState kFragmentShaderRead{VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
 }  // namespace image_state
 
 // Transition the whole image (one mip, one layer) from `before` to `after`.
@@ -35,5 +41,9 @@ void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags
 
 // Make transfer writes to `buffer` visible to host reads after the submission's fence.
 void transferWriteToHostRead(VkCommandBuffer commands, VkBuffer buffer);
+
+// Order a transfer write to `buffer` after earlier transfer writes to it (write after
+// write: a readback buffer that every frame in flight copies into).
+void transferWriteAfterTransferWrite(VkCommandBuffer commands, VkBuffer buffer);
 
 }  // namespace celvk

@@ -55,5 +55,6 @@ using PipelineHandle = DeviceHandle<VkPipeline, vkDestroyPipeline>;
 using PipelineCacheHandle = DeviceHandle<VkPipelineCache, vkDestroyPipelineCache>;
 using ShaderModuleHandle = DeviceHandle<VkShaderModule, vkDestroyShaderModule>;
 using QueryPoolHandle = DeviceHandle<VkQueryPool, vkDestroyQueryPool>;
+using SamplerHandle = DeviceHandle<VkSampler, vkDestroySampler>;
 
 }  // namespace celvk

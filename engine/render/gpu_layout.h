@@ -15,21 +15,25 @@ static_assert(offsetof(FrameUniforms, shading) == 128);
 static_assert(sizeof(FrameUniforms) == 144);
 
 static_assert(offsetof(Light, eyePosition) == 0);
-static_assert(offsetof(Light, ambient) == 16);
-static_assert(offsetof(Light, diffuse) == 32);
-static_assert(offsetof(Light, specular) == 48);
-static_assert(offsetof(Light, type) == 64);
-static_assert(sizeof(Light) == 80);  // a multiple of 16: std140 array stride
+static_assert(offsetof(Light, eyeDirection) == 16);
+static_assert(offsetof(Light, ambient) == 32);
+static_assert(offsetof(Light, diffuse) == 48);
+static_assert(offsetof(Light, specular) == 64);
+static_assert(offsetof(Light, spot) == 80);
+static_assert(offsetof(Light, type) == 96);
+static_assert(sizeof(Light) == 112);  // a multiple of 16: std140 array stride
 
 static_assert(offsetof(LightsUniforms, count) == 0);
 static_assert(offsetof(LightsUniforms, lights) == 16);
-static_assert(sizeof(LightsUniforms) == 16 + MAX_LIGHTS * 80);
+static_assert(sizeof(LightsUniforms) == 16 + MAX_LIGHTS * 112);
 
 static_assert(offsetof(MaterialUniforms, ambient) == 0);
 static_assert(offsetof(MaterialUniforms, diffuse) == 16);
 static_assert(offsetof(MaterialUniforms, specular) == 32);
 static_assert(offsetof(MaterialUniforms, params) == 48);
 static_assert(sizeof(MaterialUniforms) == 64);
+static_assert(sizeof(MaterialsUniforms) == MAX_MATERIALS * 64);
+static_assert(sizeof(MaterialsUniforms) <= 16384, "Vulkan guarantees 16 KiB per UBO range");
 
 static_assert(offsetof(DrawConstants, model) == 0);
 static_assert(offsetof(DrawConstants, normalMatrix) == 64);
@@ -38,6 +42,9 @@ static_assert(sizeof(DrawConstants) <= 128, "Vulkan guarantees only 128 bytes of
 
 static_assert(offsetof(Vertex, position) == 0);
 static_assert(offsetof(Vertex, normal) == 12);
-static_assert(sizeof(Vertex) == 24);
+static_assert(offsetof(Vertex, texcoord) == 24);
+static_assert(offsetof(Vertex, color) == 32);
+static_assert(offsetof(Vertex, material) == 36);
+static_assert(sizeof(Vertex) == 40);
 
 }  // namespace celvk::gpu

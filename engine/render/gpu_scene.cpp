@@ -2,7 +2,9 @@
 // shared/interface.h, checked by render/gpu_layout.h.
 #include "render/gpu_scene.h"
 
+#include <algorithm>
 #include <cstring>
+#include <numeric>
 #include <string>
 
 #include "core/check.h"
@@ -18,10 +20,25 @@ VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
 }
 
 gpu::MaterialUniforms toGpu(const Material& material) {
+  const float flags =
+      material.baseColorTexture >= 0 ? float(MATERIAL_FLAG_BASE_COLOR_TEXTURE) : 0.0f;
   return {.ambient = glm::vec4(material.ambient, 1.0f),
           .diffuse = glm::vec4(material.diffuse, material.alpha),
           .specular = glm::vec4(material.specular, 1.0f),
-          .params = glm::vec4(material.shininess, 0.0f, 0.0f, 0.0f)};
+          .params = glm::vec4(std::max(material.shininess, 1.0f), flags, 0.0f, 0.0f)};
+}
+
+gpu::Light toGpu(const Light& light, const glm::mat4& view) {
+  glm::vec3 direction = glm::vec3(view * glm::vec4(light.direction, 0.0f));
+  direction = glm::length(direction) > 0.0f ? glm::normalize(direction) : glm::vec3(0, 0, -1);
+  const float cutoff = glm::radians(std::clamp(light.cutoffDegrees, 0.0f, 90.0f));
+  return {.eyePosition = glm::vec4(toEyeSpace(view, light.position), 1.0f),
+          .eyeDirection = glm::vec4(direction, std::cos(cutoff)),
+          .ambient = glm::vec4(light.ambient, 1.0f),
+          .diffuse = glm::vec4(light.diffuse, 1.0f),
+          .specular = glm::vec4(light.specular, 1.0f),
+          .spot = glm::vec4(std::max(light.exponent, 0.0f), 0.0f, 0.0f, 0.0f),
+          .type = glm::uvec4(static_cast<uint32_t>(light.type), 0, 0, 0)};
 }
 
 }  // namespace
@@ -34,70 +51,82 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
     throw Error("the scene has " + std::to_string(scene.lights.size()) + " lights; at most " +
                 std::to_string(MAX_LIGHTS) + " are supported");
   if (scene.materials.empty()) throw Error("the scene has no material");
-  for (const SceneObject& object : scene.objects) {
-    if (object.mesh >= scene.meshes.size() || object.material >= scene.materials.size())
-      throw Error("a scene object refers to a mesh or material that does not exist");
-  }
+  if (scene.materials.size() > MAX_MATERIALS)
+    throw Error("the scene has " + std::to_string(scene.materials.size()) + " materials; at most " +
+                std::to_string(MAX_MATERIALS) + " are supported");
+  for (const SceneObject& object : scene.objects)
+    if (object.mesh >= scene.meshes.size())
+      throw Error("a scene object refers to mesh " + std::to_string(object.mesh) + " of " +
+                  std::to_string(scene.meshes.size()));
+  for (const Material& material : scene.materials)
+    if (material.baseColorTexture >= int32_t(scene.textures.size()))
+      throw Error("material '" + material.name + "' refers to a texture that does not exist");
 
-  const uint32_t materialCount = static_cast<uint32_t>(scene.materials.size());
-  const std::array<VkDescriptorPoolSize, 1> poolSizes{
-      {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialCount + 2 * frameSlots}}};
+  // Textures first: the material sets point at them.
+  textures_.reserve(scene.textures.size() + 1);
+  textures_.push_back(uploadTexture(context, whiteTexture()));
+  for (const Texture& texture : scene.textures)
+    textures_.push_back(uploadTexture(context, texture));
+
+  const uint32_t setCount = static_cast<uint32_t>(textures_.size());
+  const std::array<VkDescriptorPoolSize, 2> poolSizes{{
+      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, setCount + 2 * frameSlots},
+      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, setCount},
+  }};
   const VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                            .maxSets = materialCount + frameSlots,
+                                            .maxSets = setCount + frameSlots,
                                             .poolSizeCount = poolSizes.size(),
                                             .pPoolSizes = poolSizes.data()};
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
   pool_ = DescriptorPoolHandle(device, pool);
 
-  // Meshes: device-local vertex and index buffers, filled through staging.
-  meshes_.reserve(scene.meshes.size());
-  for (const Mesh& mesh : scene.meshes) {
-    GpuMesh gpuMesh;
-    if (!mesh.indices.empty() && !mesh.vertices.empty()) {
-      gpuMesh.vertices =
-          createBufferWithData(context, mesh.vertices.data(), mesh.vertices.size() * sizeof(Vertex),
-                               VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-      gpuMesh.indices =
-          createBufferWithData(context, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t),
-                               VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-      gpuMesh.indexCount = static_cast<uint32_t>(mesh.indices.size());
-    }
-    meshes_.push_back(std::move(gpuMesh));
-  }
-  for (const SceneObject& object : objects_) triangleCount_ += meshes_[object.mesh].indexCount / 3;
-
-  const VkDeviceSize uboAlignment = context.properties().limits.minUniformBufferOffsetAlignment;
-
-  // Materials: one UBO, one descriptor set per material.
-  const VkDeviceSize materialStride = alignUp(sizeof(gpu::MaterialUniforms), uboAlignment);
-  materials_ = createBuffer(context, materialStride * materialCount,
+  // The material array: one UBO shared by every material set.
+  materials_ = createBuffer(context, sizeof(gpu::MaterialsUniforms),
                             VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
-  std::vector<VkDescriptorSetLayout> materialLayouts(materialCount, pipelines.materialSetLayout());
-  materialSets_.resize(materialCount);
+  std::memset(materials_.mapped, 0, sizeof(gpu::MaterialsUniforms));
+  auto* items = static_cast<gpu::MaterialsUniforms*>(materials_.mapped)->items;
+  for (std::size_t i = 0; i < scene.materials.size(); ++i) items[i] = toGpu(scene.materials[i]);
+
+  std::vector<VkDescriptorSetLayout> materialLayouts(setCount, pipelines.materialSetLayout());
+  materialSets_.resize(setCount);
   const VkDescriptorSetAllocateInfo materialAllocate{
       .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
       .descriptorPool = pool,
-      .descriptorSetCount = materialCount,
+      .descriptorSetCount = setCount,
       .pSetLayouts = materialLayouts.data()};
   VK_CHECK(vkAllocateDescriptorSets(device, &materialAllocate, materialSets_.data()));
-  for (uint32_t i = 0; i < materialCount; ++i) {
-    const gpu::MaterialUniforms uniforms = toGpu(scene.materials[i]);
-    std::memcpy(static_cast<char*>(materials_.mapped) + i * materialStride, &uniforms,
-                sizeof(uniforms));
-    const VkDescriptorBufferInfo bufferInfo{.buffer = materials_.get(),
-                                            .offset = i * materialStride,
-                                            .range = sizeof(gpu::MaterialUniforms)};
-    const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                                     .dstSet = materialSets_[i],
-                                     .dstBinding = BINDING_MATERIAL,
-                                     .descriptorCount = 1,
-                                     .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                                     .pBufferInfo = &bufferInfo};
-    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+  for (uint32_t i = 0; i < setCount; ++i) {
+    const VkDescriptorBufferInfo bufferInfo{
+        .buffer = materials_.get(), .offset = 0, .range = sizeof(gpu::MaterialsUniforms)};
+    const VkDescriptorImageInfo imageInfo{.sampler = textures_[i].sampler.get(),
+                                          .imageView = textures_[i].image.view.get(),
+                                          .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    const std::array<VkWriteDescriptorSet, 2> writes{{
+        {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+         .dstSet = materialSets_[i],
+         .dstBinding = BINDING_MATERIALS,
+         .descriptorCount = 1,
+         .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+         .pBufferInfo = &bufferInfo},
+        {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+         .dstSet = materialSets_[i],
+         .dstBinding = BINDING_BASE_COLOR_TEXTURE,
+         .descriptorCount = 1,
+         .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+         .pImageInfo = &imageInfo},
+    }};
+    vkUpdateDescriptorSets(device, writes.size(), writes.data(), 0, nullptr);
   }
 
+  meshes_.reserve(scene.meshes.size());
+  for (const Mesh& mesh : scene.meshes) meshes_.push_back(uploadMesh(mesh, scene));
+  for (const SceneObject& object : objects_)
+    for (const DrawRange& range : meshes_[object.mesh].ranges)
+      triangleCount_ += range.indexCount / 3;
+
   // Frame slots: camera + lights UBO and set 0 each.
+  const VkDeviceSize uboAlignment = context.properties().limits.minUniformBufferOffsetAlignment;
   lightsOffset_ = alignUp(sizeof(gpu::FrameUniforms), uboAlignment);
   const VkDeviceSize frameBytes = lightsOffset_ + sizeof(gpu::LightsUniforms);
   frames_.resize(frameSlots);
@@ -135,6 +164,50 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
   }
 }
 
+GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) const {
+  GpuMesh gpuMesh;
+  const std::size_t triangles = mesh.indices.size() / 3;
+  if (triangles == 0 || mesh.vertices.empty()) return gpuMesh;
+  for (uint32_t index : mesh.indices)
+    if (index >= mesh.vertices.size()) throw Error("mesh '" + mesh.name + "': index out of range");
+
+  // Group triangles by (texture, sidedness), keeping their order within each group: one
+  // draw per group. The material of a triangle is that of its first vertex.
+  auto keyOf = [&](std::size_t triangle) {
+    const uint32_t material = mesh.vertices[mesh.indices[triangle * 3]].material;
+    if (material >= scene.materials.size())
+      throw Error("mesh '" + mesh.name + "' uses material " + std::to_string(material) + " of " +
+                  std::to_string(scene.materials.size()));
+    const Material& m = scene.materials[material];
+    return std::pair<uint32_t, bool>(uint32_t(m.baseColorTexture + 1), m.doubleSided);
+  };
+  std::vector<std::pair<uint32_t, bool>> keys(triangles);
+  for (std::size_t t = 0; t < triangles; ++t) keys[t] = keyOf(t);
+  std::vector<uint32_t> order(triangles);
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t a, uint32_t b) { return keys[a] < keys[b]; });
+  std::vector<uint32_t> indices;
+  indices.reserve(mesh.indices.size());
+  for (std::size_t i = 0; i < triangles; ++i) {
+    const uint32_t t = order[i];
+    if (i == 0 || keys[t] != keys[order[i - 1]])
+      gpuMesh.ranges.push_back({.firstIndex = uint32_t(indices.size()),
+                                .materialSet = keys[t].first,
+                                .doubleSided = keys[t].second});
+    indices.insert(indices.end(), mesh.indices.begin() + t * 3, mesh.indices.begin() + t * 3 + 3);
+    gpuMesh.ranges.back().indexCount += 3;
+  }
+
+  gpuMesh.vertices =
+      createBufferWithData(context_, mesh.vertices.data(), mesh.vertices.size() * sizeof(Vertex),
+                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  gpuMesh.indices =
+      createBufferWithData(context_, indices.data(), indices.size() * sizeof(uint32_t),
+                           VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  return gpuMesh;
+}
+
 void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint32_t levels) {
   FrameSlot& frame = frames_.at(slot);
   frame.view = scene.camera.view();
@@ -144,38 +217,41 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
   gpu::LightsUniforms lights{};
   const std::size_t count = std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS);
   lights.count = glm::uvec4(static_cast<uint32_t>(count), 0, 0, 0);
-  for (std::size_t i = 0; i < count; ++i) {
-    const Light& light = scene.lights[i];
-    lights.lights[i] = {.eyePosition = glm::vec4(toEyeSpace(frame.view, light.position), 1.0f),
-                        .ambient = glm::vec4(light.ambient, 1.0f),
-                        .diffuse = glm::vec4(light.diffuse, 1.0f),
-                        .specular = glm::vec4(light.specular, 1.0f),
-                        .type = glm::uvec4(static_cast<uint32_t>(light.type), 0, 0, 0)};
-  }
+  for (std::size_t i = 0; i < count; ++i) lights.lights[i] = toGpu(scene.lights[i], frame.view);
   char* mapped = static_cast<char*>(frame.uniforms.mapped);
   std::memcpy(mapped, &frameUniforms, sizeof(frameUniforms));
   std::memcpy(mapped + lightsOffset_, &lights, sizeof(lights));
 }
 
-void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout layout) const {
+void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout layout,
+                    const DrawOptions& options) const {
   const FrameSlot& frame = frames_.at(slot);
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_FRAME, 1,
                           &frame.set, 0, nullptr);
   for (const SceneObject& object : objects_) {
     const GpuMesh& mesh = meshes_[object.mesh];
-    if (mesh.indexCount == 0) continue;
-    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_MATERIAL, 1,
-                            &materialSets_[object.material], 0, nullptr);
+    if (mesh.ranges.empty()) continue;
     const gpu::DrawConstants constants{
         .model = object.transform,
         .normalMatrix = glm::mat3x4(eyeNormalMatrix(frame.view, object.transform))};
     vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(constants),
                        &constants);
+    // A mirroring transform turns counter-clockwise triangles clockwise on screen.
+    const bool mirrored = glm::determinant(glm::mat3(object.transform)) < 0.0f;
+    vkCmdSetFrontFace(commands, options.clockwiseFrontFaces != mirrored
+                                    ? VK_FRONT_FACE_CLOCKWISE
+                                    : VK_FRONT_FACE_COUNTER_CLOCKWISE);
     const VkDeviceSize offset = 0;
     const VkBuffer vertexBuffer = mesh.vertices.get();
     vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &offset);
     vkCmdBindIndexBuffer(commands, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(commands, mesh.indexCount, 1, 0, 0, 0);
+    for (const DrawRange& range : mesh.ranges) {
+      vkCmdSetCullMode(commands, options.cullBackFaces && !range.doubleSided ? VK_CULL_MODE_BACK_BIT
+                                                                             : VK_CULL_MODE_NONE);
+      vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_MATERIAL, 1,
+                              &materialSets_[range.materialSet], 0, nullptr);
+      vkCmdDrawIndexed(commands, range.indexCount, 1, range.firstIndex, 0, 0);
+    }
   }
 }
 

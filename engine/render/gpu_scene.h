@@ -1,5 +1,5 @@
-// The GPU copy of a Scene: vertex and index buffers per mesh, the materials' UBO and
-// descriptor sets (set 1), and per-frame-slot camera/light UBOs and sets (set 0).
+// The GPU copy of a Scene: vertex and index buffers per mesh, textures, the material array
+// UBO with one set 1 per texture, and per-frame-slot camera/light UBOs and sets (set 0).
 // Built once from a Scene; per-frame data is rewritten with updateFrame() before drawing.
 #pragma once
 
@@ -8,6 +8,7 @@
 
 #include "core/handle.h"
 #include "core/memory.h"
+#include "render/gpu_texture.h"
 #include "scene/scene.h"
 
 namespace celvk {
@@ -15,10 +16,17 @@ namespace celvk {
 class Context;
 class ShadingPipelines;
 
+// Per-frame rasterizer choices the paper's keyboard controller toggles.
+struct DrawOptions {
+  bool cullBackFaces = true;         // double-sided materials are never culled
+  bool clockwiseFrontFaces = false;  // the paper's counter-clockwise / clockwise toggle
+};
+
 class GpuScene {
  public:
   // `frameSlots` is the number of frames that may be in flight at once; each gets its own
-  // UBOs so the CPU never writes what the GPU may still be reading.
+  // UBOs so the CPU never writes what the GPU may still be reading. Throws celvk::Error
+  // when the scene exceeds MAX_LIGHTS or MAX_MATERIALS or refers to what does not exist.
   GpuScene(const Context& context, const ShadingPipelines& pipelines, const Scene& scene,
            uint32_t frameSlots = 1);
 
@@ -26,17 +34,26 @@ class GpuScene {
   // `aspect` is the target's width / height; `levels` is M (>= 1).
   void updateFrame(uint32_t slot, const Scene& scene, float aspect, uint32_t levels);
 
-  // Binds set 0 of `slot` and draws every object with its material set and push constants.
-  // The pipeline, viewport and dynamic state are the caller's.
-  void draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout layout) const;
+  // Binds set 0 of `slot` and draws every object: one draw per group of triangles that
+  // share a texture and sidedness, front faces flipped for mirroring transforms.
+  // The pipeline, viewport and scissor are the caller's.
+  void draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout layout,
+            const DrawOptions& options) const;
 
   std::size_t triangleCount() const { return triangleCount_; }
 
  private:
+  // Triangles of one mesh that share a material set (texture) and sidedness.
+  struct DrawRange {
+    uint32_t firstIndex = 0;
+    uint32_t indexCount = 0;
+    uint32_t materialSet = 0;  // index into materialSets_
+    bool doubleSided = false;
+  };
   struct GpuMesh {
     Buffer vertices;
     Buffer indices;
-    uint32_t indexCount = 0;
+    std::vector<DrawRange> ranges;
   };
   struct FrameSlot {
     Buffer uniforms;  // FrameUniforms, then LightsUniforms at an aligned offset
@@ -44,11 +61,14 @@ class GpuScene {
     glm::mat4 view{1.0f};
   };
 
+  GpuMesh uploadMesh(const Mesh& mesh, const Scene& scene) const;
+
   const Context& context_;
   DescriptorPoolHandle pool_;
+  std::vector<GpuTexture> textures_;           // [0]: white; [i + 1]: scene.textures[i]
+  Buffer materials_;                           // one MaterialsUniforms
+  std::vector<VkDescriptorSet> materialSets_;  // one per textures_ entry, owned by pool_
   std::vector<GpuMesh> meshes_;
-  Buffer materials_;  // one MaterialUniforms per material, each at an aligned offset
-  std::vector<VkDescriptorSet> materialSets_;
   std::vector<FrameSlot> frames_;
   std::vector<SceneObject> objects_;
   VkDeviceSize lightsOffset_ = 0;

@@ -36,8 +36,10 @@ Renderer::Renderer(const Context& context, const ShadingPipelines& pipelines, Vk
 }
 
 void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
-                           const glm::vec3& background, const FrameSettings& settings) const {
-  recordScenePass(commands, scene, slot, background, settings);
+                           const glm::vec3& background, const FrameSettings& settings,
+                           const PassClock& clock) const {
+  clock.time(commands, Pass::Scene,
+             [&] { recordScenePass(commands, scene, slot, background, settings); });
 }
 
 void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
@@ -83,23 +85,35 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
   const VkRect2D scissor{{0, 0}, extent_};
   vkCmdSetViewport(commands, 0, 1, &viewport);
   vkCmdSetScissor(commands, 0, 1, &scissor);
-  vkCmdSetCullMode(commands, settings.cullBackFaces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE);
-  vkCmdSetFrontFace(commands, settings.clockwiseFrontFaces ? VK_FRONT_FACE_CLOCKWISE
-                                                           : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-  scene.draw(commands, slot, pipelines_.layout());
+  scene.draw(commands, slot, pipelines_.layout(),
+             {.cullBackFaces = settings.cullBackFaces,
+              .clockwiseFrontFaces = settings.clockwiseFrontFaces});
   vkCmdEndRendering(commands);
 
   transitionImage(commands, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, image_state::kColorAttachment,
                   image_state::kTransferSource);
 }
 
-void Renderer::recordReadback(VkCommandBuffer commands) const {
-  const VkBufferImageCopy region{
-      .imageSubresource = {.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .layerCount = 1},
-      .imageExtent = {extent_.width, extent_.height, 1}};
-  vkCmdCopyImageToBuffer(commands, color_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                         readback_.get(), 1, &region);
-  transferWriteToHostRead(commands, readback_.get());
+void Renderer::recordReadback(VkCommandBuffer commands, const PassClock& clock) const {
+  clock.time(commands, Pass::Readback, [&] {
+    // The previous frame in flight copied into the same buffer: order the writes.
+    transferWriteAfterTransferWrite(commands, readback_.get());
+    const VkBufferImageCopy region{
+        .imageSubresource = {.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .layerCount = 1},
+        .imageExtent = {extent_.width, extent_.height, 1}};
+    vkCmdCopyImageToBuffer(commands, color_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           readback_.get(), 1, &region);
+    transferWriteToHostRead(commands, readback_.get());
+  });
+}
+
+RgbaImage Renderer::readbackImage() const {
+  RgbaImage image;
+  image.width = extent_.width;
+  image.height = extent_.height;
+  image.pixels.resize(readback_.size);
+  std::memcpy(image.pixels.data(), readback_.mapped, readback_.size);
+  return image;
 }
 
 RgbaImage Renderer::renderToImage(GpuScene& gpuScene, const Scene& scene,
@@ -110,12 +124,7 @@ RgbaImage Renderer::renderToImage(GpuScene& gpuScene, const Scene& scene,
     recordFrame(commands, gpuScene, 0, scene.background, settings);
     recordReadback(commands);
   });
-  RgbaImage image;
-  image.width = extent_.width;
-  image.height = extent_.height;
-  image.pixels.resize(readback_.size);
-  std::memcpy(image.pixels.data(), readback_.mapped, readback_.size);
-  return image;
+  return readbackImage();
 }
 
 }  // namespace celvk

@@ -10,6 +10,7 @@
 #include "core/handle.h"
 #include "core/memory.h"
 #include "io/image_file.h"
+#include "render/gpu_profiler.h"
 #include "scene/shading.h"
 
 namespace celvk {
@@ -33,8 +34,16 @@ class Renderer {
 
   // Records the frame's passes for `slot` of `scene`; the colour target ends as a transfer
   // source, ready for readback or a blit. updateFrame() on `scene` must precede it.
+  // `clock` times each pass (render/gpu_profiler.h); the default one writes nothing.
   void recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
-                   const glm::vec3& background, const FrameSettings& settings) const;
+                   const glm::vec3& background, const FrameSettings& settings,
+                   const PassClock& clock = {}) const;
+
+  // Copies the colour target (a transfer source after recordFrame) into the host-visible
+  // readback buffer; readbackImage() returns it once the submission's fence signalled.
+  // The buffer is shared by every frame in flight; each copy is ordered after the last.
+  void recordReadback(VkCommandBuffer commands, const PassClock& clock = {}) const;
+  RgbaImage readbackImage() const;
 
   // Headless: updates slot 0, records, submits, waits and reads the colour target back.
   RgbaImage renderToImage(GpuScene& gpuScene, const Scene& scene, const FrameSettings& settings);
@@ -45,7 +54,6 @@ class Renderer {
  private:
   void recordScenePass(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
                        const glm::vec3& background, const FrameSettings& settings) const;
-  void recordReadback(VkCommandBuffer commands) const;
 
   const Context& context_;
   const ShadingPipelines& pipelines_;

@@ -20,10 +20,10 @@ struct StageFiles {
 // Indexed by Shading; the file names are the build's outputs for the shaders/ sources.
 constexpr std::array<StageFiles, kShadings.size()> kStageFiles{{
     {"mesh.vert.spv", "flat.frag.spv"},
-    {"gouraud.vert.spv", "color.frag.spv"},
+    {"gouraud.vert.spv", "gouraud.frag.spv"},
     {"mesh.vert.spv", "phong.frag.spv"},
     {"cel.vert.spv", "cel.frag.spv"},
-    {"cel_vertex.vert.spv", "color.frag.spv"},
+    {"cel_vertex.vert.spv", "textured_color.frag.spv"},
 }};
 
 DescriptorSetLayoutHandle createSetLayout(
@@ -54,11 +54,15 @@ ShadingPipelines::ShadingPipelines(const Context& context,
                                               .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                                               .descriptorCount = 1,
                                               .stageFlags = kBothStages}});
-  materialSetLayout_ =
-      createSetLayout(device, {{.binding = BINDING_MATERIAL,
-                                .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                                .descriptorCount = 1,
-                                .stageFlags = kBothStages}});
+  materialSetLayout_ = createSetLayout(
+      device, {{.binding = BINDING_MATERIALS,
+                .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                .descriptorCount = 1,
+                .stageFlags = kBothStages},
+               {.binding = BINDING_BASE_COLOR_TEXTURE,
+                .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                .descriptorCount = 1,
+                .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT}});
 
   std::array<VkDescriptorSetLayout, 2> setLayouts{};
   setLayouts[SET_FRAME] = frameSetLayout_.get();
@@ -83,7 +87,7 @@ ShadingPipelines::ShadingPipelines(const Context& context,
   // State shared by every shading pipeline.
   const VkVertexInputBindingDescription vertexBinding{
       .binding = 0, .stride = sizeof(gpu::Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
-  const std::array<VkVertexInputAttributeDescription, 2> vertexAttributes{{
+  const std::array<VkVertexInputAttributeDescription, 5> vertexAttributes{{
       {.location = LOCATION_POSITION,
        .binding = 0,
        .format = VK_FORMAT_R32G32B32_SFLOAT,
@@ -92,6 +96,19 @@ ShadingPipelines::ShadingPipelines(const Context& context,
        .binding = 0,
        .format = VK_FORMAT_R32G32B32_SFLOAT,
        .offset = offsetof(gpu::Vertex, normal)},
+      {.location = LOCATION_TEXCOORD,
+       .binding = 0,
+       .format = VK_FORMAT_R32G32_SFLOAT,
+       .offset = offsetof(gpu::Vertex, texcoord)},
+      // Packed RGBA8, red in the low byte: exactly R8G8B8A8_UNORM's memory order.
+      {.location = LOCATION_COLOR,
+       .binding = 0,
+       .format = VK_FORMAT_R8G8B8A8_UNORM,
+       .offset = offsetof(gpu::Vertex, color)},
+      {.location = LOCATION_MATERIAL,
+       .binding = 0,
+       .format = VK_FORMAT_R32_UINT,
+       .offset = offsetof(gpu::Vertex, material)},
   }};
   const VkPipelineVertexInputStateCreateInfo vertexInput{
       .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,

@@ -44,7 +44,7 @@ Mesh makeSphere(std::uint32_t segments, std::uint32_t rings) {
               2 * std::uint64_t{segments} * innerRings);
 
   // i = latitude from the north pole (+Y), j = longitude: cross(dP/dj, dP/di) points out.
-  mesh.vertices.push_back({{0.0f, 1.0f, 0.0f}, {0.0f, 1.0f, 0.0f}});
+  mesh.vertices.push_back(makeVertex({0.0f, 1.0f, 0.0f}, {0.0f, 1.0f, 0.0f}));
   for (std::uint32_t i = 1; i <= innerRings; ++i) {
     const float polar =
         std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(rings);
@@ -53,10 +53,10 @@ Mesh makeSphere(std::uint32_t segments, std::uint32_t rings) {
     for (std::uint32_t j = 0; j < segments; ++j) {
       const float azimuth = kTwoPi * static_cast<float>(j) / static_cast<float>(segments);
       const glm::vec3 point{ringRadius * std::cos(azimuth), y, ringRadius * std::sin(azimuth)};
-      mesh.vertices.push_back({point, point});
+      mesh.vertices.push_back(makeVertex(point, point));
     }
   }
-  mesh.vertices.push_back({{0.0f, -1.0f, 0.0f}, {0.0f, -1.0f, 0.0f}});
+  mesh.vertices.push_back(makeVertex({0.0f, -1.0f, 0.0f}, {0.0f, -1.0f, 0.0f}));
 
   const std::uint32_t northPole = 0;
   const std::uint32_t southPole = static_cast<std::uint32_t>(mesh.vertices.size() - 1);
@@ -97,7 +97,7 @@ Mesh makeTorus(float majorRadius, float minorRadius, std::uint32_t majorSegments
     for (std::uint32_t j = 0; j < minorSegments; ++j) {
       const float minor = kTwoPi * static_cast<float>(j) / static_cast<float>(minorSegments);
       const glm::vec3 normal = std::cos(minor) * radial + glm::vec3{0.0f, std::sin(minor), 0.0f};
-      mesh.vertices.push_back({majorRadius * radial + minorRadius * normal, normal});
+      mesh.vertices.push_back(makeVertex(majorRadius * radial + minorRadius * normal, normal));
     }
   }
   auto vertex = [&](std::uint32_t i, std::uint32_t j) {
@@ -134,7 +134,7 @@ Mesh makeCube(float halfExtent) {
     const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
     for (const glm::vec2& corner : kCorners) {
       const glm::vec3 position = halfExtent * (face.normal + corner.x * face.u + corner.y * face.v);
-      mesh.vertices.push_back({position, face.normal});
+      mesh.vertices.push_back(makeVertex(position, face.normal));
     }
     mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
   }
@@ -183,7 +183,7 @@ Mesh makeTorusKnot(std::uint32_t p, std::uint32_t q, float tubeRadius,
     const glm::vec3 center{curve};
     for (const glm::vec2& c : circle) {
       const glm::vec3 outward{glm::normalize(double{c.x} * normal + double{c.y} * binormal)};
-      mesh.vertices.push_back({center + tubeRadius * outward, outward});
+      mesh.vertices.push_back(makeVertex(center + tubeRadius * outward, outward));
     }
   }
 

@@ -1,6 +1,7 @@
 // CPU-side triangle mesh: what the GPU upload reads. No Vulkan here.
 // Triangles are indexed lists, counter-clockwise when seen from the side the normal
-// points to (the front face the pipelines cull against).
+// points to (the front face the pipelines cull against). Each vertex carries the index of
+// its material, as in the paper's data structure.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +13,13 @@
 namespace celvk {
 
 using Vertex = gpu::Vertex;
+
+inline constexpr std::uint32_t kWhite = 0xFFFFFFFFu;  // Vertex::color when a model has none
+
+// A vertex at `position` with `normal`, no texture coordinates, white, material 0.
+inline Vertex makeVertex(const glm::vec3& position, const glm::vec3& normal) {
+  return Vertex{position, normal, glm::vec2(0.0f), kWhite, 0u};
+}
 
 struct Mesh {
   std::string name;

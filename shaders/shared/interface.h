@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 namespace celvk::gpu {
+using vec2 = glm::vec2;
 using vec3 = glm::vec3;
 using vec4 = glm::vec4;
 using uvec4 = glm::uvec4;
@@ -24,16 +25,25 @@ using uint = std::uint32_t;
 #define SET_MATERIAL 1  // per material: the paper's material
 #define BINDING_FRAME_UNIFORMS 0
 #define BINDING_LIGHTS 1
-#define BINDING_MATERIAL 0
+#define BINDING_MATERIALS 0      // the scene's material array
+#define BINDING_BASE_COLOR_TEXTURE 1  // one texture per set (lavapipe: no descriptor indexing)
 
 // Vertex input locations.
 #define LOCATION_POSITION 0
 #define LOCATION_NORMAL 1
+#define LOCATION_TEXCOORD 2
+#define LOCATION_COLOR 3     // RGBA8 UNORM, multiplies the material's diffuse (glTF COLOR_0)
+#define LOCATION_MATERIAL 4  // index into the material array, per vertex as in the paper
 
-// The paper has one light; the array leaves room for the scene issue's several lights.
+// The paper has one light; scenes may have up to MAX_LIGHTS point and spot lights.
 #define MAX_LIGHTS 8
+// 256 materials of 64 bytes fill the 16 KiB every Vulkan device allows in one UBO range.
+#define MAX_MATERIALS 256
 
 #define LIGHT_TYPE_POINT 0u
+#define LIGHT_TYPE_SPOT 1u
+
+#define MATERIAL_FLAG_BASE_COLOR_TEXTURE 1u
 
 // Per-frame camera and shading settings (set SET_FRAME, binding BINDING_FRAME_UNIFORMS).
 struct FrameUniforms {
@@ -47,11 +57,13 @@ struct FrameUniforms {
 // One light, already transformed into eye coordinates on the CPU once per frame
 // (the paper: positions are in eye coordinates before any lighting is computed).
 struct Light {
-  vec4 eyePosition;  // xyz: position in eye space, w: 1
-  vec4 ambient;      // rgb, a unused
-  vec4 diffuse;      // rgb, a unused
-  vec4 specular;     // rgb, a unused
-  uvec4 type;        // x: LIGHT_TYPE_*, y, z, w: unused
+  vec4 eyePosition;   // xyz: position in eye space, w: 1
+  vec4 eyeDirection;  // spot lights: xyz unit direction in eye space, w: cos(cutoff angle)
+  vec4 ambient;       // rgb, a unused
+  vec4 diffuse;       // rgb, a unused
+  vec4 specular;      // rgb, a unused
+  vec4 spot;          // x: spot exponent (falloff towards the cutoff), y, z, w: unused
+  uvec4 type;         // x: LIGHT_TYPE_*, y, z, w: unused
 };
 
 // All lights of the scene (set SET_FRAME, binding BINDING_LIGHTS).
@@ -60,12 +72,18 @@ struct LightsUniforms {
   Light lights[MAX_LIGHTS];
 };
 
-// The paper's material (set SET_MATERIAL, binding BINDING_MATERIAL).
+// The paper's material: one element of the material array.
 struct MaterialUniforms {
   vec4 ambient;   // rgb, a unused
   vec4 diffuse;   // rgb; a is the alpha the cel shader passes through untouched
   vec4 specular;  // rgb, a unused
-  vec4 params;    // x: Phong shininess exponent, y, z, w: unused
+  vec4 params;    // x: Phong shininess exponent, y: MATERIAL_FLAG_* bits as a float, z, w: 0
+};
+
+// The scene's materials (set SET_MATERIAL, binding BINDING_MATERIALS), indexed by the
+// vertex's material index.
+struct MaterialsUniforms {
+  MaterialUniforms items[MAX_MATERIALS];
 };
 
 // Per-draw push constants (112 of the 128 bytes every Vulkan device guarantees).
@@ -78,6 +96,9 @@ struct DrawConstants {
 struct Vertex {
   vec3 position;
   vec3 normal;
+  vec2 texcoord;  // glTF TEXCOORD_0 / OBJ vt; 0 when the model has none
+  uint color;     // RGBA8, red in the low byte; 0xFFFFFFFF (white) when the model has none
+  uint material;  // index into the material array
 };
 
 #ifdef __cplusplus

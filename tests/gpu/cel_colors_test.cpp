@@ -5,7 +5,12 @@
 #include <set>
 #include <sstream>
 
+#include "render/gpu_scene.h"
+#include "render/renderer.h"
+#include "scene/builtin_meshes.h"
+#include "scene/builtin_scene.h"
 #include "support/gpu_environment.h"
+#include "support/image_compare.h"
 
 namespace celvk::test {
 namespace {
@@ -64,6 +69,36 @@ TEST_P(CelColorsTest, SphereShowsExactlyTheQuantizedColors) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Levels, CelColorsTest, ::testing::Values(1u, 2u, 3u, 4u, 6u, 8u));
+
+// The several-light rule (README: "Several lights in cel") must reduce to one light: two
+// lights at the same place with half the diffuse colour each are one light of the full
+// colour, so both scenes render the same picture (up to float rounding at band edges).
+// The light sits at the eye so that no visible vertex faces away from it: there the rules
+// differ by design (one light interpolates the paper's raw L.N and clamps per fragment;
+// several lights must clamp each light per vertex, or a light behind would cancel another).
+TEST_F(GpuTest, TwoHalfLightsAtOnePlaceAreOneLight) {
+  GpuEnvironment& environment = gpu();
+  Light light;
+  light.position = {3.0f, 1.0f, 2.0f};
+  light.diffuse = {0.8f, 0.6f, 1.0f};
+  Material material;
+  material.diffuse = {0.7f, 0.5f, 0.3f};
+  Scene one = makeSingleModelScene(*makeBuiltinMesh("sphere"), material, light);
+  one.lights[0].position = one.camera.eye;
+  Scene two = one;
+  two.lights[0].diffuse *= 0.5f;
+  two.lights.push_back(two.lights[0]);
+
+  auto draw = [&](const Scene& scene) {
+    GpuScene gpuScene(environment.context, environment.pipelines, scene);
+    Renderer renderer(environment.context, environment.pipelines, {128, 128});
+    return renderer.renderToImage(gpuScene, scene, {.shading = Shading::Cel, .levels = 4});
+  };
+  const ImageDifference difference = compareImages(draw(two), draw(one), 1);
+  EXPECT_TRUE(difference.sizesMatch);
+  EXPECT_LE(difference.differingFraction, 0.002)
+      << difference.differingPixels << " pixels differ by more than 1/255";
+}
 
 }  // namespace
 }  // namespace celvk::test

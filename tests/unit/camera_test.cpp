@@ -300,7 +300,9 @@ TEST(SingleModelScene, OneOfEach) {
   ASSERT_EQ(scene.lights.size(), 1u);
   ASSERT_EQ(scene.objects.size(), 1u);
   EXPECT_EQ(scene.objects[0].mesh, 0u);
-  EXPECT_EQ(scene.objects[0].material, 0u);
+  ASSERT_EQ(scene.models.size(), 1u);
+  EXPECT_EQ(scene.models[0].objectCount, 1u);
+  for (const Vertex& vertex : scene.meshes[0].vertices) EXPECT_EQ(vertex.material, 0u);
   EXPECT_EQ(scene.objects[0].transform, glm::mat4(1.0f));
   EXPECT_EQ(scene.meshes[0].vertices.size(), makeSphere(16, 8).vertices.size());
   expectNear(scene.materials[0].diffuse, {0.1f, 0.2f, 0.3f});

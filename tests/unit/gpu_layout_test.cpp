@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <set>
 #include <type_traits>
 
 #include <glm/glm.hpp>
@@ -34,7 +35,7 @@ TEST(GpuLayout, MembersAreVec4Sized) {
   EXPECT_EQ(sizeof(gpu::mat4), 64u);
   EXPECT_EQ(sizeof(gpu::mat3x4), 48u);  // three vec4 columns: std140's mat3
   EXPECT_EQ(sizeof(gpu::FrameUniforms), 2 * sizeof(gpu::mat4) + sizeof(gpu::uvec4));
-  EXPECT_EQ(sizeof(gpu::Light), 5 * sizeof(gpu::vec4));
+  EXPECT_EQ(sizeof(gpu::Light), 7 * sizeof(gpu::vec4));
   EXPECT_EQ(sizeof(gpu::MaterialUniforms), 4 * sizeof(gpu::vec4));
 }
 
@@ -44,7 +45,7 @@ TEST(GpuLayout, LightArrayMatchesMaxLights) {
   EXPECT_EQ(arrayLength, static_cast<std::size_t>(MAX_LIGHTS));
   EXPECT_EQ(sizeof(gpu::LightsUniforms),
             offsetof(gpu::LightsUniforms, lights) + arrayLength * sizeof(gpu::Light));
-  // The array stride is the struct size: consecutive lights are 80 bytes apart.
+  // The array stride is the struct size (a multiple of 16, as std140 requires).
   gpu::LightsUniforms lights{};
   const auto* base = reinterpret_cast<const std::byte*>(&lights);
   EXPECT_EQ(reinterpret_cast<const std::byte*>(&lights.lights[1]) - base,
@@ -55,7 +56,19 @@ TEST(GpuLayout, SetsAndBindingsAreDistinct) {
   EXPECT_NE(SET_FRAME, SET_MATERIAL);
   // Two bindings in the same set must differ.
   EXPECT_NE(BINDING_FRAME_UNIFORMS, BINDING_LIGHTS);
-  EXPECT_NE(LOCATION_POSITION, LOCATION_NORMAL);
+  EXPECT_NE(BINDING_MATERIALS, BINDING_BASE_COLOR_TEXTURE);
+  const std::set<int> locations{LOCATION_POSITION, LOCATION_NORMAL, LOCATION_TEXCOORD,
+                                LOCATION_COLOR, LOCATION_MATERIAL};
+  EXPECT_EQ(locations.size(), 5u);
+}
+
+TEST(GpuLayout, VertexColorIsRgba8WithRedInTheLowByte) {
+  // The pipeline reads Vertex::color as R8G8B8A8_UNORM: byte 0 of the uint is red.
+  gpu::Vertex vertex{};
+  vertex.color = 0x44332211u;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(&vertex.color);
+  EXPECT_EQ(bytes[0], 0x11);
+  EXPECT_EQ(bytes[3], 0x44);
 }
 
 TEST(GpuLayout, DrawConstantsFitGuaranteedPushConstants) {
@@ -66,7 +79,8 @@ TEST(GpuLayout, DrawConstantsFitGuaranteedPushConstants) {
 TEST(GpuLayout, VertexIsTightlyPackedAndTheMeshVertex) {
   // gpu_scene uploads Mesh::vertices byte for byte with the pipeline's stride sizeof(gpu::Vertex).
   EXPECT_TRUE((std::is_same_v<Vertex, gpu::Vertex>));
-  EXPECT_EQ(sizeof(gpu::Vertex), 6 * sizeof(float));
+  // position 3 + normal 3 + texcoord 2 floats, packed colour and material index: 10 words.
+  EXPECT_EQ(sizeof(gpu::Vertex), 10 * sizeof(std::uint32_t));
   EXPECT_TRUE(std::is_trivially_copyable_v<gpu::Vertex>);
 }
 

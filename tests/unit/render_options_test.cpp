@@ -184,10 +184,27 @@ TEST(RenderOptionsErrors, UnknownPipelineListsTheKnownOnes) {
 TEST(RenderOptionsErrors, UnknownModelListsTheKnownOnes) {
   const std::vector<std::string> known = {"builtin:sphere", "builtin:torus", "builtin:cube",
                                           "builtin:knot"};
-  for (const char* model : {"builtin:nope", "foo.gltf", "knot", "builtin:", ""}) {
+  // File models are .gltf, .glb or .obj; whether the file exists is the loader's business.
+  for (const char* model : {"builtin:nope", "foo.fbx", "knot", "builtin:", ""}) {
     std::vector<std::string> fragments = known;
     fragments.push_back(model);
     expectUsageError({"--model", model}, "--model", fragments);
+  }
+}
+
+TEST(RenderOptions, ModelFilesAndScenes) {
+  EXPECT_EQ(parseRenderOptions({"--model", "dir/Duck.GLB"}).model, "dir/Duck.GLB");
+  EXPECT_EQ(parseRenderOptions({"--model", "a.obj"}).model, "a.obj");
+  const RenderOptions scene = parseRenderOptions({"--scene", "s.json", "--levels", "3"});
+  EXPECT_EQ(scene.scene, "s.json");
+  EXPECT_TRUE(scene.given.contains("--levels"));
+  EXPECT_FALSE(scene.given.contains("--pipeline"));
+}
+
+TEST(RenderOptionsErrors, SceneExcludesModelAndLightFlags) {
+  for (const char* flag : {"--model", "--light-pos", "--light-diffuse", "--material-diffuse"}) {
+    const std::string value = std::string(flag) == "--model" ? "builtin:cube" : "1,1,1";
+    expectUsageError({"--scene", "s.json", flag, value}, flag, {"--scene"});
   }
 }
 

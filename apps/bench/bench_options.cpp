@@ -1,0 +1,270 @@
+// Flag table and checks for celvk-bench; values are comma-separated lists where a sweep
+// takes several.
+#include "bench/bench_options.h"
+
+#include <algorithm>
+#include <functional>
+#include <sstream>
+#include <string_view>
+
+#include "common/parse.h"
+#include "render/render_options.h"
+
+namespace celvk {
+namespace {
+
+constexpr std::uint32_t kMaxKnotDetail = 1024;  // as celvk-render's --detail
+constexpr std::uint32_t kMaxBenchFrames = 100000;
+
+std::vector<std::string> splitList(const std::string& value) {
+  std::vector<std::string> items;
+  std::string item;
+  std::istringstream stream(value);
+  while (std::getline(stream, item, ',')) items.push_back(item);
+  if (!value.empty() && value.back() == ',') items.push_back("");
+  return items;
+}
+
+// Appends `item` to a comma-separated `list` (appending, not operator+, which trips GCC
+// 12's -Wrestrict false positive).
+void appendItem(std::string& list, std::string_view item) {
+  if (!list.empty()) list += ',';
+  list += item;
+}
+
+std::string pipelineList() {
+  std::string list;
+  for (const ShadingInfo& info : kShadings) appendItem(list, info.name);
+  return list;
+}
+
+std::string sizeText(const VkExtent2D& size) {
+  return std::to_string(size.width) + "x" + std::to_string(size.height);
+}
+
+std::uint32_t countValue(const std::string& flag, const std::string& value, std::uint32_t min,
+                         std::uint32_t max) {
+  const std::optional<std::uint32_t> count = parseUnsigned(value);
+  if (!count || *count < min || *count > max)
+    throw UsageError(flag + ": '" + value + "' is not an integer in " + std::to_string(min) + ".." +
+                     std::to_string(max));
+  return *count;
+}
+
+struct Flag {
+  const char* name;
+  const char* valueName;  // nullptr for a switch
+  const char* help;
+  std::function<std::string(const BenchOptions&)> defaultValue;
+  std::function<void(BenchOptions&, const std::string& flag, const std::string& value)> apply;
+};
+
+const std::vector<Flag>& flags() {
+  static const std::vector<Flag> table = {
+      {"--quick", nullptr, "a seconds-long sweep (for tests); other flags refine it",
+       [](auto&) { return std::string(); }, [](BenchOptions&, auto&, auto&) {}},
+      {"--pipelines", "LIST", "pipelines to compare; ratios are over flat",
+       [](const BenchOptions& o) {
+         std::string list;
+         for (Shading s : o.pipelines) appendItem(list, shadingName(s));
+         return list;
+       },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         o.pipelines.clear();
+         for (const std::string& name : splitList(value)) {
+           const std::optional<Shading> shading = findShading(name);
+           if (!shading)
+             throw UsageError(flag + ": unknown pipeline '" + name + "' (known: " + pipelineList() +
+                              ")");
+           if (std::find(o.pipelines.begin(), o.pipelines.end(), *shading) == o.pipelines.end())
+             o.pipelines.push_back(*shading);
+         }
+       }},
+      {"--sizes", "LIST", "image sizes WxH",
+       [](const BenchOptions& o) {
+         std::string list;
+         for (const VkExtent2D& s : o.sizes) appendItem(list, sizeText(s));
+         return list;
+       },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         o.sizes.clear();
+         for (const std::string& item : splitList(value)) {
+           const std::optional<VkExtent2D> size = parseExtent(item);
+           if (!size || size->width > kMaxImageSide || size->height > kMaxImageSide)
+             throw UsageError(flag + ": '" + item + "' is not WIDTHxHEIGHT with both in 1.." +
+                              std::to_string(kMaxImageSide));
+           o.sizes.push_back(*size);
+         }
+       }},
+      {"--details", "LIST", "built-in knot tessellations d (16 d^2 triangles; 256: 1,048,576)",
+       [](const BenchOptions& o) {
+         std::string list;
+         for (std::uint32_t d : o.details) appendItem(list, std::to_string(d));
+         return list;
+       },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         o.details.clear();
+         for (const std::string& item : splitList(value)) {
+           // Below 8 the knot's tubular count is clamped, so the triangle formula breaks.
+           o.details.push_back(countValue(flag, item, 8, kMaxKnotDetail));
+         }
+       }},
+      {"--model", "FILE", "also sweep a model file (repeatable; not loadable yet: reported)",
+       [](auto&) { return std::string("none"); },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": the file name is empty");
+         o.modelFiles.push_back(value);
+       }},
+      {"--outline", "off|on|both", "with or without the outline pass (not available yet)",
+       [](const BenchOptions& o) {
+         return std::string(o.outline == OutlineSweep::Off  ? "off"
+                            : o.outline == OutlineSweep::On ? "on"
+                                                            : "both");
+       },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         if (value == "off")
+           o.outline = OutlineSweep::Off;
+         else if (value == "on")
+           o.outline = OutlineSweep::On;
+         else if (value == "both")
+           o.outline = OutlineSweep::Both;
+         else
+           throw UsageError(flag + ": '" + value + "' is not off, on or both");
+       }},
+      {"--frames", "N", "measured frames per configuration and round",
+       [](const BenchOptions& o) { return std::to_string(o.frames); },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         o.frames = countValue(flag, value, 1, kMaxBenchFrames);
+       }},
+      {"--warmup", "N", "frames before the measured ones, per configuration and round",
+       [](const BenchOptions& o) { return std::to_string(o.warmup); },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         o.warmup = countValue(flag, value, 0, kMaxBenchFrames);
+       }},
+      {"--rounds", "N", "passes over the pipelines, interleaved so drift hits all alike",
+       [](const BenchOptions& o) { return std::to_string(o.rounds); },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         o.rounds = countValue(flag, value, 1, 1000);
+       }},
+      {"--levels", "M", "cel shading levels",
+       [](const BenchOptions& o) { return std::to_string(o.levels); },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         o.levels = countValue(flag, value, 1, kMaxLevels);
+       }},
+      {"--csv", "FILE", "write every configuration's statistics as CSV",
+       [](auto&) { return std::string("none"); },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": the file name is empty");
+         o.csv = value;
+       }},
+      {"--svg", "FILE", "write a self-contained SVG chart with bars per pass",
+       [](auto&) { return std::string("none"); },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": the file name is empty");
+         o.svg = value;
+       }},
+      {"--device", "SELECTOR", "Vulkan device by index or name substring (or CELVK_DEVICE)",
+       [](const BenchOptions& o) { return o.device.empty() ? std::string("automatic") : o.device; },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": the selector is empty");
+         o.device = value;
+       }},
+      {"--shader-dir", "DIR", "folder of the compiled SPIR-V (or CELVK_SHADER_DIR)",
+       [](const BenchOptions& o) {
+         return o.shaderDir.empty() ? std::string("the build's") : o.shaderDir;
+       },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": the folder name is empty");
+         o.shaderDir = value;
+       }},
+      {"--validation", nullptr, "enable the validation layer (slow: for checking, not timing)",
+       [](const BenchOptions& o) { return std::string(o.validation ? "on" : "off"); },
+       [](BenchOptions& o, auto&, auto&) { o.validation = true; }},
+      {"--help", nullptr, "print this help and exit", [](auto&) { return std::string(); },
+       [](BenchOptions& o, auto&, auto&) { o.help = true; }},
+  };
+  return table;
+}
+
+}  // namespace
+
+BenchOptions defaultBenchOptions(bool quick) {
+  BenchOptions options;
+  options.quick = quick;
+  if (quick) {
+    options.pipelines = {Shading::Flat, Shading::Cel};
+    options.sizes = {{160, 90}, {320, 180}};
+    options.details = {8, 16};
+    options.frames = 3;
+    options.warmup = 1;
+    options.rounds = 1;
+    return options;
+  }
+  for (const ShadingInfo& info : kShadings) options.pipelines.push_back(info.shading);
+  options.sizes = {{640, 360}, {1280, 720}, {1920, 1080}};
+  options.details = {32, 64, 128, 256};
+  return options;
+}
+
+BenchOptions parseBenchOptions(const std::vector<std::string>& arguments) {
+  const bool quick = std::find(arguments.begin(), arguments.end(), "--quick") != arguments.end();
+  BenchOptions options = defaultBenchOptions(quick);
+  for (std::size_t i = 0; i < arguments.size(); ++i) {
+    std::string name = arguments[i];
+    std::optional<std::string> inlineValue;
+    if (const std::size_t equals = name.find('=');
+        name.rfind("--", 0) == 0 && equals != std::string::npos) {
+      inlineValue = name.substr(equals + 1);
+      name = name.substr(0, equals);
+    }
+    if (name == "-h") name = "--help";
+    const Flag* flag = nullptr;
+    for (const Flag& candidate : flags())
+      if (name == candidate.name) flag = &candidate;
+    if (!flag) {
+      if (name.rfind("-", 0) == 0) throw UsageError(name + ": unknown flag (see --help)");
+      throw UsageError("'" + name + "': unexpected argument (model files go after --model)");
+    }
+    std::string value;
+    if (flag->valueName) {
+      if (inlineValue) {
+        value = *inlineValue;
+      } else {
+        if (i + 1 >= arguments.size())
+          throw UsageError(name + ": missing value " + flag->valueName);
+        value = arguments[++i];
+      }
+    } else if (inlineValue) {
+      throw UsageError(name + ": takes no value");
+    }
+    flag->apply(options, name, value);
+  }
+  if (options.pipelines.empty()) throw UsageError("--pipelines: the list is empty");
+  if (options.sizes.empty()) throw UsageError("--sizes: the list is empty");
+  if (options.details.empty() && options.modelFiles.empty())
+    throw UsageError("--details: the list is empty and no --model is given");
+  return options;
+}
+
+std::string benchUsage() {
+  const BenchOptions defaults = defaultBenchOptions(false);
+  std::ostringstream text;
+  text << "usage: celvk-bench [flags]\n"
+          "Sweeps pipelines x sizes x meshes headless, timing every pass with GPU timestamps;\n"
+          "prints a table and the ratios of each pipeline over flat and the exponents of time\n"
+          "against pixels and triangles, all measured in this one run. Progress goes to stderr.\n"
+          "Set LP_NUM_THREADS (lavapipe's threads) and keep the machine otherwise idle.\n\n";
+  for (const Flag& flag : flags()) {
+    std::string left =
+        std::string(flag.name) + (flag.valueName ? std::string(" ") + flag.valueName : "");
+    text << "  " << left << std::string(left.size() < 24 ? 24 - left.size() : 1, ' ') << flag.help;
+    const std::string value = flag.defaultValue(defaults);
+    if (!value.empty()) text << " (default " << value << ")";
+    text << "\n";
+  }
+  text << "\nPipelines: " << pipelineList()
+       << "\nExit codes: 0 success, 1 benchmark failed, 2 bad flag or value.\n";
+  return text.str();
+}
+
+}  // namespace celvk

@@ -1,0 +1,60 @@
+// The benchmark sweep: every pipeline x size x mesh configuration rendered headless through
+// the frame loop (no readback), each pass timed by GPU timestamps. The results are plain
+// data for bench_analysis (ratios, exponents) and bench_report (table, CSV, SVG).
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "bench/bench_options.h"
+#include "render/gpu_profiler.h"
+#include "render/timing_stats.h"
+#include "scene/shading.h"
+
+namespace celvk {
+
+struct BenchCase {
+  Shading pipeline = Shading::Flat;
+  VkExtent2D size{};
+  std::string mesh;  // "knot d=64"
+  std::uint64_t triangles = 0;
+  bool outline = false;
+};
+
+struct BenchMeasurement {
+  BenchCase config;
+  std::vector<TimingSeries> series;  // GPU passes ("frame", "scene"), then "cpu"
+
+  // The series called `name`, or nullptr.
+  const TimingSeries* find(std::string_view name) const;
+};
+
+struct BenchRun {
+  DeviceDescription device;
+  std::string lpNumThreads;  // empty when unset
+  std::string loadBefore;    // /proc/loadavg's 1, 5 and 15 minute figures
+  std::string loadAfter;
+  unsigned cpus = 0;  // std::thread::hardware_concurrency()
+  bool gpuTimestamps = false;
+  std::uint32_t frames = 0;  // measured per configuration and round
+  std::uint32_t warmup = 0;
+  std::uint32_t rounds = 0;
+  std::uint32_t framesInFlight = 0;
+  std::uint32_t levels = 0;
+  std::vector<std::string> notes;  // what was asked for but not measured, and why
+  std::vector<BenchMeasurement> measurements;
+};
+
+// Runs the sweep; one progress line per configuration and round goes to `progress`.
+// Throws celvk::Error when the device or shaders are unusable.
+BenchRun runBench(const BenchOptions& options, std::ostream& progress);
+
+// "640x360"
+std::string sizeLabel(const VkExtent2D& size);
+
+}  // namespace celvk

@@ -1,0 +1,20 @@
+// Folder existence and access(2) for write permission.
+#include "common/output_path.h"
+
+#include <unistd.h>
+
+#include "render/render_options.h"
+
+namespace celvk {
+
+void checkWritableOutput(const std::string& flag, const std::filesystem::path& path) {
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+  if (!std::filesystem::is_directory(folder))
+    throw UsageError(flag + ": folder " + folder.string() + " does not exist");
+  if (std::filesystem::is_directory(path))
+    throw UsageError(flag + ": " + path.string() + " is a folder");
+  if (::access(folder.c_str(), W_OK) != 0)
+    throw UsageError(flag + ": folder " + folder.string() + " is not writable");
+}
+
+}  // namespace celvk

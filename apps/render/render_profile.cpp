@@ -1,0 +1,50 @@
+// Fills ProfileSettings from what the run used; the statistics come from the frame loop.
+#include "render/render_profile.h"
+
+#include "core/context.h"
+
+namespace celvk {
+namespace {
+
+// What was rendered, as the user named it: a scene file, or a model with its detail.
+std::string modelLabel(const RenderOptions& options) {
+  if (!options.scene.empty()) return "scene " + options.scene;
+  std::string label = options.model;
+  if (options.detail) label += " detail " + std::to_string(options.detail);
+  return label;
+}
+
+}  // namespace
+
+ProfileReport makeRenderProfile(const Context& context, const FrameLoop& loop,
+                                const RenderOptions& options, const FrameSettings& settings,
+                                std::uint64_t triangles, const FrameLoopResult& result) {
+  const DeviceDescription device = describeDevice(context);
+  const TimestampSupport& timestamps = loop.profiler().support();
+  ProfileReport report;
+  report.settings = {.device = device.name,
+                     .driverName = device.driverName,
+                     .driverInfo = device.driverInfo,
+                     .driverVersion = device.driverVersion,
+                     .apiVersion = device.apiVersion,
+                     .lpNumThreads = lavapipeThreads(),
+                     .width = options.size.width,
+                     .height = options.size.height,
+                     .triangles = triangles,
+                     .model = modelLabel(options),
+                     .pipeline = std::string(shadingName(settings.shading)),
+                     .levels = settings.levels,
+                     .outlineAvailable = false,
+                     .outlineEnabled = false,
+                     .frames = options.frames,
+                     .warmup = options.warmup,
+                     .framesInFlight = loop.framesInFlight(),
+                     .readback = "every frame",
+                     .gpuTimestamps = loop.profiler().enabled(),
+                     .timestampValidBits = timestamps.validBits,
+                     .timestampPeriodNs = timestamps.periodNs};
+  report.series = timingSeries(result.frames);
+  return report;
+}
+
+}  // namespace celvk

@@ -1,0 +1,21 @@
+// celvk-render's --profile: the report of one run, from the options, the device and the
+// measured frames. The writing (JSON or CSV by extension) is io/profile_report's.
+#pragma once
+
+#include <cstdint>
+
+#include "io/profile_report.h"
+#include "render/frame_loop.h"
+#include "render/render_options.h"
+#include "render/renderer.h"
+
+namespace celvk {
+
+class Context;
+
+// `settings` are the ones rendered with (a scene file may choose the pipeline and M).
+ProfileReport makeRenderProfile(const Context& context, const FrameLoop& loop,
+                                const RenderOptions& options, const FrameSettings& settings,
+                                std::uint64_t triangles, const FrameLoopResult& result);
+
+}  // namespace celvk

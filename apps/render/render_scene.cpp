@@ -1,0 +1,67 @@
+// Scene assembly for celvk-render. Flags given explicitly win over a scene file's
+// pipeline and levels; light and material flags do not apply to scene files (the parser
+// refuses them together).
+#include "render/render_scene.h"
+
+#include <algorithm>
+
+#include "core/check.h"
+#include "io/model_file.h"
+#include "io/scene_file.h"
+#include "scene/builtin_meshes.h"
+#include "scene/builtin_scene.h"
+
+namespace celvk {
+
+RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
+  RenderScene result;
+  result.shading = options.shading;
+  result.levels = options.levels;
+
+  if (!options.scene.empty()) {
+    SceneDescription description = loadSceneFile(options.scene);
+    reframe(description, aspect);
+    result.scene = std::move(description.scene);
+    result.warnings = std::move(description.warnings);
+    if (description.shading && !options.given.contains("--pipeline"))
+      result.shading = *description.shading;
+    if (description.levels && !options.given.contains("--levels"))
+      result.levels = *description.levels;
+    if (options.given.contains("--background")) result.scene.background = options.background;
+    return result;
+  }
+
+  Material material;
+  material.diffuse = options.materialDiffuse;
+  Light light;
+  light.position = options.lightPosition;
+  light.diffuse = options.lightDiffuse;
+
+  const std::string prefix = "builtin:";
+  if (options.model.rfind(prefix, 0) == 0) {
+    std::optional<Mesh> mesh = makeBuiltinMesh(options.model.substr(prefix.size()), options.detail);
+    if (!mesh) throw Error("unknown built-in model '" + options.model + "'");
+    result.scene = makeSingleModelScene(std::move(*mesh), material, light, aspect);
+  } else {
+    LoadedModel model = loadModelFile(options.model);
+    result.warnings = std::move(model.warnings);
+    Scene& scene = result.scene;
+    // The file's own materials, unless the user asked for a diffuse colour.
+    std::optional<Material> override;
+    if (options.given.contains("--material-diffuse")) override = material;
+    addModel(scene, std::move(model), glm::mat4(1.0f), override);
+    const Bounds bounds = objectBounds(scene, 0, static_cast<std::uint32_t>(scene.objects.size()));
+    // Files come in any unit: unless asked, put the light where (2, 2, 3) is for a
+    // built-in, relative to the model's size, so it is never inside the model.
+    if (!options.given.contains("--light-pos"))
+      light.position =
+          bounds.center() + std::max(bounds.radius(), 1e-3f) * glm::vec3(1.0f, 1.0f, 1.5f);
+    scene.lights.push_back(light);
+    scene.camera.eye = glm::vec3(0.0f, 1.5f, 4.0f);  // the same view as the built-ins
+    frameSphere(scene.camera, bounds.center(), bounds.radius(), aspect);
+  }
+  result.scene.background = options.background;
+  return result;
+}
+
+}  // namespace celvk

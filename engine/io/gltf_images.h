@@ -1,0 +1,39 @@
+// Images of a glTF file: the decoding callback tinygltf calls for each image, and the
+// conversion of what it decoded to RGBA8. tinygltf decodes with its built-in stb_image
+// (Debian's libtinygltf links libstb), returning RGBA at 8 or 16 bits per channel.
+// Private to the glTF loader; errors are celvk::Error without the file name.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include <tiny_gltf.h>
+
+#include "io/image_file.h"
+
+namespace celvk::gltf {
+
+// The largest texture side accepted (what every desktop Vulkan device supports).
+inline constexpr std::uint32_t kMaxTextureSide = 16384;
+
+// Why an image has no pixels after loading, by image index.
+struct ImageFailure {
+  bool fatal = false;  // too large: refuse the file when a material uses it
+  std::string why;     // one line
+};
+
+// Passed to tinygltf as the image loader's user data. Unused images may fail without
+// failing the file: a failure is recorded here and judged when a material uses the image.
+struct ImageDecoder {
+  const tinygltf::Model* model = nullptr;  // the model being loaded (buffers come first)
+  std::map<int, ImageFailure> failures;
+
+  void install(tinygltf::TinyGLTF& loader, const tinygltf::Model& target);
+};
+
+// The decoded image as RGBA8 (grey and grey-alpha expanded, 16 bits rounded to 8).
+// Throws celvk::Error when its size or layout is inconsistent or too large.
+RgbaImage toRgba8(const tinygltf::Image& image, int index);
+
+}  // namespace celvk::gltf

@@ -1,0 +1,215 @@
+// glTF metallic-roughness materials mapped onto the paper's Phong material, and base colour
+// textures with their samplers. Textures are shared: one Texture per (image, sampler) pair
+// however many glTF textures and materials name it.
+#include "io/gltf_materials.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/glm.hpp>
+
+#include "core/check.h"
+
+namespace celvk::gltf {
+namespace {
+
+// The mapping from glTF metallic-roughness to the paper's material.
+//
+// With b = baseColorFactor, m = metallicFactor, r = roughnessFactor (all clamped to 0..1):
+//   diffuse   = b.rgb
+//   alpha     = b.a
+//   ambient   = kAmbientFraction * b.rgb                              (0.2)
+//   f0        = ((ior - 1) / (ior + 1))^2                             (0.04 at ior 1.5)
+//   dielectric = specularFactor * min(f0 * specularColorFactor, 1)    (KHR_materials_specular)
+//   specular  = mix(dielectric, b.rgb, m) * (1 - r)
+//   shininess = clamp(2 / a^4 - 2, 1, 256) with a = max(r, 0.05)
+//
+// Why: diffuse is not darkened for metals as a PBR renderer would, because the cel shader
+// draws only diffuse: a metal would turn black and lose its bands. The specular colour is
+// glTF's F0 (the reflectance at normal incidence: dielectrics 4 % grey, metals their base
+// colour) dimmed by roughness, since a rough surface spreads its highlight until none is
+// left. The exponent is the usual Blinn-Phong equivalent of a microfacet distribution of
+// width alpha = r^2 (n = 2 / alpha^2 - 2); 256 caps mirror-like surfaces, whose exponent
+// would otherwise alias to single pixels. ior (KHR_materials_ior) and
+// specularFactor / specularColorFactor (KHR_materials_specular, both 1 without it) act on the
+// dielectric part only, as in those extensions; metals keep their base colour.
+constexpr float kAmbientFraction = 0.2f;
+constexpr float kMinRoughness = 0.05f;
+constexpr float kMaxShininess = 256.0f;
+
+float unit(double value) {
+  return std::isfinite(value) ? static_cast<float>(std::clamp(value, 0.0, 1.0)) : 0.0f;
+}
+
+// A number member of a JSON object value, or `fallback`.
+double number(const tinygltf::Value& object, const char* key, double fallback) {
+  if (!object.IsObject() || !object.Has(key)) return fallback;
+  const tinygltf::Value& value = object.Get(key);
+  return value.IsNumber() && std::isfinite(value.GetNumberAsDouble()) ? value.GetNumberAsDouble()
+                                                                      : fallback;
+}
+
+glm::vec3 colour(const tinygltf::Value& object, const char* key, glm::vec3 fallback) {
+  if (!object.IsObject() || !object.Has(key)) return fallback;
+  const tinygltf::Value& value = object.Get(key);
+  if (!value.IsArray() || value.ArrayLen() != 3) return fallback;
+  glm::vec3 result(0.0f);
+  for (int i = 0; i < 3; ++i) {
+    const tinygltf::Value& channel = value.Get(i);
+    if (!channel.IsNumber()) return fallback;
+    result[i] = static_cast<float>(std::max(channel.GetNumberAsDouble(), 0.0));
+    if (!std::isfinite(result[i])) return fallback;
+  }
+  return result;
+}
+
+const tinygltf::Value& extension(const tinygltf::Material& material, const char* name) {
+  static const tinygltf::Value kNone;
+  const auto found = material.extensions.find(name);
+  return found == material.extensions.end() ? kNone : found->second;
+}
+
+TextureFilter filter(int glFilter, const char* which, int sampler) {
+  switch (glFilter) {
+    case -1:                              // undefined: the renderer's choice
+    case TINYGLTF_TEXTURE_FILTER_LINEAR:  // 9729
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST:
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR:
+      return TextureFilter::Linear;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST:  // 9728
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
+      return TextureFilter::Nearest;
+    default:
+      throw Error("sampler " + std::to_string(sampler) + " has an invalid " + which + " " +
+                  std::to_string(glFilter));
+  }
+}
+
+TextureWrap wrap(int glWrap, const char* which, int sampler) {
+  switch (glWrap) {
+    case TINYGLTF_TEXTURE_WRAP_REPEAT:  // 10497
+      return TextureWrap::Repeat;
+    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:  // 33071
+      return TextureWrap::ClampToEdge;
+    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT:  // 33648
+      return TextureWrap::MirroredRepeat;
+    default:
+      throw Error("sampler " + std::to_string(sampler) + " has an invalid " + which + " " +
+                  std::to_string(glWrap));
+  }
+}
+
+}  // namespace
+
+Material mapMaterial(const tinygltf::Material& source) {
+  const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
+  glm::vec4 base(1.0f);
+  if (pbr.baseColorFactor.size() == 4)
+    for (int i = 0; i < 4; ++i) base[i] = unit(pbr.baseColorFactor[static_cast<std::size_t>(i)]);
+  const float metallic = unit(pbr.metallicFactor);
+  const float roughness = unit(pbr.roughnessFactor);
+
+  const double ior =
+      std::clamp(number(extension(source, "KHR_materials_ior"), "ior", 1.5), 1.0, 10.0);
+  const float f0 = static_cast<float>(std::pow((ior - 1.0) / (ior + 1.0), 2.0));
+  const tinygltf::Value& specularExtension = extension(source, "KHR_materials_specular");
+  const float specularFactor = unit(number(specularExtension, "specularFactor", 1.0));
+  const glm::vec3 specularColour = colour(specularExtension, "specularColorFactor", glm::vec3(1));
+  const glm::vec3 dielectric = specularFactor * glm::min(f0 * specularColour, glm::vec3(1.0f));
+
+  Material material;
+  material.name = source.name;
+  material.diffuse = glm::vec3(base);
+  material.alpha = base.a;
+  material.ambient = kAmbientFraction * material.diffuse;
+  material.specular = glm::mix(dielectric, glm::vec3(base), metallic) * (1.0f - roughness);
+  const float a = std::max(roughness, kMinRoughness);
+  material.shininess = std::clamp(2.0f / (a * a * a * a) - 2.0f, 1.0f, kMaxShininess);
+  material.doubleSided = source.doubleSided;
+  return material;
+}
+
+std::uint32_t MaterialConverter::append(Material material) {
+  if (out_.materials.size() >= MAX_MATERIALS)
+    throw Error("needs more than the " + std::to_string(MAX_MATERIALS) +
+                " materials a scene may have");
+  out_.materials.push_back(std::move(material));
+  return static_cast<std::uint32_t>(out_.materials.size() - 1);
+}
+
+std::uint32_t MaterialConverter::material(int index) {
+  if (const auto found = materials_.find(index); found != materials_.end()) return found->second;
+  if (index != -1 && (index < 0 || static_cast<std::size_t>(index) >= model_.materials.size()))
+    throw Error("material " + std::to_string(index) + " does not exist (" +
+                std::to_string(model_.materials.size()) + " materials)");
+  Material converted = defaultMaterial();
+  if (index >= 0) {
+    const tinygltf::Material& source = model_.materials[static_cast<std::size_t>(index)];
+    converted = mapMaterial(source);
+    if (converted.name.empty()) converted.name = "material " + std::to_string(index);
+    const int textureIndex = source.pbrMetallicRoughness.baseColorTexture.index;
+    if (textureIndex >= 0) converted.baseColorTexture = texture(textureIndex);
+  }
+  const std::uint32_t slot = append(std::move(converted));
+  materials_[index] = slot;
+  return slot;
+}
+
+int MaterialConverter::texcoordSet(int index) const {
+  if (index < 0 || static_cast<std::size_t>(index) >= model_.materials.size()) return 0;
+  const tinygltf::TextureInfo& info =
+      model_.materials[static_cast<std::size_t>(index)].pbrMetallicRoughness.baseColorTexture;
+  return info.index >= 0 && info.texCoord >= 0 ? info.texCoord : 0;
+}
+
+std::int32_t MaterialConverter::texture(int index) {
+  if (static_cast<std::size_t>(index) >= model_.textures.size())
+    throw Error("texture " + std::to_string(index) + " does not exist (" +
+                std::to_string(model_.textures.size()) + " textures)");
+  const tinygltf::Texture& source = model_.textures[static_cast<std::size_t>(index)];
+  const std::string name = "texture " + std::to_string(index);
+  if (source.source < 0) {
+    out_.warnings.push_back(name + " has no PNG or JPEG image; drawn without it");
+    return -1;
+  }
+  if (static_cast<std::size_t>(source.source) >= model_.images.size())
+    throw Error(name + " uses image " + std::to_string(source.source) + ", which does not exist (" +
+                std::to_string(model_.images.size()) + " images)");
+  if (source.sampler < -1 || source.sampler >= static_cast<int>(model_.samplers.size()))
+    throw Error(name + " uses sampler " + std::to_string(source.sampler) +
+                ", which does not exist (" + std::to_string(model_.samplers.size()) + " samplers)");
+  const auto key = std::make_pair(source.source, source.sampler);
+  if (const auto found = textures_.find(key); found != textures_.end()) return found->second;
+
+  const tinygltf::Image& image = model_.images[static_cast<std::size_t>(source.source)];
+  std::int32_t slot = -1;
+  if (const auto failed = images_.failures.find(source.source); failed != images_.failures.end()) {
+    if (failed->second.fatal) throw Error(failed->second.why);
+    out_.warnings.push_back(failed->second.why + "; " + name + " is drawn without it");
+  } else if (image.image.empty()) {
+    out_.warnings.push_back("image " + std::to_string(source.source) +
+                            (image.uri.empty() ? "" : " (" + image.uri + ")") +
+                            " could not be read; " + name + " is drawn without it");
+  } else {
+    Texture texture;
+    texture.name = !source.name.empty()  ? source.name
+                   : !image.name.empty() ? image.name
+                   : !image.uri.empty()  ? image.uri
+                                         : name;
+    texture.image = toRgba8(image, source.source);
+    if (source.sampler >= 0) {
+      const tinygltf::Sampler& sampler = model_.samplers[static_cast<std::size_t>(source.sampler)];
+      texture.magFilter = filter(sampler.magFilter, "magFilter", source.sampler);
+      texture.minFilter = filter(sampler.minFilter, "minFilter", source.sampler);
+      texture.wrapU = wrap(sampler.wrapS, "wrapS", source.sampler);
+      texture.wrapV = wrap(sampler.wrapT, "wrapT", source.sampler);
+    }
+    out_.textures.push_back(std::move(texture));
+    slot = static_cast<std::int32_t>(out_.textures.size() - 1);
+  }
+  textures_[key] = slot;
+  return slot;
+}
+
+}  // namespace celvk::gltf

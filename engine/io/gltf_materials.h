@@ -1,0 +1,50 @@
+// glTF materials, textures and samplers turned into the paper's materials and celvk
+// Textures, converted on first use by a drawn primitive so that unused ones cost nothing
+// and cannot fail the file. The metallic-roughness mapping is documented in the .cpp.
+// Private to the glTF loader; errors are celvk::Error without the file name.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <tiny_gltf.h>
+
+#include "io/gltf_images.h"
+#include "io/model_file.h"
+
+namespace celvk::gltf {
+
+// The paper's material for a glTF material, without its texture (pure: no indices checked).
+Material mapMaterial(const tinygltf::Material& material);
+
+class MaterialConverter {
+ public:
+  // Appends to `out.materials`, `out.textures` and `out.warnings` (warnings without the path).
+  MaterialConverter(const tinygltf::Model& model, const ImageDecoder& images, LoadedModel& out)
+      : model_(model), images_(images), out_(out) {}
+
+  // The index into out.materials of glTF material `index`; -1 gives defaultMaterial(),
+  // added once. Throws when the index does not exist or MAX_MATERIALS would be exceeded.
+  std::uint32_t material(int index);
+
+  // The TEXCOORD_n set the base colour texture of glTF material `index` reads (0 by default).
+  int texcoordSet(int index) const;
+
+  std::size_t count() const { return out_.materials.size(); }
+
+ private:
+  std::int32_t texture(int index);  // index into out.textures, -1 when it has no pixels
+  std::uint32_t append(Material material);
+
+  const tinygltf::Model& model_;
+  const ImageDecoder& images_;
+  LoadedModel& out_;
+  std::map<int, std::uint32_t> materials_;                // glTF material -> out index
+  std::map<std::pair<int, int>, std::int32_t> textures_;  // (image, sampler) -> out index
+};
+
+}  // namespace celvk::gltf

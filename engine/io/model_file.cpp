@@ -1,0 +1,96 @@
+// The default material, loading a model file by its extension, and appending a loaded model
+// to a Scene with every index offset. The format loaders live in obj_loader.cpp and
+// gltf_loader.cpp; this file never parses a file itself.
+#include "io/model_file.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cctype>
+#include <string>
+
+#include "core/check.h"
+
+namespace celvk {
+
+// A neutral light grey that shows every cel band: diffuse 0.8 (the brightest band stays below
+// white under a white light), ambient 0.2 x diffuse (dark sides stay readable), a moderate
+// white highlight (specular 0.5, shininess 32).
+Material defaultMaterial() {
+  Material material;
+  material.name = "default";
+  material.diffuse = glm::vec3(0.8f);
+  material.ambient = 0.2f * material.diffuse;
+  material.specular = glm::vec3(0.5f);
+  material.shininess = 32.0f;
+  material.alpha = 1.0f;
+  return material;
+}
+
+LoadedModel loadModelFile(const std::filesystem::path& path) {
+  std::error_code ignored;
+  if (!std::filesystem::exists(path, ignored)) throw Error(path.string() + ": no such file");
+  const std::string extension = path.extension().string();
+  std::string lower = extension;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (lower == ".gltf" || lower == ".glb") return loadGltf(path);
+  if (lower == ".obj") return loadObj(path);
+  if (extension.empty())
+    throw Error(path.string() +
+                ": unknown model format (no extension; expected .gltf, .glb or .obj)");
+  throw Error(path.string() + ": unknown model format '" + extension +
+              "' (expected .gltf, .glb or .obj)");
+}
+
+// The override material's baseColorTexture is used as is: an index into scene.textures
+// (normally -1); the model's own textures are dropped with its materials.
+void addModel(Scene& scene, LoadedModel model, const glm::mat4& transform,
+              const std::optional<Material>& materialOverride) {
+  if (materialOverride) {
+    model.materials = {*materialOverride};
+    model.textures.clear();
+    for (Mesh& mesh : model.meshes)
+      for (Vertex& vertex : mesh.vertices) vertex.material = 0;
+  }
+  // LoadedModel promises at least one material; a hand-built one may forget.
+  if (model.materials.empty()) model.materials.push_back(defaultMaterial());
+
+  // Every check before the first change, so a refused model leaves the scene as it was.
+  const std::size_t materialTotal = scene.materials.size() + model.materials.size();
+  if (materialTotal > MAX_MATERIALS)
+    throw Error("model '" + model.name + "': its " + std::to_string(model.materials.size()) +
+                " material(s) would bring the scene to " + std::to_string(materialTotal) +
+                ", more than the " + std::to_string(MAX_MATERIALS) + " allowed");
+
+  const auto meshOffset = static_cast<std::uint32_t>(scene.meshes.size());
+  const auto materialOffset = static_cast<std::uint32_t>(scene.materials.size());
+  const auto textureOffset = static_cast<std::int32_t>(scene.textures.size());
+  const auto objectOffset = static_cast<std::uint32_t>(scene.objects.size());
+
+  for (Mesh& mesh : model.meshes) {
+    for (Vertex& vertex : mesh.vertices) {
+      assert(vertex.material < model.materials.size());
+      vertex.material += materialOffset;
+    }
+    scene.meshes.push_back(std::move(mesh));
+  }
+  for (Material& material : model.materials) {
+    if (!materialOverride && material.baseColorTexture >= 0) {
+      assert(static_cast<std::size_t>(material.baseColorTexture) < model.textures.size());
+      material.baseColorTexture += textureOffset;
+    }
+    scene.materials.push_back(std::move(material));
+  }
+  for (Texture& texture : model.textures) scene.textures.push_back(std::move(texture));
+  for (SceneObject object : model.objects) {
+    assert(object.mesh < model.meshes.size());
+    object.mesh += meshOffset;
+    object.transform = transform * object.transform;
+    scene.objects.push_back(object);
+  }
+  scene.models.push_back(Model{.name = model.name,
+                               .firstObject = objectOffset,
+                               .objectCount = static_cast<std::uint32_t>(model.objects.size())});
+}
+
+}  // namespace celvk

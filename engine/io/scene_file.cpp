@@ -1,0 +1,469 @@
+// Scene files (format in scene_file.h): nlohmann-json parses, this file checks every key and
+// value with its key path and builds the Scene through loadModelFile / makeBuiltinMesh and
+// addModel. The order is models, lights, then the camera, which may be framed on the models.
+#include "io/scene_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <string_view>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/check.h"
+#include "io/model_file.h"
+#include "scene/builtin_meshes.h"
+#include "scene/builtin_scene.h"
+
+namespace celvk {
+namespace {
+
+using Json = nlohmann::json;
+
+constexpr std::string_view kBuiltinPrefix = "builtin:";
+constexpr std::uint32_t kMaxDetail = 1024;  // as celvk-render's --detail
+// The default viewing direction: slightly from above, as the one-model scene of celvk-render.
+constexpr glm::vec3 kDefaultEye{0.0f, 1.5f, 4.0f};
+
+std::string child(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+std::string element(const std::string& path, std::size_t index) {
+  return path + "[" + std::to_string(index) + "]";
+}
+
+std::string listOf(std::initializer_list<std::string_view> names) {
+  std::string list;
+  for (std::string_view name : names) list += (list.empty() ? "" : ", ") + std::string(name);
+  return list;
+}
+
+class SceneParser {
+ public:
+  SceneParser(const std::filesystem::path& baseFolder, const std::string& displayName)
+      : baseFolder_(baseFolder), displayName_(displayName) {}
+
+  SceneDescription parse(const std::string& text) {
+    const Json root = parseJson(text);
+    if (!root.is_object()) throw Error(displayName_ + ": expected a JSON object at the top level");
+    checkKeys(root, "",
+              {"description", "models", "lights", "camera", "background", "pipeline", "levels"});
+    if (root.contains("description") && !root["description"].is_string())
+      fail("description", "expected a string");
+
+    if (!root.contains("models")) fail("models", "missing; a scene needs at least one model");
+    const Json& models = root["models"];
+    if (!models.is_array() || models.empty())
+      fail("models", "expected an array of at least one model");
+    for (std::size_t i = 0; i < models.size(); ++i) readModel(models[i], element("models", i));
+
+    if (root.contains("lights")) {
+      const Json& lights = root["lights"];
+      if (!lights.is_array() || lights.empty() || lights.size() > MAX_LIGHTS)
+        fail("lights", "expected an array of 1 to " + std::to_string(MAX_LIGHTS) + " lights" +
+                           (lights.is_array() ? ", got " + std::to_string(lights.size()) : ""));
+      for (std::size_t i = 0; i < lights.size(); ++i)
+        result_.scene.lights.push_back(readLight(lights[i], element("lights", i)));
+    } else {
+      result_.scene.lights.push_back(Light{});
+    }
+
+    readCamera(root);
+    if (root.contains("background"))
+      result_.scene.background = readColor(root["background"], "background", 1.0f);
+    if (root.contains("pipeline")) {
+      const Json& pipeline = root["pipeline"];
+      std::string names;
+      for (const ShadingInfo& info : kShadings)
+        names += (names.empty() ? "" : ", ") + std::string(info.name);
+      if (!pipeline.is_string()) fail("pipeline", "expected a string (" + names + ")");
+      result_.shading = findShading(pipeline.get<std::string>());
+      if (!result_.shading)
+        fail("pipeline",
+             "unknown pipeline '" + pipeline.get<std::string>() + "' (expected " + names + ")");
+    }
+    if (root.contains("levels")) result_.levels = readWhole(root["levels"], "levels", 1, 255);
+    return std::move(result_);
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& path, const std::string& problem) const {
+    throw Error(displayName_ + ": " + path + ": " + problem);
+  }
+
+  // nlohmann keeps the last of duplicate keys silently; the callback refuses them instead,
+  // tracking the key path of the value being parsed.
+  Json parseJson(const std::string& text) const {
+    struct Frame {
+      bool isArray = false;
+      std::size_t index = 0;
+      std::string key;
+      std::set<std::string> keys;
+    };
+    std::vector<Frame> frames;
+    const auto pathOf = [&frames](std::size_t depth) {
+      std::string path;
+      for (std::size_t i = 0; i < depth; ++i)
+        path = frames[i].isArray ? element(path, frames[i].index) : child(path, frames[i].key);
+      return path;
+    };
+    const auto callback = [&](int, Json::parse_event_t event, Json& parsed) {
+      using Event = Json::parse_event_t;
+      if (event == Event::object_start || event == Event::array_start) {
+        frames.push_back(Frame{.isArray = event == Event::array_start});
+      } else if (event == Event::key) {
+        Frame& frame = frames.back();
+        frame.key = parsed.get<std::string>();
+        if (!frame.keys.insert(frame.key).second) fail(pathOf(frames.size()), "duplicate key");
+      } else if (event == Event::object_end || event == Event::array_end) {
+        frames.pop_back();
+      }
+      if ((event == Event::value || event == Event::object_end || event == Event::array_end) &&
+          !frames.empty() && frames.back().isArray)
+        frames.back().index++;
+      return true;
+    };
+    try {
+      return Json::parse(text, callback);
+    } catch (const Json::parse_error& error) {
+      // what(): "[json.exception.parse_error.101] parse error at line 3, column 5: syntax ..."
+      std::string message = error.what();
+      const std::size_t at = message.find("line ");
+      if (at != std::string::npos) message = message.substr(at);
+      throw Error(displayName_ + ": " + message);
+    } catch (const Json::exception& error) {
+      std::string message = error.what();
+      const std::size_t bracket = message.find("] ");
+      if (bracket != std::string::npos) message = message.substr(bracket + 2);
+      throw Error(displayName_ + ": " + message);
+    }
+  }
+
+  void checkKeys(const Json& object, const std::string& path,
+                 std::initializer_list<std::string_view> allowed) const {
+    if (!object.is_object()) fail(path, "expected an object with keys " + listOf(allowed));
+    for (const auto& [key, value] : object.items()) {
+      bool known = false;
+      for (std::string_view name : allowed) known = known || key == name;
+      if (!known) fail(child(path, key), "unknown key (expected one of " + listOf(allowed) + ")");
+    }
+  }
+
+  float readNumber(const Json& value, const std::string& path) const {
+    if (!value.is_number()) fail(path, "expected a number");
+    const double number = value.get<double>();
+    if (!std::isfinite(static_cast<float>(number))) fail(path, "number out of range");
+    return static_cast<float>(number);
+  }
+
+  float readNumber(const Json& value, const std::string& path, float min, float max) const {
+    const float number = readNumber(value, path);
+    if (number < min || number > max)
+      fail(path, "expected a number from " + formatted(min) + " to " + formatted(max));
+    return number;
+  }
+
+  std::uint32_t readWhole(const Json& value, const std::string& path, std::uint32_t min,
+                          std::uint32_t max) const {
+    const std::string expected =
+        "expected a whole number from " + std::to_string(min) + " to " + std::to_string(max);
+    if (!value.is_number()) fail(path, expected);
+    const double number = value.get<double>();
+    if (std::floor(number) != number || number < min || number > max) fail(path, expected);
+    return static_cast<std::uint32_t>(number);
+  }
+
+  glm::vec3 readVec3(const Json& value, const std::string& path) const {
+    if (!value.is_array() || value.size() != 3) fail(path, "expected an array of 3 numbers");
+    glm::vec3 result;
+    for (int i = 0; i < 3; ++i) {
+      if (!value[i].is_number()) fail(path, "expected an array of 3 numbers");
+      result[i] = readNumber(value[i], path);
+    }
+    return result;
+  }
+
+  // Colours are >= 0; material reflectances and the background also <= 1 (max 1).
+  glm::vec3 readColor(const Json& value, const std::string& path, float max) const {
+    const glm::vec3 color = readVec3(value, path);
+    for (int i = 0; i < 3; ++i)
+      if (color[i] < 0.0f || color[i] > max)
+        fail(path, std::isinf(max) ? "colour components must be >= 0"
+                                   : "colour components must be from 0 to " + formatted(max));
+    return color;
+  }
+
+  static std::string formatted(float number) {
+    std::ostringstream stream;
+    stream << number;
+    return stream.str();
+  }
+
+  void readModel(const Json& model, const std::string& path) {
+    checkKeys(model, path, {"source", "detail", "transform", "material"});
+    if (!model.contains("source"))
+      fail(child(path, "source"), "missing (a model file path or builtin:NAME)");
+    const Json& sourceValue = model["source"];
+    if (!sourceValue.is_string()) fail(child(path, "source"), "expected a string");
+    const std::string source = sourceValue.get<std::string>();
+    const bool builtin = source.starts_with(kBuiltinPrefix);
+    if (model.contains("detail") && !builtin)
+      fail(child(path, "detail"), "only built-in meshes have a detail");
+
+    LoadedModel loaded;
+    if (builtin) {
+      const std::uint32_t detail =
+          model.contains("detail")
+              ? readWhole(model["detail"], child(path, "detail"), 0, kMaxDetail)
+              : 0;
+      const std::string name = source.substr(kBuiltinPrefix.size());
+      std::optional<Mesh> mesh = makeBuiltinMesh(name, detail);
+      if (!mesh) {
+        std::string names;
+        for (const BuiltinMeshInfo& info : builtinMeshes())
+          names += (names.empty() ? "builtin:" : ", builtin:") + std::string(info.name);
+        fail(child(path, "source"),
+             "unknown built-in mesh '" + name + "' (expected " + names + " or a model file)");
+      }
+      loaded.name = name;
+      loaded.meshes.push_back(std::move(*mesh));
+      loaded.materials.push_back(defaultMaterial());
+      loaded.objects.push_back(SceneObject{.mesh = 0, .transform = glm::mat4(1.0f)});
+    } else {
+      if (source.empty()) fail(child(path, "source"), "expected a file path or builtin:NAME");
+      std::filesystem::path file(source);
+      if (file.is_relative()) file = baseFolder_ / file;
+      try {
+        loaded = loadModelFile(file);
+      } catch (const Error& error) {
+        fail(child(path, "source"), error.what());
+      }
+      for (const std::string& warning : loaded.warnings)
+        result_.warnings.push_back(displayName_ + ": " + child(path, "source") + ": " + warning);
+    }
+
+    const glm::mat4 transform = model.contains("transform")
+                                    ? readTransform(model["transform"], child(path, "transform"))
+                                    : glm::mat4(1.0f);
+    std::optional<Material> material;
+    if (model.contains("material"))
+      material = readMaterial(model["material"], child(path, "material"));
+    try {
+      addModel(result_.scene, std::move(loaded), transform, material);
+    } catch (const Error& error) {
+      fail(path, error.what());
+    }
+  }
+
+  glm::mat4 readTransform(const Json& transform, const std::string& path) const {
+    checkKeys(transform, path, {"translate", "rotate", "scale", "matrix"});
+    if (transform.contains("matrix")) {
+      if (transform.size() > 1)
+        fail(child(path, "matrix"), "cannot be combined with translate, rotate or scale");
+      return readMatrix(transform["matrix"], child(path, "matrix"));
+    }
+    glm::mat4 matrix(1.0f);
+    if (transform.contains("translate"))
+      matrix = glm::translate(matrix, readVec3(transform["translate"], child(path, "translate")));
+    if (transform.contains("rotate")) {
+      const glm::vec3 degrees = readVec3(transform["rotate"], child(path, "rotate"));
+      // T * Rz * Ry * Rx * S: a point is rotated about X first.
+      matrix = glm::rotate(matrix, glm::radians(degrees.z), glm::vec3(0, 0, 1));
+      matrix = glm::rotate(matrix, glm::radians(degrees.y), glm::vec3(0, 1, 0));
+      matrix = glm::rotate(matrix, glm::radians(degrees.x), glm::vec3(1, 0, 0));
+    }
+    if (transform.contains("scale")) {
+      const Json& value = transform["scale"];
+      const std::string scalePath = child(path, "scale");
+      glm::vec3 scale;
+      if (value.is_number())
+        scale = glm::vec3(readNumber(value, scalePath));
+      else if (value.is_array() && value.size() == 3 &&
+               std::all_of(value.begin(), value.end(), [](const Json& v) { return v.is_number(); }))
+        scale = readVec3(value, scalePath);
+      else
+        fail(scalePath, "expected a number or an array of 3 numbers");
+      if (scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f)
+        fail(scalePath, "scale factors must not be zero (the model would collapse)");
+      matrix = glm::scale(matrix, scale);
+    }
+    if (!invertible(matrix)) fail(path, "singular or nearly so (the model would collapse)");
+    return matrix;
+  }
+
+  // The renderer inverts the upper 3x3 for the normal matrix: it must come out finite.
+  static bool invertible(const glm::mat4& matrix) {
+    const glm::mat3 linear(matrix);
+    if (!(std::abs(glm::determinant(linear)) > 0.0f)) return false;
+    const glm::mat3 inverse = glm::inverse(linear);
+    for (int column = 0; column < 3; ++column)
+      for (int row = 0; row < 3; ++row)
+        if (!std::isfinite(inverse[column][row])) return false;
+    return true;
+  }
+
+  glm::mat4 readMatrix(const Json& value, const std::string& path) const {
+    const std::string expected = "expected an array of 16 numbers (column-major)";
+    if (!value.is_array() || value.size() != 16) fail(path, expected);
+    float numbers[16];
+    for (std::size_t i = 0; i < 16; ++i) {
+      if (!value[i].is_number()) fail(path, expected);
+      numbers[i] = readNumber(value[i], path);
+    }
+    const glm::mat4 matrix = glm::make_mat4(numbers);  // column-major, as glm
+    if (matrix[0][3] != 0.0f || matrix[1][3] != 0.0f || matrix[2][3] != 0.0f ||
+        matrix[3][3] != 1.0f)
+      fail(path,
+           "not an affine transform: elements 4, 8, 12 and 16 must be 0, 0, 0 and 1 "
+           "(is it written row-major? the matrix is column-major)");
+    if (!invertible(matrix)) fail(path, "singular (the model would collapse)");
+    return matrix;
+  }
+
+  Material readMaterial(const Json& value, const std::string& path) const {
+    checkKeys(value, path, {"ambient", "diffuse", "specular", "shininess", "alpha"});
+    Material material = defaultMaterial();
+    material.name = path;
+    if (value.contains("ambient"))
+      material.ambient = readColor(value["ambient"], child(path, "ambient"), 1.0f);
+    if (value.contains("diffuse"))
+      material.diffuse = readColor(value["diffuse"], child(path, "diffuse"), 1.0f);
+    if (value.contains("specular"))
+      material.specular = readColor(value["specular"], child(path, "specular"), 1.0f);
+    if (value.contains("shininess")) {
+      material.shininess = readNumber(value["shininess"], child(path, "shininess"));
+      if (material.shininess < 1.0f) fail(child(path, "shininess"), "expected a number >= 1");
+    }
+    if (value.contains("alpha"))
+      material.alpha = readNumber(value["alpha"], child(path, "alpha"), 0.0f, 1.0f);
+    return material;
+  }
+
+  Light readLight(const Json& value, const std::string& path) const {
+    checkKeys(
+        value, path,
+        {"type", "position", "direction", "cutoff", "exponent", "ambient", "diffuse", "specular"});
+    Light light;
+    if (value.contains("type")) {
+      const Json& type = value["type"];
+      if (!type.is_string()) fail(child(path, "type"), "expected \"point\" or \"spot\"");
+      const std::string name = type.get<std::string>();
+      if (name == "point")
+        light.type = LightType::Point;
+      else if (name == "spot")
+        light.type = LightType::Spot;
+      else
+        fail(child(path, "type"), "unknown light type '" + name + "' (expected point or spot)");
+    }
+    if (light.type != LightType::Spot)
+      for (const char* key : {"direction", "cutoff", "exponent"})
+        if (value.contains(key)) fail(child(path, key), "only spot lights have this key");
+    if (value.contains("position"))
+      light.position = readVec3(value["position"], child(path, "position"));
+    if (value.contains("direction")) {
+      light.direction = readVec3(value["direction"], child(path, "direction"));
+      if (!(glm::length(light.direction) > 1e-6f))
+        fail(child(path, "direction"), "must not be the zero vector");
+    }
+    if (value.contains("cutoff"))
+      light.cutoffDegrees = readNumber(value["cutoff"], child(path, "cutoff"), 0.0f, 90.0f);
+    if (value.contains("exponent")) {
+      light.exponent = readNumber(value["exponent"], child(path, "exponent"));
+      if (light.exponent < 0.0f) fail(child(path, "exponent"), "expected a number >= 0");
+    }
+    constexpr float kAnyBrightness = std::numeric_limits<float>::infinity();
+    if (value.contains("ambient"))
+      light.ambient = readColor(value["ambient"], child(path, "ambient"), kAnyBrightness);
+    if (value.contains("diffuse"))
+      light.diffuse = readColor(value["diffuse"], child(path, "diffuse"), kAnyBrightness);
+    if (value.contains("specular"))
+      light.specular = readColor(value["specular"], child(path, "specular"), kAnyBrightness);
+    return light;
+  }
+
+  void readCamera(const Json& root) {
+    Camera& camera = result_.scene.camera;
+    camera = Camera{};
+    camera.eye = kDefaultEye;
+    bool frame = true;
+    if (root.contains("camera")) {
+      const Json& value = root["camera"];
+      checkKeys(value, "camera", {"eye", "target", "up", "fov", "near", "far", "frame"});
+      frame = false;
+      if (value.contains("frame")) {
+        if (!value["frame"].is_boolean()) fail("camera.frame", "expected true or false");
+        frame = value["frame"].get<bool>();
+      }
+      if (frame)
+        for (const char* key : {"near", "far"})
+          if (value.contains(key))
+            fail(child("camera", key),
+                 "not allowed with \"frame\": true (framing sets near and far)");
+      if (value.contains("eye")) camera.eye = readVec3(value["eye"], "camera.eye");
+      if (value.contains("target")) camera.target = readVec3(value["target"], "camera.target");
+      if (value.contains("up")) camera.up = readVec3(value["up"], "camera.up");
+      if (value.contains("fov")) {
+        camera.verticalFovDegrees = readNumber(value["fov"], "camera.fov");
+        if (!(camera.verticalFovDegrees > 0.0f && camera.verticalFovDegrees < 180.0f))
+          fail("camera.fov", "expected a vertical field of view in degrees, between 0 and 180");
+      }
+      if (value.contains("near")) camera.nearPlane = readNumber(value["near"], "camera.near");
+      if (value.contains("far")) camera.farPlane = readNumber(value["far"], "camera.far");
+      if (!(camera.nearPlane > 0.0f)) fail("camera.near", "expected a number > 0");
+      if (!(camera.farPlane > camera.nearPlane))
+        fail("camera.far", "must be greater than near (" + formatted(camera.nearPlane) + ")");
+    }
+    const glm::vec3 direction = camera.target - camera.eye;
+    if (!(glm::length(direction) > 1e-6f))
+      fail("camera.target", "must differ from the eye (the viewing direction is target - eye)");
+    if (!(glm::length(glm::cross(glm::normalize(direction), camera.up)) > 1e-6f))
+      fail("camera.up", "must not be zero or parallel to the viewing direction");
+    if (frame) {
+      const Scene& scene = result_.scene;
+      const Bounds bounds =
+          objectBounds(scene, 0, static_cast<std::uint32_t>(scene.objects.size()));
+      frameSphere(camera, bounds.center(), bounds.radius());
+      result_.framed = true;
+    }
+  }
+
+  std::filesystem::path baseFolder_;
+  std::string displayName_;
+  SceneDescription result_;
+};
+
+}  // namespace
+
+SceneDescription parseSceneJson(const std::string& text, const std::filesystem::path& baseFolder,
+                                const std::string& displayName) {
+  return SceneParser(baseFolder, displayName).parse(text);
+}
+
+SceneDescription loadSceneFile(const std::filesystem::path& path) {
+  std::error_code ignored;
+  if (!std::filesystem::exists(path, ignored)) throw Error(path.string() + ": no such file");
+  if (std::filesystem::is_directory(path, ignored))
+    throw Error(path.string() + ": is a folder, not a file");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw Error(path.string() + ": cannot be opened for reading");
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) throw Error(path.string() + ": cannot be read");
+  return parseSceneJson(text.str(), path.parent_path(), path.string());
+}
+
+void reframe(SceneDescription& description, float aspect) {
+  if (!description.framed) return;
+  Scene& scene = description.scene;
+  const Bounds bounds = objectBounds(scene, 0, static_cast<std::uint32_t>(scene.objects.size()));
+  frameSphere(scene.camera, bounds.center(), bounds.radius(), aspect);
+}
+
+}  // namespace celvk

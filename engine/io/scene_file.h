@@ -1,0 +1,81 @@
+// JSON scene files: models (files or built-ins) placed by transforms, lights, a camera, the
+// background, and optionally the pipeline and M. Parsing builds a CPU Scene; it never
+// touches the GPU. Every key is checked: an unknown, misspelt, duplicate or mistyped key is
+// an error of one line, "FILE: key.path: problem", e.g.
+//   scenes/x.json: models[1].transform.scale: expected a number or an array of 3 numbers
+//
+// The format (every key optional unless marked; units: world units, degrees, linear RGB):
+//   {
+//     "description": "free text, ignored",
+//     "models": [                                    required, at least one
+//       { "source": "builtin:knot",                  required: builtin:NAME, or a .obj /
+//                                                    .gltf / .glb path relative to the
+//                                                    scene file's folder (or absolute)
+//         "detail": 64,                              built-ins only: 0..1024, 0 = default
+//         "transform": { "translate": [x, y, z],     applied to a point: scale, then rotate
+//                        "rotate": [x, y, z],        about X, then Y, then Z (degrees), then
+//                        "scale": 2 or [x, y, z] },  translate; scale factors non-zero
+//                  or  { "matrix": [16 numbers] }    column-major, affine, non-singular
+//         "material": { "ambient": [r, g, b], "diffuse": [r, g, b], "specular": [r, g, b],
+//                       "shininess": 32, "alpha": 1 } replaces all the model's materials
+//                                                    (and drops its textures); missing
+//                                                    fields take defaultMaterial()'s values;
+//                                                    colours and alpha 0..1, shininess >= 1
+//       } ],
+//     "lights": [                                    1..MAX_LIGHTS; absent: one default
+//                                                    point light (scene.h's Light{})
+//       { "type": "point" | "spot",                  default "point"
+//         "position": [x, y, z],
+//         "direction": [x, y, z],                    spot only, non-zero
+//         "cutoff": 30,                              spot only, half-angle 0..90
+//         "exponent": 8,                             spot only, >= 0
+//         "ambient": [r, g, b], "diffuse": [r, g, b], "specular": [r, g, b] } ],  >= 0
+//     "camera": { "eye": [x, y, z], "target": [x, y, z], "up": [x, y, z],
+//                 "fov": 45,                         vertical, degrees, 0 < fov < 180
+//                 "near": 0.1, "far": 100,           0 < near < far
+//                 "frame": true },
+//     "background": [r, g, b],                       0..1
+//     "pipeline": "cel",                             a name of shading.h's kShadings
+//     "levels": 4                                    M, 1..255
+//   }
+// Camera framing: without "camera", or with "frame": true, the camera looks from its eye
+// (default (0, 1.5, 4), slightly from above) towards its target (default the origin) and is
+// moved along that direction by frameSphere until the bounds of all models fit, with near
+// and far hugging them ("near" and "far" are then not allowed). Framing is for a square
+// target; reframe() adapts it to the real aspect so portrait targets do not clip. A
+// "camera" without "frame": true is used as given.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+#include "scene/shading.h"
+
+namespace celvk {
+
+struct SceneDescription {
+  Scene scene;
+  std::optional<Shading> shading;       // "pipeline", when given
+  std::optional<std::uint32_t> levels;  // "levels" (M), when given
+  std::vector<std::string> warnings;    // one line each (e.g. a loader's), the caller prints
+  bool framed = false;  // the camera was auto-framed (for aspect 1); reframe() adapts it
+};
+
+// Re-frames an auto-framed camera for a target of `aspect` (width / height); a camera the
+// file gave explicitly is left alone.
+void reframe(SceneDescription& description, float aspect);
+
+// Reads and parses `path`; model sources are relative to its folder. Throws celvk::Error
+// with one line starting with the path.
+SceneDescription loadSceneFile(const std::filesystem::path& path);
+
+// Parses scene JSON `text`; model sources are relative to `baseFolder`; messages start with
+// `displayName`.
+SceneDescription parseSceneJson(const std::string& text, const std::filesystem::path& baseFolder,
+                                const std::string& displayName);
+
+}  // namespace celvk

@@ -1,0 +1,38 @@
+// Queries over a whole Scene: the world-space bounds of a range of its objects (camera
+// framing, scene files). The Scene types themselves are plain data in scene.h.
+#include "scene/scene.h"
+
+#include <algorithm>
+#include <cassert>
+
+#include <glm/common.hpp>
+
+namespace celvk {
+
+// Exact: every vertex of every object is transformed, so a rotated object gets its tight
+// box, not the box of its rotated local box (which grows by up to sqrt(3) and would push
+// the framed camera back). The cost is one matrix-vector product per vertex per object,
+// milliseconds for a million vertices, paid once when a scene is framed. Objects whose mesh
+// has no vertices add nothing; with none at all the result is the zero box at the origin,
+// as computeBounds gives for an empty mesh.
+Bounds objectBounds(const Scene& scene, std::uint32_t firstObject, std::uint32_t count) {
+  assert(std::size_t(firstObject) + count <= scene.objects.size());
+  const std::size_t end = std::min(std::size_t(firstObject) + count, scene.objects.size());
+  bool empty = true;
+  Bounds bounds;
+  for (std::size_t i = firstObject; i < end; ++i) {
+    const SceneObject& object = scene.objects[i];
+    assert(object.mesh < scene.meshes.size());
+    if (object.mesh >= scene.meshes.size()) continue;
+    for (const Vertex& vertex : scene.meshes[object.mesh].vertices) {
+      // Object transforms are affine (w stays 1).
+      const glm::vec3 point = glm::vec3(object.transform * glm::vec4(vertex.position, 1.0f));
+      bounds.min = empty ? point : glm::min(bounds.min, point);
+      bounds.max = empty ? point : glm::max(bounds.max, point);
+      empty = false;
+    }
+  }
+  return bounds;
+}
+
+}  // namespace celvk

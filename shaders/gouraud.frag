@@ -1,0 +1,16 @@
+// gouraud, fragment stage: the interpolated per-vertex lighting; a base colour texture
+// multiplies the diffuse part only, as it multiplies the material's diffuse colour.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+
+layout(location = 0) in vec3 inDiffuse;
+layout(location = 1) in vec3 inRest;
+layout(location = 2) in vec2 inTexcoord;
+layout(location = 3) in float inAlpha;
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  vec4 texel = texture(baseColorTexture, inTexcoord);
+  outColor = vec4(inRest + inDiffuse * texel.rgb, inAlpha * texel.a);
+}

@@ -1,0 +1,10 @@
+// Writes the interpolated vertex colour times the base colour texture (cel-vertex).
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+
+layout(location = 0) in vec4 inColor;
+layout(location = 1) in vec2 inTexcoord;
+layout(location = 0) out vec4 outColor;
+
+void main() { outColor = inColor * texture(baseColorTexture, inTexcoord); }

@@ -1,0 +1,208 @@
+// celvk-render --profile and celvk-bench as a user runs them: valid and complete JSON, CSV
+// and SVG, LP_NUM_THREADS recorded, progress on stderr, one-line errors naming the flag
+// with exit code 2 and no file left behind. Durations are never asserted.
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "io/csv.h"
+
+namespace celvk::test {
+namespace {
+
+struct ProcessResult {
+  int exitCode = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+std::size_t lines(const std::string& text) {
+  return std::size_t(std::count(text.begin(), text.end(), '\n'));
+}
+
+class ProfileCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    folder_ = std::filesystem::path(CELVK_TEST_OUTPUT_DIR) / ("cli-profile-" + name);
+    std::filesystem::remove_all(folder_);
+    std::filesystem::create_directories(folder_);
+  }
+
+  // Runs `executable` with `arguments` (already shell-quoted) in `environment`; its output
+  // goes outside folder_, so the folder holds only what the program wrote.
+  ProcessResult run(const char* executable, const std::string& arguments,
+                    const std::string& environment = "") const {
+    const std::filesystem::path out = folder_.string() + ".stdout";
+    const std::filesystem::path err = folder_.string() + ".stderr";
+    const std::string command = environment + " '" + std::string(executable) + "' " + arguments +
+                                " >'" + out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    ProcessResult result;
+    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = slurp(out);
+    result.err = slurp(err);
+    std::filesystem::remove(out);
+    std::filesystem::remove(err);
+    return result;
+  }
+
+  // `name` in folder_, shell-quoted (appended piecewise: GCC 12's -Wrestrict misfires on
+  // "literal" + std::string).
+  std::string path(const std::string& name) const {
+    std::string quoted(1, '\'');
+    quoted += (folder_ / name).string();
+    quoted += '\'';
+    return quoted;
+  }
+
+  void expectUsageError(const char* executable, const std::string& arguments,
+                        const std::string& flag) const {
+    const ProcessResult result = run(executable, arguments);
+    EXPECT_EQ(result.exitCode, 2) << arguments << "\n" << result.err;
+    EXPECT_NE(result.err.find(flag), std::string::npos) << result.err;
+    EXPECT_EQ(lines(result.err), 1u) << result.err;
+    EXPECT_TRUE(std::filesystem::is_empty(folder_)) << "left files behind for " << arguments;
+  }
+
+  std::filesystem::path folder_;
+};
+
+TEST_F(ProfileCliTest, RenderWritesAValidCompleteJsonProfile) {
+  const ProcessResult result =
+      run(CELVK_RENDER_EXE,
+          "--validation --size 64x48 --levels 3 --frames 4 --warmup 1 --out " + path("r.png") +
+              " --profile " + path("r.json"),
+          "LP_NUM_THREADS=2");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.err, "") << "profiling must add no validation or other message";
+  EXPECT_EQ(lines(result.out), 2u) << "the PNG's and the profile's paths: " << result.out;
+
+  const nlohmann::json json = nlohmann::json::parse(slurp(folder_ / "r.json"));
+  EXPECT_FALSE(json["device"]["name"].get<std::string>().empty());
+  EXPECT_TRUE(json["device"].contains("driver_version"));
+  EXPECT_TRUE(json["device"].contains("driver_info"));
+  EXPECT_EQ(json["environment"]["LP_NUM_THREADS"], "2");
+  EXPECT_EQ(json["settings"]["width"], 64);
+  EXPECT_EQ(json["settings"]["height"], 48);
+  EXPECT_GT(json["settings"]["triangles"].get<std::uint64_t>(), 0u);
+  EXPECT_EQ(json["settings"]["pipeline"], "cel");
+  EXPECT_EQ(json["settings"]["levels"], 3);
+  EXPECT_EQ(json["settings"]["outline"]["enabled"], false);
+  EXPECT_EQ(json["settings"]["frames"], 4);
+  EXPECT_EQ(json["settings"]["warmup"], 1);
+  ASSERT_EQ(json["timestamps"]["supported"], true);
+  for (const char* name : {"frame", "scene", "readback", "cpu"}) {
+    SCOPED_TRACE(name);
+    const nlohmann::json& series = json["timings"][name];
+    EXPECT_EQ(series["count"], 4);
+    EXPECT_EQ(series["samples"].size(), 4u);
+    EXPECT_LE(series["min"].get<double>(), series["median"].get<double>());
+    EXPECT_LE(series["median"].get<double>(), series["p95"].get<double>());
+  }
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder_), {}), 2)
+      << "only the PNG and the profile";
+}
+
+TEST_F(ProfileCliTest, RenderWritesAValidCompleteCsvProfile) {
+  const ProcessResult result =
+      run(CELVK_RENDER_EXE, "--size 32x32 --frames 2 --pipeline flat --out " + path("r.png") +
+                                " --profile " + path("r.csv"));
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const auto rows = parseCsv(slurp(folder_ / "r.csv"));
+  ASSERT_EQ(rows.size(), 5u) << "header, frame, scene, readback, cpu";
+  for (const auto& row : rows) EXPECT_EQ(row.size(), rows[0].size());
+  EXPECT_EQ(rows[1][0], "frame");
+  EXPECT_EQ(rows[2][0], "scene");
+  EXPECT_EQ(rows[3][0], "readback");
+  EXPECT_EQ(rows[4][0], "cpu");
+  const auto column = std::find(rows[0].begin(), rows[0].end(), "pipeline") - rows[0].begin();
+  EXPECT_EQ(rows[1][std::size_t(column)], "flat");
+}
+
+TEST_F(ProfileCliTest, RenderRefusesABadProfileName) {
+  expectUsageError(CELVK_RENDER_EXE, "--out " + path("r.png") + " --profile " + path("r.txt"),
+                   "--profile");
+  expectUsageError(CELVK_RENDER_EXE,
+                   "--out " + path("r.png") + " --profile /nonexistent-folder/p.json", "--profile");
+  expectUsageError(CELVK_RENDER_EXE, "--out " + path("r.png") + " --frames 0", "--frames");
+  expectUsageError(CELVK_RENDER_EXE, "--out " + path("r.png") + " --warmup -1", "--warmup");
+}
+
+TEST_F(ProfileCliTest, QuickBenchPrintsTableRatiosAndWritesCsvAndSvg) {
+  const ProcessResult result = run(
+      CELVK_BENCH_EXE, "--quick --validation --csv " + path("b.csv") + " --svg " + path("b.svg"),
+      "LP_NUM_THREADS=1");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
+  // Progress, one line per configuration: 2 pipelines x 2 sizes x 2 meshes.
+  EXPECT_NE(result.err.find("[1/8]"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("[8/8]"), std::string::npos) << result.err;
+  for (const char* text :
+       {"LP_NUM_THREADS 1", "scene/flat", "Each pipeline over flat", "cel within 1.100x of flat",
+        "pixels^k", "triangles^k", "Outline over no outline: not available"})
+    EXPECT_NE(result.out.find(text), std::string::npos) << text << " in\n" << result.out;
+
+  const auto rows = parseCsv(slurp(folder_ / "b.csv"));
+  ASSERT_EQ(rows.size(), 1u + 8u * 3u) << "a row per configuration and series (frame, scene, cpu)";
+  const auto threads =
+      std::find(rows[0].begin(), rows[0].end(), "lp_num_threads") - rows[0].begin();
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), rows[0].size());
+    EXPECT_EQ(rows[i][std::size_t(threads)], "1");
+  }
+
+  const std::string svg = slurp(folder_ / "b.svg");
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_EQ(svg.find("<script"), std::string::npos);
+  EXPECT_EQ(svg.find("href"), std::string::npos);
+  std::size_t sceneBars = 0;
+  for (std::size_t at = svg.find("<title>scene:"); at != std::string::npos;
+       at = svg.find("<title>scene:", at + 1))
+    ++sceneBars;
+  EXPECT_EQ(sceneBars, 8u);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder_), {}), 2);
+}
+
+TEST_F(ProfileCliTest, BenchSaysWhatItCannotMeasureYet) {
+  const ProcessResult result =
+      run(CELVK_BENCH_EXE,
+          "--quick --pipelines flat --sizes 32x32 --details 8 --frames 1 --outline both --model "
+          "missing.gltf");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.out.find("the outline pass does not exist yet"), std::string::npos)
+      << result.out;
+  EXPECT_NE(result.out.find("--model missing.gltf: not measured"), std::string::npos) << result.out;
+}
+
+TEST_F(ProfileCliTest, BenchErrorsNameTheFlag) {
+  expectUsageError(CELVK_BENCH_EXE, "--bogus", "--bogus");
+  expectUsageError(CELVK_BENCH_EXE, "--sizes 0x0", "--sizes");
+  expectUsageError(CELVK_BENCH_EXE, "--pipelines toon", "--pipelines");
+  expectUsageError(CELVK_BENCH_EXE, "--quick --csv /nonexistent-folder/b.csv", "--csv");
+  expectUsageError(CELVK_BENCH_EXE, "--quick --svg /nonexistent-folder/b.svg", "--svg");
+}
+
+TEST_F(ProfileCliTest, BenchHelpListsTheFlags) {
+  const ProcessResult result = run(CELVK_BENCH_EXE, "--help");
+  EXPECT_EQ(result.exitCode, 0);
+  for (const char* flag : {"--quick", "--pipelines", "--sizes", "--details", "--model", "--outline",
+                           "--frames", "--warmup", "--rounds", "--csv", "--svg"})
+    EXPECT_NE(result.out.find(flag), std::string::npos) << flag;
+}
+
+}  // namespace
+}  // namespace celvk::test

@@ -1,0 +1,178 @@
+// Real models and the example scenes, rendered through the same scene assembly as
+// celvk-render, against golden PNGs; and every malformed input of ../shared/assets/EdgeCases
+// either renders with zero validation messages or fails with one line naming the file.
+// Tests of third-party assets are skipped, with a message, when the folder is absent.
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+
+#include "core/check.h"
+#include "render/gpu_scene.h"
+#include "render/render_scene.h"
+#include "render/renderer.h"
+#include "support/gpu_environment.h"
+#include "support/image_compare.h"
+
+namespace celvk::test {
+namespace {
+
+std::optional<std::filesystem::path> assetsFolder() {
+  const char* fromEnvironment = std::getenv("CELVK_ASSETS_DIR");
+  const std::filesystem::path folder =
+      fromEnvironment && *fromEnvironment ? fromEnvironment : CELVK_ASSETS_DIR;
+  std::error_code ignored;
+  if (!std::filesystem::is_directory(folder, ignored)) return std::nullopt;
+  return folder;
+}
+
+RgbaImage renderWithOptions(const RenderOptions& options) {
+  GpuEnvironment& environment = gpu();
+  const float aspect = float(options.size.width) / float(options.size.height);
+  const RenderScene built = buildRenderScene(options, aspect);
+  GpuScene gpuScene(environment.context, environment.pipelines, built.scene);
+  Renderer renderer(environment.context, environment.pipelines, options.size);
+  return renderer.renderToImage(gpuScene, built.scene,
+                                {.shading = built.shading, .levels = built.levels});
+}
+
+RenderOptions optionsFor(const std::filesystem::path& model) {
+  RenderOptions options;
+  options.model = model.string();
+  options.size = {256, 256};
+  return options;
+}
+
+// Something other than the background was drawn.
+bool drewSomething(const RgbaImage& image) {
+  for (std::size_t i = 4; i < image.pixels.size(); i += 4)
+    if (std::memcmp(&image.pixels[i], &image.pixels[0], 4) != 0) return true;
+  return false;
+}
+
+struct AssetCase {
+  const char* name;  // golden name
+  const char* path;  // relative to the assets folder
+};
+
+class AssetGoldenTest : public GpuTest, public ::testing::WithParamInterface<AssetCase> {};
+
+TEST_P(AssetGoldenTest, MatchesGolden) {
+  const std::optional<std::filesystem::path> assets = assetsFolder();
+  if (!assets) GTEST_SKIP() << "third-party assets not found (set CELVK_ASSETS_DIR)";
+  const std::filesystem::path model = *assets / GetParam().path;
+  if (!std::filesystem::exists(model)) GTEST_SKIP() << model << " is absent";
+  const RgbaImage image = renderWithOptions(optionsFor(model));
+  EXPECT_TRUE(drewSomething(image));
+  const ::testing::AssertionResult result = matchesGolden(GetParam().name, image);
+  std::cout << result.message() << "\n";
+  EXPECT_TRUE(result);
+}
+
+// Box's three containers share one golden: they must give the same picture.
+INSTANTIATE_TEST_SUITE_P(
+    Assets, AssetGoldenTest,
+    ::testing::Values(AssetCase{"asset-box", "Box/glTF/Box.gltf"},
+                      AssetCase{"asset-box", "Box/glTF-Binary/Box.glb"},
+                      AssetCase{"asset-box", "Box/glTF-Embedded/Box.gltf"},
+                      AssetCase{"asset-duck", "Duck/glTF-Binary/Duck.glb"},
+                      AssetCase{"asset-node-transforms",
+                                "NodeTransforms/CubeScaledInstances/cube_att.gltf"},
+                      AssetCase{"asset-spheres-scaled-instances",
+                                "NodeTransforms/SpheresScaledInstances/"
+                                "spheres_scaled_instances.gltf"},
+                      AssetCase{"asset-multiple-materials",
+                                "MultipleMaterials/three_meshes_two_materials_one_no_material/"
+                                "three_meshes_two_materials_one_no_material.gltf"},
+                      AssetCase{"asset-fox", "Fox/glTF/Fox.gltf"},
+                      AssetCase{"asset-suzanne-obj", "Suzanne/obj/suzanne.obj"},
+                      AssetCase{"asset-teapot", "Teapot/obj/teapot.obj"},
+                      AssetCase{"asset-retro-ufo", "RetroUFO/glb/retroufo.glb"}),
+    [](const ::testing::TestParamInfo<AssetCase>& param) {
+      std::string name = std::filesystem::path(param.param.path).filename().string();
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name + "_" + std::to_string(param.index);
+    });
+
+// A node scale of (-1, -1, -1) mirrors the one-sided triangle: its front side now faces the
+// other way, so from the same camera exactly one of the two draws. Without the front-face
+// flip for negative determinants both would (the mirrored one lit from behind).
+TEST_F(GpuTest, MirroringTransformFlipsTheWinding) {
+  const std::optional<std::filesystem::path> assets = assetsFolder();
+  if (!assets) GTEST_SKIP() << "third-party assets not found (set CELVK_ASSETS_DIR)";
+  const std::filesystem::path folder = *assets / "NodeTransforms/one_face_123";
+  if (!std::filesystem::is_directory(folder)) GTEST_SKIP() << folder << " is absent";
+  const bool original = drewSomething(renderWithOptions(optionsFor(folder / "one_face_123.gltf")));
+  const bool mirrored =
+      drewSomething(renderWithOptions(optionsFor(folder / "one_face_123_mirror.gltf")));
+  EXPECT_NE(original, mirrored);
+}
+
+class ExampleSceneTest : public GpuTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(ExampleSceneTest, MatchesGolden) {
+  RenderOptions options;
+  options.scene = (std::filesystem::path(CELVK_SCENES_DIR) / GetParam()).string();
+  options.size = {256, 256};
+  const RgbaImage image = renderWithOptions(options);
+  const std::string name = "scene-" + std::filesystem::path(GetParam()).stem().string();
+  const ::testing::AssertionResult result = matchesGolden(name, image);
+  std::cout << result.message() << "\n";
+  EXPECT_TRUE(result);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ExampleSceneTest,
+                         ::testing::Values("paper-results.json", "several-lights.json",
+                                           "spot-light.json"),
+                         [](const ::testing::TestParamInfo<const char*>& param) {
+                           std::string name = std::filesystem::path(param.param).stem().string();
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+// Every file below EdgeCases/<folder>: a render with no validation message, or a
+// celvk::Error of one line that starts with the file's path.
+class EdgeCaseTest : public GpuTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(EdgeCaseTest, EveryFileRendersOrFailsClearly) {
+  const std::optional<std::filesystem::path> assets = assetsFolder();
+  if (!assets) GTEST_SKIP() << "third-party assets not found (set CELVK_ASSETS_DIR)";
+  const std::filesystem::path folder = *assets / "EdgeCases" / GetParam();
+  if (!std::filesystem::is_directory(folder)) GTEST_SKIP() << folder << " is absent";
+  std::size_t rendered = 0, refused = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(folder)) {
+    const std::string extension = entry.path().extension().string();
+    if (extension != ".gltf" && extension != ".glb" && extension != ".obj") continue;
+    const unsigned before = gpu().context.validationCounters().total();
+    RenderOptions options = optionsFor(entry.path());
+    options.size = {64, 64};
+    try {
+      renderWithOptions(options);
+      rendered++;
+    } catch (const Error& error) {
+      const std::string message = error.what();
+      EXPECT_EQ(message.rfind(entry.path().string(), 0), 0u)
+          << "the message does not start with the file: " << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
+      refused++;
+    }
+    EXPECT_EQ(gpu().context.validationCounters().total(), before)
+        << entry.path() << " caused validation messages";
+  }
+  std::cout << GetParam() << ": " << rendered << " rendered, " << refused << " refused\n";
+  EXPECT_GT(rendered + refused, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(EdgeCases, EdgeCaseTest,
+                         ::testing::Values("validator", "tinygltf", "obj", "required-extensions"),
+                         [](const ::testing::TestParamInfo<const char*>& param) {
+                           std::string name = param.param;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace celvk::test
