@@ -22,6 +22,7 @@ add_library(celvk_engine STATIC
   render/gpu_profiler.cpp
   render/gpu_scene.cpp
   render/gpu_texture.cpp
+  render/outline_pass.cpp
   render/renderer.cpp
   render/shading_pipelines.cpp
   render/timing_stats.cpp

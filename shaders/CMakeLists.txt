@@ -10,25 +10,41 @@ set(CELVK_SHADER_SOURCES
     textured_color.frag
     phong.frag
     cel.frag
-    flat.frag)
+    flat.frag
+    fullscreen.vert
+    outline.frag)
 
 set(CELVK_SHADER_OUTPUT_DIR "${CMAKE_BINARY_DIR}/shaders" CACHE INTERNAL "")
 set(spirv_outputs)
-foreach(source IN LISTS CELVK_SHADER_SOURCES)
+
+# Compiles one stage; `suffix` names a variant built with extra -D definitions.
+function(celvk_compile_shader source suffix)
   set(input "${CMAKE_CURRENT_SOURCE_DIR}/${source}")
-  set(output "${CELVK_SHADER_OUTPUT_DIR}/${source}.spv")
-  set(depfile "${CELVK_SHADER_OUTPUT_DIR}/${source}.d")
+  set(output "${CELVK_SHADER_OUTPUT_DIR}/${source}${suffix}.spv")
+  set(depfile "${CELVK_SHADER_OUTPUT_DIR}/${source}${suffix}.d")
   add_custom_command(
     OUTPUT "${output}"
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${CELVK_SHADER_OUTPUT_DIR}"
-    COMMAND "${GLSLANG_VALIDATOR}" --quiet --target-env vulkan1.3 -g0
+    COMMAND "${GLSLANG_VALIDATOR}" --quiet --target-env vulkan1.3 -g0 ${ARGN}
             -I${CMAKE_CURRENT_SOURCE_DIR} --depfile "${depfile}" -o "${output}" "${input}"
     COMMAND "${SPIRV_VAL}" --target-env vulkan1.3 "${output}"
     DEPENDS "${input}"
     DEPFILE "${depfile}"
-    COMMENT "GLSL -> SPIR-V: ${source}"
+    COMMENT "GLSL -> SPIR-V: ${source}${suffix}"
     VERBATIM)
-  list(APPEND spirv_outputs "${output}")
+  set(spirv_outputs ${spirv_outputs} "${output}" PARENT_SCOPE)
+endfunction()
+
+foreach(source IN LISTS CELVK_SHADER_SOURCES)
+  celvk_compile_shader(${source} "")
+endforeach()
+
+# With the outline on, the scene pass also writes eye normal and depth for the edge
+# detector: a second build of each shading fragment shader, so the pipelines used with
+# the outline off write nothing extra (the outline costs nothing when off).
+set(CELVK_NORMAL_DEPTH_SOURCES flat.frag gouraud.frag phong.frag cel.frag textured_color.frag)
+foreach(source IN LISTS CELVK_NORMAL_DEPTH_SOURCES)
+  celvk_compile_shader(${source} ".normal-depth" -DCELVK_WRITE_NORMAL_DEPTH)
 endforeach()
 
 add_custom_target(celvk_shaders ALL DEPENDS ${spirv_outputs})

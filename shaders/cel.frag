@@ -4,6 +4,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "normal_depth.glsl"
 #include "lighting.glsl"
 
 layout(location = 0) in vec4 inBaseColor;
@@ -12,6 +13,7 @@ layout(location = 2) in vec2 inTexcoord;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  writeNormalDepth();
   vec4 c = inBaseColor * texture(baseColorTexture, inTexcoord);
   outColor = vec4(c.rgb * toonify(inIntensity, frame.shading.x), c.a);
 }

@@ -4,6 +4,8 @@
 #include "common.glsl"
 #include "lighting.glsl"
 #include "transform.glsl"
+#define CELVK_VERTEX_STAGE
+#include "normal_depth.glsl"
 
 layout(location = 0) out vec4 outBaseColor;
 layout(location = 1) out float outIntensity;
@@ -11,6 +13,7 @@ layout(location = 2) out vec2 outTexcoord;
 
 void main() {
   EyeVertex v = transformVertex();
+  writeOutlineVaryings(v.position, v.normal);
   vec4 diffuse = vertexDiffuse(vertexMaterial());
   vec3 baseColor;
   celInputs(v.position, v.normal, diffuse.rgb, baseColor, outIntensity);

@@ -5,12 +5,15 @@
 #include "common.glsl"
 #include "lighting.glsl"
 #include "transform.glsl"
+#define CELVK_VERTEX_STAGE
+#include "normal_depth.glsl"
 
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out vec2 outTexcoord;
 
 void main() {
   EyeVertex v = transformVertex();
+  writeOutlineVaryings(v.position, v.normal);
   vec4 diffuse = vertexDiffuse(vertexMaterial());
   vec3 baseColor;
   float intensity;

@@ -2,6 +2,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "normal_depth.glsl"
 
 layout(location = 0) in vec3 inEyePosition;
 layout(location = 1) in vec3 inEyeNormal;
@@ -11,5 +12,6 @@ layout(location = 4) flat in uint inMaterial;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  writeNormalDepth();
   outColor = materials.items[inMaterial].diffuse * inColor * texture(baseColorTexture, inTexcoord);
 }

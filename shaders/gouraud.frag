@@ -3,6 +3,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "normal_depth.glsl"
 
 layout(location = 0) in vec3 inDiffuse;
 layout(location = 1) in vec3 inRest;
@@ -11,6 +12,7 @@ layout(location = 3) in float inAlpha;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  writeNormalDepth();
   vec4 texel = texture(baseColorTexture, inTexcoord);
   outColor = vec4(inRest + inDiffuse * texel.rgb, inAlpha * texel.a);
 }

@@ -4,6 +4,8 @@
 #include "common.glsl"
 #include "lighting.glsl"
 #include "transform.glsl"
+#define CELVK_VERTEX_STAGE
+#include "normal_depth.glsl"
 
 layout(location = 0) out vec3 outDiffuse;  // light diffuse * N.L * material diffuse
 layout(location = 1) out vec3 outRest;     // ambient + specular
@@ -12,6 +14,7 @@ layout(location = 3) out float outAlpha;
 
 void main() {
   EyeVertex v = transformVertex();
+  writeOutlineVaryings(v.position, v.normal);
   MaterialUniforms material = vertexMaterial();
   vec4 diffuse = vertexDiffuse(material);
   PhongTerms terms = phongTerms(v.position, normalize(v.normal), material);

@@ -3,6 +3,8 @@
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 #include "transform.glsl"
+#define CELVK_VERTEX_STAGE
+#include "normal_depth.glsl"
 
 layout(location = 0) out vec3 outEyePosition;
 layout(location = 1) out vec3 outEyeNormal;
@@ -12,6 +14,7 @@ layout(location = 4) flat out uint outMaterial;
 
 void main() {
   EyeVertex v = transformVertex();
+  writeOutlineVaryings(v.position, v.normal);
   outEyePosition = v.position;
   outEyeNormal = v.normal;
   outTexcoord = inTexcoord;

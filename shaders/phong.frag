@@ -2,6 +2,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "normal_depth.glsl"
 #include "lighting.glsl"
 
 layout(location = 0) in vec3 inEyePosition;
@@ -12,6 +13,7 @@ layout(location = 4) flat in uint inMaterial;
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  writeNormalDepth();
   MaterialUniforms material = materials.items[inMaterial];
   vec4 diffuse = material.diffuse * inColor * texture(baseColorTexture, inTexcoord);
   PhongTerms terms = phongTerms(inEyePosition, normalize(inEyeNormal), material);

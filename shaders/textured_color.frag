@@ -2,9 +2,13 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "normal_depth.glsl"
 
 layout(location = 0) in vec4 inColor;
 layout(location = 1) in vec2 inTexcoord;
 layout(location = 0) out vec4 outColor;
 
-void main() { outColor = inColor * texture(baseColorTexture, inTexcoord); }
+void main() {
+  outColor = inColor * texture(baseColorTexture, inTexcoord);
+  writeNormalDepth();
+}

@@ -146,6 +146,11 @@ const std::vector<Flag>& flags() {
        [](BenchOptions& o, const std::string& flag, const std::string& value) {
          o.rounds = countValue(flag, value, 1, 1000);
        }},
+      {"--frames-in-flight", "N", "frame slots the CPU may run ahead by",
+       [](const BenchOptions& o) { return std::to_string(o.framesInFlight); },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         o.framesInFlight = countValue(flag, value, 1, 4);
+       }},
       {"--levels", "M", "cel shading levels",
        [](const BenchOptions& o) { return std::to_string(o.levels); },
        [](BenchOptions& o, const std::string& flag, const std::string& value) {

@@ -21,12 +21,16 @@ struct BenchOptions {
   std::vector<std::uint32_t> details;   // built-in knot tessellations (16 d^2 triangles)
   std::vector<std::string> modelFiles;  // --model FILE, repeatable (not loadable yet)
   OutlineSweep outline = OutlineSweep::Off;
-  std::uint32_t frames = 12;  // measured per configuration and round
-  std::uint32_t warmup = 2;   // per configuration and round
-  std::uint32_t rounds = 2;   // passes over the pipelines, interleaved against drift
-  std::uint32_t levels = 4;   // M
-  std::string csv;            // empty: no CSV
-  std::string svg;            // empty: no chart
+  // lavapipe's speed drifts by whole factors over seconds on a shared machine, so the
+  // measured frames of a configuration are spread over several short rounds, each round
+  // visiting every pipeline: drift then hits every pipeline alike and ratios stay fair.
+  std::uint32_t frames = 4;  // measured per configuration and round
+  std::uint32_t warmup = 1;  // per configuration and round
+  std::uint32_t rounds = 6;  // passes over the pipelines
+  std::uint32_t levels = 4;  // M
+  std::uint32_t framesInFlight = 2;
+  std::string csv;  // empty: no CSV
+  std::string svg;  // empty: no chart
   std::string device;
   std::string shaderDir;
   bool quick = false;

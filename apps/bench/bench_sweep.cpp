@@ -72,7 +72,7 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   Context context(contextOptions);
   for (const VkExtent2D& size : options.sizes) validateExtent(context, size);
   const ShadingPipelines pipelines(context, resolveShaderDirectory(options.shaderDir), {});
-  FrameLoop loop(context, kFramesInFlight);
+  FrameLoop loop(context, options.framesInFlight);
   run.device = describeDevice(context);
   run.gpuTimestamps = loop.profiler().enabled();
   run.framesInFlight = loop.framesInFlight();
@@ -100,7 +100,7 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
                                        float(first.width) / float(first.height));
     const glm::vec3 center = computeBounds(scene.meshes.front()).center();
     const float radius = boundingRadius(scene.meshes.front(), center);
-    GpuScene gpuScene(context, pipelines, scene, kFramesInFlight);
+    GpuScene gpuScene(context, pipelines, scene, options.framesInFlight);
     const std::string meshLabel = "knot d=" + std::to_string(detail);
 
     for (const VkExtent2D& size : options.sizes) {

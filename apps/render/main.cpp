@@ -52,7 +52,8 @@ int run(const celvk::RenderOptions& options) {
   const ShadingPipelines pipelines(context, resolveShaderDirectory(options.shaderDir), {});
   GpuScene gpuScene(context, pipelines, scene, kFramesInFlight);
   Renderer renderer(context, pipelines, options.size);
-  const FrameSettings settings{.shading = built.shading, .levels = built.levels};
+  const FrameSettings settings{
+      .shading = built.shading, .levels = built.levels, .outline = built.outline};
   FrameLoop loop(context, kFramesInFlight);
   if (!options.profile.empty() && !loop.profiler().enabled())
     std::cerr << "celvk-render: " << loop.profiler().disabledReason() << "\n";

@@ -42,6 +42,18 @@ glm::vec3 colorValue(const std::string& flag, const std::string& value) {
   return *color;
 }
 
+std::string formatNumber(float value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
+}
+
+float positiveValue(const std::string& flag, const std::string& value) {
+  const std::optional<float> number = parseFloat(value);
+  if (!number || *number <= 0.0f) throw UsageError(flag + ": '" + value + "' is not a number > 0");
+  return *number;
+}
+
 struct Flag {
   const char* name;
   const char* valueName;  // nullptr for a switch
@@ -178,6 +190,46 @@ const std::vector<Flag>& flags() {
          if (!profileFormatFor(value))
            throw UsageError(flag + ": '" + value + "' must end in .json or .csv");
          o.profile = value;
+       }},
+      {"--outline", nullptr, "draw Sobel outlines on silhouettes and creases",
+       [](auto& o) { return std::string(o.outline.enabled ? "on" : "off"); },
+       [](RenderOptions& o, const std::string&, const std::string&) { o.outline.enabled = true; }},
+      {"--outline-width", "PIXELS", "outline width in output pixels, 1..8",
+       [](auto& o) { return formatNumber(o.outline.widthPixels); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<float> width = parseFloat(value);
+         if (!width || *width < 1.0f || *width > kMaxOutlineWidth)
+           throw UsageError(flag + ": '" + value + "' is not a width in 1..8 pixels");
+         o.outline.widthPixels = *width;
+       }},
+      {"--outline-color", "r,g,b", "outline colour",
+       [](auto& o) { return formatVec3(o.outline.color); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.outline.color = colorValue(flag, value);
+       }},
+      {"--outline-depth-threshold", "X", "silhouette where depth jumps by this fraction, > 0",
+       [](auto& o) { return formatNumber(o.outline.depthThreshold); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.outline.depthThreshold = positiveValue(flag, value);
+       }},
+      {"--outline-normal-threshold", "X", "crease where the normals' Sobel magnitude exceeds X",
+       [](auto& o) { return formatNumber(o.outline.normalThreshold); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.outline.normalThreshold = positiveValue(flag, value);
+       }},
+      {"--outline-grazing", "X", "grazing-angle correction of the depth threshold, >= 0",
+       [](auto& o) { return formatNumber(o.outline.grazingCorrection); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<float> grazing = parseFloat(value);
+         if (!grazing || *grazing < 0.0f)
+           throw UsageError(flag + ": '" + value + "' is not a number >= 0");
+         o.outline.grazingCorrection = *grazing;
+       }},
+      {"--outline-mask", nullptr, "debug view: write the edge mask alone (implies --outline)",
+       [](auto& o) { return std::string(o.outline.maskOnly ? "on" : "off"); },
+       [](RenderOptions& o, const std::string&, const std::string&) {
+         o.outline.enabled = true;
+         o.outline.maskOnly = true;
        }},
       {"--validation", nullptr, "enable the Khronos validation layer (or CELVK_VALIDATION=1)",
        [](auto& o) { return std::string(o.validation ? "on" : "off"); },

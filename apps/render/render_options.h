@@ -11,6 +11,7 @@
 #include <vulkan/vulkan.h>
 #include <glm/glm.hpp>
 
+#include "render/outline_pass.h"
 #include "scene/shading.h"
 
 namespace celvk {
@@ -60,6 +61,7 @@ struct RenderOptions {
   std::uint32_t frames = 1;  // measured frames; the PNG is the last one
   std::uint32_t warmup = 0;  // frames rendered before the measured ones
   std::string profile;       // .json or .csv file for per-pass timings; empty: none
+  OutlineSettings outline;  // --outline and its settings
   bool help = false;
   std::set<std::string> given;  // the flags present on the command line
 };

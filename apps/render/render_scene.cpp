@@ -17,6 +17,7 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
   RenderScene result;
   result.shading = options.shading;
   result.levels = options.levels;
+  result.outline = options.outline;
 
   if (!options.scene.empty()) {
     SceneDescription description = loadSceneFile(options.scene);
@@ -28,6 +29,11 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
     if (description.levels && !options.given.contains("--levels"))
       result.levels = *description.levels;
     if (options.given.contains("--background")) result.scene.background = options.background;
+    // Any outline flag on the command line replaces the file's outline settings.
+    bool outlineFlag = false;
+    for (const std::string& flag : options.given)
+      outlineFlag = outlineFlag || flag.rfind("--outline", 0) == 0;
+    if (description.outline && !outlineFlag) result.outline = *description.outline;
     return result;
   }
 

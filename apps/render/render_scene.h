@@ -15,6 +15,7 @@ struct RenderScene {
   Scene scene;
   Shading shading = Shading::Cel;
   std::uint32_t levels = 4;
+  OutlineSettings outline;
   std::vector<std::string> warnings;
 };
 

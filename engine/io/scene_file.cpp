@@ -54,7 +54,8 @@ class SceneParser {
     const Json root = parseJson(text);
     if (!root.is_object()) throw Error(displayName_ + ": expected a JSON object at the top level");
     checkKeys(root, "",
-              {"description", "models", "lights", "camera", "background", "pipeline", "levels"});
+              {"description", "models", "lights", "camera", "background", "pipeline", "levels",
+               "outline"});
     if (root.contains("description") && !root["description"].is_string())
       fail("description", "expected a string");
 
@@ -90,6 +91,7 @@ class SceneParser {
              "unknown pipeline '" + pipeline.get<std::string>() + "' (expected " + names + ")");
     }
     if (root.contains("levels")) result_.levels = readWhole(root["levels"], "levels", 1, 255);
+    if (root.contains("outline")) result_.outline = readOutline(root["outline"], "outline");
     return std::move(result_);
   }
 
@@ -144,6 +146,36 @@ class SceneParser {
       if (bracket != std::string::npos) message = message.substr(bracket + 2);
       throw Error(displayName_ + ": " + message);
     }
+  }
+
+  OutlineSettings readOutline(const Json& value, const std::string& path) const {
+    checkKeys(
+        value, path,
+        {"enabled", "color", "width", "depth_threshold", "normal_threshold", "grazing", "mask"});
+    OutlineSettings outline;
+    outline.enabled = true;  // an "outline" object turns it on unless it says otherwise
+    if (value.contains("enabled"))
+      outline.enabled = readBool(value["enabled"], child(path, "enabled"));
+    if (value.contains("color"))
+      outline.color = readColor(value["color"], child(path, "color"), 1.0f);
+    if (value.contains("width"))
+      outline.widthPixels =
+          readNumber(value["width"], child(path, "width"), 1.0f, kMaxOutlineWidth);
+    if (value.contains("depth_threshold"))
+      outline.depthThreshold =
+          readNumber(value["depth_threshold"], child(path, "depth_threshold"), 1e-6f, 1e6f);
+    if (value.contains("normal_threshold"))
+      outline.normalThreshold =
+          readNumber(value["normal_threshold"], child(path, "normal_threshold"), 1e-6f, 1e6f);
+    if (value.contains("grazing"))
+      outline.grazingCorrection = readNumber(value["grazing"], child(path, "grazing"), 0.0f, 1e6f);
+    if (value.contains("mask")) outline.maskOnly = readBool(value["mask"], child(path, "mask"));
+    return outline;
+  }
+
+  bool readBool(const Json& value, const std::string& path) const {
+    if (!value.is_boolean()) fail(path, "expected true or false");
+    return value.get<bool>();
   }
 
   void checkKeys(const Json& object, const std::string& path,

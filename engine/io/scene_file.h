@@ -52,6 +52,7 @@
 #include <string>
 #include <vector>
 
+#include "render/outline_pass.h"
 #include "scene/scene.h"
 #include "scene/shading.h"
 
@@ -61,6 +62,7 @@ struct SceneDescription {
   Scene scene;
   std::optional<Shading> shading;       // "pipeline", when given
   std::optional<std::uint32_t> levels;  // "levels" (M), when given
+  std::optional<OutlineSettings> outline;  // "outline", when given
   std::vector<std::string> warnings;    // one line each (e.g. a loader's), the caller prints
   bool framed = false;  // the camera was auto-framed (for aspect 1); reframe() adapts it
 };

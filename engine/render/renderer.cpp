@@ -23,23 +23,45 @@ void validateExtent(const Context& context, VkExtent2D extent) {
                 " exceeds the device limit of " + std::to_string(limit) + " pixels per side");
 }
 
-Renderer::Renderer(const Context& context, const ShadingPipelines& pipelines, VkExtent2D extent)
-    : context_(context), pipelines_(pipelines), extent_(extent) {
+namespace {
+
+// Validates first, so that no image is created for an impossible size.
+VkExtent2D checkedExtent(const Context& context, VkExtent2D extent) {
   validateExtent(context, extent);
-  color_ = createImage(context, extent, pipelines.formats().color,
-                       VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                       VK_IMAGE_ASPECT_COLOR_BIT);
-  depth_ = createImage(context, extent, pipelines.formats().depth,
-                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
-  readback_ = createBuffer(context, VkDeviceSize(extent.width) * extent.height * 4,
-                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
+  return extent;
 }
+
+}  // namespace
+
+Renderer::Renderer(const Context& context, const ShadingPipelines& pipelines, VkExtent2D extent)
+    : context_(context),
+      pipelines_(pipelines),
+      extent_(checkedExtent(context, extent)),
+      color_(createImage(context, extent, pipelines.formats().color,
+                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                         VK_IMAGE_ASPECT_COLOR_BIT)),
+      depth_(createImage(context, extent, pipelines.formats().depth,
+                         VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT)),
+      normalDepth_(createImage(context, extent, pipelines.formats().normalDepth,
+                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                               VK_IMAGE_ASPECT_COLOR_BIT)),
+      readback_(createBuffer(context, VkDeviceSize(extent.width) * extent.height * 4,
+                             VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback)),
+      outlineInput_(context, pipelines.outline(), normalDepth_.view.get()) {}
 
 void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
                            const glm::vec3& background, const FrameSettings& settings,
                            const PassClock& clock) const {
   clock.time(commands, Pass::Scene,
              [&] { recordScenePass(commands, scene, slot, background, settings); });
+  if (settings.outline.enabled) {
+    clock.time(commands, Pass::Outline, [&] {
+      outlineInput_.record(commands, pipelines_.outline(), color_.view.get(), extent_,
+                           settings.outline);
+    });
+  }
+  transitionImage(commands, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, image_state::kColorAttachment,
+                  image_state::kTransferSource);
 }
 
 void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
@@ -54,6 +76,11 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
                   {image_state::kDepthAttachment.stage, image_state::kDepthAttachment.access,
                    VK_IMAGE_LAYOUT_UNDEFINED},
                   image_state::kDepthAttachment);
+  const bool outline = settings.outline.enabled;
+  if (outline)  // the previous frame's outline pass may still be reading it
+    transitionImage(commands, normalDepth_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                    {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED},
+                    image_state::kColorAttachment);
 
   const VkRenderingAttachmentInfo colorAttachment{
       .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
@@ -69,15 +96,25 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
       .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
       .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
       .clearValue = {.depthStencil = {1.0f, 0}}};
+  // With the outline on, attachment 1 receives eye normal and depth; 0 clears to "no surface".
+  const VkRenderingAttachmentInfo normalDepthAttachment{
+      .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+      .imageView = normalDepth_.view.get(),
+      .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+      .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+      .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+      .clearValue = {.color = {{0.0f, 0.0f, 0.0f, 0.0f}}}};
+  const std::array<VkRenderingAttachmentInfo, 2> colorAttachments{colorAttachment,
+                                                                  normalDepthAttachment};
   const VkRenderingInfo renderingInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                                       .renderArea = {{0, 0}, extent_},
                                       .layerCount = 1,
-                                      .colorAttachmentCount = 1,
-                                      .pColorAttachments = &colorAttachment,
+                                      .colorAttachmentCount = outline ? 2u : 1u,
+                                      .pColorAttachments = colorAttachments.data(),
                                       .pDepthAttachment = &depthAttachment};
   vkCmdBeginRendering(commands, &renderingInfo);
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                    pipelines_.pipeline(settings.shading));
+                    pipelines_.pipeline(settings.shading, outline));
   const VkViewport viewport{.width = float(extent_.width),
                             .height = float(extent_.height),
                             .minDepth = 0.0f,
@@ -90,8 +127,11 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
               .clockwiseFrontFaces = settings.clockwiseFrontFaces});
   vkCmdEndRendering(commands);
 
-  transitionImage(commands, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, image_state::kColorAttachment,
-                  image_state::kTransferSource);
+  // The colour stays an attachment for the outline pass; recordFrame makes it a transfer
+  // source once the last pass has drawn into it.
+  if (outline)
+    transitionImage(commands, normalDepth_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                    image_state::kColorAttachment, image_state::kFragmentShaderRead);
 }
 
 void Renderer::recordReadback(VkCommandBuffer commands, const PassClock& clock) const {

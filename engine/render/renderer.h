@@ -1,6 +1,7 @@
 // The frame as a list of passes into images the renderer owns (STYLE: headless first).
-// Today: the scene pass into a colour and a depth target, then a copy of the colour target
-// to the host. An app that presents records the same passes and blits the colour target.
+// The scene pass into colour and depth (and, with the outline on, normal-depth) targets,
+// the optional outline pass over the colour, then a copy of the colour target to the host. An app
+// that presents records the same passes and blits the colour target.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include "core/memory.h"
 #include "io/image_file.h"
 #include "render/gpu_profiler.h"
+#include "render/outline_pass.h"
 #include "scene/shading.h"
 
 namespace celvk {
@@ -25,6 +27,7 @@ struct FrameSettings {
   uint32_t levels = 4;  // M, >= 1
   bool cullBackFaces = true;
   bool clockwiseFrontFaces = false;  // the paper's counter-clockwise / clockwise toggle
+  OutlineSettings outline;           // the optional Sobel outline pass
 };
 
 class Renderer {
@@ -60,7 +63,9 @@ class Renderer {
   VkExtent2D extent_;
   Image color_;
   Image depth_;
+  Image normalDepth_;  // eye normal and linear depth, written only with the outline on
   Buffer readback_;
+  OutlineInput outlineInput_;
 };
 
 // Throws celvk::Error unless 1 <= levels and the extent fits the device.

@@ -42,7 +42,7 @@ DescriptorSetLayoutHandle createSetLayout(
 ShadingPipelines::ShadingPipelines(const Context& context,
                                    const std::filesystem::path& shaderDirectory,
                                    TargetFormats formats)
-    : formats_(formats) {
+    : formats_(formats), outline_(context, shaderDirectory, formats.color) {
   VkDevice device = context.device();
   constexpr VkShaderStageFlags kBothStages =
       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -54,15 +54,15 @@ ShadingPipelines::ShadingPipelines(const Context& context,
                                               .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                                               .descriptorCount = 1,
                                               .stageFlags = kBothStages}});
-  materialSetLayout_ = createSetLayout(
-      device, {{.binding = BINDING_MATERIALS,
-                .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                .descriptorCount = 1,
-                .stageFlags = kBothStages},
-               {.binding = BINDING_BASE_COLOR_TEXTURE,
-                .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                .descriptorCount = 1,
-                .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT}});
+  materialSetLayout_ =
+      createSetLayout(device, {{.binding = BINDING_MATERIALS,
+                                .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                .descriptorCount = 1,
+                                .stageFlags = kBothStages},
+                               {.binding = BINDING_BASE_COLOR_TEXTURE,
+                                .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                .descriptorCount = 1,
+                                .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT}});
 
   std::array<VkDescriptorSetLayout, 2> setLayouts{};
   setLayouts[SET_FRAME] = frameSetLayout_.get();
@@ -141,14 +141,12 @@ ShadingPipelines::ShadingPipelines(const Context& context,
       .depthTestEnable = VK_TRUE,
       .depthWriteEnable = VK_TRUE,
       .depthCompareOp = VK_COMPARE_OP_LESS};
-  const VkPipelineColorBlendAttachmentState blendAttachment{
+  // Attachment 0: the shaded colour; attachment 1 (outline variants only): normal and depth.
+  const VkPipelineColorBlendAttachmentState noBlend{
       .blendEnable = VK_FALSE,
       .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                         VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
-  const VkPipelineColorBlendStateCreateInfo colorBlend{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
-      .attachmentCount = 1,
-      .pAttachments = &blendAttachment};
+  const std::array<VkPipelineColorBlendAttachmentState, 2> blendAttachments{noBlend, noBlend};
   const std::array<VkDynamicState, 4> dynamicStates{
       VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
       VK_DYNAMIC_STATE_FRONT_FACE};
@@ -156,45 +154,57 @@ ShadingPipelines::ShadingPipelines(const Context& context,
       .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
       .dynamicStateCount = dynamicStates.size(),
       .pDynamicStates = dynamicStates.data()};
-  const VkPipelineRenderingCreateInfo renderingInfo{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
-      .colorAttachmentCount = 1,
-      .pColorAttachmentFormats = &formats_.color,
-      .depthAttachmentFormat = formats_.depth};
+  const std::array<VkFormat, 2> colorFormats{formats_.color, formats_.normalDepth};
 
-  for (const ShadingInfo& info : kShadings) {
-    const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
-    const ShaderModuleHandle vertexModule =
-        createShaderModule(device, shaderDirectory / files.vertex);
-    const ShaderModuleHandle fragmentModule =
-        createShaderModule(device, shaderDirectory / files.fragment);
-    const std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
-        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-         .stage = VK_SHADER_STAGE_VERTEX_BIT,
-         .module = vertexModule.get(),
-         .pName = "main"},
-        {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-         .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
-         .module = fragmentModule.get(),
-         .pName = "main"},
-    }};
-    const VkGraphicsPipelineCreateInfo pipelineInfo{
-        .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
-        .pNext = &renderingInfo,
-        .stageCount = stages.size(),
-        .pStages = stages.data(),
-        .pVertexInputState = &vertexInput,
-        .pInputAssemblyState = &inputAssembly,
-        .pViewportState = &viewport,
-        .pRasterizationState = &rasterization,
-        .pMultisampleState = &multisample,
-        .pDepthStencilState = &depthStencil,
-        .pColorBlendState = &colorBlend,
-        .pDynamicState = &dynamicState,
-        .layout = layout_.get()};
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateGraphicsPipelines(device, cache_.get(), 1, &pipelineInfo, nullptr, &pipeline));
-    pipelines_[static_cast<std::size_t>(info.shading)] = PipelineHandle(device, pipeline);
+  for (const bool normalDepth : {false, true}) {
+    const uint32_t attachments = normalDepth ? 2u : 1u;
+    const VkPipelineColorBlendStateCreateInfo colorBlend{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
+        .attachmentCount = attachments,
+        .pAttachments = blendAttachments.data()};
+    const VkPipelineRenderingCreateInfo renderingInfo{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
+        .colorAttachmentCount = attachments,
+        .pColorAttachmentFormats = colorFormats.data(),
+        .depthAttachmentFormat = formats_.depth};
+    for (const ShadingInfo& info : kShadings) {
+      const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
+      // "x.frag.spv" -> "x.frag.normal-depth.spv": the build's second variant.
+      std::string fragment = files.fragment;
+      if (normalDepth) fragment.insert(fragment.size() - 4, ".normal-depth");
+      const ShaderModuleHandle vertexModule =
+          createShaderModule(device, shaderDirectory / files.vertex);
+      const ShaderModuleHandle fragmentModule =
+          createShaderModule(device, shaderDirectory / fragment);
+      const std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
+          {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+           .stage = VK_SHADER_STAGE_VERTEX_BIT,
+           .module = vertexModule.get(),
+           .pName = "main"},
+          {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+           .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
+           .module = fragmentModule.get(),
+           .pName = "main"},
+      }};
+      const VkGraphicsPipelineCreateInfo pipelineInfo{
+          .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+          .pNext = &renderingInfo,
+          .stageCount = stages.size(),
+          .pStages = stages.data(),
+          .pVertexInputState = &vertexInput,
+          .pInputAssemblyState = &inputAssembly,
+          .pViewportState = &viewport,
+          .pRasterizationState = &rasterization,
+          .pMultisampleState = &multisample,
+          .pDepthStencilState = &depthStencil,
+          .pColorBlendState = &colorBlend,
+          .pDynamicState = &dynamicState,
+          .layout = layout_.get()};
+      VkPipeline pipeline = VK_NULL_HANDLE;
+      VK_CHECK(
+          vkCreateGraphicsPipelines(device, cache_.get(), 1, &pipelineInfo, nullptr, &pipeline));
+      pipelines_[index(info.shading, normalDepth)] = PipelineHandle(device, pipeline);
+    }
   }
 }
 

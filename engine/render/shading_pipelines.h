@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "core/handle.h"
+#include "render/outline_pass.h"
 #include "scene/shading.h"
 
 namespace celvk {
@@ -17,6 +18,9 @@ class Context;
 struct TargetFormats {
   VkFormat color = VK_FORMAT_R8G8B8A8_UNORM;
   VkFormat depth = VK_FORMAT_D32_SFLOAT;
+  // Eye normal (xyz) and linear depth (w) for the outline pass: 16-bit float keeps depth
+  // differences of a few pixels' size visible at the far plane.
+  VkFormat normalDepth = VK_FORMAT_R16G16B16A16_SFLOAT;
 };
 
 class ShadingPipelines {
@@ -24,13 +28,15 @@ class ShadingPipelines {
   ShadingPipelines(const Context& context, const std::filesystem::path& shaderDirectory,
                    TargetFormats formats);
 
-  VkPipeline pipeline(Shading shading) const {
-    return pipelines_[static_cast<std::size_t>(shading)].get();
+  // `normalDepth`: the variant that also writes the outline pass's normal-depth target.
+  VkPipeline pipeline(Shading shading, bool normalDepth = false) const {
+    return pipelines_[index(shading, normalDepth)].get();
   }
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout frameSetLayout() const { return frameSetLayout_.get(); }
   VkDescriptorSetLayout materialSetLayout() const { return materialSetLayout_.get(); }
   const TargetFormats& formats() const { return formats_; }
+  const OutlinePipelines& outline() const { return outline_; }
 
  private:
   TargetFormats formats_;
@@ -38,7 +44,11 @@ class ShadingPipelines {
   DescriptorSetLayoutHandle materialSetLayout_;
   PipelineLayoutHandle layout_;
   PipelineCacheHandle cache_;
-  std::array<PipelineHandle, kShadings.size()> pipelines_;
+  static std::size_t index(Shading shading, bool normalDepth) {
+    return static_cast<std::size_t>(shading) + (normalDepth ? kShadings.size() : 0);
+  }
+  std::array<PipelineHandle, 2 * kShadings.size()> pipelines_;
+  OutlinePipelines outline_;
 };
 
 }  // namespace celvk

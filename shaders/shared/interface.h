@@ -92,6 +92,17 @@ struct DrawConstants {
   mat3x4 normalMatrix;  // object normal -> eye normal: inverse transpose of (view * model)
 };
 
+#define OUTLINE_MODE_OVERLAY 0u  // outlines blended over the shaded colour
+#define OUTLINE_MODE_MASK 1u     // the debug view: the edge mask alone, white on black
+
+// Push constants of the outline pass.
+struct OutlineConstants {
+  vec4 color;   // rgb: line colour
+  vec4 params;  // x: width in output pixels (>= 1), y: relative depth threshold,
+                // z: normal (Sobel) threshold, w: grazing-angle correction strength
+  uvec4 mode;   // x: OUTLINE_MODE_*
+};
+
 // The vertex the GPU reads, binding 0, tightly packed (vertex input is not std140).
 struct Vertex {
   vec3 position;

@@ -1,0 +1,62 @@
+// The optional Sobel outline pass: its settings, its pipelines (built with the shading
+// pipelines, before any frame), and the per-renderer descriptor set that points it at the
+// scene pass's normal-depth target. With the outline off none of this runs, and the scene
+// pass uses pipelines that write no normal-depth target.
+#pragma once
+
+#include <filesystem>
+
+#include <glm/glm.hpp>
+
+#include "core/handle.h"
+
+namespace celvk {
+
+class Context;
+
+struct OutlineSettings {
+  bool enabled = false;
+  glm::vec3 color{0.0f, 0.0f, 0.0f};
+  float widthPixels = 2.0f;        // line width in output pixels, 1..kMaxOutlineWidth
+  float depthThreshold = 0.05f;    // a silhouette where depth jumps by this fraction
+  float normalThreshold = 1.2f;    // Sobel magnitude of the normals that marks a crease
+  float grazingCorrection = 1.0f;  // raises the depth threshold on surfaces seen edge-on
+  bool maskOnly = false;           // debug view: the edge mask alone, white on black
+};
+
+inline constexpr float kMaxOutlineWidth = 8.0f;
+
+class OutlinePipelines {
+ public:
+  OutlinePipelines(const Context& context, const std::filesystem::path& shaderDirectory,
+                   VkFormat colorFormat);
+
+  VkPipeline overlay() const { return overlay_.get(); }
+  VkPipeline mask() const { return mask_.get(); }
+  VkPipelineLayout layout() const { return layout_.get(); }
+  VkDescriptorSetLayout setLayout() const { return setLayout_.get(); }
+
+ private:
+  DescriptorSetLayoutHandle setLayout_;
+  PipelineLayoutHandle layout_;
+  PipelineHandle overlay_;  // blends the line colour over the shaded image
+  PipelineHandle mask_;     // writes the mask, no blending
+};
+
+// The outline pass's input binding for one normal-depth image.
+class OutlineInput {
+ public:
+  OutlineInput(const Context& context, const OutlinePipelines& pipelines, VkImageView normalDepth);
+
+  // Draws the outline into the colour attachment `target` (in COLOR_ATTACHMENT_OPTIMAL,
+  // its contents kept); the normal-depth image must be in SHADER_READ_ONLY_OPTIMAL.
+  void record(VkCommandBuffer commands, const OutlinePipelines& pipelines, VkImageView target,
+              VkExtent2D extent, const OutlineSettings& settings) const;
+
+ private:
+  SamplerHandle sampler_;
+  DescriptorPoolHandle pool_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;  // owned by pool_
+};
+
+}  // namespace celvk

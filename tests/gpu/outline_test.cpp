@@ -1,0 +1,138 @@
+// The outline pass, measured: on a smooth sphere the outline is a closed ring at the
+// silhouette between 1 and `width` pixels thick with nothing inside; a cube's creases are
+// outlined; off, it changes nothing; and goldens with it on.
+#include <iostream>
+#include <vector>
+
+#include "render/gpu_scene.h"
+#include "render/renderer.h"
+#include "scene/builtin_meshes.h"
+#include "scene/builtin_scene.h"
+#include "support/gpu_environment.h"
+#include "support/image_compare.h"
+
+namespace celvk::test {
+namespace {
+
+struct Masks {
+  std::vector<bool> object;   // pixels of the model (not background), from the render
+  std::vector<bool> outline;  // pixels of the edge mask
+  uint32_t width = 0, height = 0;
+};
+
+RgbaImage draw(const std::string& mesh, VkExtent2D size, const OutlineSettings& outline) {
+  GpuEnvironment& environment = gpu();
+  Light light;
+  Scene scene = makeSingleModelScene(*makeBuiltinMesh(mesh), Material{}, light,
+                                     float(size.width) / float(size.height));
+  scene.background = {0.0f, 0.0f, 1.0f};
+  GpuScene gpuScene(environment.context, environment.pipelines, scene);
+  Renderer renderer(environment.context, environment.pipelines, size);
+  return renderer.renderToImage(gpuScene, scene,
+                                {.shading = Shading::Flat, .levels = 4, .outline = outline});
+}
+
+Masks masksOf(const std::string& mesh, VkExtent2D size, float width) {
+  OutlineSettings outline{.enabled = true, .widthPixels = width, .maskOnly = true};
+  const RgbaImage mask = draw(mesh, size, outline);
+  const RgbaImage shaded = draw(mesh, size, {});
+  Masks masks;
+  masks.width = size.width;
+  masks.height = size.height;
+  for (std::size_t i = 0; i < std::size_t(size.width) * size.height; ++i) {
+    const uint8_t* s = &shaded.pixels[i * 4];
+    masks.object.push_back(!(s[0] == 0 && s[1] == 0 && s[2] == 255));
+    masks.outline.push_back(mask.pixels[i * 4] > 127);
+  }
+  return masks;
+}
+
+// Distance in pixels (Chebyshev-free: Euclidean over a window) from each object pixel to
+// the nearest background pixel; large for pixels deep inside.
+std::vector<float> distanceToBackground(const Masks& m, int window) {
+  std::vector<float> distance(m.object.size(), 1e9f);
+  for (int y = 0; y < int(m.height); ++y)
+    for (int x = 0; x < int(m.width); ++x) {
+      if (!m.object[y * m.width + x]) continue;
+      for (int dy = -window; dy <= window; ++dy)
+        for (int dx = -window; dx <= window; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          const bool outside = nx < 0 || ny < 0 || nx >= int(m.width) || ny >= int(m.height);
+          if (outside || !m.object[ny * m.width + nx])
+            distance[y * m.width + x] =
+                std::min(distance[y * m.width + x], std::sqrt(float(dx * dx + dy * dy)));
+        }
+    }
+  return distance;
+}
+
+class SphereRingTest : public GpuTest, public ::testing::WithParamInterface<float> {};
+
+TEST_P(SphereRingTest, ClosedRingAtTheSilhouetteOnly) {
+  const float width = GetParam();
+  const Masks m = masksOf("sphere", {192, 192}, width);
+  const std::vector<float> distance = distanceToBackground(m, int(width) + 2);
+  std::size_t rim = 0, rimOutlined = 0, insideOutlined = 0, backgroundOutlined = 0;
+  for (std::size_t i = 0; i < m.object.size(); ++i) {
+    if (!m.object[i]) {
+      backgroundOutlined += m.outline[i];
+      continue;
+    }
+    if (distance[i] <= 1.0f) {  // touches the background: the ring must cover it (closed)
+      rim++;
+      rimOutlined += m.outline[i];
+    }
+    if (distance[i] > width + 0.5f) insideOutlined += m.outline[i];  // thicker than width
+  }
+  ASSERT_GT(rim, 100u) << "the sphere should have a long silhouette";
+  EXPECT_EQ(rimOutlined, rim) << "the ring has gaps";
+  EXPECT_EQ(insideOutlined, 0u) << "outline pixels farther than " << width << " px inside";
+  EXPECT_EQ(backgroundOutlined, 0u) << "outline drawn on the background";
+}
+
+INSTANTIATE_TEST_SUITE_P(Widths, SphereRingTest, ::testing::Values(1.0f, 2.0f, 4.0f));
+
+TEST_F(GpuTest, CubeCreasesAreOutlined) {
+  const Masks m = masksOf("cube", {192, 192}, 2.0f);
+  const std::vector<float> distance = distanceToBackground(m, 8);
+  // Pixels well inside the silhouette can only be outlined by the creases between faces.
+  std::size_t interiorOutlined = 0;
+  for (std::size_t i = 0; i < m.object.size(); ++i)
+    if (m.object[i] && distance[i] > 6.0f) interiorOutlined += m.outline[i];
+  // The framed cube shows three faces meeting in three crease lines of some 40+ px each.
+  EXPECT_GT(interiorOutlined, 100u);
+}
+
+TEST_F(GpuTest, OutlineOffChangesNothing) {
+  OutlineSettings off;
+  off.enabled = false;
+  off.widthPixels = 4.0f;  // settings without `enabled` must not matter
+  const RgbaImage a = draw("knot", {128, 128}, off);
+  const RgbaImage b = draw("knot", {128, 128}, {});
+  EXPECT_EQ(a.pixels, b.pixels);
+}
+
+class OutlineGoldenTest : public GpuTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(OutlineGoldenTest, MatchesGolden) {
+  GpuEnvironment& environment = gpu();
+  Light light;
+  Material material;
+  material.diffuse = {0.25f, 0.55f, 0.9f};
+  Scene scene = makeSingleModelScene(*makeBuiltinMesh(GetParam()), material, light);
+  GpuScene gpuScene(environment.context, environment.pipelines, scene);
+  Renderer renderer(environment.context, environment.pipelines, {256, 256});
+  const RgbaImage image = renderer.renderToImage(
+      gpuScene, scene,
+      {.shading = Shading::Cel, .levels = 4, .outline = {.enabled = true, .widthPixels = 2.0f}});
+  const ::testing::AssertionResult result =
+      matchesGolden(std::string(GetParam()) + "-cel-outline", image);
+  std::cout << result.message() << "\n";
+  EXPECT_TRUE(result);
+}
+
+INSTANTIATE_TEST_SUITE_P(Builtins, OutlineGoldenTest,
+                         ::testing::Values("sphere", "torus", "cube", "knot"));
+
+}  // namespace
+}  // namespace celvk::test
