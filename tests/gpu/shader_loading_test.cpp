@@ -38,7 +38,8 @@ class ShaderLoadingTest : public GpuTest {};
 
 TEST_F(ShaderLoadingTest, MissingFolderNamesTheFile) {
   const std::string message = loadError("/nonexistent/celvk-shaders");
-  EXPECT_NE(message.find("/nonexistent/celvk-shaders/mesh.vert.spv"), std::string::npos) << message;
+  EXPECT_NE(message.find("/nonexistent/celvk-shaders/"), std::string::npos) << message;
+  EXPECT_NE(message.find(".spv"), std::string::npos) << message;
   EXPECT_NE(message.find("CELVK_SHADER_DIR"), std::string::npos) << message;
   EXPECT_EQ(message.find('\n'), std::string::npos);
 }

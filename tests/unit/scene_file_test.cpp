@@ -208,9 +208,12 @@ TEST(SceneFile, ErrorsNameTheKeyPath) {
        "models[1].transform.scale: expected a number or an array of 3 numbers"},
       {withModel(R"(, "lights": [{"type": "area"}])"),
        "lights[0].type: unknown light type 'area' (expected point or spot)"},
-      {withModel(R"(, "outline": {"width": 2})"),
-       "outline: unknown key (expected one of description, models, lights, camera, background, "
-       "pipeline, levels)"},
+      {withModel(R"(, "outline": {"width": 20})"), "outline.width: "},
+      {withModel(R"(, "outline": {"colour": [0, 0, 0]})"), "outline.colour: unknown key"},
+      {withModel(R"(, "outline": {"mask": 1})"), "outline.mask: expected true or false"},
+      {withModel(R"(, "sketch": {})"),
+       "sketch: unknown key (expected one of description, models, lights, camera, background, "
+       "pipeline, levels, outline)"},
       {R"({"models": [{"source": "builtin:cube", "transform": {"rotation": [0, 0, 0]}}]})",
        "models[0].transform.rotation: unknown key (expected one of translate, rotate, scale, "
        "matrix)"},
@@ -339,6 +342,25 @@ TEST(SceneFile, TooManyMaterialsNamesTheModel) {
       message.rfind("test.json: models[" + std::to_string(MAX_MATERIALS) + "]: model 'cube'", 0),
       0u)
       << message;
+}
+
+TEST(SceneFile, OutlineSettings) {
+  const SceneDescription description = parseSceneJson(
+      R"({"models": [{"source": "builtin:cube"}],
+          "outline": {"color": [1, 0, 0], "width": 3, "grazing": 0.5, "mask": true}})",
+      ".", "test.json");
+  ASSERT_TRUE(description.outline.has_value());
+  EXPECT_TRUE(description.outline->enabled);
+  EXPECT_FLOAT_EQ(description.outline->widthPixels, 3.0f);
+  EXPECT_FLOAT_EQ(description.outline->grazingCorrection, 0.5f);
+  EXPECT_EQ(description.outline->color, glm::vec3(1, 0, 0));
+  EXPECT_TRUE(description.outline->maskOnly);
+  const SceneDescription off = parseSceneJson(
+      R"({"models": [{"source": "builtin:cube"}], "outline": {"enabled": false}})", ".", "t.json");
+  ASSERT_TRUE(off.outline.has_value());
+  EXPECT_FALSE(off.outline->enabled);
+  EXPECT_FALSE(parseSceneJson(R"({"models": [{"source": "builtin:cube"}]})", ".", "t.json")
+                   .outline.has_value());
 }
 
 TEST(SceneFile, MissingSceneFileIsNamed) {
