@@ -1,6 +1,7 @@
 // The outline pass, measured: on a smooth sphere the outline is a closed ring at the
 // silhouette between 1 and `width` pixels thick with nothing inside; a cube's creases are
 // outlined; off, it changes nothing; and goldens with it on.
+#include <cmath>
 #include <iostream>
 #include <vector>
 
@@ -71,23 +72,33 @@ class SphereRingTest : public GpuTest, public ::testing::WithParamInterface<floa
 TEST_P(SphereRingTest, ClosedRingAtTheSilhouetteOnly) {
   const float width = GetParam();
   const Masks m = masksOf("sphere", {192, 192}, width);
-  const std::vector<float> distance = distanceToBackground(m, int(width) + 2);
-  std::size_t rim = 0, rimOutlined = 0, insideOutlined = 0, backgroundOutlined = 0;
+  // Lines straddle the silhouette, width / 2 pixels on each side; at width 1 they lie on
+  // the sphere only (outline_pass.h).
+  const float perSide = width < 2.0f ? 1.0f : std::floor(width / 2.0f);
+  const float backgroundSide = width < 2.0f ? 0.0f : perSide;
+  const std::vector<float> inward = distanceToBackground(m, int(width) + 2);
+  Masks inverted = m;
+  for (std::size_t i = 0; i < inverted.object.size(); ++i) inverted.object[i] = !m.object[i];
+  const std::vector<float> outward = distanceToBackground(inverted, int(width) + 2);
+  std::size_t rim = 0, rimOutlined = 0, tooDeep = 0, tooFar = 0, interiorOutlined = 0;
   for (std::size_t i = 0; i < m.object.size(); ++i) {
     if (!m.object[i]) {
-      backgroundOutlined += m.outline[i];
+      if (m.outline[i] && outward[i] > backgroundSide + 0.01f) tooFar++;
       continue;
     }
-    if (distance[i] <= 1.0f) {  // touches the background: the ring must cover it (closed)
+    if (inward[i] <= 1.0f) {  // beside the background: the ring must cover it (closed)
       rim++;
       rimOutlined += m.outline[i];
     }
-    if (distance[i] > width + 0.5f) insideOutlined += m.outline[i];  // thicker than width
+    if (m.outline[i] && inward[i] > perSide + 0.01f) tooDeep++;
+    if (inward[i] > 2.0f * width + 2.0f) interiorOutlined += m.outline[i];
   }
   ASSERT_GT(rim, 100u) << "the sphere should have a long silhouette";
   EXPECT_EQ(rimOutlined, rim) << "the ring has gaps";
-  EXPECT_EQ(insideOutlined, 0u) << "outline pixels farther than " << width << " px inside";
-  EXPECT_EQ(backgroundOutlined, 0u) << "outline drawn on the background";
+  EXPECT_EQ(tooDeep, 0u) << "outline pixels more than " << perSide << " px inside the sphere";
+  EXPECT_EQ(tooFar, 0u) << "outline pixels more than " << backgroundSide
+                        << " px out on the background";
+  EXPECT_EQ(interiorOutlined, 0u) << "outline pixels in the smooth interior";
 }
 
 INSTANTIATE_TEST_SUITE_P(Widths, SphereRingTest, ::testing::Values(1.0f, 2.0f, 4.0f));
