@@ -1,0 +1,154 @@
+// celvk-load-bench: how long loading and uploading a model takes, the cost a user pays
+// before the first frame. Writes the built-in knot at ~100k triangles as an OBJ and a
+// glTF (.gltf + .bin) into a temporary folder, then times loadModelFile and the GpuScene
+// upload (staging copies included) over several runs; any files given are timed too.
+// Not a test: it prints figures, it asserts nothing.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "core/context.h"
+#include "core/shader_module.h"
+#include "io/model_file.h"
+#include "render/gpu_scene.h"
+#include "render/shading_pipelines.h"
+#include "scene/builtin_meshes.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+void writeObj(const celvk::Mesh& mesh, const std::filesystem::path& path) {
+  std::ofstream out(path);
+  for (const celvk::Vertex& v : mesh.vertices)
+    out << "v " << v.position.x << ' ' << v.position.y << ' ' << v.position.z << '\n';
+  for (const celvk::Vertex& v : mesh.vertices)
+    out << "vn " << v.normal.x << ' ' << v.normal.y << ' ' << v.normal.z << '\n';
+  for (std::size_t i = 0; i < mesh.indices.size(); i += 3) {
+    out << 'f';
+    for (int k = 0; k < 3; ++k) {
+      const unsigned index = mesh.indices[i + k] + 1;
+      out << ' ' << index << "//" << index;
+    }
+    out << '\n';
+  }
+}
+
+// A minimal glTF: one buffer with positions, normals and indices, one node.
+void writeGltf(const celvk::Mesh& mesh, const std::filesystem::path& path) {
+  const std::filesystem::path binPath = path.parent_path() / (path.stem().string() + ".bin");
+  std::ofstream bin(binPath, std::ios::binary);
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const celvk::Vertex& v : mesh.vertices) {
+    bin.write(reinterpret_cast<const char*>(&v.position), sizeof(glm::vec3));
+    lo = glm::min(lo, v.position);
+    hi = glm::max(hi, v.position);
+  }
+  for (const celvk::Vertex& v : mesh.vertices)
+    bin.write(reinterpret_cast<const char*>(&v.normal), sizeof(glm::vec3));
+  bin.write(reinterpret_cast<const char*>(mesh.indices.data()),
+            std::streamsize(mesh.indices.size() * sizeof(std::uint32_t)));
+  const std::size_t vertexBytes = mesh.vertices.size() * sizeof(glm::vec3);
+  const std::size_t indexBytes = mesh.indices.size() * sizeof(std::uint32_t);
+  std::ofstream gltf(path);
+  gltf << "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
+       << "\"nodes\":[{\"mesh\":0}],\"meshes\":[{\"primitives\":[{\"attributes\":"
+       << "{\"POSITION\":0,\"NORMAL\":1},\"indices\":2}]}],"
+       << "\"buffers\":[{\"uri\":\"" << binPath.filename().string()
+       << "\",\"byteLength\":" << 2 * vertexBytes + indexBytes << "}],\"bufferViews\":["
+       << "{\"buffer\":0,\"byteOffset\":0,\"byteLength\":" << vertexBytes << "},"
+       << "{\"buffer\":0,\"byteOffset\":" << vertexBytes << ",\"byteLength\":" << vertexBytes
+       << "},"
+       << "{\"buffer\":0,\"byteOffset\":" << 2 * vertexBytes << ",\"byteLength\":" << indexBytes
+       << "}],\"accessors\":["
+       << "{\"bufferView\":0,\"componentType\":5126,\"count\":" << mesh.vertices.size()
+       << ",\"type\":\"VEC3\",\"min\":[" << lo.x << ',' << lo.y << ',' << lo.z << "],\"max\":["
+       << hi.x << ',' << hi.y << ',' << hi.z << "]},"
+       << "{\"bufferView\":1,\"componentType\":5126,\"count\":" << mesh.vertices.size()
+       << ",\"type\":\"VEC3\"},"
+       << "{\"bufferView\":2,\"componentType\":5125,\"count\":" << mesh.indices.size()
+       << ",\"type\":\"SCALAR\"}]}";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    using namespace celvk;
+    int runs = 5;
+    std::vector<std::filesystem::path> files;
+    for (int i = 1; i < argc; ++i) {
+      const std::string argument = argv[i];
+      if (argument == "--help") {
+        std::cout << "usage: celvk-load-bench [--runs N] [MODEL_FILE ...]\n"
+                     "Times loading and uploading the built-in knot (~100k triangles) written\n"
+                     "as OBJ and glTF, and any model files given. Median of N runs (default 5).\n";
+        return 0;
+      }
+      if (argument == "--runs" && i + 1 < argc) {
+        runs = std::max(1, std::atoi(argv[++i]));
+      } else if (argument.rfind("--", 0) == 0) {
+        std::cerr << "celvk-load-bench: " << argument << ": unknown flag (see --help)\n";
+        return 2;
+      } else {
+        files.emplace_back(argument);
+      }
+    }
+
+    const std::filesystem::path folder =
+        std::filesystem::temp_directory_path() / ("celvk-load-bench-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    const Mesh knot = *makeBuiltinMesh("knot", 80);  // 16 * 80^2 = 102,400 triangles
+    writeObj(knot, folder / "knot.obj");
+    writeGltf(knot, folder / "knot.gltf");
+    files.insert(files.begin(), {folder / "knot.obj", folder / "knot.gltf"});
+
+    Context context(defaultContextOptions());
+    const ShadingPipelines pipelines(context, resolveShaderDirectory(), {});
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    std::printf("device %s, LP_NUM_THREADS=%s, median of %d runs\n",
+                context.properties().deviceName, threads ? threads : "(unset)", runs);
+    std::printf("%-40s %10s %10s %10s %10s\n", "file", "triangles", "load ms", "upload ms",
+                "total ms");
+    for (const std::filesystem::path& file : files) {
+      std::vector<double> load, upload;
+      std::size_t triangles = 0;
+      for (int run = 0; run < runs; ++run) {
+        const Clock::time_point start = Clock::now();
+        LoadedModel model = loadModelFile(file);
+        load.push_back(millisecondsSince(start));
+        Scene scene;
+        addModel(scene, std::move(model), glm::mat4(1.0f));
+        scene.lights.push_back(Light{});
+        const Clock::time_point uploadStart = Clock::now();
+        const GpuScene gpuScene(context, pipelines, scene);
+        upload.push_back(millisecondsSince(uploadStart));
+        triangles = gpuScene.triangleCount();
+      }
+      std::printf("%-40s %10zu %10.1f %10.1f %10.1f\n", file.filename().string().c_str(), triangles,
+                  median(load), median(upload), median(load) + median(upload));
+    }
+    std::filesystem::remove_all(folder);
+    return 0;
+  } catch (const std::exception& error) {
+    std::cerr << "celvk-load-bench: " << error.what() << "\n";
+    return 1;
+  }
+}
