@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,7 +14,8 @@
 namespace celvk {
 
 // A pipeline's median `series` time over flat's in each configuration (size, mesh,
-// outline) where both were measured, summarized across those configurations.
+// outline) where both were measured, paired round by round (the median of the per-round
+// ratios), summarized across those configurations.
 struct RatioSummary {
   Shading pipeline = Shading::Flat;
   std::size_t configurations = 0;
@@ -23,17 +25,28 @@ struct RatioSummary {
   std::string maxAt;  // the configuration of the largest ratio: "1280x720 knot d=64"
 };
 
+// Series `seriesA` of `a` over series `seriesB` of `b`: the median of the per-round ratios
+// when both were measured in the same rounds, else the ratio of their overall medians.
+std::optional<double> pairedRatio(const BenchMeasurement& a, const BenchMeasurement& b,
+                                  std::string_view seriesA, std::string_view seriesB);
+
 // Every measured pipeline but flat, in sweep order; empty when flat was not measured.
 std::vector<RatioSummary> ratiosOverFlat(const std::vector<BenchMeasurement>& measurements,
                                          std::string_view series);
 
-// The same with the outline over without it, per pipeline; empty while no configuration
-// was measured with the outline (the pass does not exist yet).
+// The same with the outline over without it, per pipeline; empty when no configuration
+// was measured both ways.
 std::vector<RatioSummary> outlineRatios(const std::vector<BenchMeasurement>& measurements,
                                         std::string_view series);
 
+// Series `part` over series `whole` of the same configurations (the outline pass over the
+// scene pass, say), per pipeline; configurations without both are skipped.
+std::vector<RatioSummary> seriesRatios(const std::vector<BenchMeasurement>& measurements,
+                                       std::string_view part, std::string_view whole);
+
 // k in time ~ x^k fitted by least squares in log-log space, over the configurations that
-// differ only in x (pixels: the sizes; triangles: the meshes).
+// differ only in x (pixels: the sizes; triangles: the meshes); fitted per round, the median
+// over the rounds reported.
 struct ExponentFit {
   Shading pipeline = Shading::Flat;
   std::string heldFixed;  // "knot d=64" for a fit over pixels, "1280x720" over triangles

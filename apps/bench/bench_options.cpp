@@ -115,7 +115,7 @@ const std::vector<Flag>& flags() {
          if (value.empty()) throw UsageError(flag + ": the file name is empty");
          o.modelFiles.push_back(value);
        }},
-      {"--outline", "off|on|both", "with or without the outline pass (not available yet)",
+      {"--outline", "off|on|both", "without the outline pass, with it (default settings), or both",
        [](const BenchOptions& o) {
          return std::string(o.outline == OutlineSweep::Off  ? "off"
                             : o.outline == OutlineSweep::On ? "on"

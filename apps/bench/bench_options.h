@@ -20,13 +20,13 @@ struct BenchOptions {
   std::vector<VkExtent2D> sizes;        // default: 640x360, 1280x720, 1920x1080
   std::vector<std::uint32_t> details;   // built-in knot tessellations (16 d^2 triangles)
   std::vector<std::string> modelFiles;  // --model FILE, repeatable (not loadable yet)
-  OutlineSweep outline = OutlineSweep::Off;
+  OutlineSweep outline = OutlineSweep::Both;
   // lavapipe's speed drifts by whole factors over seconds on a shared machine, so the
   // measured frames of a configuration are spread over several short rounds, each round
   // visiting every pipeline: drift then hits every pipeline alike and ratios stay fair.
   std::uint32_t frames = 4;  // measured per configuration and round
   std::uint32_t warmup = 1;  // per configuration and round
-  std::uint32_t rounds = 6;  // passes over the pipelines
+  std::uint32_t rounds = 4;  // passes over the pipelines
   std::uint32_t levels = 4;  // M
   std::uint32_t framesInFlight = 2;
   std::string csv;  // empty: no CSV
@@ -39,7 +39,7 @@ struct BenchOptions {
 };
 
 // The defaults, or with `quick` the seconds-long sweep the tests run: flat and cel, two
-// small sizes, two small knots, 3 frames, one round.
+// small sizes, two small knots, with and without the outline, 3 frames, one round.
 BenchOptions defaultBenchOptions(bool quick);
 
 // Throws UsageError (render/render_options.h) naming the flag. --quick applies first

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <sstream>
 
 #include "bench/bench_analysis.h"
@@ -15,8 +14,9 @@
 namespace celvk {
 namespace {
 
-constexpr double kCelTarget = 1.10;       // cel within 1.10x of flat on the scene pass
-constexpr double kExponentTarget = 1.10;  // time at most linear in pixels and triangles
+constexpr double kCelTarget = 1.10;        // cel within 1.10x of flat on the scene pass
+constexpr double kExponentTarget = 1.10;   // time at most linear in pixels and triangles
+constexpr double kOtherCpuWarning = 0.05;  // other processes' share of the CPUs worth a warning
 
 std::string padded(std::string text, std::size_t width) {
   if (text.size() < width) text += std::string(width - text.size(), ' ');
@@ -93,6 +93,8 @@ const char* seriesColor(std::string_view name) {
   if (name == "scene") return "#55a868";
   if (name == "readback") return "#c44e52";
   if (name == "cpu") return "#8172b2";
+  if (name == "interval") return "#ccb974";
+  if (name == "outline") return "#dd8452";
   return "#937860";  // a pass added later gets a colour of its own in the legend
 }
 
@@ -105,11 +107,21 @@ std::vector<std::string> seriesNames(const BenchRun& run) {
   return names;
 }
 
+// The targets are about the shading pipelines, so they are judged on the configurations
+// without the outline when there are any (the outline adds a target to the scene pass).
+std::vector<BenchMeasurement> targetMeasurements(const BenchRun& run) {
+  std::vector<BenchMeasurement> plain;
+  for (const BenchMeasurement& m : run.measurements)
+    if (!m.config.outline) plain.push_back(m);
+  return plain.empty() ? run.measurements : plain;
+}
+
 std::vector<std::string> targetLines(const BenchRun& run) {
   std::vector<std::string> lines;
   const std::string threads = "LP_NUM_THREADS " + threadsText(run);
+  const std::vector<BenchMeasurement> measured = targetMeasurements(run);
   bool celFound = false;
-  for (const RatioSummary& r : ratiosOverFlat(run.measurements, "scene")) {
+  for (const RatioSummary& r : ratiosOverFlat(measured, "scene")) {
     if (r.pipeline != Shading::Cel) continue;
     celFound = true;
     lines.push_back("cel within " + ratioText(kCelTarget) +
@@ -136,8 +148,8 @@ std::vector<std::string> targetLines(const BenchRun& run) {
                     std::to_string(fitted.size()) + " fits: " +
                     (worst->exponent <= kExponentTarget ? "met" : "NOT met") + "; " + threads);
   };
-  exponentLine("pixels", pixelExponents(run.measurements, "scene"));
-  exponentLine("triangles", triangleExponents(run.measurements, "scene"));
+  exponentLine("pixels", pixelExponents(measured, "scene"));
+  exponentLine("triangles", triangleExponents(measured, "scene"));
   return lines;
 }
 
@@ -149,17 +161,20 @@ std::string benchHeader(const BenchRun& run) {
        << run.device.driverName << " " << run.device.driverVersion << ", Vulkan "
        << run.device.apiVersion << ")\n"
        << "LP_NUM_THREADS " << threadsText(run) << "; load average " << run.loadBefore
-       << " before, " << run.loadAfter << " after, " << run.cpus << " CPUs\n"
+       << " before, " << run.loadAfter << " after, " << run.cpus << " CPUs; "
+       << (run.otherCpuShare < 0.0
+               ? std::string("CPU use of other processes unknown")
+               : "other processes used " + formatNumber(100.0 * run.otherCpuShare, 1) +
+                     " % of the CPU time")
+       << "; " << formatNumber(run.seconds, 0) << " s\n"
        << run.frames << " measured frames after " << run.warmup << " warm-up, x " << run.rounds
        << " round(s), " << run.framesInFlight << " frames in flight, M = " << run.levels
        << ", no readback; times in ms, GPU timestamps "
        << (run.gpuTimestamps ? "on" : "OFF (CPU times only)") << "\n";
   // Other work competing for the CPUs makes lavapipe's times (and their ratios) unreliable.
-  const double busiest =
-      std::max(std::atof(run.loadBefore.c_str()), std::atof(run.loadAfter.c_str()));
-  if (run.cpus > 0 && busiest > double(run.cpus))
-    text << "warning: the load average exceeded the " << run.cpus
-         << " CPUs: other work competed with the benchmark, so treat these figures as noisy\n";
+  if (run.otherCpuShare > kOtherCpuWarning)
+    text << "warning: other processes used more than " << formatNumber(100.0 * kOtherCpuWarning, 0)
+         << " % of the CPU time during the run; treat these figures as noisy\n";
   return text.str();
 }
 
@@ -167,21 +182,21 @@ std::string benchTable(const BenchRun& run) {
   std::ostringstream text;
   text << padded("pipeline", 11) << padded("size", 10) << padded("mesh", 13)
        << rightAligned("triangles", 10) << rightAligned("scene", 10) << rightAligned("p95", 9)
-       << rightAligned("frame", 10) << rightAligned("p95", 9) << rightAligned("cpu", 8)
-       << rightAligned("scene/flat", 12) << "\n";
+       << rightAligned("outline", 9) << rightAligned("frame", 10) << rightAligned("p95", 9)
+       << rightAligned("cpu", 8) << rightAligned("scene/flat", 12) << "\n";
   for (const BenchMeasurement& m : run.measurements) {
     std::string ratio = "-";
     const BenchMeasurement* flat = flatOf(run, m);
-    const TimingSeries* scene = m.find("scene");
-    const TimingSeries* flatScene = flat ? flat->find("scene") : nullptr;
-    if (scene && flatScene && flatScene->summary.median > 0.0)
-      ratio = ratioText(scene->summary.median / flatScene->summary.median);
+    if (flat)
+      if (const std::optional<double> r = pairedRatio(m, *flat, "scene", "scene"))
+        ratio = ratioText(*r);
     text << padded(std::string(shadingName(m.config.pipeline)), 11)
          << padded(sizeLabel(m.config.size), 10)
          << padded(m.config.mesh + (m.config.outline ? "+o" : ""), 13)
          << rightAligned(std::to_string(m.config.triangles), 10)
          << rightAligned(summaryCell(m, "scene", false), 10)
          << rightAligned(summaryCell(m, "scene", true), 9)
+         << rightAligned(summaryCell(m, "outline", false), 9)
          << rightAligned(summaryCell(m, "frame", false), 10)
          << rightAligned(summaryCell(m, "frame", true), 9)
          << rightAligned(summaryCell(m, "cpu", false), 8) << rightAligned(ratio, 12) << "\n";
@@ -205,16 +220,25 @@ std::string benchConclusions(const BenchRun& run) {
            << ratioText(r.max) << " (" << r.maxAt << "), " << r.configurations
            << " configurations\n";
   }
-  const std::vector<RatioSummary> outline = outlineRatios(run.measurements, "frame");
-  text << "Outline over no outline: ";
-  if (outline.empty()) {
-    text << "not available (the outline pass does not exist yet)\n";
-  } else {
+  auto ratioLines = [&](const char* title, const std::vector<RatioSummary>& ratios,
+                        const char* missing) {
+    text << title << ":";
+    if (ratios.empty()) {
+      text << " " << missing << "\n";
+      return;
+    }
     text << "\n";
-    for (const RatioSummary& r : outline)
+    for (const RatioSummary& r : ratios)
       text << "  " << padded(std::string(shadingName(r.pipeline)), 11) << "geomean "
-           << ratioText(r.geometricMean) << "  max " << ratioText(r.max) << "\n";
-  }
+           << ratioText(r.geometricMean) << "  min " << ratioText(r.min) << "  max "
+           << ratioText(r.max) << " (" << r.maxAt << "), " << r.configurations
+           << " configurations\n";
+  };
+  ratioLines("Frame with the outline over without it (same pipeline, size and mesh)",
+             outlineRatios(run.measurements, "frame"), "not measured (needs --outline both)");
+  ratioLines("Outline pass over the scene pass of the same frame",
+             seriesRatios(run.measurements, "outline", "scene"),
+             "not measured (needs --outline on or both)");
 
   auto exponents = [&](const char* title, const std::vector<ExponentFit>& fitted) {
     text << "Exponent k of scene time ~ " << title << "^k (least squares, log-log):";
@@ -225,7 +249,7 @@ std::string benchConclusions(const BenchRun& run) {
     text << "\n";
     for (const ExponentFit& fit : fitted)
       text << "  " << padded(std::string(shadingName(fit.pipeline)), 11)
-           << padded(fit.heldFixed, 14) << fixed(fit.exponent, 3) << "  (" << fit.points
+           << padded(fit.heldFixed, 20) << fixed(fit.exponent, 3) << "  (" << fit.points
            << " points)\n";
   };
   exponents("pixels", pixelExponents(run.measurements, "scene"));
@@ -320,9 +344,10 @@ std::string benchSvg(const BenchRun& run) {
   std::istringstream header(benchHeader(run));
   for (std::string line; std::getline(header, line);) textLine(line);
   for (const std::string& line : targetLines(run)) textLine(line);
-  const std::vector<RatioSummary> outline = outlineRatios(run.measurements, "frame");
-  if (outline.empty())
-    textLine("outline over no outline: not available (the outline pass does not exist yet)");
+  for (const RatioSummary& r : outlineRatios(run.measurements, "frame"))
+    textLine(std::string(shadingName(r.pipeline)) + ": frame with the outline over without it " +
+             ratioText(r.geometricMean) + " (geometric mean of " +
+             std::to_string(r.configurations) + " configurations)");
   for (const std::string& note : run.notes) textLine("not measured: " + note);
 
   // Legend.
@@ -330,9 +355,12 @@ std::string benchSvg(const BenchRun& run) {
   for (const std::string& name : names) {
     body << "<rect x=\"" << x << "\" y=\"" << y - 9 << "\" width=\"12\" height=\"10\" fill=\""
          << seriesColor(name) << "\"/><text x=\"" << x + 16 << "\" y=\"" << y
-         << "\" font-size=\"12\">" << xmlEscaped(name) << (name == "cpu" ? " (CPU work)" : "")
+         << "\" font-size=\"12\">" << xmlEscaped(name)
+         << (name == "cpu"        ? " (CPU work)"
+             : name == "interval" ? " (frame period)"
+                                  : "")
          << "</text>\n";
-    x += 110;
+    x += 150;
   }
   y += kLine;
 

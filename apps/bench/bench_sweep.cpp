@@ -1,9 +1,15 @@
-// One context, one pipeline set and one frame loop for the whole sweep; a GpuScene per mesh
-// and a Renderer per size. The pipelines are the inner loop and the rounds go around them,
-// so a pipeline is always compared with neighbours measured seconds apart.
+// One context, pipeline set and frame loop for the whole sweep; every mesh (a GpuScene each)
+// and every size (a Renderer each) stay resident so that each round visits every
+// configuration, the pipelines innermost: neighbours are measured seconds apart.
 #include "bench/bench_sweep.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 #include <fstream>
+#include <memory>
 #include <ostream>
 #include <sstream>
 #include <thread>
@@ -28,6 +34,30 @@ std::string loadAverage() {
   if (!(file >> one >> five >> fifteen)) return "unknown";
   return one + " " + five + " " + fifteen;
 }
+
+// CPU seconds: the whole machine's busy time (from /proc/stat) and this process's own.
+struct CpuClock {
+  double machineBusy = -1.0;
+  double self = 0.0;
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+
+  static CpuClock now() {
+    CpuClock clock;
+    std::ifstream stat("/proc/stat");
+    std::string label;
+    unsigned long long user = 0, nice = 0, system = 0, idle = 0, iowait = 0, irq = 0, softirq = 0,
+                       steal = 0;
+    if (stat >> label >> user >> nice >> system >> idle >> iowait >> irq >> softirq >> steal &&
+        label == "cpu")
+      clock.machineBusy =
+          double(user + nice + system + irq + softirq + steal) / double(::sysconf(_SC_CLK_TCK));
+    rusage usage{};
+    ::getrusage(RUSAGE_SELF, &usage);
+    clock.self = double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                 double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
+    return clock;
+  }
+};
 
 std::string grouped(std::uint64_t value) {
   const std::string digits = std::to_string(value);
@@ -59,6 +89,7 @@ const TimingSeries* BenchMeasurement::find(std::string_view name) const {
 BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   BenchRun run;
   run.loadBefore = loadAverage();
+  const CpuClock start = CpuClock::now();
   run.cpus = std::thread::hardware_concurrency();
   run.lpNumThreads = lavapipeThreads();
   run.frames = options.frames;
@@ -78,66 +109,112 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   run.framesInFlight = loop.framesInFlight();
 
   if (!loop.profiler().enabled()) run.notes.push_back(loop.profiler().disabledReason());
-  if (options.outline != OutlineSweep::Off)
-    run.notes.push_back(
-        "--outline " + std::string(options.outline == OutlineSweep::On ? "on" : "both") +
-        ": the outline pass does not exist yet, so every configuration ran without it and no "
-        "outline-over-no-outline ratio is reported");
   for (const std::string& file : options.modelFiles)
     run.notes.push_back("--model " + file +
                         ": not measured; celvk-bench cannot load model files yet (only the "
                         "built-in knot)");
 
-  const std::size_t steps =
-      options.details.size() * options.sizes.size() * options.pipelines.size() * options.rounds;
-  std::size_t step = 0;
+  // Each configuration is a pipeline with the outline off or on (the pass's defaults).
+  std::vector<bool> outlines;
+  if (options.outline != OutlineSweep::On) outlines.push_back(false);
+  if (options.outline != OutlineSweep::Off) outlines.push_back(true);
+  struct Variant {
+    Shading pipeline;
+    bool outline;
+  };
+  std::vector<Variant> variants;
+  for (const bool outline : outlines)
+    for (const Shading pipeline : options.pipelines) variants.push_back({pipeline, outline});
+
+  // Every mesh and every size stay resident, so each round visits every configuration:
+  // a drift in the machine's speed then lands in one round of every configuration alike,
+  // and bench_analysis pairs configurations round by round.
+  struct MeshSetup {
+    std::string label;
+    Scene scene;
+    glm::vec3 center{0.0f};
+    float radius = 1.0f;
+    std::unique_ptr<GpuScene> gpuScene;
+  };
+  std::vector<MeshSetup> meshes;
   for (const std::uint32_t detail : options.details) {
     Material material;
     material.diffuse = {0.25f, 0.55f, 0.9f};
-    const Light light{};
-    const VkExtent2D first = options.sizes.front();
-    Scene scene = makeSingleModelScene(*makeBuiltinMesh("knot", detail), material, light,
-                                       float(first.width) / float(first.height));
-    const glm::vec3 center = computeBounds(scene.meshes.front()).center();
-    const float radius = boundingRadius(scene.meshes.front(), center);
-    GpuScene gpuScene(context, pipelines, scene, options.framesInFlight);
-    const std::string meshLabel = "knot d=" + std::to_string(detail);
+    MeshSetup& mesh = meshes.emplace_back();
+    mesh.label = "knot d=" + std::to_string(detail);
+    mesh.scene = makeSingleModelScene(*makeBuiltinMesh("knot", detail), material, Light{});
+    mesh.center = computeBounds(mesh.scene.meshes.front()).center();
+    mesh.radius = boundingRadius(mesh.scene.meshes.front(), mesh.center);
+    mesh.gpuScene =
+        std::make_unique<GpuScene>(context, pipelines, mesh.scene, options.framesInFlight);
+  }
+  std::vector<std::unique_ptr<Renderer>> renderers;
+  for (const VkExtent2D& size : options.sizes)
+    renderers.push_back(std::make_unique<Renderer>(context, pipelines, size));
 
-    for (const VkExtent2D& size : options.sizes) {
-      frameSphere(scene.camera, center, radius, float(size.width) / float(size.height));
-      Renderer renderer(context, pipelines, size);
-      std::vector<std::vector<FrameTimes>> frames(options.pipelines.size());
-      for (std::uint32_t round = 0; round < options.rounds; ++round) {
-        for (std::size_t p = 0; p < options.pipelines.size(); ++p) {
-          const Shading shading = options.pipelines[p];
+  struct Cell {
+    std::vector<FrameTimes> frames;                 // every round's
+    std::vector<std::vector<TimingSeries>> rounds;  // each round's own statistics
+  };
+  const std::size_t configurations = meshes.size() * renderers.size() * variants.size();
+  std::vector<Cell> cells(configurations);
+  const std::size_t steps = configurations * options.rounds;
+  std::size_t step = 0;
+  for (std::uint32_t round = 0; round < options.rounds; ++round) {
+    for (std::size_t m = 0; m < meshes.size(); ++m) {
+      MeshSetup& mesh = meshes[m];
+      for (std::size_t r = 0; r < renderers.size(); ++r) {
+        const VkExtent2D size = options.sizes[r];
+        frameSphere(mesh.scene.camera, mesh.center, mesh.radius,
+                    float(size.width) / float(size.height));
+        for (std::size_t v = 0; v < variants.size(); ++v) {
+          FrameSettings settings{.shading = variants[v].pipeline, .levels = options.levels};
+          settings.outline.enabled = variants[v].outline;
           const FrameLoopResult result =
-              loop.run(renderer, gpuScene, scene, {.shading = shading, .levels = options.levels},
+              loop.run(*renderers[r], *mesh.gpuScene, mesh.scene, settings,
                        {.warmupFrames = options.warmup,
                         .measuredFrames = options.frames,
                         .readback = Readback::None});
-          frames[p].insert(frames[p].end(), result.frames.begin(), result.frames.end());
+          Cell& cell = cells[(m * renderers.size() + r) * variants.size() + v];
+          cell.frames.insert(cell.frames.end(), result.frames.begin(), result.frames.end());
+          cell.rounds.push_back(timingSeries(result.frames));
 
           std::ostringstream line;
-          line << "celvk-bench: [" << ++step << "/" << steps << "] "
-               << padded(std::string(shadingName(shading)), 10) << " " << padded(sizeLabel(size), 9)
-               << " " << meshLabel << " (" << grouped(gpuScene.triangleCount()) << " triangles)";
-          if (options.rounds > 1) line << " round " << round + 1 << "/" << options.rounds;
-          for (const TimingSeries& series : timingSeries(result.frames))
+          line << "celvk-bench: [" << ++step << "/" << steps << "] ";
+          if (options.rounds > 1) line << "round " << round + 1 << "/" << options.rounds << " ";
+          line << padded(std::string(shadingName(settings.shading)), 10) << " "
+               << padded(sizeLabel(size), 9) << " " << mesh.label << " ("
+               << grouped(mesh.gpuScene->triangleCount()) << " triangles)"
+               << (variants[v].outline ? " + outline" : "");
+          for (const TimingSeries& series : cell.rounds.back())
             line << ", " << series.name << " " << formatNumber(series.summary.median, 3) << " ms";
           progress << line.str() << std::endl;
         }
       }
-      for (std::size_t p = 0; p < options.pipelines.size(); ++p) {
+    }
+  }
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    for (std::size_t r = 0; r < renderers.size(); ++r) {
+      for (std::size_t v = 0; v < variants.size(); ++v) {
+        Cell& cell = cells[(m * renderers.size() + r) * variants.size() + v];
         BenchMeasurement& measurement = run.measurements.emplace_back();
-        measurement.config.pipeline = options.pipelines[p];
-        measurement.config.size = size;
-        measurement.config.mesh = meshLabel;
-        measurement.config.triangles = gpuScene.triangleCount();
-        measurement.series = timingSeries(frames[p]);
+        measurement.config.pipeline = variants[v].pipeline;
+        measurement.config.size = options.sizes[r];
+        measurement.config.mesh = meshes[m].label;
+        measurement.config.triangles = meshes[m].gpuScene->triangleCount();
+        measurement.config.outline = variants[v].outline;
+        measurement.series = timingSeries(cell.frames);
+        measurement.rounds = std::move(cell.rounds);
       }
     }
   }
   run.loadAfter = loadAverage();
+  const CpuClock end = CpuClock::now();
+  run.seconds = std::chrono::duration<double>(end.wall - start.wall).count();
+  if (start.machineBusy >= 0.0 && end.machineBusy >= 0.0 && run.cpus > 0 && run.seconds > 0.0)
+    run.otherCpuShare = std::clamp((end.machineBusy - start.machineBusy - (end.self - start.self)) /
+                                       (run.seconds * double(run.cpus)),
+                                   0.0, 1.0);
   if (context.validationCounters().total() > 0)
     throw Error(std::to_string(context.validationCounters().total()) +
                 " Vulkan validation message(s) during the benchmark (see above)");

@@ -28,7 +28,10 @@ struct BenchCase {
 
 struct BenchMeasurement {
   BenchCase config;
-  std::vector<TimingSeries> series;  // GPU passes ("frame", "scene"), then "cpu"
+  std::vector<TimingSeries> series;  // GPU passes ("frame", "scene", ...), then CPU ones
+  // The same per round (empty when not measured in rounds): configurations measured in
+  // the same round are compared with each other, so drift between rounds cancels.
+  std::vector<std::vector<TimingSeries>> rounds;
 
   // The series called `name`, or nullptr.
   const TimingSeries* find(std::string_view name) const;
@@ -39,7 +42,12 @@ struct BenchRun {
   std::string lpNumThreads;  // empty when unset
   std::string loadBefore;    // /proc/loadavg's 1, 5 and 15 minute figures
   std::string loadAfter;
-  unsigned cpus = 0;  // std::thread::hardware_concurrency()
+  unsigned cpus = 0;     // std::thread::hardware_concurrency()
+  double seconds = 0.0;  // wall time of the sweep
+  // Share of the machine's CPU time that other processes used during the sweep (from
+  // /proc/stat minus this process's own rusage), 0..1; negative when unknown. The load
+  // average cannot tell: lavapipe's own threads raise it.
+  double otherCpuShare = -1.0;
   bool gpuTimestamps = false;
   std::uint32_t frames = 0;  // measured per configuration and round
   std::uint32_t warmup = 0;

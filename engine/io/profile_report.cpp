@@ -43,6 +43,7 @@ const std::vector<std::string>& csvColumns() {
                                                    "pipeline",
                                                    "levels",
                                                    "outline",
+                                                   "outline_width",
                                                    "frames",
                                                    "warmup",
                                                    "frames_in_flight",
@@ -52,7 +53,6 @@ const std::vector<std::string>& csvColumns() {
 }
 
 std::string outlineText(const ProfileSettings& settings) {
-  if (!settings.outlineAvailable) return "not available";
   return settings.outlineEnabled ? "on" : "off";
 }
 
@@ -89,7 +89,14 @@ std::string profileJson(const ProfileReport& report) {
         {"model", s.model},
         {"pipeline", s.pipeline},
         {"levels", s.levels},
-        {"outline", {{"available", s.outlineAvailable}, {"enabled", s.outlineEnabled}}},
+        {"outline",
+         {{"enabled", s.outlineEnabled},
+          {"width", s.outlineWidth},
+          {"color", s.outlineColor},
+          {"depth_threshold", s.outlineDepthThreshold},
+          {"normal_threshold", s.outlineNormalThreshold},
+          {"grazing", s.outlineGrazing},
+          {"mask", s.outlineMask}}},
         {"frames", s.frames},
         {"warmup", s.warmup},
         {"frames_in_flight", s.framesInFlight},
@@ -127,6 +134,7 @@ std::string profileCsv(const ProfileReport& report) {
                     s.pipeline,
                     std::to_string(s.levels),
                     outlineText(s),
+                    s.outlineEnabled ? formatNumber(s.outlineWidth, 1) : std::string(),
                     std::to_string(s.frames),
                     std::to_string(s.warmup),
                     std::to_string(s.framesInFlight),

@@ -3,6 +3,7 @@
 // timed series, as JSON or CSV chosen by the file's extension. Plain data in, a file out.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -25,9 +26,15 @@ struct ProfileSettings {
   std::uint64_t triangles = 0;
   std::string model;
   std::string pipeline;
-  std::uint32_t levels = 0;       // M
-  bool outlineAvailable = false;  // the outline pass does not exist yet
+  std::uint32_t levels = 0;  // M
+  // The outline pass's settings (render/outline_pass.h), as plain numbers.
   bool outlineEnabled = false;
+  float outlineWidth = 0.0f;  // pixels
+  std::array<float, 3> outlineColor{};
+  float outlineDepthThreshold = 0.0f;
+  float outlineNormalThreshold = 0.0f;
+  float outlineGrazing = 0.0f;
+  bool outlineMask = false;
   std::uint32_t frames = 0;  // measured, after the warm-up
   std::uint32_t warmup = 0;
   std::uint32_t framesInFlight = 0;

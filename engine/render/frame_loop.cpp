@@ -40,6 +40,13 @@ std::vector<TimingSeries> timingSeries(const std::vector<FrameTimes>& frames) {
   for (const FrameTimes& frame : frames) cpu.samples.push_back(frame.cpuMilliseconds);
   cpu.summary = summarize(cpu.samples);
   series.push_back(std::move(cpu));
+  TimingSeries interval{.name = "interval", .clock = "cpu"};
+  for (const FrameTimes& frame : frames)
+    if (frame.intervalMilliseconds) interval.samples.push_back(*frame.intervalMilliseconds);
+  if (!interval.samples.empty()) {
+    interval.summary = summarize(interval.samples);
+    series.push_back(std::move(interval));
+  }
   return series;
 }
 
@@ -92,10 +99,18 @@ void FrameLoop::waitAndCollect(Slot& slot, std::uint32_t index, std::uint32_t wa
   if (!slot.pending) return;
   const VkFence fence = slot.fence.get();
   VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+  // The CPU waits here nearly always (it records far faster than lavapipe renders), so
+  // the moment the wait returns is close to when the frame completed.
+  const auto completion = std::chrono::steady_clock::now();
+  std::optional<double> interval;
+  if (lastCompletion_)
+    interval = std::chrono::duration<double, std::milli>(completion - *lastCompletion_).count();
+  lastCompletion_ = completion;
   slot.pending = false;
   const PassTimes gpu = profiler_.collect(index);
   if (slot.frame >= warmup && slot.frame - warmup < result.frames.size())
-    result.frames[slot.frame - warmup] = {.cpuMilliseconds = slot.cpuMilliseconds, .gpu = gpu};
+    result.frames[slot.frame - warmup] = {
+        .cpuMilliseconds = slot.cpuMilliseconds, .intervalMilliseconds = interval, .gpu = gpu};
 }
 
 FrameLoopResult FrameLoop::run(Renderer& renderer, GpuScene& gpuScene, const Scene& scene,
@@ -107,6 +122,7 @@ FrameLoopResult FrameLoop::run(Renderer& renderer, GpuScene& gpuScene, const Sce
   const std::uint32_t total = options.warmupFrames + options.measuredFrames;
   const float aspect = float(renderer.extent().width) / float(renderer.extent().height);
   waitForPending();  // frames left by a run that threw belong to no result
+  lastCompletion_.reset();
   FrameLoopResult result;
   result.frames.resize(options.measuredFrames);
 

@@ -4,8 +4,10 @@
 // without waiting on the queries. The Renderer records the passes; this owns the loop.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "core/handle.h"
@@ -38,7 +40,10 @@ struct FrameLoopOptions {
 
 struct FrameTimes {
   double cpuMilliseconds = 0.0;  // CPU work of the frame: UBO update, recording, submit
-  PassTimes gpu;                 // per pass, empty without timestamps
+  // Wall time from the previous frame's fence to this one's, as the CPU saw them: the
+  // frame period. Empty for the first frame of a run (no previous fence).
+  std::optional<double> intervalMilliseconds;
+  PassTimes gpu;  // per pass, empty without timestamps
 };
 
 struct FrameLoopResult {
@@ -47,7 +52,7 @@ struct FrameLoopResult {
 };
 
 // The measured frames as series with their summaries: each GPU pass that has samples, in
-// Pass order, then "cpu" (the CPU work of each frame).
+// Pass order, then "cpu" (the CPU work of each frame) and "interval" (the frame period).
 std::vector<TimingSeries> timingSeries(const std::vector<FrameTimes>& frames);
 
 class FrameLoop {
@@ -80,6 +85,8 @@ class FrameLoop {
   };
   void waitAndCollect(Slot& slot, std::uint32_t index, std::uint32_t warmup,
                       FrameLoopResult& result);
+
+  std::optional<std::chrono::steady_clock::time_point> lastCompletion_;
   void waitForPending() noexcept;
 
   const Context& context_;

@@ -83,8 +83,8 @@ class ProfileCliTest : public ::testing::Test {
 TEST_F(ProfileCliTest, RenderWritesAValidCompleteJsonProfile) {
   const ProcessResult result =
       run(CELVK_RENDER_EXE,
-          "--validation --size 64x48 --levels 3 --frames 4 --warmup 1 --out " + path("r.png") +
-              " --profile " + path("r.json"),
+          "--validation --size 64x48 --levels 3 --frames 4 --warmup 1 --outline --out " +
+              path("r.png") + " --profile " + path("r.json"),
           "LP_NUM_THREADS=2");
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_EQ(result.err, "") << "profiling must add no validation or other message";
@@ -100,11 +100,13 @@ TEST_F(ProfileCliTest, RenderWritesAValidCompleteJsonProfile) {
   EXPECT_GT(json["settings"]["triangles"].get<std::uint64_t>(), 0u);
   EXPECT_EQ(json["settings"]["pipeline"], "cel");
   EXPECT_EQ(json["settings"]["levels"], 3);
-  EXPECT_EQ(json["settings"]["outline"]["enabled"], false);
+  EXPECT_EQ(json["settings"]["outline"]["enabled"], true);
+  EXPECT_EQ(json["settings"]["outline"]["width"], 2.0);
   EXPECT_EQ(json["settings"]["frames"], 4);
   EXPECT_EQ(json["settings"]["warmup"], 1);
   ASSERT_EQ(json["timestamps"]["supported"], true);
-  for (const char* name : {"frame", "scene", "readback", "cpu"}) {
+  EXPECT_EQ(json["timings"]["interval"]["count"], 4) << "the warm-up frame's fence precedes";
+  for (const char* name : {"frame", "scene", "outline", "readback", "cpu"}) {
     SCOPED_TRACE(name);
     const nlohmann::json& series = json["timings"][name];
     EXPECT_EQ(series["count"], 4);
@@ -122,12 +124,13 @@ TEST_F(ProfileCliTest, RenderWritesAValidCompleteCsvProfile) {
                                 " --profile " + path("r.csv"));
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const auto rows = parseCsv(slurp(folder_ / "r.csv"));
-  ASSERT_EQ(rows.size(), 5u) << "header, frame, scene, readback, cpu";
+  ASSERT_EQ(rows.size(), 6u) << "header, frame, scene, readback, cpu, interval";
   for (const auto& row : rows) EXPECT_EQ(row.size(), rows[0].size());
   EXPECT_EQ(rows[1][0], "frame");
   EXPECT_EQ(rows[2][0], "scene");
   EXPECT_EQ(rows[3][0], "readback");
   EXPECT_EQ(rows[4][0], "cpu");
+  EXPECT_EQ(rows[5][0], "interval");
   const auto column = std::find(rows[0].begin(), rows[0].end(), "pipeline") - rows[0].begin();
   EXPECT_EQ(rows[1][std::size_t(column)], "flat");
 }
@@ -147,16 +150,18 @@ TEST_F(ProfileCliTest, QuickBenchPrintsTableRatiosAndWritesCsvAndSvg) {
       "LP_NUM_THREADS=1");
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
-  // Progress, one line per configuration: 2 pipelines x 2 sizes x 2 meshes.
-  EXPECT_NE(result.err.find("[1/8]"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("[8/8]"), std::string::npos) << result.err;
+  // Progress, one line per configuration: 2 pipelines x 2 sizes x 2 meshes x outline off, on.
+  EXPECT_NE(result.err.find("[1/16]"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("[16/16]"), std::string::npos) << result.err;
   for (const char* text :
        {"LP_NUM_THREADS 1", "scene/flat", "Each pipeline over flat", "cel within 1.100x of flat",
-        "pixels^k", "triangles^k", "Outline over no outline: not available"})
+        "pixels^k", "triangles^k", "Frame with the outline over without it",
+        "Outline pass over the scene pass"})
     EXPECT_NE(result.out.find(text), std::string::npos) << text << " in\n" << result.out;
 
   const auto rows = parseCsv(slurp(folder_ / "b.csv"));
-  ASSERT_EQ(rows.size(), 1u + 8u * 3u) << "a row per configuration and series (frame, scene, cpu)";
+  ASSERT_EQ(rows.size(), 1u + 8u * 4u + 8u * 5u)
+      << "a row per configuration and series: frame, scene, cpu, interval, and outline with it";
   const auto threads =
       std::find(rows[0].begin(), rows[0].end(), "lp_num_threads") - rows[0].begin();
   for (std::size_t i = 1; i < rows.size(); ++i) {
@@ -173,17 +178,19 @@ TEST_F(ProfileCliTest, QuickBenchPrintsTableRatiosAndWritesCsvAndSvg) {
   for (std::size_t at = svg.find("<title>scene:"); at != std::string::npos;
        at = svg.find("<title>scene:", at + 1))
     ++sceneBars;
-  EXPECT_EQ(sceneBars, 8u);
+  EXPECT_EQ(sceneBars, 16u);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder_), {}), 2);
 }
 
-TEST_F(ProfileCliTest, BenchSaysWhatItCannotMeasureYet) {
+TEST_F(ProfileCliTest, BenchMeasuresTheOutlineAndSaysWhatItCannot) {
   const ProcessResult result =
       run(CELVK_BENCH_EXE,
           "--quick --pipelines flat --sizes 32x32 --details 8 --frames 1 --outline both --model "
           "missing.gltf");
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_NE(result.out.find("the outline pass does not exist yet"), std::string::npos)
+  EXPECT_NE(result.out.find("Frame with the outline over without it (same pipeline, size and "
+                            "mesh):\n  flat"),
+            std::string::npos)
       << result.out;
   EXPECT_NE(result.out.find("--model missing.gltf: not measured"), std::string::npos) << result.out;
 }

@@ -61,6 +61,37 @@ TEST_F(ProfilerTest, FramesInFlightRenderTheGoldenPicture) {
   EXPECT_TRUE(golden);
 }
 
+// The passes of every measured frame, in recording order, must be ordered, disjoint,
+// positive and inside the frame.
+void expectOrderedPasses(const FrameLoop& loop, const FrameLoopResult& result,
+                         const std::vector<Pass>& passes) {
+  EXPECT_EQ(loop.profiler().unavailable(), 0u) << "results read after the fence were not ready";
+  const std::uint32_t bits = loop.profiler().support().validBits;
+  for (std::size_t i = 0; i < result.frames.size(); ++i) {
+    SCOPED_TRACE("frame " + std::to_string(i));
+    const FrameTimes& frame = result.frames[i];
+    const PassTime& whole = timeOf(frame, Pass::Frame);
+    // Order within the frame, as ticks since the frame began (so a wrap cannot fool it).
+    auto since = [&](std::uint64_t ticks) { return timestampTicks(whole.beginTicks, ticks, bits); };
+    std::uint64_t previousEnd = 0;
+    double sum = 0.0;
+    for (const Pass pass : passes) {
+      SCOPED_TRACE(std::string(passName(pass)));
+      const PassTime& time = timeOf(frame, pass);
+      EXPECT_LE(previousEnd, since(time.beginTicks));
+      EXPECT_LE(since(time.beginTicks), since(time.endTicks));
+      EXPECT_GT(time.milliseconds, 0.0);
+      previousEnd = since(time.endTicks);
+      sum += time.milliseconds;
+    }
+    EXPECT_LE(previousEnd, since(whole.endTicks));
+    EXPECT_GT(whole.milliseconds, 0.0);
+    EXPECT_LE(sum, whole.milliseconds) << "the passes add up to more than the frame";
+    EXPECT_GE(frame.cpuMilliseconds, 0.0);
+    EXPECT_TRUE(frame.intervalMilliseconds) << "warm-up frames precede, so every interval exists";
+  }
+}
+
 TEST_F(ProfilerTest, TimestampsIncreaseAndPassesFitInTheFrame) {
   SphereScene sphere;
   Renderer renderer(gpu().context, gpu().pipelines, {128, 96});
@@ -70,26 +101,21 @@ TEST_F(ProfilerTest, TimestampsIncreaseAndPassesFitInTheFrame) {
       loop.run(renderer, sphere.gpuScene, sphere.scene, {.shading = Shading::Phong, .levels = 3},
                {.warmupFrames = 2, .measuredFrames = 6, .readback = Readback::EveryFrame});
   ASSERT_EQ(result.frames.size(), 6u);
-  EXPECT_EQ(loop.profiler().unavailable(), 0u) << "results read after the fence were not ready";
-  const std::uint32_t bits = loop.profiler().support().validBits;
-  for (std::size_t i = 0; i < result.frames.size(); ++i) {
-    SCOPED_TRACE("frame " + std::to_string(i));
-    const FrameTimes& frame = result.frames[i];
-    const PassTime& whole = timeOf(frame, Pass::Frame);
-    const PassTime& scene = timeOf(frame, Pass::Scene);
-    const PassTime& readback = timeOf(frame, Pass::Readback);
-    // Order within the frame, as ticks since the frame began (so a wrap cannot fool it).
-    auto since = [&](std::uint64_t ticks) { return timestampTicks(whole.beginTicks, ticks, bits); };
-    EXPECT_LE(since(scene.beginTicks), since(scene.endTicks));
-    EXPECT_LE(since(scene.endTicks), since(readback.beginTicks));
-    EXPECT_LE(since(readback.beginTicks), since(readback.endTicks));
-    EXPECT_LE(since(readback.endTicks), since(whole.endTicks));
-    EXPECT_GT(scene.milliseconds, 0.0);
-    EXPECT_GT(readback.milliseconds, 0.0);
-    EXPECT_GT(whole.milliseconds, 0.0);
-    EXPECT_LE(scene.milliseconds + readback.milliseconds, whole.milliseconds);
-    EXPECT_GE(frame.cpuMilliseconds, 0.0);
-  }
+  expectOrderedPasses(loop, result, {Pass::Scene, Pass::Readback});
+  for (const FrameTimes& frame : result.frames)
+    EXPECT_FALSE(frame.gpu[std::size_t(Pass::Outline)]) << "the outline is off";
+}
+
+TEST_F(ProfilerTest, TheOutlinePassIsTimedBetweenSceneAndReadback) {
+  SphereScene sphere;
+  Renderer renderer(gpu().context, gpu().pipelines, {128, 96});
+  FrameLoop loop(gpu().context, kFramesInFlight);
+  FrameSettings settings{.shading = Shading::Cel, .levels = 4};
+  settings.outline.enabled = true;
+  const FrameLoopResult result =
+      loop.run(renderer, sphere.gpuScene, sphere.scene, settings,
+               {.warmupFrames = 1, .measuredFrames = 4, .readback = Readback::EveryFrame});
+  expectOrderedPasses(loop, result, {Pass::Scene, Pass::Outline, Pass::Readback});
 }
 
 TEST_F(ProfilerTest, ReadbackIsTimedOnlyWhereItRuns) {
@@ -113,13 +139,15 @@ TEST_F(ProfilerTest, ReadbackIsTimedOnlyWhereItRuns) {
   EXPECT_EQ(last.image.width, 64u);
 
   const std::vector<TimingSeries> series = timingSeries(last.frames);
-  ASSERT_EQ(series.size(), 4u);  // frame, scene, readback, cpu
+  ASSERT_EQ(series.size(), 5u);  // frame, scene, readback, cpu, interval
   EXPECT_EQ(series[0].name, "frame");
   EXPECT_EQ(series[0].summary.count, 3u);
   EXPECT_EQ(series[2].name, "readback");
   EXPECT_EQ(series[2].summary.count, 1u);
   EXPECT_EQ(series[3].name, "cpu");
   EXPECT_EQ(series[3].clock, "cpu");
+  EXPECT_EQ(series[4].name, "interval");
+  EXPECT_EQ(series[4].summary.count, 2u) << "the first frame of a run has no previous fence";
 }
 
 TEST_F(ProfilerTest, WithoutTimestampsTheProfilerIsOffAndFramesStillRender) {
@@ -136,8 +164,9 @@ TEST_F(ProfilerTest, WithoutTimestampsTheProfilerIsOffAndFramesStillRender) {
   for (const FrameTimes& frame : result.frames)
     for (const std::optional<PassTime>& time : frame.gpu) EXPECT_FALSE(time);
   const std::vector<TimingSeries> series = timingSeries(result.frames);
-  ASSERT_EQ(series.size(), 1u);
+  ASSERT_EQ(series.size(), 2u);
   EXPECT_EQ(series[0].name, "cpu");
+  EXPECT_EQ(series[1].name, "interval");
   EXPECT_EQ(result.image.width, 64u);
 }
 

@@ -45,7 +45,7 @@ TEST(BenchOptions, DefaultSweepCoversTheIssue) {
   ASSERT_GE(options.details.size(), 3u);
   const std::uint32_t largest = *std::max_element(options.details.begin(), options.details.end());
   EXPECT_GE(16ull * largest * largest, 1000000ull) << "the knot must reach 1M triangles";
-  EXPECT_EQ(options.outline, OutlineSweep::Off);
+  EXPECT_EQ(options.outline, OutlineSweep::Both) << "with and without the outline";
 }
 
 TEST(BenchOptions, QuickIsSmallAndRefinable) {
@@ -143,6 +143,49 @@ TEST(BenchAnalysis, RatiosOverFlatComeFromTheSameConfiguration) {
   EXPECT_TRUE(outlineRatios(run.measurements, "scene").empty());
 }
 
+TimingSeries constantSeries(const char* name, double time) {
+  TimingSeries series{.name = name, .clock = "gpu", .samples = {time, time}};
+  series.summary = summarize(series.samples);
+  return series;
+}
+
+TEST(BenchAnalysis, RatiosArePairedRoundByRound) {
+  // The machine ran 5x slower in round 2. The pooled medians (flat 10, cel 52.5) would say
+  // 5.25x; within each round cel is 1.05x flat.
+  std::vector<BenchMeasurement> measurements(2);
+  measurements[0].config = {.pipeline = Shading::Flat, .size = {64, 64}, .mesh = "m"};
+  measurements[0].series = {constantSeries("scene", 10.0)};
+  measurements[0].rounds = {{constantSeries("scene", 10.0)},
+                            {constantSeries("scene", 50.0)},
+                            {constantSeries("scene", 10.0)}};
+  measurements[1].config = {.pipeline = Shading::Cel, .size = {64, 64}, .mesh = "m"};
+  measurements[1].series = {constantSeries("scene", 52.5)};
+  measurements[1].rounds = {{constantSeries("scene", 10.5)},
+                            {constantSeries("scene", 52.5)},
+                            {constantSeries("scene", 10.5)}};
+  const std::vector<RatioSummary> ratios = ratiosOverFlat(measurements, "scene");
+  ASSERT_EQ(ratios.size(), 1u);
+  EXPECT_NEAR(ratios[0].geometricMean, 1.05, 1e-9);
+}
+
+TEST(BenchAnalysis, ExponentsAreFittedPerRound) {
+  // Two sizes, time exactly linear in pixels within each round, the second round 4x slower:
+  // pooled across rounds the slow round's small size would bend the fit.
+  std::vector<BenchMeasurement> measurements(2);
+  const VkExtent2D sizes[2] = {{100, 100}, {200, 200}};
+  for (int i = 0; i < 2; ++i) {
+    const double pixels = double(sizes[i].width) * sizes[i].height;
+    measurements[i].config = {.pipeline = Shading::Flat, .size = sizes[i], .mesh = "m"};
+    measurements[i].series = {constantSeries("scene", i == 0 ? 4e-3 * pixels : 1e-3 * pixels)};
+    measurements[i].rounds = {{constantSeries("scene", 1e-3 * pixels)},
+                              {constantSeries("scene", 4e-3 * pixels)},
+                              {constantSeries("scene", 1e-3 * pixels)}};
+  }
+  const std::vector<ExponentFit> fits = pixelExponents(measurements, "scene");
+  ASSERT_EQ(fits.size(), 1u);
+  EXPECT_NEAR(fits[0].exponent, 1.0, 1e-9);
+}
+
 TEST(BenchAnalysis, ExponentsAgainstPixelsAndTriangles) {
   const BenchRun run = syntheticRun(1.0);
   const std::vector<ExponentFit> pixels = pixelExponents(run.measurements, "scene");
@@ -159,7 +202,10 @@ TEST(BenchReport, ConclusionsStateTargetsAndWhatIsMissing) {
             std::string::npos)
       << met;
   EXPECT_NE(met.find(": met"), std::string::npos) << met;
-  EXPECT_NE(met.find("the outline pass does not exist yet"), std::string::npos) << met;
+  EXPECT_NE(met.find("Frame with the outline over without it (same pipeline, size and mesh): not "
+                     "measured (needs --outline both)"),
+            std::string::npos)
+      << met;
   EXPECT_NE(met.find("--model x.obj: not measured"), std::string::npos) << met;
   EXPECT_NE(met.find("LP_NUM_THREADS 2"), std::string::npos) << met;
   const std::string missed = benchConclusions(syntheticRun(1.5));

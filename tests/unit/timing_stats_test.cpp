@@ -156,6 +156,11 @@ ProfileReport sampleReport() {
                      .model = "builtin:knot",
                      .pipeline = "cel",
                      .levels = 4,
+                     .outlineEnabled = true,
+                     .outlineWidth = 2.0f,
+                     .outlineDepthThreshold = 0.05f,
+                     .outlineNormalThreshold = 1.2f,
+                     .outlineGrazing = 1.0f,
                      .frames = 3,
                      .warmup = 1,
                      .framesInFlight = 2,
@@ -193,8 +198,12 @@ TEST(ProfileReport, JsonIsValidAndComplete) {
   EXPECT_EQ(settings["triangles"], 98304);
   EXPECT_EQ(settings["pipeline"], "cel");
   EXPECT_EQ(settings["levels"], 4);
-  EXPECT_EQ(settings["outline"]["available"], false);
-  EXPECT_EQ(settings["outline"]["enabled"], false);
+  const nlohmann::json& outline = settings["outline"];
+  EXPECT_EQ(outline["enabled"], true);
+  EXPECT_EQ(outline["width"], 2.0);
+  EXPECT_EQ(outline["color"].size(), 3u);
+  for (const char* key : {"depth_threshold", "normal_threshold", "grazing", "mask"})
+    EXPECT_TRUE(outline.contains(key)) << key;
   EXPECT_EQ(json["timestamps"]["supported"], true);
   for (const char* name : {"frame", "scene", "readback", "cpu"}) {
     SCOPED_TRACE(name);
@@ -219,9 +228,9 @@ TEST(ProfileReport, CsvIsValidAndComplete) {
   const auto rows = parseCsv(profileCsv(sampleReport()));
   ASSERT_EQ(rows.size(), 5u);  // header + 4 series
   const std::vector<std::string>& header = rows[0];
-  for (const char* column :
-       {"series", "count", "min", "median", "p95", "mean", "device", "driver_info",
-        "lp_num_threads", "width", "height", "triangles", "pipeline", "levels", "outline"})
+  for (const char* column : {"series", "count", "min", "median", "p95", "mean", "device",
+                             "driver_info", "lp_num_threads", "width", "height", "triangles",
+                             "pipeline", "levels", "outline", "outline_width"})
     EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
   auto column = [&](const char* name) {
     return std::size_t(std::find(header.begin(), header.end(), name) - header.begin());
@@ -232,6 +241,8 @@ TEST(ProfileReport, CsvIsValidAndComplete) {
     EXPECT_EQ(rows[i][column("lp_num_threads")], "2");
     EXPECT_EQ(rows[i][column("width")], "640");
     EXPECT_EQ(rows[i][column("count")], "3");
+    EXPECT_EQ(rows[i][column("outline")], "on");
+    EXPECT_EQ(rows[i][column("outline_width")], "2.0");
   }
   EXPECT_EQ(rows[1][column("series")], "frame");
   EXPECT_EQ(rows[4][column("series")], "cpu");
