@@ -68,6 +68,7 @@ target_link_libraries(celvk_bench_cli_tests PRIVATE celvk_test_support
   nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(celvk_bench_cli_tests PRIVATE
   CELVK_RENDER_EXE="$<TARGET_FILE:celvk-render>"
-  CELVK_BENCH_EXE="$<TARGET_FILE:celvk-bench>")
+  CELVK_BENCH_EXE="$<TARGET_FILE:celvk-bench>"
+  CELVK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(celvk_bench_cli_tests celvk-render celvk-bench)
 gtest_discover_tests(celvk_bench_cli_tests PROPERTIES LABELS cli)

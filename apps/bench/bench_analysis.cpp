@@ -205,7 +205,15 @@ std::vector<ExponentFit> triangleExponents(const std::vector<BenchMeasurement>& 
                                            std::string_view series) {
   return fits(
       measurements, series,
-      [](const BenchCase& c) { return sizeLabel(c.size) + (c.outline ? " outline" : ""); },
+      [](const BenchCase& c) {
+        std::string key = sizeLabel(c.size);
+        if (!c.family.empty()) {  // knots fit together; each model file is its own family
+          key += ' ';
+          key += c.family;
+        }
+        if (c.outline) key += " outline";
+        return key;
+      },
       [](const BenchCase& c) { return double(c.triangles); });
 }
 

@@ -98,13 +98,29 @@ const char* seriesColor(std::string_view name) {
   return "#937860";  // a pass added later gets a colour of its own in the legend
 }
 
-// Series names in the order they first appear, GPU passes first as timingSeries orders them.
-std::vector<std::string> seriesNames(const BenchRun& run) {
+// Where a series sorts: the GPU passes in frame order (kPasses), then the CPU series.
+std::size_t seriesRank(std::string_view name) {
+  for (std::size_t i = 0; i < kPasses.size(); ++i)
+    if (kPasses[i].name == name) return i;
+  return kPasses.size() + (name == "interval" ? 1 : 0);
+}
+
+// The series names of `measurements`, GPU passes first in frame order.
+std::vector<std::string> seriesNames(const std::vector<const BenchMeasurement*>& measurements) {
   std::vector<std::string> names;
-  for (const BenchMeasurement& m : run.measurements)
-    for (const TimingSeries& s : m.series)
+  for (const BenchMeasurement* m : measurements)
+    for (const TimingSeries& s : m->series)
       if (std::find(names.begin(), names.end(), s.name) == names.end()) names.push_back(s.name);
+  std::stable_sort(names.begin(), names.end(), [](const std::string& a, const std::string& b) {
+    return seriesRank(a) < seriesRank(b);
+  });
   return names;
+}
+
+std::string legendLabel(const std::string& name) {
+  if (name == "cpu") return "cpu (CPU work)";
+  if (name == "interval") return "interval (frame period)";
+  return name;
 }
 
 // The targets are about the shading pipelines, so they are judged on the configurations
@@ -249,7 +265,7 @@ std::string benchConclusions(const BenchRun& run) {
     text << "\n";
     for (const ExponentFit& fit : fitted)
       text << "  " << padded(std::string(shadingName(fit.pipeline)), 11)
-           << padded(fit.heldFixed, 20) << fixed(fit.exponent, 3) << "  (" << fit.points
+           << padded(fit.heldFixed, 24) << fixed(fit.exponent, 3) << "  (" << fit.points
            << " points)\n";
   };
   exponents("pixels", pixelExponents(run.measurements, "scene"));
@@ -316,7 +332,9 @@ std::string benchSvg(const BenchRun& run) {
   constexpr int kBarGap = 2;
   constexpr int kRowGap = 8;
   constexpr int kLine = 16;
-  const std::vector<std::string> names = seriesNames(run);
+  std::vector<const BenchMeasurement*> all;
+  for (const BenchMeasurement& m : run.measurements) all.push_back(&m);
+  const std::vector<std::string> names = seriesNames(all);
 
   std::ostringstream body;
   int y = 28;
@@ -355,12 +373,8 @@ std::string benchSvg(const BenchRun& run) {
   for (const std::string& name : names) {
     body << "<rect x=\"" << x << "\" y=\"" << y - 9 << "\" width=\"12\" height=\"10\" fill=\""
          << seriesColor(name) << "\"/><text x=\"" << x + 16 << "\" y=\"" << y
-         << "\" font-size=\"12\">" << xmlEscaped(name)
-         << (name == "cpu"        ? " (CPU work)"
-             : name == "interval" ? " (frame period)"
-                                  : "")
-         << "</text>\n";
-    x += 150;
+         << "\" font-size=\"12\">" << xmlEscaped(legendLabel(name)) << "</text>\n";
+    x += 30 + 7 * int(legendLabel(name).size());  // about 7 px a character at 12 px
   }
   y += kLine;
 
@@ -392,13 +406,14 @@ std::string benchSvg(const BenchRun& run) {
          << "</text>\n";
     y += 8;
     const int top = y;
-    const int rowHeight = int(names.size()) * (kBar + kBarGap) + kRowGap;
+    const std::vector<std::string> panelNames = seriesNames(rows);  // no empty bar slots
+    const int rowHeight = int(panelNames.size()) * (kBar + kBarGap) + kRowGap;
     for (const BenchMeasurement* m : rows) {
       body << "<text x=\"" << kLabelWidth << "\" y=\"" << y + rowHeight / 2 + 2
            << "\" font-size=\"12\" text-anchor=\"end\">"
            << xmlEscaped(std::string(shadingName(m->config.pipeline))) << "</text>\n";
       int barY = y + kRowGap / 2;
-      for (const std::string& name : names) {
+      for (const std::string& name : panelNames) {
         if (const TimingSeries* s = m->find(name); s && s->summary.count > 0) {
           const double end = xOf(s->summary.median);
           body << "<rect x=\"" << kPlotLeft << "\" y=\"" << barY << "\" width=\""

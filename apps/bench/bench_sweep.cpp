@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <ostream>
@@ -20,6 +21,7 @@
 #include "io/csv.h"
 #include "render/frame_loop.h"
 #include "render/gpu_scene.h"
+#include "render/render_scene.h"
 #include "render/renderer.h"
 #include "render/shading_pipelines.h"
 #include "scene/builtin_meshes.h"
@@ -109,10 +111,6 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   run.framesInFlight = loop.framesInFlight();
 
   if (!loop.profiler().enabled()) run.notes.push_back(loop.profiler().disabledReason());
-  for (const std::string& file : options.modelFiles)
-    run.notes.push_back("--model " + file +
-                        ": not measured; celvk-bench cannot load model files yet (only the "
-                        "built-in knot)");
 
   // Each configuration is a pipeline with the outline off or on (the pass's defaults).
   std::vector<bool> outlines;
@@ -131,6 +129,7 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   // and bench_analysis pairs configurations round by round.
   struct MeshSetup {
     std::string label;
+    std::string family;
     Scene scene;
     glm::vec3 center{0.0f};
     float radius = 1.0f;
@@ -142,9 +141,29 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
     material.diffuse = {0.25f, 0.55f, 0.9f};
     MeshSetup& mesh = meshes.emplace_back();
     mesh.label = "knot d=" + std::to_string(detail);
+    mesh.family = "knot";
     mesh.scene = makeSingleModelScene(*makeBuiltinMesh("knot", detail), material, Light{});
     mesh.center = computeBounds(mesh.scene.meshes.front()).center();
     mesh.radius = boundingRadius(mesh.scene.meshes.front(), mesh.center);
+    mesh.gpuScene =
+        std::make_unique<GpuScene>(context, pipelines, mesh.scene, options.framesInFlight);
+  }
+  // Model files as celvk-render shows them: their own materials, one light placed by their
+  // size, framed from their bounds.
+  for (const std::string& file : options.modelFiles) {
+    RenderOptions renderOptions;
+    renderOptions.model = file;
+    RenderScene built = buildRenderScene(renderOptions, 1.0f);
+    for (const std::string& warning : built.warnings)
+      progress << "celvk-bench: warning: " << warning << std::endl;
+    MeshSetup& mesh = meshes.emplace_back();
+    mesh.label = std::filesystem::path(file).filename().string();
+    mesh.family = mesh.label;
+    const Bounds bounds =
+        objectBounds(built.scene, 0, static_cast<std::uint32_t>(built.scene.objects.size()));
+    mesh.center = bounds.center();
+    mesh.radius = std::max(bounds.radius(), 1e-3f);
+    mesh.scene = std::move(built.scene);
     mesh.gpuScene =
         std::make_unique<GpuScene>(context, pipelines, mesh.scene, options.framesInFlight);
   }
@@ -201,6 +220,7 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
         measurement.config.pipeline = variants[v].pipeline;
         measurement.config.size = options.sizes[r];
         measurement.config.mesh = meshes[m].label;
+        measurement.config.family = meshes[m].family;
         measurement.config.triangles = meshes[m].gpuScene->triangleCount();
         measurement.config.outline = variants[v].outline;
         measurement.series = timingSeries(cell.frames);

@@ -21,7 +21,8 @@ namespace celvk {
 struct BenchCase {
   Shading pipeline = Shading::Flat;
   VkExtent2D size{};
-  std::string mesh;  // "knot d=64"
+  std::string mesh;    // "knot d=64", or a model file's name
+  std::string family;  // "knot", or the file's name: fits over triangles stay within one
   std::uint64_t triangles = 0;
   bool outline = false;
 };
@@ -58,8 +59,9 @@ struct BenchRun {
   std::vector<BenchMeasurement> measurements;
 };
 
-// Runs the sweep; one progress line per configuration and round goes to `progress`.
-// Throws celvk::Error when the device or shaders are unusable.
+// Runs the sweep; one progress line per configuration and round (and any model file's
+// loader warnings) go to `progress`. Throws celvk::Error when the device or shaders are
+// unusable or a model file does not load.
 BenchRun runBench(const BenchOptions& options, std::ostream& progress);
 
 // "640x360"

@@ -182,17 +182,25 @@ TEST_F(ProfileCliTest, QuickBenchPrintsTableRatiosAndWritesCsvAndSvg) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder_), {}), 2);
 }
 
-TEST_F(ProfileCliTest, BenchMeasuresTheOutlineAndSaysWhatItCannot) {
+TEST_F(ProfileCliTest, BenchSweepsModelFilesWithAndWithoutTheOutline) {
+  const std::string model = std::string(CELVK_TEST_DATA_DIR) + "/obj/hexagon.obj";
   const ProcessResult result =
       run(CELVK_BENCH_EXE,
-          "--quick --pipelines flat --sizes 32x32 --details 8 --frames 1 --outline both --model "
-          "missing.gltf");
+          "--quick --pipelines flat --sizes 32x32 --details 8 --frames 1 --model '" + model + "'");
   ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("[4/4]"), std::string::npos) << "2 meshes x outline off, on\n"
+                                                         << result.err;
+  EXPECT_NE(result.out.find("hexagon.obj"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("Frame with the outline over without it (same pipeline, size and "
                             "mesh):\n  flat"),
             std::string::npos)
       << result.out;
-  EXPECT_NE(result.out.find("--model missing.gltf: not measured"), std::string::npos) << result.out;
+
+  const ProcessResult missing =
+      run(CELVK_BENCH_EXE, "--quick --pipelines flat --model /nonexistent-folder/m.obj");
+  EXPECT_EQ(missing.exitCode, 1) << missing.err;
+  EXPECT_NE(missing.err.find("/nonexistent-folder/m.obj"), std::string::npos) << missing.err;
+  EXPECT_EQ(lines(missing.err), 1u) << missing.err;
 }
 
 TEST_F(ProfileCliTest, BenchErrorsNameTheFlag) {
