@@ -34,7 +34,8 @@ gtest_discover_tests(celvk_unit_tests PROPERTIES LABELS unit)
 
 add_library(celvk_test_support STATIC
   support/gpu_environment.cpp
-  support/image_compare.cpp)
+  support/image_compare.cpp
+  support/run_program.cpp)
 target_include_directories(celvk_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(celvk_test_support PUBLIC celvk_engine GTest::gtest)
 target_compile_definitions(celvk_test_support PUBLIC

@@ -23,12 +23,16 @@ void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags
   vkCmdPipelineBarrier2(commands, &dependency);
 }
 
-void transferWriteToHostRead(VkCommandBuffer commands, VkBuffer buffer) {
+namespace {
+
+// A dependency on the whole of `buffer` after transfer writes.
+void afterTransferWrite(VkCommandBuffer commands, VkBuffer buffer, VkPipelineStageFlags2 dstStage,
+                        VkAccessFlags2 dstAccess) {
   const VkBufferMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
                                        .srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT,
                                        .srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                       .dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT,
-                                       .dstAccessMask = VK_ACCESS_2_HOST_READ_BIT,
+                                       .dstStageMask = dstStage,
+                                       .dstAccessMask = dstAccess,
                                        .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
                                        .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
                                        .buffer = buffer,
@@ -39,20 +43,15 @@ void transferWriteToHostRead(VkCommandBuffer commands, VkBuffer buffer) {
   vkCmdPipelineBarrier2(commands, &dependency);
 }
 
+}  // namespace
+
+void transferWriteToHostRead(VkCommandBuffer commands, VkBuffer buffer) {
+  afterTransferWrite(commands, buffer, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+}
+
 void transferWriteAfterTransferWrite(VkCommandBuffer commands, VkBuffer buffer) {
-  const VkBufferMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
-                                       .srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT,
-                                       .srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                       .dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT,
-                                       .dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                       .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                       .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                       .buffer = buffer,
-                                       .size = VK_WHOLE_SIZE};
-  const VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
-                                    .bufferMemoryBarrierCount = 1,
-                                    .pBufferMemoryBarriers = &barrier};
-  vkCmdPipelineBarrier2(commands, &dependency);
+  afterTransferWrite(commands, buffer, VK_PIPELINE_STAGE_2_COPY_BIT,
+                     VK_ACCESS_2_TRANSFER_WRITE_BIT);
 }
 
 }  // namespace celvk

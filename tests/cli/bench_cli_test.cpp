@@ -11,22 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "io/csv.h"
+#include "support/run_program.h"
 
 namespace celvk::test {
 namespace {
-
-struct ProcessResult {
-  int exitCode = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 std::size_t lines(const std::string& text) {
   return std::size_t(std::count(text.begin(), text.end(), '\n'));
@@ -45,18 +33,7 @@ class ProfileCliTest : public ::testing::Test {
   // goes outside folder_, so the folder holds only what the program wrote.
   ProcessResult run(const char* executable, const std::string& arguments,
                     const std::string& environment = "") const {
-    const std::filesystem::path out = folder_.string() + ".stdout";
-    const std::filesystem::path err = folder_.string() + ".stderr";
-    const std::string command = environment + " '" + std::string(executable) + "' " + arguments +
-                                " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    ProcessResult result;
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = slurp(out);
-    result.err = slurp(err);
-    std::filesystem::remove(out);
-    std::filesystem::remove(err);
-    return result;
+    return runProgram(executable, arguments, environment, folder_);
   }
 
   // `name` in folder_, shell-quoted (appended piecewise: GCC 12's -Wrestrict misfires on

@@ -9,22 +9,10 @@
 #include <gtest/gtest.h>
 
 #include "io/image_file.h"
+#include "support/run_program.h"
 
 namespace celvk::test {
 namespace {
-
-struct ProcessResult {
-  int exitCode = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 class RenderCliTest : public ::testing::Test {
  protected:
@@ -37,18 +25,8 @@ class RenderCliTest : public ::testing::Test {
 
   // Runs celvk-render with `arguments` (already shell-quoted where needed).
   ProcessResult runRender(const std::string& arguments, const std::string& environment = "") const {
-    const std::filesystem::path out = folder_ / "stdout.txt";
-    const std::filesystem::path err = folder_ / "stderr.txt";
-    const std::string command = environment + " '" + std::string(CELVK_RENDER_EXE) + "' " +
-                                arguments + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    ProcessResult result;
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = slurp(out);
-    result.err = slurp(err);
-    std::filesystem::remove(out);
-    std::filesystem::remove(err);
-    return result;
+    // Captured beside folder_, so the folder holds only what the program wrote.
+    return runProgram(CELVK_RENDER_EXE, arguments, environment, folder_);
   }
 
   // A bad value: exit code 2, one line on stderr naming `flag`, no output file at all.
