@@ -228,7 +228,11 @@ void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout la
   const FrameSlot& frame = frames_.at(slot);
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_FRAME, 1,
                           &frame.set, 0, nullptr);
-  for (const SceneObject& object : objects_) {
+  const std::size_t first = std::min<std::size_t>(options.objects.first, objects_.size());
+  const std::size_t end =
+      first + std::min<std::size_t>(options.objects.count, objects_.size() - first);
+  for (std::size_t i = first; i < end; ++i) {
+    const SceneObject& object = objects_[i];
     const GpuMesh& mesh = meshes_[object.mesh];
     if (mesh.ranges.empty()) continue;
     const gpu::DrawConstants constants{

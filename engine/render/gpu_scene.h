@@ -16,10 +16,17 @@ namespace celvk {
 class Context;
 class ShadingPipelines;
 
+// Objects [first, first + count) of a scene; the default is all of them.
+struct ObjectRange {
+  uint32_t first = 0;
+  uint32_t count = UINT32_MAX;
+};
+
 // Per-frame rasterizer choices the paper's keyboard controller toggles.
 struct DrawOptions {
   bool cullBackFaces = true;         // double-sided materials are never culled
   bool clockwiseFrontFaces = false;  // the paper's counter-clockwise / clockwise toggle
+  ObjectRange objects;               // what to draw (a Model's objects, or all)
 };
 
 class GpuScene {

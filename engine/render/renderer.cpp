@@ -114,7 +114,7 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
                                       .pDepthAttachment = &depthAttachment};
   vkCmdBeginRendering(commands, &renderingInfo);
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                    pipelines_.pipeline(settings.shading, outline));
+                    pipelines_.pipeline(settings.shading, outline, settings.wireframe));
   const VkViewport viewport{.width = float(extent_.width),
                             .height = float(extent_.height),
                             .minDepth = 0.0f,
@@ -124,7 +124,8 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
   vkCmdSetScissor(commands, 0, 1, &scissor);
   scene.draw(commands, slot, pipelines_.layout(),
              {.cullBackFaces = settings.cullBackFaces,
-              .clockwiseFrontFaces = settings.clockwiseFrontFaces});
+              .clockwiseFrontFaces = settings.clockwiseFrontFaces,
+              .objects = settings.objects});
   vkCmdEndRendering(commands);
 
   // The colour stays an attachment for the outline pass; recordFrame makes it a transfer

@@ -12,6 +12,7 @@
 #include "core/memory.h"
 #include "io/image_file.h"
 #include "render/gpu_profiler.h"
+#include "render/gpu_scene.h"
 #include "render/outline_pass.h"
 #include "scene/shading.h"
 
@@ -28,6 +29,10 @@ struct FrameSettings {
   bool cullBackFaces = true;
   bool clockwiseFrontFaces = false;  // the paper's counter-clockwise / clockwise toggle
   OutlineSettings outline;           // the optional Sobel outline pass
+  bool wireframe = false;  // line-mode pipelines; ShadingPipelines must have been built with them
+  // The objects drawn (the demo shows one model of the paper's array at a time); the
+  // default draws every object.
+  ObjectRange objects;
 };
 
 class Renderer {

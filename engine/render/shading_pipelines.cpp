@@ -41,9 +41,13 @@ DescriptorSetLayoutHandle createSetLayout(
 
 ShadingPipelines::ShadingPipelines(const Context& context,
                                    const std::filesystem::path& shaderDirectory,
-                                   TargetFormats formats)
-    : formats_(formats), outline_(context, shaderDirectory, formats.color) {
+                                   TargetFormats formats, bool wireframe)
+    : formats_(formats),
+      hasWireframe_(wireframe),
+      outline_(context, shaderDirectory, formats.color) {
   VkDevice device = context.device();
+  if (wireframe && !context.wireframeSupported())
+    throw Error("the device cannot draw wireframes (no fillModeNonSolid feature)");
   constexpr VkShaderStageFlags kBothStages =
       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   frameSetLayout_ = createSetLayout(device, {{.binding = BINDING_FRAME_UNIFORMS,
@@ -125,7 +129,7 @@ ShadingPipelines::ShadingPipelines(const Context& context,
       .scissorCount = 1};
   // Cull mode and front face are dynamic so the paper's clockwise/counter-clockwise toggle
   // needs no extra pipelines.
-  const VkPipelineRasterizationStateCreateInfo rasterization{
+  VkPipelineRasterizationStateCreateInfo rasterization{
       .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
       .polygonMode = VK_POLYGON_MODE_FILL,
       .cullMode = VK_CULL_MODE_BACK_BIT,
@@ -156,56 +160,66 @@ ShadingPipelines::ShadingPipelines(const Context& context,
       .pDynamicStates = dynamicStates.data()};
   const std::array<VkFormat, 2> colorFormats{formats_.color, formats_.normalDepth};
 
-  for (const bool normalDepth : {false, true}) {
-    const uint32_t attachments = normalDepth ? 2u : 1u;
-    const VkPipelineColorBlendStateCreateInfo colorBlend{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
-        .attachmentCount = attachments,
-        .pAttachments = blendAttachments.data()};
-    const VkPipelineRenderingCreateInfo renderingInfo{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
-        .colorAttachmentCount = attachments,
-        .pColorAttachmentFormats = colorFormats.data(),
-        .depthAttachmentFormat = formats_.depth};
-    for (const ShadingInfo& info : kShadings) {
-      const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
-      // "x.frag.spv" -> "x.frag.normal-depth.spv": the build's second variant.
-      std::string fragment = files.fragment;
-      if (normalDepth) fragment.insert(fragment.size() - 4, ".normal-depth");
-      const ShaderModuleHandle vertexModule =
-          createShaderModule(device, shaderDirectory / files.vertex);
-      const ShaderModuleHandle fragmentModule =
-          createShaderModule(device, shaderDirectory / fragment);
-      const std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
-          {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-           .stage = VK_SHADER_STAGE_VERTEX_BIT,
-           .module = vertexModule.get(),
-           .pName = "main"},
-          {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-           .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
-           .module = fragmentModule.get(),
-           .pName = "main"},
-      }};
-      const VkGraphicsPipelineCreateInfo pipelineInfo{
-          .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
-          .pNext = &renderingInfo,
-          .stageCount = stages.size(),
-          .pStages = stages.data(),
-          .pVertexInputState = &vertexInput,
-          .pInputAssemblyState = &inputAssembly,
-          .pViewportState = &viewport,
-          .pRasterizationState = &rasterization,
-          .pMultisampleState = &multisample,
-          .pDepthStencilState = &depthStencil,
-          .pColorBlendState = &colorBlend,
-          .pDynamicState = &dynamicState,
-          .layout = layout_.get()};
-      VkPipeline pipeline = VK_NULL_HANDLE;
-      VK_CHECK(
-          vkCreateGraphicsPipelines(device, cache_.get(), 1, &pipelineInfo, nullptr, &pipeline));
-      pipelines_[index(info.shading, normalDepth)] = PipelineHandle(device, pipeline);
+  for (const bool lines : {false, true}) {
+    if (lines && !wireframe) break;
+    rasterization.polygonMode = lines ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL;
+    for (const bool normalDepth : {false, true}) {
+      const uint32_t attachments = normalDepth ? 2u : 1u;
+      const VkPipelineColorBlendStateCreateInfo colorBlend{
+          .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
+          .attachmentCount = attachments,
+          .pAttachments = blendAttachments.data()};
+      const VkPipelineRenderingCreateInfo renderingInfo{
+          .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
+          .colorAttachmentCount = attachments,
+          .pColorAttachmentFormats = colorFormats.data(),
+          .depthAttachmentFormat = formats_.depth};
+      for (const ShadingInfo& info : kShadings) {
+        const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
+        // "x.frag.spv" -> "x.frag.normal-depth.spv": the build's second variant.
+        std::string fragment = files.fragment;
+        if (normalDepth) fragment.insert(fragment.size() - 4, ".normal-depth");
+        const ShaderModuleHandle vertexModule =
+            createShaderModule(device, shaderDirectory / files.vertex);
+        const ShaderModuleHandle fragmentModule =
+            createShaderModule(device, shaderDirectory / fragment);
+        const std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
+            {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+             .stage = VK_SHADER_STAGE_VERTEX_BIT,
+             .module = vertexModule.get(),
+             .pName = "main"},
+            {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+             .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
+             .module = fragmentModule.get(),
+             .pName = "main"},
+        }};
+        const VkGraphicsPipelineCreateInfo pipelineInfo{
+            .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+            .pNext = &renderingInfo,
+            .stageCount = stages.size(),
+            .pStages = stages.data(),
+            .pVertexInputState = &vertexInput,
+            .pInputAssemblyState = &inputAssembly,
+            .pViewportState = &viewport,
+            .pRasterizationState = &rasterization,
+            .pMultisampleState = &multisample,
+            .pDepthStencilState = &depthStencil,
+            .pColorBlendState = &colorBlend,
+            .pDynamicState = &dynamicState,
+            .layout = layout_.get()};
+        VkPipeline pipeline = VK_NULL_HANDLE;
+        VK_CHECK(
+            vkCreateGraphicsPipelines(device, cache_.get(), 1, &pipelineInfo, nullptr, &pipeline));
+        pipelines_[index(info.shading, normalDepth, lines)] = PipelineHandle(device, pipeline);
+      }
     }
   }
+}
+
+VkPipeline ShadingPipelines::pipeline(Shading shading, bool normalDepth, bool wireframe) const {
+  if (wireframe && !hasWireframe_)
+    throw Error("wireframe pipelines were not built (ShadingPipelines(..., wireframe = true))");
+  return pipelines_[index(shading, normalDepth, wireframe)].get();
 }
 
 }  // namespace celvk

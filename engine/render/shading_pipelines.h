@@ -25,13 +25,15 @@ struct TargetFormats {
 
 class ShadingPipelines {
  public:
+  // `wireframe`: also build line-mode variants (the demo's wireframe key); throws
+  // celvk::Error when the device cannot draw lines (fillModeNonSolid).
   ShadingPipelines(const Context& context, const std::filesystem::path& shaderDirectory,
-                   TargetFormats formats);
+                   TargetFormats formats, bool wireframe = false);
 
   // `normalDepth`: the variant that also writes the outline pass's normal-depth target.
-  VkPipeline pipeline(Shading shading, bool normalDepth = false) const {
-    return pipelines_[index(shading, normalDepth)].get();
-  }
+  // `wireframe`: the line-mode variant, which exists only when built with it.
+  VkPipeline pipeline(Shading shading, bool normalDepth = false, bool wireframe = false) const;
+  bool hasWireframe() const { return hasWireframe_; }
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout frameSetLayout() const { return frameSetLayout_.get(); }
   VkDescriptorSetLayout materialSetLayout() const { return materialSetLayout_.get(); }
@@ -44,10 +46,12 @@ class ShadingPipelines {
   DescriptorSetLayoutHandle materialSetLayout_;
   PipelineLayoutHandle layout_;
   PipelineCacheHandle cache_;
-  static std::size_t index(Shading shading, bool normalDepth) {
-    return static_cast<std::size_t>(shading) + (normalDepth ? kShadings.size() : 0);
+  static std::size_t index(Shading shading, bool normalDepth, bool wireframe) {
+    return static_cast<std::size_t>(shading) + (normalDepth ? kShadings.size() : 0) +
+           (wireframe ? 2 * kShadings.size() : 0);
   }
-  std::array<PipelineHandle, 2 * kShadings.size()> pipelines_;
+  bool hasWireframe_ = false;
+  std::array<PipelineHandle, 4 * kShadings.size()> pipelines_;
   OutlinePipelines outline_;
 };
 
