@@ -3,6 +3,16 @@
 #ifndef CELVK_LIGHTING_GLSL
 #define CELVK_LIGHTING_GLSL
 
+// The number of lights, read where lavapipe cannot see it as a constant. Mesa 22.3's
+// lavapipe "inlines uniforms": a UBO value read at a constant offset that decides a loop's
+// trip count or a branch is pasted into the shader, which is then recompiled, on every bind
+// of the pipeline or its descriptor sets (its variants are not cached). For the lights loop
+// that is a full JIT compile per frame, 1.5-2 ms on 2 cores that flat never pays (measured:
+// cel 1.6-2.3 ms vs flat 0.15-0.2 ms on a 360-triangle knot at 160x90; 0.15 ms with this).
+// Reading x at index count.w, always 0 but not a compile-time constant, keeps the offset
+// dynamic; the loop and branches run as written, uniform across the batch, on any device.
+uint lightCount() { return lighting.count[lighting.count.w]; }
+
 // Unit vector from an eye-space point to the light.
 vec3 directionToLight(Light light, vec3 eyePosition) {
   return normalize(light.eyePosition.xyz - eyePosition);
@@ -27,7 +37,7 @@ struct PhongTerms {
 PhongTerms phongTerms(vec3 eyePosition, vec3 normal, MaterialUniforms material) {
   PhongTerms terms = PhongTerms(vec3(0.0), vec3(0.0));
   vec3 toViewer = normalize(-eyePosition);  // the eye sits at the origin of eye space
-  for (uint i = 0u; i < lighting.count.x; ++i) {
+  for (uint i = 0u; i < lightCount(); ++i) {
     Light light = lighting.lights[i];
     vec3 toLight = directionToLight(light, eyePosition);
     float spot = spotFactor(light, toLight);
@@ -61,7 +71,7 @@ float toonify(float intensity, uint levels) {
 void celInputs(vec3 eyePosition, vec3 eyeNormal, vec3 materialDiffuse, out vec3 baseColor,
                out float intensity) {
   vec3 normal = normalize(eyeNormal);
-  if (lighting.count.x == 1u) {
+  if (lightCount() == 1u) {
     Light light = lighting.lights[0];
     vec3 toLight = directionToLight(light, eyePosition);
     baseColor = light.diffuse.rgb * materialDiffuse;
@@ -71,7 +81,7 @@ void celInputs(vec3 eyePosition, vec3 eyeNormal, vec3 materialDiffuse, out vec3 
   baseColor = vec3(0.0);
   float weightedSum = 0.0;
   float weights = 0.0;
-  for (uint i = 0u; i < lighting.count.x; ++i) {
+  for (uint i = 0u; i < lightCount(); ++i) {
     Light light = lighting.lights[i];
     vec3 toLight = directionToLight(light, eyePosition);
     float weight = dot(light.diffuse.rgb, vec3(0.2126, 0.7152, 0.0722));  // brightness

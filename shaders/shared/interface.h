@@ -68,7 +68,9 @@ struct Light {
 
 // All lights of the scene (set SET_FRAME, binding BINDING_LIGHTS).
 struct LightsUniforms {
-  uvec4 count;  // x: number of lights in use, 1..MAX_LIGHTS
+  // x: number of lights in use, 1..MAX_LIGHTS; y, z: unused, zero; w: always 0, the
+  // index the shaders read x at (lightCount() in lighting.glsl says why).
+  uvec4 count;
   Light lights[MAX_LIGHTS];
 };
 
