@@ -73,3 +73,4 @@ target_compile_definitions(celvk_bench_cli_tests PRIVATE
   CELVK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(celvk_bench_cli_tests celvk-render celvk-bench)
 gtest_discover_tests(celvk_bench_cli_tests PROPERTIES LABELS cli)
+add_subdirectory(reliability)

@@ -1,8 +1,12 @@
 // celvk-render: headless render of one model to a PNG. Thin: parse flags, build the
 // scene, let the engine render it, write the file, print its path.
+// SIGINT and SIGTERM stop a run at the next frame: one line, exit code 128 + signal, and no
+// file written (a second signal kills at once; the output is still never half-written).
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -10,17 +14,65 @@
 #include "core/check.h"
 #include "core/context.h"
 #include "core/shader_module.h"
-#include "render/gpu_scene.h"
 #include "render/frame_loop.h"
+#include "render/gpu_scene.h"
 #include "render/render_options.h"
 #include "render/render_profile.h"
 #include "render/render_scene.h"
 #include "render/renderer.h"
 #include "render/shading_pipelines.h"
+#include "render/side_by_side.h"
 #include "scene/builtin_meshes.h"
 #include "scene/builtin_scene.h"
 
 namespace {
+
+volatile std::sig_atomic_t receivedSignal = 0;
+
+extern "C" void onStopSignal(int signal) {
+  receivedSignal = signal;
+}
+
+// One handler for the whole run; SA_RESETHAND restores the default action, so a second
+// Ctrl-C ends the process without waiting for the frame.
+void installStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  action.sa_flags = SA_RESETHAND | SA_RESTART;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+// Thrown at the first check after a stop signal; unwinding waits for the frames in flight.
+struct Interrupted {
+  std::string when;
+};
+
+void stopIfSignalled(const std::string& when) {
+  if (receivedSignal != 0) throw Interrupted{when};
+}
+
+// Reports what the messenger saw; a run with any validation message fails.
+int validationStatus(const celvk::Context& context) {
+  if (context.validationCounters().total() == 0) return 0;
+  std::cerr << "celvk-render: " << context.validationCounters().total()
+            << " Vulkan validation message(s)\n";
+  return 1;
+}
+
+// --compare A,B: one frame of each pipeline, side by side.
+int renderCompare(const celvk::Context& context, const celvk::ShadingPipelines& pipelines,
+                  celvk::GpuScene& gpuScene, const celvk::RenderScene& built,
+                  const celvk::RenderOptions& options) {
+  using namespace celvk;
+  const RgbaImage image = renderSideBySide(context, pipelines, gpuScene, built.scene,
+                                           {.levels = built.levels, .outline = built.outline},
+                                           *options.compare, options.size);
+  writePng(options.out, image);
+  std::cout << std::filesystem::absolute(options.out).string() << "\n";
+  return validationStatus(context);
+}
 
 // Refuse an unwritable output before spending time on the render.
 void checkWritable(const std::filesystem::path& out) {
@@ -29,6 +81,9 @@ void checkWritable(const std::filesystem::path& out) {
     throw celvk::UsageError("--out: folder " + folder.string() + " does not exist");
   if (std::filesystem::is_directory(out))
     throw celvk::UsageError("--out: " + out.string() + " is a folder");
+  if (std::filesystem::exists(out) && !std::filesystem::is_regular_file(out))
+    throw celvk::UsageError("--out: " + out.string() +
+                            " is not a regular file (a device, pipe or socket)");
   if (::access(folder.c_str(), W_OK) != 0)
     throw celvk::UsageError("--out: folder " + folder.string() + " is not writable");
 }
@@ -44,42 +99,51 @@ int run(const celvk::RenderOptions& options) {
   Context context(contextOptions);
   validateExtent(context, options.size);
 
-  const float aspect = float(options.size.width) / float(options.size.height);
+  // With --compare each half is framed for its own aspect.
+  const float width =
+      options.compare ? float(halfWidths(options.size.width)[0]) : float(options.size.width);
+  const float aspect = width / float(options.size.height);
   RenderScene built = buildRenderScene(options, aspect);
-  for (const std::string& warning : built.warnings) std::cerr << "celvk-render: warning: " << warning << "\n";
+  for (const std::string& warning : built.warnings)
+    std::cerr << "celvk-render: warning: " << warning << "\n";
   const Scene& scene = built.scene;
 
   const ShadingPipelines pipelines(context, resolveShaderDirectory(options.shaderDir), {});
   GpuScene gpuScene(context, pipelines, scene, kFramesInFlight);
+  if (options.compare) return renderCompare(context, pipelines, gpuScene, built, options);
   Renderer renderer(context, pipelines, options.size);
   const FrameSettings settings{
       .shading = built.shading, .levels = built.levels, .outline = built.outline};
   FrameLoop loop(context, kFramesInFlight);
   if (!options.profile.empty() && !loop.profiler().enabled())
     std::cerr << "celvk-render: " << loop.profiler().disabledReason() << "\n";
-  const FrameLoopResult frames = loop.run(renderer, gpuScene, scene, settings,
-                                          {.warmupFrames = options.warmup,
-                                           .measuredFrames = options.frames,
-                                           .readback = Readback::EveryFrame});
+  stopIfSignalled("before the first frame");
+  const std::uint32_t totalFrames = options.warmup + options.frames;
+  const FrameLoopResult frames =
+      loop.run(renderer, gpuScene, scene, settings,
+               {.warmupFrames = options.warmup,
+                .measuredFrames = options.frames,
+                .readback = Readback::EveryFrame},
+               [&](std::uint32_t done, std::uint32_t) {
+                 if (done < totalFrames)
+                   stopIfSignalled("after " + std::to_string(done) + " of " +
+                                   std::to_string(totalFrames) + " frames");
+               });
+  stopIfSignalled("after the last frame, before writing");
   writePng(options.out, frames.image);
   std::cout << std::filesystem::absolute(options.out).string() << "\n";
   if (!options.profile.empty()) {
-    writeProfile(options.profile,
-                 makeRenderProfile(context, loop, options, settings, gpuScene.triangleCount(),
-                                   frames));
+    writeProfile(options.profile, makeRenderProfile(context, loop, options, settings,
+                                                    gpuScene.triangleCount(), frames));
     std::cout << std::filesystem::absolute(options.profile).string() << "\n";
   }
-  if (context.validationCounters().total() > 0) {
-    std::cerr << "celvk-render: " << context.validationCounters().total()
-              << " Vulkan validation message(s)\n";
-    return 1;
-  }
-  return 0;
+  return validationStatus(context);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  installStopHandlers();
   try {
     const celvk::RenderOptions options =
         celvk::parseRenderOptions(std::vector<std::string>(argv + 1, argv + argc));
@@ -88,6 +152,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     return run(options);
+  } catch (const Interrupted& interrupted) {
+    std::cerr << "celvk-render: interrupted by SIG" << sigabbrev_np(receivedSignal) << " "
+              << interrupted.when << "; no file written\n";
+    return 128 + receivedSignal;
   } catch (const celvk::UsageError& error) {
     std::cerr << "celvk-render: " << error.what() << "\n";
     return 2;

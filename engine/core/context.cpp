@@ -83,7 +83,13 @@ int typeRank(VkPhysicalDeviceType type) {
 
 std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
   uint32_t count = 0;
-  VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
+  // The loader answers INITIALIZATION_FAILED when every driver it found has no device
+  // (a Mesa hardware driver on a machine without that GPU): that is "no device".
+  if (VkResult result = vkEnumeratePhysicalDevices(instance, &count, nullptr);
+      result == VK_ERROR_INITIALIZATION_FAILED)
+    return {};
+  else
+    VK_CHECK(result);
   std::vector<VkPhysicalDevice> devices(count);
   VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
   return devices;
@@ -226,13 +232,22 @@ Context::Context(const ContextOptions& options)
                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
       .pfnUserCallback = onValidationMessage,
       .pUserData = counters_.get()};
-  const VkValidationFeatureEnableEXT syncValidation =
-      VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
+  gpuAssistedValidationEnabled_ = validationEnabled_ && (options.gpuAssistedValidation ||
+                                                         environmentFlag("CELVK_GPU_AV", false));
+  std::vector<VkValidationFeatureEnableEXT> enabledFeatures;
+  if (options.synchronizationValidation)
+    enabledFeatures.push_back(VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT);
+  if (gpuAssistedValidationEnabled_) {
+    enabledFeatures.push_back(VK_VALIDATION_FEATURE_ENABLE_GPU_ASSISTED_EXT);
+    // The layer binds its own descriptor set in the last slot; reserving it lowers the
+    // reported maxBoundDescriptorSets by one so that no pipeline layout can collide with it.
+    enabledFeatures.push_back(VK_VALIDATION_FEATURE_ENABLE_GPU_ASSISTED_RESERVE_BINDING_SLOT_EXT);
+  }
   const VkValidationFeaturesEXT validationFeatures{
       .sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT,
       .pNext = &messengerInfo,
-      .enabledValidationFeatureCount = options.synchronizationValidation ? 1u : 0u,
-      .pEnabledValidationFeatures = &syncValidation};
+      .enabledValidationFeatureCount = static_cast<uint32_t>(enabledFeatures.size()),
+      .pEnabledValidationFeatures = enabledFeatures.data()};
 
   const VkApplicationInfo appInfo{.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
                                   .pApplicationName = "celvk",

@@ -20,6 +20,10 @@ struct ContextOptions {
   bool validation = false;
   // Adds synchronization validation (hazards between passes) to the layer.
   bool synchronizationValidation = true;
+  // Adds GPU-assisted validation (the layer instruments shaders to catch out-of-bounds
+  // descriptor and buffer accesses). Slow; with validation only. The environment variable
+  // CELVK_GPU_AV=1 turns it on for any context, so that a test run can add it throughout.
+  bool gpuAssistedValidation = false;
   // Picks a physical device by index ("1") or case-insensitive name substring
   // ("llvmpipe"); empty picks a real GPU when present, lavapipe otherwise.
   std::string deviceSelector;
@@ -29,6 +33,7 @@ struct ContextOptions {
 };
 
 // Options from the build defaults and the environment: CELVK_VALIDATION, CELVK_DEVICE.
+// (CELVK_GPU_AV is read by the Context itself, whatever options it is given.)
 ContextOptions defaultContextOptions();
 
 // What the messenger saw; shared with the callback, so it outlives the instance.
@@ -59,6 +64,7 @@ class Context {
   uint32_t timestampValidBits() const { return timestampValidBits_; }
   bool wireframeSupported() const { return wireframeSupported_; }
   bool validationEnabled() const { return validationEnabled_; }
+  bool gpuAssistedValidationEnabled() const { return gpuAssistedValidationEnabled_; }
   const ValidationCounters& validationCounters() const { return *counters_; }
 
   // Records with `record` into a one-time command buffer, submits it and waits for it.
@@ -81,6 +87,7 @@ class Context {
   uint32_t timestampValidBits_ = 0;
   bool wireframeSupported_ = false;
   bool validationEnabled_ = false;
+  bool gpuAssistedValidationEnabled_ = false;
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memoryProperties_{};
 };

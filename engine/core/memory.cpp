@@ -47,7 +47,7 @@ MemoryHandle allocate(const Context& context, const VkMemoryRequirements& requir
                 resultName(result) + ")");
   else
     VK_CHECK(result);
-  return MemoryHandle(context.device(), memory);
+  return MemoryHandle(context.device(), memory, requirements.size);
 }
 
 }  // namespace

@@ -1,43 +1,39 @@
-// PNG output by temporary file and rename; image input converted to RGBA8.
+// PNG output (encoded in memory, written by temporary file and rename); image input
+// converted to RGBA8.
 #include "io/image_file.h"
 
-#include <unistd.h>
-
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-#include <system_error>
+#include <string_view>
 
 #include "core/check.h"
+#include "io/atomic_file.h"
 
 namespace celvk {
 
 void writePng(const std::filesystem::path& path, const RgbaImage& image) {
-  const std::filesystem::path temporary =
-      path.string() + ".tmp-" + std::to_string(static_cast<long>(::getpid()));
   auto fail = [&](const std::string& why) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
     throw Error("cannot write " + path.string() + ": " + why);
   };
-  if (path.has_parent_path() && !std::filesystem::is_directory(path.parent_path()))
-    throw Error("cannot write " + path.string() + ": folder " + path.parent_path().string() +
-                " does not exist");
-
-  // The format comes from the name "png", not from the temporary file's extension.
+  // Encoded in memory, then written by writeFileAtomically, which checks every write: the
+  // PNG writer's own file output ignores a full disk and would leave a truncated file.
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
   std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create("png");
   if (!output) fail("OpenImageIO has no PNG writer");
+  if (!output->set_ioproxy(&memory)) fail("OpenImageIO's PNG writer cannot write to memory");
   const OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 4,
                              OIIO::TypeDesc::UINT8);
-  if (!output->open(temporary.string(), spec)) fail(output->geterror());
+  if (!output->open(path.filename().string(), spec)) fail(output->geterror());
   if (!output->write_image(OIIO::TypeDesc::UINT8, image.pixels.data())) {
     const std::string why = output->geterror();
     output->close();
     fail(why);
   }
   if (!output->close()) fail(output->geterror());
-  std::error_code renameError;
-  std::filesystem::rename(temporary, path, renameError);
-  if (renameError) fail(renameError.message());
+  writeFileAtomically(path,
+                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 RgbaImage readImage(const std::filesystem::path& path) {
