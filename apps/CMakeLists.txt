@@ -4,7 +4,12 @@ add_library(celvk_apps STATIC
   common/parse.cpp
   render/render_options.cpp
   render/render_scene.cpp
-  render/render_profile.cpp)
+  render/render_profile.cpp
+  render/side_by_side.cpp
+  demo/demo_controller.cpp
+  demo/demo_options.cpp
+  demo/demo_scene.cpp
+  demo/demo_script.cpp)
 target_include_directories(celvk_apps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(celvk_apps PUBLIC celvk_engine)
 
@@ -25,3 +30,13 @@ target_link_libraries(celvk-bench PRIVATE celvk_bench)
 # Load and upload timings of model files (issue: scenes from files); a benchmark, not a test.
 add_executable(celvk-load-bench load_bench/main.cpp)
 target_link_libraries(celvk-load-bench PRIVATE celvk_apps)
+
+# celvk-demo: the windowed demo (GLFW). The controller, options, scene and script parsing are
+# in celvk_apps for the unit tests; the window, swapchain and frame loop only here.
+find_package(glfw3 3.3 REQUIRED)
+add_executable(celvk-demo
+  demo/main.cpp
+  demo/demo_app.cpp
+  demo/demo_window.cpp
+  demo/swapchain.cpp)
+target_link_libraries(celvk-demo PRIVATE celvk_apps glfw)

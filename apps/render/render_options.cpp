@@ -54,15 +54,27 @@ float positiveValue(const std::string& flag, const std::string& value) {
   return *number;
 }
 
-struct Flag {
-  const char* name;
-  const char* valueName;  // nullptr for a switch
-  const char* help;
-  std::function<std::string(const RenderOptions&)> defaultValue;
-  std::function<void(RenderOptions&, const std::string& flag, const std::string& value)> apply;
-};
+using Flag = FlagSpec<RenderOptions>;
 
-const std::vector<Flag>& flags() {
+}  // namespace
+
+std::array<Shading, 2> parseShadingPair(const std::string& flag, const std::string& value) {
+  const std::size_t comma = value.find(',');
+  std::array<Shading, 2> pair{};
+  for (int side = 0; side < 2; ++side) {
+    const std::string name = side == 0                    ? value.substr(0, comma)
+                             : comma == std::string::npos ? std::string()
+                                                          : value.substr(comma + 1);
+    const std::optional<Shading> shading = findShading(name);
+    if (comma == std::string::npos || !shading)
+      throw UsageError(flag + ": '" + value +
+                       "' is not two pipelines A,B (known: " + pipelineList() + ")");
+    pair[static_cast<std::size_t>(side)] = *shading;
+  }
+  return pair;
+}
+
+const std::vector<Flag>& renderFlags() {
   static const std::vector<Flag> table = {
       {"--model", "builtin:NAME|FILE", "model: a built-in, or a .gltf, .glb or .obj file",
        [](auto& o) { return o.model; },
@@ -99,7 +111,8 @@ const std::vector<Flag>& flags() {
            throw UsageError(flag + ": '" + value + "' is not an integer in 0..1024");
          o.detail = *detail;
        }},
-      {"--pipeline", "NAME", nullptr, [](auto& o) { return std::string(shadingName(o.shading)); },
+      {"--pipeline", "NAME", "shading pipeline: " + pipelineList(),
+       [](auto& o) { return std::string(shadingName(o.shading)); },
        [](RenderOptions& o, const std::string& flag, const std::string& value) {
          const std::optional<Shading> shading = findShading(value);
          if (!shading)
@@ -191,7 +204,7 @@ const std::vector<Flag>& flags() {
            throw UsageError(flag + ": '" + value + "' must end in .json or .csv");
          o.profile = value;
        }},
-      {"--outline", nullptr, "draw Sobel outlines on silhouettes and creases",
+      {"--outline", "", "draw Sobel outlines on silhouettes and creases",
        [](auto& o) { return std::string(o.outline.enabled ? "on" : "off"); },
        [](RenderOptions& o, const std::string&, const std::string&) { o.outline.enabled = true; }},
       {"--outline-width", "PIXELS", "outline width in output pixels, 1..8",
@@ -225,55 +238,41 @@ const std::vector<Flag>& flags() {
            throw UsageError(flag + ": '" + value + "' is not a number >= 0");
          o.outline.grazingCorrection = *grazing;
        }},
-      {"--outline-mask", nullptr, "debug view: write the edge mask alone (implies --outline)",
+      {"--outline-mask", "", "debug view: write the edge mask alone (implies --outline)",
        [](auto& o) { return std::string(o.outline.maskOnly ? "on" : "off"); },
        [](RenderOptions& o, const std::string&, const std::string&) {
          o.outline.enabled = true;
          o.outline.maskOnly = true;
        }},
-      {"--validation", nullptr, "enable the Khronos validation layer (or CELVK_VALIDATION=1)",
+      {"--compare", "A,B",
+       "two pipelines side by side in one image (the paper's figure: gouraud,cel)",
+       [](auto& o) {
+         return o.compare ? std::string(shadingName((*o.compare)[0])) + "," +
+                                std::string(shadingName((*o.compare)[1]))
+                          : std::string("off");
+       },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.compare = parseShadingPair(flag, value);
+       }},
+      {"--validation", "", "enable the Khronos validation layer (or CELVK_VALIDATION=1)",
        [](auto& o) { return std::string(o.validation ? "on" : "off"); },
        [](RenderOptions& o, const std::string&, const std::string&) { o.validation = true; }},
-      {"--help", nullptr, "print this help and exit", [](auto&) { return std::string(); },
+      {"--help", "", "print this help and exit", [](auto&) { return std::string(); },
        [](RenderOptions& o, const std::string&, const std::string&) { o.help = true; }},
   };
   return table;
 }
 
-}  // namespace
-
 RenderOptions parseRenderOptions(const std::vector<std::string>& arguments) {
   RenderOptions options;
-  for (size_t i = 0; i < arguments.size(); ++i) {
-    std::string name = arguments[i];
-    std::optional<std::string> inlineValue;
-    if (const size_t equals = name.find('=');
-        name.rfind("--", 0) == 0 && equals != std::string::npos) {
-      inlineValue = name.substr(equals + 1);
-      name = name.substr(0, equals);
-    }
-    if (name == "-h") name = "--help";
-    const Flag* flag = nullptr;
-    for (const Flag& candidate : flags())
-      if (name == candidate.name) flag = &candidate;
-    if (!flag) {
-      if (name.rfind("-", 0) == 0) throw UsageError(name + ": unknown flag (see --help)");
-      throw UsageError("'" + name + "': unexpected argument (see --help)");
-    }
-    std::string value;
-    if (flag->valueName) {
-      if (inlineValue) {
-        value = *inlineValue;
-      } else {
-        if (i + 1 >= arguments.size())
-          throw UsageError(name + ": missing value " + flag->valueName);
-        value = arguments[++i];
-      }
-    } else if (inlineValue) {
-      throw UsageError(name + ": takes no value");
-    }
-    flag->apply(options, name, value);
-    options.given.insert(name);
+  options.given = applyFlags(renderFlags(), arguments, options);
+  if (options.compare) {
+    for (const char* conflicting : {"--frames", "--warmup", "--profile"})
+      if (options.given.contains(conflicting))
+        throw UsageError(std::string(conflicting) +
+                         ": not used with --compare (it renders one still image)");
+    if (options.size.width < 2)
+      throw UsageError("--size: --compare needs a width of at least 2 pixels");
   }
   if (!options.scene.empty()) {
     for (const char* conflicting :
@@ -290,19 +289,7 @@ std::string renderUsage() {
   std::ostringstream text;
   text << "usage: celvk-render [flags]\n"
           "Renders a model headless with one of celvk's shading pipelines and writes a PNG.\n\n";
-  for (const Flag& flag : flags()) {
-    std::string left =
-        std::string(flag.name) + (flag.valueName ? std::string(" ") + flag.valueName : "");
-    text << "  " << left << std::string(left.size() < 28 ? 28 - left.size() : 1, ' ');
-    if (flag.help) {
-      text << flag.help;
-    } else {
-      text << "shading pipeline: " << pipelineList();
-    }
-    const std::string value = flag.defaultValue(defaults);
-    if (!value.empty()) text << " (default " << value << ")";
-    text << "\n";
-  }
+  text << flagHelp(renderFlags(), defaults);
   text << "\nModels: " << modelList() << "\nPipelines:\n";
   for (const ShadingInfo& info : kShadings)
     text << "  " << info.name << std::string(12 - info.name.size(), ' ') << info.description

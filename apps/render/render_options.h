@@ -2,40 +2,22 @@
 // function so the unit tests can check each error message without a GPU.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <set>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <vulkan/vulkan.h>
 #include <glm/glm.hpp>
 
+#include "common/flag_table.h"
+#include "common/usage_error.h"
 #include "render/outline_pass.h"
 #include "scene/shading.h"
 
 namespace celvk {
-
-// A bad flag or value; what() is one line naming the flag. The app exits with code 2.
-// Control characters in quoted user values are escaped so the message stays one line.
-class UsageError : public std::runtime_error {
- public:
-  explicit UsageError(const std::string& message) : std::runtime_error(oneLine(message)) {}
-
- private:
-  static std::string oneLine(const std::string& message) {
-    std::string line;
-    for (char c : message) {
-      if (c == '\n')
-        line += "\\n";
-      else if (static_cast<unsigned char>(c) < 0x20)
-        line += '?';
-      else
-        line += c;
-    }
-    return line;
-  }
-};
 
 // Larger images than this are refused before any GPU work: 16384 is the most any common
 // driver allows (lavapipe's maxImageDimension2D), and the device limit is checked too.
@@ -61,10 +43,17 @@ struct RenderOptions {
   std::uint32_t frames = 1;  // measured frames; the PNG is the last one
   std::uint32_t warmup = 0;  // frames rendered before the measured ones
   std::string profile;       // .json or .csv file for per-pass timings; empty: none
-  OutlineSettings outline;  // --outline and its settings
+  OutlineSettings outline;   // --outline and its settings
+  std::optional<std::array<Shading, 2>> compare;  // --compare A,B: side by side, left A
   bool help = false;
   std::set<std::string> given;  // the flags present on the command line
 };
+
+// "A,B": two pipeline names. Throws UsageError naming `flag`.
+std::array<Shading, 2> parseShadingPair(const std::string& flag, const std::string& value);
+
+// Every flag of celvk-render (celvk-demo reuses most of them).
+const std::vector<FlagSpec<RenderOptions>>& renderFlags();
 
 // Throws UsageError. `arguments` excludes the program name.
 RenderOptions parseRenderOptions(const std::vector<std::string>& arguments);

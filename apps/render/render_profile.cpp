@@ -19,8 +19,19 @@ std::string modelLabel(const RenderOptions& options) {
 ProfileReport makeRenderProfile(const Context& context, const FrameLoop& loop,
                                 const RenderOptions& options, const FrameSettings& settings,
                                 std::uint64_t triangles, const FrameLoopResult& result) {
+  return makeRenderProfile(context,
+                           {.profiler = loop.profiler(),
+                            .framesInFlight = loop.framesInFlight(),
+                            .readback = "every frame",
+                            .frames = result.frames},
+                           options, settings, triangles);
+}
+
+ProfileReport makeRenderProfile(const Context& context, const ProfiledRun& run,
+                                const RenderOptions& options, const FrameSettings& settings,
+                                std::uint64_t triangles) {
   const DeviceDescription device = describeDevice(context);
-  const TimestampSupport& timestamps = loop.profiler().support();
+  const TimestampSupport& timestamps = run.profiler.support();
   ProfileReport report;
   report.settings = {.device = device.name,
                      .driverName = device.driverName,
@@ -44,12 +55,12 @@ ProfileReport makeRenderProfile(const Context& context, const FrameLoop& loop,
                      .outlineMask = settings.outline.maskOnly,
                      .frames = options.frames,
                      .warmup = options.warmup,
-                     .framesInFlight = loop.framesInFlight(),
-                     .readback = "every frame",
-                     .gpuTimestamps = loop.profiler().enabled(),
+                     .framesInFlight = run.framesInFlight,
+                     .readback = run.readback,
+                     .gpuTimestamps = run.profiler.enabled(),
                      .timestampValidBits = timestamps.validBits,
                      .timestampPeriodNs = timestamps.periodNs};
-  report.series = timingSeries(result.frames);
+  report.series = timingSeries(run.frames);
   return report;
 }
 

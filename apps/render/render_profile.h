@@ -13,6 +13,17 @@ namespace celvk {
 
 class Context;
 
+// What a presenting or headless loop measured, for the report.
+struct ProfiledRun {
+  const GpuProfiler& profiler;
+  std::uint32_t framesInFlight;
+  std::string readback;  // "every frame", "last frame", "none" or "present (blit)"
+  const std::vector<FrameTimes>& frames;
+};
+ProfileReport makeRenderProfile(const Context& context, const ProfiledRun& run,
+                                const RenderOptions& options, const FrameSettings& settings,
+                                std::uint64_t triangles);
+
 // `settings` are the ones rendered with (a scene file may choose the pipeline and M).
 ProfileReport makeRenderProfile(const Context& context, const FrameLoop& loop,
                                 const RenderOptions& options, const FrameSettings& settings,

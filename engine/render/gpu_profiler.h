@@ -19,7 +19,7 @@ class Context;
 
 // The timed passes. To time a new one (outline, composite, blit to the swapchain): add it
 // here and to kPasses, then record it inside `clock.time(commands, Pass::X, [&] { ... })`.
-enum class Pass : std::uint32_t { Frame, Scene, Outline, Readback };
+enum class Pass : std::uint32_t { Frame, Scene, Outline, Readback, Present };
 
 struct PassInfo {
   Pass pass;
@@ -27,11 +27,12 @@ struct PassInfo {
   std::string_view description;
 };
 
-inline constexpr std::array<PassInfo, 4> kPasses{{
+inline constexpr std::array<PassInfo, 5> kPasses{{
     {Pass::Frame, "frame", "the whole command buffer of the frame"},
     {Pass::Scene, "scene", "clear, draw every object into colour and depth, transitions"},
     {Pass::Outline, "outline", "Sobel edges from normal and depth, blended over the colour"},
     {Pass::Readback, "readback", "copy of the colour target into host memory"},
+    {Pass::Present, "present", "blit of the colour target into the swapchain image (celvk-demo)"},
 }};
 
 constexpr std::string_view passName(Pass pass) {

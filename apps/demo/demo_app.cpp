@@ -1,0 +1,549 @@
+// The presenting frame loop: input, script, swapchain upkeep, record, submit, present.
+#include "demo/demo_app.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "core/barriers.h"
+#include "core/check.h"
+#include "core/context.h"
+#include "core/shader_module.h"
+#include "demo/demo_script.h"
+#include "demo/demo_window.h"
+#include "demo/swapchain.h"
+#include "io/profile_report.h"
+#include "render/frame_loop.h"
+#include "render/gpu_profiler.h"
+#include "render/gpu_scene.h"
+#include "render/render_profile.h"
+#include "render/renderer.h"
+#include "render/shading_pipelines.h"
+#include "render/side_by_side.h"
+
+namespace celvk {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsBetween(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// The swapchain image around the blit: the acquire semaphore is waited at the blit stage,
+// so the transition out of UNDEFINED is ordered after it; presenting needs no stage.
+constexpr ImageState kSwapchainAcquired{VK_PIPELINE_STAGE_2_BLIT_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED};
+constexpr ImageState kSwapchainBlitTarget{VK_PIPELINE_STAGE_2_BLIT_BIT,
+                                          VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL};
+constexpr ImageState kSwapchainPresent{VK_PIPELINE_STAGE_2_NONE, 0,
+                                       VK_IMAGE_LAYOUT_PRESENT_SRC_KHR};
+
+class Surface {
+ public:
+  Surface(VkInstance instance, VkSurfaceKHR surface) : instance_(instance), surface_(surface) {}
+  ~Surface() { vkDestroySurfaceKHR(instance_, surface_, nullptr); }
+  Surface(const Surface&) = delete;
+  Surface& operator=(const Surface&) = delete;
+  VkSurfaceKHR get() const { return surface_; }
+
+ private:
+  VkInstance instance_;
+  VkSurfaceKHR surface_;
+};
+
+ContextOptions windowContextOptions(const DemoOptions& options) {
+  ContextOptions context = defaultContextOptions();
+  context.validation = context.validation || options.render.validation;
+  if (!options.render.device.empty()) context.deviceSelector = options.render.device;
+  context.instanceExtensions = DemoWindow::requiredInstanceExtensions();
+  context.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+  return context;
+}
+
+// One view of the window: a pipeline drawn into its own renderer, blitted at x.
+struct View {
+  Shading shading;
+  std::unique_ptr<Renderer> renderer;
+  int32_t x = 0;
+};
+
+class DemoApp {
+ public:
+  DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built);
+  ~DemoApp();
+  int run();
+
+ private:
+  struct Slot {
+    VkCommandBuffer commands = VK_NULL_HANDLE;  // owned by pool_
+    FenceHandle fence;
+    SemaphoreHandle imageAvailable;
+    bool pending = false;  // submitted; results not yet collected
+    std::uint64_t frame = 0;
+    double cpuMilliseconds = 0.0;
+    std::optional<double> intervalMilliseconds;
+  };
+  struct Retired {
+    std::uint64_t frame;  // the first frame that no longer uses it
+    std::shared_ptr<void> object;
+  };
+
+  void handleInput();
+  void applyScript();
+  void onAction(DemoAction action);
+  bool prepareViews(VkExtent2D size);
+  void recreateSwapchain(VkExtent2D size);
+  void retire(std::shared_ptr<void> object);
+  void destroyRetired();
+  void collect(Slot& slot);
+  void renderFrame(Slot& slot, std::uint32_t slotIndex);
+  void writeScreenshot(const std::string& path);
+  void updateTitle();
+  void printBenchmark(double seconds) const;
+
+  const DemoOptions& options_;
+  DemoWindow& window_;
+  Context context_;
+  Surface surface_;
+  ShadingPipelines pipelines_;
+  DemoController controller_;
+  GpuScene gpuScene_;
+  std::vector<ScriptEvent> script_;
+  std::size_t nextScriptEvent_ = 0;
+
+  CommandPoolHandle pool_;
+  std::vector<Slot> slots_;
+  GpuProfiler profiler_;
+  std::unique_ptr<Swapchain> swapchain_;
+  std::vector<View> views_;
+  std::deque<Retired> retired_;
+  bool swapchainStale_ = false;
+  bool quit_ = false;
+  std::vector<std::string> screenshots_;  // to write from the next frame presented
+  std::uint32_t screenshotCount_ = 0;
+
+  std::uint64_t frame_ = 0;            // frames submitted
+  std::uint64_t completedFrames_ = 0;  // every frame before this one has finished
+  std::optional<Clock::time_point> lastFrameStart_;
+  std::vector<FrameTimes> measured_;  // benchmark: the frames after the warm-up
+  std::deque<FrameTimes> recent_;     // the title's window of recent frames
+  Clock::time_point lastTitle_ = Clock::now();
+};
+
+DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built)
+    : options_(options),
+      window_(window),
+      context_(windowContextOptions(options)),
+      surface_(context_.instance(), window.createSurface(context_.instance())),
+      pipelines_(context_, resolveShaderDirectory(options.render.shaderDir), {},
+                 context_.wireframeSupported()),
+      controller_(std::move(built.scene), built.state,
+                  float(options.render.size.width) / float(options.render.size.height),
+                  built.modelsFromFlags),
+      gpuScene_(context_, pipelines_, controller_.scene(), kFramesInFlight),
+      profiler_(context_, kFramesInFlight) {
+  VkBool32 presentable = VK_FALSE;
+  VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(
+      context_.physicalDevice(), context_.graphicsQueueFamily(), surface_.get(), &presentable));
+  if (!presentable) throw Error("the Vulkan device's graphics queue cannot present to this window");
+  if (!options.script.empty()) script_ = loadScript(options.script);
+
+  VkDevice device = context_.device();
+  const VkCommandPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
+                                         .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
+                                         .queueFamilyIndex = context_.graphicsQueueFamily()};
+  VkCommandPool pool = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
+  pool_ = CommandPoolHandle(device, pool);
+  slots_.resize(kFramesInFlight);
+  for (Slot& slot : slots_) {
+    const VkCommandBufferAllocateInfo allocateInfo{
+        .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+        .commandPool = pool,
+        .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+        .commandBufferCount = 1};
+    VK_CHECK(vkAllocateCommandBuffers(device, &allocateInfo, &slot.commands));
+    const VkFenceCreateInfo fenceInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence fence = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
+    slot.fence = FenceHandle(device, fence);
+    const VkSemaphoreCreateInfo semaphoreInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VkSemaphore semaphore = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateSemaphore(device, &semaphoreInfo, nullptr, &semaphore));
+    slot.imageAvailable = SemaphoreHandle(device, semaphore);
+  }
+  if (!profiler_.enabled()) std::cerr << "celvk-demo: " << profiler_.disabledReason() << "\n";
+  if (!pipelines_.hasWireframe())
+    std::cerr << "celvk-demo: the device cannot draw wireframes; the wireframe key is ignored\n";
+}
+
+DemoApp::~DemoApp() {
+  // Leaving the loop (or an exception) must not destroy what the device or the
+  // presentation engine still uses; at exit, waiting for the queue is what that takes.
+  vkQueueWaitIdle(context_.graphicsQueue());
+}
+
+void DemoApp::handleInput() {
+  for (const InputEvent& event : window_.takeEvents()) {
+    switch (event.kind) {
+      case InputEvent::Kind::Key:
+        onAction(controller_.onKey(event.chord));
+        break;
+      case InputEvent::Kind::Drag:
+        controller_.onDrag(event.button, event.dx, event.dy);
+        break;
+      case InputEvent::Kind::Scroll:
+        controller_.onScroll(event.dy);
+        break;
+    }
+  }
+}
+
+void DemoApp::applyScript() {
+  while (nextScriptEvent_ < script_.size() && script_[nextScriptEvent_].frame <= frame_) {
+    const ScriptEvent& event = script_[nextScriptEvent_++];
+    switch (event.kind) {
+      case ScriptEvent::Kind::Key:
+        onAction(controller_.onKey(event.chord));
+        break;
+      case ScriptEvent::Kind::Drag:
+        controller_.onDrag(event.button, event.dx, event.dy);
+        break;
+      case ScriptEvent::Kind::Scroll:
+        controller_.onScroll(event.dy);
+        break;
+      case ScriptEvent::Kind::Resize:
+        window_.setSize(event.size);
+        break;
+      case ScriptEvent::Kind::Screenshot:
+        screenshots_.push_back(event.path);
+        break;
+      case ScriptEvent::Kind::Quit:
+        quit_ = true;
+        break;
+    }
+  }
+}
+
+void DemoApp::onAction(DemoAction action) {
+  switch (action) {
+    case DemoAction::None:
+      break;
+    case DemoAction::Help:
+      std::cout << DemoController::helpText() << std::flush;
+      break;
+    case DemoAction::Quit:
+      quit_ = true;
+      break;
+    case DemoAction::Screenshot: {
+      char name[64];
+      std::snprintf(name, sizeof(name), "celvk-screenshot-%04u.png", screenshotCount_++);
+      screenshots_.push_back((std::filesystem::path(options_.screenshotDir) / name).string());
+      break;
+    }
+  }
+}
+
+void DemoApp::retire(std::shared_ptr<void> object) {
+  // Frames up to frame_ - 1 may use it; one more frame of margin covers the presentation
+  // engine's wait on the old swapchain's semaphores, which no fence reports.
+  retired_.push_back({frame_ + 1, std::move(object)});
+}
+
+void DemoApp::destroyRetired() {
+  while (!retired_.empty() && retired_.front().frame < completedFrames_) retired_.pop_front();
+}
+
+void DemoApp::recreateSwapchain(VkExtent2D size) {
+  std::shared_ptr<Swapchain> old(swapchain_.release());
+  swapchain_ = std::make_unique<Swapchain>(context_, surface_.get(), size, options_.presentMode,
+                                           old ? old->handle() : VK_NULL_HANDLE);
+  if (old) retire(std::move(old));
+  swapchainStale_ = false;
+  if (options_.presentModeGiven || options_.benchmark)
+    std::cerr << "celvk-demo: present mode " << swapchain_->presentModeDescription() << "\n";
+}
+
+// Renderers for the current views at the swapchain's size; replaced ones are retired.
+bool DemoApp::prepareViews(VkExtent2D size) {
+  std::vector<Shading> shadings = controller_.views();
+  // A window narrower than two pixels cannot be split: show the right-hand view alone.
+  if (shadings.size() == 2 && size.width < 2) shadings.erase(shadings.begin());
+  const std::array<std::uint32_t, 2> halves = halfWidths(size.width);
+  bool same = shadings.size() == views_.size();
+  for (std::size_t i = 0; same && i < shadings.size(); ++i) {
+    const std::uint32_t width = shadings.size() == 2 ? halves[i] : size.width;
+    const VkExtent2D extent = views_[i].renderer->extent();
+    same = extent.width == width && extent.height == size.height;
+  }
+  if (!same) {
+    for (View& view : views_) retire(std::shared_ptr<Renderer>(std::move(view.renderer)));
+    views_.clear();
+    int32_t x = 0;
+    for (std::size_t i = 0; i < shadings.size(); ++i) {
+      const std::uint32_t width = shadings.size() == 2 ? halves[i] : size.width;
+      views_.push_back(
+          {shadings[i],
+           std::make_unique<Renderer>(context_, pipelines_, VkExtent2D{width, size.height}), x});
+      x += static_cast<int32_t>(width);
+    }
+  }
+  for (std::size_t i = 0; i < shadings.size(); ++i) views_[i].shading = shadings[i];
+  const VkExtent2D first = views_.front().renderer->extent();
+  controller_.setAspect(float(first.width) / float(first.height));
+  return true;
+}
+
+void DemoApp::collect(Slot& slot) {
+  if (!slot.pending) return;
+  const VkFence fence = slot.fence.get();
+  VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+  slot.pending = false;
+  completedFrames_ = std::max(completedFrames_, slot.frame + 1);
+  FrameTimes times{.cpuMilliseconds = slot.cpuMilliseconds,
+                   .intervalMilliseconds = slot.intervalMilliseconds};
+  const auto index = static_cast<std::uint32_t>(&slot - slots_.data());
+  if (profiler_.enabled()) times.gpu = profiler_.collect(index);
+  if (options_.benchmark && slot.frame >= options_.render.warmup) measured_.push_back(times);
+  recent_.push_back(times);
+  if (recent_.size() > 30) recent_.pop_front();
+}
+
+void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
+  const Clock::time_point start = Clock::now();
+  VkDevice device = context_.device();
+  std::uint32_t imageIndex = 0;
+  const VkResult acquired =
+      vkAcquireNextImageKHR(device, swapchain_->handle(), UINT64_MAX, slot.imageAvailable.get(),
+                            VK_NULL_HANDLE, &imageIndex);
+  if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
+    swapchainStale_ = true;  // nothing was signalled; try again with a new swapchain
+    return;
+  }
+  if (acquired == VK_SUBOPTIMAL_KHR)
+    swapchainStale_ = true;  // still presentable: draw this frame, then recreate
+  else
+    VK_CHECK(acquired);
+
+  const Scene& scene = controller_.scene();
+  const VkExtent2D firstExtent = views_.front().renderer->extent();
+  gpuScene_.updateFrame(slotIndex, scene, float(firstExtent.width) / float(firstExtent.height),
+                        controller_.state().levels);
+
+  VkCommandBuffer commands = slot.commands;
+  VK_CHECK(vkResetCommandBuffer(commands, 0));
+  const VkCommandBufferBeginInfo beginInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+                                           .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
+  VK_CHECK(vkBeginCommandBuffer(commands, &beginInfo));
+  const PassClock clock = profiler_.beginFrame(commands, slotIndex);
+  const bool screenshot = !screenshots_.empty();
+  clock.time(commands, Pass::Frame, [&] {
+    for (std::size_t i = 0; i < views_.size(); ++i) {
+      FrameSettings settings = controller_.frameSettings(views_[i].shading);
+      settings.wireframe = settings.wireframe && pipelines_.hasWireframe();
+      // Each query is written once per frame: in the split view the right-hand view's
+      // passes are the ones timed.
+      views_[i].renderer->recordFrame(commands, gpuScene_, slotIndex, scene.background, settings,
+                                      i + 1 == views_.size() ? clock : PassClock{});
+    }
+    const VkImage target = swapchain_->image(imageIndex);
+    clock.time(commands, Pass::Present, [&] {
+      transitionImage(commands, target, VK_IMAGE_ASPECT_COLOR_BIT, kSwapchainAcquired,
+                      kSwapchainBlitTarget);
+      for (const View& view : views_) {
+        const VkExtent2D extent = view.renderer->extent();
+        const auto w = static_cast<int32_t>(extent.width), h = static_cast<int32_t>(extent.height);
+        const VkImageBlit region{
+            .srcSubresource = {.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .layerCount = 1},
+            .srcOffsets = {{0, 0, 0}, {w, h, 1}},
+            .dstSubresource = {.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .layerCount = 1},
+            .dstOffsets = {{view.x, 0, 0}, {view.x + w, h, 1}}};
+        vkCmdBlitImage(commands, view.renderer->colorTarget().get(),
+                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
+                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
+      }
+      transitionImage(commands, target, VK_IMAGE_ASPECT_COLOR_BIT, kSwapchainBlitTarget,
+                      kSwapchainPresent);
+    });
+    if (screenshot)
+      for (const View& view : views_) view.renderer->recordReadback(commands);
+  });
+  VK_CHECK(vkEndCommandBuffer(commands));
+
+  const VkSemaphoreSubmitInfo waitInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
+                                       .semaphore = slot.imageAvailable.get(),
+                                       .stageMask = VK_PIPELINE_STAGE_2_BLIT_BIT};
+  const VkSemaphoreSubmitInfo signalInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
+                                         .semaphore = swapchain_->renderFinished(imageIndex),
+                                         .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT};
+  const VkCommandBufferSubmitInfo commandInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
+                                              .commandBuffer = commands};
+  const VkSubmitInfo2 submit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
+                             .waitSemaphoreInfoCount = 1,
+                             .pWaitSemaphoreInfos = &waitInfo,
+                             .commandBufferInfoCount = 1,
+                             .pCommandBufferInfos = &commandInfo,
+                             .signalSemaphoreInfoCount = 1,
+                             .pSignalSemaphoreInfos = &signalInfo};
+  const VkFence fence = slot.fence.get();
+  VK_CHECK(vkResetFences(device, 1, &fence));
+  VK_CHECK(vkQueueSubmit2(context_.graphicsQueue(), 1, &submit, slot.fence.get()));
+  slot.pending = true;
+  slot.frame = frame_++;
+
+  const VkSemaphore renderFinished = swapchain_->renderFinished(imageIndex);
+  const VkSwapchainKHR swapchain = swapchain_->handle();
+  const VkPresentInfoKHR present{.sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR,
+                                 .waitSemaphoreCount = 1,
+                                 .pWaitSemaphores = &renderFinished,
+                                 .swapchainCount = 1,
+                                 .pSwapchains = &swapchain,
+                                 .pImageIndices = &imageIndex};
+  const VkResult presented = vkQueuePresentKHR(context_.graphicsQueue(), &present);
+  if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR)
+    swapchainStale_ = true;
+  else
+    VK_CHECK(presented);
+
+  slot.cpuMilliseconds = millisecondsBetween(start, Clock::now());
+  slot.intervalMilliseconds.reset();
+  if (lastFrameStart_) slot.intervalMilliseconds = millisecondsBetween(*lastFrameStart_, start);
+  lastFrameStart_ = start;
+
+  if (screenshot) {
+    // A screenshot is the one place the loop waits for its own frame: the picture must be
+    // the one just presented.
+    collect(slot);
+    for (const std::string& path : screenshots_) writeScreenshot(path);
+    screenshots_.clear();
+  }
+}
+
+void DemoApp::writeScreenshot(const std::string& path) {
+  RgbaImage image = views_.front().renderer->readbackImage();
+  if (views_.size() == 2) image = joinSideBySide(image, views_[1].renderer->readbackImage());
+  writePng(path, image);
+  std::cout << "celvk-demo: screenshot " << std::filesystem::absolute(path).string() << "\n"
+            << std::flush;
+}
+
+void DemoApp::updateTitle() {
+  const Clock::time_point now = Clock::now();
+  if (millisecondsBetween(lastTitle_, now) < 250.0) return;
+  lastTitle_ = now;
+  std::vector<FrameTimes> frames(recent_.begin(), recent_.end());
+  std::ostringstream timings;
+  for (const TimingSeries& series : timingSeries(frames)) {
+    if (series.name == "interval") {
+      timings << " " << std::fixed;
+      timings.precision(1);
+      timings << series.summary.median << " ms/frame";
+    } else if (series.name == "scene" || series.name == "outline") {
+      timings << " " << series.name << " ";
+      timings.precision(1);
+      timings << std::fixed << series.summary.median << " ms";
+    }
+  }
+  window_.setTitle("celvk-demo  " + controller_.statusLine(timings.str()));
+}
+
+void DemoApp::printBenchmark(double seconds) const {
+  const std::vector<TimingSeries> series = timingSeries(measured_);
+  const FrameSettings settings = controller_.frameSettings(controller_.state().shading);
+  const VkExtent2D extent = swapchain_ ? swapchain_->extent() : VkExtent2D{};
+  const std::string threads = lavapipeThreads();
+  std::printf(
+      "celvk-demo benchmark: %zu frames after %u warm-up, %ux%u, %s M=%u, outline %s, "
+      "present %s, device %s, LP_NUM_THREADS=%s\n",
+      measured_.size(), options_.render.warmup, extent.width, extent.height,
+      std::string(shadingName(settings.shading)).c_str(), settings.levels,
+      settings.outline.enabled ? "on" : "off",
+      swapchain_ ? swapchain_->presentModeDescription().c_str() : "none",
+      context_.properties().deviceName, threads.empty() ? "unset" : threads.c_str());
+  std::printf("  %.1f frames per second (%zu frames in %.2f s)\n",
+              seconds > 0.0 ? double(measured_.size()) / seconds : 0.0, measured_.size(), seconds);
+  std::printf("  %-10s %-5s %10s %10s %10s\n", "series", "clock", "median ms", "p95 ms", "mean ms");
+  for (const TimingSeries& s : series)
+    std::printf("  %-10s %-5s %10.3f %10.3f %10.3f\n", s.name.c_str(), s.clock.c_str(),
+                s.summary.median, s.summary.p95, s.summary.mean);
+  std::fflush(stdout);
+}
+
+int DemoApp::run() {
+  const std::uint64_t benchmarkFrames =
+      std::uint64_t(options_.render.warmup) + options_.render.frames;
+  std::optional<Clock::time_point> measureStart;
+  while (!quit_ && !window_.shouldClose()) {
+    window_.pollEvents();
+    applyScript();
+    handleInput();
+    if (quit_) break;
+    const VkExtent2D size = window_.framebufferSize();
+    if (size.width == 0 || size.height == 0) {
+      window_.waitEvents();  // minimised: nothing to draw until it comes back
+      continue;
+    }
+    if (!swapchain_ || swapchainStale_ || window_.takeResized()) recreateSwapchain(size);
+
+    const auto slotIndex = static_cast<std::uint32_t>(frame_ % slots_.size());
+    Slot& slot = slots_[slotIndex];
+    collect(slot);
+    destroyRetired();
+    prepareViews(swapchain_->extent());
+    if (options_.benchmark && frame_ == options_.render.warmup) measureStart = Clock::now();
+    renderFrame(slot, slotIndex);
+    updateTitle();
+    if (options_.exitAfter > 0 && frame_ >= options_.exitAfter &&
+        nextScriptEvent_ >= script_.size())
+      break;
+    if (options_.benchmark && frame_ >= benchmarkFrames) break;
+  }
+  for (Slot& slot : slots_) collect(slot);
+  if (options_.benchmark) {
+    if (frame_ < benchmarkFrames) {
+      std::cerr << "celvk-demo: benchmark stopped after " << frame_ << " of " << benchmarkFrames
+                << " frames\n";
+      return 1;
+    }
+    const double seconds =
+        measureStart ? millisecondsBetween(*measureStart, Clock::now()) / 1000.0 : 0.0;
+    printBenchmark(seconds);
+    if (!options_.render.profile.empty()) {
+      RenderOptions reported = options_.render;
+      reported.size = swapchain_->extent();
+      reported.model = controller_.scene().models[controller_.state().model].name;
+      writeProfile(
+          options_.render.profile,
+          makeRenderProfile(context_,
+                            {.profiler = profiler_,
+                             .framesInFlight = kFramesInFlight,
+                             .readback = "present (blit)",
+                             .frames = measured_},
+                            reported, controller_.frameSettings(controller_.state().shading),
+                            gpuScene_.triangleCount()));
+      std::cout << std::filesystem::absolute(options_.render.profile).string() << "\n";
+    }
+  }
+  vkQueueWaitIdle(context_.graphicsQueue());
+  const unsigned messages = context_.validationCounters().total();
+  if (messages > 0) {
+    std::cerr << "celvk-demo: " << messages << " Vulkan validation message(s)\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int runWindowedDemo(const DemoOptions& options, DemoWindow& window, DemoScene scene) {
+  DemoApp app(options, window, std::move(scene));
+  return app.run();
+}
+
+}  // namespace celvk

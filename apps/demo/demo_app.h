@@ -1,0 +1,19 @@
+// The windowed demo: the engine renders each view into images it owns (STYLE: headless
+// first), and this loop blits them into the swapchain and presents. Two frames in flight,
+// each with its command buffer, fence, acquire semaphore and timestamp queries; swapchains
+// and renderers replaced on resize are retired and destroyed once no frame in flight can
+// use them (never a vkDeviceWaitIdle in the loop).
+#pragma once
+
+#include "demo/demo_options.h"
+#include "demo/demo_scene.h"
+
+namespace celvk {
+
+class DemoWindow;
+
+// Runs until Escape, the window's close button, the script's quit, --frames or the end of
+// --benchmark. Returns the exit code: 1 if the validation layer reported anything.
+int runWindowedDemo(const DemoOptions& options, DemoWindow& window, DemoScene scene);
+
+}  // namespace celvk

@@ -1,0 +1,433 @@
+// The key map and what each key does to the Scene and the frame settings.
+#include "demo/demo_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <sstream>
+
+#include "core/check.h"
+#include "scene/builtin_scene.h"
+
+namespace celvk {
+namespace {
+
+struct NamedKey {
+  Key key;
+  std::string_view name;
+};
+constexpr std::array<NamedKey, 17> kNamedKeys{{
+    {Key::Space, "Space"},
+    {Key::Minus, "-"},
+    {Key::Equal, "="},
+    {Key::Escape, "Escape"},
+    {Key::Tab, "Tab"},
+    {Key::Right, "Right"},
+    {Key::Left, "Left"},
+    {Key::Down, "Down"},
+    {Key::Up, "Up"},
+    {Key::PageUp, "PageUp"},
+    {Key::PageDown, "PageDown"},
+    {Key::Home, "Home"},
+    {Key::F1, "F1"},
+    {Key::F12, "F12"},
+    {Key::KeypadSubtract, "KeypadSubtract"},
+    {Key::KeypadAdd, "KeypadAdd"},
+    {Key::Escape, "Esc"},  // accepted when parsing; printed as "Escape"
+}};
+
+bool isLetterOrDigit(int code) {
+  return (code >= 'A' && code <= 'Z') || (code >= '0' && code <= '9');
+}
+
+// The camera's basis: forward (eye -> target), right and up, orthonormal.
+struct CameraBasis {
+  glm::vec3 forward, right, up;
+};
+CameraBasis basisOf(const Camera& camera) {
+  const glm::vec3 forward = glm::normalize(camera.target - camera.eye);
+  glm::vec3 right = glm::cross(forward, camera.up);
+  if (glm::length(right) < 1e-6f) right = glm::cross(forward, glm::vec3(0.0f, 0.0f, 1.0f));
+  right = glm::normalize(right);
+  return {forward, right, glm::cross(right, forward)};
+}
+
+glm::vec3 rotateAbout(const glm::vec3& v, const glm::vec3& axis, float degrees) {
+  const float angle = glm::radians(degrees);
+  const glm::vec3 k = glm::normalize(axis);
+  // Rodrigues' rotation formula.
+  return v * std::cos(angle) + glm::cross(k, v) * std::sin(angle) +
+         k * glm::dot(k, v) * (1.0f - std::cos(angle));
+}
+
+std::string formatColor(const glm::vec3& c) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.2f,%.2f,%.2f", c.r, c.g, c.b);
+  return text;
+}
+
+}  // namespace
+
+std::string keyChordName(const KeyChord& chord) {
+  std::string name = chord.shift ? "Shift+" : "";
+  const int code = static_cast<int>(chord.key);
+  if (isLetterOrDigit(code)) return name + static_cast<char>(code);
+  for (const NamedKey& named : kNamedKeys)
+    if (named.key == chord.key) return name + std::string(named.name);
+  return name + "key" + std::to_string(code);
+}
+
+std::optional<KeyChord> parseKeyChord(std::string_view name) {
+  KeyChord chord;
+  constexpr std::string_view kShift = "Shift+";
+  if (name.size() > kShift.size() && name.substr(0, kShift.size()) == kShift) {
+    chord.shift = true;
+    name.remove_prefix(kShift.size());
+  }
+  if (name.size() == 1) {
+    const int code = std::toupper(static_cast<unsigned char>(name[0]));
+    if (isLetterOrDigit(code)) {
+      chord.key = static_cast<Key>(code);
+      return chord;
+    }
+  }
+  for (const NamedKey& named : kNamedKeys)
+    if (named.name == name) {
+      chord.key = named.key;
+      return chord;
+    }
+  return std::nullopt;
+}
+
+// The key map: one table, so --help, the help key and onKey() can never disagree.
+struct DemoKeyMap {
+  struct Entry {
+    KeyChord chord;
+    std::string_view description;
+    std::function<DemoAction(DemoController&)> apply;
+  };
+  static const std::vector<Entry>& entries();
+};
+
+const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
+  using C = DemoController;
+  auto changed = [](auto&& f) {
+    return [f](C& c) {
+      f(c);
+      return DemoAction::None;
+    };
+  };
+  static const std::vector<Entry> table = [&] {
+    std::vector<Entry> t;
+    // Pipelines and M.
+    for (std::size_t i = 0; i < kShadings.size(); ++i) {
+      const Shading shading = kShadings[i].shading;
+      static std::vector<std::string> descriptions(kShadings.size());
+      descriptions[i] = "pipeline " + std::string(kShadings[i].name);
+      t.push_back({{static_cast<Key>('1' + i)}, descriptions[i], changed([shading](C& c) {
+                     c.state_.shading = shading;
+                   })});
+    }
+    t.push_back(
+        {{letterKey('P')}, "next pipeline", changed([](C& c) {
+           c.state_.shading =
+               kShadings[(static_cast<std::size_t>(c.state_.shading) + 1) % kShadings.size()]
+                   .shading;
+         })});
+    t.push_back(
+        {{letterKey('P'), true}, "previous pipeline", changed([](C& c) {
+           c.state_.shading =
+               kShadings[(static_cast<std::size_t>(c.state_.shading) + kShadings.size() - 1) %
+                         kShadings.size()]
+                   .shading;
+         })});
+    auto moreLevels = changed([](C& c) { c.state_.levels = std::min(c.state_.levels + 1, 255u); });
+    auto fewerLevels = changed([](C& c) { c.state_.levels = std::max(c.state_.levels - 1, 1u); });
+    t.push_back({{Key::Equal}, "M + 1 (more cel bands)", moreLevels});
+    t.push_back({{Key::KeypadAdd}, "M + 1", moreLevels});
+    t.push_back({{Key::Minus}, "M - 1 (fewer cel bands, at least 1)", fewerLevels});
+    t.push_back({{Key::KeypadSubtract}, "M - 1", fewerLevels});
+    t.push_back({{Key::Tab}, "compare view on/off (gouraud | cel by default)", changed([](C& c) {
+                   c.state_.compare = !c.state_.compare;
+                 })});
+    t.push_back({{letterKey('O')}, "outline on/off", changed([](C& c) {
+                   c.state_.outline.enabled = !c.state_.outline.enabled;
+                 })});
+    // The paper's Scene state.
+    t.push_back({{letterKey('N')}, "next model", changed([](C& c) {
+                   c.showModel((c.state_.model + 1) % c.scene_.models.size());
+                 })});
+    t.push_back({{letterKey('N'), true}, "previous model", changed([](C& c) {
+                   const auto count = static_cast<std::uint32_t>(c.scene_.models.size());
+                   c.showModel((c.state_.model + count - 1) % count);
+                 })});
+    t.push_back({{letterKey('F')}, "wireframe on/off", changed([](C& c) {
+                   c.state_.wireframe = !c.state_.wireframe;
+                 })});
+    t.push_back({{letterKey('V')}, "front faces counter-clockwise / clockwise", changed([](C& c) {
+                   c.state_.clockwiseFrontFaces = !c.state_.clockwiseFrontFaces;
+                 })});
+    t.push_back({{letterKey('L')},
+                 "lighting on/off (off: unlit material colour)",
+                 changed([](C& c) { c.state_.lighting = !c.state_.lighting; })});
+    // Lights.
+    t.push_back({{letterKey('J')}, "select the next light", changed([](C& c) {
+                   c.state_.selectedLight = static_cast<std::uint32_t>(
+                       (c.state_.selectedLight + 1) % c.scene_.lights.size());
+                 })});
+    t.push_back({{letterKey('K')},
+                 "light colour: next preset (white, warm, cool, red, green, blue)",
+                 changed([](C& c) {
+                   c.state_.lightPreset = static_cast<std::uint32_t>((c.state_.lightPreset + 1) %
+                                                                     kLightPresets.size());
+                   c.selectedLight().diffuse = kLightPresets[c.state_.lightPreset].diffuse;
+                 })});
+    for (int channel = 0; channel < 3; ++channel) {
+      static const std::array<std::string_view, 3> raise{"light red + 0.1", "light green + 0.1",
+                                                         "light blue + 0.1"};
+      static const std::array<std::string_view, 3> lower{"light red - 0.1", "light green - 0.1",
+                                                         "light blue - 0.1"};
+      const Key key = letterKey("RGB"[channel]);
+      t.push_back({{key}, raise[channel], changed([channel](C& c) {
+                     float& value = c.selectedLight().diffuse[channel];
+                     value = std::min(1.0f, std::round((value + 0.1f) * 10.0f) / 10.0f);
+                   })});
+      t.push_back({{key, true}, lower[channel], changed([channel](C& c) {
+                     float& value = c.selectedLight().diffuse[channel];
+                     value = std::max(0.0f, std::round((value - 0.1f) * 10.0f) / 10.0f);
+                   })});
+    }
+    t.push_back(
+        {{letterKey('T')}, "selected light: point / spot (aimed at the model)", changed([](C& c) {
+           Light& light = c.selectedLight();
+           if (light.type == LightType::Point) {
+             light.type = LightType::Spot;
+             const glm::vec3 toModel = c.modelCenter() - light.position;
+             if (glm::length(toModel) > 1e-6f) light.direction = glm::normalize(toModel);
+           } else {
+             light.type = LightType::Point;
+           }
+         })});
+    const std::array<std::pair<Key, glm::vec3>, 6> lightMoves{{{Key::Left, {-1, 0, 0}},
+                                                               {Key::Right, {1, 0, 0}},
+                                                               {Key::Down, {0, -1, 0}},
+                                                               {Key::Up, {0, 1, 0}},
+                                                               {Key::PageDown, {0, 0, -1}},
+                                                               {Key::PageUp, {0, 0, 1}}}};
+    static const std::array<std::string_view, 6> lightMoveHelp{
+        "move the light -x", "move the light +x", "move the light -y",
+        "move the light +y", "move the light -z", "move the light +z"};
+    // Camera.
+    t.push_back({{Key::Left}, "camera: orbit left", changed([](C& c) { c.orbit(-5.0f, 0.0f); })});
+    t.push_back({{Key::Right}, "camera: orbit right", changed([](C& c) { c.orbit(5.0f, 0.0f); })});
+    t.push_back({{Key::Up}, "camera: orbit up", changed([](C& c) { c.orbit(0.0f, 5.0f); })});
+    t.push_back({{Key::Down}, "camera: orbit down", changed([](C& c) { c.orbit(0.0f, -5.0f); })});
+    t.push_back({{letterKey('W')}, "camera: move forward", changed([](C& c) {
+                   const glm::vec3 step = basisOf(c.scene_.camera).forward * 0.1f * c.modelRadius();
+                   c.scene_.camera.eye += step;
+                   c.scene_.camera.target += step;
+                   c.fitClipPlanes();
+                 })});
+    t.push_back({{letterKey('S')}, "camera: move back", changed([](C& c) {
+                   const glm::vec3 step = basisOf(c.scene_.camera).forward * 0.1f * c.modelRadius();
+                   c.scene_.camera.eye -= step;
+                   c.scene_.camera.target -= step;
+                   c.fitClipPlanes();
+                 })});
+    t.push_back({{letterKey('A')}, "camera: move left", changed([](C& c) { c.pan(-0.1f, 0.0f); })});
+    t.push_back({{letterKey('D')}, "camera: move right", changed([](C& c) { c.pan(0.1f, 0.0f); })});
+    t.push_back({{letterKey('E')}, "camera: move up", changed([](C& c) { c.pan(0.0f, 0.1f); })});
+    t.push_back({{letterKey('Q')}, "camera: move down", changed([](C& c) { c.pan(0.0f, -0.1f); })});
+    t.push_back({{Key::PageUp}, "camera: zoom in", changed([](C& c) { c.zoom(0.9f); })});
+    t.push_back({{Key::PageDown}, "camera: zoom out", changed([](C& c) { c.zoom(1.0f / 0.9f); })});
+    t.push_back({{letterKey('C')},
+                 "camera: centre on the model (keeps the direction)",
+                 changed([](C& c) { c.centreOnModel(); })});
+    t.push_back({{Key::Home}, "camera: reset", changed([](C& c) { c.resetCamera(); })});
+    for (std::size_t i = 0; i < lightMoves.size(); ++i) {
+      const glm::vec3 direction = lightMoves[i].second;
+      t.push_back({{lightMoves[i].first, true}, lightMoveHelp[i], changed([direction](C& c) {
+                     c.selectedLight().position += direction * 0.1f * c.modelRadius();
+                   })});
+    }
+    // The app.
+    t.push_back({{Key::F12}, "screenshot to PNG", [](C&) { return DemoAction::Screenshot; }});
+    t.push_back({{letterKey('H')}, "print this help", [](C&) { return DemoAction::Help; }});
+    t.push_back({{Key::F1}, "print this help", [](C&) { return DemoAction::Help; }});
+    t.push_back({{Key::Escape}, "quit", [](C&) { return DemoAction::Quit; }});
+    return t;
+  }();
+  return table;
+}
+
+DemoController::DemoController(Scene scene, DemoState initial, float aspect, bool modelsFromFlags)
+    : scene_(std::move(scene)), state_(initial), aspect_(aspect) {
+  if (scene_.models.empty()) throw Error("the demo needs at least one model");
+  if (scene_.lights.empty()) scene_.lights.push_back(Light{});
+  state_.model = std::min<std::uint32_t>(state_.model, scene_.models.size() - 1);
+  state_.selectedLight = 0;
+  if (modelsFromFlags)
+    showModel(state_.model);
+  else
+    state_.lightFollowsModel = false;
+}
+
+DemoAction DemoController::onKey(const KeyChord& chord) {
+  for (const DemoKeyMap::Entry& entry : DemoKeyMap::entries())
+    if (entry.chord == chord) return entry.apply(*this);
+  return DemoAction::None;
+}
+
+const std::vector<KeyBinding>& DemoController::bindings() {
+  static const std::vector<KeyBinding> list = [] {
+    std::vector<KeyBinding> result;
+    for (const DemoKeyMap::Entry& entry : DemoKeyMap::entries())
+      result.push_back({entry.chord, entry.description});
+    return result;
+  }();
+  return list;
+}
+
+std::string DemoController::helpText() {
+  std::ostringstream text;
+  text << "Keys:\n";
+  for (const KeyBinding& binding : bindings()) {
+    const std::string name = keyChordName(binding.chord);
+    text << "  " << name << std::string(name.size() < 16 ? 16 - name.size() : 1, ' ')
+         << binding.description << "\n";
+  }
+  text << "Mouse:\n"
+          "  left drag       orbit the camera\n"
+          "  right/middle drag  pan the camera\n"
+          "  scroll          zoom\n";
+  return text.str();
+}
+
+void DemoController::onDrag(MouseButton button, double dx, double dy) {
+  if (button == MouseButton::Left) {
+    orbit(float(dx) * 0.4f, float(-dy) * 0.4f);
+  } else {
+    // About one model radius per 200 pixels, so panning feels the same at any model size.
+    pan(float(-dx) / 200.0f, float(dy) / 200.0f);
+  }
+}
+
+void DemoController::onScroll(double steps) {
+  zoom(std::pow(0.9f, float(steps)));
+}
+
+std::vector<Shading> DemoController::views() const {
+  if (state_.compare) return {state_.compareShadings[0], state_.compareShadings[1]};
+  return {state_.shading};
+}
+
+FrameSettings DemoController::frameSettings(Shading shading) const {
+  const Model& model = scene_.models[state_.model];
+  return {.shading = state_.lighting ? shading : Shading::Flat,
+          .levels = state_.levels,
+          .cullBackFaces = !state_.wireframe,  // a wireframe shows the hidden side too
+          .clockwiseFrontFaces = state_.clockwiseFrontFaces,
+          .outline = state_.outline,
+          .wireframe = state_.wireframe,
+          .objects = {.first = model.firstObject, .count = model.objectCount}};
+}
+
+std::string DemoController::statusLine(const std::string& timings) const {
+  std::ostringstream line;
+  if (state_.compare)
+    line << shadingName(state_.compareShadings[0]) << " | "
+         << shadingName(state_.compareShadings[1]);
+  else
+    line << shadingName(state_.shading);
+  line << " M=" << state_.levels << "  model " << state_.model + 1 << "/" << scene_.models.size()
+       << " " << scene_.models[state_.model].name;
+  const Light& light = scene_.lights[state_.selectedLight];
+  line << "  light " << state_.selectedLight + 1 << "/" << scene_.lights.size() << " "
+       << (light.type == LightType::Spot ? "spot" : "point") << " " << formatColor(light.diffuse);
+  if (!state_.lighting) line << " (lighting off)";
+  line << "  outline " << (state_.outline.enabled ? "on" : "off");
+  if (state_.wireframe) line << "  wireframe";
+  line << (state_.clockwiseFrontFaces ? "  cw" : "  ccw");
+  if (!timings.empty()) line << "  " << timings;
+  return line.str();
+}
+
+void DemoController::showModel(std::uint32_t model) {
+  state_.model = model;
+  resetCamera();
+  if (state_.lightFollowsModel) placeLightsForModel();
+}
+
+glm::vec3 DemoController::modelCenter() const {
+  const Model& model = scene_.models[state_.model];
+  return objectBounds(scene_, model.firstObject, model.objectCount).center();
+}
+
+float DemoController::modelRadius() const {
+  const Model& model = scene_.models[state_.model];
+  return std::max(objectBounds(scene_, model.firstObject, model.objectCount).radius(), 1e-3f);
+}
+
+void DemoController::centreOnModel() {
+  frameSphere(scene_.camera, modelCenter(), modelRadius(), aspect_);
+}
+
+void DemoController::resetCamera() {
+  // The built-ins' view: slightly from above and in front.
+  scene_.camera.eye = modelCenter() + glm::vec3(0.0f, 1.5f, 4.0f);
+  scene_.camera.target = modelCenter();
+  scene_.camera.up = {0.0f, 1.0f, 0.0f};
+  centreOnModel();
+}
+
+void DemoController::placeLightsForModel() {
+  // Where (2, 2, 3) is for a unit built-in, relative to the model's size.
+  scene_.lights.front().position = modelCenter() + modelRadius() * glm::vec3(1.0f, 1.0f, 1.5f);
+}
+
+Light& DemoController::selectedLight() {
+  return scene_.lights[state_.selectedLight];
+}
+
+void DemoController::orbit(float yawDegrees, float pitchDegrees) {
+  Camera& camera = scene_.camera;
+  glm::vec3 offset = camera.eye - camera.target;
+  offset = rotateAbout(offset, camera.up, -yawDegrees);
+  const CameraBasis basis = basisOf(camera);
+  const glm::vec3 pitched = rotateAbout(offset, basis.right, pitchDegrees);
+  // Stop short of the poles, where the view direction would line up with "up".
+  if (std::abs(glm::dot(glm::normalize(pitched), glm::normalize(camera.up))) < 0.995f)
+    offset = pitched;
+  camera.eye = camera.target + offset;
+  fitClipPlanes();
+}
+
+void DemoController::pan(float right, float up) {
+  const CameraBasis basis = basisOf(scene_.camera);
+  const glm::vec3 step = (basis.right * right + basis.up * up) * modelRadius();
+  scene_.camera.eye += step;
+  scene_.camera.target += step;
+  fitClipPlanes();
+}
+
+void DemoController::zoom(float factor) {
+  Camera& camera = scene_.camera;
+  const glm::vec3 offset = camera.eye - camera.target;
+  const float distance = glm::length(offset);
+  // Never through the target, never beyond 100 model radii.
+  const float next = std::clamp(distance * factor, 0.05f * modelRadius(), 100.0f * modelRadius());
+  camera.eye = camera.target + offset * (next / distance);
+  fitClipPlanes();
+}
+
+void DemoController::fitClipPlanes() {
+  // As frameSphere does: near and far hug the model's bounding sphere, for depth precision.
+  Camera& camera = scene_.camera;
+  const float distance = glm::length(camera.eye - modelCenter());
+  const float radius = modelRadius();
+  camera.nearPlane = std::max(distance - 2.0f * radius, std::max(distance, radius) * 1e-3f);
+  camera.farPlane = distance + 2.0f * radius;
+}
+
+}  // namespace celvk

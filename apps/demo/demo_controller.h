@@ -1,0 +1,147 @@
+// The paper's keyboard controller: every state variable of the Scene changes from a key
+// (models, wireframe, winding, lighting, light colours and placement, camera, M, pipeline,
+// outline, compare view), plus the mouse's orbit, pan and zoom. A plain class: key and
+// mouse events in, Scene and FrameSettings out, so the unit tests drive it without a window.
+// The window layer (demo_window.h) turns GLFW events into these calls.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+namespace celvk {
+
+// Keys by the same numbers GLFW uses: printable keys are their upper-case ASCII code, the
+// others are GLFW's codes, so the window layer passes GLFW's key through unchanged.
+enum class Key : int {
+  Space = 32,
+  Minus = 45,
+  Equal = 61,
+  Num1 = 49,
+  Num5 = 53,
+  A = 65,
+  Z = 90,
+  Escape = 256,
+  Tab = 258,
+  Right = 262,
+  Left = 263,
+  Down = 264,
+  Up = 265,
+  PageUp = 266,
+  PageDown = 267,
+  Home = 268,
+  F1 = 290,
+  F12 = 301,
+  KeypadSubtract = 333,
+  KeypadAdd = 334,
+};
+
+constexpr Key letterKey(char upper) {
+  return static_cast<Key>(upper);
+}
+
+struct KeyChord {
+  Key key = Key::Space;
+  bool shift = false;
+  bool operator==(const KeyChord&) const = default;
+};
+
+// "Shift+N", "F12", "PageUp", "=", "3": the names --help prints and scripts use.
+std::string keyChordName(const KeyChord& chord);
+std::optional<KeyChord> parseKeyChord(std::string_view name);
+
+enum class MouseButton { Left, Right, Middle };
+
+// What the app must do after an event beyond re-reading the state.
+enum class DemoAction { None, Screenshot, Help, Quit };
+
+// A light colour the colour key cycles through.
+struct LightPreset {
+  std::string_view name;
+  glm::vec3 diffuse;
+};
+inline constexpr std::array<LightPreset, 6> kLightPresets{{
+    {"white", {1.0f, 1.0f, 1.0f}},
+    {"warm", {1.0f, 0.8f, 0.55f}},
+    {"cool", {0.6f, 0.8f, 1.0f}},
+    {"red", {1.0f, 0.25f, 0.2f}},
+    {"green", {0.3f, 1.0f, 0.35f}},
+    {"blue", {0.3f, 0.45f, 1.0f}},
+}};
+
+struct DemoState {
+  std::uint32_t model = 0;  // index into Scene::models: the one drawn
+  Shading shading = Shading::Cel;
+  std::uint32_t levels = 4;  // M
+  bool wireframe = false;
+  bool clockwiseFrontFaces = false;
+  bool lighting = true;  // off: the unlit material colour (flat), whatever the pipeline
+  OutlineSettings outline;
+  bool compare = false;  // split view: compareShadings side by side
+  std::array<Shading, 2> compareShadings{Shading::Gouraud, Shading::Cel};
+  std::uint32_t selectedLight = 0;
+  std::uint32_t lightPreset = 0;  // index into kLightPresets, of the last preset chosen
+  // The first light is placed relative to each model as it is shown (off once the user
+  // places it with --light-pos, and for scene files).
+  bool lightFollowsModel = true;
+};
+
+struct KeyBinding {
+  KeyChord chord;
+  std::string_view description;
+};
+
+class DemoController {
+ public:
+  // `scene` has at least one model. `aspect` is the view's width / height (one half in
+  // compare mode), for framing. `modelsFromFlags`: models given on the command line, so
+  // the camera frames each one as it is shown; a scene file's camera stays as the file
+  // put it.
+  DemoController(Scene scene, DemoState initial, float aspect, bool modelsFromFlags);
+
+  DemoAction onKey(const KeyChord& chord);
+  // Drag by (dx, dy) pixels: left orbits, right or middle pans. Scroll: + zooms in.
+  void onDrag(MouseButton button, double dx, double dy);
+  void onScroll(double steps);
+  // The view's aspect changed (resize, compare mode): the projection follows it.
+  void setAspect(float aspect) { aspect_ = aspect; }
+
+  const Scene& scene() const { return scene_; }
+  const DemoState& state() const { return state_; }
+  // The pipelines shown, left to right: one, or two in compare mode.
+  std::vector<Shading> views() const;
+  // What the renderer draws for the view in `shading`.
+  FrameSettings frameSettings(Shading shading) const;
+  // Pipeline, M, model, lights, outline and the given frame timings, for the window title.
+  std::string statusLine(const std::string& timings) const;
+
+  // Every binding with what it does, in help order (--help and the help key print it).
+  static const std::vector<KeyBinding>& bindings();
+  static std::string helpText();
+
+ private:
+  friend struct DemoKeyMap;  // the key table's handlers (demo_controller.cpp)
+  void showModel(std::uint32_t model);
+  void centreOnModel();
+  void resetCamera();
+  void orbit(float yawDegrees, float pitchDegrees);
+  void pan(float right, float up);  // in units of the model's radius
+  void zoom(float factor);          // < 1 moves closer
+  void fitClipPlanes();
+  void placeLightsForModel();
+  Light& selectedLight();
+  float modelRadius() const;
+  glm::vec3 modelCenter() const;
+
+  Scene scene_;
+  DemoState state_;
+  float aspect_;
+};
+
+}  // namespace celvk

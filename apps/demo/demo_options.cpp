@@ -1,0 +1,188 @@
+// celvk-demo's flag table: celvk-render's entries where the meaning is the same, the
+// window's own after them.
+#include "demo/demo_options.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "common/parse.h"
+#include "demo/demo_controller.h"
+#include "scene/builtin_meshes.h"
+
+namespace celvk {
+namespace {
+
+using DemoFlag = FlagSpec<DemoOptions>;
+
+// celvk-render flags that mean the same in the demo (--model, --out and --compare differ).
+constexpr std::array<std::string_view, 21> kSharedFlags{
+    "--scene",
+    "--detail",
+    "--pipeline",
+    "--levels",
+    "--size",
+    "--light-pos",
+    "--light-diffuse",
+    "--material-diffuse",
+    "--background",
+    "--device",
+    "--shader-dir",
+    "--frames",
+    "--warmup",
+    "--profile",
+    "--outline",
+    "--outline-width",
+    "--outline-color",
+    "--outline-depth-threshold",
+    "--outline-normal-threshold",
+    "--outline-grazing",
+    "--validation",
+};
+
+std::optional<FlagSpec<RenderOptions>> renderFlag(std::string_view name) {
+  for (const FlagSpec<RenderOptions>& flag : renderFlags())
+    if (flag.name == name) return flag;
+  return std::nullopt;
+}
+
+const std::vector<DemoFlag>& demoFlags() {
+  static const std::vector<DemoFlag> table = [] {
+    std::vector<DemoFlag> t;
+    const FlagSpec<RenderOptions> model = *renderFlag("--model");
+    t.push_back({"--model", model.valueName,
+                 "add a model (repeatable): the models the N key cycles through",
+                 [](const DemoOptions&) { return std::string("every built-in"); },
+                 [model](DemoOptions& o, const std::string& flag, const std::string& value) {
+                   model.apply(o.render, flag, value);
+                   o.models.push_back(value);
+                 }});
+    for (std::string_view name : kSharedFlags) {
+      const FlagSpec<RenderOptions> shared = *renderFlag(name);
+      std::string help = shared.help;
+      if (name == "--size") help = "window size (and headless image size)";
+      if (name == "--frames") help = "quit after N frames; with --benchmark, the measured frames";
+      if (name == "--warmup") help = "with --benchmark, frames before the measured ones";
+      if (name == "--profile") help = "with --benchmark, write per-pass times (.json or .csv)";
+      t.push_back({shared.name, shared.valueName, help,
+                   [shared](const DemoOptions& o) { return shared.defaultValue(o.render); },
+                   [shared](DemoOptions& o, const std::string& flag, const std::string& value) {
+                     shared.apply(o.render, flag, value);
+                   }});
+    }
+    t.push_back({"--compare", "A,B", "start in the split view of pipelines A | B (key Tab)",
+                 [](const DemoOptions& o) {
+                   return std::string(shadingName(o.compareShadings[0])) + "," +
+                          std::string(shadingName(o.compareShadings[1]));
+                 },
+                 [](DemoOptions& o, const std::string& flag, const std::string& value) {
+                   o.compareShadings = parseShadingPair(flag, value);
+                   o.compare = true;
+                 }});
+    t.push_back({"--present-mode", "fifo|mailbox|immediate",
+                 "swapchain present mode (fifo waits for vsync)",
+                 [](const DemoOptions&) { return std::string("fifo; immediate with --benchmark"); },
+                 [](DemoOptions& o, const std::string& flag, const std::string& value) {
+                   if (value == "fifo")
+                     o.presentMode = PresentMode::Fifo;
+                   else if (value == "mailbox")
+                     o.presentMode = PresentMode::Mailbox;
+                   else if (value == "immediate")
+                     o.presentMode = PresentMode::Immediate;
+                   else
+                     throw UsageError(flag + ": unknown present mode '" + value +
+                                      "' (known: fifo, mailbox, immediate)");
+                   o.presentModeGiven = true;
+                 }});
+    t.push_back({"--script", "FILE", "scripted input: key, mouse and screenshot events by frame",
+                 [](const DemoOptions&) { return std::string("none"); },
+                 [](DemoOptions& o, const std::string& flag, const std::string& value) {
+                   if (value.empty()) throw UsageError(flag + ": the file name is empty");
+                   o.script = value;
+                 }});
+    t.push_back({"--screenshot-dir", "DIR", "folder for the screenshot key's PNGs",
+                 [](const DemoOptions& o) { return o.screenshotDir; },
+                 [](DemoOptions& o, const std::string& flag, const std::string& value) {
+                   if (value.empty()) throw UsageError(flag + ": the folder name is empty");
+                   o.screenshotDir = value;
+                 }});
+    t.push_back(
+        {"--benchmark", "",
+         "vsync off, fixed frames: print frames per second, CPU and GPU frame times",
+         [](const DemoOptions&) { return std::string("off"); },
+         [](DemoOptions& o, const std::string&, const std::string&) { o.benchmark = true; }});
+    t.push_back(
+        {"--headless", "", "no window: render the compare figure to --out and exit",
+         [](const DemoOptions&) { return std::string("only without a display"); },
+         [](DemoOptions& o, const std::string&, const std::string&) { o.headless = true; }});
+    t.push_back({"--out", "FILE", "PNG of the compare figure when there is no display",
+                 [](const DemoOptions& o) { return o.out; },
+                 [](DemoOptions& o, const std::string& flag, const std::string& value) {
+                   if (value.empty()) throw UsageError(flag + ": the file name is empty");
+                   o.out = value;
+                 }});
+    t.push_back({"--help", "", "print this help (flags and keys) and exit",
+                 [](const DemoOptions&) { return std::string(); },
+                 [](DemoOptions& o, const std::string&, const std::string&) { o.help = true; }});
+    return t;
+  }();
+  return table;
+}
+
+DemoOptions defaultDemoOptions() {
+  DemoOptions options;
+  options.render.size = {1280, 720};
+  return options;
+}
+
+}  // namespace
+
+std::vector<std::string> defaultDemoModels() {
+  std::vector<std::string> models;
+  for (const BuiltinMeshInfo& info : builtinMeshes())
+    models.push_back("builtin:" + std::string(info.name));
+  return models;
+}
+
+DemoOptions parseDemoOptions(const std::vector<std::string>& arguments) {
+  DemoOptions options = defaultDemoOptions();
+  options.given = applyFlags(demoFlags(), arguments, options);
+  options.render.given = options.given;
+  const auto has = [&](const char* flag) { return options.given.contains(flag); };
+  if (has("--scene")) {
+    for (const char* conflicting :
+         {"--model", "--detail", "--light-pos", "--light-diffuse", "--material-diffuse"})
+      if (has(conflicting))
+        throw UsageError(std::string(conflicting) +
+                         ": not used with --scene (set it in the scene file instead)");
+  }
+  if (options.models.empty() && !has("--scene")) options.models = defaultDemoModels();
+  if (options.benchmark) {
+    if (!has("--frames")) options.render.frames = 300;
+    if (!has("--warmup")) options.render.warmup = 60;
+    if (!options.presentModeGiven) options.presentMode = PresentMode::Immediate;
+  } else {
+    if (has("--warmup")) throw UsageError("--warmup: only used with --benchmark");
+    if (has("--profile")) throw UsageError("--profile: only used with --benchmark");
+    if (has("--frames")) options.exitAfter = options.render.frames;
+  }
+  if (options.headless && (options.benchmark || !options.script.empty()))
+    throw UsageError(std::string(options.benchmark ? "--benchmark" : "--script") +
+                     ": needs a window, not --headless");
+  if (options.render.size.width < 2)
+    throw UsageError("--size: the demo needs a width of at least 2 pixels");
+  return options;
+}
+
+std::string demoUsage() {
+  std::ostringstream text;
+  text << "usage: celvk-demo [flags]\n"
+          "The paper's Scene in a window: models, lights, camera and keyboard controls, with\n"
+          "the shading pipeline swapped at run time. Without a display it renders the compare\n"
+          "figure (default gouraud | cel at M = 4) headless to --out and prints its path.\n\n";
+  text << flagHelp(demoFlags(), defaultDemoOptions());
+  text << "\n" << DemoController::helpText();
+  text << "\nExit codes: 0 success, 1 failure (incl. any Vulkan validation message), 2 bad flag.\n";
+  return text.str();
+}
+
+}  // namespace celvk

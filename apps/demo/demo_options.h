@@ -1,0 +1,42 @@
+// celvk-demo's command line: celvk-render's scene, pipeline and outline flags, plus the
+// window's (present mode, compare view, scripted input, benchmark mode). Pure parsing, so
+// the unit tests check every message without a window or a GPU.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "render/render_options.h"
+
+namespace celvk {
+
+enum class PresentMode { Fifo, Mailbox, Immediate };
+
+struct DemoOptions {
+  RenderOptions render;             // --scene, --pipeline, --levels, --size, --outline...
+  std::vector<std::string> models;  // every --model, in order: the paper's array of models
+  PresentMode presentMode = PresentMode::Fifo;
+  bool presentModeGiven = false;
+  bool compare = false;  // start in the split view
+  std::array<Shading, 2> compareShadings{Shading::Gouraud, Shading::Cel};
+  std::string script;               // scripted input, see demo_script.h
+  std::string screenshotDir = ".";  // where the screenshot key writes
+  std::uint32_t exitAfter = 0;      // --frames N without --benchmark: quit after N frames
+  bool benchmark = false;
+  bool headless = false;               // render the compare figure to --out without a window
+  std::string out = "celvk-demo.png";  // the headless figure
+  bool help = false;
+  std::set<std::string> given;
+};
+
+// The built-ins shown when no --model or --scene is given.
+std::vector<std::string> defaultDemoModels();
+
+// Throws UsageError naming the flag. `arguments` excludes the program name.
+DemoOptions parseDemoOptions(const std::vector<std::string>& arguments);
+
+// --help: the flags with their defaults, then the key map.
+std::string demoUsage();
+
+}  // namespace celvk

@@ -1,0 +1,73 @@
+// Models from --model (built-ins or files) or --scene, and the initial state.
+#include "demo/demo_scene.h"
+
+#include <filesystem>
+
+#include "core/check.h"
+#include "io/model_file.h"
+#include "io/scene_file.h"
+#include "scene/builtin_meshes.h"
+
+namespace celvk {
+
+DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
+  const RenderOptions& render = options.render;
+  const auto given = [&](const char* flag) { return options.given.contains(flag); };
+  DemoScene result;
+  result.state.shading = render.shading;
+  result.state.levels = render.levels;
+  result.state.outline = render.outline;
+  result.state.compare = options.compare;
+  result.state.compareShadings = options.compareShadings;
+
+  if (!render.scene.empty()) {
+    SceneDescription description = loadSceneFile(render.scene);
+    reframe(description, aspect);
+    result.scene = std::move(description.scene);
+    result.warnings = std::move(description.warnings);
+    if (description.shading && !given("--pipeline")) result.state.shading = *description.shading;
+    if (description.levels && !given("--levels")) result.state.levels = *description.levels;
+    bool outlineFlag = false;
+    for (const std::string& flag : options.given)
+      outlineFlag = outlineFlag || flag.rfind("--outline", 0) == 0;
+    if (description.outline && !outlineFlag) result.state.outline = *description.outline;
+    result.modelsFromFlags = false;
+    const auto objects = static_cast<std::uint32_t>(result.scene.objects.size());
+    result.scene.models = {{.name = std::filesystem::path(render.scene).stem().string(),
+                            .firstObject = 0,
+                            .objectCount = objects}};
+  } else {
+    Material material;
+    material.diffuse = render.materialDiffuse;
+    for (const std::string& source : options.models) {
+      const std::string prefix = "builtin:";
+      if (source.rfind(prefix, 0) == 0) {
+        std::optional<Mesh> mesh = makeBuiltinMesh(source.substr(prefix.size()), render.detail);
+        if (!mesh) throw Error("unknown built-in model '" + source + "'");
+        LoadedModel model;
+        model.name = source.substr(prefix.size());
+        model.meshes.push_back(std::move(*mesh));
+        model.materials.push_back(material);
+        model.objects.push_back({.mesh = 0, .transform = glm::mat4(1.0f)});
+        addModel(result.scene, std::move(model), glm::mat4(1.0f));
+      } else {
+        LoadedModel model = loadModelFile(source);
+        for (std::string& warning : model.warnings) result.warnings.push_back(std::move(warning));
+        model.warnings.clear();
+        std::optional<Material> override;
+        if (given("--material-diffuse")) override = material;
+        addModel(result.scene, std::move(model), glm::mat4(1.0f), override);
+      }
+    }
+    Light light;
+    light.position = render.lightPosition;
+    light.diffuse = render.lightDiffuse;
+    result.scene.lights.push_back(light);
+    result.modelsFromFlags = true;
+    result.state.lightFollowsModel = !given("--light-pos");
+  }
+  if (given("--background") || render.scene.empty()) result.scene.background = render.background;
+  return result;
+}
+
+}  // namespace celvk

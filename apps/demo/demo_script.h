@@ -1,0 +1,39 @@
+// Scripted input for celvk-demo (--script FILE): events at frame numbers, so a test can
+// drive the window exactly as a user would and take screenshots between the steps.
+//   # a comment; blank lines are ignored
+//   10 key P                  a key chord as --help names it (Shift+N, F12, PageUp, =)
+//   20 screenshot out/p.png   the frame as shown, written after it is presented
+//   30 drag left 40 -10       mouse drag by (dx, dy) pixels: left, right or middle
+//   31 scroll 2               mouse wheel steps, + zooms in
+//   40 resize 640x360         the window's new size
+//   50 quit
+// Events at the same frame run in file order, before that frame is drawn.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "demo/demo_controller.h"
+
+namespace celvk {
+
+struct ScriptEvent {
+  enum class Kind { Key, Screenshot, Drag, Scroll, Resize, Quit };
+  std::uint32_t frame = 0;
+  Kind kind = Kind::Key;
+  KeyChord chord;                          // Key
+  std::string path;                        // Screenshot
+  MouseButton button = MouseButton::Left;  // Drag
+  double dx = 0.0, dy = 0.0;               // Drag; Scroll uses dy
+  VkExtent2D size{};                       // Resize
+};
+
+// Sorted by frame, file order within a frame. Throws celvk::Error "FILE:LINE: problem".
+std::vector<ScriptEvent> parseScript(const std::string& text, const std::string& displayName);
+std::vector<ScriptEvent> loadScript(const std::filesystem::path& path);
+
+}  // namespace celvk

@@ -1,0 +1,160 @@
+// GLFW callbacks -> InputEvents. Key codes pass through unchanged: celvk::Key uses GLFW's.
+#include "demo/demo_window.h"
+
+#include <cstdlib>
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include "core/check.h"
+
+namespace celvk {
+namespace {
+
+DemoWindow& owner(GLFWwindow* window) {
+  return *static_cast<DemoWindow*>(glfwGetWindowUserPointer(window));
+}
+
+std::string glfwErrorText() {
+  const char* description = nullptr;
+  const int code = glfwGetError(&description);
+  if (code == GLFW_NO_ERROR) return "unknown GLFW error";
+  return description ? description : "GLFW error " + std::to_string(code);
+}
+
+}  // namespace
+
+std::optional<std::string> DemoWindow::unavailableReason() {
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((!display || !*display) && (!wayland || !*wayland))
+    return std::string("no display (DISPLAY and WAYLAND_DISPLAY are unset)");
+  if (glfwInit() != GLFW_TRUE) return "cannot open the display: " + glfwErrorText();
+  if (glfwVulkanSupported() != GLFW_TRUE)
+    return std::string("GLFW finds no Vulkan loader for windows");
+  return std::nullopt;
+}
+
+DemoWindow::DemoWindow(VkExtent2D size, const std::string& title) {
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  window_ = glfwCreateWindow(static_cast<int>(size.width), static_cast<int>(size.height),
+                             title.c_str(), nullptr, nullptr);
+  if (!window_) throw Error("cannot create the window: " + glfwErrorText());
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetKeyCallback(window_, onKey);
+  glfwSetMouseButtonCallback(window_, onMouseButton);
+  glfwSetCursorPosCallback(window_, onCursor);
+  glfwSetScrollCallback(window_, onScroll);
+  glfwSetFramebufferSizeCallback(window_, onFramebufferSize);
+  glfwGetCursorPos(window_, &cursorX_, &cursorY_);
+}
+
+DemoWindow::~DemoWindow() {
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+std::vector<const char*> DemoWindow::requiredInstanceExtensions() {
+  uint32_t count = 0;
+  const char** names = glfwGetRequiredInstanceExtensions(&count);
+  if (!names) throw Error("GLFW cannot make Vulkan surfaces here: " + glfwErrorText());
+  return {names, names + count};
+}
+
+VkSurfaceKHR DemoWindow::createSurface(VkInstance instance) const {
+  VkSurfaceKHR surface = VK_NULL_HANDLE;
+  VK_CHECK(glfwCreateWindowSurface(instance, window_, nullptr, &surface));
+  return surface;
+}
+
+std::vector<InputEvent> DemoWindow::takeEvents() {
+  std::vector<InputEvent> events;
+  events.swap(events_);
+  return events;
+}
+
+void DemoWindow::pollEvents() const {
+  glfwPollEvents();
+}
+void DemoWindow::waitEvents() const {
+  glfwWaitEventsTimeout(0.1);
+}
+bool DemoWindow::shouldClose() const {
+  return glfwWindowShouldClose(window_) == GLFW_TRUE;
+}
+void DemoWindow::requestClose() const {
+  glfwSetWindowShouldClose(window_, GLFW_TRUE);
+}
+
+VkExtent2D DemoWindow::framebufferSize() const {
+  int width = 0, height = 0;
+  glfwGetFramebufferSize(window_, &width, &height);
+  if (glfwGetWindowAttrib(window_, GLFW_ICONIFIED) == GLFW_TRUE) return {0, 0};
+  return {static_cast<uint32_t>(std::max(width, 0)), static_cast<uint32_t>(std::max(height, 0))};
+}
+
+bool DemoWindow::takeResized() {
+  const bool resized = resized_;
+  resized_ = false;
+  return resized;
+}
+
+void DemoWindow::setSize(VkExtent2D size) const {
+  glfwSetWindowSize(window_, static_cast<int>(size.width), static_cast<int>(size.height));
+}
+
+void DemoWindow::setTitle(const std::string& title) const {
+  glfwSetWindowTitle(window_, title.c_str());
+}
+
+void DemoWindow::onKey(GLFWwindow* window, int key, int, int action, int mods) {
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  if (key == GLFW_KEY_UNKNOWN) return;
+  InputEvent event;
+  event.kind = InputEvent::Kind::Key;
+  event.chord = {static_cast<Key>(key), (mods & GLFW_MOD_SHIFT) != 0};
+  owner(window).events_.push_back(event);
+}
+
+void DemoWindow::onMouseButton(GLFWwindow* window, int button, int action, int) {
+  DemoWindow& self = owner(window);
+  if (action == GLFW_RELEASE) {
+    self.dragging_.reset();
+    return;
+  }
+  if (button == GLFW_MOUSE_BUTTON_LEFT)
+    self.dragging_ = MouseButton::Left;
+  else if (button == GLFW_MOUSE_BUTTON_RIGHT)
+    self.dragging_ = MouseButton::Right;
+  else if (button == GLFW_MOUSE_BUTTON_MIDDLE)
+    self.dragging_ = MouseButton::Middle;
+  glfwGetCursorPos(window, &self.cursorX_, &self.cursorY_);
+}
+
+void DemoWindow::onCursor(GLFWwindow* window, double x, double y) {
+  DemoWindow& self = owner(window);
+  if (self.dragging_) {
+    InputEvent event;
+    event.kind = InputEvent::Kind::Drag;
+    event.button = *self.dragging_;
+    event.dx = x - self.cursorX_;
+    event.dy = y - self.cursorY_;
+    self.events_.push_back(event);
+  }
+  self.cursorX_ = x;
+  self.cursorY_ = y;
+}
+
+void DemoWindow::onScroll(GLFWwindow* window, double, double dy) {
+  InputEvent event;
+  event.kind = InputEvent::Kind::Scroll;
+  event.dy = dy;
+  owner(window).events_.push_back(event);
+}
+
+void DemoWindow::onFramebufferSize(GLFWwindow* window, int, int) {
+  owner(window).resized_ = true;
+}
+
+}  // namespace celvk

@@ -1,0 +1,69 @@
+// The demo's window through GLFW: creation, the Vulkan surface, and input turned into the
+// controller's events (demo_controller.h). Only this file and its .cpp include GLFW.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "demo/demo_controller.h"
+
+struct GLFWwindow;
+
+namespace celvk {
+
+struct InputEvent {
+  enum class Kind { Key, Drag, Scroll };
+  Kind kind = Kind::Key;
+  KeyChord chord;
+  MouseButton button = MouseButton::Left;
+  double dx = 0.0, dy = 0.0;
+};
+
+class DemoWindow {
+ public:
+  // Why no window can be opened here (no display, no Vulkan in GLFW), or nullopt when one can.
+  // Initialises GLFW for the process on success.
+  static std::optional<std::string> unavailableReason();
+
+  DemoWindow(VkExtent2D size, const std::string& title);
+  ~DemoWindow();
+  DemoWindow(const DemoWindow&) = delete;
+  DemoWindow& operator=(const DemoWindow&) = delete;
+
+  // The instance extensions GLFW needs for a surface.
+  static std::vector<const char*> requiredInstanceExtensions();
+  // The caller destroys it (vkDestroySurfaceKHR) before the instance.
+  VkSurfaceKHR createSurface(VkInstance instance) const;
+
+  // Input since the last call (after pollEvents / waitEvents).
+  std::vector<InputEvent> takeEvents();
+  void pollEvents() const;
+  void waitEvents() const;  // sleeps until something happens (a minimised window)
+  bool shouldClose() const;
+  void requestClose() const;
+
+  // The drawable size in pixels; 0x0 while minimised.
+  VkExtent2D framebufferSize() const;
+  // True once after the framebuffer was resized.
+  bool takeResized();
+  void setSize(VkExtent2D size) const;
+  void setTitle(const std::string& title) const;
+
+ private:
+  static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
+  static void onMouseButton(GLFWwindow* window, int button, int action, int mods);
+  static void onCursor(GLFWwindow* window, double x, double y);
+  static void onScroll(GLFWwindow* window, double dx, double dy);
+  static void onFramebufferSize(GLFWwindow* window, int width, int height);
+
+  GLFWwindow* window_ = nullptr;
+  std::vector<InputEvent> events_;
+  std::optional<MouseButton> dragging_;
+  double cursorX_ = 0.0, cursorY_ = 0.0;
+  bool resized_ = false;
+};
+
+}  // namespace celvk

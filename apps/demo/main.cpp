@@ -1,0 +1,90 @@
+// celvk-demo: the paper's interactive Scene in a window. Thin: parse flags, build the
+// scene, open the window (or, without a display, render the compare figure headless),
+// and hand over to the frame loop.
+#include <filesystem>
+#include <iostream>
+
+#include "common/output_path.h"
+#include "core/check.h"
+#include "core/context.h"
+#include "core/shader_module.h"
+#include "demo/demo_app.h"
+#include "demo/demo_options.h"
+#include "demo/demo_scene.h"
+#include "demo/demo_window.h"
+#include "io/image_file.h"
+#include "render/gpu_scene.h"
+#include "render/shading_pipelines.h"
+#include "render/side_by_side.h"
+
+namespace {
+
+// No display: the paper's Results figure (gouraud | cel at M = 4 unless told otherwise).
+int renderHeadless(const celvk::DemoOptions& options) {
+  using namespace celvk;
+  checkWritableOutput("--out", options.out);
+  ContextOptions contextOptions = defaultContextOptions();
+  contextOptions.validation = contextOptions.validation || options.render.validation;
+  if (!options.render.device.empty()) contextOptions.deviceSelector = options.render.device;
+  Context context(contextOptions);
+  validateExtent(context, options.render.size);
+
+  const VkExtent2D size = options.render.size;
+  const float aspect = float(halfWidths(size.width)[0]) / float(size.height);
+  DemoScene built = buildDemoScene(options, aspect);
+  for (const std::string& warning : built.warnings)
+    std::cerr << "celvk-demo: warning: " << warning << "\n";
+  const DemoController controller(std::move(built.scene), built.state, aspect,
+                                  built.modelsFromFlags);
+  const ShadingPipelines pipelines(context, resolveShaderDirectory(options.render.shaderDir), {});
+  GpuScene gpuScene(context, pipelines, controller.scene());
+  const RgbaImage image = renderSideBySide(context, pipelines, gpuScene, controller.scene(),
+                                           controller.frameSettings(controller.state().shading),
+                                           options.compareShadings, size);
+  writePng(options.out, image);
+  std::cout << std::filesystem::absolute(options.out).string() << "\n";
+  if (context.validationCounters().total() > 0) {
+    std::cerr << "celvk-demo: " << context.validationCounters().total()
+              << " Vulkan validation message(s)\n";
+    return 1;
+  }
+  return 0;
+}
+
+int run(const celvk::DemoOptions& options) {
+  using namespace celvk;
+  if (!options.headless) {
+    if (const std::optional<std::string> reason = DemoWindow::unavailableReason()) {
+      std::cerr << "celvk-demo: " << *reason << "; rendering the compare figure headless\n";
+      return renderHeadless(options);
+    }
+  } else {
+    return renderHeadless(options);
+  }
+  const VkExtent2D size = options.render.size;
+  DemoScene built = buildDemoScene(options, float(size.width) / float(size.height));
+  for (const std::string& warning : built.warnings)
+    std::cerr << "celvk-demo: warning: " << warning << "\n";
+  DemoWindow window(size, "celvk-demo");
+  return runWindowedDemo(options, window, std::move(built));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const celvk::DemoOptions options =
+        celvk::parseDemoOptions(std::vector<std::string>(argv + 1, argv + argc));
+    if (options.help) {
+      std::cout << celvk::demoUsage();
+      return 0;
+    }
+    return run(options);
+  } catch (const celvk::UsageError& error) {
+    std::cerr << "celvk-demo: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "celvk-demo: " << error.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,46 @@
+// The window's swapchain: images to blit the renderer's colour target into, and one
+// render-finished semaphore per image (an image's semaphore is reused only once that image
+// is acquired again, which is when its previous present is known to be done). Recreation
+// passes the old swapchain on and leaves its destruction to the caller's retirement.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/handle.h"
+#include "demo/demo_options.h"
+
+namespace celvk {
+
+class Context;
+
+class Swapchain {
+ public:
+  // `windowSize` is the framebuffer size (not 0x0); the surface's current extent wins when
+  // it has one. Throws celvk::Error when the surface cannot take blits.
+  Swapchain(const Context& context, VkSurfaceKHR surface, VkExtent2D windowSize, PresentMode wanted,
+            VkSwapchainKHR old);
+  ~Swapchain();
+  Swapchain(const Swapchain&) = delete;
+  Swapchain& operator=(const Swapchain&) = delete;
+
+  VkSwapchainKHR handle() const { return swapchain_; }
+  VkExtent2D extent() const { return extent_; }
+  VkPresentModeKHR presentMode() const { return presentMode_; }
+  VkImage image(uint32_t index) const { return images_.at(index); }
+  VkSemaphore renderFinished(uint32_t index) const { return renderFinished_.at(index).get(); }
+  // What was asked for and what it became, e.g. "immediate" or "fifo (mailbox unsupported)".
+  const std::string& presentModeDescription() const { return presentModeDescription_; }
+
+ private:
+  VkDevice device_;
+  VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+  VkExtent2D extent_{};
+  VkPresentModeKHR presentMode_ = VK_PRESENT_MODE_FIFO_KHR;
+  std::string presentModeDescription_;
+  std::vector<VkImage> images_;
+  std::vector<SemaphoreHandle> renderFinished_;
+};
+
+}  // namespace celvk
