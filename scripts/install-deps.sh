@@ -13,8 +13,8 @@ packages=(
   # libraries
   libglm-dev libglfw3-dev libtinygltf-dev libtinyobjloader-dev libopenimageio-dev
   nlohmann-json3-dev
-  # tests
-  libgtest-dev
+  # tests (the celvk-demo tests run the window under Xvfb and drive it with xdotool)
+  libgtest-dev xvfb xauth xdotool
 )
 
 missing=()

@@ -12,6 +12,8 @@ add_executable(celvk_unit_tests
   unit/bench_test.cpp
   unit/builtin_meshes_test.cpp
   unit/camera_test.cpp
+  unit/demo_controller_test.cpp
+  unit/demo_options_test.cpp
   unit/gltf_edge_cases_test.cpp
   unit/gltf_loader_test.cpp
   unit/gpu_layout_test.cpp
@@ -73,4 +75,5 @@ target_compile_definitions(celvk_bench_cli_tests PRIVATE
   CELVK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(celvk_bench_cli_tests celvk-render celvk-bench)
 gtest_discover_tests(celvk_bench_cli_tests PROPERTIES LABELS cli)
+add_subdirectory(demo)
 add_subdirectory(reliability)

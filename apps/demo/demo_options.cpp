@@ -63,8 +63,15 @@ const std::vector<DemoFlag>& demoFlags() {
       if (name == "--frames") help = "quit after N frames; with --benchmark, the measured frames";
       if (name == "--warmup") help = "with --benchmark, frames before the measured ones";
       if (name == "--profile") help = "with --benchmark, write per-pass times (.json or .csv)";
-      t.push_back({shared.name, shared.valueName, help,
-                   [shared](const DemoOptions& o) { return shared.defaultValue(o.render); },
+      std::function<std::string(const DemoOptions&)> defaultValue = [shared](const DemoOptions& o) {
+        return shared.defaultValue(o.render);
+      };
+      if (name == "--frames")
+        defaultValue = [](const DemoOptions&) {
+          return std::string("until quit; 300 benchmarked");
+        };
+      if (name == "--warmup") defaultValue = [](const DemoOptions&) { return std::string("60"); };
+      t.push_back({shared.name, shared.valueName, help, defaultValue,
                    [shared](DemoOptions& o, const std::string& flag, const std::string& value) {
                      shared.apply(o.render, flag, value);
                    }});

@@ -66,6 +66,44 @@ TEST_F(RenderCliTest, HelpListsEveryFlagWithDefaults) {
   EXPECT_NE(result.out.find("cel-vertex"), std::string::npos);
 }
 
+// The paper's Results figure: each half is the same picture celvk-render draws alone at
+// half the width, in its own pipeline.
+TEST_F(RenderCliTest, CompareRendersTwoPipelinesSideBySide) {
+  const std::filesystem::path figure = folder_ / "figure.png";
+  const std::filesystem::path left = folder_ / "left.png";
+  const std::filesystem::path right = folder_ / "right.png";
+  ASSERT_EQ(
+      runRender("--validation --compare gouraud,cel --size 160x80 --out '" + figure.string() + "'")
+          .exitCode,
+      0);
+  ASSERT_EQ(runRender("--validation --pipeline gouraud --size 80x80 --out '" + left.string() + "'")
+                .exitCode,
+            0);
+  ASSERT_EQ(
+      runRender("--validation --pipeline cel --size 80x80 --out '" + right.string() + "'").exitCode,
+      0);
+  const RgbaImage joined = readImage(figure);
+  const RgbaImage a = readImage(left);
+  const RgbaImage b = readImage(right);
+  ASSERT_EQ(joined.width, 160u);
+  ASSERT_EQ(joined.height, 80u);
+  std::size_t differing = 0;
+  for (std::uint32_t y = 0; y < 80; ++y)
+    for (std::uint32_t x = 0; x < 160; ++x)
+      for (std::uint32_t c = 0; c < 3; ++c) {
+        const RgbaImage& half = x < 80 ? a : b;
+        const std::uint8_t expected = half.pixels[(y * 80 + x % 80) * 4 + c];
+        differing += joined.pixels[(y * 160 + x) * 4 + c] != expected;
+      }
+  EXPECT_EQ(differing, 0u);
+}
+
+TEST_F(RenderCliTest, CompareNeedsTwoKnownPipelines) {
+  expectUsageError("--compare cel", "--compare");
+  expectUsageError("--compare cel,toon", "--compare");
+  expectUsageError("--compare flat,cel --frames 3", "--frames");
+}
+
 TEST_F(RenderCliTest, BadLevels) {
   expectUsageError("--levels 0", "--levels");
 }

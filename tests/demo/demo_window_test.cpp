@@ -1,0 +1,280 @@
+// celvk-demo end to end under Xvfb, as a user runs it: scripted keys change the picture the
+// way each key says (pipeline, M, wireframe, winding, light colour, model, compare view,
+// outline), resizing to 1x1 and 3840x2160 and unmapping the window keep it rendering, the
+// benchmark mode reports, and without a display the compare figure is written headless.
+// Every run has the validation layer on (with synchronization validation): the demo exits
+// with 1 on any message, so exit code 0 means zero messages.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include "io/image_file.h"
+#include "support/run_program.h"
+
+namespace celvk::test {
+namespace {
+
+// The demo's default background, (0.05, 0.05, 0.08) in 8-bit UNORM.
+constexpr std::array<std::uint8_t, 3> kBackground{13, 13, 20};
+
+struct PictureStats {
+  std::size_t objectPixels = 0;  // not the background
+  // Distinct colours, counting two that differ by at most 1 per channel as one: the
+  // paper's c is interpolated per vertex, so one band can round to 229 or 230.
+  std::size_t objectColours = 0;
+  std::size_t blackPixels = 0;  // outline colour
+  glm::dvec3 meanObjectColour{0.0};
+};
+
+PictureStats statsOf(const RgbaImage& image, std::uint32_t x0 = 0, std::uint32_t x1 = UINT32_MAX) {
+  PictureStats stats;
+  std::set<std::uint32_t> colours;
+  x1 = std::min(x1, image.width);
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    for (std::uint32_t x = x0; x < x1; ++x) {
+      const std::uint8_t* p = &image.pixels[(std::size_t(y) * image.width + x) * 4];
+      if (p[0] == kBackground[0] && p[1] == kBackground[1] && p[2] == kBackground[2]) continue;
+      ++stats.objectPixels;
+      if (p[0] == 0 && p[1] == 0 && p[2] == 0) ++stats.blackPixels;
+      colours.insert(p[0] | p[1] << 8 | p[2] << 16);
+      stats.meanObjectColour += glm::dvec3(p[0], p[1], p[2]);
+    }
+  std::vector<glm::ivec3> clusters;
+  for (const std::uint32_t colour : colours) {
+    const glm::ivec3 c(colour & 255, (colour >> 8) & 255, colour >> 16);
+    const bool near = std::any_of(clusters.begin(), clusters.end(), [&](const glm::ivec3& k) {
+      return glm::all(glm::lessThanEqual(glm::abs(k - c), glm::ivec3(1)));
+    });
+    if (!near) clusters.push_back(c);
+  }
+  stats.objectColours = clusters.size();
+  if (stats.objectPixels) stats.meanObjectColour /= double(stats.objectPixels);
+  return stats;
+}
+
+std::size_t differingPixels(const RgbaImage& a, const RgbaImage& b) {
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i + 3 < std::min(a.pixels.size(), b.pixels.size()); i += 4)
+    count += a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] ||
+             a.pixels[i + 2] != b.pixels[i + 2];
+  return count;
+}
+
+class DemoWindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    folder_ = std::filesystem::path(CELVK_TEST_OUTPUT_DIR) / ("demo-" + name);
+    std::filesystem::remove_all(folder_);
+    std::filesystem::create_directories(folder_);
+  }
+
+  std::filesystem::path file(const std::string& name) const { return folder_ / name; }
+
+  void writeText(const std::string& name, const std::string& text) const {
+    std::ofstream(file(name)) << text;
+  }
+
+  // celvk-demo with `arguments` on a fresh Xvfb server, validation on.
+  ProcessResult runDemo(const std::string& arguments) const {
+    return runProgram(
+        CELVK_XVFB_RUN,
+        "-a -s '-screen 0 1280x1024x24' '" + std::string(CELVK_DEMO_EXE) + "' " + arguments,
+        "CELVK_VALIDATION=1", folder_ / "run");
+  }
+
+  RgbaImage screenshot(const std::string& name) const {
+    const std::filesystem::path path = file(name);
+    EXPECT_TRUE(std::filesystem::exists(path)) << path;
+    if (!std::filesystem::exists(path)) return {};
+    return readImage(path);
+  }
+
+  std::filesystem::path folder_;
+};
+
+TEST_F(DemoWindowTest, ScriptedKeysChangeThePictureAsTheySay) {
+  // One screenshot before and after each key; events at a frame run before it is drawn.
+  const std::vector<std::pair<std::string, std::string>> steps = {
+      {"", "start"},    // cel, M = 4, the sphere
+      {"1", "flat"},    // pipeline flat
+      {"4", "cel"},     // back to cel: the start picture exactly
+      {"=", "cel-m5"},  // M = 5
+      {"-", "cel-m4"},  // M = 4 again
+      {"F", "wireframe"}, {"F", "filled"}, {"V", "clockwise"}, {"V", "counter-clockwise"},
+      {"K", "warm"},       // light preset: warm
+      {"K", "cool"},       // light preset: cool
+      {"N", "torus"},      // next model
+      {"Tab", "compare"},  // gouraud | cel
+      {"O", "outline"},
+  };
+  std::string script;
+  std::uint32_t frame = 2;
+  for (const auto& [key, name] : steps) {
+    if (!key.empty()) script += std::to_string(frame) + " key " + key + "\n";
+    script += std::to_string(frame) + " screenshot " + file(name + ".png").string() + "\n";
+    frame += 2;
+  }
+  script += std::to_string(frame) + " quit\n";
+  writeText("script.txt", script);
+
+  const ProcessResult result =
+      runDemo("--size 320x240 --script '" + file("script.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
+
+  const RgbaImage start = screenshot("start.png");
+  ASSERT_EQ(start.width, 320u);
+  ASSERT_EQ(start.height, 240u);
+  const PictureStats cel = statsOf(start);
+  ASSERT_GT(cel.objectPixels, 5000u);
+  // The paper's cel shader at M = 4: at most M + 1 colours (band 0 is black).
+  EXPECT_GE(cel.objectColours, 3u);
+  EXPECT_LE(cel.objectColours, 5u);
+
+  const PictureStats flat = statsOf(screenshot("flat.png"));
+  EXPECT_EQ(flat.objectColours, 1u) << "flat is one unlit colour";
+  EXPECT_EQ(flat.objectPixels, cel.objectPixels) << "same sphere, other pipeline";
+  EXPECT_EQ(differingPixels(start, screenshot("cel.png")), 0u) << "key 4 is cel again";
+
+  EXPECT_GT(statsOf(screenshot("cel-m5.png")).objectColours, cel.objectColours) << "M + 1";
+  EXPECT_EQ(differingPixels(start, screenshot("cel-m4.png")), 0u) << "M - 1 restores M = 4";
+
+  const PictureStats wire = statsOf(screenshot("wireframe.png"));
+  EXPECT_LT(wire.objectPixels, cel.objectPixels * 9 / 10) << "lines leave background between";
+  EXPECT_GT(wire.objectPixels, cel.objectPixels / 20);
+  EXPECT_EQ(differingPixels(start, screenshot("filled.png")), 0u);
+
+  // Clockwise front faces with back-face culling: the far side's inside is drawn instead.
+  EXPECT_GT(differingPixels(start, screenshot("clockwise.png")), cel.objectPixels / 4);
+  EXPECT_EQ(differingPixels(start, screenshot("counter-clockwise.png")), 0u);
+
+  // The warm preset (1, 0.8, 0.55) takes blue out; the cool one (0.6, 0.8, 1) red.
+  const PictureStats warm = statsOf(screenshot("warm.png"));
+  const PictureStats cool = statsOf(screenshot("cool.png"));
+  EXPECT_LT(warm.meanObjectColour.b, cel.meanObjectColour.b * 0.7);
+  EXPECT_LT(cool.meanObjectColour.r, cel.meanObjectColour.r * 0.8);
+  EXPECT_NEAR(cool.meanObjectColour.b, cel.meanObjectColour.b, 2.0);
+
+  // The torus: other pixels covered, with its hole showing the background.
+  const RgbaImage torus = screenshot("torus.png");
+  EXPECT_GT(differingPixels(screenshot("cool.png"), torus), cel.objectPixels / 4);
+  const std::size_t centre = (std::size_t(120) * 320 + 160) * 4;
+  EXPECT_EQ(start.pixels[centre + 2] == kBackground[2], false) << "the sphere covers the centre";
+
+  // Compare: gouraud on the left has many shades, cel on the right few.
+  const RgbaImage compare = screenshot("compare.png");
+  ASSERT_EQ(compare.width, 320u);
+  const PictureStats left = statsOf(compare, 0, 160);
+  const PictureStats right = statsOf(compare, 160, 320);
+  EXPECT_GT(left.objectColours, 20u);
+  EXPECT_LE(right.objectColours, 5u);
+  EXPECT_GT(right.objectPixels, 1000u);
+
+  // Outline on: black lines appear in both halves.
+  const RgbaImage outline = screenshot("outline.png");
+  EXPECT_GT(statsOf(outline, 0, 160).blackPixels, statsOf(compare, 0, 160).blackPixels + 100);
+  EXPECT_GT(statsOf(outline, 160, 320).blackPixels, statsOf(compare, 160, 320).blackPixels + 100);
+}
+
+TEST_F(DemoWindowTest, MouseDragScrollAndTheHelpKey) {
+  writeText("script.txt", "2 screenshot " + file("a.png").string() +
+                              "\n3 drag left 80 0\n4 screenshot " + file("orbit.png").string() +
+                              "\n5 scroll 3\n6 screenshot " + file("zoom.png").string() +
+                              "\n7 key H\n8 quit\n");
+  const ProcessResult result =
+      runDemo("--size 200x200 --model builtin:cube --script '" + file("script.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const RgbaImage a = screenshot("a.png");
+  EXPECT_GT(differingPixels(a, screenshot("orbit.png")), 500u) << "a drag orbits the cube";
+  EXPECT_GT(statsOf(screenshot("zoom.png")).objectPixels, statsOf(a).objectPixels * 5 / 4)
+      << "scrolling up zooms in";
+  EXPECT_NE(result.out.find("Keys:"), std::string::npos) << "H prints the key map";
+  EXPECT_NE(result.out.find("wireframe"), std::string::npos);
+}
+
+TEST_F(DemoWindowTest, ResizingUnmappingAndMappingKeepRendering) {
+  // xdotool drives the window as a window manager would; F12 (through XTEST) takes the
+  // last screenshot and Escape quits.
+  const ProcessResult result =
+      runProgram(CELVK_XVFB_RUN,
+                 "-a -s '-screen 0 1280x1024x24' bash '" + std::string(CELVK_RESIZE_SCRIPT) +
+                     "' '" + std::string(CELVK_DEMO_EXE) + "' '" + folder_.string() + "'",
+                 "CELVK_VALIDATION=1", folder_ / "run");
+  ASSERT_EQ(result.exitCode, 0) << result.out << result.err;
+  EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
+  const RgbaImage last = screenshot("celvk-screenshot-0000.png");
+  EXPECT_EQ(last.width, 320u);
+  EXPECT_EQ(last.height, 240u);
+  EXPECT_GT(statsOf(last).objectPixels, 3000u) << "the model is drawn after all that";
+}
+
+TEST_F(DemoWindowTest, ScriptedResizeToOnePixelAndBackInTheSplitView) {
+  writeText("script.txt",
+            "2 key Tab\n3 resize 1x1\n6 resize 2x1\n9 resize 300x150\n14 screenshot " +
+                file("after.png").string() + "\n15 quit\n");
+  const ProcessResult result =
+      runDemo("--size 300x150 --script '" + file("script.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const RgbaImage after = screenshot("after.png");
+  ASSERT_EQ(after.width, 300u);
+  EXPECT_GT(statsOf(after, 0, 150).objectPixels, 1000u);
+  EXPECT_GT(statsOf(after, 150, 300).objectPixels, 1000u);
+}
+
+TEST_F(DemoWindowTest, BenchmarkModeReportsFramesPerSecondAndPasses) {
+  const std::filesystem::path profile = file("bench.json");
+  const ProcessResult result = runDemo(
+      "--benchmark --frames 20 --warmup 5 --size 320x180 "
+      "--outline --profile '" +
+      profile.string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  for (const char* text : {"frames per second", "20 frames after 5 warm-up", "scene", "outline",
+                           "present", "interval", "LP_NUM_THREADS="})
+    EXPECT_NE(result.out.find(text), std::string::npos) << text << " in\n" << result.out;
+  const nlohmann::json json = nlohmann::json::parse(slurp(profile));
+  EXPECT_EQ(json["settings"]["frames"], 20);
+  EXPECT_EQ(json["settings"]["width"], 320);
+  EXPECT_EQ(json["settings"]["outline"]["enabled"], true);
+  for (const char* name : {"frame", "scene", "outline", "present", "cpu", "interval"}) {
+    ASSERT_TRUE(json["timings"].contains(name)) << name;
+    EXPECT_GT(json["timings"][name]["median"].get<double>(), 0.0) << name;
+  }
+}
+
+TEST_F(DemoWindowTest, WithoutADisplayTheCompareFigureIsWrittenHeadless) {
+  const std::filesystem::path out = file("figure.png");
+  const ProcessResult result =
+      runProgram(CELVK_DEMO_EXE, "--size 400x200 --out '" + out.string() + "'",
+                 "DISPLAY= WAYLAND_DISPLAY= CELVK_VALIDATION=1", folder_ / "run");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("no display"), std::string::npos) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  EXPECT_NE(result.out.find(std::filesystem::absolute(out).string()), std::string::npos);
+  const RgbaImage figure = readImage(out);
+  ASSERT_EQ(figure.width, 400u);
+  EXPECT_GT(statsOf(figure, 0, 200).objectColours, 20u) << "gouraud on the left";
+  EXPECT_LE(statsOf(figure, 200, 400).objectColours, 5u) << "cel at M = 4 on the right";
+}
+
+TEST_F(DemoWindowTest, BadFlagsAndScriptsFailWithOneLine) {
+  ProcessResult result = runProgram(CELVK_DEMO_EXE, "--present-mode vsync", "", folder_ / "run");
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("--present-mode"), std::string::npos) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+
+  writeText("bad.txt", "1 key P\n2 dance\n");
+  result = runDemo("--script '" + file("bad.txt").string() + "'");
+  EXPECT_EQ(result.exitCode, 1);
+  EXPECT_NE(result.err.find("bad.txt:2: unknown event"), std::string::npos) << result.err;
+}
+
+}  // namespace
+}  // namespace celvk::test

@@ -1,0 +1,277 @@
+// The demo's keyboard controller without a window: each key changes the state variable it
+// names and nothing else, the key map has no duplicates, and camera moves keep the model in
+// front of the camera and inside the clip planes.
+#include "demo/demo_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "io/model_file.h"
+#include "scene/builtin_meshes.h"
+
+namespace celvk {
+namespace {
+
+// Two built-in models of different sizes, as celvk-demo --model builtin:sphere
+// --model builtin:cube would have them (the cube scaled 10x to test size-relative moves).
+Scene twoModelScene() {
+  Scene scene;
+  for (const char* name : {"sphere", "cube"}) {
+    LoadedModel model;
+    model.name = name;
+    model.meshes.push_back(*makeBuiltinMesh(name, 0));
+    model.materials.push_back(defaultMaterial());
+    model.objects.push_back({.mesh = 0, .transform = glm::mat4(1.0f)});
+    const float scale = std::string(name) == "cube" ? 10.0f : 1.0f;
+    addModel(scene, std::move(model), glm::scale(glm::mat4(1.0f), glm::vec3(scale)));
+  }
+  scene.lights.push_back(Light{});
+  return scene;
+}
+
+DemoController makeController(DemoState state = {}) {
+  return DemoController(twoModelScene(), state, 16.0f / 9.0f, true);
+}
+
+KeyChord key(char c, bool shift = false) {
+  return {letterKey(c), shift};
+}
+
+// The model's centre is in front of the camera and between the clip planes.
+void expectModelVisible(const DemoController& controller) {
+  const Scene& scene = controller.scene();
+  const Model& model = scene.models[controller.state().model];
+  const Bounds bounds = objectBounds(scene, model.firstObject, model.objectCount);
+  const glm::vec3 eye = toEyeSpace(scene.camera.view(), bounds.center());
+  EXPECT_LT(eye.z, 0.0f);
+  EXPECT_GT(-eye.z, scene.camera.nearPlane);
+  EXPECT_LT(-eye.z, scene.camera.farPlane);
+}
+
+TEST(DemoController, KeyMapHasNoDuplicateChords) {
+  std::set<std::string> seen;
+  for (const KeyBinding& binding : DemoController::bindings())
+    EXPECT_TRUE(seen.insert(keyChordName(binding.chord)).second) << keyChordName(binding.chord);
+}
+
+TEST(DemoController, KeyChordNamesRoundTrip) {
+  for (const KeyBinding& binding : DemoController::bindings()) {
+    const std::string name = keyChordName(binding.chord);
+    const std::optional<KeyChord> parsed = parseKeyChord(name);
+    ASSERT_TRUE(parsed) << name;
+    EXPECT_EQ(*parsed, binding.chord) << name;
+  }
+  EXPECT_FALSE(parseKeyChord("Shift+"));
+  EXPECT_FALSE(parseKeyChord("NoSuchKey"));
+  EXPECT_EQ(parseKeyChord("n"), (KeyChord{letterKey('N'), false}));
+}
+
+TEST(DemoController, HelpListsEveryBinding) {
+  const std::string help = DemoController::helpText();
+  for (const KeyBinding& binding : DemoController::bindings())
+    EXPECT_NE(help.find(std::string(binding.description)), std::string::npos)
+        << binding.description;
+  EXPECT_NE(help.find("drag"), std::string::npos);
+}
+
+TEST(DemoController, DigitsChooseEachPipelineAndPCycles) {
+  DemoController controller = makeController();
+  for (std::size_t i = 0; i < kShadings.size(); ++i) {
+    controller.onKey({static_cast<Key>('1' + i)});
+    EXPECT_EQ(controller.state().shading, kShadings[i].shading);
+    EXPECT_EQ(controller.frameSettings(controller.state().shading).shading, kShadings[i].shading);
+  }
+  controller.onKey({static_cast<Key>('1')});
+  for (std::size_t i = 1; i <= kShadings.size(); ++i) {
+    controller.onKey(key('P'));
+    EXPECT_EQ(controller.state().shading, kShadings[i % kShadings.size()].shading);
+  }
+  controller.onKey(key('P', true));
+  EXPECT_EQ(controller.state().shading, kShadings.back().shading);
+}
+
+TEST(DemoController, LevelsStayAtLeastOne) {
+  DemoController controller = makeController();
+  EXPECT_EQ(controller.state().levels, 4u);
+  controller.onKey({Key::Equal});
+  controller.onKey({Key::KeypadAdd});
+  EXPECT_EQ(controller.state().levels, 6u);
+  for (int i = 0; i < 10; ++i) controller.onKey({Key::Minus});
+  EXPECT_EQ(controller.state().levels, 1u);
+  EXPECT_EQ(controller.frameSettings(Shading::Cel).levels, 1u);
+}
+
+TEST(DemoController, TogglesReachTheFrameSettings) {
+  DemoController controller = makeController();
+  const FrameSettings before = controller.frameSettings(Shading::Cel);
+  EXPECT_FALSE(before.wireframe);
+  EXPECT_FALSE(before.clockwiseFrontFaces);
+  EXPECT_FALSE(before.outline.enabled);
+  controller.onKey(key('F'));
+  controller.onKey(key('V'));
+  controller.onKey(key('O'));
+  const FrameSettings after = controller.frameSettings(Shading::Cel);
+  EXPECT_TRUE(after.wireframe);
+  EXPECT_FALSE(after.cullBackFaces);  // a wireframe shows the hidden side too
+  EXPECT_TRUE(after.clockwiseFrontFaces);
+  EXPECT_TRUE(after.outline.enabled);
+  controller.onKey(key('F'));
+  controller.onKey(key('V'));
+  controller.onKey(key('O'));
+  EXPECT_FALSE(controller.frameSettings(Shading::Cel).wireframe);
+  EXPECT_FALSE(controller.frameSettings(Shading::Cel).outline.enabled);
+}
+
+TEST(DemoController, LightingOffDrawsTheUnlitColour) {
+  DemoController controller = makeController();
+  controller.onKey(key('L'));
+  EXPECT_FALSE(controller.state().lighting);
+  EXPECT_EQ(controller.frameSettings(Shading::Phong).shading, Shading::Flat);
+  controller.onKey(key('L'));
+  EXPECT_EQ(controller.frameSettings(Shading::Phong).shading, Shading::Phong);
+}
+
+TEST(DemoController, CompareViewShowsTwoPipelines) {
+  DemoState state;
+  state.compareShadings = {Shading::Phong, Shading::CelVertex};
+  DemoController controller = makeController(state);
+  EXPECT_EQ(controller.views(), std::vector<Shading>{Shading::Cel});
+  controller.onKey({Key::Tab});
+  EXPECT_EQ(controller.views(), (std::vector<Shading>{Shading::Phong, Shading::CelVertex}));
+  EXPECT_NE(controller.statusLine("").find("phong | cel-vertex"), std::string::npos);
+  controller.onKey({Key::Tab});
+  EXPECT_EQ(controller.views().size(), 1u);
+}
+
+TEST(DemoController, ModelsCycleAndTheDrawnObjectsFollow) {
+  DemoController controller = makeController();
+  EXPECT_EQ(controller.state().model, 0u);
+  EXPECT_EQ(controller.frameSettings(Shading::Cel).objects.first, 0u);
+  EXPECT_EQ(controller.frameSettings(Shading::Cel).objects.count, 1u);
+  controller.onKey(key('N'));
+  EXPECT_EQ(controller.state().model, 1u);
+  EXPECT_EQ(controller.frameSettings(Shading::Cel).objects.first, 1u);
+  expectModelVisible(controller);
+  // The 10x cube is framed from farther away, and the light moved out with it.
+  EXPECT_GT(glm::length(controller.scene().camera.eye), 10.0f);
+  EXPECT_GT(glm::length(controller.scene().lights[0].position), 10.0f);
+  controller.onKey(key('N'));
+  EXPECT_EQ(controller.state().model, 0u);
+  controller.onKey(key('N', true));
+  EXPECT_EQ(controller.state().model, 1u);
+  EXPECT_NE(controller.statusLine("").find("model 2/2 cube"), std::string::npos);
+}
+
+TEST(DemoController, LightColourPresetsAndChannels) {
+  DemoController controller = makeController();
+  controller.onKey(key('K'));
+  EXPECT_EQ(controller.scene().lights[0].diffuse, kLightPresets[1].diffuse);
+  for (std::size_t i = 1; i < kLightPresets.size(); ++i) controller.onKey(key('K'));
+  EXPECT_EQ(controller.scene().lights[0].diffuse, kLightPresets[0].diffuse);  // wrapped
+  controller.onKey(key('R', true));
+  controller.onKey(key('G', true));
+  controller.onKey(key('G', true));
+  EXPECT_FLOAT_EQ(controller.scene().lights[0].diffuse.r, 0.9f);
+  EXPECT_FLOAT_EQ(controller.scene().lights[0].diffuse.g, 0.8f);
+  EXPECT_FLOAT_EQ(controller.scene().lights[0].diffuse.b, 1.0f);
+  controller.onKey(key('B'));  // already 1: stays 1
+  EXPECT_FLOAT_EQ(controller.scene().lights[0].diffuse.b, 1.0f);
+  for (int i = 0; i < 20; ++i) controller.onKey(key('B', true));
+  EXPECT_FLOAT_EQ(controller.scene().lights[0].diffuse.b, 0.0f);
+}
+
+TEST(DemoController, LightTypeAndPosition) {
+  DemoController controller = makeController();
+  const glm::vec3 start = controller.scene().lights[0].position;
+  controller.onKey(key('T'));
+  const Light& light = controller.scene().lights[0];
+  EXPECT_EQ(light.type, LightType::Spot);
+  // Aimed at the model (the sphere at the origin).
+  EXPECT_GT(glm::dot(light.direction, glm::normalize(-light.position)), 0.999f);
+  controller.onKey({Key::Up, true});
+  controller.onKey({Key::Right, true});
+  controller.onKey({Key::PageUp, true});
+  const glm::vec3 moved = controller.scene().lights[0].position - start;
+  EXPECT_GT(moved.x, 0.0f);
+  EXPECT_GT(moved.y, 0.0f);
+  EXPECT_GT(moved.z, 0.0f);
+  controller.onKey(key('T'));
+  EXPECT_EQ(controller.scene().lights[0].type, LightType::Point);
+}
+
+TEST(DemoController, SelectingLightsCyclesThroughTheScene) {
+  Scene scene = twoModelScene();
+  scene.lights.push_back(Light{});
+  DemoController controller(std::move(scene), {}, 1.0f, true);
+  controller.onKey(key('J'));
+  EXPECT_EQ(controller.state().selectedLight, 1u);
+  controller.onKey(key('K'));  // changes light 2 only
+  EXPECT_EQ(controller.scene().lights[1].diffuse, kLightPresets[1].diffuse);
+  EXPECT_EQ(controller.scene().lights[0].diffuse, glm::vec3(1.0f));
+  controller.onKey(key('J'));
+  EXPECT_EQ(controller.state().selectedLight, 0u);
+}
+
+TEST(DemoController, CameraMovesKeepTheModelInView) {
+  DemoController controller = makeController();
+  const Camera start = controller.scene().camera;
+  const float distance = glm::length(start.eye - start.target);
+
+  controller.onKey({Key::Left});
+  EXPECT_NEAR(glm::length(controller.scene().camera.eye - start.target), distance, 1e-4f);
+  EXPECT_GT(glm::length(controller.scene().camera.eye - start.eye), 0.01f);
+  expectModelVisible(controller);
+
+  controller.onKey({Key::PageUp});  // zoom in
+  EXPECT_LT(glm::length(controller.scene().camera.eye - controller.scene().camera.target),
+            distance);
+  expectModelVisible(controller);
+  controller.onScroll(-3.0);  // zoom out past the start
+  EXPECT_GT(glm::length(controller.scene().camera.eye - controller.scene().camera.target),
+            distance);
+  expectModelVisible(controller);
+
+  controller.onKey(key('D'));
+  EXPECT_GT(glm::length(controller.scene().camera.target - start.target), 0.0f);
+  controller.onDrag(MouseButton::Left, 100.0, 40.0);
+  controller.onDrag(MouseButton::Right, -30.0, 10.0);
+  expectModelVisible(controller);
+
+  controller.onKey(key('C'));  // centre: the target is the model's centre again
+  EXPECT_LT(glm::length(controller.scene().camera.target - start.target), 1e-4f);
+  controller.onKey({Key::Home});  // reset: the start camera exactly
+  EXPECT_LT(glm::length(controller.scene().camera.eye - start.eye), 1e-4f);
+  EXPECT_FLOAT_EQ(controller.scene().camera.nearPlane, start.nearPlane);
+}
+
+TEST(DemoController, OrbitStopsShortOfThePoles) {
+  DemoController controller = makeController();
+  for (int i = 0; i < 100; ++i) controller.onKey({Key::Up});
+  const Camera& camera = controller.scene().camera;
+  const glm::vec3 view = glm::normalize(camera.target - camera.eye);
+  EXPECT_LT(std::abs(glm::dot(view, camera.up)), 0.999f);
+  expectModelVisible(controller);
+}
+
+TEST(DemoController, AppKeysReturnTheirActions) {
+  DemoController controller = makeController();
+  EXPECT_EQ(controller.onKey({Key::F12}), DemoAction::Screenshot);
+  EXPECT_EQ(controller.onKey(key('H')), DemoAction::Help);
+  EXPECT_EQ(controller.onKey({Key::Escape}), DemoAction::Quit);
+  EXPECT_EQ(controller.onKey(key('X')), DemoAction::None);  // unbound: nothing changes
+}
+
+TEST(DemoController, ASceneFileKeepsItsCameraAndLights) {
+  Scene scene = twoModelScene();
+  scene.camera.eye = {7.0f, 8.0f, 9.0f};
+  scene.lights[0].position = {-5.0f, 0.0f, 0.0f};
+  const DemoController controller(std::move(scene), {}, 1.0f, false);
+  EXPECT_EQ(controller.scene().camera.eye, glm::vec3(7.0f, 8.0f, 9.0f));
+  EXPECT_EQ(controller.scene().lights[0].position, glm::vec3(-5.0f, 0.0f, 0.0f));
+}
+
+}  // namespace
+}  // namespace celvk

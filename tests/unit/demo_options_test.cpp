@@ -1,0 +1,158 @@
+// celvk-demo's flags and its script format, without a window: defaults, the flags shared with
+// celvk-render, the window's own flags, and one-line errors naming the flag or file:line.
+#include <gtest/gtest.h>
+
+#include "demo/demo_options.h"
+#include "demo/demo_script.h"
+
+namespace celvk {
+namespace {
+
+std::string usageError(const std::vector<std::string>& arguments) {
+  try {
+    parseDemoOptions(arguments);
+  } catch (const UsageError& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "no UsageError";
+  return {};
+}
+
+std::string scriptError(const std::string& text) {
+  try {
+    parseScript(text, "s.txt");
+  } catch (const std::exception& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "no error for: " << text;
+  return {};
+}
+
+TEST(DemoOptions, Defaults) {
+  const DemoOptions options = parseDemoOptions({});
+  EXPECT_EQ(options.models, defaultDemoModels());
+  EXPECT_EQ(options.render.size.width, 1280u);
+  EXPECT_EQ(options.render.size.height, 720u);
+  EXPECT_EQ(options.presentMode, PresentMode::Fifo);
+  EXPECT_FALSE(options.compare);
+  EXPECT_EQ(options.compareShadings[0], Shading::Gouraud);
+  EXPECT_EQ(options.compareShadings[1], Shading::Cel);
+  EXPECT_EQ(options.exitAfter, 0u);  // runs until the user quits
+  EXPECT_FALSE(options.benchmark);
+}
+
+TEST(DemoOptions, ModelsAccumulateInOrder) {
+  const DemoOptions options =
+      parseDemoOptions({"--model", "builtin:knot", "--model=builtin:cube", "--levels", "3"});
+  EXPECT_EQ(options.models, (std::vector<std::string>{"builtin:knot", "builtin:cube"}));
+  EXPECT_EQ(options.render.levels, 3u);
+  EXPECT_NE(usageError({"--model", "builtin:nothing"}).find("--model"), std::string::npos);
+}
+
+TEST(DemoOptions, SharedFlagsMeanWhatTheyMeanInCelvkRender) {
+  const DemoOptions options = parseDemoOptions(
+      {"--pipeline", "phong", "--size", "320x200", "--outline", "--outline-width", "3"});
+  EXPECT_EQ(options.render.shading, Shading::Phong);
+  EXPECT_EQ(options.render.size.width, 320u);
+  EXPECT_TRUE(options.render.outline.enabled);
+  EXPECT_FLOAT_EQ(options.render.outline.widthPixels, 3.0f);
+  EXPECT_NE(usageError({"--levels", "0"}).find("--levels"), std::string::npos);
+}
+
+TEST(DemoOptions, CompareAndPresentMode) {
+  const DemoOptions options =
+      parseDemoOptions({"--compare", "flat,phong", "--present-mode", "mailbox"});
+  EXPECT_TRUE(options.compare);
+  EXPECT_EQ(options.compareShadings[0], Shading::Flat);
+  EXPECT_EQ(options.compareShadings[1], Shading::Phong);
+  EXPECT_EQ(options.presentMode, PresentMode::Mailbox);
+  EXPECT_NE(usageError({"--compare", "flat"}).find("--compare"), std::string::npos);
+  EXPECT_NE(usageError({"--compare", "flat,nope"}).find("--compare"), std::string::npos);
+  EXPECT_NE(usageError({"--present-mode", "vsync"}).find("--present-mode"), std::string::npos);
+}
+
+TEST(DemoOptions, BenchmarkDefaultsTurnVsyncOff) {
+  const DemoOptions options = parseDemoOptions({"--benchmark"});
+  EXPECT_TRUE(options.benchmark);
+  EXPECT_EQ(options.presentMode, PresentMode::Immediate);
+  EXPECT_EQ(options.render.frames, 300u);
+  EXPECT_EQ(options.render.warmup, 60u);
+  const DemoOptions chosen = parseDemoOptions(
+      {"--benchmark", "--frames", "10", "--warmup", "2", "--present-mode", "fifo"});
+  EXPECT_EQ(chosen.render.frames, 10u);
+  EXPECT_EQ(chosen.render.warmup, 2u);
+  EXPECT_EQ(chosen.presentMode, PresentMode::Fifo);
+  EXPECT_NE(usageError({"--warmup", "5"}).find("--benchmark"), std::string::npos);
+  EXPECT_NE(usageError({"--profile", "p.json"}).find("--benchmark"), std::string::npos);
+  EXPECT_NE(usageError({"--headless", "--benchmark"}).find("--benchmark"), std::string::npos);
+}
+
+TEST(DemoOptions, FramesWithoutBenchmarkQuitsAfterThem) {
+  EXPECT_EQ(parseDemoOptions({"--frames", "12"}).exitAfter, 12u);
+}
+
+TEST(DemoOptions, SceneExcludesModelFlags) {
+  EXPECT_NE(usageError({"--scene", "a.json", "--model", "builtin:knot"}).find("--model"),
+            std::string::npos);
+  EXPECT_TRUE(parseDemoOptions({"--scene", "a.json"}).models.empty());
+}
+
+TEST(DemoOptions, HelpHasFlagsAndKeys) {
+  const std::string usage = demoUsage();
+  for (const char* text : {"--model", "--compare", "--benchmark", "--script", "--present-mode",
+                           "Keys:", "Shift+N", "F12", "wireframe"})
+    EXPECT_NE(usage.find(text), std::string::npos) << text;
+}
+
+TEST(DemoScript, ParsesEveryEventSortedByFrame) {
+  const std::vector<ScriptEvent> events = parseScript(
+      "# test\n"
+      "20 screenshot out/a.png\n"
+      "\n"
+      "10 key Shift+N   # previous model\n"
+      "10 drag right 4.5 -2\n"
+      "11 scroll -1\n"
+      "12 resize 64x32\n"
+      "30 quit\n",
+      "s.txt");
+  ASSERT_EQ(events.size(), 6u);
+  EXPECT_EQ(events[0].kind, ScriptEvent::Kind::Key);
+  EXPECT_EQ(events[0].frame, 10u);
+  EXPECT_EQ(events[0].chord, (KeyChord{letterKey('N'), true}));
+  EXPECT_EQ(events[1].kind, ScriptEvent::Kind::Drag);  // same frame: file order
+  EXPECT_EQ(events[1].button, MouseButton::Right);
+  EXPECT_DOUBLE_EQ(events[1].dx, 4.5);
+  EXPECT_DOUBLE_EQ(events[1].dy, -2.0);
+  EXPECT_EQ(events[2].kind, ScriptEvent::Kind::Scroll);
+  EXPECT_DOUBLE_EQ(events[2].dy, -1.0);
+  EXPECT_EQ(events[3].kind, ScriptEvent::Kind::Resize);
+  EXPECT_EQ(events[3].size.width, 64u);
+  EXPECT_EQ(events[4].kind, ScriptEvent::Kind::Screenshot);
+  EXPECT_EQ(events[4].path, "out/a.png");
+  EXPECT_EQ(events[5].kind, ScriptEvent::Kind::Quit);
+}
+
+TEST(DemoScript, ErrorsNameFileAndLine) {
+  EXPECT_EQ(scriptError("1 key P\nx key P\n").rfind("s.txt:2: ", 0), 0u);
+  EXPECT_NE(scriptError("1 key NoSuchKey").find("unknown key"), std::string::npos);
+  EXPECT_NE(scriptError("1 jump").find("unknown event"), std::string::npos);
+  EXPECT_NE(scriptError("1 drag left 1").find("drag"), std::string::npos);
+  EXPECT_NE(scriptError("1 drag sideways 1 2").find("mouse button"), std::string::npos);
+  EXPECT_NE(scriptError("1 resize 0x5").find("size"), std::string::npos);
+  EXPECT_NE(scriptError("1").find("missing event"), std::string::npos);
+  EXPECT_NE(scriptError("1 quit now").find("FRAME quit"), std::string::npos);
+  for (const char* text : {"x key P", "1 key", "1 scroll up"})
+    EXPECT_EQ(scriptError(text).find('\n'), std::string::npos) << text;
+}
+
+TEST(DemoScript, MissingFileIsOneLine) {
+  try {
+    loadScript("/nonexistent/script.txt");
+    FAIL() << "no error";
+  } catch (const std::exception& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("/nonexistent/script.txt: ", 0), 0u);
+  }
+}
+
+}  // namespace
+}  // namespace celvk
