@@ -1,8 +1,11 @@
 // The presenting frame loop: input, script, swapchain upkeep, record, submit, present.
 #include "demo/demo_app.h"
 
+#include <signal.h>
+
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
@@ -28,6 +31,22 @@
 
 namespace celvk {
 namespace {
+
+// Ctrl-C (or SIGTERM) ends the loop like Escape does: the frames in flight finish, every
+// object is destroyed in order, and the exit code says which signal stopped it.
+volatile std::sig_atomic_t stopSignal = 0;
+extern "C" void onStopSignal(int signal) {
+  stopSignal = signal;
+}
+
+void installStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  action.sa_flags = SA_RESETHAND;  // a second Ctrl-C kills at once
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -479,7 +498,8 @@ int DemoApp::run() {
   const std::uint64_t benchmarkFrames =
       std::uint64_t(options_.render.warmup) + options_.render.frames;
   std::optional<Clock::time_point> measureStart;
-  while (!quit_ && !window_.shouldClose()) {
+  installStopHandlers();
+  while (!quit_ && !window_.shouldClose() && stopSignal == 0) {
     window_.pollEvents();
     applyScript();
     handleInput();
@@ -535,6 +555,11 @@ int DemoApp::run() {
   if (messages > 0) {
     std::cerr << "celvk-demo: " << messages << " Vulkan validation message(s)\n";
     return 1;
+  }
+  if (stopSignal != 0) {
+    std::cerr << "celvk-demo: stopped by signal " << stopSignal << " after " << frame_
+              << " frames\n";
+    return 128 + stopSignal;
   }
   return 0;
 }

@@ -229,6 +229,20 @@ TEST_F(DemoWindowTest, ScriptedResizeToOnePixelAndBackInTheSplitView) {
   EXPECT_GT(statsOf(after, 150, 300).objectPixels, 1000u);
 }
 
+TEST_F(DemoWindowTest, SigtermQuitsCleanly) {
+  // Once the window is up, SIGTERM ends the loop as Escape does; the exit code names it.
+  const ProcessResult result =
+      runProgram(CELVK_XVFB_RUN,
+                 "-a -s '-screen 0 1280x1024x24' bash -c '\"$0\" --size 160x120 & pid=$!; "
+                 "timeout 60 xdotool search --sync --name celvk-demo >/dev/null; sleep 1; "
+                 "kill -TERM $pid; wait $pid' '" +
+                     std::string(CELVK_DEMO_EXE) + "'",
+                 "CELVK_VALIDATION=1", folder_ / "run");
+  EXPECT_EQ(result.exitCode, 128 + 15) << result.err;
+  EXPECT_NE(result.err.find("stopped by signal 15"), std::string::npos) << result.err;
+  EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
+}
+
 TEST_F(DemoWindowTest, BenchmarkModeReportsFramesPerSecondAndPasses) {
   const std::filesystem::path profile = file("bench.json");
   const ProcessResult result = runDemo(
