@@ -329,7 +329,8 @@ void DemoApp::collect(Slot& slot) {
                    .intervalMilliseconds = slot.intervalMilliseconds};
   const auto index = static_cast<std::uint32_t>(&slot - slots_.data());
   if (profiler_.enabled()) times.gpu = profiler_.collect(index);
-  if (options_.benchmark && slot.frame >= options_.render.warmup) measured_.push_back(times);
+  const bool measuring = options_.benchmark || !options_.render.profile.empty();
+  if (measuring && slot.frame >= options_.render.warmup) measured_.push_back(times);
   recent_.push_back(times);
   if (recent_.size() > 30) recent_.pop_front();
 }
@@ -534,21 +535,23 @@ int DemoApp::run() {
     const double seconds =
         measureStart ? millisecondsBetween(*measureStart, Clock::now()) / 1000.0 : 0.0;
     printBenchmark(seconds);
-    if (!options_.render.profile.empty()) {
-      RenderOptions reported = options_.render;
-      reported.size = swapchain_->extent();
-      reported.model = controller_.scene().models[controller_.state().model].name;
-      writeProfile(
-          options_.render.profile,
-          makeRenderProfile(context_,
-                            {.profiler = profiler_,
-                             .framesInFlight = kFramesInFlight,
-                             .readback = "present (blit)",
-                             .frames = measured_},
-                            reported, controller_.frameSettings(controller_.state().shading),
-                            gpuScene_.triangleCount()));
-      std::cout << std::filesystem::absolute(options_.render.profile).string() << "\n";
-    }
+  }
+  if (!options_.render.profile.empty()) {
+    if (measured_.empty()) throw Error("--profile: no frame was measured after the warm-up");
+    // The settings at exit: what the last measured frames were drawn with.
+    RenderOptions reported = options_.render;
+    reported.size = swapchain_->extent();
+    reported.model = controller_.scene().models[controller_.state().model].name;
+    reported.frames = static_cast<std::uint32_t>(measured_.size());
+    writeProfile(options_.render.profile,
+                 makeRenderProfile(context_,
+                                   {.profiler = profiler_,
+                                    .framesInFlight = kFramesInFlight,
+                                    .readback = "present (blit)",
+                                    .frames = measured_},
+                                   reported, controller_.frameSettings(controller_.state().shading),
+                                   gpuScene_.triangleCount()));
+    std::cout << std::filesystem::absolute(options_.render.profile).string() << "\n";
   }
   vkQueueWaitIdle(context_.graphicsQueue());
   const unsigned messages = context_.validationCounters().total();

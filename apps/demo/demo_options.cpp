@@ -61,8 +61,9 @@ const std::vector<DemoFlag>& demoFlags() {
       std::string help = shared.help;
       if (name == "--size") help = "window size (and headless image size)";
       if (name == "--frames") help = "quit after N frames; with --benchmark, the measured frames";
-      if (name == "--warmup") help = "with --benchmark, frames before the measured ones";
-      if (name == "--profile") help = "with --benchmark, write per-pass times (.json or .csv)";
+      if (name == "--warmup") help = "frames left out of --benchmark and --profile statistics";
+      if (name == "--profile")
+        help = "write per-pass GPU and CPU frame times at exit (.json or .csv)";
       std::function<std::string(const DemoOptions&)> defaultValue = [shared](const DemoOptions& o) {
         return shared.defaultValue(o.render);
       };
@@ -70,7 +71,8 @@ const std::vector<DemoFlag>& demoFlags() {
         defaultValue = [](const DemoOptions&) {
           return std::string("until quit; 300 benchmarked");
         };
-      if (name == "--warmup") defaultValue = [](const DemoOptions&) { return std::string("60"); };
+      if (name == "--warmup")
+        defaultValue = [](const DemoOptions&) { return std::string("60 benchmarked, else 0"); };
       t.push_back({shared.name, shared.valueName, help, defaultValue,
                    [shared](DemoOptions& o, const std::string& flag, const std::string& value) {
                      shared.apply(o.render, flag, value);
@@ -168,8 +170,8 @@ DemoOptions parseDemoOptions(const std::vector<std::string>& arguments) {
     if (!has("--warmup")) options.render.warmup = 60;
     if (!options.presentModeGiven) options.presentMode = PresentMode::Immediate;
   } else {
-    if (has("--warmup")) throw UsageError("--warmup: only used with --benchmark");
-    if (has("--profile")) throw UsageError("--profile: only used with --benchmark");
+    if (has("--warmup") && !has("--profile"))
+      throw UsageError("--warmup: only used with --benchmark or --profile");
     if (has("--frames")) options.exitAfter = options.render.frames;
   }
   if (options.headless && (options.benchmark || !options.script.empty()))

@@ -83,7 +83,7 @@ TEST(DemoOptions, BenchmarkDefaultsTurnVsyncOff) {
   EXPECT_EQ(chosen.render.warmup, 2u);
   EXPECT_EQ(chosen.presentMode, PresentMode::Fifo);
   EXPECT_NE(usageError({"--warmup", "5"}).find("--benchmark"), std::string::npos);
-  EXPECT_NE(usageError({"--profile", "p.json"}).find("--benchmark"), std::string::npos);
+  EXPECT_EQ(parseDemoOptions({"--profile", "p.json", "--warmup", "3"}).render.warmup, 3u);
   EXPECT_NE(usageError({"--headless", "--benchmark"}).find("--benchmark"), std::string::npos);
 }
 
