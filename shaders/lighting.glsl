@@ -67,29 +67,36 @@ float toonify(float intensity, uint levels) {
 // so c * intensity approximates the sum of the lights' c * L.N while c stays constant over
 // a material: quantizing the one intensity keeps exactly M flat bands, without the seams
 // that stepping each light separately leaves. With one light both reduce to the paper
-// exactly (a separate branch, so not even rounding differs).
+// exactly: c is 0 + the light's c, and intensity light 0's raw L.N times its spot factor,
+// not the weighted mean (not even rounding differs).
+// The loop runs over all MAX_LIGHTS slots, the unused ones (zero in the UBO) left out by
+// selects: a constant trip count lets the compiler unroll it, so every light is read at a
+// constant offset. On llvmpipe that is what counts: it runs both sides of every branch and
+// every loop at least once (it masks lanes, it never jumps), and reads a UBO at an offset
+// that varies, like lights[i] in a loop up to the count, one lane at a time. (Measured with
+// LP_NUM_THREADS=2, 262K-triangle knot at 640x360, scene pass, best of 12 runs: flat 117 ms;
+// a one-light branch before a loop up to the count 124 ms; this 120 ms.)
 void celInputs(vec3 eyePosition, vec3 eyeNormal, vec3 materialDiffuse, out vec3 baseColor,
                out float intensity) {
   vec3 normal = normalize(eyeNormal);
-  if (lightCount() == 1u) {
-    Light light = lighting.lights[0];
-    vec3 toLight = directionToLight(light, eyePosition);
-    baseColor = light.diffuse.rgb * materialDiffuse;
-    intensity = dot(toLight, normal) * spotFactor(light, toLight);
-    return;
-  }
+  uint count = lightCount();
   baseColor = vec3(0.0);
+  float paperIntensity = 0.0;  // light 0's L.N times its spot factor, unclamped
   float weightedSum = 0.0;
   float weights = 0.0;
-  for (uint i = 0u; i < lightCount(); ++i) {
+  for (uint i = 0u; i < MAX_LIGHTS; ++i) {
     Light light = lighting.lights[i];
+    bool used = i < count;
     vec3 toLight = directionToLight(light, eyePosition);
+    float lDotN = dot(toLight, normal);
+    float spot = spotFactor(light, toLight);
     float weight = dot(light.diffuse.rgb, vec3(0.2126, 0.7152, 0.0722));  // brightness
-    baseColor += light.diffuse.rgb * materialDiffuse;
-    weightedSum += weight * clamp(dot(toLight, normal), 0.0, 1.0) * spotFactor(light, toLight);
-    weights += weight;
+    if (i == 0u) paperIntensity = lDotN * spot;
+    baseColor += used ? light.diffuse.rgb * materialDiffuse : vec3(0.0);
+    weightedSum += used ? weight * clamp(lDotN, 0.0, 1.0) * spot : 0.0;
+    weights += used ? weight : 0.0;
   }
-  intensity = weights > 0.0 ? weightedSum / weights : 0.0;
+  intensity = count == 1u ? paperIntensity : (weights > 0.0 ? weightedSum / weights : 0.0);
 }
 
 #endif
