@@ -18,6 +18,19 @@
 #define CELVK_VALIDATION_DEFAULT 0
 #endif
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CELVK_ADDRESS_SANITIZER 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define CELVK_ADDRESS_SANITIZER 1
+#endif
+#ifdef CELVK_ADDRESS_SANITIZER
+#include <dlfcn.h>
+#include <link.h>
+#endif
+
 namespace celvk {
 namespace {
 
@@ -39,6 +52,26 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFl
                data && data->pMessage ? data->pMessage : "(no message)");
   return VK_FALSE;  // never abort the call: the counters make tests fail instead
 }
+
+#ifdef CELVK_ADDRESS_SANITIZER
+// Sanitizer builds only: the loader dlclose()s the driver and the layers when the instance
+// dies, before LeakSanitizer looks at the heap at exit, so their leaks would be reported as
+// "<unknown module>" and could not be told from ours, nor suppressed by library name
+// (tests/reliability/lsan.supp). Pinning them with RTLD_NODELETE keeps them mapped.
+void pinVulkanLibraries() {
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void*) {
+        const std::string name = info->dlpi_name ? info->dlpi_name : "";
+        if (name.find("libvulkan_") != std::string::npos ||
+            name.find("libVkLayer_") != std::string::npos)
+          dlopen(name.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+        return 0;
+      },
+      nullptr);
+}
+#else
+void pinVulkanLibraries() {}
+#endif
 
 bool layerAvailable(const char* name) {
   uint32_t count = 0;
@@ -269,6 +302,7 @@ Context::Context(const ContextOptions& options)
         "no Vulkan 1.3 driver found: install mesa-vulkan-drivers (scripts/install-deps.sh)");
   else if (result != VK_SUCCESS)
     throw VulkanError(result, "vkCreateInstance", __FILE__, __LINE__);
+  pinVulkanLibraries();
 
   try {
     if (validationEnabled_) {

@@ -1,7 +1,7 @@
 # Reliability (issue 7): faults through the built celvk-render (label cli), device limits
-# and live-object counts on lavapipe (gpu), the fuzzers' regression files (unit), the soak
-# run (soak; the 10,000-frame run is `celvk-soak --frames 10000`, label soak-long, not run by
-# default), and the GPU suites again under GPU-assisted validation (gpu-av).
+# and live-object counts on lavapipe (gpu), the fuzzers' regression files (unit), a short
+# soak run (soak; the 10,000-frame run is `celvk-soak --frames 10000`, a documented command),
+# and the GPU suites again under GPU-assisted validation (gpu-av).
 
 add_executable(celvk_reliability_cli_tests fault_cli_test.cpp)
 target_link_libraries(celvk_reliability_cli_tests PRIVATE celvk_test_support GTest::gtest_main)
@@ -16,6 +16,15 @@ add_executable(celvk_reliability_gpu_tests device_limits_test.cpp)
 target_link_libraries(celvk_reliability_gpu_tests PRIVATE celvk_test_support GTest::gtest_main)
 gtest_discover_tests(celvk_reliability_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 
+# The soak run: `celvk-soak --frames 10000` is the documented long run (see the README);
+# CI runs a shorter one with the same checks.
+add_executable(celvk-soak soak_main.cpp)
+target_link_libraries(celvk-soak PRIVATE celvk_apps)
+target_compile_definitions(celvk-soak PRIVATE
+  CELVK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+add_test(NAME soak.short COMMAND celvk-soak --frames 2000 --quiet)
+set_tests_properties(soak.short PROPERTIES LABELS soak TIMEOUT 600)
+
 # GPU-assisted validation on top of synchronization validation: each GPU suite once more,
 # whole (one CTest entry per binary), with CELVK_GPU_AV=1 read by every Context.
 foreach(suite celvk_gpu_tests celvk_reliability_gpu_tests celvk_demo_tests)
@@ -26,3 +35,19 @@ foreach(suite celvk_gpu_tests celvk_reliability_gpu_tests celvk_demo_tests)
   endif()
 endforeach()
 
+
+# Each suite once more as one process (label whole): what the asan test preset runs, since
+# under the sanitizers starting a process and a Vulkan context for every single test costs
+# seconds each (the per-test run took 7 minutes under ASan, the whole binaries about 1.5).
+# The other test presets exclude the label, so nothing runs twice there.
+foreach(suite celvk_unit_tests celvk_gpu_tests celvk_cli_tests celvk_bench_cli_tests
+              celvk_reliability_cli_tests celvk_reliability_gpu_tests celvk_demo_tests)
+  if(TARGET ${suite})
+    add_test(NAME whole.${suite} COMMAND ${suite})
+    set_tests_properties(whole.${suite} PROPERTIES LABELS whole TIMEOUT 900)
+  endif()
+endforeach()
+
+# The libFuzzer targets live beside, in tests/fuzz (the one add_subdirectory line in
+# tests/CMakeLists.txt adds both folders).
+add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/../fuzz" "${CMAKE_CURRENT_BINARY_DIR}/../fuzz")
