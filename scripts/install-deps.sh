@@ -15,6 +15,9 @@ packages=(
   nlohmann-json3-dev
   # tests (the celvk-demo tests run the window under Xvfb and drive it with xdotool)
   libgtest-dev xvfb xauth xdotool
+  # reliability tests: clang with the ASan/UBSan/libFuzzer runtimes, llvm-symbolizer for
+  # readable sanitizer reports, unshare (private mounts for the full-disk test)
+  clang libclang-rt-14-dev llvm-14 util-linux
 )
 
 missing=()

@@ -1,7 +1,23 @@
 #!/usr/bin/env bash
 # The README's test command: set up, build, and run the whole suite (unit, GPU on
-# lavapipe with the validation layer, command line). Extra arguments go to ctest.
+# lavapipe with the validation layer, command line, GPU-assisted validation, soak), then the
+# same suites built with ASan + UBSan (the asan preset, build/asan), then each libFuzzer
+# target for a bounded time. Extra arguments go to both ctest runs.
+#   CELVK_TEST_QUICK=1        only the release suite (for local iteration)
+#   CELVK_FUZZ_SECONDS=N      seconds per fuzz target (default 30)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+start=$SECONDS
 scripts/build.sh
 ctest --preset release "$@"
+echo "celvk: release suite done after $((SECONDS - start)) s" >&2
+if [[ "${CELVK_TEST_QUICK:-0}" == 1 ]]; then
+  echo "celvk: CELVK_TEST_QUICK=1: skipping the asan suite and the fuzzers" >&2
+  exit 0
+fi
+cmake --preset asan >/dev/null
+cmake --build --preset asan
+ctest --preset asan "$@"
+echo "celvk: asan suite done after $((SECONDS - start)) s" >&2
+tests/fuzz/run.sh build/asan "${CELVK_FUZZ_SECONDS:-30}"
+echo "celvk: all tests done after $((SECONDS - start)) s" >&2
