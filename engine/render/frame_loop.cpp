@@ -118,6 +118,10 @@ FrameLoopResult FrameLoop::run(Renderer& renderer, GpuScene& gpuScene, const Sce
                                const std::function<void(std::uint32_t, std::uint32_t)>& onFrame) {
   if (settings.levels < 1) throw Error("the number of shading levels M must be at least 1");
   if (options.measuredFrames < 1) throw Error("at least one frame must be measured");
+  if (gpuScene.frameSlots() < framesInFlight())
+    throw Error("the GpuScene has " + std::to_string(gpuScene.frameSlots()) +
+                " frame slot(s) for " + std::to_string(framesInFlight()) +
+                " frames in flight; build it with at least that many");
   const VkDevice device = context_.device();
   const std::uint32_t total = options.warmupFrames + options.measuredFrames;
   const float aspect = float(renderer.extent().width) / float(renderer.extent().height);

@@ -48,6 +48,7 @@ class GpuScene {
             const DrawOptions& options) const;
 
   std::size_t triangleCount() const { return triangleCount_; }
+  uint32_t frameSlots() const { return static_cast<uint32_t>(frames_.size()); }
 
  private:
   // Triangles of one mesh that share a material set (texture) and sidedness.

@@ -4,6 +4,7 @@
 // up to no more than the frame. No test asserts a duration.
 #include <gtest/gtest.h>
 
+#include "core/check.h"
 #include "render/frame_loop.h"
 #include "render/gpu_scene.h"
 #include "render/renderer.h"
@@ -179,6 +180,22 @@ TEST_F(ProfilerTest, OneFrameInFlightWorksToo) {
                {.measuredFrames = 3, .readback = Readback::EveryFrame});
   EXPECT_EQ(result.frames.size(), 3u);
   EXPECT_TRUE(result.frames[2].gpu[std::size_t(Pass::Frame)]);
+}
+
+TEST_F(ProfilerTest, TooFewSceneSlotsForTheFramesInFlightIsAClearError) {
+  const Scene scene = SphereScene::makeScene();
+  GpuScene oneSlot(gpu().context, gpu().pipelines, scene, 1);
+  EXPECT_EQ(oneSlot.frameSlots(), 1u);
+  Renderer renderer(gpu().context, gpu().pipelines, {32, 32});
+  FrameLoop loop(gpu().context, 2);
+  try {
+    loop.run(renderer, oneSlot, scene, {}, {.measuredFrames = 2});
+    FAIL() << "no error";
+  } catch (const celvk::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("1 frame slot(s) for 2 frames in flight"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace
