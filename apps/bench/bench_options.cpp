@@ -51,17 +51,11 @@ std::uint32_t countValue(const std::string& flag, const std::string& value, std:
   return *count;
 }
 
-struct Flag {
-  const char* name;
-  const char* valueName;  // nullptr for a switch
-  const char* help;
-  std::function<std::string(const BenchOptions&)> defaultValue;
-  std::function<void(BenchOptions&, const std::string& flag, const std::string& value)> apply;
-};
+using Flag = FlagSpec<BenchOptions>;
 
 const std::vector<Flag>& flags() {
   static const std::vector<Flag> table = {
-      {"--quick", nullptr, "a seconds-long sweep (for tests); other flags refine it",
+      {"--quick", "", "a seconds-long sweep (for tests); other flags refine it",
        [](auto&) { return std::string(); }, [](BenchOptions&, auto&, auto&) {}},
       {"--pipelines", "LIST", "pipelines to compare; ratios are over flat",
        [](const BenchOptions& o) {
@@ -182,10 +176,10 @@ const std::vector<Flag>& flags() {
          if (value.empty()) throw UsageError(flag + ": the folder name is empty");
          o.shaderDir = value;
        }},
-      {"--validation", nullptr, "enable the validation layer (slow: for checking, not timing)",
+      {"--validation", "", "enable the validation layer (slow: for checking, not timing)",
        [](const BenchOptions& o) { return std::string(o.validation ? "on" : "off"); },
        [](BenchOptions& o, auto&, auto&) { o.validation = true; }},
-      {"--help", nullptr, "print this help and exit", [](auto&) { return std::string(); },
+      {"--help", "", "print this help and exit", [](auto&) { return std::string(); },
        [](BenchOptions& o, auto&, auto&) { o.help = true; }},
   };
   return table;
@@ -214,36 +208,7 @@ BenchOptions defaultBenchOptions(bool quick) {
 BenchOptions parseBenchOptions(const std::vector<std::string>& arguments) {
   const bool quick = std::find(arguments.begin(), arguments.end(), "--quick") != arguments.end();
   BenchOptions options = defaultBenchOptions(quick);
-  for (std::size_t i = 0; i < arguments.size(); ++i) {
-    std::string name = arguments[i];
-    std::optional<std::string> inlineValue;
-    if (const std::size_t equals = name.find('=');
-        name.rfind("--", 0) == 0 && equals != std::string::npos) {
-      inlineValue = name.substr(equals + 1);
-      name = name.substr(0, equals);
-    }
-    if (name == "-h") name = "--help";
-    const Flag* flag = nullptr;
-    for (const Flag& candidate : flags())
-      if (name == candidate.name) flag = &candidate;
-    if (!flag) {
-      if (name.rfind("-", 0) == 0) throw UsageError(name + ": unknown flag (see --help)");
-      throw UsageError("'" + name + "': unexpected argument (model files go after --model)");
-    }
-    std::string value;
-    if (flag->valueName) {
-      if (inlineValue) {
-        value = *inlineValue;
-      } else {
-        if (i + 1 >= arguments.size())
-          throw UsageError(name + ": missing value " + flag->valueName);
-        value = arguments[++i];
-      }
-    } else if (inlineValue) {
-      throw UsageError(name + ": takes no value");
-    }
-    flag->apply(options, name, value);
-  }
+  applyFlags(flags(), arguments, options, "model files go after --model");
   if (options.pipelines.empty()) throw UsageError("--pipelines: the list is empty");
   if (options.sizes.empty()) throw UsageError("--sizes: the list is empty");
   if (options.details.empty() && options.modelFiles.empty())
@@ -259,14 +224,7 @@ std::string benchUsage() {
           "prints a table and the ratios of each pipeline over flat and the exponents of time\n"
           "against pixels and triangles, all measured in this one run. Progress goes to stderr.\n"
           "Set LP_NUM_THREADS (lavapipe's threads) and keep the machine otherwise idle.\n\n";
-  for (const Flag& flag : flags()) {
-    std::string left =
-        std::string(flag.name) + (flag.valueName ? std::string(" ") + flag.valueName : "");
-    text << "  " << left << std::string(left.size() < 24 ? 24 - left.size() : 1, ' ') << flag.help;
-    const std::string value = flag.defaultValue(defaults);
-    if (!value.empty()) text << " (default " << value << ")";
-    text << "\n";
-  }
+  text << flagHelp(flags(), defaults);
   text << "\nPipelines: " << pipelineList()
        << "\nExit codes: 0 success, 1 benchmark failed, 2 bad flag or value.\n";
   return text.str();

@@ -26,10 +26,11 @@ struct FlagSpec {
 
 // Applies `arguments` (without the program name) to `options`, in order. "--flag=value"
 // and "--flag value" are both accepted; "-h" is "--help". Returns the flags present.
-// Throws UsageError naming the flag.
+// Throws UsageError naming the flag; `unexpectedHint` ends the error for a stray argument.
 template <typename Options>
 std::set<std::string> applyFlags(const std::vector<FlagSpec<Options>>& table,
-                                 const std::vector<std::string>& arguments, Options& options) {
+                                 const std::vector<std::string>& arguments, Options& options,
+                                 const std::string& unexpectedHint = "see --help") {
   std::set<std::string> given;
   for (std::size_t i = 0; i < arguments.size(); ++i) {
     std::string name = arguments[i];
@@ -45,7 +46,7 @@ std::set<std::string> applyFlags(const std::vector<FlagSpec<Options>>& table,
       if (name == candidate.name) flag = &candidate;
     if (!flag) {
       if (name.rfind("-", 0) == 0) throw UsageError(name + ": unknown flag (see --help)");
-      throw UsageError("'" + name + "': unexpected argument (see --help)");
+      throw UsageError("'" + name + "': unexpected argument (" + unexpectedHint + ")");
     }
     std::string value;
     if (!flag->valueName.empty()) {
