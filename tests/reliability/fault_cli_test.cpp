@@ -244,11 +244,20 @@ ProcessResult renderAndSignal(const std::vector<std::string>& arguments, int sig
 }
 
 // A render far longer than the test (a million frames), stopped after it has started.
+// Start-up (instance, layer, pipelines) takes from under a second to many under ASan on a
+// loaded machine: a stop that came before the first frame is clean too, but not what this
+// test is about, so it is tried again with twice the delay.
 void expectCleanStop(const std::filesystem::path& folder, int signal, const std::string& name) {
   const std::filesystem::path target = folder / "long.png";
-  const ProcessResult result =
-      renderAndSignal({"--size", "64x64", "--frames", "1000000", "--out", target.string()}, signal,
-                      std::chrono::milliseconds(4000), folder.string() + "-capture");
+  ProcessResult result;
+  for (int delay = 2000; delay <= 32000; delay *= 2) {
+    result =
+        renderAndSignal({"--size", "64x64", "--frames", "1000000", "--out", target.string()},
+                        signal, std::chrono::milliseconds(delay), folder.string() + "-capture");
+    if (!contains(result.err, "before the first frame")) break;
+    EXPECT_EQ(result.exitCode, 128 + signal) << result.err;
+    EXPECT_TRUE(std::filesystem::is_empty(folder)) << "a file was left behind";
+  }
   EXPECT_EQ(result.exitCode, 128 + signal) << result.err;
   EXPECT_EQ(lineCount(result.err), 1u) << result.err;
   EXPECT_TRUE(contains(result.err, "celvk-render: interrupted by " + name + " ")) << result.err;
