@@ -73,9 +73,9 @@ float toonify(float intensity, uint levels) {
 // selects: a constant trip count lets the compiler unroll it, so every light is read at a
 // constant offset. On llvmpipe that is what counts: it runs both sides of every branch and
 // every loop at least once (it masks lanes, it never jumps), and reads a UBO at an offset
-// that varies, like lights[i] in a loop up to the count, one lane at a time. (Measured with
-// LP_NUM_THREADS=2, 262K-triangle knot at 640x360, scene pass, best of 12 runs: flat 117 ms;
-// a one-light branch before a loop up to the count 124 ms; this 120 ms.)
+// that varies, like lights[i] in a loop up to the count, one lane at a time. (CPU time in
+// JIT code per frame, LP_NUM_THREADS=2, 1M-triangle knot at 640x360: flat 45 ms; a one-light
+// branch before a loop up to the count 336 ms; this 88 ms; one light and no loop 53 ms.)
 void celInputs(vec3 eyePosition, vec3 eyeNormal, vec3 materialDiffuse, out vec3 baseColor,
                out float intensity) {
   vec3 normal = normalize(eyeNormal);
