@@ -22,7 +22,7 @@ add_executable(celvk-soak soak_main.cpp)
 target_link_libraries(celvk-soak PRIVATE celvk_apps)
 target_compile_definitions(celvk-soak PRIVATE
   CELVK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
-add_test(NAME soak.short COMMAND celvk-soak --frames 2000 --quiet)
+add_test(NAME soak.short COMMAND celvk-soak --frames 3000 --quiet)
 set_tests_properties(soak.short PROPERTIES LABELS soak TIMEOUT 600)
 
 # GPU-assisted validation on top of synchronization validation: each GPU suite once more,

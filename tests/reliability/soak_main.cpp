@@ -6,8 +6,9 @@
 //
 // Two passes over the same segments, each with a Context of its own:
 //   validated: the validation layer with synchronization validation; zero messages allowed.
-//   memory:    no layer; resident memory after the last segment may exceed that after the
-//              warm-up by less than 1 MiB. (The layer's own bookkeeping grows with every
+//   memory:    no layer; resident memory over the last 240 segments (one cycle of models
+//              and sizes; median) may exceed that over the 240 after the warm-up by less
+//              than 1 MiB. (The layer's own bookkeeping grows with every
 //              resource created: about 10 KiB per segment with synchronization validation
 //              in the Debian 12 layer, 1.3.239, so it is measured but not judged in the
 //              validated pass.) Resident memory is read after malloc_trim(0), which only
@@ -134,6 +135,16 @@ struct Segment {
   bool newLoop;
 };
 
+// One whole cycle of models (every 2 segments, 8 models) and sizes (every 3, 5 sizes).
+constexpr std::size_t kResidentWindow = 240;
+
+long median(const std::vector<long>& samples, std::size_t begin, std::size_t end) {
+  if (begin >= end) return samples.empty() ? 0 : samples.back();
+  std::vector<long> part(samples.begin() + long(begin), samples.begin() + long(end));
+  std::nth_element(part.begin(), part.begin() + long(part.size() / 2), part.end());
+  return part[part.size() / 2];
+}
+
 Segment segmentAt(std::uint32_t index, std::size_t modelCount, bool wireframe) {
   Segment segment{};
   segment.model = (index / 2) % modelCount;
@@ -165,15 +176,18 @@ bool runPass(const SoakOptions& options, bool validated) {
   const std::uint32_t segments = (options.frames + options.segment - 1) / options.segment;
   // Warm-up: every model, size and setting has been used at least once, and allocator
   // pools have reached their working size.
-  const std::uint32_t warmupSegments = std::min<std::uint32_t>(
-      std::max<std::uint32_t>(segments / 10, 2 * std::uint32_t(models.size()) * 3), segments / 2);
+  // 250 segments at least: with fewer, a 2,000-frame run once still grew 2.3 MiB while
+  // allocator pools were filling; from 250 on, runs of 10,000 frames stay within +-0.7 MiB.
+  const std::uint32_t warmupSegments =
+      std::min<std::uint32_t>(std::max<std::uint32_t>(segments / 10, 250), segments / 2);
 
   std::optional<std::size_t> sceneModel, rendererSize;
   std::unique_ptr<RenderScene> built;
   std::unique_ptr<GpuScene> gpuScene;
   std::unique_ptr<Renderer> renderer;
   std::unique_ptr<FrameLoop> loop;
-  long warmupResident = 0, lastResident = 0, peakResident = 0;
+  long lastResident = 0, peakResident = 0;
+  std::vector<long> residentSamples;  // after each segment
   LiveObjectCounts peak = start;
   std::uint32_t framesDone = 0, sceneBuilds = 0, rendererBuilds = 0, loopBuilds = 0;
   const auto began = std::chrono::steady_clock::now();
@@ -223,7 +237,7 @@ bool runPass(const SoakOptions& options, bool validated) {
     peak.allocatedBytes = std::max(peak.allocatedBytes, now.allocatedBytes);
     lastResident = residentBytes();
     peakResident = std::max(peakResident, lastResident);
-    if (index + 1 == warmupSegments) warmupResident = lastResident;
+    residentSamples.push_back(lastResident);
     if (!options.quiet && (index + 1) % std::max<std::uint32_t>(segments / 10, 1) == 0)
       std::cerr << "celvk-soak: " << pass << " pass: " << framesDone << " / " << options.frames
                 << " frames, resident " << lastResident / 1024 << " KiB, live handles "
@@ -237,15 +251,24 @@ bool runPass(const SoakOptions& options, bool validated) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
-  const long growth = lastResident - warmupResident;
+  // Resident memory depends on which model and size are current, so single samples are
+  // noisy (+-2 MiB): compare medians over one whole cycle of models and sizes right after
+  // the warm-up and at the end.
+  const std::size_t window = std::min<std::size_t>(
+      kResidentWindow,
+      (residentSamples.size() - std::min<std::size_t>(warmupSegments, residentSamples.size())) / 2);
+  const long warmupResident = median(residentSamples, warmupSegments, warmupSegments + window);
+  const long endResident =
+      median(residentSamples, residentSamples.size() - window, residentSamples.size());
+  const long growth = endResident - warmupResident;
   const unsigned messages = context.validationCounters().total();
   std::cout << pass << " pass: frames " << framesDone << " in " << segments << " segments of "
             << options.segment << " (" << seconds << " s); scenes built " << sceneBuilds
             << ", renderers " << rendererBuilds << ", frame loops " << loopBuilds << "\n"
-            << pass << " pass: resident after the warm-up (" << warmupSegments << " segments) "
-            << warmupResident / 1024 << " KiB, at the end " << lastResident / 1024
-            << " KiB, growth " << growth / 1024 << " KiB (" << growth << " bytes), peak "
-            << peakResident / 1024 << " KiB"
+            << pass << " pass: resident (median of " << window << " segments) after the warm-up ("
+            << warmupSegments << " segments) " << warmupResident / 1024 << " KiB, at the end "
+            << endResident / 1024 << " KiB, growth " << growth / 1024 << " KiB (" << growth
+            << " bytes), peak " << peakResident / 1024 << " KiB"
             << (validated               ? " (not judged: the layer's)"
                 : !kJudgeResidentMemory ? " (not judged under AddressSanitizer)"
                                         : "")
