@@ -13,6 +13,14 @@
 // dynamic; the loop and branches run as written, uniform across the batch, on any device.
 uint lightCount() { return lighting.count[lighting.count.w]; }
 
+// The light slots the shaders loop over, a specialization constant: MAX_LIGHTS, or 1 in the
+// pipelines ShadingPipelines builds for scenes with at most one light. It only bounds the
+// loops, never replaces lightCount(), so with the count <= LIGHT_SLOTS both variants compute
+// exactly the same thing; the one-light variant just skips the 7 slots that would be unused
+// (llvmpipe evaluates every unrolled slot, used or not: 88 vs 53 ms of JIT code a frame for
+// cel on the 1M-triangle knot, see celInputs).
+layout(constant_id = SPEC_LIGHT_SLOTS) const uint LIGHT_SLOTS = MAX_LIGHTS;
+
 // Unit vector from an eye-space point to the light.
 vec3 directionToLight(Light light, vec3 eyePosition) {
   return normalize(light.eyePosition.xyz - eyePosition);
@@ -37,7 +45,7 @@ struct PhongTerms {
 PhongTerms phongTerms(vec3 eyePosition, vec3 normal, MaterialUniforms material) {
   PhongTerms terms = PhongTerms(vec3(0.0), vec3(0.0));
   vec3 toViewer = normalize(-eyePosition);  // the eye sits at the origin of eye space
-  for (uint i = 0u; i < lightCount(); ++i) {
+  for (uint i = 0u; i < LIGHT_SLOTS && i < lightCount(); ++i) {
     Light light = lighting.lights[i];
     vec3 toLight = directionToLight(light, eyePosition);
     float spot = spotFactor(light, toLight);
@@ -69,7 +77,7 @@ float toonify(float intensity, uint levels) {
 // that stepping each light separately leaves. With one light both reduce to the paper
 // exactly: c is 0 + the light's c, and intensity light 0's raw L.N times its spot factor,
 // not the weighted mean (not even rounding differs).
-// The loop runs over all MAX_LIGHTS slots, the unused ones (zero in the UBO) left out by
+// The loop runs over all LIGHT_SLOTS slots (MAX_LIGHTS, or 1 for one light), the unused ones (zero in the UBO) left out by
 // selects: a constant trip count lets the compiler unroll it, so every light is read at a
 // constant offset. On llvmpipe that is what counts: it runs both sides of every branch and
 // every loop at least once (it masks lanes, it never jumps), and reads a UBO at an offset
@@ -84,7 +92,7 @@ void celInputs(vec3 eyePosition, vec3 eyeNormal, vec3 materialDiffuse, out vec3 
   float paperIntensity = 0.0;  // light 0's L.N times its spot factor, unclamped
   float weightedSum = 0.0;
   float weights = 0.0;
-  for (uint i = 0u; i < MAX_LIGHTS; ++i) {
+  for (uint i = 0u; i < LIGHT_SLOTS; ++i) {
     Light light = lighting.lights[i];
     bool used = i < count;
     vec3 toLight = directionToLight(light, eyePosition);

@@ -216,7 +216,8 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
                                          .shading = glm::uvec4(levels, 0, 0, 0)};
   gpu::LightsUniforms lights{};
   const std::size_t count = std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS);
-  lights.count = glm::uvec4(static_cast<uint32_t>(count), 0, 0, 0);
+  frame.lightCount = static_cast<uint32_t>(count);
+  lights.count = glm::uvec4(frame.lightCount, 0, 0, 0);
   for (std::size_t i = 0; i < count; ++i) lights.lights[i] = toGpu(scene.lights[i], frame.view);
   char* mapped = static_cast<char*>(frame.uniforms.mapped);
   std::memcpy(mapped, &frameUniforms, sizeof(frameUniforms));

@@ -48,6 +48,9 @@ class GpuScene {
             const DrawOptions& options) const;
 
   std::size_t triangleCount() const { return triangleCount_; }
+  // The number of lights the last updateFrame() wrote for `slot` (0..MAX_LIGHTS): what the
+  // frame's shaders see, so what picks the pipeline variant (ShadingPipelines::pipeline).
+  uint32_t lightCount(uint32_t slot) const { return frames_.at(slot).lightCount; }
   uint32_t frameSlots() const { return static_cast<uint32_t>(frames_.size()); }
 
  private:
@@ -67,6 +70,7 @@ class GpuScene {
     Buffer uniforms;  // FrameUniforms, then LightsUniforms at an aligned offset
     VkDescriptorSet set = VK_NULL_HANDLE;  // owned by pool_
     glm::mat4 view{1.0f};
+    uint32_t lightCount = 0;  // lights.count.x as last written
   };
 
   GpuMesh uploadMesh(const Mesh& mesh, const Scene& scene) const;

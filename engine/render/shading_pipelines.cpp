@@ -15,15 +15,16 @@ namespace {
 struct StageFiles {
   const char* vertex;
   const char* fragment;
+  bool lit;  // reads the lights: also built with LIGHT_SLOTS = 1
 };
 
 // Indexed by Shading; the file names are the build's outputs for the shaders/ sources.
 constexpr std::array<StageFiles, kShadings.size()> kStageFiles{{
-    {"mesh.vert.spv", "flat.frag.spv"},
-    {"gouraud.vert.spv", "gouraud.frag.spv"},
-    {"mesh.vert.spv", "phong.frag.spv"},
-    {"cel.vert.spv", "cel.frag.spv"},
-    {"cel_vertex.vert.spv", "textured_color.frag.spv"},
+    {"mesh.vert.spv", "flat.frag.spv", false},
+    {"gouraud.vert.spv", "gouraud.frag.spv", true},
+    {"mesh.vert.spv", "phong.frag.spv", true},
+    {"cel.vert.spv", "cel.frag.spv", true},
+    {"cel_vertex.vert.spv", "textured_color.frag.spv", true},
 }};
 
 DescriptorSetLayoutHandle createSetLayout(
@@ -159,6 +160,15 @@ ShadingPipelines::ShadingPipelines(const Context& context,
       .dynamicStateCount = dynamicStates.size(),
       .pDynamicStates = dynamicStates.data()};
   const std::array<VkFormat, 2> colorFormats{formats_.color, formats_.normalDepth};
+  // LIGHT_SLOTS (lighting.glsl) for the one-light variants; both stages get it, and a
+  // stage that does not declare it ignores it.
+  const uint32_t oneLightSlot = 1;
+  const VkSpecializationMapEntry lightSlotsEntry{
+      .constantID = SPEC_LIGHT_SLOTS, .offset = 0, .size = sizeof(uint32_t)};
+  const VkSpecializationInfo oneLightSpecialization{.mapEntryCount = 1,
+                                                    .pMapEntries = &lightSlotsEntry,
+                                                    .dataSize = sizeof(oneLightSlot),
+                                                    .pData = &oneLightSlot};
 
   for (const bool lines : {false, true}) {
     if (lines && !wireframe) break;
@@ -183,43 +193,52 @@ ShadingPipelines::ShadingPipelines(const Context& context,
             createShaderModule(device, shaderDirectory / files.vertex);
         const ShaderModuleHandle fragmentModule =
             createShaderModule(device, shaderDirectory / fragment);
-        const std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
-            {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-             .stage = VK_SHADER_STAGE_VERTEX_BIT,
-             .module = vertexModule.get(),
-             .pName = "main"},
-            {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-             .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
-             .module = fragmentModule.get(),
-             .pName = "main"},
-        }};
-        const VkGraphicsPipelineCreateInfo pipelineInfo{
-            .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
-            .pNext = &renderingInfo,
-            .stageCount = stages.size(),
-            .pStages = stages.data(),
-            .pVertexInputState = &vertexInput,
-            .pInputAssemblyState = &inputAssembly,
-            .pViewportState = &viewport,
-            .pRasterizationState = &rasterization,
-            .pMultisampleState = &multisample,
-            .pDepthStencilState = &depthStencil,
-            .pColorBlendState = &colorBlend,
-            .pDynamicState = &dynamicState,
-            .layout = layout_.get()};
-        VkPipeline pipeline = VK_NULL_HANDLE;
-        VK_CHECK(
-            vkCreateGraphicsPipelines(device, cache_.get(), 1, &pipelineInfo, nullptr, &pipeline));
-        pipelines_[index(info.shading, normalDepth, lines)] = PipelineHandle(device, pipeline);
+        for (const bool oneLight : {false, true}) {
+          if (oneLight && !files.lit) break;
+          const VkSpecializationInfo* specialization = oneLight ? &oneLightSpecialization : nullptr;
+          const std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
+              {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+               .stage = VK_SHADER_STAGE_VERTEX_BIT,
+               .module = vertexModule.get(),
+               .pName = "main",
+               .pSpecializationInfo = specialization},
+              {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+               .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
+               .module = fragmentModule.get(),
+               .pName = "main",
+               .pSpecializationInfo = specialization},
+          }};
+          const VkGraphicsPipelineCreateInfo pipelineInfo{
+              .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+              .pNext = &renderingInfo,
+              .stageCount = stages.size(),
+              .pStages = stages.data(),
+              .pVertexInputState = &vertexInput,
+              .pInputAssemblyState = &inputAssembly,
+              .pViewportState = &viewport,
+              .pRasterizationState = &rasterization,
+              .pMultisampleState = &multisample,
+              .pDepthStencilState = &depthStencil,
+              .pColorBlendState = &colorBlend,
+              .pDynamicState = &dynamicState,
+              .layout = layout_.get()};
+          VkPipeline pipeline = VK_NULL_HANDLE;
+          VK_CHECK(vkCreateGraphicsPipelines(device, cache_.get(), 1, &pipelineInfo, nullptr,
+                                             &pipeline));
+          pipelines_[index(info.shading, normalDepth, lines, oneLight)] =
+              PipelineHandle(device, pipeline);
+        }
       }
     }
   }
 }
 
-VkPipeline ShadingPipelines::pipeline(Shading shading, bool normalDepth, bool wireframe) const {
+VkPipeline ShadingPipelines::pipeline(Shading shading, bool normalDepth, bool wireframe,
+                                      uint32_t lightCount) const {
   if (wireframe && !hasWireframe_)
     throw Error("wireframe pipelines were not built (ShadingPipelines(..., wireframe = true))");
-  return pipelines_[index(shading, normalDepth, wireframe)].get();
+  const bool oneLight = lightCount <= 1 && kStageFiles[static_cast<std::size_t>(shading)].lit;
+  return pipelines_[index(shading, normalDepth, wireframe, oneLight)].get();
 }
 
 }  // namespace celvk

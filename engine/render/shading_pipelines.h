@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 
 #include "core/handle.h"
@@ -32,7 +33,12 @@ class ShadingPipelines {
 
   // `normalDepth`: the variant that also writes the outline pass's normal-depth target.
   // `wireframe`: the line-mode variant, which exists only when built with it.
-  VkPipeline pipeline(Shading shading, bool normalDepth = false, bool wireframe = false) const;
+  // `lightCount`: the lights in the frame's UBO (GpuScene::lightCount); with at most one,
+  // lit shadings get their one-light variant (LIGHT_SLOTS = 1 in lighting.glsl), which
+  // renders the same pixels without evaluating the MAX_LIGHTS - 1 unused slots. The
+  // default, any count, gets the variant that loops over every slot.
+  VkPipeline pipeline(Shading shading, bool normalDepth = false, bool wireframe = false,
+                      uint32_t lightCount = UINT32_MAX) const;
   bool hasWireframe() const { return hasWireframe_; }
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout frameSetLayout() const { return frameSetLayout_.get(); }
@@ -46,12 +52,13 @@ class ShadingPipelines {
   DescriptorSetLayoutHandle materialSetLayout_;
   PipelineLayoutHandle layout_;
   PipelineCacheHandle cache_;
-  static std::size_t index(Shading shading, bool normalDepth, bool wireframe) {
+  static std::size_t index(Shading shading, bool normalDepth, bool wireframe, bool oneLight) {
     return static_cast<std::size_t>(shading) + (normalDepth ? kShadings.size() : 0) +
-           (wireframe ? 2 * kShadings.size() : 0);
+           (wireframe ? 2 * kShadings.size() : 0) + (oneLight ? 4 * kShadings.size() : 0);
   }
   bool hasWireframe_ = false;
-  std::array<PipelineHandle, 4 * kShadings.size()> pipelines_;
+  // The one-light half is empty for flat, which reads no light.
+  std::array<PipelineHandle, 8 * kShadings.size()> pipelines_;
   OutlinePipelines outline_;
 };
 

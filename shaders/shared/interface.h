@@ -37,6 +37,9 @@ using uint = std::uint32_t;
 
 // The paper has one light; scenes may have up to MAX_LIGHTS point and spot lights.
 #define MAX_LIGHTS 8
+// Specialization constant id of LIGHT_SLOTS (lighting.glsl): how many light slots the lit
+// shaders loop over; MAX_LIGHTS by default, 1 in the one-light pipelines.
+#define SPEC_LIGHT_SLOTS 0
 // 256 materials of 64 bytes fill the 16 KiB every Vulkan device allows in one UBO range.
 #define MAX_MATERIALS 256
 
