@@ -39,7 +39,9 @@ extern "C" void onStopSignal(int signal) {
   stopSignal = signal;
 }
 
-void installStopHandlers() {
+}  // namespace
+
+void installDemoStopHandlers() {
   struct sigaction action {};
   action.sa_handler = onStopSignal;
   action.sa_flags = SA_RESETHAND;  // a second Ctrl-C kills at once
@@ -47,6 +49,8 @@ void installStopHandlers() {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }
+
+namespace {
 
 using Clock = std::chrono::steady_clock;
 
@@ -499,7 +503,6 @@ int DemoApp::run() {
   const std::uint64_t benchmarkFrames =
       std::uint64_t(options_.render.warmup) + options_.render.frames;
   std::optional<Clock::time_point> measureStart;
-  installStopHandlers();
   while (!quit_ && !window_.shouldClose() && stopSignal == 0) {
     window_.pollEvents();
     applyScript();

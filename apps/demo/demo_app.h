@@ -12,6 +12,10 @@ namespace celvk {
 
 class DemoWindow;
 
+// SIGINT and SIGTERM end the loop as Escape does (exit code 128 + signal). Installed first
+// thing in main, so a signal during start-up (pipeline creation) is not lost either.
+void installDemoStopHandlers();
+
 // Runs until Escape, the window's close button, the script's quit, --frames or the end of
 // --benchmark. Returns the exit code: 1 if the validation layer reported anything.
 int runWindowedDemo(const DemoOptions& options, DemoWindow& window, DemoScene scene);

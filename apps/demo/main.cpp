@@ -72,6 +72,7 @@ int run(const celvk::DemoOptions& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  celvk::installDemoStopHandlers();
   try {
     const celvk::DemoOptions options =
         celvk::parseDemoOptions(std::vector<std::string>(argv + 1, argv + argc));
