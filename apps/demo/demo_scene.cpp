@@ -6,6 +6,7 @@
 #include "core/check.h"
 #include "io/model_file.h"
 #include "io/scene_file.h"
+#include "render/render_scene.h"
 #include "scene/builtin_meshes.h"
 
 namespace celvk {
@@ -25,12 +26,8 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
     reframe(description, aspect);
     result.scene = std::move(description.scene);
     result.warnings = std::move(description.warnings);
-    if (description.shading && !given("--pipeline")) result.state.shading = *description.shading;
-    if (description.levels && !given("--levels")) result.state.levels = *description.levels;
-    bool outlineFlag = false;
-    for (const std::string& flag : options.given)
-      outlineFlag = outlineFlag || flag.rfind("--outline", 0) == 0;
-    if (description.outline && !outlineFlag) result.state.outline = *description.outline;
+    applySceneFileChoices(description, options.given, result.state.shading, result.state.levels,
+                          result.state.outline);
     result.modelsFromFlags = false;
     const auto objects = static_cast<std::uint32_t>(result.scene.objects.size());
     result.scene.models = {{.name = std::filesystem::path(render.scene).stem().string(),

@@ -13,6 +13,16 @@
 
 namespace celvk {
 
+void applySceneFileChoices(const SceneDescription& description, const std::set<std::string>& given,
+                           Shading& shading, std::uint32_t& levels, OutlineSettings& outline) {
+  if (description.shading && !given.contains("--pipeline")) shading = *description.shading;
+  if (description.levels && !given.contains("--levels")) levels = *description.levels;
+  bool outlineFlag = false;
+  for (const std::string& flag : given)
+    outlineFlag = outlineFlag || flag.rfind("--outline", 0) == 0;
+  if (description.outline && !outlineFlag) outline = *description.outline;
+}
+
 RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
   RenderScene result;
   result.shading = options.shading;
@@ -24,16 +34,9 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
     reframe(description, aspect);
     result.scene = std::move(description.scene);
     result.warnings = std::move(description.warnings);
-    if (description.shading && !options.given.contains("--pipeline"))
-      result.shading = *description.shading;
-    if (description.levels && !options.given.contains("--levels"))
-      result.levels = *description.levels;
+    applySceneFileChoices(description, options.given, result.shading, result.levels,
+                          result.outline);
     if (options.given.contains("--background")) result.scene.background = options.background;
-    // Any outline flag on the command line replaces the file's outline settings.
-    bool outlineFlag = false;
-    for (const std::string& flag : options.given)
-      outlineFlag = outlineFlag || flag.rfind("--outline", 0) == 0;
-    if (description.outline && !outlineFlag) result.outline = *description.outline;
     return result;
   }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/scene_file.h"
 #include "render/render_options.h"
 #include "scene/scene.h"
 
@@ -18,6 +19,11 @@ struct RenderScene {
   OutlineSettings outline;
   std::vector<std::string> warnings;
 };
+
+// A scene file's pipeline, M and outline, each unless the command line (`given` flags) chose
+// its own; any --outline* flag replaces the file's whole outline. celvk-demo shares it.
+void applySceneFileChoices(const SceneDescription& description, const std::set<std::string>& given,
+                           Shading& shading, std::uint32_t& levels, OutlineSettings& outline);
 
 // `aspect` is the output's width / height, for framing.
 RenderScene buildRenderScene(const RenderOptions& options, float aspect);
