@@ -13,6 +13,7 @@
 #include <memory>
 #include <sstream>
 
+#include "common/validation_status.h"
 #include "core/barriers.h"
 #include "core/check.h"
 #include "core/context.h"
@@ -557,11 +558,7 @@ int DemoApp::run() {
     std::cout << std::filesystem::absolute(options_.render.profile).string() << "\n";
   }
   vkQueueWaitIdle(context_.graphicsQueue());
-  const unsigned messages = context_.validationCounters().total();
-  if (messages > 0) {
-    std::cerr << "celvk-demo: " << messages << " Vulkan validation message(s)\n";
-    return 1;
-  }
+  if (validationStatus(context_, "celvk-demo") != 0) return 1;
   if (stopSignal != 0) {
     std::cerr << "celvk-demo: stopped by signal " << stopSignal << " after " << frame_
               << " frames\n";

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "common/output_path.h"
+#include "common/validation_status.h"
 #include "core/check.h"
 #include "core/context.h"
 #include "core/shader_module.h"
@@ -43,12 +44,7 @@ int renderHeadless(const celvk::DemoOptions& options) {
                                            options.compareShadings, size);
   writePng(options.out, image);
   std::cout << std::filesystem::absolute(options.out).string() << "\n";
-  if (context.validationCounters().total() > 0) {
-    std::cerr << "celvk-demo: " << context.validationCounters().total()
-              << " Vulkan validation message(s)\n";
-    return 1;
-  }
-  return 0;
+  return validationStatus(context, "celvk-demo");
 }
 
 int run(const celvk::DemoOptions& options) {

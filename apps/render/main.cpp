@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "common/output_path.h"
+#include "common/validation_status.h"
 #include "core/check.h"
 #include "core/context.h"
 #include "core/shader_module.h"
@@ -53,14 +54,6 @@ void stopIfSignalled(const std::string& when) {
   if (receivedSignal != 0) throw Interrupted{when};
 }
 
-// Reports what the messenger saw; a run with any validation message fails.
-int validationStatus(const celvk::Context& context) {
-  if (context.validationCounters().total() == 0) return 0;
-  std::cerr << "celvk-render: " << context.validationCounters().total()
-            << " Vulkan validation message(s)\n";
-  return 1;
-}
-
 // --compare A,B: one frame of each pipeline, side by side.
 int renderCompare(const celvk::Context& context, const celvk::ShadingPipelines& pipelines,
                   celvk::GpuScene& gpuScene, const celvk::RenderScene& built,
@@ -71,7 +64,7 @@ int renderCompare(const celvk::Context& context, const celvk::ShadingPipelines& 
                                            *options.compare, options.size);
   writePng(options.out, image);
   std::cout << std::filesystem::absolute(options.out).string() << "\n";
-  return validationStatus(context);
+  return validationStatus(context, "celvk-render");
 }
 
 // Refuse an unwritable output before spending time on the render.
@@ -137,7 +130,7 @@ int run(const celvk::RenderOptions& options) {
                                                     gpuScene.triangleCount(), frames));
     std::cout << std::filesystem::absolute(options.profile).string() << "\n";
   }
-  return validationStatus(context);
+  return validationStatus(context, "celvk-render");
 }
 
 }  // namespace
