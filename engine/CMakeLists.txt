@@ -4,6 +4,7 @@ add_library(celvk_engine STATIC
   core/barriers.cpp
   core/check.cpp
   core/context.cpp
+  core/cpu_driver_memory.cpp
   core/memory.cpp
   core/shader_module.cpp
   io/atomic_file.cpp
@@ -31,7 +32,8 @@ add_library(celvk_engine STATIC
   scene/camera.cpp
   scene/mesh.cpp
   scene/mesh_processing.cpp
-  scene/scene.cpp)
+  scene/scene.cpp
+  scene/screen_rect.cpp)
 
 target_include_directories(celvk_engine PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}"

@@ -22,6 +22,7 @@ add_executable(celvk_unit_tests
   unit/parse_test.cpp
   unit/render_options_test.cpp
   unit/scene_file_test.cpp
+  unit/screen_rect_test.cpp
   unit/timing_stats_test.cpp
   unit/toonify_test.cpp)
 target_link_libraries(celvk_unit_tests PRIVATE celvk_apps GTest::gtest_main)

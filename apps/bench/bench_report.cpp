@@ -175,7 +175,10 @@ std::string benchHeader(const BenchRun& run) {
   std::ostringstream text;
   text << "celvk-bench on " << run.device.name << ", " << run.device.driverInfo << " (driver "
        << run.device.driverName << " " << run.device.driverVersion << ", Vulkan "
-       << run.device.apiVersion << ")\n"
+       << run.device.apiVersion << ")"
+       << (run.device.freedMemoryKept ? "; malloc keeps freed memory (CELVK_KEEP_FREED_MEMORY)"
+                                      : "")
+       << "\n"
        << "LP_NUM_THREADS " << threadsText(run) << "; load average " << run.loadBefore
        << " before, " << run.loadAfter << " after, " << run.cpus << " CPUs; "
        << (run.otherCpuShare < 0.0

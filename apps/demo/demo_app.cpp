@@ -485,12 +485,13 @@ void DemoApp::printBenchmark(double seconds) const {
   const std::string threads = lavapipeThreads();
   std::printf(
       "celvk-demo benchmark: %zu frames after %u warm-up, %ux%u, %s M=%u, outline %s, "
-      "present %s, device %s, LP_NUM_THREADS=%s\n",
+      "present %s, device %s, LP_NUM_THREADS=%s%s\n",
       measured_.size(), options_.render.warmup, extent.width, extent.height,
       std::string(shadingName(settings.shading)).c_str(), settings.levels,
       settings.outline.enabled ? "on" : "off",
       swapchain_ ? swapchain_->presentModeDescription().c_str() : "none",
-      context_.properties().deviceName, threads.empty() ? "unset" : threads.c_str());
+      context_.properties().deviceName, threads.empty() ? "unset" : threads.c_str(),
+      context_.freedMemoryKept() ? ", malloc keeps freed memory" : "");
   std::printf("  %.1f frames per second (%zu frames in %.2f s)\n",
               seconds > 0.0 ? double(measured_.size()) / seconds : 0.0, measured_.size(), seconds);
   std::printf("  %-10s %-5s %10s %10s %10s\n", "series", "clock", "median ms", "p95 ms", "mean ms");

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "core/check.h"
+#include "core/cpu_driver_memory.h"
 #include "core/handle.h"
 
 #ifndef CELVK_VALIDATION_DEFAULT
@@ -314,6 +315,9 @@ Context::Context(const ContextOptions& options)
     physicalDevice_ = choosePhysicalDevice(instance_, options.deviceSelector);
     vkGetPhysicalDeviceProperties(physicalDevice_, &properties_);
     vkGetPhysicalDeviceMemoryProperties(physicalDevice_, &memoryProperties_);
+    if (properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU &&
+        options.keepFreedMemoryOnCpuDevice && environmentFlag("CELVK_KEEP_FREED_MEMORY", true))
+      freedMemoryKept_ = keepFreedMemoryInProcess();
     graphicsQueueFamily_ = *graphicsFamily(physicalDevice_);
     {
       uint32_t count = 0;

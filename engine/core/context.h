@@ -30,6 +30,10 @@ struct ContextOptions {
   // Extra extensions a presenting app needs (surface, swapchain); the engine needs none.
   std::vector<const char*> instanceExtensions;
   std::vector<const char*> deviceExtensions;
+  // On a CPU device (lavapipe), keep the memory the driver frees every frame in the
+  // process instead of letting glibc return it to the kernel (core/cpu_driver_memory.h).
+  // CELVK_KEEP_FREED_MEMORY=0 turns it off, to measure what it saves.
+  bool keepFreedMemoryOnCpuDevice = true;
 };
 
 // Options from the build defaults and the environment: CELVK_VALIDATION, CELVK_DEVICE.
@@ -65,6 +69,8 @@ class Context {
   bool wireframeSupported() const { return wireframeSupported_; }
   bool validationEnabled() const { return validationEnabled_; }
   bool gpuAssistedValidationEnabled() const { return gpuAssistedValidationEnabled_; }
+  // Whether this context raised malloc's thresholds for a CPU device (reports say so).
+  bool freedMemoryKept() const { return freedMemoryKept_; }
   const ValidationCounters& validationCounters() const { return *counters_; }
 
   // Records with `record` into a one-time command buffer, submits it and waits for it.
@@ -88,6 +94,7 @@ class Context {
   bool wireframeSupported_ = false;
   bool validationEnabled_ = false;
   bool gpuAssistedValidationEnabled_ = false;
+  bool freedMemoryKept_ = false;
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memoryProperties_{};
 };

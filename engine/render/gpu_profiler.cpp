@@ -139,7 +139,8 @@ DeviceDescription describeDevice(const Context& context) {
           .driverName = driver.driverName,
           .driverInfo = driver.driverInfo,
           .driverVersion = driverVersionText(core.vendorID, core.driverVersion),
-          .apiVersion = versionText(core.apiVersion)};
+          .apiVersion = versionText(core.apiVersion),
+          .freedMemoryKept = context.freedMemoryKept()};
 }
 
 std::string lavapipeThreads() {

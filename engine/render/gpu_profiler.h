@@ -117,11 +117,12 @@ class GpuProfiler {
 
 // What timings were measured on, for reports.
 struct DeviceDescription {
-  std::string name;           // "llvmpipe (LLVM 15.0.6, 256 bits)"
-  std::string driverName;     // "llvmpipe"
-  std::string driverInfo;     // "Mesa 22.3.6 (LLVM 15.0.6)"
-  std::string driverVersion;  // decoded VkPhysicalDeviceProperties::driverVersion
-  std::string apiVersion;     // "1.3.230"
+  std::string name;              // "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string driverName;        // "llvmpipe"
+  std::string driverInfo;        // "Mesa 22.3.6 (LLVM 15.0.6)"
+  std::string driverVersion;     // decoded VkPhysicalDeviceProperties::driverVersion
+  std::string apiVersion;        // "1.3.230"
+  bool freedMemoryKept = false;  // malloc keeps what a CPU driver frees (Context says why)
 };
 
 DeviceDescription describeDevice(const Context& context);

@@ -168,6 +168,7 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
   GpuMesh gpuMesh;
   const std::size_t triangles = mesh.indices.size() / 3;
   if (triangles == 0 || mesh.vertices.empty()) return gpuMesh;
+  gpuMesh.bounds = computeBounds(mesh);
   for (uint32_t index : mesh.indices)
     if (index >= mesh.vertices.size()) throw Error("mesh '" + mesh.name + "': index out of range");
 
@@ -211,9 +212,9 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
 void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint32_t levels) {
   FrameSlot& frame = frames_.at(slot);
   frame.view = scene.camera.view();
-  const gpu::FrameUniforms frameUniforms{.view = frame.view,
-                                         .projection = scene.camera.projection(aspect),
-                                         .shading = glm::uvec4(levels, 0, 0, 0)};
+  frame.projection = scene.camera.projection(aspect);
+  const gpu::FrameUniforms frameUniforms{
+      .view = frame.view, .projection = frame.projection, .shading = glm::uvec4(levels, 0, 0, 0)};
   gpu::LightsUniforms lights{};
   const std::size_t count = std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS);
   frame.lightCount = static_cast<uint32_t>(count);
@@ -222,6 +223,25 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
   char* mapped = static_cast<char*>(frame.uniforms.mapped);
   std::memcpy(mapped, &frameUniforms, sizeof(frameUniforms));
   std::memcpy(mapped + lightsOffset_, &lights, sizeof(lights));
+}
+
+PixelRect GpuScene::screenRect(uint32_t slot, ObjectRange objects, uint32_t width,
+                               uint32_t height) const {
+  const FrameSlot& frame = frames_.at(slot);
+  const std::size_t first = std::min<std::size_t>(objects.first, objects_.size());
+  const std::size_t end = first + std::min<std::size_t>(objects.count, objects_.size() - first);
+  PixelRect rect;
+  for (std::size_t i = first; i < end; ++i) {
+    const SceneObject& object = objects_[i];
+    const GpuMesh& mesh = meshes_[object.mesh];
+    if (mesh.ranges.empty()) continue;
+    const std::optional<PixelRect> objectRect =
+        projectedRect(frame.projection * frame.view * object.transform, mesh.bounds, width, height);
+    if (!objectRect)
+      return PixelRect{0, 0, static_cast<int32_t>(width), static_cast<int32_t>(height)};
+    rect = unite(rect, *objectRect);
+  }
+  return rect;
 }
 
 void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout layout,

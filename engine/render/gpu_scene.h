@@ -10,6 +10,7 @@
 #include "core/memory.h"
 #include "render/gpu_texture.h"
 #include "scene/scene.h"
+#include "scene/screen_rect.h"
 
 namespace celvk {
 
@@ -47,6 +48,11 @@ class GpuScene {
   void draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout layout,
             const DrawOptions& options) const;
 
+  // The pixels of a `width` x `height` target that the objects in `objects` can cover in
+  // `slot`'s frame (as last written by updateFrame): the union of their boxes' screen
+  // rectangles, or the whole target when a box reaches behind the eye.
+  PixelRect screenRect(uint32_t slot, ObjectRange objects, uint32_t width, uint32_t height) const;
+
   std::size_t triangleCount() const { return triangleCount_; }
   // The number of lights the last updateFrame() wrote for `slot` (0..MAX_LIGHTS): what the
   // frame's shaders see, so what picks the pipeline variant (ShadingPipelines::pipeline).
@@ -65,11 +71,13 @@ class GpuScene {
     Buffer vertices;
     Buffer indices;
     std::vector<DrawRange> ranges;
+    Bounds bounds;  // object space
   };
   struct FrameSlot {
     Buffer uniforms;  // FrameUniforms, then LightsUniforms at an aligned offset
     VkDescriptorSet set = VK_NULL_HANDLE;  // owned by pool_
     glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
     uint32_t lightCount = 0;  // lights.count.x as last written
   };
 

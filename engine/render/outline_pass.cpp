@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "core/check.h"
 #include "core/context.h"
@@ -168,14 +169,16 @@ OutlineInput::OutlineInput(const Context& context, const OutlinePipelines& pipel
 }
 
 void OutlineInput::record(VkCommandBuffer commands, const OutlinePipelines& pipelines,
-                          VkImageView target, VkExtent2D extent,
+                          VkImageView target, VkExtent2D extent, const PixelRect& objects,
                           const OutlineSettings& settings) const {
+  const float width = std::clamp(settings.widthPixels, 1.0f, kMaxOutlineWidth);
   const VkRenderingAttachmentInfo colorAttachment{
       .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
       .imageView = target,
       .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-      .loadOp = settings.maskOnly ? VK_ATTACHMENT_LOAD_OP_DONT_CARE : VK_ATTACHMENT_LOAD_OP_LOAD,
-      .storeOp = VK_ATTACHMENT_STORE_OP_STORE};
+      .loadOp = settings.maskOnly ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD,
+      .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+      .clearValue = {.color = {{0.0f, 0.0f, 0.0f, 1.0f}}}};  // the mask's "no edge"
   const VkRenderingInfo renderingInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                                       .renderArea = {{0, 0}, extent},
                                       .layerCount = 1,
@@ -186,16 +189,26 @@ void OutlineInput::record(VkCommandBuffer commands, const OutlinePipelines& pipe
                     settings.maskOnly ? pipelines.mask() : pipelines.overlay());
   const VkViewport viewport{
       .width = float(extent.width), .height = float(extent.height), .maxDepth = 1.0f};
-  const VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(commands, 0, 1, &viewport);
+  // A background pixel is marked when a surface lies `spacing` (width / 2) pixels away
+  // along an axis; one pixel more covers the rounding of the objects' rectangle.
+  const int32_t margin = int32_t(std::ceil(width)) + 1;
+  const int32_t x0 = std::max(objects.x0 - margin, 0);
+  const int32_t y0 = std::max(objects.y0 - margin, 0);
+  const int32_t x1 = std::min(objects.x1 + margin, int32_t(extent.width));
+  const int32_t y1 = std::min(objects.y1 + margin, int32_t(extent.height));
+  if (objects.empty() || x0 >= x1 || y0 >= y1) {  // nothing on screen: no line anywhere
+    vkCmdEndRendering(commands);
+    return;
+  }
+  const VkRect2D scissor{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
   vkCmdSetScissor(commands, 0, 1, &scissor);
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 1,
                           &set_, 0, nullptr);
   const gpu::OutlineConstants constants{
       .color = glm::vec4(settings.color, 1.0f),
-      .params =
-          glm::vec4(std::clamp(settings.widthPixels, 1.0f, kMaxOutlineWidth),
-                    settings.depthThreshold, settings.normalThreshold, settings.grazingCorrection),
+      .params = glm::vec4(width, settings.depthThreshold, settings.normalThreshold,
+                          settings.grazingCorrection),
       .mode = glm::uvec4(settings.maskOnly ? OUTLINE_MODE_MASK : OUTLINE_MODE_OVERLAY, 0, 0, 0)};
   vkCmdPushConstants(commands, pipelines.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                      sizeof(constants), &constants);

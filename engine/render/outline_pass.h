@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "core/handle.h"
+#include "scene/screen_rect.h"
 
 namespace celvk {
 
@@ -50,8 +51,11 @@ class OutlineInput {
 
   // Draws the outline into the colour attachment `target` (in COLOR_ATTACHMENT_OPTIMAL,
   // its contents kept); the normal-depth image must be in SHADER_READ_ONLY_OPTIMAL.
+  // `objects` are the pixels the scene's objects cover (GpuScene::screenRect): the pass
+  // shades them and a margin of the line width around them, and skips the rest of the
+  // target, where no line can be (the mask view clears it to black).
   void record(VkCommandBuffer commands, const OutlinePipelines& pipelines, VkImageView target,
-              VkExtent2D extent, const OutlineSettings& settings) const;
+              VkExtent2D extent, const PixelRect& objects, const OutlineSettings& settings) const;
 
  private:
   SamplerHandle sampler_;

@@ -55,8 +55,12 @@ void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint
   clock.time(commands, Pass::Scene,
              [&] { recordScenePass(commands, scene, slot, background, settings); });
   if (settings.outline.enabled) {
+    // Lines lie within width pixels of the objects' pixels; further out the pass would
+    // find nothing but background, so it runs only over their screen rectangle.
+    const PixelRect objects =
+        scene.screenRect(slot, settings.objects, extent_.width, extent_.height);
     clock.time(commands, Pass::Outline, [&] {
-      outlineInput_.record(commands, pipelines_.outline(), color_.view.get(), extent_,
+      outlineInput_.record(commands, pipelines_.outline(), color_.view.get(), extent_, objects,
                            settings.outline);
     });
   }
