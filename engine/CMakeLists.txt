@@ -32,6 +32,7 @@ add_library(celvk_engine STATIC
   scene/camera.cpp
   scene/mesh.cpp
   scene/mesh_processing.cpp
+  scene/mesh_topology.cpp
   scene/scene.cpp
   scene/screen_rect.cpp)
 

@@ -17,6 +17,7 @@ add_executable(celvk_unit_tests
   unit/gltf_edge_cases_test.cpp
   unit/gltf_loader_test.cpp
   unit/gpu_layout_test.cpp
+  unit/mesh_topology_test.cpp
   unit/model_file_test.cpp
   unit/obj_loader_test.cpp
   unit/parse_test.cpp
@@ -49,6 +50,7 @@ add_executable(celvk_gpu_tests
   gpu/asset_render_test.cpp
   gpu/cel_colors_test.cpp
   gpu/context_test.cpp
+  gpu/culling_test.cpp
   gpu/golden_test.cpp
   gpu/outline_test.cpp
   gpu/profiler_test.cpp

@@ -3,6 +3,7 @@
 #include "render/gpu_scene.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <numeric>
 #include <string>
@@ -11,6 +12,7 @@
 #include "core/context.h"
 #include "render/gpu_layout.h"
 #include "render/shading_pipelines.h"
+#include "scene/mesh_topology.h"
 
 namespace celvk {
 namespace {
@@ -169,6 +171,7 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
   const std::size_t triangles = mesh.indices.size() / 3;
   if (triangles == 0 || mesh.vertices.empty()) return gpuMesh;
   gpuMesh.bounds = computeBounds(mesh);
+  gpuMesh.closed = isClosedSurface(mesh);
   for (uint32_t index : mesh.indices)
     if (index >= mesh.vertices.size()) throw Error("mesh '" + mesh.name + "': index out of range");
 
@@ -213,6 +216,10 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
   FrameSlot& frame = frames_.at(slot);
   frame.view = scene.camera.view();
   frame.projection = scene.camera.projection(aspect);
+  frame.eye = scene.camera.eye;
+  const float tanHalf = std::tan(glm::radians(scene.camera.verticalFovDegrees) * 0.5f);
+  frame.nearReach =
+      scene.camera.nearPlane * std::sqrt(1.0f + tanHalf * tanHalf * (1.0f + aspect * aspect));
   const gpu::FrameUniforms frameUniforms{
       .view = frame.view, .projection = frame.projection, .shading = glm::uvec4(levels, 0, 0, 0)};
   gpu::LightsUniforms lights{};
@@ -244,6 +251,31 @@ PixelRect GpuScene::screenRect(uint32_t slot, ObjectRange objects, uint32_t widt
   return rect;
 }
 
+namespace {
+
+// A closed mesh hides its back faces behind its front faces from any eye outside it, as
+// long as the near plane does not cut it open: so when the eye is farther than the near
+// plane's reach from the object's world box, culling the back faces of a double-sided
+// mesh changes no pixel and halves the triangles the rasterizer sets up (Venus, one
+// closed double-sided mesh of 31K triangles: README "Profiling").
+bool backFacesHidden(const glm::vec3& eye, float nearReach, const glm::mat4& transform,
+                     const Bounds& bounds) {
+  glm::vec3 low(INFINITY), high(-INFINITY);
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p((corner & 1) ? bounds.max.x : bounds.min.x,
+                      (corner & 2) ? bounds.max.y : bounds.min.y,
+                      (corner & 4) ? bounds.max.z : bounds.min.z);
+    const glm::vec3 world = glm::vec3(transform * glm::vec4(p, 1.0f));
+    low = glm::min(low, world);
+    high = glm::max(high, world);
+  }
+  const glm::vec3 margin(nearReach * 1.01f + 1e-4f);
+  return glm::any(glm::lessThan(eye, low - margin)) ||
+         glm::any(glm::greaterThan(eye, high + margin));
+}
+
+}  // namespace
+
 void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout layout,
                     const DrawOptions& options) const {
   const FrameSlot& frame = frames_.at(slot);
@@ -270,9 +302,15 @@ void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout la
     const VkBuffer vertexBuffer = mesh.vertices.get();
     vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &offset);
     vkCmdBindIndexBuffer(commands, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
+    // With the winding toggled, "back" faces are the near side: never culled when
+    // double-sided, or the picture would change.
+    const bool cullDoubleSided =
+        options.cullBackFaces && !options.clockwiseFrontFaces && mesh.closed &&
+        backFacesHidden(frame.eye, frame.nearReach, object.transform, mesh.bounds);
     for (const DrawRange& range : mesh.ranges) {
-      vkCmdSetCullMode(commands, options.cullBackFaces && !range.doubleSided ? VK_CULL_MODE_BACK_BIT
-                                                                             : VK_CULL_MODE_NONE);
+      vkCmdSetCullMode(commands, options.cullBackFaces && (!range.doubleSided || cullDoubleSided)
+                                     ? VK_CULL_MODE_BACK_BIT
+                                     : VK_CULL_MODE_NONE);
       vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_MATERIAL, 1,
                               &materialSets_[range.materialSet], 0, nullptr);
       vkCmdDrawIndexed(commands, range.indexCount, 1, range.firstIndex, 0, 0);

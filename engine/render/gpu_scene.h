@@ -25,7 +25,9 @@ struct ObjectRange {
 
 // Per-frame rasterizer choices the paper's keyboard controller toggles.
 struct DrawOptions {
-  bool cullBackFaces = true;         // double-sided materials are never culled
+  // Double-sided materials are culled only where that cannot change the picture: on a
+  // closed mesh with the eye outside it (GpuScene::draw says how).
+  bool cullBackFaces = true;
   bool clockwiseFrontFaces = false;  // the paper's counter-clockwise / clockwise toggle
   ObjectRange objects;               // what to draw (a Model's objects, or all)
 };
@@ -71,13 +73,16 @@ class GpuScene {
     Buffer vertices;
     Buffer indices;
     std::vector<DrawRange> ranges;
-    Bounds bounds;  // object space
+    Bounds bounds;        // object space
+    bool closed = false;  // isClosedSurface(): back faces hidden from outside
   };
   struct FrameSlot {
     Buffer uniforms;  // FrameUniforms, then LightsUniforms at an aligned offset
     VkDescriptorSet set = VK_NULL_HANDLE;  // owned by pool_
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};
+    glm::vec3 eye{0.0f};      // world space
+    float nearReach = 0.0f;   // farthest distance from the eye of a point on the near plane
     uint32_t lightCount = 0;  // lights.count.x as last written
   };
 
