@@ -31,7 +31,8 @@ add_library(celvk_engine STATIC
   scene/camera.cpp
   scene/mesh.cpp
   scene/mesh_processing.cpp
-  scene/scene.cpp)
+  scene/scene.cpp
+  scene/toon.cpp)
 
 target_include_directories(celvk_engine PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}"

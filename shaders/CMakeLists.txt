@@ -10,6 +10,7 @@ set(CELVK_SHADER_SOURCES
     textured_color.frag
     phong.frag
     cel.frag
+    cel_pixel.frag
     flat.frag
     fullscreen.vert
     outline.frag)
@@ -42,7 +43,8 @@ endforeach()
 # With the outline on, the scene pass also writes eye normal and depth for the edge
 # detector: a second build of each shading fragment shader, so the pipelines used with
 # the outline off write nothing extra (the outline costs nothing when off).
-set(CELVK_NORMAL_DEPTH_SOURCES flat.frag gouraud.frag phong.frag cel.frag textured_color.frag)
+set(CELVK_NORMAL_DEPTH_SOURCES flat.frag gouraud.frag phong.frag cel.frag cel_pixel.frag
+    textured_color.frag)
 foreach(source IN LISTS CELVK_NORMAL_DEPTH_SOURCES)
   celvk_compile_shader(${source} ".normal-depth" -DCELVK_WRITE_NORMAL_DEPTH)
 endforeach()

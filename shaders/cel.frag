@@ -6,6 +6,7 @@
 #include "common.glsl"
 #include "normal_depth.glsl"
 #include "lighting.glsl"
+#include "toon.glsl"
 
 layout(location = 0) in vec4 inBaseColor;
 layout(location = 1) in float inIntensity;
@@ -15,5 +16,5 @@ layout(location = 0) out vec4 outColor;
 void main() {
   writeNormalDepth();
   vec4 c = inBaseColor * texture(baseColorTexture, inTexcoord);
-  outColor = vec4(c.rgb * toonify(inIntensity, frame.shading.x), c.a);
+  outColor = vec4(c.rgb * toonBand(inIntensity, frame.shading.x), c.a);
 }

@@ -47,11 +47,13 @@ target_compile_definitions(celvk_test_support PUBLIC
 add_executable(celvk_gpu_tests
   gpu/asset_render_test.cpp
   gpu/cel_colors_test.cpp
+  gpu/cel_pixel_test.cpp
   gpu/context_test.cpp
   gpu/golden_test.cpp
   gpu/outline_test.cpp
   gpu/profiler_test.cpp
-  gpu/shader_loading_test.cpp)
+  gpu/shader_loading_test.cpp
+  gpu/toon_test.cpp)
 target_link_libraries(celvk_gpu_tests PRIVATE celvk_test_support celvk_apps GTest::gtest_main)
 target_compile_definitions(celvk_gpu_tests PRIVATE
   CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"

@@ -93,7 +93,7 @@ template <typename Key, typename X>
 std::vector<ExponentFit> fits(const std::vector<BenchMeasurement>& measurements,
                               std::string_view series, Key key, X x) {
   struct Group {
-    Shading pipeline;
+    BenchPipeline pipeline;
     std::string label;
     std::vector<const BenchMeasurement*> members;
   };

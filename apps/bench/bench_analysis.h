@@ -17,7 +17,7 @@ namespace celvk {
 // outline) where both were measured, paired round by round (the median of the per-round
 // ratios), summarized across those configurations.
 struct RatioSummary {
-  Shading pipeline = Shading::Flat;
+  BenchPipeline pipeline;
   std::size_t configurations = 0;
   double geometricMean = 0.0;
   double min = 0.0;
@@ -48,7 +48,7 @@ std::vector<RatioSummary> seriesRatios(const std::vector<BenchMeasurement>& meas
 // differ only in x (pixels: the sizes; triangles: the meshes); fitted per round, the median
 // over the rounds reported.
 struct ExponentFit {
-  Shading pipeline = Shading::Flat;
+  BenchPipeline pipeline;
   std::string heldFixed;  // "knot d=64" for a fit over pixels, "1280x720" over triangles
   std::size_t points = 0;
   double exponent = 0.0;

@@ -9,6 +9,7 @@
 
 #include "common/parse.h"
 #include "render/render_options.h"
+#include "scene/toon.h"
 
 namespace celvk {
 namespace {
@@ -60,18 +61,31 @@ const std::vector<Flag>& flags() {
       {"--pipelines", "LIST", "pipelines to compare; ratios are over flat",
        [](const BenchOptions& o) {
          std::string list;
-         for (Shading s : o.pipelines) appendItem(list, shadingName(s));
+         for (const BenchPipeline& p : o.pipelines) appendItem(list, benchPipelineName(p));
          return list;
        },
        [](BenchOptions& o, const std::string& flag, const std::string& value) {
          o.pipelines.clear();
          for (const std::string& name : splitList(value)) {
-           const std::optional<Shading> shading = findShading(name);
+           // NAME or NAME+OPTION+...: a cel pipeline with toon options.
+           const std::size_t plus = name.find('+');
+           const std::optional<Shading> shading = findShading(name.substr(0, plus));
            if (!shading)
              throw UsageError(flag + ": unknown pipeline '" + name + "' (known: " + pipelineList() +
-                              ")");
-           if (std::find(o.pipelines.begin(), o.pipelines.end(), *shading) == o.pipelines.end())
-             o.pipelines.push_back(*shading);
+                              ", and cel or cel-pixel +" + toonFeatureList() + ")");
+           BenchPipeline pipeline{*shading};
+           for (std::size_t at = plus; at != std::string::npos;) {
+             const std::size_t next = name.find('+', at + 1);
+             const std::string option = name.substr(at + 1, next - at - 1);
+             const std::optional<std::uint32_t> bit = findToonFeature(option);
+             if (!takesToonOptions(*shading) || !bit)
+               throw UsageError(flag + ": '" + name + "': toon options (" + toonFeatureList() +
+                                ") go after cel or cel-pixel only");
+             pipeline.toon |= *bit;
+             at = next;
+           }
+           if (std::find(o.pipelines.begin(), o.pipelines.end(), pipeline) == o.pipelines.end())
+             o.pipelines.push_back(pipeline);
          }
        }},
       {"--sizes", "LIST", "image sizes WxH",
@@ -186,6 +200,12 @@ const std::vector<Flag>& flags() {
 }
 
 }  // namespace
+
+std::string benchPipelineName(const BenchPipeline& pipeline) {
+  std::string name(shadingName(pipeline.shading));
+  if (pipeline.toon != 0) name += "+" + toonFeatureNames(pipeline.toon);
+  return name;
+}
 
 BenchOptions defaultBenchOptions(bool quick) {
   BenchOptions options;

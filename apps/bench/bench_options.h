@@ -15,11 +15,24 @@ namespace celvk {
 
 enum class OutlineSweep { Off, On, Both };
 
+// A benchmarked pipeline: a shading and the toon options of a cel pipeline ("cel+band-aa"),
+// so an option's cost shows as its own ratio over flat. Converts from a plain Shading.
+struct BenchPipeline {
+  Shading shading = Shading::Flat;
+  std::uint32_t toon = 0;  // TOON_* features (scene/toon.h); 0 for every other pipeline
+  BenchPipeline() = default;
+  BenchPipeline(Shading shading, std::uint32_t toon = 0) : shading(shading), toon(toon) {}
+  bool operator==(const BenchPipeline&) const = default;
+};
+
+// "cel", "cel-pixel+band-aa".
+std::string benchPipelineName(const BenchPipeline& pipeline);
+
 struct BenchOptions {
-  std::vector<Shading> pipelines;       // default: every pipeline, flat first
-  std::vector<VkExtent2D> sizes;        // default: 640x360, 1280x720, 1920x1080
-  std::vector<std::uint32_t> details;   // built-in knot tessellations (16 d^2 triangles)
-  std::vector<std::string> modelFiles;  // --model FILE, repeatable (not loadable yet)
+  std::vector<BenchPipeline> pipelines;  // default: every pipeline, flat first
+  std::vector<VkExtent2D> sizes;         // default: 640x360, 1280x720, 1920x1080
+  std::vector<std::uint32_t> details;    // built-in knot tessellations (16 d^2 triangles)
+  std::vector<std::string> modelFiles;   // --model FILE, repeatable (not loadable yet)
   OutlineSweep outline = OutlineSweep::Both;
   // lavapipe's speed drifts by whole factors over seconds on a shared machine, so the
   // measured frames of a configuration are spread over several short rounds, each round

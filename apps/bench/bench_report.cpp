@@ -160,7 +160,7 @@ std::vector<std::string> targetLines(const BenchRun& run) {
         [](const ExponentFit& a, const ExponentFit& b) { return a.exponent < b.exponent; });
     lines.push_back("scene time linear in " + what + " (exponent <= " + fixed(kExponentTarget, 2) +
                     "): largest exponent " + fixed(worst->exponent, 3) + " (" +
-                    std::string(shadingName(worst->pipeline)) + ", " + worst->heldFixed + ") of " +
+                    benchPipelineName(worst->pipeline) + ", " + worst->heldFixed + ") of " +
                     std::to_string(fitted.size()) + " fits: " +
                     (worst->exponent <= kExponentTarget ? "met" : "NOT met") + "; " + threads);
   };
@@ -206,8 +206,7 @@ std::string benchTable(const BenchRun& run) {
     if (flat)
       if (const std::optional<double> r = pairedRatio(m, *flat, "scene", "scene"))
         ratio = ratioText(*r);
-    text << padded(std::string(shadingName(m.config.pipeline)), 11)
-         << padded(sizeLabel(m.config.size), 10)
+    text << padded(benchPipelineName(m.config.pipeline), 11) << padded(sizeLabel(m.config.size), 10)
          << padded(m.config.mesh + (m.config.outline ? "+o" : ""), 13)
          << rightAligned(std::to_string(m.config.triangles), 10)
          << rightAligned(summaryCell(m, "scene", false), 10)
@@ -231,8 +230,8 @@ std::string benchConclusions(const BenchRun& run) {
       continue;
     }
     for (const RatioSummary& r : ratios)
-      text << "  " << padded(series, 6) << padded(std::string(shadingName(r.pipeline)), 11)
-           << "geomean " << ratioText(r.geometricMean) << "  min " << ratioText(r.min) << "  max "
+      text << "  " << padded(series, 6) << padded(benchPipelineName(r.pipeline), 11) << "geomean "
+           << ratioText(r.geometricMean) << "  min " << ratioText(r.min) << "  max "
            << ratioText(r.max) << " (" << r.maxAt << "), " << r.configurations
            << " configurations\n";
   }
@@ -245,7 +244,7 @@ std::string benchConclusions(const BenchRun& run) {
     }
     text << "\n";
     for (const RatioSummary& r : ratios)
-      text << "  " << padded(std::string(shadingName(r.pipeline)), 11) << "geomean "
+      text << "  " << padded(benchPipelineName(r.pipeline), 11) << "geomean "
            << ratioText(r.geometricMean) << "  min " << ratioText(r.min) << "  max "
            << ratioText(r.max) << " (" << r.maxAt << "), " << r.configurations
            << " configurations\n";
@@ -264,9 +263,8 @@ std::string benchConclusions(const BenchRun& run) {
     }
     text << "\n";
     for (const ExponentFit& fit : fitted)
-      text << "  " << padded(std::string(shadingName(fit.pipeline)), 11)
-           << padded(fit.heldFixed, 24) << fixed(fit.exponent, 3) << "  (" << fit.points
-           << " points)\n";
+      text << "  " << padded(benchPipelineName(fit.pipeline), 11) << padded(fit.heldFixed, 24)
+           << fixed(fit.exponent, 3) << "  (" << fit.points << " points)\n";
   };
   exponents("pixels", pixelExponents(run.measurements, "scene"));
   exponents("triangles", triangleExponents(run.measurements, "scene"));
@@ -295,7 +293,7 @@ std::string benchCsv(const BenchRun& run) {
                              "levels"});
   for (const BenchMeasurement& m : run.measurements) {
     for (const TimingSeries& s : m.series) {
-      text += csvRow({std::string(shadingName(m.config.pipeline)),
+      text += csvRow({benchPipelineName(m.config.pipeline),
                       std::to_string(m.config.size.width),
                       std::to_string(m.config.size.height),
                       std::to_string(std::uint64_t(m.config.size.width) * m.config.size.height),
@@ -363,7 +361,7 @@ std::string benchSvg(const BenchRun& run) {
   for (std::string line; std::getline(header, line);) textLine(line);
   for (const std::string& line : targetLines(run)) textLine(line);
   for (const RatioSummary& r : outlineRatios(run.measurements, "frame"))
-    textLine(std::string(shadingName(r.pipeline)) + ": frame with the outline over without it " +
+    textLine(benchPipelineName(r.pipeline) + ": frame with the outline over without it " +
              ratioText(r.geometricMean) + " (geometric mean of " +
              std::to_string(r.configurations) + " configurations)");
   for (const std::string& note : run.notes) textLine("not measured: " + note);
@@ -411,7 +409,7 @@ std::string benchSvg(const BenchRun& run) {
     for (const BenchMeasurement* m : rows) {
       body << "<text x=\"" << kLabelWidth << "\" y=\"" << y + rowHeight / 2 + 2
            << "\" font-size=\"12\" text-anchor=\"end\">"
-           << xmlEscaped(std::string(shadingName(m->config.pipeline))) << "</text>\n";
+           << xmlEscaped(benchPipelineName(m->config.pipeline)) << "</text>\n";
       int barY = y + kRowGap / 2;
       for (const std::string& name : panelNames) {
         if (const TimingSeries* s = m->find(name); s && s->summary.count > 0) {

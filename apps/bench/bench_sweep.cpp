@@ -26,6 +26,7 @@
 #include "render/shading_pipelines.h"
 #include "scene/builtin_meshes.h"
 #include "scene/builtin_scene.h"
+#include "scene/toon.h"
 
 namespace celvk {
 namespace {
@@ -104,7 +105,10 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   if (!options.device.empty()) contextOptions.deviceSelector = options.device;
   Context context(contextOptions);
   for (const VkExtent2D& size : options.sizes) validateExtent(context, size);
-  const ShadingPipelines pipelines(context, resolveShaderDirectory(options.shaderDir), {});
+  std::vector<std::uint32_t> toonVariants;
+  for (const BenchPipeline& pipeline : options.pipelines) toonVariants.push_back(pipeline.toon);
+  const ShadingPipelines pipelines(context, resolveShaderDirectory(options.shaderDir), {}, false,
+                                   toonVariants);
   FrameLoop loop(context, options.framesInFlight);
   run.device = describeDevice(context);
   run.gpuTimestamps = loop.profiler().enabled();
@@ -117,12 +121,12 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   if (options.outline != OutlineSweep::On) outlines.push_back(false);
   if (options.outline != OutlineSweep::Off) outlines.push_back(true);
   struct Variant {
-    Shading pipeline;
+    BenchPipeline pipeline;
     bool outline;
   };
   std::vector<Variant> variants;
   for (const bool outline : outlines)
-    for (const Shading pipeline : options.pipelines) variants.push_back({pipeline, outline});
+    for (const BenchPipeline& pipeline : options.pipelines) variants.push_back({pipeline, outline});
 
   // Every mesh and every size stay resident, so each round visits every configuration:
   // a drift in the machine's speed then lands in one round of every configuration alike,
@@ -187,7 +191,9 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
         frameSphere(mesh.scene.camera, mesh.center, mesh.radius,
                     float(size.width) / float(size.height));
         for (std::size_t v = 0; v < variants.size(); ++v) {
-          FrameSettings settings{.shading = variants[v].pipeline, .levels = options.levels};
+          FrameSettings settings{.shading = variants[v].pipeline.shading,
+                                 .levels = options.levels,
+                                 .toon = toonSettingsFor(variants[v].pipeline.toon)};
           settings.outline.enabled = variants[v].outline;
           const FrameLoopResult result =
               loop.run(*renderers[r], *mesh.gpuScene, mesh.scene, settings,
@@ -201,7 +207,7 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
           std::ostringstream line;
           line << "celvk-bench: [" << ++step << "/" << steps << "] ";
           if (options.rounds > 1) line << "round " << round + 1 << "/" << options.rounds << " ";
-          line << padded(std::string(shadingName(settings.shading)), 10) << " "
+          line << padded(benchPipelineName(variants[v].pipeline), 10) << " "
                << padded(sizeLabel(size), 9) << " " << mesh.label << " ("
                << grouped(mesh.gpuScene->triangleCount()) << " triangles)"
                << (variants[v].outline ? " + outline" : "");

@@ -19,7 +19,7 @@
 namespace celvk {
 
 struct BenchCase {
-  Shading pipeline = Shading::Flat;
+  BenchPipeline pipeline;
   VkExtent2D size{};
   std::string mesh;    // "knot d=64", or a model file's name
   std::string family;  // "knot", or the file's name: fits over triangles stay within one

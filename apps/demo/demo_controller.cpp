@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "render/gpu_layout.h"
 #include "scene/builtin_scene.h"
 
 namespace celvk {
@@ -154,6 +155,11 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
     t.push_back({{letterKey('O')}, "outline on/off", changed([](C& c) {
                    c.state_.outline.enabled = !c.state_.outline.enabled;
                  })});
+    // Toon options beyond the paper (cel, cel-pixel).
+    t.push_back(
+        {{letterKey('Z')}, "band-edge anti-aliasing on/off (cel, cel-pixel)", changed([](C& c) {
+           c.state_.toon.bandAntialiasing = !c.state_.toon.bandAntialiasing;
+         })});
     // The paper's Scene state.
     t.push_back({{letterKey('N')}, "next model", changed([](C& c) {
                    c.showModel((c.state_.model + 1) % c.scene_.models.size());
@@ -261,6 +267,10 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
   return table;
 }
 
+std::uint32_t demoToonFeatures() {
+  return TOON_BAND_AA;
+}
+
 DemoController::DemoController(Scene scene, DemoState initial, float aspect, bool modelsFromFlags)
     : scene_(std::move(scene)), state_(initial), aspect_(aspect) {
   if (scene_.models.empty()) throw Error("the demo needs at least one model");
@@ -329,6 +339,7 @@ FrameSettings DemoController::frameSettings(Shading shading) const {
           .cullBackFaces = !state_.wireframe,  // a wireframe shows the hidden side too
           .clockwiseFrontFaces = state_.clockwiseFrontFaces,
           .outline = state_.outline,
+          .toon = state_.toon,
           .wireframe = state_.wireframe,
           .objects = {.first = model.firstObject, .count = model.objectCount}};
 }
@@ -347,6 +358,8 @@ std::string DemoController::statusLine(const std::string& timings) const {
        << (light.type == LightType::Spot ? "spot" : "point") << " " << formatColor(light.diffuse);
   if (!state_.lighting) line << " (lighting off)";
   line << "  outline " << (state_.outline.enabled ? "on" : "off");
+  const std::uint32_t toon = toonFeatures(state_.toon);
+  if (toon != 0) line << "  toon " << toonFeatureNames(toon);
   if (state_.wireframe) line << "  wireframe";
   line << (state_.clockwiseFrontFaces ? "  cw" : "  ccw");
   if (!timings.empty()) line << "  " << timings;

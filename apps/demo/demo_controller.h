@@ -83,6 +83,7 @@ struct DemoState {
   bool clockwiseFrontFaces = false;
   bool lighting = true;  // off: the unlit material colour (flat), whatever the pipeline
   OutlineSettings outline;
+  ToonSettings toon;     // the cel pipelines' options beyond the paper
   bool compare = false;  // split view: compareShadings side by side
   std::array<Shading, 2> compareShadings{Shading::Gouraud, Shading::Cel};
   std::uint32_t selectedLight = 0;
@@ -91,6 +92,10 @@ struct DemoState {
   // places it with --light-pos, and for scene files).
   bool lightFollowsModel = true;
 };
+
+// The toon options the demo's keys toggle: ShadingPipelines builds every combination of
+// them up front (featureSubsets), so a toggle swaps pipelines without a stall.
+std::uint32_t demoToonFeatures();
 
 struct KeyBinding {
   KeyChord chord;

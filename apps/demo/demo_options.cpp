@@ -15,7 +15,7 @@ namespace {
 using DemoFlag = FlagSpec<DemoOptions>;
 
 // celvk-render flags that mean the same in the demo (--model, --out and --compare differ).
-constexpr std::array<std::string_view, 21> kSharedFlags{
+constexpr std::array<std::string_view, 22> kSharedFlags{
     "--scene",
     "--detail",
     "--pipeline",
@@ -36,6 +36,7 @@ constexpr std::array<std::string_view, 21> kSharedFlags{
     "--outline-depth-threshold",
     "--outline-normal-threshold",
     "--outline-grazing",
+    "--band-aa",
     "--validation",
 };
 

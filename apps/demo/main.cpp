@@ -37,7 +37,8 @@ int renderHeadless(const celvk::DemoOptions& options) {
     std::cerr << "celvk-demo: warning: " << warning << "\n";
   const DemoController controller(std::move(built.scene), built.state, aspect,
                                   built.modelsFromFlags);
-  const ShadingPipelines pipelines(context, resolveShaderDirectory(options.render.shaderDir), {});
+  const ShadingPipelines pipelines(context, resolveShaderDirectory(options.render.shaderDir), {},
+                                   false, {toonFeatures(controller.state().toon)});
   GpuScene gpuScene(context, pipelines, controller.scene());
   const RgbaImage image = renderSideBySide(context, pipelines, gpuScene, controller.scene(),
                                            controller.frameSettings(controller.state().shading),

@@ -59,9 +59,10 @@ int renderCompare(const celvk::Context& context, const celvk::ShadingPipelines& 
                   celvk::GpuScene& gpuScene, const celvk::RenderScene& built,
                   const celvk::RenderOptions& options) {
   using namespace celvk;
-  const RgbaImage image = renderSideBySide(context, pipelines, gpuScene, built.scene,
-                                           {.levels = built.levels, .outline = built.outline},
-                                           *options.compare, options.size);
+  const RgbaImage image =
+      renderSideBySide(context, pipelines, gpuScene, built.scene,
+                       {.levels = built.levels, .outline = built.outline, .toon = built.toon},
+                       *options.compare, options.size);
   writePng(options.out, image);
   std::cout << std::filesystem::absolute(options.out).string() << "\n";
   return validationStatus(context, "celvk-render");
@@ -101,12 +102,15 @@ int run(const celvk::RenderOptions& options) {
     std::cerr << "celvk-render: warning: " << warning << "\n";
   const Scene& scene = built.scene;
 
-  const ShadingPipelines pipelines(context, resolveShaderDirectory(options.shaderDir), {});
+  const ShadingPipelines pipelines(context, resolveShaderDirectory(options.shaderDir), {}, false,
+                                   {toonFeatures(built.toon)});
   GpuScene gpuScene(context, pipelines, scene, kFramesInFlight);
   if (options.compare) return renderCompare(context, pipelines, gpuScene, built, options);
   Renderer renderer(context, pipelines, options.size);
-  const FrameSettings settings{
-      .shading = built.shading, .levels = built.levels, .outline = built.outline};
+  const FrameSettings settings{.shading = built.shading,
+                               .levels = built.levels,
+                               .outline = built.outline,
+                               .toon = built.toon};
   FrameLoop loop(context, kFramesInFlight);
   if (!options.profile.empty() && !loop.profiler().enabled())
     std::cerr << "celvk-render: " << loop.profiler().disabledReason() << "\n";

@@ -58,6 +58,10 @@ using Flag = FlagSpec<RenderOptions>;
 
 }  // namespace
 
+bool isToonFlag(const std::string& flag) {
+  return flag == "--band-aa";
+}
+
 std::array<Shading, 2> parseShadingPair(const std::string& flag, const std::string& value) {
   const std::size_t comma = value.find(',');
   std::array<Shading, 2> pair{};
@@ -243,6 +247,12 @@ const std::vector<Flag>& renderFlags() {
        [](RenderOptions& o, const std::string&, const std::string&) {
          o.outline.enabled = true;
          o.outline.maskOnly = true;
+       }},
+      {"--band-aa", "",
+       "cel, cel-pixel: smooth each band edge over about one pixel (anti-aliasing)",
+       [](auto& o) { return std::string(o.toon.bandAntialiasing ? "on" : "off"); },
+       [](RenderOptions& o, const std::string&, const std::string&) {
+         o.toon.bandAntialiasing = true;
        }},
       {"--compare", "A,B",
        "two pipelines side by side in one image (the paper's figure: gouraud,cel)",

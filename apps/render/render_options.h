@@ -16,6 +16,7 @@
 #include "common/usage_error.h"
 #include "render/outline_pass.h"
 #include "scene/shading.h"
+#include "scene/toon.h"
 
 namespace celvk {
 
@@ -44,6 +45,7 @@ struct RenderOptions {
   std::uint32_t warmup = 0;  // frames rendered before the measured ones
   std::string profile;       // .json or .csv file for per-pass timings; empty: none
   OutlineSettings outline;   // --outline and its settings
+  ToonSettings toon;         // --band-aa and the other toon options of the cel pipelines
   std::optional<std::array<Shading, 2>> compare;  // --compare A,B: side by side, left A
   bool help = false;
   std::set<std::string> given;  // the flags present on the command line
@@ -51,6 +53,9 @@ struct RenderOptions {
 
 // "A,B": two pipeline names. Throws UsageError naming `flag`.
 std::array<Shading, 2> parseShadingPair(const std::string& flag, const std::string& value);
+
+// The flags that set ToonSettings: any of them replaces a scene file's "toon" object.
+bool isToonFlag(const std::string& flag);
 
 // Every flag of celvk-render (celvk-demo reuses most of them).
 const std::vector<FlagSpec<RenderOptions>>& renderFlags();

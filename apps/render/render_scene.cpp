@@ -14,13 +14,16 @@
 namespace celvk {
 
 void applySceneFileChoices(const SceneDescription& description, const std::set<std::string>& given,
-                           Shading& shading, std::uint32_t& levels, OutlineSettings& outline) {
+                           Shading& shading, std::uint32_t& levels, OutlineSettings& outline,
+                           ToonSettings& toon) {
   if (description.shading && !given.contains("--pipeline")) shading = *description.shading;
   if (description.levels && !given.contains("--levels")) levels = *description.levels;
   bool outlineFlag = false;
   for (const std::string& flag : given)
     outlineFlag = outlineFlag || flag.rfind("--outline", 0) == 0;
   if (description.outline && !outlineFlag) outline = *description.outline;
+  const bool toonFlag = std::any_of(given.begin(), given.end(), isToonFlag);
+  if (description.toon && !toonFlag) toon = *description.toon;
 }
 
 RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
@@ -28,14 +31,15 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
   result.shading = options.shading;
   result.levels = options.levels;
   result.outline = options.outline;
+  result.toon = options.toon;
 
   if (!options.scene.empty()) {
     SceneDescription description = loadSceneFile(options.scene);
     reframe(description, aspect);
     result.scene = std::move(description.scene);
     result.warnings = std::move(description.warnings);
-    applySceneFileChoices(description, options.given, result.shading, result.levels,
-                          result.outline);
+    applySceneFileChoices(description, options.given, result.shading, result.levels, result.outline,
+                          result.toon);
     if (options.given.contains("--background")) result.scene.background = options.background;
     return result;
   }

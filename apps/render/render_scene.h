@@ -17,13 +17,16 @@ struct RenderScene {
   Shading shading = Shading::Cel;
   std::uint32_t levels = 4;
   OutlineSettings outline;
+  ToonSettings toon;
   std::vector<std::string> warnings;
 };
 
-// A scene file's pipeline, M and outline, each unless the command line (`given` flags) chose
-// its own; any --outline* flag replaces the file's whole outline. celvk-demo shares it.
+// A scene file's pipeline, M, outline and toon options, each unless the command line
+// (`given` flags) chose its own; any --outline* flag replaces the file's whole outline, any
+// toon flag (isToonFlag) its whole "toon" object. celvk-demo shares it.
 void applySceneFileChoices(const SceneDescription& description, const std::set<std::string>& given,
-                           Shading& shading, std::uint32_t& levels, OutlineSettings& outline);
+                           Shading& shading, std::uint32_t& levels, OutlineSettings& outline,
+                           ToonSettings& toon);
 
 // `aspect` is the output's width / height, for framing.
 RenderScene buildRenderScene(const RenderOptions& options, float aspect);

@@ -55,7 +55,7 @@ class SceneParser {
     if (!root.is_object()) throw Error(displayName_ + ": expected a JSON object at the top level");
     checkKeys(root, "",
               {"description", "models", "lights", "camera", "background", "pipeline", "levels",
-               "outline"});
+               "outline", "toon"});
     if (root.contains("description") && !root["description"].is_string())
       fail("description", "expected a string");
 
@@ -92,6 +92,7 @@ class SceneParser {
     }
     if (root.contains("levels")) result_.levels = readWhole(root["levels"], "levels", 1, 255);
     if (root.contains("outline")) result_.outline = readOutline(root["outline"], "outline");
+    if (root.contains("toon")) result_.toon = readToon(root["toon"], "toon");
     return std::move(result_);
   }
 
@@ -171,6 +172,15 @@ class SceneParser {
       outline.grazingCorrection = readNumber(value["grazing"], child(path, "grazing"), 0.0f, 1e6f);
     if (value.contains("mask")) outline.maskOnly = readBool(value["mask"], child(path, "mask"));
     return outline;
+  }
+
+  ToonSettings readToon(const Json& value, const std::string& path) const {
+    checkKeys(value, path, {"band_antialiasing"});
+    ToonSettings toon;
+    if (value.contains("band_antialiasing"))
+      toon.bandAntialiasing =
+          readBool(value["band_antialiasing"], child(path, "band_antialiasing"));
+    return toon;
   }
 
   bool readBool(const Json& value, const std::string& path) const {

@@ -36,7 +36,9 @@
 //                 "frame": true },
 //     "background": [r, g, b],                       0..1
 //     "pipeline": "cel",                             a name of shading.h's kShadings
-//     "levels": 4                                    M, 1..255
+//     "levels": 4,                                   M, 1..255
+//     "outline": { ... },                            README "Scene files"
+//     "toon": { "band_antialiasing": false }         scene/toon.h's ToonSettings
 //   }
 // Camera framing: without "camera", or with "frame": true, the camera looks from its eye
 // (default (0, 1.5, 4), slightly from above) towards its target (default the origin) and is
@@ -55,15 +57,17 @@
 #include "render/outline_pass.h"
 #include "scene/scene.h"
 #include "scene/shading.h"
+#include "scene/toon.h"
 
 namespace celvk {
 
 struct SceneDescription {
   Scene scene;
-  std::optional<Shading> shading;       // "pipeline", when given
-  std::optional<std::uint32_t> levels;  // "levels" (M), when given
+  std::optional<Shading> shading;          // "pipeline", when given
+  std::optional<std::uint32_t> levels;     // "levels" (M), when given
   std::optional<OutlineSettings> outline;  // "outline", when given
-  std::vector<std::string> warnings;    // one line each (e.g. a loader's), the caller prints
+  std::optional<ToonSettings> toon;        // "toon", when given
+  std::vector<std::string> warnings;       // one line each (e.g. a loader's), the caller prints
   bool framed = false;  // the camera was auto-framed (for aspect 1); reframe() adapts it
 };
 

@@ -113,9 +113,9 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
                                       .pColorAttachments = colorAttachments.data(),
                                       .pDepthAttachment = &depthAttachment};
   vkCmdBeginRendering(commands, &renderingInfo);
-  vkCmdBindPipeline(
-      commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-      pipelines_.pipeline(settings.shading, outline, settings.wireframe, scene.lightCount(slot)));
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                    pipelines_.pipeline(settings.shading, outline, settings.wireframe,
+                                        scene.lightCount(slot), toonFeatures(settings.toon)));
   const VkViewport viewport{.width = float(extent_.width),
                             .height = float(extent_.height),
                             .minDepth = 0.0f,

@@ -15,6 +15,7 @@
 #include "render/gpu_scene.h"
 #include "render/outline_pass.h"
 #include "scene/shading.h"
+#include "scene/toon.h"
 
 namespace celvk {
 
@@ -29,6 +30,7 @@ struct FrameSettings {
   bool cullBackFaces = true;
   bool clockwiseFrontFaces = false;  // the paper's counter-clockwise / clockwise toggle
   OutlineSettings outline;           // the optional Sobel outline pass
+  ToonSettings toon;       // options of the cel pipelines beyond the paper (off: the paper)
   bool wireframe = false;  // line-mode pipelines; ShadingPipelines must have been built with them
   // The objects drawn (the demo shows one model of the paper's array at a time); the
   // default draws every object.

@@ -2,12 +2,14 @@
 // and one graphics pipeline per Shading for dynamic rendering into the scene targets.
 #include "render/shading_pipelines.h"
 
+#include <algorithm>
 #include <string>
 
 #include "core/check.h"
 #include "core/context.h"
 #include "core/shader_module.h"
 #include "render/gpu_layout.h"
+#include "scene/toon.h"
 
 namespace celvk {
 namespace {
@@ -25,6 +27,7 @@ constexpr std::array<StageFiles, kShadings.size()> kStageFiles{{
     {"mesh.vert.spv", "phong.frag.spv", true},
     {"cel.vert.spv", "cel.frag.spv", true},
     {"cel_vertex.vert.spv", "textured_color.frag.spv", true},
+    {"mesh.vert.spv", "cel_pixel.frag.spv", true},
 }};
 
 DescriptorSetLayoutHandle createSetLayout(
@@ -42,10 +45,16 @@ DescriptorSetLayoutHandle createSetLayout(
 
 ShadingPipelines::ShadingPipelines(const Context& context,
                                    const std::filesystem::path& shaderDirectory,
-                                   TargetFormats formats, bool wireframe)
+                                   TargetFormats formats, bool wireframe,
+                                   std::vector<uint32_t> toonVariants)
     : formats_(formats),
       hasWireframe_(wireframe),
       outline_(context, shaderDirectory, formats.color) {
+  toonMasks_.push_back(0);
+  for (const uint32_t mask : toonVariants)
+    if (std::find(toonMasks_.begin(), toonMasks_.end(), mask) == toonMasks_.end())
+      toonMasks_.push_back(mask);
+  pipelines_.resize(toonMasks_.size() * 8 * kShadings.size());
   VkDevice device = context.device();
   if (wireframe && !context.wireframeSupported())
     throw Error("the device cannot draw wireframes (no fillModeNonSolid feature)");
@@ -160,15 +169,20 @@ ShadingPipelines::ShadingPipelines(const Context& context,
       .dynamicStateCount = dynamicStates.size(),
       .pDynamicStates = dynamicStates.data()};
   const std::array<VkFormat, 2> colorFormats{formats_.color, formats_.normalDepth};
-  // LIGHT_SLOTS (lighting.glsl) for the one-light variants; both stages get it, and a
-  // stage that does not declare it ignores it.
-  const uint32_t oneLightSlot = 1;
-  const VkSpecializationMapEntry lightSlotsEntry{
-      .constantID = SPEC_LIGHT_SLOTS, .offset = 0, .size = sizeof(uint32_t)};
-  const VkSpecializationInfo oneLightSpecialization{.mapEntryCount = 1,
-                                                    .pMapEntries = &lightSlotsEntry,
-                                                    .dataSize = sizeof(oneLightSlot),
-                                                    .pData = &oneLightSlot};
+  // LIGHT_SLOTS (lighting.glsl: 1 in the one-light variants) and TOON_FEATURES (toon.glsl);
+  // both stages get both, and a stage that does not declare one ignores it.
+  struct SpecializationData {
+    uint32_t lightSlots;
+    uint32_t toonFeatures;
+  };
+  const std::array<VkSpecializationMapEntry, 2> specializationEntries{{
+      {.constantID = SPEC_LIGHT_SLOTS,
+       .offset = offsetof(SpecializationData, lightSlots),
+       .size = sizeof(uint32_t)},
+      {.constantID = SPEC_TOON_FEATURES,
+       .offset = offsetof(SpecializationData, toonFeatures),
+       .size = sizeof(uint32_t)},
+  }};
 
   for (const bool lines : {false, true}) {
     if (lines && !wireframe) break;
@@ -193,40 +207,50 @@ ShadingPipelines::ShadingPipelines(const Context& context,
             createShaderModule(device, shaderDirectory / files.vertex);
         const ShaderModuleHandle fragmentModule =
             createShaderModule(device, shaderDirectory / fragment);
-        for (const bool oneLight : {false, true}) {
-          if (oneLight && !files.lit) break;
-          const VkSpecializationInfo* specialization = oneLight ? &oneLightSpecialization : nullptr;
-          const std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
-              {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-               .stage = VK_SHADER_STAGE_VERTEX_BIT,
-               .module = vertexModule.get(),
-               .pName = "main",
-               .pSpecializationInfo = specialization},
-              {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-               .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
-               .module = fragmentModule.get(),
-               .pName = "main",
-               .pSpecializationInfo = specialization},
-          }};
-          const VkGraphicsPipelineCreateInfo pipelineInfo{
-              .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
-              .pNext = &renderingInfo,
-              .stageCount = stages.size(),
-              .pStages = stages.data(),
-              .pVertexInputState = &vertexInput,
-              .pInputAssemblyState = &inputAssembly,
-              .pViewportState = &viewport,
-              .pRasterizationState = &rasterization,
-              .pMultisampleState = &multisample,
-              .pDepthStencilState = &depthStencil,
-              .pColorBlendState = &colorBlend,
-              .pDynamicState = &dynamicState,
-              .layout = layout_.get()};
-          VkPipeline pipeline = VK_NULL_HANDLE;
-          VK_CHECK(vkCreateGraphicsPipelines(device, cache_.get(), 1, &pipelineInfo, nullptr,
-                                             &pipeline));
-          pipelines_[index(info.shading, normalDepth, lines, oneLight)] =
-              PipelineHandle(device, pipeline);
+        for (std::size_t toonSlot = 0; toonSlot < toonMasks_.size(); ++toonSlot) {
+          if (toonSlot > 0 && !takesToonOptions(info.shading)) break;
+          for (const bool oneLight : {false, true}) {
+            if (oneLight && !files.lit) break;
+            const SpecializationData data{.lightSlots = oneLight ? 1u : uint32_t(MAX_LIGHTS),
+                                          .toonFeatures = toonMasks_[toonSlot]};
+            const VkSpecializationInfo specializationInfo{
+                .mapEntryCount = specializationEntries.size(),
+                .pMapEntries = specializationEntries.data(),
+                .dataSize = sizeof(data),
+                .pData = &data};
+            const VkSpecializationInfo* specialization = &specializationInfo;
+            const std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
+                {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                 .stage = VK_SHADER_STAGE_VERTEX_BIT,
+                 .module = vertexModule.get(),
+                 .pName = "main",
+                 .pSpecializationInfo = specialization},
+                {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                 .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
+                 .module = fragmentModule.get(),
+                 .pName = "main",
+                 .pSpecializationInfo = specialization},
+            }};
+            const VkGraphicsPipelineCreateInfo pipelineInfo{
+                .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+                .pNext = &renderingInfo,
+                .stageCount = stages.size(),
+                .pStages = stages.data(),
+                .pVertexInputState = &vertexInput,
+                .pInputAssemblyState = &inputAssembly,
+                .pViewportState = &viewport,
+                .pRasterizationState = &rasterization,
+                .pMultisampleState = &multisample,
+                .pDepthStencilState = &depthStencil,
+                .pColorBlendState = &colorBlend,
+                .pDynamicState = &dynamicState,
+                .layout = layout_.get()};
+            VkPipeline pipeline = VK_NULL_HANDLE;
+            VK_CHECK(vkCreateGraphicsPipelines(device, cache_.get(), 1, &pipelineInfo, nullptr,
+                                               &pipeline));
+            pipelines_[index(info.shading, normalDepth, lines, oneLight, toonSlot)] =
+                PipelineHandle(device, pipeline);
+          }
         }
       }
     }
@@ -234,11 +258,18 @@ ShadingPipelines::ShadingPipelines(const Context& context,
 }
 
 VkPipeline ShadingPipelines::pipeline(Shading shading, bool normalDepth, bool wireframe,
-                                      uint32_t lightCount) const {
+                                      uint32_t lightCount, uint32_t toonFeatures) const {
   if (wireframe && !hasWireframe_)
     throw Error("wireframe pipelines were not built (ShadingPipelines(..., wireframe = true))");
   const bool oneLight = lightCount <= 1 && kStageFiles[static_cast<std::size_t>(shading)].lit;
-  return pipelines_[index(shading, normalDepth, wireframe, oneLight)].get();
+  if (!takesToonOptions(shading)) toonFeatures = 0;
+  const auto slot = std::find(toonMasks_.begin(), toonMasks_.end(), toonFeatures);
+  if (slot == toonMasks_.end())
+    throw Error("the cel pipelines with toon options " + toonFeatureNames(toonFeatures) +
+                " were not built (ShadingPipelines(..., toonVariants))");
+  return pipelines_[index(shading, normalDepth, wireframe, oneLight,
+                          std::size_t(slot - toonMasks_.begin()))]
+      .get();
 }
 
 }  // namespace celvk

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include "core/handle.h"
 #include "render/outline_pass.h"
@@ -28,8 +29,11 @@ class ShadingPipelines {
  public:
   // `wireframe`: also build line-mode variants (the demo's wireframe key); throws
   // celvk::Error when the device cannot draw lines (fillModeNonSolid).
+  // `toonVariants`: the TOON_* feature masks (scene/toon.h) to build the cel pipelines
+  // with, besides 0 (the paper's, always built); each mask adds 16 pipelines at most.
   ShadingPipelines(const Context& context, const std::filesystem::path& shaderDirectory,
-                   TargetFormats formats, bool wireframe = false);
+                   TargetFormats formats, bool wireframe = false,
+                   std::vector<uint32_t> toonVariants = {});
 
   // `normalDepth`: the variant that also writes the outline pass's normal-depth target.
   // `wireframe`: the line-mode variant, which exists only when built with it.
@@ -37,9 +41,12 @@ class ShadingPipelines {
   // lit shadings get their one-light variant (LIGHT_SLOTS = 1 in lighting.glsl), which
   // renders the same pixels without evaluating the MAX_LIGHTS - 1 unused slots. The
   // default, any count, gets the variant that loops over every slot.
+  // `toonFeatures`: TOON_* bits for the cel pipelines (ignored by the others); throws
+  // celvk::Error when that variant was not built.
   VkPipeline pipeline(Shading shading, bool normalDepth = false, bool wireframe = false,
-                      uint32_t lightCount = UINT32_MAX) const;
+                      uint32_t lightCount = UINT32_MAX, uint32_t toonFeatures = 0) const;
   bool hasWireframe() const { return hasWireframe_; }
+  const std::vector<uint32_t>& toonVariants() const { return toonMasks_; }
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout frameSetLayout() const { return frameSetLayout_.get(); }
   VkDescriptorSetLayout materialSetLayout() const { return materialSetLayout_.get(); }
@@ -52,13 +59,17 @@ class ShadingPipelines {
   DescriptorSetLayoutHandle materialSetLayout_;
   PipelineLayoutHandle layout_;
   PipelineCacheHandle cache_;
-  static std::size_t index(Shading shading, bool normalDepth, bool wireframe, bool oneLight) {
+  static std::size_t index(Shading shading, bool normalDepth, bool wireframe, bool oneLight,
+                           std::size_t toonSlot) {
     return static_cast<std::size_t>(shading) + (normalDepth ? kShadings.size() : 0) +
-           (wireframe ? 2 * kShadings.size() : 0) + (oneLight ? 4 * kShadings.size() : 0);
+           (wireframe ? 2 * kShadings.size() : 0) + (oneLight ? 4 * kShadings.size() : 0) +
+           toonSlot * 8 * kShadings.size();
   }
   bool hasWireframe_ = false;
-  // The one-light half is empty for flat, which reads no light.
-  std::array<PipelineHandle, 8 * kShadings.size()> pipelines_;
+  std::vector<uint32_t> toonMasks_;  // slot -> TOON_* mask; slot 0 is mask 0
+  // 8 * kShadings.size() per toon slot. The one-light half is empty for flat, which reads
+  // no light; slots other than 0 are empty except for the cel pipelines.
+  std::vector<PipelineHandle> pipelines_;
   OutlinePipelines outline_;
 };
 

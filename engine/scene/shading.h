@@ -17,6 +17,7 @@ enum class Shading : std::uint32_t {
   Phong,      // the same illumination per fragment
   Cel,        // the paper's cel shader: intensity per vertex, quantized per fragment
   CelVertex,  // the paper's rejected first attempt: quantized per vertex, interpolated
+  CelPixel,   // beyond the paper: intensity per fragment from the interpolated normal
 };
 
 struct ShadingInfo {
@@ -25,12 +26,13 @@ struct ShadingInfo {
   std::string_view description;
 };
 
-inline constexpr std::array<ShadingInfo, 5> kShadings{{
+inline constexpr std::array<ShadingInfo, 6> kShadings{{
     {Shading::Flat, "flat", "unlit material diffuse (performance baseline)"},
     {Shading::Gouraud, "gouraud", "Phong illumination per vertex, interpolated (the paper)"},
     {Shading::Phong, "phong", "Phong illumination per fragment"},
     {Shading::Cel, "cel", "the paper's cel shader: ceil(intensity * M) / M per fragment"},
     {Shading::CelVertex, "cel-vertex", "quantized per vertex, then interpolated (rejected)"},
+    {Shading::CelPixel, "cel-pixel", "cel with intensity per fragment (beyond the paper)"},
 }};
 
 constexpr std::string_view shadingName(Shading shading) {

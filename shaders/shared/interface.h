@@ -25,7 +25,7 @@ using uint = std::uint32_t;
 #define SET_MATERIAL 1  // per material: the paper's material
 #define BINDING_FRAME_UNIFORMS 0
 #define BINDING_LIGHTS 1
-#define BINDING_MATERIALS 0      // the scene's material array
+#define BINDING_MATERIALS 0           // the scene's material array
 #define BINDING_BASE_COLOR_TEXTURE 1  // one texture per set (lavapipe: no descriptor indexing)
 
 // Vertex input locations.
@@ -40,6 +40,10 @@ using uint = std::uint32_t;
 // Specialization constant id of LIGHT_SLOTS (lighting.glsl): how many light slots the lit
 // shaders loop over; MAX_LIGHTS by default, 1 in the one-light pipelines.
 #define SPEC_LIGHT_SLOTS 0
+// Specialization constant id of TOON_FEATURES (toon.glsl): the TOON_* bits of the toon
+// options (engine/scene/toon.h) a cel pipeline is built with; 0, the paper, by default.
+#define SPEC_TOON_FEATURES 1
+#define TOON_BAND_AA 1u  // each band step smoothed over about one pixel (fwidth)
 // 256 materials of 64 bytes fill the 16 KiB every Vulkan device allows in one UBO range.
 #define MAX_MATERIALS 256
 

@@ -98,6 +98,23 @@ TEST_F(RenderCliTest, CompareRendersTwoPipelinesSideBySide) {
   EXPECT_EQ(differing, 0u);
 }
 
+// The paper's cel beside cel-pixel, with band anti-aliasing: both halves drawn, different.
+TEST_F(RenderCliTest, CompareCelWithCelPixel) {
+  const std::filesystem::path figure = folder_ / "cel-pixel.png";
+  ASSERT_EQ(runRender("--validation --compare cel,cel-pixel --band-aa --model builtin:sphere "
+                      "--detail 8 --size 160x80 --out '" +
+                      figure.string() + "'")
+                .exitCode,
+            0);
+  const RgbaImage joined = readImage(figure);
+  ASSERT_EQ(joined.width, 160u);
+  std::size_t differing = 0;
+  for (std::uint32_t y = 0; y < 80; ++y)
+    for (std::uint32_t x = 0; x < 80; ++x)
+      differing += joined.pixels[(y * 160 + x) * 4] != joined.pixels[(y * 160 + x + 80) * 4];
+  EXPECT_GT(differing, 100u) << "cel and cel-pixel drew the same coarse sphere";
+}
+
 TEST_F(RenderCliTest, CompareNeedsTwoKnownPipelines) {
   expectUsageError("--compare cel", "--compare");
   expectUsageError("--compare cel,toon", "--compare");

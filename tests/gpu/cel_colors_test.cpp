@@ -1,6 +1,6 @@
 // The paper's promise, measured: a cel-shaded sphere shows exactly M + 1 colours of the
 // form c * k / M (k = 0..M) besides the background, written unchanged into the UNORM target,
-// so every pixel is the background or round(255 * c * k / M).
+// so every pixel is the background or round(255 * c * k / M). cel-pixel keeps the promise.
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -63,9 +63,13 @@ TEST_P(CelColorsTest, SphereShowsExactlyTheQuantizedColors) {
     expected.insert({toUnorm(c.r * band), toUnorm(c.g * band), toUnorm(c.b * band), 255});
   }
 
-  const std::set<Color> actual = distinctColors(render(request));
-  EXPECT_EQ(actual, expected) << "M = " << levels << "\n  actual:   " << describe(actual)
-                              << "\n  expected: " << describe(expected);
+  for (const Shading shading : {Shading::Cel, Shading::CelPixel}) {
+    request.shading = shading;
+    const std::set<Color> actual = distinctColors(render(request));
+    EXPECT_EQ(actual, expected) << shadingName(shading) << ", M = " << levels
+                                << "\n  actual:   " << describe(actual)
+                                << "\n  expected: " << describe(expected);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Levels, CelColorsTest, ::testing::Values(1u, 2u, 3u, 4u, 6u, 8u));

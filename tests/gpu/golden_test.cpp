@@ -46,5 +46,45 @@ INSTANTIATE_TEST_SUITE_P(Builtins, GoldenTest, ::testing::ValuesIn(allCases()),
                            return name;
                          });
 
+// The toon options beyond the paper, each on its own, on the knot (whose bands cross its
+// silhouettes and creases) with cel-pixel and on the sphere with the paper's cel.
+struct ToonGoldenCase {
+  const char* name;  // tests/golden/<name>.png
+  const char* mesh;
+  Shading shading;
+  ToonSettings toon;
+};
+
+class ToonGoldenTest : public GpuTest, public ::testing::WithParamInterface<ToonGoldenCase> {};
+
+TEST_P(ToonGoldenTest, MatchesGolden) {
+  const ToonGoldenCase& golden = GetParam();
+  BuiltinRender request;
+  request.mesh = golden.mesh;
+  request.shading = golden.shading;
+  request.levels = 4;
+  request.material.diffuse = {0.25f, 0.55f, 0.9f};
+  request.light.position = {2.0f, 2.0f, 3.0f};
+  request.toon = golden.toon;
+  const ::testing::AssertionResult result = matchesGolden(golden.name, render(request));
+  std::cout << result.message() << "\n";
+  EXPECT_TRUE(result);
+}
+
+std::vector<ToonGoldenCase> toonCases() {
+  return {
+      {"sphere-cel-band-aa", "sphere", Shading::Cel, {.bandAntialiasing = true}},
+      {"knot-cel-pixel-band-aa", "knot", Shading::CelPixel, {.bandAntialiasing = true}},
+  };
+}
+
+INSTANTIATE_TEST_SUITE_P(Toon, ToonGoldenTest, ::testing::ValuesIn(toonCases()),
+                         [](const ::testing::TestParamInfo<ToonGoldenCase>& param) {
+                           std::string name = param.param.name;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
 }  // namespace
 }  // namespace celvk::test

@@ -6,6 +6,7 @@
 
 #include "core/check.h"
 #include "core/shader_module.h"
+#include "render/gpu_layout.h"
 #include "render/gpu_scene.h"
 #include "render/renderer.h"
 #include "scene/builtin_meshes.h"
@@ -22,7 +23,12 @@ ContextOptions testContextOptions() {
 }
 
 GpuEnvironment::GpuEnvironment()
-    : context(testContextOptions()), pipelines(context, resolveShaderDirectory(), {}) {}
+    : context(testContextOptions()),
+      pipelines(context, resolveShaderDirectory(), {}, false, testToonVariants()) {}
+
+std::vector<uint32_t> testToonVariants() {
+  return {TOON_BAND_AA};
+}
 
 GpuEnvironment& gpu() {
   // Destroyed at exit, pipelines before context; the layer then reports any leak.
@@ -41,14 +47,15 @@ void GpuTest::TearDown() {
 
 RgbaImage render(const BuiltinRender& request) {
   GpuEnvironment& environment = gpu();
-  std::optional<Mesh> mesh = makeBuiltinMesh(request.mesh);
+  std::optional<Mesh> mesh = makeBuiltinMesh(request.mesh, request.detail);
   if (!mesh) throw Error("unknown built-in mesh " + request.mesh);
   Scene scene = makeSingleModelScene(std::move(*mesh), request.material, request.light);
   scene.background = request.background;
   GpuScene gpuScene(environment.context, environment.pipelines, scene);
   Renderer renderer(environment.context, environment.pipelines, request.size);
-  return renderer.renderToImage(gpuScene, scene,
-                                {.shading = request.shading, .levels = request.levels});
+  return renderer.renderToImage(
+      gpuScene, scene,
+      {.shading = request.shading, .levels = request.levels, .toon = request.toon});
 }
 
 }  // namespace celvk::test

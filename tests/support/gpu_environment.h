@@ -9,8 +9,12 @@
 #include "io/image_file.h"
 #include "render/shading_pipelines.h"
 #include "scene/scene.h"
+#include "scene/toon.h"
 
 namespace celvk::test {
+
+// The toon variants (TOON_* masks) the shared pipelines are built with.
+std::vector<uint32_t> testToonVariants();
 
 struct GpuEnvironment {
   GpuEnvironment();
@@ -37,12 +41,14 @@ class GpuTest : public ::testing::Test {
 // The paper's single-model scene around a built-in mesh.
 struct BuiltinRender {
   std::string mesh = "sphere";
+  uint32_t detail = 0;  // makeBuiltinMesh's tessellation; 0 is the mesh's default
   Shading shading = Shading::Cel;
   uint32_t levels = 4;
   VkExtent2D size{256, 256};
   Material material{};
   Light light{};
   glm::vec3 background{0.05f, 0.05f, 0.08f};
+  ToonSettings toon{};  // needs its variant in testToonVariants()
 };
 
 RgbaImage render(const BuiltinRender& request);

@@ -37,6 +37,22 @@ ImageDifference compareImages(const RgbaImage& actual, const RgbaImage& expected
   return result;
 }
 
+int distanceToOtherColor(const RgbaImage& image, std::size_t index, int limit) {
+  const int width = int(image.width), height = int(image.height);
+  const int x = int(index % image.width), y = int(index / image.width);
+  const uint8_t* pixel = image.pixels.data() + index * 4;
+  for (int r = 1; r <= limit; ++r)
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        if (std::max(std::abs(dx), std::abs(dy)) != r) continue;  // the ring at distance r
+        const int nx = x + dx, ny = y + dy;
+        if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+        const uint8_t* other = image.pixels.data() + (std::size_t(ny) * image.width + nx) * 4;
+        if (!std::equal(pixel, pixel + 4, other)) return r;
+      }
+  return limit + 1;
+}
+
 RgbaImage differenceImage(const RgbaImage& actual, const RgbaImage& expected,
                           unsigned channelTolerance) {
   RgbaImage diff = expected;

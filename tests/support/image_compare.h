@@ -31,6 +31,10 @@ ImageDifference compareImages(const RgbaImage& actual, const RgbaImage& expected
 RgbaImage differenceImage(const RgbaImage& actual, const RgbaImage& expected,
                           unsigned channelTolerance = kChannelTolerance);
 
+// Distance in pixels (Chebyshev) from pixel `index` (row-major) to the nearest pixel of
+// another colour in `image`: 1 for a pixel on an edge; `limit` + 1 when none is that close.
+int distanceToOtherColor(const RgbaImage& image, std::size_t index, int limit);
+
 // Compares with tests/golden/<name>.png. On failure writes <name>-actual.png and
 // <name>-diff.png into the build's tests/output folder. With CELVK_UPDATE_GOLDENS=1 it
 // writes the golden instead (see the README: goldens change only with a reason).

@@ -9,6 +9,7 @@
 #include "bench/bench_options.h"
 #include "bench/bench_report.h"
 #include "io/csv.h"
+#include "render/gpu_layout.h"
 #include "render/render_options.h"
 
 namespace celvk {
@@ -57,6 +58,17 @@ TEST(BenchOptions, QuickIsSmallAndRefinable) {
   EXPECT_EQ(refined.sizes.size(), quick.sizes.size());
 }
 
+// Toon options are benchmarked as pipelines of their own, so each shows its ratio over flat.
+TEST(BenchOptions, ToonOptionsAreSeparatePipelines) {
+  const BenchOptions options =
+      parseBenchOptions({"--pipelines", "flat,cel,cel+band-aa,cel-pixel+band-aa"});
+  ASSERT_EQ(options.pipelines.size(), 4u);
+  EXPECT_EQ(options.pipelines[1], BenchPipeline(Shading::Cel));
+  EXPECT_EQ(options.pipelines[2], BenchPipeline(Shading::Cel, TOON_BAND_AA));
+  EXPECT_EQ(benchPipelineName(options.pipelines[2]), "cel+band-aa");
+  EXPECT_EQ(benchPipelineName(options.pipelines[3]), "cel-pixel+band-aa");
+}
+
 TEST(BenchOptions, ListsAndCounts) {
   const BenchOptions options = parseBenchOptions(
       {"--sizes=64x32,128x64", "--details", "8,16,32", "--frames", "5", "--warmup=0", "--rounds",
@@ -76,6 +88,9 @@ TEST(BenchOptions, ListsAndCounts) {
 TEST(BenchOptions, ErrorsNameTheFlagOnOneLine) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"--pipelines", "flat,toon"}, "--pipelines"},
+      {{"--pipelines", "phong+band-aa"}, "--pipelines"},
+      {{"--pipelines", "cel+sparkle"}, "--pipelines"},
+      {{"--pipelines", "cel+"}, "--pipelines"},
       {{"--sizes", "0x10"}, "--sizes"},
       {{"--sizes", "640x360,"}, "--sizes"},
       {{"--details", "4"}, "--details"},

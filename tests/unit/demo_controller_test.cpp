@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -123,6 +124,22 @@ TEST(DemoController, TogglesReachTheFrameSettings) {
   controller.onKey(key('O'));
   EXPECT_FALSE(controller.frameSettings(Shading::Cel).wireframe);
   EXPECT_FALSE(controller.frameSettings(Shading::Cel).outline.enabled);
+}
+
+TEST(DemoController, SixSelectsCelPixelAndZTogglesBandAntialiasing) {
+  DemoController controller = makeController();
+  controller.onKey({static_cast<Key>('6')});
+  EXPECT_EQ(controller.frameSettings(controller.state().shading).shading, Shading::CelPixel);
+  EXPECT_FALSE(controller.frameSettings(Shading::Cel).toon.bandAntialiasing);
+  controller.onKey(key('Z'));
+  EXPECT_TRUE(controller.frameSettings(Shading::Cel).toon.bandAntialiasing);
+  EXPECT_NE(controller.statusLine("").find("toon band-aa"), std::string::npos);
+  // Every combination the keys reach is among the variants the demo builds up front.
+  const std::vector<std::uint32_t> built = featureSubsets(demoToonFeatures());
+  EXPECT_NE(std::find(built.begin(), built.end(), toonFeatures(controller.state().toon)),
+            built.end());
+  controller.onKey(key('Z'));
+  EXPECT_EQ(controller.frameSettings(Shading::Cel).toon, ToonSettings{});
 }
 
 TEST(DemoController, LightingOffDrawsTheUnlitColour) {

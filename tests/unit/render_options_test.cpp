@@ -116,6 +116,15 @@ TEST(RenderOptions, EveryFlagParsesItsInlineValue) {
   expectEveryFlagApplied(parseEveryFlag(true));
 }
 
+TEST(RenderOptions, ToonFlags) {
+  EXPECT_EQ(parseRenderOptions({}).toon, ToonSettings{});
+  const RenderOptions options = parseRenderOptions({"--pipeline", "cel-pixel", "--band-aa"});
+  EXPECT_EQ(options.shading, Shading::CelPixel);
+  EXPECT_TRUE(options.toon.bandAntialiasing);
+  EXPECT_TRUE(isToonFlag("--band-aa"));
+  EXPECT_FALSE(isToonFlag("--outline"));
+}
+
 TEST(RenderOptions, EveryPipelineByName) {
   for (const ShadingInfo& info : kShadings) {
     EXPECT_EQ(parseRenderOptions({"--pipeline", std::string(info.name)}).shading, info.shading);
@@ -177,7 +186,7 @@ TEST(RenderOptionsErrors, Size) {
 
 TEST(RenderOptionsErrors, UnknownPipelineListsTheKnownOnes) {
   expectUsageError({"--pipeline", "toon"}, "--pipeline",
-                   {"toon", "flat", "gouraud", "phong", "cel", "cel-vertex"});
+                   {"toon", "flat", "gouraud", "phong", "cel", "cel-vertex", "cel-pixel"});
   expectUsageError({"--pipeline", "CEL"}, "--pipeline");
 }
 

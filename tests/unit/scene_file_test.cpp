@@ -70,6 +70,15 @@ TEST(SceneFile, MinimalSceneTakesTheDefaults) {
   expectEverythingInView(scene);
 }
 
+TEST(SceneFile, ToonOptionsAreRead) {
+  EXPECT_FALSE(parse(withModel("")).toon);
+  const SceneDescription description =
+      parse(withModel(R"(, "pipeline": "cel-pixel", "toon": {"band_antialiasing": true})"));
+  EXPECT_EQ(description.shading, Shading::CelPixel);
+  ASSERT_TRUE(description.toon);
+  EXPECT_TRUE(description.toon->bandAntialiasing);
+}
+
 TEST(SceneFile, SettingsLightsAndCameraAreRead) {
   const SceneDescription description = parse(withModel(R"(,
     "pipeline": "cel-vertex", "levels": 6, "background": [0.1, 0.2, 0.3],
@@ -211,9 +220,12 @@ TEST(SceneFile, ErrorsNameTheKeyPath) {
       {withModel(R"(, "outline": {"width": 20})"), "outline.width: "},
       {withModel(R"(, "outline": {"colour": [0, 0, 0]})"), "outline.colour: unknown key"},
       {withModel(R"(, "outline": {"mask": 1})"), "outline.mask: expected true or false"},
+      {withModel(R"(, "toon": {"band_antialiasing": 1})"),
+       "toon.band_antialiasing: expected true or false"},
+      {withModel(R"(, "toon": {"band_aa": true})"), "toon.band_aa: unknown key"},
       {withModel(R"(, "sketch": {})"),
        "sketch: unknown key (expected one of description, models, lights, camera, background, "
-       "pipeline, levels, outline)"},
+       "pipeline, levels, outline, toon)"},
       {R"({"models": [{"source": "builtin:cube", "transform": {"rotation": [0, 0, 0]}}]})",
        "models[0].transform.rotation: unknown key (expected one of translate, rotate, scale, "
        "matrix)"},
@@ -229,7 +241,8 @@ TEST(SceneFile, ErrorsNameTheKeyPath) {
       {withModel(R"(, "background": [0, 0, 2])"),
        "background: colour components must be from 0 to 1"},
       {withModel(R"(, "pipeline": "toon")"),
-       "pipeline: unknown pipeline 'toon' (expected flat, gouraud, phong, cel, cel-vertex)"},
+       "pipeline: unknown pipeline 'toon' (expected flat, gouraud, phong, cel, cel-vertex, "
+       "cel-pixel)"},
       {withModel(R"(, "pipeline": 3)"), "pipeline: expected a string"},
       {withModel(R"(, "lights": [])"), "lights: expected an array of 1 to 8 lights, got 0"},
       {withModel(R"(, "lights": [{},{},{},{},{},{},{},{},{}])"),

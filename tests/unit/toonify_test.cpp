@@ -163,17 +163,19 @@ TEST(ShadingNames, UnknownNamesAreRejected) {
 }
 
 TEST(ShadingNames, PaperPipelinesExist) {
-  EXPECT_EQ(kShadings.size(), 5u);
+  EXPECT_EQ(kShadings.size(), 6u);
   EXPECT_EQ(findShading("flat"), Shading::Flat);
   EXPECT_EQ(findShading("gouraud"), Shading::Gouraud);
   EXPECT_EQ(findShading("phong"), Shading::Phong);
   EXPECT_EQ(findShading("cel"), Shading::Cel);
   EXPECT_EQ(findShading("cel-vertex"), Shading::CelVertex);
+  EXPECT_EQ(findShading("cel-pixel"), Shading::CelPixel);
   EXPECT_EQ(shadingName(Shading::Flat), "flat");
   EXPECT_EQ(shadingName(Shading::Gouraud), "gouraud");
   EXPECT_EQ(shadingName(Shading::Phong), "phong");
   EXPECT_EQ(shadingName(Shading::Cel), "cel");
   EXPECT_EQ(shadingName(Shading::CelVertex), "cel-vertex");
+  EXPECT_EQ(shadingName(Shading::CelPixel), "cel-pixel");
 }
 
 }  // namespace

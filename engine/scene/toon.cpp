@@ -1,0 +1,62 @@
+// The toon options' feature bits and their names.
+#include "scene/toon.h"
+
+#include <array>
+#include <string_view>
+
+#include "shared/interface.h"
+
+namespace celvk {
+namespace {
+
+struct FeatureName {
+  std::uint32_t bit;
+  std::string_view name;
+};
+constexpr std::array<FeatureName, 1> kFeatureNames{{{TOON_BAND_AA, "band-aa"}}};
+
+}  // namespace
+
+std::uint32_t toonFeatures(const ToonSettings& settings) {
+  std::uint32_t features = 0;
+  if (settings.bandAntialiasing) features |= TOON_BAND_AA;
+  return features;
+}
+
+std::vector<std::uint32_t> featureSubsets(std::uint32_t mask) {
+  // Counting down through the submasks of `mask` visits each exactly once.
+  std::vector<std::uint32_t> subsets;
+  for (std::uint32_t subset = mask;; subset = (subset - 1) & mask) {
+    subsets.insert(subsets.begin(), subset);
+    if (subset == 0) break;
+  }
+  return subsets;
+}
+
+std::optional<std::uint32_t> findToonFeature(std::string_view name) {
+  for (const FeatureName& feature : kFeatureNames)
+    if (feature.name == name) return feature.bit;
+  return std::nullopt;
+}
+
+std::string toonFeatureList() {
+  std::string list;
+  for (const FeatureName& feature : kFeatureNames)
+    list += (list.empty() ? "" : ", ") + std::string(feature.name);
+  return list;
+}
+
+ToonSettings toonSettingsFor(std::uint32_t features) {
+  ToonSettings settings;
+  settings.bandAntialiasing = (features & TOON_BAND_AA) != 0;
+  return settings;
+}
+
+std::string toonFeatureNames(std::uint32_t features) {
+  std::string names;
+  for (const FeatureName& feature : kFeatureNames)
+    if (features & feature.bit) names += (names.empty() ? "" : "+") + std::string(feature.name);
+  return names.empty() ? "none" : names;
+}
+
+}  // namespace celvk

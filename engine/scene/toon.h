@@ -1,0 +1,46 @@
+// Toon-shading options beyond the paper for the cel pipelines (cel, cel-pixel): band-edge
+// anti-aliasing so far. Each option that changes the shader's code is a bit of the
+// TOON_FEATURES specialization constant (shared/interface.h), so a pipeline pays only for
+// the options it was built with; off, the cel pipelines are exactly the paper's.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scene/shading.h"
+
+namespace celvk {
+
+struct ToonSettings {
+  // Each of the M band steps smoothed over about one pixel (fwidth of the intensity), so
+  // band edges are anti-aliased instead of stair-stepped.
+  bool bandAntialiasing = false;
+  bool operator==(const ToonSettings&) const = default;
+};
+
+// The pipelines the toon options apply to; the others ignore them.
+constexpr bool takesToonOptions(Shading shading) {
+  return shading == Shading::Cel || shading == Shading::CelPixel;
+}
+
+// The TOON_* feature bits (shared/interface.h) a pipeline needs for `settings`.
+std::uint32_t toonFeatures(const ToonSettings& settings);
+
+// Every subset of the bits of `mask` (0 and `mask` included), each once: the variants an
+// app that toggles those options at run time builds up front.
+std::vector<std::uint32_t> featureSubsets(std::uint32_t mask);
+
+// "band-aa+specular", or "none": for messages and benchmark rows.
+std::string toonFeatureNames(std::uint32_t features);
+
+// The bit of one feature name ("band-aa"), or std::nullopt; the list of every name.
+std::optional<std::uint32_t> findToonFeature(std::string_view name);
+std::string toonFeatureList();
+
+// Settings with exactly `features` on, each at its default parameters (the benchmark's).
+ToonSettings toonSettingsFor(std::uint32_t features);
+
+}  // namespace celvk

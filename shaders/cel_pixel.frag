@@ -1,0 +1,27 @@
+// cel-pixel: the paper's cel shading with intensity = L.N computed per fragment from the
+// interpolated eye position and normal (the paper's cel computes it per vertex and
+// quantizes per fragment). Band edges then follow the true surface, not the triangles:
+// on coarse meshes they are smooth curves instead of the polygonal steps of cel.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+#include "normal_depth.glsl"
+#include "lighting.glsl"
+#include "toon.glsl"
+
+layout(location = 0) in vec3 inEyePosition;
+layout(location = 1) in vec3 inEyeNormal;
+layout(location = 2) in vec2 inTexcoord;
+layout(location = 3) in vec4 inColor;
+layout(location = 4) flat in uint inMaterial;
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  writeNormalDepth();
+  vec4 diffuse = materials.items[inMaterial].diffuse * inColor;
+  vec3 baseColor;
+  float intensity;
+  celInputs(inEyePosition, inEyeNormal, diffuse.rgb, baseColor, intensity);
+  vec4 c = vec4(baseColor, diffuse.a) * texture(baseColorTexture, inTexcoord);
+  outColor = vec4(c.rgb * toonBand(intensity, frame.shading.x), c.a);
+}
