@@ -34,7 +34,8 @@ add_library(celvk_engine STATIC
   scene/mesh_processing.cpp
   scene/mesh_topology.cpp
   scene/scene.cpp
-  scene/screen_rect.cpp)
+  scene/screen_rect.cpp
+  scene/toon.cpp)
 
 target_include_directories(celvk_engine PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}"
