@@ -23,6 +23,7 @@ add_library(celvk_engine STATIC
   render/gpu_scene.cpp
   render/gpu_texture.cpp
   render/outline_pass.cpp
+  render/hull_outline_pass.cpp
   render/renderer.cpp
   render/shading_pipelines.cpp
   render/timing_stats.cpp

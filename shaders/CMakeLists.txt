@@ -12,7 +12,9 @@ set(CELVK_SHADER_SOURCES
     cel.frag
     flat.frag
     fullscreen.vert
-    outline.frag)
+    outline.frag
+    hull_outline.vert
+    hull_outline.frag)
 
 set(CELVK_SHADER_OUTPUT_DIR "${CMAKE_BINARY_DIR}/shaders" CACHE INTERNAL "")
 set(spirv_outputs)

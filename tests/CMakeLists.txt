@@ -49,6 +49,7 @@ add_executable(celvk_gpu_tests
   gpu/cel_colors_test.cpp
   gpu/context_test.cpp
   gpu/golden_test.cpp
+  gpu/hull_outline_test.cpp
   gpu/outline_test.cpp
   gpu/profiler_test.cpp
   gpu/shader_loading_test.cpp)

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "render/hull_outline_pass.h"
 #include "scene/builtin_scene.h"
 
 namespace celvk {
@@ -153,6 +154,12 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
                  })});
     t.push_back({{letterKey('O')}, "outline on/off", changed([](C& c) {
                    c.state_.outline.enabled = !c.state_.outline.enabled;
+                 })});
+    t.push_back({{letterKey('O'), true},
+                 "outline mode: sobel (screen-space edges) / hull (inverted hull)",
+                 changed([](C& c) {
+                   OutlineMode& mode = c.state_.outline.mode;
+                   mode = mode == OutlineMode::Sobel ? OutlineMode::Hull : OutlineMode::Sobel;
                  })});
     // The paper's Scene state.
     t.push_back({{letterKey('N')}, "next model", changed([](C& c) {
@@ -346,7 +353,8 @@ std::string DemoController::statusLine(const std::string& timings) const {
   line << "  light " << state_.selectedLight + 1 << "/" << scene_.lights.size() << " "
        << (light.type == LightType::Spot ? "spot" : "point") << " " << formatColor(light.diffuse);
   if (!state_.lighting) line << " (lighting off)";
-  line << "  outline " << (state_.outline.enabled ? "on" : "off");
+  line << "  outline " << (state_.outline.enabled ? "on" : "off") << " "
+       << outlineModeName(state_.outline.mode);
   if (state_.wireframe) line << "  wireframe";
   line << (state_.clockwiseFrontFaces ? "  cw" : "  ccw");
   if (!timings.empty()) line << "  " << timings;

@@ -15,7 +15,7 @@ namespace {
 using DemoFlag = FlagSpec<DemoOptions>;
 
 // celvk-render flags that mean the same in the demo (--model, --out and --compare differ).
-constexpr std::array<std::string_view, 21> kSharedFlags{
+constexpr std::array<std::string_view, 23> kSharedFlags{
     "--scene",
     "--detail",
     "--pipeline",
@@ -32,6 +32,8 @@ constexpr std::array<std::string_view, 21> kSharedFlags{
     "--profile",
     "--outline",
     "--outline-width",
+    "--outline-mode",
+    "--outline-width-units",
     "--outline-color",
     "--outline-depth-threshold",
     "--outline-normal-threshold",
@@ -156,6 +158,7 @@ DemoOptions parseDemoOptions(const std::vector<std::string>& arguments) {
   DemoOptions options = defaultDemoOptions();
   options.given = applyFlags(demoFlags(), arguments, options);
   options.render.given = options.given;
+  checkOutlineWidth(options.render);
   const auto has = [&](const char* flag) { return options.given.contains(flag); };
   if (has("--scene")) {
     for (const char* conflicting :

@@ -9,6 +9,7 @@
 
 #include "common/parse.h"
 #include "io/profile_report.h"
+#include "render/hull_outline_pass.h"
 #include "scene/builtin_meshes.h"
 
 namespace celvk {
@@ -56,7 +57,41 @@ float positiveValue(const std::string& flag, const std::string& value) {
 
 using Flag = FlagSpec<RenderOptions>;
 
+OutlineMode parseOutlineMode(const std::string& flag, const std::string& value) {
+  if (const std::optional<OutlineMode> mode = outlineModeFromName(value)) return *mode;
+  throw UsageError(flag + ": unknown outline mode '" + value + "' (known: sobel, hull)");
+}
+
+OutlineWidthUnits parseOutlineWidthUnits(const std::string& flag, const std::string& value) {
+  if (const std::optional<OutlineWidthUnits> units = outlineWidthUnitsFromName(value))
+    return *units;
+  throw UsageError(flag + ": unknown width units '" + value + "' (known: pixels, world)");
+}
+
+// --outline-width is in --outline-width-units, which may come before or after it: a pixel
+// width out of range is refused once every flag is read (checkOutlineWidth).
+void applyOutlineWidth(RenderOptions& o) {
+  if (!o.outlineWidth) return;
+  const float width = *o.outlineWidth;
+  const OutlineSettings defaults;
+  if (o.outline.widthUnits == OutlineWidthUnits::World) {
+    o.outline.widthWorld = width;
+    o.outline.widthPixels = defaults.widthPixels;
+  } else if (width >= 1.0f && width <= kMaxOutlineWidth) {
+    o.outline.widthPixels = width;
+    o.outline.widthWorld = defaults.widthWorld;
+  }
+}
+
 }  // namespace
+
+void checkOutlineWidth(const RenderOptions& options) {
+  if (options.outlineWidth && options.outline.widthUnits == OutlineWidthUnits::Pixels &&
+      (*options.outlineWidth < 1.0f || *options.outlineWidth > kMaxOutlineWidth))
+    throw UsageError("--outline-width: '" + formatNumber(*options.outlineWidth) +
+                     "' is not a width in 1..8 pixels (world units need "
+                     "--outline-width-units world)");
+}
 
 std::array<Shading, 2> parseShadingPair(const std::string& flag, const std::string& value) {
   const std::size_t comma = value.find(',');
@@ -204,16 +239,30 @@ const std::vector<Flag>& renderFlags() {
            throw UsageError(flag + ": '" + value + "' must end in .json or .csv");
          o.profile = value;
        }},
-      {"--outline", "", "draw Sobel outlines on silhouettes and creases",
+      {"--outline", "", "draw outlines on silhouettes (and, in sobel mode, creases)",
        [](auto& o) { return std::string(o.outline.enabled ? "on" : "off"); },
        [](RenderOptions& o, const std::string&, const std::string&) { o.outline.enabled = true; }},
-      {"--outline-width", "PIXELS", "outline width in output pixels, 1..8",
-       [](auto& o) { return formatNumber(o.outline.widthPixels); },
+      {"--outline-width", "W",
+       "outline width: pixels 1..8, or world units > 0 (--outline-width-units world)",
+       [](auto& o) { return formatNumber(o.outline.widthPixels) + " pixels"; },
        [](RenderOptions& o, const std::string& flag, const std::string& value) {
          const std::optional<float> width = parseFloat(value);
-         if (!width || *width < 1.0f || *width > kMaxOutlineWidth)
-           throw UsageError(flag + ": '" + value + "' is not a width in 1..8 pixels");
-         o.outline.widthPixels = *width;
+         if (!width || !(*width > 0.0f) || *width > 1e6f)
+           throw UsageError(flag + ": '" + value + "' is not a width > 0");
+         o.outlineWidth = *width;
+         applyOutlineWidth(o);
+       }},
+      {"--outline-mode", "sobel|hull",
+       "sobel: edges in normal and depth; hull: the inverted hull (Raskar and Cohen)",
+       [](auto& o) { return std::string(outlineModeName(o.outline.mode)); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.outline.mode = parseOutlineMode(flag, value);
+       }},
+      {"--outline-width-units", "pixels|world", "units of --outline-width in hull mode",
+       [](auto& o) { return std::string(outlineWidthUnitsName(o.outline.widthUnits)); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.outline.widthUnits = parseOutlineWidthUnits(flag, value);
+         applyOutlineWidth(o);
        }},
       {"--outline-color", "r,g,b", "outline colour",
        [](auto& o) { return formatVec3(o.outline.color); },
@@ -266,6 +315,7 @@ const std::vector<Flag>& renderFlags() {
 RenderOptions parseRenderOptions(const std::vector<std::string>& arguments) {
   RenderOptions options;
   options.given = applyFlags(renderFlags(), arguments, options);
+  checkOutlineWidth(options);
   if (options.compare) {
     for (const char* conflicting : {"--frames", "--warmup", "--profile"})
       if (options.given.contains(conflicting))

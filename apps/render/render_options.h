@@ -40,10 +40,11 @@ struct RenderOptions {
   std::string device;     // empty: CELVK_DEVICE or automatic
   std::string shaderDir;  // empty: CELVK_SHADER_DIR or the build's
   bool validation = false;
-  std::uint32_t frames = 1;  // measured frames; the PNG is the last one
-  std::uint32_t warmup = 0;  // frames rendered before the measured ones
-  std::string profile;       // .json or .csv file for per-pass timings; empty: none
-  OutlineSettings outline;   // --outline and its settings
+  std::uint32_t frames = 1;           // measured frames; the PNG is the last one
+  std::uint32_t warmup = 0;           // frames rendered before the measured ones
+  std::string profile;                // .json or .csv file for per-pass timings; empty: none
+  OutlineSettings outline;            // --outline and its settings
+  std::optional<float> outlineWidth;  // --outline-width as given, in outline.widthUnits
   std::optional<std::array<Shading, 2>> compare;  // --compare A,B: side by side, left A
   bool help = false;
   std::set<std::string> given;  // the flags present on the command line
@@ -54,6 +55,10 @@ std::array<Shading, 2> parseShadingPair(const std::string& flag, const std::stri
 
 // Every flag of celvk-render (celvk-demo reuses most of them).
 const std::vector<FlagSpec<RenderOptions>>& renderFlags();
+
+// Throws UsageError when --outline-width is not 1..8 in pixel units (after every flag, since
+// --outline-width-units may follow it).
+void checkOutlineWidth(const RenderOptions& options);
 
 // Throws UsageError. `arguments` excludes the program name.
 RenderOptions parseRenderOptions(const std::vector<std::string>& arguments);

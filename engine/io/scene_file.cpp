@@ -18,6 +18,7 @@
 
 #include "core/check.h"
 #include "io/model_file.h"
+#include "render/hull_outline_pass.h"
 #include "scene/builtin_meshes.h"
 #include "scene/builtin_scene.h"
 
@@ -149,18 +150,36 @@ class SceneParser {
   }
 
   OutlineSettings readOutline(const Json& value, const std::string& path) const {
-    checkKeys(
-        value, path,
-        {"enabled", "color", "width", "depth_threshold", "normal_threshold", "grazing", "mask"});
+    checkKeys(value, path,
+              {"enabled", "color", "width", "depth_threshold", "normal_threshold", "grazing",
+               "mask", "mode", "width_units"});
     OutlineSettings outline;
     outline.enabled = true;  // an "outline" object turns it on unless it says otherwise
     if (value.contains("enabled"))
       outline.enabled = readBool(value["enabled"], child(path, "enabled"));
     if (value.contains("color"))
       outline.color = readColor(value["color"], child(path, "color"), 1.0f);
-    if (value.contains("width"))
-      outline.widthPixels =
-          readNumber(value["width"], child(path, "width"), 1.0f, kMaxOutlineWidth);
+    if (value.contains("mode")) {
+      const Json& mode = value["mode"];
+      const std::optional<OutlineMode> known =
+          mode.is_string() ? outlineModeFromName(mode.get<std::string>()) : std::nullopt;
+      if (!known) fail(child(path, "mode"), "expected \"sobel\" or \"hull\"");
+      outline.mode = *known;
+    }
+    if (value.contains("width_units")) {
+      const Json& units = value["width_units"];
+      const std::optional<OutlineWidthUnits> known =
+          units.is_string() ? outlineWidthUnitsFromName(units.get<std::string>()) : std::nullopt;
+      if (!known) fail(child(path, "width_units"), "expected \"pixels\" or \"world\"");
+      outline.widthUnits = *known;
+    }
+    if (value.contains("width")) {
+      if (outline.widthUnits == OutlineWidthUnits::World)  // the hull's width in world units
+        outline.widthWorld = readNumber(value["width"], child(path, "width"), 1e-6f, 1e6f);
+      else
+        outline.widthPixels =
+            readNumber(value["width"], child(path, "width"), 1.0f, kMaxOutlineWidth);
+    }
     if (value.contains("depth_threshold"))
       outline.depthThreshold =
           readNumber(value["depth_threshold"], child(path, "depth_threshold"), 1e-6f, 1e6f);

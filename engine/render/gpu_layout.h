@@ -45,6 +45,11 @@ static_assert(offsetof(OutlineConstants, params) == 16);
 static_assert(offsetof(OutlineConstants, mode) == 32);
 static_assert(sizeof(OutlineConstants) == 48);
 
+static_assert(sizeof(HullOutlineConstants) == 16);
+static_assert(HULL_OUTLINE_CONSTANTS_OFFSET == sizeof(DrawConstants));
+static_assert(HULL_OUTLINE_CONSTANTS_OFFSET + sizeof(HullOutlineConstants) <= 128,
+              "Vulkan guarantees only 128 bytes of push constants");
+
 static_assert(offsetof(Vertex, position) == 0);
 static_assert(offsetof(Vertex, normal) == 12);
 static_assert(offsetof(Vertex, texcoord) == 24);

@@ -30,7 +30,8 @@ struct PassInfo {
 inline constexpr std::array<PassInfo, 5> kPasses{{
     {Pass::Frame, "frame", "the whole command buffer of the frame"},
     {Pass::Scene, "scene", "clear, draw every object into colour and depth, transitions"},
-    {Pass::Outline, "outline", "Sobel edges from normal and depth, blended over the colour"},
+    {Pass::Outline, "outline",
+     "the outline: Sobel edges blended over the colour, or the inverted hulls"},
     {Pass::Readback, "readback", "copy of the colour target into host memory"},
     {Pass::Present, "present", "blit of the colour target into the swapchain image (celvk-demo)"},
 }};

@@ -11,6 +11,7 @@
 #include "core/context.h"
 #include "render/gpu_layout.h"
 #include "render/shading_pipelines.h"
+#include "scene/mesh_processing.h"
 
 namespace celvk {
 namespace {
@@ -202,6 +203,10 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
   gpuMesh.vertices =
       createBufferWithData(context_, mesh.vertices.data(), mesh.vertices.size() * sizeof(Vertex),
                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  const std::vector<glm::vec3> welded = weldedNormals(mesh);
+  gpuMesh.weldedNormals =
+      createBufferWithData(context_, welded.data(), welded.size() * sizeof(glm::vec3),
+                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   gpuMesh.indices =
       createBufferWithData(context_, indices.data(), indices.size() * sizeof(uint32_t),
                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
@@ -246,13 +251,16 @@ void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout la
     vkCmdSetFrontFace(commands, options.clockwiseFrontFaces != mirrored
                                     ? VK_FRONT_FACE_CLOCKWISE
                                     : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-    const VkDeviceSize offset = 0;
-    const VkBuffer vertexBuffer = mesh.vertices.get();
-    vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &offset);
+    const std::array<VkDeviceSize, 2> offsets{0, 0};
+    const std::array<VkBuffer, 2> vertexBuffers{mesh.vertices.get(), mesh.weldedNormals.get()};
+    vkCmdBindVertexBuffers(commands, 0, options.weldedNormals ? 2 : 1, vertexBuffers.data(),
+                           offsets.data());
     vkCmdBindIndexBuffer(commands, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
     for (const DrawRange& range : mesh.ranges) {
-      vkCmdSetCullMode(commands, options.cullBackFaces && !range.doubleSided ? VK_CULL_MODE_BACK_BIT
-                                                                             : VK_CULL_MODE_NONE);
+      vkCmdSetCullMode(commands, options.cullFrontFaces ? VK_CULL_MODE_FRONT_BIT
+                                 : options.cullBackFaces && !range.doubleSided
+                                     ? VK_CULL_MODE_BACK_BIT
+                                     : VK_CULL_MODE_NONE);
       vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_MATERIAL, 1,
                               &materialSets_[range.materialSet], 0, nullptr);
       vkCmdDrawIndexed(commands, range.indexCount, 1, range.firstIndex, 0, 0);

@@ -27,6 +27,10 @@ struct DrawOptions {
   bool cullBackFaces = true;         // double-sided materials are never culled
   bool clockwiseFrontFaces = false;  // the paper's counter-clockwise / clockwise toggle
   ObjectRange objects;               // what to draw (a Model's objects, or all)
+  // The inverted-hull outline: bind the welded normals (mesh_processing.h) as binding 1
+  // (LOCATION_SMOOTH_NORMAL), and cull front faces instead of back faces.
+  bool weldedNormals = false;
+  bool cullFrontFaces = false;
 };
 
 class GpuScene {
@@ -63,6 +67,7 @@ class GpuScene {
   };
   struct GpuMesh {
     Buffer vertices;
+    Buffer weldedNormals;  // one vec3 per vertex, for the inverted-hull outline
     Buffer indices;
     std::vector<DrawRange> ranges;
   };

@@ -14,17 +14,32 @@ namespace celvk {
 
 class Context;
 
+// Sobel: edges found in the scene pass's normal and depth (this file). Hull: the inverted
+// hull of Raskar and Cohen, 1999 (render/hull_outline_pass.h).
+enum class OutlineMode { Sobel, Hull };
+enum class OutlineWidthUnits { Pixels, World };  // the hull's width; Sobel is always in pixels
+
 struct OutlineSettings {
   bool enabled = false;
+  OutlineMode mode = OutlineMode::Sobel;
   glm::vec3 color{0.0f, 0.0f, 0.0f};
   float widthPixels = 2.0f;        // line width in output pixels, 1..kMaxOutlineWidth
   float depthThreshold = 0.05f;    // a silhouette where depth jumps by this fraction
   float normalThreshold = 1.2f;    // Sobel magnitude of the normals that marks a crease
   float grazingCorrection = 1.0f;  // raises the depth threshold on surfaces seen edge-on
   bool maskOnly = false;           // debug view: the edge mask alone, white on black
+  OutlineWidthUnits widthUnits = OutlineWidthUnits::Pixels;  // hull only
+  float widthWorld = 0.02f;  // hull width in world units, with widthUnits World
 };
 
 inline constexpr float kMaxOutlineWidth = 8.0f;
+
+inline bool sobelOutline(const OutlineSettings& s) {
+  return s.enabled && s.mode == OutlineMode::Sobel;
+}
+inline bool hullOutline(const OutlineSettings& s) {
+  return s.enabled && s.mode == OutlineMode::Hull;
+}
 
 class OutlinePipelines {
  public:

@@ -54,10 +54,24 @@ void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint
                            const PassClock& clock) const {
   clock.time(commands, Pass::Scene,
              [&] { recordScenePass(commands, scene, slot, background, settings); });
-  if (settings.outline.enabled) {
+  if (sobelOutline(settings.outline)) {
     clock.time(commands, Pass::Outline, [&] {
       outlineInput_.record(commands, pipelines_.outline(), color_.view.get(), extent_,
                            settings.outline);
+    });
+  }
+  if (hullOutline(settings.outline)) {
+    clock.time(commands, Pass::Outline, [&] {
+      recordHullOutline(commands, pipelines_.hullOutline(), scene, slot,
+                        {.color = color_.view.get(),
+                         .colorImage = color_.get(),
+                         .depth = depth_.view.get(),
+                         .depthImage = depth_.get(),
+                         .extent = extent_},
+                        settings.outline,
+                        {.cullBackFaces = settings.cullBackFaces,
+                         .clockwiseFrontFaces = settings.clockwiseFrontFaces,
+                         .objects = settings.objects});
     });
   }
   transitionImage(commands, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, image_state::kColorAttachment,
@@ -76,7 +90,7 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
                   {image_state::kDepthAttachment.stage, image_state::kDepthAttachment.access,
                    VK_IMAGE_LAYOUT_UNDEFINED},
                   image_state::kDepthAttachment);
-  const bool outline = settings.outline.enabled;
+  const bool outline = sobelOutline(settings.outline);  // the scene pass feeds the Sobel pass
   if (outline)  // the previous frame's outline pass may still be reading it
     transitionImage(commands, normalDepth_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
                     {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED},
@@ -94,7 +108,9 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
       .imageView = depth_.view.get(),
       .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
       .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-      .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+      // The hull outline tests against the scene's depth.
+      .storeOp = hullOutline(settings.outline) ? VK_ATTACHMENT_STORE_OP_STORE
+                                               : VK_ATTACHMENT_STORE_OP_DONT_CARE,
       .clearValue = {.depthStencil = {1.0f, 0}}};
   // With the outline on, attachment 1 receives eye normal and depth; 0 clears to "no surface".
   const VkRenderingAttachmentInfo normalDepthAttachment{

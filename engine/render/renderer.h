@@ -28,7 +28,7 @@ struct FrameSettings {
   uint32_t levels = 4;  // M, >= 1
   bool cullBackFaces = true;
   bool clockwiseFrontFaces = false;  // the paper's counter-clockwise / clockwise toggle
-  OutlineSettings outline;           // the optional Sobel outline pass
+  OutlineSettings outline;           // the optional outline pass, Sobel or hull
   bool wireframe = false;  // line-mode pipelines; ShadingPipelines must have been built with them
   // The objects drawn (the demo shows one model of the paper's array at a time); the
   // default draws every object.

@@ -83,6 +83,8 @@ ShadingPipelines::ShadingPipelines(const Context& context,
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
   layout_ = PipelineLayoutHandle(device, layout);
+  hullOutline_ = HullOutlinePipelines(context, shaderDirectory, formats_.color, formats_.depth,
+                                      frameSetLayout_.get(), materialSetLayout_.get());
 
   const VkPipelineCacheCreateInfo cacheInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
   VkPipelineCache cache = VK_NULL_HANDLE;

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "core/handle.h"
+#include "render/hull_outline_pass.h"
 #include "render/outline_pass.h"
 #include "scene/shading.h"
 
@@ -45,6 +46,7 @@ class ShadingPipelines {
   VkDescriptorSetLayout materialSetLayout() const { return materialSetLayout_.get(); }
   const TargetFormats& formats() const { return formats_; }
   const OutlinePipelines& outline() const { return outline_; }
+  const HullOutlinePipelines& hullOutline() const { return hullOutline_; }
 
  private:
   TargetFormats formats_;
@@ -60,6 +62,7 @@ class ShadingPipelines {
   // The one-light half is empty for flat, which reads no light.
   std::array<PipelineHandle, 8 * kShadings.size()> pipelines_;
   OutlinePipelines outline_;
+  HullOutlinePipelines hullOutline_;  // needs the set layouts above: built in the body
 };
 
 }  // namespace celvk

@@ -1,6 +1,7 @@
 // Validation, degenerate-triangle removal and normal generation for loaded meshes.
 #include "scene/mesh_processing.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <unordered_map>
@@ -92,6 +93,36 @@ void generateSmoothNormals(Mesh& mesh) {
     const float length = glm::length(sum);
     vertex.normal = length > 0.0f && std::isfinite(length) ? sum / length : glm::vec3(0, 0, 1);
   }
+}
+
+std::vector<glm::vec3> weldedNormals(const Mesh& mesh) {
+  std::unordered_map<glm::vec3, glm::vec3, PositionHash> byPosition;
+  byPosition.reserve(mesh.vertices.size());
+  for (std::size_t t = 0; t < mesh.indices.size() / 3; ++t) {
+    const glm::vec3 normal = areaNormal(mesh, t);
+    const float length = glm::length(normal);
+    if (!(length > 0.0f) || !std::isfinite(length)) continue;
+    for (int k = 0; k < 3; ++k) {
+      // The angle at this corner: a cube corner then averages its three faces equally,
+      // however each face is split into triangles.
+      const glm::vec3& p = mesh.vertices[mesh.indices[t * 3 + k]].position;
+      const glm::vec3 a = mesh.vertices[mesh.indices[t * 3 + (k + 1) % 3]].position - p;
+      const glm::vec3 b = mesh.vertices[mesh.indices[t * 3 + (k + 2) % 3]].position - p;
+      const float cosine = glm::dot(a, b) / (glm::length(a) * glm::length(b));
+      const float angle = std::acos(std::clamp(cosine, -1.0f, 1.0f));
+      if (std::isfinite(angle)) byPosition[p] += normal / length * angle;
+    }
+  }
+  std::vector<glm::vec3> normals(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const auto found = byPosition.find(mesh.vertices[i].position);
+    const glm::vec3 sum = found == byPosition.end() ? glm::vec3(0.0f) : found->second;
+    const float length = glm::length(sum);
+    // A vertex of no triangle, or where opposite faces cancel (a two-sided sheet), keeps
+    // its own normal.
+    normals[i] = length > 1e-6f && std::isfinite(length) ? sum / length : mesh.vertices[i].normal;
+  }
+  return normals;
 }
 
 void normalizeNormals(Mesh& mesh) {

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "scene/mesh.h"
 
@@ -28,6 +29,12 @@ MeshRepairs validateMesh(Mesh& mesh, std::uint32_t materialCount);
 // triangle touching its position (vertices at the same position are welded for this, so
 // seams of split vertices stay smooth). Vertices of no triangle get +Z.
 void generateSmoothNormals(Mesh& mesh);
+
+// The inverted-hull outline's normals: for each vertex the angle-weighted average of the
+// face normals around its position (vertices at one position share one normal, so a hull
+// extruded along them does not tear at hard edges such as a cube's). Computed when the
+// mesh is uploaded; the mesh's own normals are untouched.
+std::vector<glm::vec3> weldedNormals(const Mesh& mesh);
 
 // Flat-shading fallback and repair: normalizes every normal, replacing zero-length ones
 // with the face normal of a triangle that uses the vertex.

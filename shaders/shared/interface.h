@@ -34,6 +34,9 @@ using uint = std::uint32_t;
 #define LOCATION_TEXCOORD 2
 #define LOCATION_COLOR 3     // RGBA8 UNORM, multiplies the material's diffuse (glTF COLOR_0)
 #define LOCATION_MATERIAL 4  // index into the material array, per vertex as in the paper
+// The inverted-hull outline's second vertex stream (binding 1): normals averaged over every
+// vertex at the same position, so the extruded hull stays closed at hard edges.
+#define LOCATION_SMOOTH_NORMAL 5
 
 // The paper has one light; scenes may have up to MAX_LIGHTS point and spot lights.
 #define MAX_LIGHTS 8
@@ -106,6 +109,16 @@ struct OutlineConstants {
   vec4 params;  // x: width in output pixels (>= 1), y: relative depth threshold,
                 // z: normal (Sobel) threshold, w: grazing-angle correction strength
   uvec4 mode;   // x: OUTLINE_MODE_*
+};
+
+// Push constants of the inverted-hull outline, after the DrawConstants that GpuScene::draw
+// pushes for every object (16 of the 128 bytes every Vulkan device guarantees).
+#define HULL_OUTLINE_CONSTANTS_OFFSET 112
+struct HullOutlineConstants {
+  // x: width in world units (0 when the width is in pixels), y: 2 * width in pixels /
+  // viewport width (0 when the width is in world units), z: viewport width / height,
+  // w: the line colour as RGBA8 bits (packUnorm4x8), read back with floatBitsToUint.
+  vec4 params;
 };
 
 // The vertex the GPU reads, binding 0, tightly packed (vertex input is not std140).

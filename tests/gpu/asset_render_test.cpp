@@ -125,7 +125,8 @@ TEST_P(ExampleSceneTest, MatchesGolden) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ExampleSceneTest,
                          ::testing::Values("paper-results.json", "several-lights.json",
-                                           "spot-light.json", "outlined-pair.json"),
+                                           "spot-light.json", "outlined-pair.json",
+                                           "outlined-pair-hull.json"),
                          [](const ::testing::TestParamInfo<const char*>& param) {
                            std::string name = std::filesystem::path(param.param).stem().string();
                            for (char& c : name)

@@ -125,6 +125,20 @@ TEST(DemoController, TogglesReachTheFrameSettings) {
   EXPECT_FALSE(controller.frameSettings(Shading::Cel).outline.enabled);
 }
 
+TEST(DemoController, ShiftOSwitchesTheOutlineMode) {
+  DemoController controller = makeController();
+  EXPECT_EQ(controller.frameSettings(Shading::Cel).outline.mode, OutlineMode::Sobel);
+  controller.onKey(key('O', true));
+  EXPECT_EQ(controller.frameSettings(Shading::Cel).outline.mode, OutlineMode::Hull);
+  EXPECT_FALSE(controller.frameSettings(Shading::Cel).outline.enabled);  // the mode alone
+  controller.onKey(key('O'));
+  EXPECT_NE(controller.statusLine("").find("outline on hull"), std::string::npos)
+      << controller.statusLine("");
+  controller.onKey(key('O', true));
+  EXPECT_EQ(controller.frameSettings(Shading::Cel).outline.mode, OutlineMode::Sobel);
+  EXPECT_NE(DemoController::helpText().find("Shift+O"), std::string::npos);
+}
+
 TEST(DemoController, LightingOffDrawsTheUnlitColour) {
   DemoController controller = makeController();
   controller.onKey(key('L'));

@@ -261,6 +261,39 @@ TEST(RenderOptionsErrors, MessagesStayOneLineForMultiLineValues) {
   EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
 
+TEST(RenderOptions, OutlineModeAndWidthUnits) {
+  const RenderOptions defaults = parseRenderOptions({});
+  EXPECT_EQ(defaults.outline.mode, OutlineMode::Sobel);
+  EXPECT_EQ(defaults.outline.widthUnits, OutlineWidthUnits::Pixels);
+  const RenderOptions hull =
+      parseRenderOptions({"--outline", "--outline-mode", "hull", "--outline-width", "5"});
+  EXPECT_EQ(hull.outline.mode, OutlineMode::Hull);
+  EXPECT_FLOAT_EQ(hull.outline.widthPixels, 5.0f);
+  // World units: the width may come before or after its units, and may be below 1.
+  for (const Arguments& arguments :
+       {Arguments{"--outline-width=0.05", "--outline-width-units=world"},
+        Arguments{"--outline-width-units", "world", "--outline-width", "0.05"}}) {
+    SCOPED_TRACE(joined(arguments));
+    const RenderOptions world = parseRenderOptions(arguments);
+    EXPECT_EQ(world.outline.widthUnits, OutlineWidthUnits::World);
+    EXPECT_FLOAT_EQ(world.outline.widthWorld, 0.05f);
+    EXPECT_FLOAT_EQ(world.outline.widthPixels, OutlineSettings{}.widthPixels);
+  }
+}
+
+TEST(RenderOptionsErrors, OutlineModeAndWidth) {
+  expectUsageError({"--outline-mode", "stencil"}, "--outline-mode", {"'stencil'", "sobel, hull"});
+  expectUsageError({"--outline-width-units", "inches"}, "--outline-width-units",
+                   {"'inches'", "pixels, world"});
+  expectUsageError({"--outline-width", "0"}, "--outline-width", {"> 0"});
+  expectUsageError({"--outline-width", "nan"}, "--outline-width");
+  // In pixels 1..8; the message points at the world units.
+  expectUsageError({"--outline-width", "0.05"}, "--outline-width", {"1..8", "world"});
+  expectUsageError({"--outline-width-units", "world", "--outline-width", "2",
+                    "--outline-width-units", "pixels", "--outline-width", "9"},
+                   "--outline-width", {"1..8"});
+}
+
 TEST(RenderUsage, MentionsEveryFlag) {
   const std::string usage = renderUsage();
   for (const char* flag : {"--model", "--detail", "--pipeline", "--levels", "--size", "--out",

@@ -211,6 +211,12 @@ TEST(SceneFile, ErrorsNameTheKeyPath) {
       {withModel(R"(, "outline": {"width": 20})"), "outline.width: "},
       {withModel(R"(, "outline": {"colour": [0, 0, 0]})"), "outline.colour: unknown key"},
       {withModel(R"(, "outline": {"mask": 1})"), "outline.mask: expected true or false"},
+      {withModel(R"(, "outline": {"mode": "stencil"})"),
+       "outline.mode: expected \"sobel\" or \"hull\""},
+      {withModel(R"(, "outline": {"width_units": 1})"),
+       "outline.width_units: expected \"pixels\" or \"world\""},
+      {withModel(R"(, "outline": {"width_units": "world", "width": 0})"), "outline.width: "},
+      {withModel(R"(, "outline": {"width": 0.05})"), "outline.width: "},
       {withModel(R"(, "sketch": {})"),
        "sketch: unknown key (expected one of description, models, lights, camera, background, "
        "pipeline, levels, outline)"},
@@ -361,6 +367,28 @@ TEST(SceneFile, OutlineSettings) {
   EXPECT_FALSE(off.outline->enabled);
   EXPECT_FALSE(parseSceneJson(R"({"models": [{"source": "builtin:cube"}]})", ".", "t.json")
                    .outline.has_value());
+}
+
+TEST(SceneFile, HullOutlineSettings) {
+  const SceneDescription pixels = parseSceneJson(
+      R"({"models": [{"source": "builtin:cube"}], "outline": {"mode": "hull", "width": 4}})", ".",
+      "test.json");
+  ASSERT_TRUE(pixels.outline.has_value());
+  EXPECT_EQ(pixels.outline->mode, OutlineMode::Hull);
+  EXPECT_EQ(pixels.outline->widthUnits, OutlineWidthUnits::Pixels);
+  EXPECT_FLOAT_EQ(pixels.outline->widthPixels, 4.0f);
+  // In world units the width is the hull's offset in scene units, below 1 as well.
+  const SceneDescription world = parseSceneJson(
+      R"({"models": [{"source": "builtin:cube"}],
+          "outline": {"mode": "hull", "width": 0.03, "width_units": "world"}})",
+      ".", "test.json");
+  EXPECT_EQ(world.outline->widthUnits, OutlineWidthUnits::World);
+  EXPECT_FLOAT_EQ(world.outline->widthWorld, 0.03f);
+  EXPECT_FLOAT_EQ(world.outline->widthPixels, OutlineSettings{}.widthPixels);
+  EXPECT_EQ(
+      parseSceneJson(R"({"models": [{"source": "builtin:cube"}], "outline": {}})", ".", "test.json")
+          .outline->mode,
+      OutlineMode::Sobel);
 }
 
 TEST(SceneFile, MissingSceneFileIsNamed) {

@@ -1,0 +1,222 @@
+// Pipeline and recording of the inverted-hull outline (shaders/hull_outline.vert).
+#include "render/hull_outline_pass.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+#include <glm/gtc/packing.hpp>
+
+#include "core/barriers.h"
+#include "core/check.h"
+#include "core/context.h"
+#include "core/shader_module.h"
+#include "render/gpu_layout.h"
+
+namespace celvk {
+
+HullOutlinePipelines::HullOutlinePipelines(const Context& context,
+                                           const std::filesystem::path& shaderDirectory,
+                                           VkFormat colorFormat, VkFormat depthFormat,
+                                           VkDescriptorSetLayout frameSetLayout,
+                                           VkDescriptorSetLayout materialSetLayout) {
+  VkDevice device = context.device();
+  std::array<VkDescriptorSetLayout, 2> setLayouts{};
+  setLayouts[SET_FRAME] = frameSetLayout;
+  setLayouts[SET_MATERIAL] = materialSetLayout;
+  const VkPushConstantRange pushRange{
+      .stageFlags = VK_SHADER_STAGE_VERTEX_BIT,
+      .offset = 0,
+      .size = HULL_OUTLINE_CONSTANTS_OFFSET + sizeof(gpu::HullOutlineConstants)};
+  const VkPipelineLayoutCreateInfo layoutInfo{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+      .setLayoutCount = setLayouts.size(),
+      .pSetLayouts = setLayouts.data(),
+      .pushConstantRangeCount = 1,
+      .pPushConstantRanges = &pushRange};
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+  layout_ = PipelineLayoutHandle(device, layout);
+
+  const ShaderModuleHandle vertexModule =
+      createShaderModule(device, shaderDirectory / "hull_outline.vert.spv");
+  const ShaderModuleHandle fragmentModule =
+      createShaderModule(device, shaderDirectory / "hull_outline.frag.spv");
+  const std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
+      {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+       .stage = VK_SHADER_STAGE_VERTEX_BIT,
+       .module = vertexModule.get(),
+       .pName = "main"},
+      {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+       .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
+       .module = fragmentModule.get(),
+       .pName = "main"},
+  }};
+  // Positions from the mesh's vertices (binding 0), normals from the welded stream
+  // (binding 1, GpuScene::draw with DrawOptions::weldedNormals).
+  const std::array<VkVertexInputBindingDescription, 2> bindings{{
+      {.binding = 0, .stride = sizeof(gpu::Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX},
+      {.binding = 1, .stride = sizeof(glm::vec3), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX},
+  }};
+  const std::array<VkVertexInputAttributeDescription, 2> attributes{{
+      {.location = LOCATION_POSITION,
+       .binding = 0,
+       .format = VK_FORMAT_R32G32B32_SFLOAT,
+       .offset = offsetof(gpu::Vertex, position)},
+      {.location = LOCATION_SMOOTH_NORMAL,
+       .binding = 1,
+       .format = VK_FORMAT_R32G32B32_SFLOAT,
+       .offset = 0},
+  }};
+  const VkPipelineVertexInputStateCreateInfo vertexInput{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
+      .vertexBindingDescriptionCount = bindings.size(),
+      .pVertexBindingDescriptions = bindings.data(),
+      .vertexAttributeDescriptionCount = attributes.size(),
+      .pVertexAttributeDescriptions = attributes.data()};
+  const VkPipelineInputAssemblyStateCreateInfo inputAssembly{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
+      .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
+  const VkPipelineViewportStateCreateInfo viewport{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO,
+      .viewportCount = 1,
+      .scissorCount = 1};
+  // Cull mode and front face are dynamic as in the shading pipelines: GpuScene::draw sets
+  // them per object (front faces culled for the hull; back faces for the mask's fill).
+  const VkPipelineRasterizationStateCreateInfo rasterization{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
+      .polygonMode = VK_POLYGON_MODE_FILL,
+      .cullMode = VK_CULL_MODE_FRONT_BIT,
+      .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
+      .lineWidth = 1.0f};
+  const VkPipelineMultisampleStateCreateInfo multisample{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
+      .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
+  // The scene's depth hides the hull inside the silhouette; LESS as in the scene pass.
+  const VkPipelineDepthStencilStateCreateInfo depthStencil{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
+      .depthTestEnable = VK_TRUE,
+      .depthWriteEnable = VK_TRUE,
+      .depthCompareOp = VK_COMPARE_OP_LESS};
+  const VkPipelineColorBlendAttachmentState noBlend{
+      .blendEnable = VK_FALSE,
+      .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                        VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
+  const VkPipelineColorBlendStateCreateInfo colorBlend{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
+      .attachmentCount = 1,
+      .pAttachments = &noBlend};
+  const std::array<VkDynamicState, 4> dynamicStates{
+      VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
+      VK_DYNAMIC_STATE_FRONT_FACE};
+  const VkPipelineDynamicStateCreateInfo dynamicState{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
+      .dynamicStateCount = dynamicStates.size(),
+      .pDynamicStates = dynamicStates.data()};
+  const VkPipelineRenderingCreateInfo renderingInfo{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
+      .colorAttachmentCount = 1,
+      .pColorAttachmentFormats = &colorFormat,
+      .depthAttachmentFormat = depthFormat};
+  const VkGraphicsPipelineCreateInfo pipelineInfo{
+      .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
+      .pNext = &renderingInfo,
+      .stageCount = stages.size(),
+      .pStages = stages.data(),
+      .pVertexInputState = &vertexInput,
+      .pInputAssemblyState = &inputAssembly,
+      .pViewportState = &viewport,
+      .pRasterizationState = &rasterization,
+      .pMultisampleState = &multisample,
+      .pDepthStencilState = &depthStencil,
+      .pColorBlendState = &colorBlend,
+      .pDynamicState = &dynamicState,
+      .layout = layout_.get()};
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
+  pipeline_ = PipelineHandle(device, pipeline);
+}
+
+PipelineHandle HullOutlinePipelines::replacePipeline(HullOutlinePipelines&& rebuilt) {
+  PipelineHandle old = std::move(pipeline_);
+  pipeline_ = std::move(rebuilt.pipeline_);
+  return old;
+}
+
+namespace {
+
+// The scene pass wrote colour and depth; the hull pass reads and writes both.
+constexpr ImageState kColorReadWrite{
+    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+
+gpu::HullOutlineConstants hullConstants(const OutlineSettings& settings, VkExtent2D extent,
+                                        glm::vec3 color, bool extruded) {
+  const bool world = settings.widthUnits == OutlineWidthUnits::World;
+  const float pixels = std::clamp(settings.widthPixels, 1.0f, kMaxOutlineWidth);
+  const uint32_t packed = glm::packUnorm4x8(glm::vec4(glm::clamp(color, 0.0f, 1.0f), 1.0f));
+  float colorBits = 0.0f;
+  std::memcpy(&colorBits, &packed, sizeof(colorBits));  // the shader reads the bits back
+  return {.params = glm::vec4(extruded && world ? std::max(settings.widthWorld, 0.0f) : 0.0f,
+                              extruded && !world ? 2.0f * pixels / float(extent.width) : 0.0f,
+                              float(extent.width) / float(extent.height), colorBits)};
+}
+
+}  // namespace
+
+void recordHullOutline(VkCommandBuffer commands, const HullOutlinePipelines& pipelines,
+                       const GpuScene& scene, uint32_t slot, const HullOutlineTargets& targets,
+                       const OutlineSettings& settings, const DrawOptions& options) {
+  const bool mask = settings.maskOnly;
+  transitionImage(commands, targets.colorImage, VK_IMAGE_ASPECT_COLOR_BIT,
+                  image_state::kColorAttachment, kColorReadWrite);
+  transitionImage(commands, targets.depthImage, VK_IMAGE_ASPECT_DEPTH_BIT,
+                  image_state::kDepthAttachment, image_state::kDepthAttachment);
+  const VkRenderingAttachmentInfo colorAttachment{
+      .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+      .imageView = targets.color,
+      .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+      .loadOp = mask ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD,
+      .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+      .clearValue = {.color = {{0.0f, 0.0f, 0.0f, 1.0f}}}};
+  const VkRenderingAttachmentInfo depthAttachment{
+      .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+      .imageView = targets.depth,
+      .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+      .loadOp = mask ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD,
+      .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+      .clearValue = {.depthStencil = {1.0f, 0}}};
+  const VkRenderingInfo renderingInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                                      .renderArea = {{0, 0}, targets.extent},
+                                      .layerCount = 1,
+                                      .colorAttachmentCount = 1,
+                                      .pColorAttachments = &colorAttachment,
+                                      .pDepthAttachment = &depthAttachment};
+  vkCmdBeginRendering(commands, &renderingInfo);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.pipeline());
+  const VkViewport viewport{.width = float(targets.extent.width),
+                            .height = float(targets.extent.height),
+                            .minDepth = 0.0f,
+                            .maxDepth = 1.0f};
+  const VkRect2D scissor{{0, 0}, targets.extent};
+  vkCmdSetViewport(commands, 0, 1, &viewport);
+  vkCmdSetScissor(commands, 0, 1, &scissor);
+  auto drawHulls = [&](const gpu::HullOutlineConstants& constants, bool hull) {
+    vkCmdPushConstants(commands, pipelines.layout(), VK_SHADER_STAGE_VERTEX_BIT,
+                       HULL_OUTLINE_CONSTANTS_OFFSET, sizeof(constants), &constants);
+    DrawOptions drawOptions = options;
+    drawOptions.weldedNormals = true;
+    drawOptions.cullFrontFaces = hull;
+    scene.draw(commands, slot, pipelines.layout(), drawOptions);
+  };
+  // The mask: the objects themselves in black (no extrusion, back faces culled) hide the
+  // hull inside the silhouette as the scene's depth does in the overlay.
+  if (mask) drawHulls(hullConstants(settings, targets.extent, glm::vec3(0.0f), false), false);
+  drawHulls(hullConstants(settings, targets.extent, mask ? glm::vec3(1.0f) : settings.color, true),
+            true);
+  vkCmdEndRendering(commands);
+}
+
+}  // namespace celvk

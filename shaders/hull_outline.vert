@@ -1,0 +1,42 @@
+// The inverted-hull outline (Raskar and Cohen, 1999): every object drawn once more, its
+// vertices pushed out along the smoothed normals, front faces culled, so only the far side
+// of the swollen copy shows, as a rim around the object wherever the depth test lets it.
+// Width in world units: the eye-space position moves along the normal. Width in pixels:
+// the clip-space position moves along the normal's screen direction by width * w / viewport,
+// so the rim is the same number of pixels wide at any distance.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "shared/interface.h"
+
+layout(std140, set = SET_FRAME, binding = BINDING_FRAME_UNIFORMS) uniform FrameBlock {
+  FrameUniforms frame;
+};
+layout(push_constant) uniform HullBlock {
+  DrawConstants draw;             // pushed by GpuScene::draw for each object
+  HullOutlineConstants outline;  // at HULL_OUTLINE_CONSTANTS_OFFSET
+};
+
+layout(location = LOCATION_POSITION) in vec3 inPosition;
+layout(location = LOCATION_SMOOTH_NORMAL) in vec3 inSmoothNormal;
+layout(location = 0) flat out vec4 outColor;
+
+void main() {
+  vec3 eyeNormal = normalize(mat3(draw.normalMatrix) * inSmoothNormal);
+  vec4 eyePosition = frame.view * draw.model * vec4(inPosition, 1.0);
+  eyePosition.xyz += eyeNormal * outline.params.x;  // world units (the view is rigid)
+  vec4 clip = frame.projection * eyePosition;
+
+  // The screen direction in which a step along the normal moves the vertex: the
+  // derivative of clip.xy / clip.w, scaled to square pixels by the aspect ratio.
+  vec4 clipNormal = frame.projection * vec4(eyeNormal, 0.0);
+  vec2 ndcStep = clipNormal.xy - clip.xy / clip.w * clipNormal.w;
+  vec2 pixelStep = ndcStep * vec2(outline.params.z, 1.0);
+  float stepLength = length(pixelStep);
+  // A normal straight at the eye has no screen direction: such a vertex is inside the
+  // silhouette, where the hull is hidden anyway.
+  vec2 direction = stepLength > 1e-12 ? pixelStep / stepLength : vec2(0.0);
+  clip.xy += direction * vec2(1.0, outline.params.z) * outline.params.y * clip.w;
+
+  gl_Position = clip;
+  outColor = unpackUnorm4x8(floatBitsToUint(outline.params.w));
+}
