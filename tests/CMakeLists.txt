@@ -53,6 +53,7 @@ add_executable(celvk_gpu_tests
   gpu/context_test.cpp
   gpu/culling_test.cpp
   gpu/golden_test.cpp
+  gpu/hull_outline_test.cpp
   gpu/outline_test.cpp
   gpu/profiler_test.cpp
   gpu/shader_loading_test.cpp

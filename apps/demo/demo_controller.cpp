@@ -9,6 +9,7 @@
 
 #include "core/check.h"
 #include "render/gpu_layout.h"
+#include "render/hull_outline_pass.h"
 #include "scene/builtin_scene.h"
 
 namespace celvk {
@@ -160,6 +161,12 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
         {{letterKey('Z')}, "band-edge anti-aliasing on/off (cel, cel-pixel)", changed([](C& c) {
            c.state_.toon.bandAntialiasing = !c.state_.toon.bandAntialiasing;
          })});
+    t.push_back({{letterKey('O'), true},
+                 "outline mode: sobel (screen-space edges) / hull (inverted hull)",
+                 changed([](C& c) {
+                   OutlineMode& mode = c.state_.outline.mode;
+                   mode = mode == OutlineMode::Sobel ? OutlineMode::Hull : OutlineMode::Sobel;
+                 })});
     // The paper's Scene state.
     t.push_back({{letterKey('N')}, "next model", changed([](C& c) {
                    c.showModel((c.state_.model + 1) % c.scene_.models.size());
@@ -357,7 +364,8 @@ std::string DemoController::statusLine(const std::string& timings) const {
   line << "  light " << state_.selectedLight + 1 << "/" << scene_.lights.size() << " "
        << (light.type == LightType::Spot ? "spot" : "point") << " " << formatColor(light.diffuse);
   if (!state_.lighting) line << " (lighting off)";
-  line << "  outline " << (state_.outline.enabled ? "on" : "off");
+  line << "  outline " << (state_.outline.enabled ? "on" : "off") << " "
+       << outlineModeName(state_.outline.mode);
   const std::uint32_t toon = toonFeatures(state_.toon);
   if (toon != 0) line << "  toon " << toonFeatureNames(toon);
   if (state_.wireframe) line << "  wireframe";

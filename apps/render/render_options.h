@@ -41,11 +41,12 @@ struct RenderOptions {
   std::string device;     // empty: CELVK_DEVICE or automatic
   std::string shaderDir;  // empty: CELVK_SHADER_DIR or the build's
   bool validation = false;
-  std::uint32_t frames = 1;  // measured frames; the PNG is the last one
-  std::uint32_t warmup = 0;  // frames rendered before the measured ones
-  std::string profile;       // .json or .csv file for per-pass timings; empty: none
-  OutlineSettings outline;   // --outline and its settings
-  ToonSettings toon;         // --band-aa and the other toon options of the cel pipelines
+  std::uint32_t frames = 1;           // measured frames; the PNG is the last one
+  std::uint32_t warmup = 0;           // frames rendered before the measured ones
+  std::string profile;                // .json or .csv file for per-pass timings; empty: none
+  OutlineSettings outline;            // --outline and its settings
+  std::optional<float> outlineWidth;  // --outline-width as given, in outline.widthUnits
+  ToonSettings toon;  // --band-aa and the other toon options of the cel pipelines
   std::optional<std::array<Shading, 2>> compare;  // --compare A,B: side by side, left A
   bool help = false;
   std::set<std::string> given;  // the flags present on the command line
@@ -59,6 +60,10 @@ bool isToonFlag(const std::string& flag);
 
 // Every flag of celvk-render (celvk-demo reuses most of them).
 const std::vector<FlagSpec<RenderOptions>>& renderFlags();
+
+// Throws UsageError when --outline-width is not 1..8 in pixel units (after every flag, since
+// --outline-width-units may follow it).
+void checkOutlineWidth(const RenderOptions& options);
 
 // Throws UsageError. `arguments` excludes the program name.
 RenderOptions parseRenderOptions(const std::vector<std::string>& arguments);

@@ -13,6 +13,7 @@
 #include "render/gpu_layout.h"
 #include "render/shading_pipelines.h"
 #include "scene/mesh_topology.h"
+#include "scene/mesh_processing.h"
 
 namespace celvk {
 namespace {
@@ -206,6 +207,10 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
   gpuMesh.vertices =
       createBufferWithData(context_, mesh.vertices.data(), mesh.vertices.size() * sizeof(Vertex),
                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  const std::vector<glm::vec3> welded = weldedNormals(mesh);
+  gpuMesh.weldedNormals =
+      createBufferWithData(context_, welded.data(), welded.size() * sizeof(glm::vec3),
+                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   gpuMesh.indices =
       createBufferWithData(context_, indices.data(), indices.size() * sizeof(uint32_t),
                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
@@ -298,9 +303,10 @@ void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout la
     vkCmdSetFrontFace(commands, options.clockwiseFrontFaces != mirrored
                                     ? VK_FRONT_FACE_CLOCKWISE
                                     : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-    const VkDeviceSize offset = 0;
-    const VkBuffer vertexBuffer = mesh.vertices.get();
-    vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &offset);
+    const std::array<VkDeviceSize, 2> offsets{0, 0};
+    const std::array<VkBuffer, 2> vertexBuffers{mesh.vertices.get(), mesh.weldedNormals.get()};
+    vkCmdBindVertexBuffers(commands, 0, options.weldedNormals ? 2 : 1, vertexBuffers.data(),
+                           offsets.data());
     vkCmdBindIndexBuffer(commands, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
     // With the winding toggled, "back" faces are the near side: never culled when
     // double-sided, or the picture would change.
@@ -308,7 +314,8 @@ void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout la
         options.cullBackFaces && !options.clockwiseFrontFaces && mesh.closed &&
         backFacesHidden(frame.eye, frame.nearReach, object.transform, mesh.bounds);
     for (const DrawRange& range : mesh.ranges) {
-      vkCmdSetCullMode(commands, options.cullBackFaces && (!range.doubleSided || cullDoubleSided)
+      vkCmdSetCullMode(commands, options.cullFrontFaces ? VK_CULL_MODE_FRONT_BIT
+                                 : options.cullBackFaces && (!range.doubleSided || cullDoubleSided)
                                      ? VK_CULL_MODE_BACK_BIT
                                      : VK_CULL_MODE_NONE);
       vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_MATERIAL, 1,

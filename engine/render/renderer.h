@@ -29,8 +29,8 @@ struct FrameSettings {
   uint32_t levels = 4;  // M, >= 1
   bool cullBackFaces = true;
   bool clockwiseFrontFaces = false;  // the paper's counter-clockwise / clockwise toggle
-  OutlineSettings outline;           // the optional Sobel outline pass
-  ToonSettings toon;       // options of the cel pipelines beyond the paper (off: the paper)
+  OutlineSettings outline;  // the optional outline pass, Sobel or hull
+  ToonSettings toon;        // options of the cel pipelines beyond the paper (off: the paper)
   bool wireframe = false;  // line-mode pipelines; ShadingPipelines must have been built with them
   // The objects drawn (the demo shows one model of the paper's array at a time); the
   // default draws every object.

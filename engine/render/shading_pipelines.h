@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/handle.h"
+#include "render/hull_outline_pass.h"
 #include "render/outline_pass.h"
 #include "scene/shading.h"
 
@@ -52,6 +53,7 @@ class ShadingPipelines {
   VkDescriptorSetLayout materialSetLayout() const { return materialSetLayout_.get(); }
   const TargetFormats& formats() const { return formats_; }
   const OutlinePipelines& outline() const { return outline_; }
+  const HullOutlinePipelines& hullOutline() const { return hullOutline_; }
 
  private:
   TargetFormats formats_;
@@ -71,6 +73,7 @@ class ShadingPipelines {
   // no light; slots other than 0 are empty except for the cel pipelines.
   std::vector<PipelineHandle> pipelines_;
   OutlinePipelines outline_;
+  HullOutlinePipelines hullOutline_;  // needs the set layouts above: built in the body
 };
 
 }  // namespace celvk
