@@ -11,10 +11,14 @@
 layout(location = 0) in vec4 inBaseColor;
 layout(location = 1) in float inIntensity;
 layout(location = 2) in vec2 inTexcoord;
+layout(location = 3) in vec3 inEyePosition;  // for the toon highlights only
 layout(location = 0) out vec4 outColor;
 
 void main() {
   writeNormalDepth();
   vec4 c = inBaseColor * texture(baseColorTexture, inTexcoord);
-  outColor = vec4(c.rgb * toonBand(inIntensity, frame.shading.x), c.a);
+  // The highlights need a per-fragment normal: the one the vertex stage passes for the
+  // outline (normal_depth.glsl); without TOON_SPECULAR or TOON_RIM they are not compiled.
+  vec3 highlights = toonHighlights(inEyePosition, inOutlineNormal);
+  outColor = vec4(c.rgb * toonBand(inIntensity, frame.shading.x) + highlights, c.a);
 }

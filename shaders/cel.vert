@@ -10,6 +10,8 @@
 layout(location = 0) out vec4 outBaseColor;
 layout(location = 1) out float outIntensity;
 layout(location = 2) out vec2 outTexcoord;
+// Only the toon highlights (toon.glsl) read it; the paper's cel ignores it.
+layout(location = 3) out vec3 outEyePosition;
 
 void main() {
   EyeVertex v = transformVertex();
@@ -19,4 +21,5 @@ void main() {
   celInputs(v.position, v.normal, diffuse.rgb, baseColor, outIntensity);
   outBaseColor = vec4(baseColor, diffuse.a);
   outTexcoord = inTexcoord;
+  outEyePosition = v.position;
 }

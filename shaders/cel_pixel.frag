@@ -23,5 +23,6 @@ void main() {
   float intensity;
   celInputs(inEyePosition, inEyeNormal, diffuse.rgb, baseColor, intensity);
   vec4 c = vec4(baseColor, diffuse.a) * texture(baseColorTexture, inTexcoord);
-  outColor = vec4(c.rgb * toonBand(intensity, frame.shading.x), c.a);
+  vec3 highlights = toonHighlights(inEyePosition, inEyeNormal);
+  outColor = vec4(c.rgb * toonBand(intensity, frame.shading.x) + highlights, c.a);
 }

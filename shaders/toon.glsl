@@ -29,4 +29,42 @@ float toonBand(float intensity, uint levels) {
   return toonify(intensity, levels);
 }
 
+// 0 below `off`, 1 above `on` (off <= on), linear between; off == on is a hard step. With
+// TOON_BAND_AA the ramp widens by a pixel (fwidth), so hard edges are anti-aliased too.
+float toonEdge(float value, float off, float on) {
+  float pad = toonFeature(TOON_BAND_AA) ? 0.5 * fwidth(value) : 0.0;
+  float low = off - pad;
+  float high = on + pad;
+  return high > low ? clamp((value - low) / (high - low), 0.0, 1.0) : step(on, value);
+}
+
+// The toon highlights added after quantization, in eye space: with TOON_SPECULAR a hard
+// Blinn-Phong highlight per light (on where N.H >= cos(size): thresholding pow(N.H, n) is
+// thresholding N.H, so no exponent), times the light's specular colour, only where the
+// light reaches (N.L > 0, inside a spot's cone); with TOON_RIM the rim colour where
+// N.V < width. Lights are read at constant offsets as in celInputs (lighting.glsl).
+vec3 toonHighlights(vec3 eyePosition, vec3 eyeNormal) {
+  vec3 result = vec3(0.0);
+  if (!toonFeature(TOON_SPECULAR) && !toonFeature(TOON_RIM)) return result;
+  vec3 normal = normalize(eyeNormal);
+  vec3 toViewer = normalize(-eyePosition);  // the eye sits at the origin of eye space
+  if (toonFeature(TOON_SPECULAR)) {
+    uint count = lightCount();
+    for (uint i = 0u; i < LIGHT_SLOTS; ++i) {
+      Light light = lighting.lights[i];
+      vec3 toLight = directionToLight(light, eyePosition);
+      float on = toonEdge(dot(normal, normalize(toLight + toViewer)), frame.toonSpecularShape.y,
+                          frame.toonSpecularShape.x);
+      bool reached = i < count && dot(normal, toLight) > 0.0 && spotFactor(light, toLight) > 0.0;
+      result += reached ? on * light.specular.rgb * frame.toonSpecularColor.rgb : vec3(0.0);
+    }
+  }
+  if (toonFeature(TOON_RIM)) {
+    float width = frame.rim.a;
+    result += toonEdge(1.0 - max(dot(normal, toViewer), 0.0), 1.0 - width, 1.0 - width) *
+              frame.rim.rgb;
+  }
+  return result;
+}
+
 #endif

@@ -23,6 +23,13 @@ std::string padded(std::string text, std::size_t width) {
   return text;
 }
 
+// A pipeline's name in an 11-character column, or one character wider than a long name
+// ("cel-pixel+band-aa"), so names never run into the next column.
+std::string pipelineCell(const BenchPipeline& pipeline) {
+  const std::string name = benchPipelineName(pipeline);
+  return padded(name, std::max<std::size_t>(11, name.size() + 1));
+}
+
 std::string rightAligned(const std::string& text, std::size_t width) {
   return text.size() < width ? std::string(width - text.size(), ' ') + text : text;
 }
@@ -206,7 +213,7 @@ std::string benchTable(const BenchRun& run) {
     if (flat)
       if (const std::optional<double> r = pairedRatio(m, *flat, "scene", "scene"))
         ratio = ratioText(*r);
-    text << padded(benchPipelineName(m.config.pipeline), 11) << padded(sizeLabel(m.config.size), 10)
+    text << pipelineCell(m.config.pipeline) << padded(sizeLabel(m.config.size), 10)
          << padded(m.config.mesh + (m.config.outline ? "+o" : ""), 13)
          << rightAligned(std::to_string(m.config.triangles), 10)
          << rightAligned(summaryCell(m, "scene", false), 10)
@@ -230,7 +237,7 @@ std::string benchConclusions(const BenchRun& run) {
       continue;
     }
     for (const RatioSummary& r : ratios)
-      text << "  " << padded(series, 6) << padded(benchPipelineName(r.pipeline), 11) << "geomean "
+      text << "  " << padded(series, 6) << pipelineCell(r.pipeline) << "geomean "
            << ratioText(r.geometricMean) << "  min " << ratioText(r.min) << "  max "
            << ratioText(r.max) << " (" << r.maxAt << "), " << r.configurations
            << " configurations\n";
@@ -244,10 +251,9 @@ std::string benchConclusions(const BenchRun& run) {
     }
     text << "\n";
     for (const RatioSummary& r : ratios)
-      text << "  " << padded(benchPipelineName(r.pipeline), 11) << "geomean "
-           << ratioText(r.geometricMean) << "  min " << ratioText(r.min) << "  max "
-           << ratioText(r.max) << " (" << r.maxAt << "), " << r.configurations
-           << " configurations\n";
+      text << "  " << pipelineCell(r.pipeline) << "geomean " << ratioText(r.geometricMean)
+           << "  min " << ratioText(r.min) << "  max " << ratioText(r.max) << " (" << r.maxAt
+           << "), " << r.configurations << " configurations\n";
   };
   ratioLines("Frame with the outline over without it (same pipeline, size and mesh)",
              outlineRatios(run.measurements, "frame"), "not measured (needs --outline both)");
@@ -263,7 +269,7 @@ std::string benchConclusions(const BenchRun& run) {
     }
     text << "\n";
     for (const ExponentFit& fit : fitted)
-      text << "  " << padded(benchPipelineName(fit.pipeline), 11) << padded(fit.heldFixed, 24)
+      text << "  " << pipelineCell(fit.pipeline) << padded(fit.heldFixed, 24)
            << fixed(fit.exponent, 3) << "  (" << fit.points << " points)\n";
   };
   exponents("pixels", pixelExponents(run.measurements, "scene"));

@@ -359,7 +359,7 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   const Scene& scene = controller_.scene();
   const VkExtent2D firstExtent = views_.front().renderer->extent();
   gpuScene_.updateFrame(slotIndex, scene, float(firstExtent.width) / float(firstExtent.height),
-                        controller_.state().levels);
+                        controller_.state().levels, controller_.state().toon);
 
   VkCommandBuffer commands = slot.commands;
   VK_CHECK(vkResetCommandBuffer(commands, 0));

@@ -160,6 +160,13 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
         {{letterKey('Z')}, "band-edge anti-aliasing on/off (cel, cel-pixel)", changed([](C& c) {
            c.state_.toon.bandAntialiasing = !c.state_.toon.bandAntialiasing;
          })});
+    t.push_back(
+        {{letterKey('U')}, "toon specular highlight on/off (cel, cel-pixel)", changed([](C& c) {
+           c.state_.toon.specular.enabled = !c.state_.toon.specular.enabled;
+         })});
+    t.push_back({{letterKey('I')}, "rim light on/off (cel, cel-pixel)", changed([](C& c) {
+                   c.state_.toon.rim.enabled = !c.state_.toon.rim.enabled;
+                 })});
     // The paper's Scene state.
     t.push_back({{letterKey('N')}, "next model", changed([](C& c) {
                    c.showModel((c.state_.model + 1) % c.scene_.models.size());
@@ -268,7 +275,7 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
 }
 
 std::uint32_t demoToonFeatures() {
-  return TOON_BAND_AA;
+  return TOON_BAND_AA | TOON_SPECULAR | TOON_RIM;
 }
 
 DemoController::DemoController(Scene scene, DemoState initial, float aspect, bool modelsFromFlags)

@@ -15,7 +15,7 @@ namespace {
 using DemoFlag = FlagSpec<DemoOptions>;
 
 // celvk-render flags that mean the same in the demo (--model, --out and --compare differ).
-constexpr std::array<std::string_view, 22> kSharedFlags{
+constexpr std::array<std::string_view, 29> kSharedFlags{
     "--scene",
     "--detail",
     "--pipeline",
@@ -37,6 +37,13 @@ constexpr std::array<std::string_view, 22> kSharedFlags{
     "--outline-normal-threshold",
     "--outline-grazing",
     "--band-aa",
+    "--toon-specular",
+    "--toon-specular-size",
+    "--toon-specular-softness",
+    "--toon-specular-color",
+    "--rim",
+    "--rim-width",
+    "--rim-color",
     "--validation",
 };
 

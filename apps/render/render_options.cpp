@@ -54,12 +54,20 @@ float positiveValue(const std::string& flag, const std::string& value) {
   return *number;
 }
 
+float angleValue(const std::string& flag, const std::string& value) {
+  const std::optional<float> angle = parseFloat(value);
+  if (!angle || *angle < 0.0f || *angle > 90.0f)
+    throw UsageError(flag + ": '" + value + "' is not an angle in 0..90 degrees");
+  return *angle;
+}
+
 using Flag = FlagSpec<RenderOptions>;
 
 }  // namespace
 
 bool isToonFlag(const std::string& flag) {
-  return flag == "--band-aa";
+  return flag == "--band-aa" || flag.rfind("--toon-specular", 0) == 0 ||
+         flag.rfind("--rim", 0) == 0;
 }
 
 std::array<Shading, 2> parseShadingPair(const std::string& flag, const std::string& value) {
@@ -253,6 +261,49 @@ const std::vector<Flag>& renderFlags() {
        [](auto& o) { return std::string(o.toon.bandAntialiasing ? "on" : "off"); },
        [](RenderOptions& o, const std::string&, const std::string&) {
          o.toon.bandAntialiasing = true;
+       }},
+      {"--toon-specular", "", "cel, cel-pixel: a hard-stepped Blinn-Phong highlight",
+       [](auto& o) { return std::string(o.toon.specular.enabled ? "on" : "off"); },
+       [](RenderOptions& o, const std::string&, const std::string&) {
+         o.toon.specular.enabled = true;
+       }},
+      {"--toon-specular-size", "DEGREES",
+       "highlight where N.H is within this angle of 1, 0..90 (implies --toon-specular)",
+       [](auto& o) { return formatNumber(o.toon.specular.sizeDegrees); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.toon.specular.sizeDegrees = angleValue(flag, value);
+         o.toon.specular.enabled = true;
+       }},
+      {"--toon-specular-softness", "DEGREES",
+       "highlight edge softened over this angle, 0 (hard) ..90 (implies --toon-specular)",
+       [](auto& o) { return formatNumber(o.toon.specular.softnessDegrees); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.toon.specular.softnessDegrees = angleValue(flag, value);
+         o.toon.specular.enabled = true;
+       }},
+      {"--toon-specular-color", "r,g,b", "highlight colour (implies --toon-specular)",
+       [](auto& o) { return formatVec3(o.toon.specular.color); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.toon.specular.color = colorValue(flag, value);
+         o.toon.specular.enabled = true;
+       }},
+      {"--rim", "", "cel, cel-pixel: a rim light along the silhouettes (1 - N.V)",
+       [](auto& o) { return std::string(o.toon.rim.enabled ? "on" : "off"); },
+       [](RenderOptions& o, const std::string&, const std::string&) { o.toon.rim.enabled = true; }},
+      {"--rim-width", "X", "rim where N.V < X, 0..1 (implies --rim)",
+       [](auto& o) { return formatNumber(o.toon.rim.width); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<float> width = parseFloat(value);
+         if (!width || *width < 0.0f || *width > 1.0f)
+           throw UsageError(flag + ": '" + value + "' is not a number in 0..1");
+         o.toon.rim.width = *width;
+         o.toon.rim.enabled = true;
+       }},
+      {"--rim-color", "r,g,b", "rim light colour (implies --rim)",
+       [](auto& o) { return formatVec3(o.toon.rim.color); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.toon.rim.color = colorValue(flag, value);
+         o.toon.rim.enabled = true;
        }},
       {"--compare", "A,B",
        "two pipelines side by side in one image (the paper's figure: gouraud,cel)",

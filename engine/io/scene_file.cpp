@@ -175,11 +175,38 @@ class SceneParser {
   }
 
   ToonSettings readToon(const Json& value, const std::string& path) const {
-    checkKeys(value, path, {"band_antialiasing"});
+    checkKeys(value, path, {"band_antialiasing", "specular", "rim"});
     ToonSettings toon;
     if (value.contains("band_antialiasing"))
       toon.bandAntialiasing =
           readBool(value["band_antialiasing"], child(path, "band_antialiasing"));
+    // A "specular" or "rim" object turns it on unless it says "enabled": false.
+    if (value.contains("specular")) {
+      const Json& specular = value["specular"];
+      const std::string at = child(path, "specular");
+      checkKeys(specular, at, {"enabled", "size", "softness", "color"});
+      toon.specular.enabled = true;
+      if (specular.contains("enabled"))
+        toon.specular.enabled = readBool(specular["enabled"], child(at, "enabled"));
+      if (specular.contains("size"))
+        toon.specular.sizeDegrees = readNumber(specular["size"], child(at, "size"), 0.0f, 90.0f);
+      if (specular.contains("softness"))
+        toon.specular.softnessDegrees =
+            readNumber(specular["softness"], child(at, "softness"), 0.0f, 90.0f);
+      if (specular.contains("color"))
+        toon.specular.color = readColor(specular["color"], child(at, "color"), 1.0f);
+    }
+    if (value.contains("rim")) {
+      const Json& rim = value["rim"];
+      const std::string at = child(path, "rim");
+      checkKeys(rim, at, {"enabled", "width", "color"});
+      toon.rim.enabled = true;
+      if (rim.contains("enabled"))
+        toon.rim.enabled = readBool(rim["enabled"], child(at, "enabled"));
+      if (rim.contains("width"))
+        toon.rim.width = readNumber(rim["width"], child(at, "width"), 0.0f, 1.0f);
+      if (rim.contains("color")) toon.rim.color = readColor(rim["color"], child(at, "color"), 1.0f);
+    }
     return toon;
   }
 

@@ -12,7 +12,10 @@ namespace celvk::gpu {
 static_assert(offsetof(FrameUniforms, view) == 0);
 static_assert(offsetof(FrameUniforms, projection) == 64);
 static_assert(offsetof(FrameUniforms, shading) == 128);
-static_assert(sizeof(FrameUniforms) == 144);
+static_assert(offsetof(FrameUniforms, toonSpecularColor) == 144);
+static_assert(offsetof(FrameUniforms, toonSpecularShape) == 160);
+static_assert(offsetof(FrameUniforms, rim) == 176);
+static_assert(sizeof(FrameUniforms) == 192);
 
 static_assert(offsetof(Light, eyePosition) == 0);
 static_assert(offsetof(Light, eyeDirection) == 16);

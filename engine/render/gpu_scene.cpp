@@ -3,6 +3,7 @@
 #include "render/gpu_scene.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <numeric>
 #include <string>
@@ -208,12 +209,20 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
   return gpuMesh;
 }
 
-void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint32_t levels) {
+void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint32_t levels,
+                           const ToonSettings& toon) {
   FrameSlot& frame = frames_.at(slot);
   frame.view = scene.camera.view();
-  const gpu::FrameUniforms frameUniforms{.view = frame.view,
-                                         .projection = scene.camera.projection(aspect),
-                                         .shading = glm::uvec4(levels, 0, 0, 0)};
+  const float size = glm::radians(toon.specular.sizeDegrees);
+  const float end =
+      glm::radians(std::min(toon.specular.sizeDegrees + toon.specular.softnessDegrees, 90.0f));
+  const gpu::FrameUniforms frameUniforms{
+      .view = frame.view,
+      .projection = scene.camera.projection(aspect),
+      .shading = glm::uvec4(levels, 0, 0, 0),
+      .toonSpecularColor = glm::vec4(toon.specular.color, 0.0f),
+      .toonSpecularShape = glm::vec4(std::cos(size), std::cos(end), 0.0f, 0.0f),
+      .rim = glm::vec4(toon.rim.color, toon.rim.width)};
   gpu::LightsUniforms lights{};
   const std::size_t count = std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS);
   frame.lightCount = static_cast<uint32_t>(count);

@@ -10,6 +10,7 @@
 #include "core/memory.h"
 #include "render/gpu_texture.h"
 #include "scene/scene.h"
+#include "scene/toon.h"
 
 namespace celvk {
 
@@ -39,7 +40,9 @@ class GpuScene {
 
   // Writes the camera, M and the lights (transformed to eye space) for `slot`.
   // `aspect` is the target's width / height; `levels` is M (>= 1).
-  void updateFrame(uint32_t slot, const Scene& scene, float aspect, uint32_t levels);
+  // `toon`: the parameters of the cel pipelines' toon options (scene/toon.h).
+  void updateFrame(uint32_t slot, const Scene& scene, float aspect, uint32_t levels,
+                   const ToonSettings& toon = {});
 
   // Binds set 0 of `slot` and draws every object: one draw per group of triangles that
   // share a texture and sidedness, front faces flipped for mirroring transforms.

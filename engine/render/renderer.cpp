@@ -161,7 +161,8 @@ RgbaImage Renderer::readbackImage() const {
 RgbaImage Renderer::renderToImage(GpuScene& gpuScene, const Scene& scene,
                                   const FrameSettings& settings) {
   if (settings.levels < 1) throw Error("the number of shading levels M must be at least 1");
-  gpuScene.updateFrame(0, scene, float(extent_.width) / float(extent_.height), settings.levels);
+  gpuScene.updateFrame(0, scene, float(extent_.width) / float(extent_.height), settings.levels,
+                       settings.toon);
   context_.submitAndWait([&](VkCommandBuffer commands) {
     recordFrame(commands, gpuScene, 0, scene.background, settings);
     recordReadback(commands);

@@ -13,13 +13,19 @@ struct FeatureName {
   std::uint32_t bit;
   std::string_view name;
 };
-constexpr std::array<FeatureName, 1> kFeatureNames{{{TOON_BAND_AA, "band-aa"}}};
+constexpr std::array<FeatureName, 3> kFeatureNames{{
+    {TOON_BAND_AA, "band-aa"},
+    {TOON_SPECULAR, "specular"},
+    {TOON_RIM, "rim"},
+}};
 
 }  // namespace
 
 std::uint32_t toonFeatures(const ToonSettings& settings) {
   std::uint32_t features = 0;
   if (settings.bandAntialiasing) features |= TOON_BAND_AA;
+  if (settings.specular.enabled) features |= TOON_SPECULAR;
+  if (settings.rim.enabled) features |= TOON_RIM;
   return features;
 }
 
@@ -49,6 +55,8 @@ std::string toonFeatureList() {
 ToonSettings toonSettingsFor(std::uint32_t features) {
   ToonSettings settings;
   settings.bandAntialiasing = (features & TOON_BAND_AA) != 0;
+  settings.specular.enabled = (features & TOON_SPECULAR) != 0;
+  settings.rim.enabled = (features & TOON_RIM) != 0;
   return settings;
 }
 

@@ -1,7 +1,8 @@
 // Toon-shading options beyond the paper for the cel pipelines (cel, cel-pixel): band-edge
-// anti-aliasing so far. Each option that changes the shader's code is a bit of the
-// TOON_FEATURES specialization constant (shared/interface.h), so a pipeline pays only for
-// the options it was built with; off, the cel pipelines are exactly the paper's.
+// anti-aliasing, a hard-stepped specular highlight and a rim light. Each option that changes the
+// shader's code is a bit of the TOON_FEATURES specialization constant (shared/interface.h), so a
+// pipeline pays only for the options it was built with; off, the cel pipelines are exactly the
+// paper's.
 #pragma once
 
 #include <cstdint>
@@ -10,14 +11,39 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "scene/shading.h"
 
 namespace celvk {
 
+// A quantized Blinn-Phong highlight: on where the half vector H lies within `sizeDegrees`
+// of the normal (pow(N.H, shininess) is monotone in N.H, so thresholding it is thresholding
+// the angle; no exponent needed), off beyond `sizeDegrees + softnessDegrees`, a smooth
+// ramp between. Added per light, times the light's specular colour.
+struct ToonSpecular {
+  bool enabled = false;
+  float sizeDegrees = 15.0f;     // 0..90
+  float softnessDegrees = 0.0f;  // 0..90: 0 is a hard step
+  glm::vec3 color{1.0f, 1.0f, 1.0f};
+  bool operator==(const ToonSpecular&) const = default;
+};
+
+// A rim light: `color` added where 1 - N.V (V towards the eye) exceeds 1 - `width`, the
+// band along the silhouette.
+struct ToonRim {
+  bool enabled = false;
+  float width = 0.3f;  // 0..1 of the 1 - N.V range
+  glm::vec3 color{1.0f, 1.0f, 1.0f};
+  bool operator==(const ToonRim&) const = default;
+};
+
 struct ToonSettings {
   // Each of the M band steps smoothed over about one pixel (fwidth of the intensity), so
-  // band edges are anti-aliased instead of stair-stepped.
+  // band edges are anti-aliased instead of stair-stepped (also the highlight's and rim's).
   bool bandAntialiasing = false;
+  ToonSpecular specular;
+  ToonRim rim;
   bool operator==(const ToonSettings&) const = default;
 };
 

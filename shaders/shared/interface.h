@@ -43,7 +43,9 @@ using uint = std::uint32_t;
 // Specialization constant id of TOON_FEATURES (toon.glsl): the TOON_* bits of the toon
 // options (engine/scene/toon.h) a cel pipeline is built with; 0, the paper, by default.
 #define SPEC_TOON_FEATURES 1
-#define TOON_BAND_AA 1u  // each band step smoothed over about one pixel (fwidth)
+#define TOON_BAND_AA 1u   // each band step smoothed over about one pixel (fwidth)
+#define TOON_SPECULAR 2u  // a quantized Blinn-Phong highlight (FrameUniforms::toonSpecular*)
+#define TOON_RIM 4u       // a rim light from 1 - N.V (FrameUniforms::rim)
 // 256 materials of 64 bytes fill the 16 KiB every Vulkan device allows in one UBO range.
 #define MAX_MATERIALS 256
 
@@ -59,6 +61,12 @@ struct FrameUniforms {
   // x: M, the number of shading levels (>= 1), chosen by the application at run time.
   // y, z, w: unused, zero.
   uvec4 shading;
+  // The toon options (TOON_* pipelines only; zero otherwise). rgb: the highlight colour.
+  vec4 toonSpecularColor;
+  // x: cos(size), y: cos(size + softness), the N.H where the highlight is fully on and
+  // fully off; z, w: unused.
+  vec4 toonSpecularShape;
+  vec4 rim;  // rgb: rim light colour, a: width (0..1 of the 1 - N.V range)
 };
 
 // One light, already transformed into eye coordinates on the CPU once per frame

@@ -75,6 +75,15 @@ std::vector<ToonGoldenCase> toonCases() {
   return {
       {"sphere-cel-band-aa", "sphere", Shading::Cel, {.bandAntialiasing = true}},
       {"knot-cel-pixel-band-aa", "knot", Shading::CelPixel, {.bandAntialiasing = true}},
+      {"sphere-cel-specular",
+       "sphere",
+       Shading::Cel,
+       {.specular = {.enabled = true, .sizeDegrees = 12.0f, .softnessDegrees = 4.0f}}},
+      {"knot-cel-pixel-specular-rim",
+       "knot",
+       Shading::CelPixel,
+       {.specular = {.enabled = true},
+        .rim = {.enabled = true, .width = 0.3f, .color = {0.9f, 0.5f, 0.2f}}}},
   };
 }
 

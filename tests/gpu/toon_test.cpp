@@ -1,5 +1,7 @@
 // The toon options beyond the paper, measured on the cel pipelines: what each changes and
 // where, against the paper's output with the option off.
+#include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <set>
 
@@ -70,6 +72,89 @@ INSTANTIATE_TEST_SUITE_P(CelPipelines, BandAntialiasingTest,
                          [](const ::testing::TestParamInfo<Shading>& param) {
                            return param.param == Shading::Cel ? "cel" : "cel_pixel";
                          });
+
+struct Change {
+  std::size_t pixels = 0;          // that differ from the picture without the option
+  bool allBrighter = true;         // no channel of a changed pixel got darker
+  int farthestFromSilhouette = 0;  // Chebyshev distance to the nearest background pixel
+  std::size_t colors = 0;          // distinct colours of the picture with the option
+};
+
+int distanceToBackground(const RgbaImage& image, std::size_t i, const Color& background) {
+  const int x = int(i % image.width), y = int(i / image.width);
+  for (int r = 1; r < int(image.width); ++r)
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if (std::max(std::abs(dx), std::abs(dy)) != r || nx < 0 || ny < 0 ||
+            nx >= int(image.width) || ny >= int(image.height))
+          continue;
+        if (colorAt(image, std::size_t(ny) * image.width + std::size_t(nx)) == background) return r;
+      }
+  return int(image.width);
+}
+
+Change changeFrom(const BuiltinRender& without, const ToonSettings& toon) {
+  BuiltinRender with = without;
+  with.toon = toon;
+  const RgbaImage before = render(without);
+  const RgbaImage after = render(with);
+  const Color background{0, 0, 255, 255};
+  Change change;
+  change.colors = distinctColors(after).size();
+  for (std::size_t i = 0; i < std::size_t(after.width) * after.height; ++i) {
+    const Color a = colorAt(after, i), b = colorAt(before, i);
+    if (a == b) continue;
+    ++change.pixels;
+    for (int c = 0; c < 3; ++c) change.allBrighter = change.allBrighter && a[c] >= b[c];
+    change.farthestFromSilhouette =
+        std::max(change.farthestFromSilhouette, distanceToBackground(after, i, background));
+  }
+  return change;
+}
+
+// The highlight only adds light, grows with its size, and is one hard step (one extra
+// colour per band it covers) unless softened.
+TEST_F(GpuTest, ToonSpecularIsAHardHighlightThatGrowsWithItsSize) {
+  for (const Shading shading : {Shading::Cel, Shading::CelPixel}) {
+    const BuiltinRender request = bandRequest(shading);
+    ToonSettings toon;
+    toon.specular = {.enabled = true, .sizeDegrees = 8.0f, .color = {0.5f, 0.5f, 0.5f}};
+    const Change small = changeFrom(request, toon);
+    toon.specular.sizeDegrees = 20.0f;
+    const Change large = changeFrom(request, toon);
+    toon.specular.softnessDegrees = 15.0f;
+    const Change soft = changeFrom(request, toon);
+    std::cout << shadingName(shading) << ": highlight " << small.pixels << " px at 8 degrees, "
+              << large.pixels << " at 20, " << large.colors << " colours hard, " << soft.colors
+              << " softened\n";
+    EXPECT_GT(small.pixels, 20u);
+    EXPECT_GT(large.pixels, 3 * small.pixels);
+    EXPECT_TRUE(small.allBrighter && large.allBrighter && soft.allBrighter);
+    EXPECT_LE(large.colors, 2 * (request.levels + 1) + 1) << "a hard highlight adds one step";
+    EXPECT_GT(soft.colors, large.colors + 10) << "softness should ramp the highlight's edge";
+  }
+}
+
+// The rim light lies along the silhouette and widens with its width.
+TEST_F(GpuTest, RimLightHugsTheSilhouette) {
+  for (const Shading shading : {Shading::Cel, Shading::CelPixel}) {
+    const BuiltinRender request = bandRequest(shading);
+    ToonSettings toon;
+    toon.rim = {.enabled = true, .width = 0.15f, .color = {0.3f, 0.3f, 0.0f}};
+    const Change thin = changeFrom(request, toon);
+    toon.rim.width = 0.4f;
+    const Change wide = changeFrom(request, toon);
+    std::cout << shadingName(shading) << ": rim " << thin.pixels << " px at width 0.15 (at most "
+              << thin.farthestFromSilhouette << " px inside), " << wide.pixels << " at 0.4 ("
+              << wide.farthestFromSilhouette << " px)\n";
+    EXPECT_GT(thin.pixels, 100u);
+    EXPECT_GT(wide.pixels, 2 * thin.pixels);
+    EXPECT_TRUE(thin.allBrighter && wide.allBrighter);
+    EXPECT_LE(thin.farthestFromSilhouette, 6);
+    EXPECT_LE(wide.farthestFromSilhouette, 20);
+  }
+}
 
 }  // namespace
 }  // namespace celvk::test

@@ -27,7 +27,7 @@ GpuEnvironment::GpuEnvironment()
       pipelines(context, resolveShaderDirectory(), {}, false, testToonVariants()) {}
 
 std::vector<uint32_t> testToonVariants() {
-  return {TOON_BAND_AA};
+  return {TOON_BAND_AA, TOON_SPECULAR, TOON_RIM, TOON_SPECULAR | TOON_RIM};
 }
 
 GpuEnvironment& gpu() {

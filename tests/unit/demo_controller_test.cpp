@@ -142,6 +142,23 @@ TEST(DemoController, SixSelectsCelPixelAndZTogglesBandAntialiasing) {
   EXPECT_EQ(controller.frameSettings(Shading::Cel).toon, ToonSettings{});
 }
 
+TEST(DemoController, UAndIToggleTheToonHighlights) {
+  DemoController controller = makeController();
+  controller.onKey(key('U'));
+  EXPECT_TRUE(controller.frameSettings(Shading::Cel).toon.specular.enabled);
+  controller.onKey(key('I'));
+  EXPECT_TRUE(controller.frameSettings(Shading::Cel).toon.rim.enabled);
+  controller.onKey(key('Z'));
+  const std::vector<std::uint32_t> built = featureSubsets(demoToonFeatures());
+  EXPECT_NE(std::find(built.begin(), built.end(), toonFeatures(controller.state().toon)),
+            built.end());
+  EXPECT_NE(controller.statusLine("").find("toon band-aa+specular+rim"), std::string::npos);
+  controller.onKey(key('U'));
+  controller.onKey(key('I'));
+  controller.onKey(key('Z'));
+  EXPECT_EQ(controller.state().toon, ToonSettings{});
+}
+
 TEST(DemoController, LightingOffDrawsTheUnlitColour) {
   DemoController controller = makeController();
   controller.onKey(key('L'));

@@ -34,7 +34,8 @@ TEST(GpuLayout, MembersAreVec4Sized) {
   EXPECT_EQ(sizeof(gpu::uvec4), 16u);
   EXPECT_EQ(sizeof(gpu::mat4), 64u);
   EXPECT_EQ(sizeof(gpu::mat3x4), 48u);  // three vec4 columns: std140's mat3
-  EXPECT_EQ(sizeof(gpu::FrameUniforms), 2 * sizeof(gpu::mat4) + sizeof(gpu::uvec4));
+  EXPECT_EQ(sizeof(gpu::FrameUniforms),
+            2 * sizeof(gpu::mat4) + sizeof(gpu::uvec4) + 3 * sizeof(gpu::vec4));
   EXPECT_EQ(sizeof(gpu::Light), 7 * sizeof(gpu::vec4));
   EXPECT_EQ(sizeof(gpu::MaterialUniforms), 4 * sizeof(gpu::vec4));
 }

@@ -121,7 +121,24 @@ TEST(RenderOptions, ToonFlags) {
   const RenderOptions options = parseRenderOptions({"--pipeline", "cel-pixel", "--band-aa"});
   EXPECT_EQ(options.shading, Shading::CelPixel);
   EXPECT_TRUE(options.toon.bandAntialiasing);
+  const RenderOptions highlights =
+      parseRenderOptions({"--toon-specular-size", "12", "--toon-specular-softness=4", "--rim-width",
+                          "0.2", "--rim-color", "1,0.5,0"});
+  EXPECT_TRUE(highlights.toon.specular.enabled);  // implied by its settings
+  EXPECT_EQ(highlights.toon.specular.sizeDegrees, 12.0f);
+  EXPECT_EQ(highlights.toon.specular.softnessDegrees, 4.0f);
+  EXPECT_TRUE(highlights.toon.rim.enabled);
+  EXPECT_EQ(highlights.toon.rim.width, 0.2f);
+  EXPECT_EQ(highlights.toon.rim.color, glm::vec3(1, 0.5f, 0));
+  EXPECT_TRUE(parseRenderOptions({"--toon-specular"}).toon.specular.enabled);
+  EXPECT_TRUE(parseRenderOptions({"--rim"}).toon.rim.enabled);
+  expectUsageError({"--toon-specular-size", "91"}, "--toon-specular-size");
+  expectUsageError({"--toon-specular-softness", "-1"}, "--toon-specular-softness");
+  expectUsageError({"--rim-width", "1.5"}, "--rim-width");
+  expectUsageError({"--rim-color", "2,0,0"}, "--rim-color");
   EXPECT_TRUE(isToonFlag("--band-aa"));
+  EXPECT_TRUE(isToonFlag("--rim-width"));
+  EXPECT_TRUE(isToonFlag("--toon-specular"));
   EXPECT_FALSE(isToonFlag("--outline"));
 }
 

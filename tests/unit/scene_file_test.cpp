@@ -77,6 +77,18 @@ TEST(SceneFile, ToonOptionsAreRead) {
   EXPECT_EQ(description.shading, Shading::CelPixel);
   ASSERT_TRUE(description.toon);
   EXPECT_TRUE(description.toon->bandAntialiasing);
+  EXPECT_FALSE(description.toon->specular.enabled);
+  const SceneDescription highlights = parse(withModel(R"(, "toon": {
+      "specular": {"size": 12, "softness": 3, "color": [1, 0.9, 0.8]},
+      "rim": {"enabled": false, "width": 0.25, "color": [0, 0, 1]}})"));
+  ASSERT_TRUE(highlights.toon);
+  EXPECT_TRUE(highlights.toon->specular.enabled);
+  EXPECT_EQ(highlights.toon->specular.sizeDegrees, 12.0f);
+  EXPECT_EQ(highlights.toon->specular.softnessDegrees, 3.0f);
+  EXPECT_EQ(highlights.toon->specular.color, glm::vec3(1, 0.9f, 0.8f));
+  EXPECT_FALSE(highlights.toon->rim.enabled);
+  EXPECT_EQ(highlights.toon->rim.width, 0.25f);
+  EXPECT_EQ(highlights.toon->rim.color, glm::vec3(0, 0, 1));
 }
 
 TEST(SceneFile, SettingsLightsAndCameraAreRead) {
@@ -223,6 +235,10 @@ TEST(SceneFile, ErrorsNameTheKeyPath) {
       {withModel(R"(, "toon": {"band_antialiasing": 1})"),
        "toon.band_antialiasing: expected true or false"},
       {withModel(R"(, "toon": {"band_aa": true})"), "toon.band_aa: unknown key"},
+      {withModel(R"(, "toon": {"specular": {"size": 91}})"), "toon.specular.size: "},
+      {withModel(R"(, "toon": {"specular": true})"), "toon.specular: expected an object"},
+      {withModel(R"(, "toon": {"rim": {"width": -1}})"), "toon.rim.width: "},
+      {withModel(R"(, "toon": {"rim": {"colour": [1, 1, 1]}})"), "toon.rim.colour: unknown key"},
       {withModel(R"(, "sketch": {})"),
        "sketch: unknown key (expected one of description, models, lights, camera, background, "
        "pipeline, levels, outline, toon)"},
