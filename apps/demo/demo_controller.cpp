@@ -167,6 +167,13 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
                    OutlineMode& mode = c.state_.outline.mode;
                    mode = mode == OutlineMode::Sobel ? OutlineMode::Hull : OutlineMode::Sobel;
                  })});
+    t.push_back(
+        {{letterKey('U')}, "toon specular highlight on/off (cel, cel-pixel)", changed([](C& c) {
+           c.state_.toon.specular.enabled = !c.state_.toon.specular.enabled;
+         })});
+    t.push_back({{letterKey('I')}, "rim light on/off (cel, cel-pixel)", changed([](C& c) {
+                   c.state_.toon.rim.enabled = !c.state_.toon.rim.enabled;
+                 })});
     // The paper's Scene state.
     t.push_back({{letterKey('N')}, "next model", changed([](C& c) {
                    c.showModel((c.state_.model + 1) % c.scene_.models.size());
@@ -275,7 +282,7 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
 }
 
 std::uint32_t demoToonFeatures() {
-  return TOON_BAND_AA;
+  return TOON_BAND_AA | TOON_SPECULAR | TOON_RIM;
 }
 
 DemoController::DemoController(Scene scene, DemoState initial, float aspect, bool modelsFromFlags)

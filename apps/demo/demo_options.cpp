@@ -15,7 +15,7 @@ namespace {
 using DemoFlag = FlagSpec<DemoOptions>;
 
 // celvk-render flags that mean the same in the demo (--model, --out and --compare differ).
-constexpr std::array<std::string_view, 24> kSharedFlags{
+constexpr std::array<std::string_view, 31> kSharedFlags{
     "--scene",
     "--detail",
     "--pipeline",
@@ -39,6 +39,13 @@ constexpr std::array<std::string_view, 24> kSharedFlags{
     "--outline-normal-threshold",
     "--outline-grazing",
     "--band-aa",
+    "--toon-specular",
+    "--toon-specular-size",
+    "--toon-specular-softness",
+    "--toon-specular-color",
+    "--rim",
+    "--rim-width",
+    "--rim-color",
     "--validation",
 };
 
