@@ -39,7 +39,7 @@ double median(std::vector<double> values) {
 }
 
 std::string configurationLabel(const BenchCase& config) {
-  return sizeLabel(config.size) + " " + config.mesh + (config.outline ? " outline" : "");
+  return sizeLabel(config.size) + " " + config.mesh + outlineLabel(config);
 }
 
 // Adds one configuration's ratio to its pipeline's summary; the geometric mean is summed
@@ -169,17 +169,29 @@ std::vector<RatioSummary> ratiosOverFlat(const std::vector<BenchMeasurement>& me
       measurements, series, [](const BenchCase& c) { return c.pipeline != Shading::Flat; },
       [](const BenchCase& c, const BenchCase& base) {
         return base.pipeline == Shading::Flat && sameSize(c.size, base.size) &&
-               c.mesh == base.mesh && c.outline == base.outline;
+               c.mesh == base.mesh && sameOutline(c, base);
       });
 }
 
 std::vector<RatioSummary> outlineRatios(const std::vector<BenchMeasurement>& measurements,
-                                        std::string_view series) {
+                                        std::string_view series, OutlineMode mode) {
   return ratios(
-      measurements, series, [](const BenchCase& c) { return c.outline; },
+      measurements, series,
+      [mode](const BenchCase& c) { return c.outline && c.outlineMode == mode; },
       [](const BenchCase& c, const BenchCase& base) {
         return !base.outline && base.pipeline == c.pipeline && sameSize(c.size, base.size) &&
                c.mesh == base.mesh;
+      });
+}
+
+std::vector<RatioSummary> hullOverSobelRatios(const std::vector<BenchMeasurement>& measurements,
+                                              std::string_view series) {
+  return ratios(
+      measurements, series,
+      [](const BenchCase& c) { return c.outline && c.outlineMode == OutlineMode::Hull; },
+      [](const BenchCase& c, const BenchCase& base) {
+        return base.outline && base.outlineMode == OutlineMode::Sobel &&
+               base.pipeline == c.pipeline && sameSize(c.size, base.size) && c.mesh == base.mesh;
       });
 }
 
@@ -196,8 +208,7 @@ std::vector<RatioSummary> seriesRatios(const std::vector<BenchMeasurement>& meas
 std::vector<ExponentFit> pixelExponents(const std::vector<BenchMeasurement>& measurements,
                                         std::string_view series) {
   return fits(
-      measurements, series,
-      [](const BenchCase& c) { return c.mesh + (c.outline ? " outline" : ""); },
+      measurements, series, [](const BenchCase& c) { return c.mesh + outlineLabel(c); },
       [](const BenchCase& c) { return double(c.size.width) * double(c.size.height); });
 }
 
@@ -211,7 +222,7 @@ std::vector<ExponentFit> triangleExponents(const std::vector<BenchMeasurement>& 
           key += ' ';
           key += c.family;
         }
-        if (c.outline) key += " outline";
+        key += outlineLabel(c);
         return key;
       },
       [](const BenchCase& c) { return double(c.triangles); });

@@ -37,7 +37,13 @@ std::vector<RatioSummary> ratiosOverFlat(const std::vector<BenchMeasurement>& me
 // The same with the outline over without it, per pipeline; empty when no configuration
 // was measured both ways.
 std::vector<RatioSummary> outlineRatios(const std::vector<BenchMeasurement>& measurements,
-                                        std::string_view series);
+                                        std::string_view series,
+                                        OutlineMode mode = OutlineMode::Sobel);
+
+// The inverted-hull outline over the Sobel one (series `series`, e.g. "outline": the pass
+// alone), same pipeline, size and mesh; empty unless both modes were measured.
+std::vector<RatioSummary> hullOverSobelRatios(const std::vector<BenchMeasurement>& measurements,
+                                              std::string_view series);
 
 // Series `part` over series `whole` of the same configurations (the outline pass over the
 // scene pass, say), per pipeline; configurations without both are skipped.

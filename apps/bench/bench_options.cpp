@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "common/parse.h"
+#include "render/hull_outline_pass.h"
 #include "render/render_options.h"
 
 namespace celvk {
@@ -124,6 +125,19 @@ const std::vector<Flag>& flags() {
            o.outline = OutlineSweep::Both;
          else
            throw UsageError(flag + ": '" + value + "' is not off, on or both");
+       }},
+      {"--outline-mode", "sobel|hull|both", "the outline measured where it is on",
+       [](const BenchOptions& o) {
+         return o.outlineModes.size() == 2 ? std::string("both")
+                                           : std::string(outlineModeName(o.outlineModes[0]));
+       },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         if (value == "both")
+           o.outlineModes = {OutlineMode::Sobel, OutlineMode::Hull};
+         else if (const std::optional<OutlineMode> mode = outlineModeFromName(value))
+           o.outlineModes = {*mode};
+         else
+           throw UsageError(flag + ": '" + value + "' is not sobel, hull or both");
        }},
       {"--frames", "N", "measured frames per configuration and round",
        [](const BenchOptions& o) { return std::to_string(o.frames); },

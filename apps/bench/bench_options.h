@@ -9,6 +9,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "render/outline_pass.h"
 #include "scene/shading.h"
 
 namespace celvk {
@@ -21,6 +22,9 @@ struct BenchOptions {
   std::vector<std::uint32_t> details;   // built-in knot tessellations (16 d^2 triangles)
   std::vector<std::string> modelFiles;  // --model FILE, repeatable (not loadable yet)
   OutlineSweep outline = OutlineSweep::Both;
+  // The outline modes measured wherever the outline is on: the Sobel pass, the inverted
+  // hull, or both (hull against Sobel in one run).
+  std::vector<OutlineMode> outlineModes{OutlineMode::Sobel};
   // lavapipe's speed drifts by whole factors over seconds on a shared machine, so the
   // measured frames of a configuration are spread over several short rounds, each round
   // visiting every pipeline: drift then hits every pipeline alike and ratios stay fair.

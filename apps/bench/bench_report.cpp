@@ -46,7 +46,7 @@ const BenchMeasurement* flatOf(const BenchRun& run, const BenchMeasurement& m) {
   for (const BenchMeasurement& c : run.measurements)
     if (c.config.pipeline == Shading::Flat && c.config.size.width == m.config.size.width &&
         c.config.size.height == m.config.size.height && c.config.mesh == m.config.mesh &&
-        c.config.outline == m.config.outline)
+        sameOutline(c.config, m.config))
       return &c;
   return nullptr;
 }
@@ -208,7 +208,10 @@ std::string benchTable(const BenchRun& run) {
         ratio = ratioText(*r);
     text << padded(std::string(shadingName(m.config.pipeline)), 11)
          << padded(sizeLabel(m.config.size), 10)
-         << padded(m.config.mesh + (m.config.outline ? "+o" : ""), 13)
+         << padded(m.config.mesh + (!m.config.outline                           ? ""
+                                    : m.config.outlineMode == OutlineMode::Hull ? "+h"
+                                                                                : "+o"),
+                   13)
          << rightAligned(std::to_string(m.config.triangles), 10)
          << rightAligned(summaryCell(m, "scene", false), 10)
          << rightAligned(summaryCell(m, "scene", true), 9)
@@ -252,6 +255,15 @@ std::string benchConclusions(const BenchRun& run) {
   };
   ratioLines("Frame with the outline over without it (same pipeline, size and mesh)",
              outlineRatios(run.measurements, "frame"), "not measured (needs --outline both)");
+  if (!outlineRatios(run.measurements, "frame", OutlineMode::Hull).empty())
+    ratioLines("Frame with the hull outline over without it (same pipeline, size and mesh)",
+               outlineRatios(run.measurements, "frame", OutlineMode::Hull), "");
+  ratioLines("Hull outline pass over the Sobel outline pass (same pipeline, size and mesh)",
+             hullOverSobelRatios(run.measurements, "outline"),
+             "not measured (needs --outline-mode both)");
+  ratioLines("Frame with the hull outline over with the Sobel outline",
+             hullOverSobelRatios(run.measurements, "frame"),
+             "not measured (needs --outline-mode both)");
   ratioLines("Outline pass over the scene pass of the same frame",
              seriesRatios(run.measurements, "outline", "scene"),
              "not measured (needs --outline on or both)");
@@ -301,7 +313,9 @@ std::string benchCsv(const BenchRun& run) {
                       std::to_string(std::uint64_t(m.config.size.width) * m.config.size.height),
                       m.config.mesh,
                       std::to_string(m.config.triangles),
-                      m.config.outline ? "on" : "off",
+                      !m.config.outline                           ? "off"
+                      : m.config.outlineMode == OutlineMode::Hull ? "hull"
+                                                                  : "on",
                       s.name,
                       s.clock,
                       "ms",
@@ -381,16 +395,15 @@ std::string benchSvg(const BenchRun& run) {
   // One panel per mesh and size, in sweep order.
   std::vector<std::pair<std::string, std::string>> panels;  // mesh, size
   for (const BenchMeasurement& m : run.measurements) {
-    const std::pair<std::string, std::string> key{
-        m.config.mesh + (m.config.outline ? " + outline" : ""), sizeLabel(m.config.size)};
+    const std::pair<std::string, std::string> key{m.config.mesh + outlineLabel(m.config),
+                                                  sizeLabel(m.config.size)};
     if (std::find(panels.begin(), panels.end(), key) == panels.end()) panels.push_back(key);
   }
   for (const auto& [mesh, size] : panels) {
     std::vector<const BenchMeasurement*> rows;
     double maxValue = 0.0;
     for (const BenchMeasurement& m : run.measurements) {
-      if (m.config.mesh + (m.config.outline ? " + outline" : "") != mesh ||
-          sizeLabel(m.config.size) != size)
+      if (m.config.mesh + outlineLabel(m.config) != mesh || sizeLabel(m.config.size) != size)
         continue;
       rows.push_back(&m);
       for (const TimingSeries& s : m.series) maxValue = std::max(maxValue, s.summary.p95);

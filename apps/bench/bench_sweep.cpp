@@ -78,6 +78,15 @@ std::string padded(std::string text, std::size_t width) {
 
 }  // namespace
 
+std::string outlineLabel(const BenchCase& config) {
+  if (!config.outline) return "";
+  return config.outlineMode == OutlineMode::Hull ? " hull" : " outline";
+}
+
+bool sameOutline(const BenchCase& a, const BenchCase& b) {
+  return a.outline == b.outline && (!a.outline || a.outlineMode == b.outlineMode);
+}
+
 std::string sizeLabel(const VkExtent2D& size) {
   return std::to_string(size.width) + "x" + std::to_string(size.height);
 }
@@ -112,17 +121,19 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
 
   if (!loop.profiler().enabled()) run.notes.push_back(loop.profiler().disabledReason());
 
-  // Each configuration is a pipeline with the outline off or on (the pass's defaults).
-  std::vector<bool> outlines;
-  if (options.outline != OutlineSweep::On) outlines.push_back(false);
-  if (options.outline != OutlineSweep::Off) outlines.push_back(true);
+  // Each configuration is a pipeline with the outline off, or on (the pass's defaults) in
+  // each of the outline modes asked for.
   struct Variant {
     Shading pipeline;
     bool outline;
+    OutlineMode outlineMode = OutlineMode::Sobel;
   };
   std::vector<Variant> variants;
-  for (const bool outline : outlines)
-    for (const Shading pipeline : options.pipelines) variants.push_back({pipeline, outline});
+  if (options.outline != OutlineSweep::On)
+    for (const Shading pipeline : options.pipelines) variants.push_back({pipeline, false});
+  if (options.outline != OutlineSweep::Off)
+    for (const OutlineMode mode : options.outlineModes)
+      for (const Shading pipeline : options.pipelines) variants.push_back({pipeline, true, mode});
 
   // Every mesh and every size stay resident, so each round visits every configuration:
   // a drift in the machine's speed then lands in one round of every configuration alike,
@@ -189,6 +200,7 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
         for (std::size_t v = 0; v < variants.size(); ++v) {
           FrameSettings settings{.shading = variants[v].pipeline, .levels = options.levels};
           settings.outline.enabled = variants[v].outline;
+          settings.outline.mode = variants[v].outlineMode;
           const FrameLoopResult result =
               loop.run(*renderers[r], *mesh.gpuScene, mesh.scene, settings,
                        {.warmupFrames = options.warmup,
@@ -204,7 +216,10 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
           line << padded(std::string(shadingName(settings.shading)), 10) << " "
                << padded(sizeLabel(size), 9) << " " << mesh.label << " ("
                << grouped(mesh.gpuScene->triangleCount()) << " triangles)"
-               << (variants[v].outline ? " + outline" : "");
+               << (variants[v].outline ? variants[v].outlineMode == OutlineMode::Hull
+                                             ? " + hull outline"
+                                             : " + outline"
+                                       : "");
           for (const TimingSeries& series : cell.rounds.back())
             line << ", " << series.name << " " << formatNumber(series.summary.median, 3) << " ms";
           progress << line.str() << std::endl;
@@ -223,6 +238,7 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
         measurement.config.family = meshes[m].family;
         measurement.config.triangles = meshes[m].gpuScene->triangleCount();
         measurement.config.outline = variants[v].outline;
+        measurement.config.outlineMode = variants[v].outlineMode;
         measurement.series = timingSeries(cell.frames);
         measurement.rounds = std::move(cell.rounds);
       }

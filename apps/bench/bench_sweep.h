@@ -13,6 +13,7 @@
 
 #include "bench/bench_options.h"
 #include "render/gpu_profiler.h"
+#include "render/outline_pass.h"
 #include "render/timing_stats.h"
 #include "scene/shading.h"
 
@@ -25,7 +26,14 @@ struct BenchCase {
   std::string family;  // "knot", or the file's name: fits over triangles stay within one
   std::uint64_t triangles = 0;
   bool outline = false;
+  OutlineMode outlineMode = OutlineMode::Sobel;  // with the outline on
 };
+
+// "" without the outline, " outline" with the Sobel pass, " hull" with the inverted hull:
+// what labels a configuration's mesh.
+std::string outlineLabel(const BenchCase& config);
+// The same outline: both off, or both on in the same mode.
+bool sameOutline(const BenchCase& a, const BenchCase& b);
 
 struct BenchMeasurement {
   BenchCase config;

@@ -2,6 +2,7 @@
 #include "render/render_profile.h"
 
 #include "core/context.h"
+#include "render/hull_outline_pass.h"
 
 namespace celvk {
 namespace {
@@ -33,33 +34,38 @@ ProfileReport makeRenderProfile(const Context& context, const ProfiledRun& run,
   const DeviceDescription device = describeDevice(context);
   const TimestampSupport& timestamps = run.profiler.support();
   ProfileReport report;
-  report.settings = {.device = device.name,
-                     .driverName = device.driverName,
-                     .driverInfo = device.driverInfo,
-                     .driverVersion = device.driverVersion,
-                     .apiVersion = device.apiVersion,
-                     .lpNumThreads = lavapipeThreads(),
-                     .width = options.size.width,
-                     .height = options.size.height,
-                     .triangles = triangles,
-                     .model = modelLabel(options),
-                     .pipeline = std::string(shadingName(settings.shading)),
-                     .levels = settings.levels,
-                     .outlineEnabled = settings.outline.enabled,
-                     .outlineWidth = settings.outline.widthPixels,
-                     .outlineColor = {settings.outline.color.r, settings.outline.color.g,
-                                      settings.outline.color.b},
-                     .outlineDepthThreshold = settings.outline.depthThreshold,
-                     .outlineNormalThreshold = settings.outline.normalThreshold,
-                     .outlineGrazing = settings.outline.grazingCorrection,
-                     .outlineMask = settings.outline.maskOnly,
-                     .frames = options.frames,
-                     .warmup = options.warmup,
-                     .framesInFlight = run.framesInFlight,
-                     .readback = run.readback,
-                     .gpuTimestamps = run.profiler.enabled(),
-                     .timestampValidBits = timestamps.validBits,
-                     .timestampPeriodNs = timestamps.periodNs};
+  report.settings = {
+      .device = device.name,
+      .driverName = device.driverName,
+      .driverInfo = device.driverInfo,
+      .driverVersion = device.driverVersion,
+      .apiVersion = device.apiVersion,
+      .lpNumThreads = lavapipeThreads(),
+      .width = options.size.width,
+      .height = options.size.height,
+      .triangles = triangles,
+      .model = modelLabel(options),
+      .pipeline = std::string(shadingName(settings.shading)),
+      .levels = settings.levels,
+      .outlineEnabled = settings.outline.enabled,
+      .outlineWidth = settings.outline.widthUnits == OutlineWidthUnits::World
+                          ? settings.outline.widthWorld
+                          : settings.outline.widthPixels,
+      .outlineColor = {settings.outline.color.r, settings.outline.color.g,
+                       settings.outline.color.b},
+      .outlineDepthThreshold = settings.outline.depthThreshold,
+      .outlineNormalThreshold = settings.outline.normalThreshold,
+      .outlineGrazing = settings.outline.grazingCorrection,
+      .outlineMask = settings.outline.maskOnly,
+      .outlineMode = std::string(outlineModeName(settings.outline.mode)),
+      .outlineWidthUnits = std::string(outlineWidthUnitsName(settings.outline.widthUnits)),
+      .frames = options.frames,
+      .warmup = options.warmup,
+      .framesInFlight = run.framesInFlight,
+      .readback = run.readback,
+      .gpuTimestamps = run.profiler.enabled(),
+      .timestampValidBits = timestamps.validBits,
+      .timestampPeriodNs = timestamps.periodNs};
   report.series = timingSeries(run.frames);
   return report;
 }

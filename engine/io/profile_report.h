@@ -35,7 +35,9 @@ struct ProfileSettings {
   float outlineNormalThreshold = 0.0f;
   float outlineGrazing = 0.0f;
   bool outlineMask = false;
-  std::uint32_t frames = 0;  // measured, after the warm-up
+  std::string outlineMode = "sobel";         // "sobel" or "hull"
+  std::string outlineWidthUnits = "pixels";  // "pixels" or "world" (then outlineWidth is world)
+  std::uint32_t frames = 0;                  // measured, after the warm-up
   std::uint32_t warmup = 0;
   std::uint32_t framesInFlight = 0;
   std::string readback;  // "every frame", "last frame" or "none"

@@ -159,6 +159,33 @@ TEST_F(ProfileCliTest, QuickBenchPrintsTableRatiosAndWritesCsvAndSvg) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder_), {}), 2);
 }
 
+TEST_F(ProfileCliTest, HullOutlineIsProfiledAndSweptBesideSobel) {
+  const ProcessResult render = run(
+      CELVK_RENDER_EXE,
+      "--validation --size 64x48 --frames 2 --outline --outline-mode hull --outline-width-units "
+      "world --outline-width 0.05 --out " +
+          path("h.png") + " --profile " + path("h.json"));
+  ASSERT_EQ(render.exitCode, 0) << render.err;
+  EXPECT_EQ(render.err, "");
+  const nlohmann::json json = nlohmann::json::parse(slurp(folder_ / "h.json"));
+  EXPECT_EQ(json["settings"]["outline"]["mode"], "hull");
+  EXPECT_EQ(json["settings"]["outline"]["width_units"], "world");
+  EXPECT_FLOAT_EQ(json["settings"]["outline"]["width"].get<float>(), 0.05f);
+  EXPECT_EQ(json["timings"]["outline"]["count"], 2) << "the hull pass is timed as the outline";
+
+  // One run measures both modes, so their ratio is within one run.
+  const ProcessResult bench = run(CELVK_BENCH_EXE,
+                                  "--quick --validation --pipelines flat --sizes 32x32 --details "
+                                  "8 --frames 1 --outline on --outline-mode both");
+  ASSERT_EQ(bench.exitCode, 0) << bench.err;
+  EXPECT_NE(bench.err.find("[2/2]"), std::string::npos) << "Sobel and hull\n" << bench.err;
+  EXPECT_NE(bench.err.find("+ hull outline"), std::string::npos) << bench.err;
+  EXPECT_NE(bench.out.find("Hull outline pass over the Sobel outline pass (same pipeline, size "
+                           "and mesh):\n  flat"),
+            std::string::npos)
+      << bench.out;
+}
+
 TEST_F(ProfileCliTest, BenchSweepsModelFilesWithAndWithoutTheOutline) {
   const std::string model = std::string(CELVK_TEST_DATA_DIR) + "/obj/hexagon.obj";
   const ProcessResult result =

@@ -82,6 +82,7 @@ TEST(BenchOptions, ErrorsNameTheFlagOnOneLine) {
       {{"--frames", "0"}, "--frames"},
       {{"--rounds", "x"}, "--rounds"},
       {{"--outline", "maybe"}, "--outline"},
+      {{"--outline-mode", "stencil"}, "--outline-mode"},
       {{"--csv"}, "--csv"},
       {{"--bogus"}, "--bogus"},
       {{"--quick=1"}, "--quick"},
@@ -141,6 +142,14 @@ TEST(BenchAnalysis, RatiosOverFlatComeFromTheSameConfiguration) {
   EXPECT_NEAR(ratios[0].min, 1.05, 1e-9);
   EXPECT_NEAR(ratios[0].max, 1.05, 1e-9);
   EXPECT_TRUE(outlineRatios(run.measurements, "scene").empty());
+}
+
+TEST(BenchOptions, OutlineModes) {
+  EXPECT_EQ(parseBenchOptions({}).outlineModes, std::vector<OutlineMode>{OutlineMode::Sobel});
+  EXPECT_EQ(parseBenchOptions({"--outline-mode", "hull"}).outlineModes,
+            std::vector<OutlineMode>{OutlineMode::Hull});
+  EXPECT_EQ(parseBenchOptions({"--outline-mode=both"}).outlineModes,
+            (std::vector<OutlineMode>{OutlineMode::Sobel, OutlineMode::Hull}));
 }
 
 TimingSeries constantSeries(const char* name, double time) {
@@ -240,6 +249,37 @@ TEST(BenchReport, SvgIsSelfContainedWithABarPerPass) {
   EXPECT_EQ(occurrences(svg, "<title>cpu:"), run.measurements.size());
   EXPECT_EQ(occurrences(svg, "<text"), occurrences(svg, "</text>"));
   EXPECT_NE(svg.find("test device, with a comma"), std::string::npos);
+}
+
+TEST(BenchAnalysis, HullIsComparedWithSobelInTheSameConfiguration) {
+  // Cel at 64x64 on "m": no outline, Sobel and hull; the hull pass is 0.4x the Sobel pass.
+  std::vector<BenchMeasurement> measurements(4);
+  measurements[0].config = {.pipeline = Shading::Cel, .size = {64, 64}, .mesh = "m"};
+  measurements[0].series = {constantSeries("frame", 10.0)};
+  measurements[1].config = {
+      .pipeline = Shading::Cel, .size = {64, 64}, .mesh = "m", .outline = true};
+  measurements[1].series = {constantSeries("frame", 20.0), constantSeries("outline", 10.0)};
+  measurements[2].config = {.pipeline = Shading::Cel,
+                            .size = {64, 64},
+                            .mesh = "m",
+                            .outline = true,
+                            .outlineMode = OutlineMode::Hull};
+  measurements[2].series = {constantSeries("frame", 14.0), constantSeries("outline", 4.0)};
+  // Another mesh's Sobel run must not be paired with this hull run.
+  measurements[3].config = {
+      .pipeline = Shading::Cel, .size = {64, 64}, .mesh = "other", .outline = true};
+  measurements[3].series = {constantSeries("frame", 99.0), constantSeries("outline", 99.0)};
+  const std::vector<RatioSummary> pass = hullOverSobelRatios(measurements, "outline");
+  ASSERT_EQ(pass.size(), 1u);
+  EXPECT_EQ(pass[0].configurations, 1u);
+  EXPECT_NEAR(pass[0].geometricMean, 0.4, 1e-9);
+  EXPECT_EQ(pass[0].maxAt, "64x64 m hull");
+  const std::vector<RatioSummary> sobel = outlineRatios(measurements, "frame");
+  ASSERT_EQ(sobel.size(), 1u);
+  EXPECT_NEAR(sobel[0].geometricMean, 2.0, 1e-9);
+  const std::vector<RatioSummary> hull = outlineRatios(measurements, "frame", OutlineMode::Hull);
+  ASSERT_EQ(hull.size(), 1u);
+  EXPECT_NEAR(hull[0].geometricMean, 1.4, 1e-9);
 }
 
 }  // namespace
