@@ -23,6 +23,8 @@ find_package(Vulkan 1.3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # profile reports (JSON)
 find_package(tinyobjloader REQUIRED)  # OBJ models (Debian's compiled float library)
+find_package(Threads REQUIRED)  # glslang's exported targets name Threads::Threads without finding it
+find_package(glslang CONFIG REQUIRED)  # GLSL -> SPIR-V at run time (celvk-demo's shader reload)
 find_package(TinyGLTF REQUIRED)  # glTF models (Debian's shared library, stb_image inside)
 # Debian 12 ships OpenImageIO's CMake package with targets for tools that live in another
 # package (openimageio-tools), so find_package(OpenImageIO) fails; pkg-config is complete.

@@ -4,6 +4,7 @@ add_library(celvk_engine STATIC
   core/barriers.cpp
   core/check.cpp
   core/context.cpp
+  core/glsl_compiler.cpp
   core/memory.cpp
   core/shader_module.cpp
   io/atomic_file.cpp
@@ -38,7 +39,8 @@ target_include_directories(celvk_engine PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}"
   "${PROJECT_SOURCE_DIR}/shaders")
 target_link_libraries(celvk_engine PUBLIC Vulkan::Vulkan glm::glm PRIVATE PkgConfig::OpenImageIO
-  nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)
+  nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
+  glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 target_compile_definitions(celvk_engine PRIVATE
   CELVK_BUILD_SHADER_DIR="${CELVK_SHADER_OUTPUT_DIR}"
   CELVK_VALIDATION_DEFAULT=$<BOOL:${CELVK_ENABLE_VALIDATION}>)

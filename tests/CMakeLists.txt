@@ -52,10 +52,12 @@ add_executable(celvk_gpu_tests
   gpu/hull_outline_test.cpp
   gpu/outline_test.cpp
   gpu/profiler_test.cpp
-  gpu/shader_loading_test.cpp)
+  gpu/shader_loading_test.cpp
+  gpu/shader_reload_test.cpp)
 target_link_libraries(celvk_gpu_tests PRIVATE celvk_test_support celvk_apps GTest::gtest_main)
 target_compile_definitions(celvk_gpu_tests PRIVATE
   CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  CELVK_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
   CELVK_ASSETS_DIR="${CELVK_ASSETS_DIR}")
 gtest_discover_tests(celvk_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 

@@ -125,6 +125,13 @@ OutlinePipelines::OutlinePipelines(const Context& context,
   }
 }
 
+std::array<PipelineHandle, 2> OutlinePipelines::replacePipelines(OutlinePipelines&& rebuilt) {
+  std::array<PipelineHandle, 2> old{std::move(overlay_), std::move(mask_)};
+  overlay_ = std::move(rebuilt.overlay_);
+  mask_ = std::move(rebuilt.mask_);
+  return old;
+}
+
 OutlineInput::OutlineInput(const Context& context, const OutlinePipelines& pipelines,
                            VkImageView normalDepth) {
   VkDevice device = context.device();

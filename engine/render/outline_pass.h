@@ -4,6 +4,7 @@
 // pass uses pipelines that write no normal-depth target.
 #pragma once
 
+#include <array>
 #include <filesystem>
 
 #include <glm/glm.hpp>
@@ -50,6 +51,9 @@ class OutlinePipelines {
   VkPipeline mask() const { return mask_.get(); }
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout setLayout() const { return setLayout_.get(); }
+  // Shader hot reload: takes `rebuilt`'s pipelines (its layouts are identically defined)
+  // and returns the replaced ones, for the caller to retire.
+  std::array<PipelineHandle, 2> replacePipelines(OutlinePipelines&& rebuilt);
 
  private:
   DescriptorSetLayoutHandle setLayout_;

@@ -42,7 +42,8 @@ DescriptorSetLayoutHandle createSetLayout(
 
 ShadingPipelines::ShadingPipelines(const Context& context,
                                    const std::filesystem::path& shaderDirectory,
-                                   TargetFormats formats, bool wireframe)
+                                   TargetFormats formats, bool wireframe,
+                                   const std::set<std::string>* onlyFiles)
     : formats_(formats),
       hasWireframe_(wireframe),
       outline_(context, shaderDirectory, formats.color) {
@@ -191,6 +192,8 @@ ShadingPipelines::ShadingPipelines(const Context& context,
         // "x.frag.spv" -> "x.frag.normal-depth.spv": the build's second variant.
         std::string fragment = files.fragment;
         if (normalDepth) fragment.insert(fragment.size() - 4, ".normal-depth");
+        if (onlyFiles && !onlyFiles->contains(files.vertex) && !onlyFiles->contains(fragment))
+          continue;
         const ShaderModuleHandle vertexModule =
             createShaderModule(device, shaderDirectory / files.vertex);
         const ShaderModuleHandle fragmentModule =
@@ -233,6 +236,26 @@ ShadingPipelines::ShadingPipelines(const Context& context,
       }
     }
   }
+}
+
+std::vector<PipelineHandle> ShadingPipelines::rebuild(const Context& context,
+                                                      const std::filesystem::path& shaderDirectory,
+                                                      const std::set<std::string>& changedFiles) {
+  // Everything is built before anything is swapped: a failure leaves this set as it was.
+  ShadingPipelines rebuilt(context, shaderDirectory, formats_, hasWireframe_, &changedFiles);
+  std::vector<PipelineHandle> retired;
+  for (std::size_t i = 0; i < pipelines_.size(); ++i) {
+    if (!rebuilt.pipelines_[i]) continue;
+    retired.push_back(std::move(pipelines_[i]));
+    pipelines_[i] = std::move(rebuilt.pipelines_[i]);
+  }
+  if (changedFiles.contains("fullscreen.vert.spv") || changedFiles.contains("outline.frag.spv"))
+    for (PipelineHandle& old : outline_.replacePipelines(std::move(rebuilt.outline_)))
+      retired.push_back(std::move(old));
+  if (changedFiles.contains("hull_outline.vert.spv") ||
+      changedFiles.contains("hull_outline.frag.spv"))
+    retired.push_back(hullOutline_.replacePipeline(std::move(rebuilt.hullOutline_)));
+  return retired;
 }
 
 VkPipeline ShadingPipelines::pipeline(Shading shading, bool normalDepth, bool wireframe,

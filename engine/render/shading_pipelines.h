@@ -7,6 +7,9 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "core/handle.h"
 #include "render/hull_outline_pass.h"
@@ -29,8 +32,21 @@ class ShadingPipelines {
  public:
   // `wireframe`: also build line-mode variants (the demo's wireframe key); throws
   // celvk::Error when the device cannot draw lines (fillModeNonSolid).
+  // `onlyFiles` (shader hot reload): build only the shading pipelines that use one of
+  // these SPIR-V files; the others stay empty (see rebuild()).
   ShadingPipelines(const Context& context, const std::filesystem::path& shaderDirectory,
-                   TargetFormats formats, bool wireframe = false);
+                   TargetFormats formats, bool wireframe = false,
+                   const std::set<std::string>* onlyFiles = nullptr);
+
+  // Shader hot reload (celvk-demo): builds from `shaderDirectory` every pipeline (shading,
+  // outline, hull) that uses one of `changedFiles` (SPIR-V file names such as
+  // "cel.frag.spv") and swaps it in, layouts unchanged (the new pipelines come from
+  // identically defined ones, so they are compatible). Returns the replaced pipelines for
+  // the caller to destroy once no frame in flight uses them (STYLE rule 3). Throws
+  // celvk::Error, with nothing swapped, when a file is missing or a pipeline fails.
+  std::vector<PipelineHandle> rebuild(const Context& context,
+                                      const std::filesystem::path& shaderDirectory,
+                                      const std::set<std::string>& changedFiles);
 
   // `normalDepth`: the variant that also writes the outline pass's normal-depth target.
   // `wireframe`: the line-mode variant, which exists only when built with it.
