@@ -38,5 +38,9 @@ add_executable(celvk-demo
   demo/main.cpp
   demo/demo_app.cpp
   demo/demo_window.cpp
-  demo/swapchain.cpp)
+  demo/swapchain.cpp
+  demo/shader_reload.cpp)
 target_link_libraries(celvk-demo PRIVATE celvk_apps glfw)
+# The default --shader-source: this source tree's GLSL, as the SPIR-V path comes from the build.
+target_compile_definitions(celvk-demo PRIVATE
+  CELVK_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -35,6 +35,8 @@ function(celvk_compile_shader source suffix)
     COMMENT "GLSL -> SPIR-V: ${source}${suffix}"
     VERBATIM)
   set(spirv_outputs ${spirv_outputs} "${output}" PARENT_SCOPE)
+  string(REPLACE ";" " " defines "${ARGN}")
+  set_property(GLOBAL APPEND PROPERTY CELVK_SHADER_VARIANTS "${source}${suffix}.spv ${source} ${defines}")
 endfunction()
 
 foreach(source IN LISTS CELVK_SHADER_SOURCES)
@@ -48,5 +50,11 @@ set(CELVK_NORMAL_DEPTH_SOURCES flat.frag gouraud.frag phong.frag cel.frag textur
 foreach(source IN LISTS CELVK_NORMAL_DEPTH_SOURCES)
   celvk_compile_shader(${source} ".normal-depth" -DCELVK_WRITE_NORMAL_DEPTH)
 endforeach()
+
+# Every variant with its source and definitions, for celvk-demo's shader hot reload,
+# which recompiles them the same way (apps/demo/shader_reload.h).
+get_property(variants GLOBAL PROPERTY CELVK_SHADER_VARIANTS)
+list(JOIN variants "\n" variants)
+file(CONFIGURE OUTPUT "${CELVK_SHADER_OUTPUT_DIR}/shader-variants.txt" CONTENT "${variants}\n")
 
 add_custom_target(celvk_shaders ALL DEPENDS ${spirv_outputs})

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "common/validation_status.h"
@@ -20,6 +21,7 @@
 #include "core/shader_module.h"
 #include "demo/demo_script.h"
 #include "demo/demo_window.h"
+#include "demo/shader_reload.h"
 #include "demo/swapchain.h"
 #include "io/profile_report.h"
 #include "render/frame_loop.h"
@@ -128,6 +130,7 @@ class DemoApp {
   void collect(Slot& slot);
   void renderFrame(Slot& slot, std::uint32_t slotIndex);
   void writeScreenshot(const std::string& path);
+  void reloadShaders();
   void updateTitle();
   void printBenchmark(double seconds) const;
 
@@ -158,6 +161,8 @@ class DemoApp {
   std::vector<FrameTimes> measured_;  // benchmark: the frames after the warm-up
   std::deque<FrameTimes> recent_;     // the title's window of recent frames
   Clock::time_point lastTitle_ = Clock::now();
+  std::unique_ptr<ShaderReloader> shaderReloader_;  // null: no hot reload
+  std::string shaderError_;  // the last reload's first error, shown in the title until fixed
 };
 
 DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built)
@@ -205,6 +210,46 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
   if (!profiler_.enabled()) std::cerr << "celvk-demo: " << profiler_.disabledReason() << "\n";
   if (!pipelines_.hasWireframe())
     std::cerr << "celvk-demo: the device cannot draw wireframes; the wireframe key is ignored\n";
+  // Hot reload watches the given folder, or the source tree's when it is there (an
+  // installed demo without its sources has nothing to watch). Benchmarks stay still.
+  const std::filesystem::path sourceFolder = options.shaderSource.empty()
+                                                 ? std::filesystem::path(CELVK_SHADER_SOURCE_DIR)
+                                                 : std::filesystem::path(options.shaderSource);
+  if (!options.benchmark &&
+      (!options.shaderSource.empty() || std::filesystem::is_directory(sourceFolder)))
+    shaderReloader_ = std::make_unique<ShaderReloader>(
+        sourceFolder, resolveShaderDirectory(options.render.shaderDir));
+}
+
+// Between frames, never inside a recording: the new pipelines are used from the next
+// frame on; the replaced ones are retired until every frame in flight that used them is
+// done (no wait for the device). A compile error keeps the old pipeline.
+void DemoApp::reloadShaders() {
+  if (!shaderReloader_) return;
+  const std::optional<ShaderReloader::Reload> reload = shaderReloader_->poll();
+  if (!reload) return;
+  // Variants of one source (with and without the normal-depth target) fail alike: once.
+  const std::set<std::string> errors(reload->errors.begin(), reload->errors.end());
+  for (const std::string& error : errors)
+    std::cerr << "celvk-demo: shader error: " << error << "\n";
+  if (!reload->errors.empty())
+    shaderError_ = reload->errors.front().substr(0, reload->errors.front().find('\n'));
+  if (!reload->spirvFiles.empty()) {
+    try {
+      auto retired = std::make_shared<std::vector<PipelineHandle>>(
+          pipelines_.rebuild(context_, shaderReloader_->spirvFolder(), reload->spirvFiles));
+      std::cout << "celvk-demo: shaders reloaded:";
+      for (const std::string& source : reload->sources) std::cout << " " << source;
+      std::cout << " (" << retired->size() << " pipelines)\n" << std::flush;
+      retire(std::move(retired));
+      if (reload->errors.empty()) shaderError_.clear();
+    } catch (const Error& error) {
+      std::cerr << "celvk-demo: shader reload failed, old pipelines kept: " << error.what() << "\n";
+      shaderError_ = error.what();
+    }
+  }
+  std::cerr << std::flush;
+  lastTitle_ = Clock::time_point{};  // show the outcome in the title now
 }
 
 DemoApp::~DemoApp() {
@@ -475,7 +520,8 @@ void DemoApp::updateTitle() {
       timings << std::fixed << series.summary.median << " ms";
     }
   }
-  window_.setTitle("celvk-demo  " + controller_.statusLine(timings.str()));
+  window_.setTitle("celvk-demo  " + controller_.statusLine(timings.str()) +
+                   (shaderError_.empty() ? "" : "  shader error: " + shaderError_));
 }
 
 void DemoApp::printBenchmark(double seconds) const {
@@ -509,6 +555,7 @@ int DemoApp::run() {
     applyScript();
     handleInput();
     if (quit_) break;
+    reloadShaders();
     const VkExtent2D size = window_.framebufferSize();
     if (size.width == 0 || size.height == 0) {
       window_.waitEvents();  // minimised: nothing to draw until it comes back

@@ -116,6 +116,13 @@ const std::vector<DemoFlag>& demoFlags() {
                    if (value.empty()) throw UsageError(flag + ": the folder name is empty");
                    o.screenshotDir = value;
                  }});
+    t.push_back({"--shader-source", "DIR",
+                 "GLSL folder watched for shader hot reload (edits recompile, pipelines swap)",
+                 [](const DemoOptions&) { return std::string("the source tree's shaders/"); },
+                 [](DemoOptions& o, const std::string& flag, const std::string& value) {
+                   if (value.empty()) throw UsageError(flag + ": the folder name is empty");
+                   o.shaderSource = value;
+                 }});
     t.push_back(
         {"--benchmark", "",
          "vsync off, fixed frames: print frames per second, CPU and GPU frame times",

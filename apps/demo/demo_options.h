@@ -22,7 +22,10 @@ struct DemoOptions {
   std::array<Shading, 2> compareShadings{Shading::Gouraud, Shading::Cel};
   std::string script;               // scripted input, see demo_script.h
   std::string screenshotDir = ".";  // where the screenshot key writes
-  std::uint32_t exitAfter = 0;      // --frames N without --benchmark: quit after N frames
+  // GLSL watched for shader hot reload; empty: the source tree's shaders/ (known from the
+  // build), when it exists. Not watched with --benchmark.
+  std::string shaderSource;
+  std::uint32_t exitAfter = 0;  // --frames N without --benchmark: quit after N frames
   bool benchmark = false;
   bool headless = false;               // render the compare figure to --out without a window
   std::string out = "celvk-demo.png";  // the headless figure

@@ -75,6 +75,7 @@ std::string errorLines(const std::string& log, const std::filesystem::path& sour
     if (line.rfind(kPrefix, 0) != 0) continue;
     line.erase(0, kPrefix.size());
     if (line.find("compilation errors.  No code generated.") != std::string::npos) continue;
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
     if (line.find(':') == std::string::npos || line.rfind("Linking", 0) == 0)
       line = source.string() + ": " + line;  // a link error names no line
     result += (result.empty() ? "" : "\n") + line;

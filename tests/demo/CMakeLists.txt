@@ -15,6 +15,8 @@ target_link_libraries(celvk_demo_tests PRIVATE celvk_test_support nlohmann_json:
 target_compile_definitions(celvk_demo_tests PRIVATE
   CELVK_DEMO_EXE="$<TARGET_FILE:celvk-demo>"
   CELVK_XVFB_RUN="${XVFB_RUN}"
-  CELVK_RESIZE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/resize_demo.sh")
+  CELVK_RESIZE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/resize_demo.sh"
+  CELVK_RELOAD_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/reload_demo.sh"
+  CELVK_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
 add_dependencies(celvk_demo_tests celvk-demo)
 gtest_discover_tests(celvk_demo_tests PROPERTIES LABELS demo RESOURCE_LOCK xvfb TIMEOUT 300)

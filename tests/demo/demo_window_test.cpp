@@ -216,6 +216,46 @@ TEST_F(DemoWindowTest, ResizingUnmappingAndMappingKeepRendering) {
   EXPECT_GT(statsOf(last).objectPixels, 3000u) << "the model is drawn after all that";
 }
 
+TEST_F(DemoWindowTest, EditedShaderReloadsAndATypoKeepsThePicture) {
+  // reload_demo.sh edits a copy of the sources while the demo runs (flat pipeline, so the
+  // sphere is one colour): red after the edit, an error naming flat.frag:3 after a typo.
+  const ProcessResult result =
+      runProgram(CELVK_XVFB_RUN,
+                 "-a -s '-screen 0 1280x1024x24' bash '" + std::string(CELVK_RELOAD_SCRIPT) +
+                     "' '" + std::string(CELVK_DEMO_EXE) + "' '" + CELVK_SHADER_SOURCE_DIR + "' '" +
+                     folder_.string() + "'",
+                 "CELVK_VALIDATION=1", folder_ / "run");
+  ASSERT_EQ(result.exitCode, 0) << result.out << result.err;
+  auto slurp = [&](const char* name) {
+    std::ifstream in(file(name));
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string err = slurp("err.log");
+  EXPECT_EQ(err.find("validation"), std::string::npos) << err;
+  const std::string flat = (folder_ / "shaders" / "flat.frag").string();
+  EXPECT_NE(err.find("shader error: " + flat + ":3:"), std::string::npos) << err;
+  EXPECT_NE(err.find("undeclaredThing"), std::string::npos) << err;
+  EXPECT_NE(slurp("title.txt").find("shader error: " + flat + ":3:"), std::string::npos)
+      << slurp("title.txt");
+  EXPECT_NE(slurp("out.log").find("shaders reloaded: flat.frag (4 pipelines)"), std::string::npos)
+      << slurp("out.log")
+      << " (flat filled and wireframe, with and without the normal-depth target)";
+
+  auto centre = [](const RgbaImage& image) {
+    const std::uint8_t* p =
+        &image.pixels[(std::size_t(image.height / 2) * image.width + image.width / 2) * 4];
+    return std::array<std::uint8_t, 3>{p[0], p[1], p[2]};
+  };
+  const RgbaImage before = screenshot("celvk-screenshot-0000.png");
+  const RgbaImage edited = screenshot("celvk-screenshot-0001.png");
+  const RgbaImage typo = screenshot("celvk-screenshot-0002.png");
+  ASSERT_EQ(before.width, 160u);
+  EXPECT_NE(centre(before), (std::array<std::uint8_t, 3>{255, 0, 0}));
+  EXPECT_EQ(centre(edited), (std::array<std::uint8_t, 3>{255, 0, 0})) << "the edit is drawn";
+  EXPECT_GT(differingPixels(before, edited), 1000u);
+  EXPECT_EQ(differingPixels(edited, typo), 0u) << "the typo kept the edited pipeline";
+}
+
 TEST_F(DemoWindowTest, ScriptedResizeToOnePixelAndBackInTheSplitView) {
   writeText("script.txt",
             "2 key Tab\n3 resize 1x1\n6 resize 2x1\n9 resize 300x150\n14 screenshot " +
