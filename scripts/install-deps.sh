@@ -9,7 +9,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   # Vulkan: loader and headers, Mesa's lavapipe (software Vulkan 1.3), the Khronos
   # validation layer, GLSL -> SPIR-V compiler and the SPIR-V validator
-  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools spirv-tools
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools glslang-dev spirv-tools
   # libraries
   libglm-dev libglfw3-dev libtinygltf-dev libtinyobjloader-dev libopenimageio-dev
   nlohmann-json3-dev

@@ -97,6 +97,18 @@ TEST(DemoOptions, SceneExcludesModelFlags) {
   EXPECT_TRUE(parseDemoOptions({"--scene", "a.json"}).models.empty());
 }
 
+TEST(DemoOptions, ShaderSourceAndOutlineMode) {
+  EXPECT_TRUE(parseDemoOptions({}).shaderSource.empty()) << "empty: the source tree's shaders/";
+  EXPECT_EQ(parseDemoOptions({"--shader-source", "/tmp/glsl"}).shaderSource, "/tmp/glsl");
+  EXPECT_NE(usageError({"--shader-source", ""}).find("--shader-source"), std::string::npos);
+  const DemoOptions hull = parseDemoOptions(
+      {"--outline-mode", "hull", "--outline-width", "0.1", "--outline-width-units", "world"});
+  EXPECT_EQ(hull.render.outline.mode, OutlineMode::Hull);
+  EXPECT_FLOAT_EQ(hull.render.outline.widthWorld, 0.1f);
+  EXPECT_NE(usageError({"--outline-width", "0.1"}).find("--outline-width"), std::string::npos);
+  EXPECT_NE(demoUsage().find("--shader-source"), std::string::npos);
+}
+
 TEST(DemoOptions, HelpHasFlagsAndKeys) {
   const std::string usage = demoUsage();
   for (const char* text : {"--model", "--compare", "--benchmark", "--script", "--present-mode",
