@@ -1,7 +1,7 @@
 // celvk-soak: a long headless run that keeps changing what it renders, to find leaks and
 // state that only goes wrong after thousands of frames. Every segment of a few frames
-// changes the pipeline, M, the outline and wireframe; every second segment the model (a new
-// GpuScene), every third the render size (a new Renderer and scene), every seventh the
+// changes the pipeline, M, the outline (Sobel or hull) and wireframe; every second segment the
+// model (a new GpuScene), every third the render size (a new Renderer and scene), every seventh the
 // frame loop.
 //
 // Two passes over the same segments, each with a Context of its own:
@@ -156,6 +156,11 @@ Segment segmentAt(std::uint32_t index, std::size_t modelCount, bool wireframe) {
   settings.outline.enabled = (index / 2) % 2 == 1;
   settings.outline.widthPixels = 1.0f + float(index % 3);
   settings.outline.maskOnly = index % 11 == 5;
+  // The inverted hull every third outlined segment, in world units every other time.
+  settings.outline.mode = index % 3 == 1 ? OutlineMode::Hull : OutlineMode::Sobel;
+  settings.outline.widthUnits =
+      index % 4 < 2 ? OutlineWidthUnits::Pixels : OutlineWidthUnits::World;
+  settings.outline.widthWorld = 0.01f + 0.01f * float(index % 5);
   settings.wireframe = wireframe && index % 13 == 6;
   settings.cullBackFaces = index % 5 != 4;
   return segment;
