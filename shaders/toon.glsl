@@ -18,7 +18,10 @@ bool toonFeature(uint bit) { return (TOON_FEATURES & bit) != 0u; }
 float toonifySmooth(float intensity, uint levels) {
   float m = float(levels);
   float y = min(intensity, 1.0) * m;
-  float w = max(fwidth(y), 1e-4);
+  // fwidth(intensity) * m, not fwidth(y): the same where it matters (y < m), and M comes
+  // from a UBO, whose reads GPU-assisted validation wraps in bounds-check branches; a
+  // derivative of a value from inside one is undefined (llvmpipe returned garbage).
+  float w = max(fwidth(intensity) * m, 1e-4);
   float edge = clamp(round(y), 0.0, m - 1.0);
   return clamp(edge + clamp((y - edge) / w + 0.5, 0.0, 1.0), 0.0, m) / m;
 }

@@ -59,6 +59,9 @@ class ToonGoldenTest : public GpuTest, public ::testing::WithParamInterface<Toon
 
 TEST_P(ToonGoldenTest, MatchesGolden) {
   const ToonGoldenCase& golden = GetParam();
+  if (golden.toon.bandAntialiasing)
+    if (const std::string why = bandAntialiasingUntestable(golden.shading); !why.empty())
+      GTEST_SKIP() << why;
   BuiltinRender request;
   request.mesh = golden.mesh;
   request.shading = golden.shading;

@@ -43,6 +43,8 @@ class BandAntialiasingTest : public GpuTest, public ::testing::WithParamInterfac
 // same colours everywhere except within about a pixel of a band edge, where intermediate
 // colours blend neighbouring bands.
 TEST_P(BandAntialiasingTest, BlendsOnlyWithinAPixelOrTwoOfBandEdges) {
+  if (const std::string why = bandAntialiasingUntestable(GetParam()); !why.empty())
+    GTEST_SKIP() << why;
   BuiltinRender request = bandRequest(GetParam());
   const RgbaImage hard = render(request);
   const std::set<Color> bandColors = distinctColors(hard);

@@ -172,6 +172,11 @@ bool runPass(const SoakOptions& options, bool validated) {
   ContextOptions contextOptions = defaultContextOptions();
   contextOptions.validation = validated;
   contextOptions.synchronizationValidation = true;
+  // Keeping freed memory (core/cpu_driver_memory.h) leaves the top of glibc's thread
+  // arenas resident, which malloc_trim(0) never returns: resident memory would then show
+  // the allocator's cache (it moved by 0.1-3 MiB from run to run), not leaks. glibc's
+  // defaults make the figure memory in use; the setting is process-wide, so both passes.
+  contextOptions.keepFreedMemoryOnCpuDevice = false;
   Context context(contextOptions);
   const ShadingPipelines pipelines(context, resolveShaderDirectory(), {},
                                    context.wireframeSupported());

@@ -58,4 +58,11 @@ RgbaImage render(const BuiltinRender& request) {
       {.shading = request.shading, .levels = request.levels, .toon = request.toon});
 }
 
+std::string bandAntialiasingUntestable(Shading shading) {
+  if (shading == Shading::CelPixel && gpu().context.gpuAssistedValidationEnabled())
+    return "cel-pixel band anti-aliasing under GPU-assisted validation: fwidth() of a value "
+           "read from a UBO inside the layer's bounds-check branch is undefined";
+  return {};
+}
+
 }  // namespace celvk::test

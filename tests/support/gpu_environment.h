@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "core/context.h"
 #include "io/image_file.h"
 #include "render/shading_pipelines.h"
@@ -52,5 +54,12 @@ struct BuiltinRender {
 };
 
 RgbaImage render(const BuiltinRender& request);
+
+// Why a picture test of `shading` with band anti-aliasing cannot hold in this run, or
+// empty: GPU-assisted validation wraps every buffer read in a bounds-check branch, and a
+// derivative (fwidth) of a value read inside one is undefined; cel-pixel's intensity
+// comes from the light UBO, so its band edges are not what the shader draws without the
+// instrumentation. (cel's comes from a varying and stays exact.)
+std::string bandAntialiasingUntestable(Shading shading);
 
 }  // namespace celvk::test
