@@ -21,4 +21,7 @@ void main() {
   // outline (normal_depth.glsl); without TOON_SPECULAR or TOON_RIM they are not compiled.
   vec3 highlights = toonHighlights(inEyePosition, inOutlineNormal);
   outColor = vec4(c.rgb * toonBand(inIntensity, frame.shading.x) + highlights, c.a);
+  if (toonDebugView() != 0u)
+    outColor = vec4(toonDebugColor(inIntensity, inEyePosition, inOutlineNormal, frame.shading.x),
+                    1.0);
 }

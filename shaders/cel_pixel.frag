@@ -25,4 +25,6 @@ void main() {
   vec4 c = vec4(baseColor, diffuse.a) * texture(baseColorTexture, inTexcoord);
   vec3 highlights = toonHighlights(inEyePosition, inEyeNormal);
   outColor = vec4(c.rgb * toonBand(intensity, frame.shading.x) + highlights, c.a);
+  if (toonDebugView() != 0u)
+    outColor = vec4(toonDebugColor(intensity, inEyePosition, inEyeNormal, frame.shading.x), 1.0);
 }

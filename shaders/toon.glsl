@@ -67,4 +67,19 @@ vec3 toonHighlights(vec3 eyePosition, vec3 eyeNormal) {
   return result;
 }
 
+uint toonDebugView() { return (TOON_FEATURES & TOON_DEBUG_MASK) >> TOON_DEBUG_SHIFT; }
+
+// The debug view's colour (toonDebugView() != 0) for a cel pipeline's intensity, eye
+// position and normal. Depth runs from the near plane (white) to the far (black), both read
+// back from the projection: Vulkan 0..1 depth, P[2][2] = f / (n - f), P[3][2] = n f / (n - f).
+vec3 toonDebugColor(float intensity, vec3 eyePosition, vec3 eyeNormal, uint levels) {
+  uint view = toonDebugView();
+  if (view == TOON_DEBUG_NORMALS) return normalize(eyeNormal) * 0.5 + 0.5;
+  if (view == TOON_DEBUG_N_DOT_L) return vec3(clamp(intensity, 0.0, 1.0));
+  if (view == TOON_DEBUG_BAND) return vec3(toonify(intensity, levels));
+  float p22 = frame.projection[2][2], p32 = frame.projection[3][2];
+  float near = p32 / p22, far = p32 / (p22 + 1.0);
+  return vec3(clamp((far + eyePosition.z) / (far - near), 0.0, 1.0));
+}
+
 #endif

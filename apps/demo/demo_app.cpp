@@ -166,7 +166,7 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
       context_(windowContextOptions(options)),
       surface_(context_.instance(), window.createSurface(context_.instance())),
       pipelines_(context_, resolveShaderDirectory(options.render.shaderDir), {},
-                 context_.wireframeSupported(), featureSubsets(demoToonFeatures())),
+                 context_.wireframeSupported(), demoToonVariants()),
       controller_(std::move(built.scene), built.state,
                   float(options.render.size.width) / float(options.render.size.height),
                   built.modelsFromFlags),

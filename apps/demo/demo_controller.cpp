@@ -167,6 +167,18 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
     t.push_back({{letterKey('I')}, "rim light on/off (cel, cel-pixel)", changed([](C& c) {
                    c.state_.toon.rim.enabled = !c.state_.toon.rim.enabled;
                  })});
+    t.push_back({{letterKey('X')},
+                 "debug view: next (none, normals, n-dot-l, band, depth)",
+                 changed([](C& c) {
+                   const auto view = static_cast<std::size_t>(c.state_.toon.debugView);
+                   c.state_.toon.debugView =
+                       static_cast<DebugView>((view + 1) % kDebugViewNames.size());
+                 })});
+    t.push_back({{letterKey('X'), true}, "debug view: previous", changed([](C& c) {
+                   const auto view = static_cast<std::size_t>(c.state_.toon.debugView);
+                   c.state_.toon.debugView = static_cast<DebugView>(
+                       (view + kDebugViewNames.size() - 1) % kDebugViewNames.size());
+                 })});
     // The paper's Scene state.
     t.push_back({{letterKey('N')}, "next model", changed([](C& c) {
                    c.showModel((c.state_.model + 1) % c.scene_.models.size());
@@ -274,8 +286,12 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
   return table;
 }
 
-std::uint32_t demoToonFeatures() {
-  return TOON_BAND_AA | TOON_SPECULAR | TOON_RIM;
+std::vector<std::uint32_t> demoToonVariants() {
+  // Every combination of the toggled options, and each debug view (which ignores them).
+  std::vector<std::uint32_t> variants = featureSubsets(TOON_BAND_AA | TOON_SPECULAR | TOON_RIM);
+  for (std::uint32_t view = 1; view < kDebugViewNames.size(); ++view)
+    variants.push_back(view << TOON_DEBUG_SHIFT);
+  return variants;
 }
 
 DemoController::DemoController(Scene scene, DemoState initial, float aspect, bool modelsFromFlags)

@@ -93,9 +93,9 @@ struct DemoState {
   bool lightFollowsModel = true;
 };
 
-// The toon options the demo's keys toggle: ShadingPipelines builds every combination of
-// them up front (featureSubsets), so a toggle swaps pipelines without a stall.
-std::uint32_t demoToonFeatures();
+// The toon variants (TOON_* masks) the demo's keys can reach: ShadingPipelines builds them
+// all up front, so a toggle swaps pipelines without a stall.
+std::vector<std::uint32_t> demoToonVariants();
 
 struct KeyBinding {
   KeyChord chord;

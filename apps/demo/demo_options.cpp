@@ -15,7 +15,7 @@ namespace {
 using DemoFlag = FlagSpec<DemoOptions>;
 
 // celvk-render flags that mean the same in the demo (--model, --out and --compare differ).
-constexpr std::array<std::string_view, 29> kSharedFlags{
+constexpr std::array<std::string_view, 30> kSharedFlags{
     "--scene",
     "--detail",
     "--pipeline",
@@ -44,6 +44,7 @@ constexpr std::array<std::string_view, 29> kSharedFlags{
     "--rim",
     "--rim-width",
     "--rim-color",
+    "--debug-view",
     "--validation",
 };
 

@@ -66,7 +66,7 @@ using Flag = FlagSpec<RenderOptions>;
 }  // namespace
 
 bool isToonFlag(const std::string& flag) {
-  return flag == "--band-aa" || flag.rfind("--toon-specular", 0) == 0 ||
+  return flag == "--band-aa" || flag == "--debug-view" || flag.rfind("--toon-specular", 0) == 0 ||
          flag.rfind("--rim", 0) == 0;
 }
 
@@ -304,6 +304,17 @@ const std::vector<Flag>& renderFlags() {
        [](RenderOptions& o, const std::string& flag, const std::string& value) {
          o.toon.rim.color = colorValue(flag, value);
          o.toon.rim.enabled = true;
+       }},
+      {"--debug-view", "NAME",
+       "draw " + debugViewList() +
+           " instead of the colour (cel, cel-pixel; other pipelines show it through cel)",
+       [](auto& o) { return std::string(kDebugViewNames[std::size_t(o.toon.debugView)]); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<DebugView> view = findDebugView(value);
+         if (!view)
+           throw UsageError(flag + ": unknown view '" + value + "' (known: " + debugViewList() +
+                            "; the outline's edge mask is --outline-mask)");
+         o.toon.debugView = *view;
        }},
       {"--compare", "A,B",
        "two pipelines side by side in one image (the paper's figure: gouraud,cel)",

@@ -175,8 +175,18 @@ class SceneParser {
   }
 
   ToonSettings readToon(const Json& value, const std::string& path) const {
-    checkKeys(value, path, {"band_antialiasing", "specular", "rim"});
+    checkKeys(value, path, {"band_antialiasing", "specular", "rim", "debug_view"});
     ToonSettings toon;
+    if (value.contains("debug_view")) {
+      const Json& view = value["debug_view"];
+      const std::string at = child(path, "debug_view");
+      if (!view.is_string()) fail(at, "expected a string (" + debugViewList() + ")");
+      const std::optional<DebugView> found = findDebugView(view.get<std::string>());
+      if (!found)
+        fail(at,
+             "unknown view '" + view.get<std::string>() + "' (expected " + debugViewList() + ")");
+      toon.debugView = *found;
+    }
     if (value.contains("band_antialiasing"))
       toon.bandAntialiasing =
           readBool(value["band_antialiasing"], child(path, "band_antialiasing"));

@@ -113,8 +113,13 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
                                       .pColorAttachments = colorAttachments.data(),
                                       .pDepthAttachment = &depthAttachment};
   vkCmdBeginRendering(commands, &renderingInfo);
+  // Debug views are drawn by the cel pipelines; any other pipeline shows them through cel.
+  const Shading shading =
+      settings.toon.debugView != DebugView::None && !takesToonOptions(settings.shading)
+          ? Shading::Cel
+          : settings.shading;
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                    pipelines_.pipeline(settings.shading, outline, settings.wireframe,
+                    pipelines_.pipeline(shading, outline, settings.wireframe,
                                         scene.lightCount(slot), toonFeatures(settings.toon)));
   const VkViewport viewport{.width = float(extent_.width),
                             .height = float(extent_.height),

@@ -21,7 +21,22 @@ constexpr std::array<FeatureName, 3> kFeatureNames{{
 
 }  // namespace
 
+std::optional<DebugView> findDebugView(std::string_view name) {
+  for (std::size_t i = 0; i < kDebugViewNames.size(); ++i)
+    if (kDebugViewNames[i] == name) return static_cast<DebugView>(i);
+  return std::nullopt;
+}
+
+std::string debugViewList() {
+  std::string list;
+  for (std::string_view name : kDebugViewNames)
+    list += (list.empty() ? "" : ", ") + std::string(name);
+  return list;
+}
+
 std::uint32_t toonFeatures(const ToonSettings& settings) {
+  if (settings.debugView != DebugView::None)
+    return static_cast<std::uint32_t>(settings.debugView) << TOON_DEBUG_SHIFT;
   std::uint32_t features = 0;
   if (settings.bandAntialiasing) features |= TOON_BAND_AA;
   if (settings.specular.enabled) features |= TOON_SPECULAR;
@@ -64,6 +79,9 @@ std::string toonFeatureNames(std::uint32_t features) {
   std::string names;
   for (const FeatureName& feature : kFeatureNames)
     if (features & feature.bit) names += (names.empty() ? "" : "+") + std::string(feature.name);
+  const std::uint32_t view = (features & TOON_DEBUG_MASK) >> TOON_DEBUG_SHIFT;
+  if (view != 0 && view < kDebugViewNames.size())
+    names += (names.empty() ? "debug-" : "+debug-") + std::string(kDebugViewNames[view]);
   return names.empty() ? "none" : names;
 }
 

@@ -5,6 +5,7 @@
 // paper's.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -38,12 +39,23 @@ struct ToonRim {
   bool operator==(const ToonRim&) const = default;
 };
 
+// What the cel pipelines draw instead of their colour, for looking inside the shading
+// (the outline's edge mask is the outline's own view, OutlineSettings::maskOnly).
+enum class DebugView : std::uint32_t { None = 0, Normals, NDotL, Band, Depth };
+inline constexpr std::array<std::string_view, 5> kDebugViewNames{"none", "normals", "n-dot-l",
+                                                                 "band", "depth"};
+std::optional<DebugView> findDebugView(std::string_view name);
+std::string debugViewList();  // "none, normals, ..."
+
 struct ToonSettings {
   // Each of the M band steps smoothed over about one pixel (fwidth of the intensity), so
   // band edges are anti-aliased instead of stair-stepped (also the highlight's and rim's).
   bool bandAntialiasing = false;
   ToonSpecular specular;
   ToonRim rim;
+  // A debug view replaces the colour, so with one on the other options are not built in;
+  // with a pipeline other than cel or cel-pixel, the renderer draws it with cel.
+  DebugView debugView = DebugView::None;
   bool operator==(const ToonSettings&) const = default;
 };
 

@@ -46,6 +46,13 @@ using uint = std::uint32_t;
 #define TOON_BAND_AA 1u   // each band step smoothed over about one pixel (fwidth)
 #define TOON_SPECULAR 2u  // a quantized Blinn-Phong highlight (FrameUniforms::toonSpecular*)
 #define TOON_RIM 4u       // a rim light from 1 - N.V (FrameUniforms::rim)
+// Debug views replace the cel pipelines' colour: TOON_DEBUG_* << TOON_DEBUG_SHIFT, alone.
+#define TOON_DEBUG_SHIFT 8u
+#define TOON_DEBUG_MASK 0x700u
+#define TOON_DEBUG_NORMALS 1u  // eye-space normal, n * 0.5 + 0.5
+#define TOON_DEBUG_N_DOT_L 2u  // the pipeline's intensity (L.N), clamped, grey
+#define TOON_DEBUG_BAND 3u     // toonify(intensity): band k of M as grey k / M
+#define TOON_DEBUG_DEPTH 4u    // eye depth, white at the near plane, black at the far
 // 256 materials of 64 bytes fill the 16 KiB every Vulkan device allows in one UBO range.
 #define MAX_MATERIALS 256
 

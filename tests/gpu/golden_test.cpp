@@ -84,6 +84,10 @@ std::vector<ToonGoldenCase> toonCases() {
        Shading::CelPixel,
        {.specular = {.enabled = true},
         .rim = {.enabled = true, .width = 0.3f, .color = {0.9f, 0.5f, 0.2f}}}},
+      {"knot-cel-debug-normals", "knot", Shading::Cel, {.debugView = DebugView::Normals}},
+      {"knot-cel-pixel-debug-n-dot-l", "knot", Shading::CelPixel, {.debugView = DebugView::NDotL}},
+      {"knot-cel-debug-band", "knot", Shading::Cel, {.debugView = DebugView::Band}},
+      {"knot-cel-pixel-debug-depth", "knot", Shading::CelPixel, {.debugView = DebugView::Depth}},
   };
 }
 

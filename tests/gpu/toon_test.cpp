@@ -1,6 +1,7 @@
 // The toon options beyond the paper, measured on the cel pipelines: what each changes and
 // where, against the paper's output with the option off.
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <set>
@@ -154,6 +155,51 @@ TEST_F(GpuTest, RimLightHugsTheSilhouette) {
     EXPECT_LE(thin.farthestFromSilhouette, 6);
     EXPECT_LE(wide.farthestFromSilhouette, 20);
   }
+}
+
+// The debug views show what they name: normals facing the viewer are (0.5, 0.5, 1) at the
+// sphere's centre and x grows to the right; N.L is brighter towards the light (up right);
+// the band view has exactly the M + 1 grey levels k / M; depth is brighter nearer the eye.
+TEST_F(GpuTest, DebugViewsShowWhatTheyName) {
+  for (const Shading shading : {Shading::Cel, Shading::CelPixel}) {
+    BuiltinRender request = bandRequest(shading);
+    auto view = [&](DebugView debugView) {
+      request.toon.debugView = debugView;
+      return render(request);
+    };
+    const std::size_t w = request.size.width, centre = (w / 2) * w + w / 2;
+    const std::size_t left = (w / 2) * w + w / 4, right = (w / 2) * w + 3 * w / 4;
+    const RgbaImage normals = view(DebugView::Normals);
+    EXPECT_NEAR(colorAt(normals, centre)[0], 128, 12);
+    EXPECT_NEAR(colorAt(normals, centre)[2], 255, 12);
+    EXPECT_LT(colorAt(normals, left)[0], 100);
+    EXPECT_GT(colorAt(normals, right)[0], 156);
+
+    const RgbaImage nDotL = view(DebugView::NDotL);
+    EXPECT_GT(colorAt(nDotL, right)[0], colorAt(nDotL, left)[0] + 60);
+    EXPECT_EQ(colorAt(nDotL, right)[0], colorAt(nDotL, right)[1]) << "grey";
+
+    const RgbaImage band = view(DebugView::Band);
+    std::set<Color> expected{{0, 0, 255, 255}};
+    for (uint32_t k = 0; k <= request.levels; ++k) {
+      const int grey = int(std::lround(255.0 * k / request.levels));
+      expected.insert({grey, grey, grey, 255});
+    }
+    EXPECT_EQ(distinctColors(band), expected) << shadingName(shading);
+
+    const RgbaImage depth = view(DebugView::Depth);
+    // Near the left silhouette the sphere is about a radius farther than at its centre.
+    std::size_t silhouette = (w / 2) * w;
+    while (colorAt(depth, silhouette) == Color{0, 0, 255, 255}) ++silhouette;
+    EXPECT_GT(colorAt(depth, centre)[0], colorAt(depth, silhouette + 2)[0] + 30)
+        << shadingName(shading);
+  }
+  // A pipeline without the toon options shows the view through cel.
+  BuiltinRender phong = bandRequest(Shading::Phong);
+  phong.toon.debugView = DebugView::Band;
+  BuiltinRender cel = bandRequest(Shading::Cel);
+  cel.toon.debugView = DebugView::Band;
+  EXPECT_EQ(render(phong).pixels, render(cel).pixels);
 }
 
 }  // namespace

@@ -27,7 +27,10 @@ GpuEnvironment::GpuEnvironment()
       pipelines(context, resolveShaderDirectory(), {}, false, testToonVariants()) {}
 
 std::vector<uint32_t> testToonVariants() {
-  return {TOON_BAND_AA, TOON_SPECULAR, TOON_RIM, TOON_SPECULAR | TOON_RIM};
+  std::vector<uint32_t> variants{TOON_BAND_AA, TOON_SPECULAR, TOON_RIM, TOON_SPECULAR | TOON_RIM};
+  for (uint32_t view = 1; view < kDebugViewNames.size(); ++view)
+    variants.push_back(view << TOON_DEBUG_SHIFT);
+  return variants;
 }
 
 GpuEnvironment& gpu() {

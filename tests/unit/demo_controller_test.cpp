@@ -135,7 +135,7 @@ TEST(DemoController, SixSelectsCelPixelAndZTogglesBandAntialiasing) {
   EXPECT_TRUE(controller.frameSettings(Shading::Cel).toon.bandAntialiasing);
   EXPECT_NE(controller.statusLine("").find("toon band-aa"), std::string::npos);
   // Every combination the keys reach is among the variants the demo builds up front.
-  const std::vector<std::uint32_t> built = featureSubsets(demoToonFeatures());
+  const std::vector<std::uint32_t> built = demoToonVariants();
   EXPECT_NE(std::find(built.begin(), built.end(), toonFeatures(controller.state().toon)),
             built.end());
   controller.onKey(key('Z'));
@@ -149,7 +149,7 @@ TEST(DemoController, UAndIToggleTheToonHighlights) {
   controller.onKey(key('I'));
   EXPECT_TRUE(controller.frameSettings(Shading::Cel).toon.rim.enabled);
   controller.onKey(key('Z'));
-  const std::vector<std::uint32_t> built = featureSubsets(demoToonFeatures());
+  const std::vector<std::uint32_t> built = demoToonVariants();
   EXPECT_NE(std::find(built.begin(), built.end(), toonFeatures(controller.state().toon)),
             built.end());
   EXPECT_NE(controller.statusLine("").find("toon band-aa+specular+rim"), std::string::npos);
@@ -157,6 +157,21 @@ TEST(DemoController, UAndIToggleTheToonHighlights) {
   controller.onKey(key('I'));
   controller.onKey(key('Z'));
   EXPECT_EQ(controller.state().toon, ToonSettings{});
+}
+
+TEST(DemoController, XCyclesTheDebugViews) {
+  DemoController controller = makeController();
+  const std::vector<std::uint32_t> built = demoToonVariants();
+  for (const DebugView expected :
+       {DebugView::Normals, DebugView::NDotL, DebugView::Band, DebugView::Depth, DebugView::None}) {
+    controller.onKey(key('X'));
+    EXPECT_EQ(controller.frameSettings(Shading::Cel).toon.debugView, expected);
+    EXPECT_NE(std::find(built.begin(), built.end(), toonFeatures(controller.state().toon)),
+              built.end());
+  }
+  controller.onKey(key('X', true));
+  EXPECT_EQ(controller.state().toon.debugView, DebugView::Depth);
+  EXPECT_NE(controller.statusLine("").find("debug-depth"), std::string::npos);
 }
 
 TEST(DemoController, LightingOffDrawsTheUnlitColour) {

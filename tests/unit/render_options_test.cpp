@@ -136,6 +136,10 @@ TEST(RenderOptions, ToonFlags) {
   expectUsageError({"--toon-specular-softness", "-1"}, "--toon-specular-softness");
   expectUsageError({"--rim-width", "1.5"}, "--rim-width");
   expectUsageError({"--rim-color", "2,0,0"}, "--rim-color");
+  EXPECT_EQ(parseRenderOptions({"--debug-view", "depth"}).toon.debugView, DebugView::Depth);
+  EXPECT_EQ(parseRenderOptions({"--debug-view=normals"}).toon.debugView, DebugView::Normals);
+  expectUsageError({"--debug-view", "mask"}, "--debug-view", {"none, normals", "--outline-mask"});
+  EXPECT_TRUE(isToonFlag("--debug-view"));
   EXPECT_TRUE(isToonFlag("--band-aa"));
   EXPECT_TRUE(isToonFlag("--rim-width"));
   EXPECT_TRUE(isToonFlag("--toon-specular"));

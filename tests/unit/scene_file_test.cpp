@@ -89,6 +89,8 @@ TEST(SceneFile, ToonOptionsAreRead) {
   EXPECT_FALSE(highlights.toon->rim.enabled);
   EXPECT_EQ(highlights.toon->rim.width, 0.25f);
   EXPECT_EQ(highlights.toon->rim.color, glm::vec3(0, 0, 1));
+  EXPECT_EQ(parse(withModel(R"(, "toon": {"debug_view": "n-dot-l"})")).toon->debugView,
+            DebugView::NDotL);
 }
 
 TEST(SceneFile, SettingsLightsAndCameraAreRead) {
@@ -238,6 +240,9 @@ TEST(SceneFile, ErrorsNameTheKeyPath) {
       {withModel(R"(, "toon": {"specular": {"size": 91}})"), "toon.specular.size: "},
       {withModel(R"(, "toon": {"specular": true})"), "toon.specular: expected an object"},
       {withModel(R"(, "toon": {"rim": {"width": -1}})"), "toon.rim.width: "},
+      {withModel(R"(, "toon": {"debug_view": "uv"})"),
+       "toon.debug_view: unknown view 'uv' (expected none, normals, n-dot-l, band, depth)"},
+      {withModel(R"(, "toon": {"debug_view": 2})"), "toon.debug_view: expected a string"},
       {withModel(R"(, "toon": {"rim": {"colour": [1, 1, 1]}})"), "toon.rim.colour: unknown key"},
       {withModel(R"(, "sketch": {})"),
        "sketch: unknown key (expected one of description, models, lights, camera, background, "
