@@ -10,6 +10,9 @@ folder=$2
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
 window=$(timeout 60 xdotool search --sync --name celvk-demo | head -1)
+# The window opens before the pipelines are built; the title shows the status line (" M=")
+# once frames are drawn, so the fixed pauses below start from a running frame loop.
+timeout 60 bash -c "until xdotool getwindowname '$window' | grep -q ' M='; do sleep 0.2; done"
 step() { echo "resize test: $*"; "$@"; sleep "${pause:-1}"; }
 step xdotool windowsize "$window" 1 1
 pause=4 step xdotool windowsize "$window" 3840 2160

@@ -59,6 +59,8 @@ class ToonGoldenTest : public GpuTest, public ::testing::WithParamInterface<Toon
 
 TEST_P(ToonGoldenTest, MatchesGolden) {
   const ToonGoldenCase& golden = GetParam();
+  if (golden.toon.bandAntialiasing && skipForFwidthUnderGpuAv())
+    GTEST_SKIP() << "GPU-AV's instrumented shaders give lavapipe wrong fwidth() footprints";
   BuiltinRender request;
   request.mesh = golden.mesh;
   request.shading = golden.shading;

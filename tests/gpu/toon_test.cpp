@@ -44,6 +44,8 @@ class BandAntialiasingTest : public GpuTest, public ::testing::WithParamInterfac
 // same colours everywhere except within about a pixel of a band edge, where intermediate
 // colours blend neighbouring bands.
 TEST_P(BandAntialiasingTest, BlendsOnlyWithinAPixelOrTwoOfBandEdges) {
+  if (skipForFwidthUnderGpuAv())
+    GTEST_SKIP() << "GPU-AV's instrumented shaders give lavapipe wrong fwidth() footprints";
   BuiltinRender request = bandRequest(GetParam());
   const RgbaImage hard = render(request);
   const std::set<Color> bandColors = distinctColors(hard);

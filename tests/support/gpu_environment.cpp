@@ -39,6 +39,10 @@ GpuEnvironment& gpu() {
   return environment;
 }
 
+bool skipForFwidthUnderGpuAv() {
+  return gpu().context.gpuAssistedValidationEnabled();
+}
+
 void GpuTest::SetUp() {
   messagesBefore_ = gpu().context.validationCounters().total();
 }

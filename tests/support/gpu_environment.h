@@ -29,6 +29,11 @@ GpuEnvironment& gpu();
 // from CELVK_DEVICE if set.
 ContextOptions testContextOptions();
 
+// Band anti-aliasing reads fwidth(); under GPU-assisted validation on lavapipe the
+// instrumented fragment shaders measured derivatives about 8x too large (9-pixel ramps
+// instead of 1), so tests of fwidth's footprint skip themselves there (true: skip).
+bool skipForFwidthUnderGpuAv();
+
 class GpuTest : public ::testing::Test {
  protected:
   void SetUp() override;
