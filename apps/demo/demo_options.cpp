@@ -15,7 +15,7 @@ namespace {
 using DemoFlag = FlagSpec<DemoOptions>;
 
 // celvk-render flags that mean the same in the demo (--model, --out and --compare differ).
-constexpr std::array<std::string_view, 31> kSharedFlags{
+constexpr std::array<std::string_view, 32> kSharedFlags{
     "--scene",
     "--detail",
     "--pipeline",
@@ -46,6 +46,7 @@ constexpr std::array<std::string_view, 31> kSharedFlags{
     "--rim",
     "--rim-width",
     "--rim-color",
+    "--debug-view",
     "--validation",
 };
 
