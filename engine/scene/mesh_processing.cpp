@@ -2,6 +2,7 @@
 #include "scene/mesh_processing.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <unordered_map>
@@ -96,31 +97,52 @@ void generateSmoothNormals(Mesh& mesh) {
 }
 
 std::vector<glm::vec3> weldedNormals(const Mesh& mesh) {
-  std::unordered_map<glm::vec3, glm::vec3, PositionHash> byPosition;
-  byPosition.reserve(mesh.vertices.size());
+  // Only vertices that share their position with another one can tear the hull: a vertex
+  // alone at its position keeps its own normal, shared by every triangle that uses it.
+  // Sorting by position finds the shared ones without hashing every corner.
+  const std::size_t count = mesh.vertices.size();
+  std::vector<uint32_t> order(count);
+  for (uint32_t i = 0; i < count; ++i) order[i] = i;
+  auto position = [&](uint32_t i) {
+    const glm::vec3& p = mesh.vertices[i].position;
+    return std::array<float, 3>{p.x, p.y, p.z};
+  };
+  std::sort(order.begin(), order.end(),
+            [&](uint32_t a, uint32_t b) { return position(a) < position(b); });
+  std::vector<uint32_t> group(count);  // the first vertex (in `order`) at the same position
+  std::vector<bool> shared(count, false);
+  for (std::size_t i = 0; i < count; ++i) {
+    const bool same =
+        i > 0 && mesh.vertices[order[i]].position == mesh.vertices[order[i - 1]].position;
+    group[order[i]] = same ? group[order[i - 1]] : order[i];
+    if (same) shared[order[i]] = shared[order[i - 1]] = true;
+  }
+
+  // Shared positions: the angle-weighted face normals around the position (a cube corner
+  // then averages its three faces equally, however each face is split into triangles).
+  std::vector<glm::vec3> sums(count, glm::vec3(0.0f));
   for (std::size_t t = 0; t < mesh.indices.size() / 3; ++t) {
+    const uint32_t* corner = &mesh.indices[t * 3];
+    if (!shared[corner[0]] && !shared[corner[1]] && !shared[corner[2]]) continue;
     const glm::vec3 normal = areaNormal(mesh, t);
     const float length = glm::length(normal);
     if (!(length > 0.0f) || !std::isfinite(length)) continue;
     for (int k = 0; k < 3; ++k) {
-      // The angle at this corner: a cube corner then averages its three faces equally,
-      // however each face is split into triangles.
-      const glm::vec3& p = mesh.vertices[mesh.indices[t * 3 + k]].position;
-      const glm::vec3 a = mesh.vertices[mesh.indices[t * 3 + (k + 1) % 3]].position - p;
-      const glm::vec3 b = mesh.vertices[mesh.indices[t * 3 + (k + 2) % 3]].position - p;
-      const float cosine = glm::dot(a, b) / (glm::length(a) * glm::length(b));
+      if (!shared[corner[k]]) continue;
+      const glm::vec3& p = mesh.vertices[corner[k]].position;
+      const glm::vec3 a = mesh.vertices[corner[(k + 1) % 3]].position - p;
+      const glm::vec3 b = mesh.vertices[corner[(k + 2) % 3]].position - p;
+      const float cosine = glm::dot(a, b) / std::sqrt(glm::dot(a, a) * glm::dot(b, b));
       const float angle = std::acos(std::clamp(cosine, -1.0f, 1.0f));
-      if (std::isfinite(angle)) byPosition[p] += normal / length * angle;
+      if (std::isfinite(angle)) sums[group[corner[k]]] += normal / length * angle;
     }
   }
-  std::vector<glm::vec3> normals(mesh.vertices.size());
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    const auto found = byPosition.find(mesh.vertices[i].position);
-    const glm::vec3 sum = found == byPosition.end() ? glm::vec3(0.0f) : found->second;
+  std::vector<glm::vec3> normals(count);
+  for (std::size_t v = 0; v < count; ++v) {
+    // Where opposite faces cancel (a two-sided sheet) the vertex keeps its own normal.
+    const glm::vec3 sum = shared[v] ? sums[group[v]] : mesh.vertices[v].normal;
     const float length = glm::length(sum);
-    // A vertex of no triangle, or where opposite faces cancel (a two-sided sheet), keeps
-    // its own normal.
-    normals[i] = length > 1e-6f && std::isfinite(length) ? sum / length : mesh.vertices[i].normal;
+    normals[v] = length > 1e-6f && std::isfinite(length) ? sum / length : mesh.vertices[v].normal;
   }
   return normals;
 }

@@ -30,10 +30,10 @@ MeshRepairs validateMesh(Mesh& mesh, std::uint32_t materialCount);
 // seams of split vertices stay smooth). Vertices of no triangle get +Z.
 void generateSmoothNormals(Mesh& mesh);
 
-// The inverted-hull outline's normals: for each vertex the angle-weighted average of the
-// face normals around its position (vertices at one position share one normal, so a hull
-// extruded along them does not tear at hard edges such as a cube's). Computed when the
-// mesh is uploaded; the mesh's own normals are untouched.
+// The inverted-hull outline's normals: a vertex that shares its position with others gets
+// the angle-weighted average of the face normals around that position (so a hull extruded
+// along them does not tear at hard edges such as a cube's); a vertex alone at its position
+// keeps its own normal. Computed when the mesh is uploaded; the mesh is untouched.
 std::vector<glm::vec3> weldedNormals(const Mesh& mesh);
 
 // Flat-shading fallback and repair: normalizes every normal, replacing zero-length ones
