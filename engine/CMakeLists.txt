@@ -45,6 +45,9 @@ target_include_directories(celvk_engine PUBLIC
 target_link_libraries(celvk_engine PUBLIC Vulkan::Vulkan glm::glm PRIVATE PkgConfig::OpenImageIO
   nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+# Debian's glslang is built without RTTI, so its classes have no typeinfo; UBSan's vptr
+# check (the asan preset) would reference it from the compiler's glslang-facing code.
+set_source_files_properties(core/glsl_compiler.cpp PROPERTIES COMPILE_OPTIONS "-fno-rtti")
 target_compile_definitions(celvk_engine PRIVATE
   CELVK_BUILD_SHADER_DIR="${CELVK_SHADER_OUTPUT_DIR}"
   CELVK_VALIDATION_DEFAULT=$<BOOL:${CELVK_ENABLE_VALIDATION}>)
