@@ -34,7 +34,7 @@ target_compile_definitions(celvk_unit_tests PRIVATE
   CELVK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   CELVK_ASSETS_DIR="${CELVK_ASSETS_DIR}")
-gtest_discover_tests(celvk_unit_tests PROPERTIES LABELS unit)
+gtest_discover_tests(celvk_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_library(celvk_test_support STATIC
   support/gpu_environment.cpp
@@ -71,7 +71,7 @@ target_link_libraries(celvk_cli_tests PRIVATE celvk_test_support GTest::gtest_ma
 target_compile_definitions(celvk_cli_tests PRIVATE
   CELVK_RENDER_EXE="$<TARGET_FILE:celvk-render>")
 add_dependencies(celvk_cli_tests celvk-render)
-gtest_discover_tests(celvk_cli_tests PROPERTIES LABELS cli)
+gtest_discover_tests(celvk_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 
 # celvk-render --profile and celvk-bench as a user runs them.
 add_executable(celvk_bench_cli_tests cli/bench_cli_test.cpp)
@@ -82,6 +82,6 @@ target_compile_definitions(celvk_bench_cli_tests PRIVATE
   CELVK_BENCH_EXE="$<TARGET_FILE:celvk-bench>"
   CELVK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(celvk_bench_cli_tests celvk-render celvk-bench)
-gtest_discover_tests(celvk_bench_cli_tests PROPERTIES LABELS cli)
+gtest_discover_tests(celvk_bench_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 add_subdirectory(demo)
 add_subdirectory(reliability)
