@@ -12,8 +12,8 @@
 #include "core/context.h"
 #include "render/gpu_layout.h"
 #include "render/shading_pipelines.h"
-#include "scene/mesh_topology.h"
 #include "scene/mesh_processing.h"
+#include "scene/mesh_topology.h"
 
 namespace celvk {
 namespace {
@@ -246,11 +246,15 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
   std::memcpy(mapped + lightsOffset_, &lights, sizeof(lights));
 }
 
+std::pair<std::size_t, std::size_t> GpuScene::objectSpan(ObjectRange objects) const {
+  const std::size_t first = std::min<std::size_t>(objects.first, objects_.size());
+  return {first, first + std::min<std::size_t>(objects.count, objects_.size() - first)};
+}
+
 PixelRect GpuScene::screenRect(uint32_t slot, ObjectRange objects, uint32_t width,
                                uint32_t height) const {
   const FrameSlot& frame = frames_.at(slot);
-  const std::size_t first = std::min<std::size_t>(objects.first, objects_.size());
-  const std::size_t end = first + std::min<std::size_t>(objects.count, objects_.size() - first);
+  const auto [first, end] = objectSpan(objects);
   PixelRect rect;
   for (std::size_t i = first; i < end; ++i) {
     const SceneObject& object = objects_[i];
@@ -276,10 +280,7 @@ bool backFacesHidden(const glm::vec3& eye, float nearReach, const glm::mat4& tra
                      const Bounds& bounds) {
   glm::vec3 low(INFINITY), high(-INFINITY);
   for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec3 p((corner & 1) ? bounds.max.x : bounds.min.x,
-                      (corner & 2) ? bounds.max.y : bounds.min.y,
-                      (corner & 4) ? bounds.max.z : bounds.min.z);
-    const glm::vec3 world = glm::vec3(transform * glm::vec4(p, 1.0f));
+    const glm::vec3 world = glm::vec3(transform * glm::vec4(bounds.corner(corner), 1.0f));
     low = glm::min(low, world);
     high = glm::max(high, world);
   }
@@ -295,9 +296,7 @@ void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout la
   const FrameSlot& frame = frames_.at(slot);
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_FRAME, 1,
                           &frame.set, 0, nullptr);
-  const std::size_t first = std::min<std::size_t>(options.objects.first, objects_.size());
-  const std::size_t end =
-      first + std::min<std::size_t>(options.objects.count, objects_.size() - first);
+  const auto [first, end] = objectSpan(options.objects);
   for (std::size_t i = first; i < end; ++i) {
     const SceneObject& object = objects_[i];
     const GpuMesh& mesh = meshes_[object.mesh];

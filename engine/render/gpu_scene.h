@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/handle.h"
@@ -94,6 +95,8 @@ class GpuScene {
     uint32_t lightCount = 0;  // lights.count.x as last written
   };
 
+  // [first, end) of objects_ that `objects` names, clipped to the scene.
+  std::pair<std::size_t, std::size_t> objectSpan(ObjectRange objects) const;
   GpuMesh uploadMesh(const Mesh& mesh, const Scene& scene) const;
 
   const Context& context_;

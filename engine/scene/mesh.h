@@ -35,6 +35,10 @@ struct Bounds {
 
   glm::vec3 center() const { return 0.5f * (min + max); }
   float radius() const { return 0.5f * glm::length(max - min); }
+  // Corner i of 8: bit 0 picks max.x, bit 1 max.y, bit 2 max.z.
+  glm::vec3 corner(int i) const {
+    return {(i & 1) ? max.x : min.x, (i & 2) ? max.y : min.y, (i & 4) ? max.z : min.z};
+  }
 };
 
 // Axis-aligned bounds of the vertex positions; a zero box at the origin when empty.

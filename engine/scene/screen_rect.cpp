@@ -17,9 +17,7 @@ std::optional<PixelRect> projectedRect(const glm::mat4& clipFromObject, const Bo
   // convex hull of its projected corners, so their extremes bound every covered pixel.
   glm::vec2 low(INFINITY), high(-INFINITY);
   for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec3 p((corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
-                      (corner & 4) ? box.max.z : box.min.z);
-    const glm::vec4 clip = clipFromObject * glm::vec4(p, 1.0f);
+    const glm::vec4 clip = clipFromObject * glm::vec4(box.corner(corner), 1.0f);
     if (!(clip.w > 1e-6f)) return std::nullopt;  // also NaN
     const glm::vec2 ndc = glm::vec2(clip) / clip.w;
     low = glm::min(low, ndc);
