@@ -274,7 +274,11 @@ TEST_F(DemoWindowTest, SigtermQuitsCleanly) {
   const ProcessResult result =
       runProgram(CELVK_XVFB_RUN,
                  "-a -s '-screen 0 1280x1024x24' bash -c '\"$0\" --size 160x120 & pid=$!; "
-                 "timeout 60 xdotool search --sync --name celvk-demo >/dev/null; sleep 1; "
+                 "w=$(timeout 60 xdotool search --sync --name celvk-demo | head -1); "
+                 // The window opens before the pipelines are built; the status line in
+                 // the title (" M=") says the frame loop runs.
+                 "timeout 60 bash -c \"until xdotool getwindowname $w | grep -q \\\" M=\\\"; "
+                 "do sleep 0.2; done\"; sleep 1; "
                  "kill -TERM $pid; wait $pid' '" +
                      std::string(CELVK_DEMO_EXE) + "'",
                  "CELVK_VALIDATION=1", folder_ / "run");
