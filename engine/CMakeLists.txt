@@ -14,6 +14,7 @@ add_library(celvk_engine STATIC
   io/gltf_images.cpp
   io/gltf_loader.cpp
   io/gltf_materials.cpp
+  io/gltf_mtoon.cpp
   io/gltf_primitives.cpp
   io/image_file.cpp
   io/model_file.cpp
@@ -37,7 +38,11 @@ add_library(celvk_engine STATIC
   scene/mesh_topology.cpp
   scene/scene.cpp
   scene/screen_rect.cpp
-  scene/toon.cpp)
+  scene/toon.cpp
+  scene/toon_lookup.cpp
+  render/toon_textures.cpp
+  io/json_reader.cpp
+  io/scene_toon.cpp)
 
 target_include_directories(celvk_engine PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}"

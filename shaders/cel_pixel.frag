@@ -24,7 +24,14 @@ void main() {
   celInputs(inEyePosition, inEyeNormal, diffuse.rgb, baseColor, intensity);
   vec4 c = vec4(baseColor, diffuse.a) * texture(baseColorTexture, inTexcoord);
   vec3 highlights = toonHighlights(inEyePosition, inEyeNormal);
-  outColor = vec4(c.rgb * toonBand(intensity, frame.shading.x) + highlights, c.a);
+  vec3 shade = vec3(0.0);
+  if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON))
+    shade = lightColorSum() * toonShadeColor(inMaterial) * inColor.rgb *
+            texture(baseColorTexture, inTexcoord).rgb;
+  outColor = vec4(toonColor(c.rgb, shade, intensity, frame.shading.x, inEyePosition, inEyeNormal,
+                            inMaterial) +
+                      highlights,
+                  c.a);
   if (toonDebugView() != 0u)
     outColor = vec4(toonDebugColor(intensity, inEyePosition, inEyeNormal, frame.shading.x), 1.0);
 }

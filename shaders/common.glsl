@@ -17,6 +17,11 @@ layout(std140, set = SET_MATERIAL, binding = BINDING_MATERIALS) uniform Material
   MaterialsUniforms materials;
 };
 
+// Per-material toon data (TOON_SHADE, TOON_MTOON pipelines only; see interface.h).
+layout(std140, set = SET_MATERIAL, binding = BINDING_TOON_MATERIALS) uniform ToonMaterialsBlock {
+  ToonMaterialsUniforms toonMaterials;
+};
+
 // White (1x1) for materials without a base colour texture, so every path samples.
 layout(set = SET_MATERIAL, binding = BINDING_BASE_COLOR_TEXTURE) uniform sampler2D baseColorTexture;
 

@@ -11,6 +11,10 @@
 layout(std140, set = SET_FRAME, binding = BINDING_FRAME_UNIFORMS) uniform FrameBlock {
   FrameUniforms frame;
 };
+// MToon materials carry their own outline (ToonMaterialUniforms::mtoonOutline).
+layout(std140, set = SET_MATERIAL, binding = BINDING_TOON_MATERIALS) uniform ToonMaterialsBlock {
+  ToonMaterialsUniforms toonMaterials;
+};
 layout(push_constant) uniform HullBlock {
   DrawConstants draw;             // pushed by GpuScene::draw for each object
   HullOutlineConstants outline;  // at HULL_OUTLINE_CONSTANTS_OFFSET
@@ -18,12 +22,33 @@ layout(push_constant) uniform HullBlock {
 
 layout(location = LOCATION_POSITION) in vec3 inPosition;
 layout(location = LOCATION_SMOOTH_NORMAL) in vec3 inSmoothNormal;
+layout(location = LOCATION_MATERIAL) in uint inMaterial;
 layout(location = 0) flat out vec4 outColor;
 
+// The outline's world width, pixel step and colour: the scene's (the push constants), or
+// an MToon material's own where the HULL_USE_MTOON_* bits allow: MTOON_OUTLINE_WORLD in
+// world units, MTOON_OUTLINE_SCREEN a fraction of the target's height (2 * f * height /
+// width in the pixel step's units), MTOON_OUTLINE_NONE no outline (zero width: the hull
+// stays behind the surface). Selects on the material's values, no branch.
+vec2 outlineWidths(out vec4 color) {
+  uint bits = floatBitsToUint(outline.params.w);
+  uint use = bits >> 24;
+  ToonMaterialUniforms toon = toonMaterials.items[inMaterial];
+  bool own = toon.mtoon.x != 0.0;
+  float mode = toon.mtoonOutline.y, width = toon.mtoonOutline.z;
+  vec2 mtoon = vec2(mode == float(MTOON_OUTLINE_WORLD) ? width : 0.0,
+                    mode == float(MTOON_OUTLINE_SCREEN) ? 2.0 * width / outline.params.z : 0.0);
+  bool ownColor = own && (use & HULL_USE_MTOON_COLOR) != 0u;
+  color = vec4(unpackUnorm4x8(ownColor ? floatBitsToUint(toon.mtoonOutline.w) : bits).rgb, 1.0);
+  return own && (use & HULL_USE_MTOON_WIDTH) != 0u ? mtoon : outline.params.xy;
+}
+
 void main() {
+  vec4 color;
+  vec2 widths = outlineWidths(color);
   vec3 eyeNormal = normalize(mat3(draw.normalMatrix) * inSmoothNormal);
   vec4 eyePosition = frame.view * draw.model * vec4(inPosition, 1.0);
-  eyePosition.xyz += eyeNormal * outline.params.x;  // world units (the view is rigid)
+  eyePosition.xyz += eyeNormal * widths.x;  // world units (the view is rigid)
   vec4 clip = frame.projection * eyePosition;
 
   // The screen direction in which a step along the normal moves the vertex: the
@@ -35,8 +60,8 @@ void main() {
   // A normal straight at the eye has no screen direction: such a vertex is inside the
   // silhouette, where the hull is hidden anyway.
   vec2 direction = stepLength > 1e-12 ? pixelStep / stepLength : vec2(0.0);
-  clip.xy += direction * vec2(1.0, outline.params.z) * outline.params.y * clip.w;
+  clip.xy += direction * vec2(1.0, outline.params.z) * widths.y * clip.w;
 
   gl_Position = clip;
-  outColor = unpackUnorm4x8(floatBitsToUint(outline.params.w));
+  outColor = color;
 }

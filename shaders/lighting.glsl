@@ -21,6 +21,16 @@ uint lightCount() { return lighting.count[lighting.count.w]; }
 // cel on the 1M-triangle knot, see celInputs).
 layout(constant_id = SPEC_LIGHT_SLOTS) const uint LIGHT_SLOTS = MAX_LIGHTS;
 
+// The sum of the lights' diffuse colours (what c is for a white material): the light
+// colour that the toon shade colour and MToon's rim are lit by. Constant offsets, as below.
+vec3 lightColorSum() {
+  uint count = lightCount();
+  vec3 sum = vec3(0.0);
+  for (uint i = 0u; i < LIGHT_SLOTS; ++i)
+    sum += i < count ? lighting.lights[i].diffuse.rgb : vec3(0.0);
+  return sum;
+}
+
 // Unit vector from an eye-space point to the light.
 vec3 directionToLight(Light light, vec3 eyePosition) {
   return normalize(light.eyePosition.xyz - eyePosition);

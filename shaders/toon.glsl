@@ -5,9 +5,10 @@
 #ifndef CELVK_TOON_GLSL
 #define CELVK_TOON_GLSL
 
-layout(constant_id = SPEC_TOON_FEATURES) const uint TOON_FEATURES = 0u;
+#include "toon_features.glsl"
 
-bool toonFeature(uint bit) { return (TOON_FEATURES & bit) != 0u; }
+layout(set = SET_FRAME, binding = BINDING_TOON_RAMP) uniform sampler2D toonRamp;
+layout(set = SET_FRAME, binding = BINDING_TOON_XTOON) uniform sampler2D xtoonMap;
 
 // toonify() with each of its M steps smoothed over about one pixel. ceil(y) for y =
 // intensity * M steps from n to n + 1 at every whole n = 0..M-1; near the nearest such
@@ -30,6 +31,45 @@ float toonifySmooth(float intensity, uint levels) {
 float toonBand(float intensity, uint levels) {
   if (toonFeature(TOON_BAND_AA)) return toonifySmooth(intensity, levels);
   return toonify(intensity, levels);
+}
+
+// TOON_RAMP (Lake et al.): the ramp's texel floor(intensity * N) of its N, clamped: what
+// nearest sampling at u = intensity picks, so bands stay hard. With TOON_BAND_AA the two
+// texels either side of the nearest texel boundary blend over one pixel as toonifySmooth's
+// bands do (equal neighbours blend to themselves, so only real colour changes soften).
+vec3 toonRampFactor(float intensity) {
+  int n = textureSize(toonRamp, 0).x;
+  if (!toonFeature(TOON_BAND_AA))
+    return texelFetch(toonRamp, ivec2(min(int(clamp(intensity, 0.0, 1.0) * float(n)), n - 1), 0),
+                      0)
+        .rgb;
+  // Not clamped below, as in toonifySmooth: faces turned away stay far from the first edge.
+  float x = min(intensity, 1.0) * float(n);
+  float w = max(fwidth(intensity) * float(n), 1e-4);  // fwidth of a varying, as toonifySmooth
+  float edge = clamp(round(x), 1.0, float(max(n - 1, 1)));
+  vec3 below = texelFetch(toonRamp, ivec2(int(edge) - 1, 0), 0).rgb;
+  vec3 above = texelFetch(toonRamp, ivec2(min(int(edge), n - 1), 0), 0).rgb;
+  return mix(below, above, clamp((x - edge) / w + 0.5, 0.0, 1.0));
+}
+
+// TOON_XTOON (Barla et al.): the map sampled at (intensity, 1 - detail), so detail 1 is the
+// top row. Depth: Barla's 1 - log(z / near) / log(far / near) of the eye distance z;
+// orientation: |N.V|^r. Both are computed and the axis (0 or 1) blends them: no branch on
+// a UBO value.
+vec3 toonXToonFactor(float intensity, vec3 eyePosition, vec3 eyeNormal) {
+  float z = max(-eyePosition.z, 1e-6);
+  float depthDetail = 1.0 - log(z / frame.xtoon.y) / log(frame.xtoon.z / frame.xtoon.y);
+  float nDotV = abs(dot(normalize(eyeNormal), normalize(-eyePosition)));
+  float orientationDetail = pow(max(nDotV, 1e-6), frame.xtoon.w);
+  float detail = clamp(mix(depthDetail, orientationDetail, frame.xtoon.x), 0.0, 1.0);
+  return texture(xtoonMap, vec2(clamp(intensity, 0.0, 1.0), 1.0 - detail)).rgb;
+}
+
+// The band factor of a cel pipeline as a colour: toonBand()'s grey, the ramp's or X-Toon's.
+vec3 toonBandColor(float intensity, uint levels, vec3 eyePosition, vec3 eyeNormal) {
+  if (toonFeature(TOON_XTOON)) return toonXToonFactor(intensity, eyePosition, eyeNormal);
+  if (toonFeature(TOON_RAMP)) return toonRampFactor(intensity);
+  return vec3(toonBand(intensity, levels));
 }
 
 // 0 below `off`, 1 above `on` (off <= on), linear between; off == on is a hard step. With
@@ -68,6 +108,28 @@ vec3 toonHighlights(vec3 eyePosition, vec3 eyeNormal) {
               frame.rim.rgb;
   }
   return result;
+}
+
+// The colour of a cel pipeline before its highlights, for the lit colour c (lights x
+// diffuse x texture) and `shade`, the same with the shade colour for the diffuse. The paper:
+// c * band. TOON_SHADE: mix(shade, c, band). TOON_MTOON: an MToon material's band is
+// MToon's linearstep(-1 + toony, 1 - toony, N.L + shift) (toonEdge, so band AA widens a
+// hard step too), and its parametric rim, saturate(1 - N.V + lift)^power times the rim
+// colour and mix(1, the lights' colour, rimLightingMix), is added. M does not apply to them.
+vec3 toonColor(vec3 lit, vec3 shade, float intensity, uint levels, vec3 eyePosition,
+               vec3 eyeNormal, uint material) {
+  vec3 band = toonBandColor(intensity, levels, eyePosition, eyeNormal);
+  if (!toonFeature(TOON_SHADE) && !toonFeature(TOON_MTOON)) return lit * band;
+  if (!toonFeature(TOON_MTOON)) return mix(shade, lit, band);
+  ToonMaterialUniforms toon = toonMaterials.items[material];
+  float isMToon = toon.mtoon.x;
+  float toony = toon.mtoon.z;
+  float mtoonBand = toonEdge(intensity + toon.mtoon.y, -1.0 + toony, 1.0 - toony);
+  band = mix(band, vec3(mtoonBand), isMToon);
+  float nDotV = dot(normalize(eyeNormal), normalize(-eyePosition));
+  float fresnel = pow(clamp(1.0 - nDotV + toon.mtoonOutline.x, 0.0, 1.0), toon.mtoonRim.a);
+  vec3 rim = toon.mtoonRim.rgb * fresnel * mix(vec3(1.0), lightColorSum(), toon.mtoon.w);
+  return mix(shade, lit, band) + rim * isMToon;
 }
 
 uint toonDebugView() { return (TOON_FEATURES & TOON_DEBUG_MASK) >> TOON_DEBUG_SHIFT; }

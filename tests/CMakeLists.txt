@@ -25,7 +25,10 @@ add_executable(celvk_unit_tests
   unit/scene_file_test.cpp
   unit/screen_rect_test.cpp
   unit/timing_stats_test.cpp
-  unit/toonify_test.cpp)
+  unit/toonify_test.cpp
+  unit/toon_lookup_test.cpp
+  unit/scene_toon_test.cpp
+  unit/gltf_mtoon_test.cpp)
 target_link_libraries(celvk_unit_tests PRIVATE celvk_apps GTest::gtest_main)
 target_link_libraries(celvk_unit_tests PRIVATE celvk_bench nlohmann_json::nlohmann_json)
 # Model and scene file tests: small files in tests/data, the example scenes, and the shared
@@ -58,7 +61,9 @@ add_executable(celvk_gpu_tests
   gpu/profiler_test.cpp
   gpu/shader_loading_test.cpp
   gpu/shader_reload_test.cpp
-  gpu/toon_test.cpp)
+  gpu/toon_test.cpp
+  gpu/toon_lookup_test.cpp
+  gpu/mtoon_test.cpp)
 target_link_libraries(celvk_gpu_tests PRIVATE celvk_test_support celvk_apps GTest::gtest_main)
 target_compile_definitions(celvk_gpu_tests PRIVATE
   CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"

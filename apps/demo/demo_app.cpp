@@ -131,6 +131,7 @@ class DemoApp {
   void renderFrame(Slot& slot, std::uint32_t slotIndex);
   void writeScreenshot(const std::string& path);
   void reloadShaders();
+  void buildMissingToonVariant();
   void updateTitle();
   void printBenchmark(double seconds) const;
 
@@ -250,6 +251,30 @@ void DemoApp::reloadShaders() {
   }
   std::cerr << std::flush;
   lastTitle_ = Clock::time_point{};  // show the outcome in the title now
+}
+
+// A toon combination outside demoToonVariants() (the shade, ramp, X-Toon and MToon keys)
+// is built the first time it is asked for, between two frames: one stall of up to 16
+// pipelines, said on stdout, instead of hundreds of combinations built before the first
+// frame. Built pipelines are appended; the ones frames in flight use stay where they are.
+void DemoApp::buildMissingToonVariant() {
+  const uint32_t features = toonFeatures(controller_.state().toon);
+  if (pipelines_.hasToonVariant(features)) return;
+  const Clock::time_point start = Clock::now();
+  const std::filesystem::path folder = shaderReloader_
+                                           ? shaderReloader_->spirvFolder()
+                                           : resolveShaderDirectory(options_.render.shaderDir);
+  try {
+    pipelines_.addToonVariant(context_, folder, features);
+  } catch (const Error& error) {
+    std::cerr << "celvk-demo: cannot build the cel pipelines for " << toonFeatureNames(features)
+              << ": " << error.what() << "\n";
+    quit_ = true;
+    return;
+  }
+  std::cout << "celvk-demo: built the cel pipelines for " << toonFeatureNames(features) << " in "
+            << std::chrono::duration<double>(Clock::now() - start).count() << " s\n"
+            << std::flush;
 }
 
 DemoApp::~DemoApp() {
@@ -557,6 +582,7 @@ int DemoApp::run() {
     handleInput();
     if (quit_) break;
     reloadShaders();
+    buildMissingToonVariant();
     const VkExtent2D size = window_.framebufferSize();
     if (size.width == 0 || size.height == 0) {
       window_.waitEvents();  // minimised: nothing to draw until it comes back

@@ -174,6 +174,16 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
     t.push_back({{letterKey('I')}, "rim light on/off (cel, cel-pixel)", changed([](C& c) {
                    c.state_.toon.rim.enabled = !c.state_.toon.rim.enabled;
                  })});
+    t.push_back(
+        {{letterKey('Y')},
+         "shade colour on/off: tinted unlit bands (cel, cel-pixel)",
+         changed([](C& c) { c.state_.toon.shade.enabled = !c.state_.toon.shade.enabled; })});
+    t.push_back({{letterKey('Y'), true},
+                 "MToon shading of MToon materials on/off",
+                 changed([](C& c) { c.state_.toon.mtoon = !c.state_.toon.mtoon; })});
+    t.push_back({{letterKey('M')},
+                 "band factor: next of bands, ramp, X-Toon by depth, X-Toon by N.V",
+                 changed([](C& c) { c.state_.toon = nextBandSource(c.state_.toon); })});
     t.push_back({{letterKey('X')},
                  "debug view: next (none, normals, n-dot-l, band, depth)",
                  changed([](C& c) {
@@ -291,6 +301,22 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
     return t;
   }();
   return table;
+}
+
+ToonSettings nextBandSource(ToonSettings toon) {
+  if (toon.xtoon.enabled && toon.xtoon.axis == XToonAxis::NDotV) {
+    toon.xtoon.enabled = false;
+    toon.ramp = false;
+  } else if (toon.xtoon.enabled) {
+    toon.xtoon.axis = XToonAxis::NDotV;
+  } else if (toon.ramp) {
+    toon.ramp = false;
+    toon.xtoon.enabled = true;
+    toon.xtoon.axis = XToonAxis::Depth;
+  } else {
+    toon.ramp = true;
+  }
+  return toon;
 }
 
 std::vector<std::uint32_t> demoToonVariants() {

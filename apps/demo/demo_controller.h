@@ -93,9 +93,17 @@ struct DemoState {
   bool lightFollowsModel = true;
 };
 
-// The toon variants (TOON_* masks) the demo's keys can reach: ShadingPipelines builds them
-// all up front, so a toggle swaps pipelines without a stall.
+// The toon variants (TOON_* masks) built up front: every combination of band AA, specular
+// and rim, and the debug views, so those toggles swap pipelines without a stall. The
+// shade, MToon and band-source keys reach variants the demo builds when first asked for
+// (DemoApp::buildMissingToonVariant).
 std::vector<std::uint32_t> demoToonVariants();
+
+// The M key's cycle: toonify()'s bands, the ramp, X-Toon by depth, X-Toon by N.V, bands.
+ToonSettings nextBandSource(ToonSettings toon);
+
+// The demo's shade colour when none is given (--shade-color): the Y key shows it.
+inline constexpr glm::vec3 kDemoShadeColor{0.25f, 0.15f, 0.4f};
 
 struct KeyBinding {
   KeyChord chord;

@@ -15,7 +15,7 @@ namespace {
 using DemoFlag = FlagSpec<DemoOptions>;
 
 // celvk-render flags that mean the same in the demo (--model, --out and --compare differ).
-constexpr std::array<std::string_view, 32> kSharedFlags{
+constexpr std::array<std::string_view, 39> kSharedFlags{
     "--scene",
     "--detail",
     "--pipeline",
@@ -47,6 +47,13 @@ constexpr std::array<std::string_view, 32> kSharedFlags{
     "--rim-width",
     "--rim-color",
     "--debug-view",
+    "--shade-color",
+    "--shade-override",
+    "--ramp",
+    "--xtoon",
+    "--xtoon-axis",
+    "--xtoon-range",
+    "--xtoon-power",
     "--validation",
 };
 

@@ -65,6 +65,10 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
     result.state.lightFollowsModel = !given("--light-pos");
   }
   if (given("--background") || render.scene.empty()) result.scene.background = render.background;
+  applyToonFiles(render, result.scene, result.state.toon, result.state.outline);
+  // The shade key needs a colour that shows: a cool violet unless one was given.
+  if (!given("--shade-color") && result.state.toon.shade.color == glm::vec3(0.0f))
+    result.state.toon.shade.color = kDemoShadeColor;
   return result;
 }
 

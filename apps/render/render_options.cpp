@@ -94,7 +94,8 @@ void applyOutlineWidth(RenderOptions& o) {
 
 bool isToonFlag(const std::string& flag) {
   return flag == "--band-aa" || flag == "--debug-view" || flag.rfind("--toon-specular", 0) == 0 ||
-         flag.rfind("--rim", 0) == 0;
+         flag.rfind("--rim", 0) == 0 || flag.rfind("--shade", 0) == 0 || flag == "--ramp" ||
+         flag.rfind("--xtoon", 0) == 0;
 }
 
 void checkOutlineWidth(const RenderOptions& options) {
@@ -364,6 +365,75 @@ const std::vector<Flag>& renderFlags() {
            throw UsageError(flag + ": unknown view '" + value + "' (known: " + debugViewList() +
                             "; the outline's edge mask is --outline-mask)");
          o.toon.debugView = *view;
+       }},
+      {"--shade-color", "r,g,b",
+       "cel, cel-pixel: unlit bands tend to this colour instead of black, for materials "
+       "without their own (tinted shadows)",
+       [](auto& o) { return formatVec3(o.toon.shade.color); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         o.toon.shade.color = colorValue(flag, value);
+         o.toon.shade.enabled = true;
+       }},
+      {"--shade-override", "", "the --shade-color for every material, their own too",
+       [](auto& o) { return std::string(o.toon.shade.override ? "on" : "off"); },
+       [](RenderOptions& o, const std::string&, const std::string&) {
+         o.toon.shade.override = true;
+         o.toon.shade.enabled = true;
+       }},
+      {"--ramp", "FILE",
+       "cel, cel-pixel: band factor from the first row of this image, indexed by intensity",
+       [](auto& o) { return o.rampFile.empty() ? std::string("off") : o.rampFile; },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": expected an image file");
+         o.rampFile = value;
+         o.toon.ramp = true;
+       }},
+      {"--xtoon", "FILE",
+       "cel, cel-pixel: band factor from this X-Toon image at (intensity, detail)",
+       [](auto& o) { return o.xtoonFile.empty() ? std::string("off") : o.xtoonFile; },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": expected an image file");
+         o.xtoonFile = value;
+         o.toon.xtoon.enabled = true;
+       }},
+      {"--xtoon-axis", "depth|n-dot-v",
+       "X-Toon detail from the eye distance or from N.V (implies --xtoon, built-in map)",
+       [](auto& o) { return std::string(xtoonAxisName(o.toon.xtoon.axis)); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<XToonAxis> axis = findXToonAxis(value);
+         if (!axis)
+           throw UsageError(flag + ": unknown axis '" + value + "' (known: depth, n-dot-v)");
+         o.toon.xtoon.axis = *axis;
+         o.toon.xtoon.enabled = true;
+       }},
+      {"--xtoon-range", "NEAR,FAR",
+       "X-Toon depth axis: eye distances of detail 1 and 0, 0 < NEAR < FAR (default: the "
+       "camera's planes)",
+       [](auto& o) {
+         return o.toon.xtoon.farDistance > 0.0f ? formatNumber(o.toon.xtoon.nearDistance) + "," +
+                                                      formatNumber(o.toon.xtoon.farDistance)
+                                                : std::string("camera");
+       },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::size_t comma = value.find(',');
+         const std::optional<float> nearValue = parseFloat(value.substr(0, comma));
+         const std::optional<float> farValue =
+             comma == std::string::npos ? std::nullopt : parseFloat(value.substr(comma + 1));
+         if (!nearValue || !farValue || !(*nearValue > 0.0f) || !(*farValue > *nearValue))
+           throw UsageError(flag + ": '" + value +
+                            "' is not two distances NEAR,FAR with 0 < NEAR < FAR");
+         o.toon.xtoon.nearDistance = *nearValue;
+         o.toon.xtoon.farDistance = *farValue;
+         o.toon.xtoon.enabled = true;
+       }},
+      {"--xtoon-power", "R", "X-Toon N.V axis: detail = |N.V|^R, 0..1000 (implies --xtoon)",
+       [](auto& o) { return formatNumber(o.toon.xtoon.power); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<float> power = parseFloat(value);
+         if (!power || *power < 0.0f || *power > 1000.0f)
+           throw UsageError(flag + ": '" + value + "' is not a number in 0..1000");
+         o.toon.xtoon.power = *power;
+         o.toon.xtoon.enabled = true;
        }},
       {"--compare", "A,B",
        "two pipelines side by side in one image (the paper's figure: gouraud,cel)",

@@ -46,7 +46,9 @@ struct RenderOptions {
   std::string profile;                // .json or .csv file for per-pass timings; empty: none
   OutlineSettings outline;            // --outline and its settings
   std::optional<float> outlineWidth;  // --outline-width as given, in outline.widthUnits
-  ToonSettings toon;  // --band-aa and the other toon options of the cel pipelines
+  ToonSettings toon;                  // --band-aa and the other toon options of the cel pipelines
+  std::string rampFile;               // --ramp: read when the scene is built (render_scene.h)
+  std::string xtoonFile;              // --xtoon
   std::optional<std::array<Shading, 2>> compare;  // --compare A,B: side by side, left A
   bool help = false;
   std::set<std::string> given;  // the flags present on the command line

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "common/usage_error.h"
 #include "core/check.h"
 #include "io/model_file.h"
 #include "io/scene_file.h"
@@ -26,6 +27,34 @@ void applySceneFileChoices(const SceneDescription& description, const std::set<s
   if (description.toon && !toonFlag) toon = *description.toon;
 }
 
+void applyToonFiles(const RenderOptions& options, Scene& scene, ToonSettings& toon,
+                    OutlineSettings& outline) {
+  try {
+    if (!options.rampFile.empty()) scene.toonRamp = readRampFile(options.rampFile);
+  } catch (const Error& error) {
+    throw UsageError(std::string("--ramp: ") + error.what());
+  }
+  try {
+    if (!options.xtoonFile.empty()) scene.xtoonMap = readXToonFile(options.xtoonFile);
+  } catch (const Error& error) {
+    throw UsageError(std::string("--xtoon: ") + error.what());
+  }
+  if (hasShadeColors(scene)) toon.shade.enabled = true;
+  if (hasMToonMaterials(scene)) {
+    toon.mtoon = true;
+    toon.shade.enabled = true;
+  }
+  // MToon outlines are the inverted hull's: on for a model that asks for one, unless the
+  // command line set the outline.
+  const bool outlineFlag =
+      std::any_of(options.given.begin(), options.given.end(),
+                  [](const std::string& flag) { return flag.rfind("--outline", 0) == 0; });
+  if (hasMToonOutlines(scene) && !outlineFlag && !outline.enabled) {
+    outline.enabled = true;
+    outline.mode = OutlineMode::Hull;
+  }
+}
+
 RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
   RenderScene result;
   result.shading = options.shading;
@@ -41,6 +70,7 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
     applySceneFileChoices(description, options.given, result.shading, result.levels, result.outline,
                           result.toon);
     if (options.given.contains("--background")) result.scene.background = options.background;
+    applyToonFiles(options, result.scene, result.toon, result.outline);
     return result;
   }
 
@@ -74,6 +104,7 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
     frameSphere(scene.camera, bounds.center(), bounds.radius(), aspect);
   }
   result.scene.background = options.background;
+  applyToonFiles(options, result.scene, result.toon, result.outline);
   return result;
 }
 

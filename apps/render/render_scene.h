@@ -28,6 +28,13 @@ void applySceneFileChoices(const SceneDescription& description, const std::set<s
                            Shading& shading, std::uint32_t& levels, OutlineSettings& outline,
                            ToonSettings& toon);
 
+// Reads --ramp and --xtoon into `scene` (UsageError naming the flag and the file), and turns
+// the shade and MToon options on when the scene's materials carry their own, and the
+// inverted-hull outline when an MToon material asks for an outline and no --outline flag
+// was given (a model's toon materials show without a flag). celvk-demo shares it.
+void applyToonFiles(const RenderOptions& options, Scene& scene, ToonSettings& toon,
+                    OutlineSettings& outline);
+
 // `aspect` is the output's width / height, for framing.
 RenderScene buildRenderScene(const RenderOptions& options, float aspect);
 

@@ -38,10 +38,11 @@ constexpr std::size_t kMaxNodeVisits = std::size_t(1) << 20;  // DAGs multiply p
 constexpr std::size_t kMaxMessageFragment = 300;              // tinygltf quotes whole data URIs
 
 // Extensions a file may require: the renderer uses or can safely ignore what they change.
-// (emissive_strength scales an emission the paper's material does not have.)
-const std::set<std::string> kSupportedExtensions = {"KHR_materials_specular", "KHR_materials_ior",
-                                                    "KHR_materials_emissive_strength",
-                                                    "KHR_mesh_quantization"};
+// (emissive_strength scales an emission the paper's material does not have; MToon's
+// shading is read into the toon options, io/gltf_mtoon.h, and what is not drawn is listed.)
+const std::set<std::string> kSupportedExtensions = {
+    "KHR_materials_specular", "KHR_materials_ior", "KHR_materials_emissive_strength",
+    "KHR_mesh_quantization", "VRMC_materials_mtoon"};
 
 // Lines joined with "; ", runs of spaces squeezed, cut at kMaxMessageFragment characters.
 std::string oneLine(const std::string& text) {

@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "core/check.h"
+#include "io/gltf_mtoon.h"
 
 namespace celvk::gltf {
 namespace {
@@ -150,10 +151,32 @@ std::uint32_t MaterialConverter::material(int index) {
     if (converted.name.empty()) converted.name = "material " + std::to_string(index);
     const int textureIndex = source.pbrMetallicRoughness.baseColorTexture.index;
     if (textureIndex >= 0) converted.baseColorTexture = texture(textureIndex);
+    if (source.extensions.contains(kMToonExtension)) readMToonOf(index, source, converted);
   }
   const std::uint32_t slot = append(std::move(converted));
   materials_[index] = slot;
   return slot;
+}
+
+void MaterialConverter::readMToonOf(int index, const tinygltf::Material& source,
+                                    Material& converted) {
+  const std::size_t before = mtoonUnsupported_.size();
+  try {
+    readMToon(source.extensions.at(kMToonExtension), converted, mtoonUnsupported_);
+  } catch (const Error& error) {
+    throw Error("material " + std::to_string(index) + ": " + error.what());
+  }
+  if (mtoonUnsupported_.size() == before) return;
+  // One line for the whole model, rewritten as more materials add to it.
+  std::string line = std::string(kMToonExtension) + ": not implemented, ignored:";
+  for (const std::string& name : mtoonUnsupported_) line += " " + name;
+  line += " (README \"MToon\")";
+  if (mtoonWarning_ < 0) {
+    mtoonWarning_ = static_cast<int>(out_.warnings.size());
+    out_.warnings.push_back(line);
+  } else {
+    out_.warnings[static_cast<std::size_t>(mtoonWarning_)] = line;
+  }
 }
 
 int MaterialConverter::texcoordSet(int index) const {

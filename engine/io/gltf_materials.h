@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,12 +40,16 @@ class MaterialConverter {
  private:
   std::int32_t texture(int index);  // index into out.textures, -1 when it has no pixels
   std::uint32_t append(Material material);
+  // VRMC_materials_mtoon into `converted`, and the model's one line on what is ignored.
+  void readMToonOf(int index, const tinygltf::Material& source, Material& converted);
 
   const tinygltf::Model& model_;
   const ImageDecoder& images_;
   LoadedModel& out_;
   std::map<int, std::uint32_t> materials_;                // glTF material -> out index
   std::map<std::pair<int, int>, std::int32_t> textures_;  // (image, sampler) -> out index
+  std::set<std::string> mtoonUnsupported_;  // MToon properties the model uses, not drawn
+  int mtoonWarning_ = -1;                   // its line in out_.warnings, -1 before one
 };
 
 }  // namespace celvk::gltf

@@ -17,7 +17,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/check.h"
+#include "io/json_reader.h"
 #include "io/model_file.h"
+#include "io/scene_toon.h"
 #include "render/hull_outline_pass.h"
 #include "scene/builtin_meshes.h"
 #include "scene/builtin_scene.h"
@@ -25,31 +27,15 @@
 namespace celvk {
 namespace {
 
-using Json = nlohmann::json;
-
 constexpr std::string_view kBuiltinPrefix = "builtin:";
 constexpr std::uint32_t kMaxDetail = 1024;  // as celvk-render's --detail
 // The default viewing direction: slightly from above, as the one-model scene of celvk-render.
 constexpr glm::vec3 kDefaultEye{0.0f, 1.5f, 4.0f};
 
-std::string child(const std::string& path, std::string_view key) {
-  return path.empty() ? std::string(key) : path + "." + std::string(key);
-}
-
-std::string element(const std::string& path, std::size_t index) {
-  return path + "[" + std::to_string(index) + "]";
-}
-
-std::string listOf(std::initializer_list<std::string_view> names) {
-  std::string list;
-  for (std::string_view name : names) list += (list.empty() ? "" : ", ") + std::string(name);
-  return list;
-}
-
-class SceneParser {
+class SceneParser : private JsonReader {
  public:
   SceneParser(const std::filesystem::path& baseFolder, const std::string& displayName)
-      : baseFolder_(baseFolder), displayName_(displayName) {}
+      : JsonReader(displayName), baseFolder_(baseFolder) {}
 
   SceneDescription parse(const std::string& text) {
     const Json root = parseJson(text);
@@ -93,15 +79,12 @@ class SceneParser {
     }
     if (root.contains("levels")) result_.levels = readWhole(root["levels"], "levels", 1, 255);
     if (root.contains("outline")) result_.outline = readOutline(root["outline"], "outline");
-    if (root.contains("toon")) result_.toon = readToon(root["toon"], "toon");
+    if (root.contains("toon"))
+      result_.toon = readToonSettings(*this, root["toon"], "toon", baseFolder_, result_.scene);
     return std::move(result_);
   }
 
  private:
-  [[noreturn]] void fail(const std::string& path, const std::string& problem) const {
-    throw Error(displayName_ + ": " + path + ": " + problem);
-  }
-
   // nlohmann keeps the last of duplicate keys silently; the callback refuses them instead,
   // tracking the key path of the value being parsed.
   Json parseJson(const std::string& text) const {
@@ -191,117 +174,6 @@ class SceneParser {
       outline.grazingCorrection = readNumber(value["grazing"], child(path, "grazing"), 0.0f, 1e6f);
     if (value.contains("mask")) outline.maskOnly = readBool(value["mask"], child(path, "mask"));
     return outline;
-  }
-
-  ToonSettings readToon(const Json& value, const std::string& path) const {
-    checkKeys(value, path, {"band_antialiasing", "specular", "rim", "debug_view"});
-    ToonSettings toon;
-    if (value.contains("debug_view")) {
-      const Json& view = value["debug_view"];
-      const std::string at = child(path, "debug_view");
-      if (!view.is_string()) fail(at, "expected a string (" + debugViewList() + ")");
-      const std::optional<DebugView> found = findDebugView(view.get<std::string>());
-      if (!found)
-        fail(at,
-             "unknown view '" + view.get<std::string>() + "' (expected " + debugViewList() + ")");
-      toon.debugView = *found;
-    }
-    if (value.contains("band_antialiasing"))
-      toon.bandAntialiasing =
-          readBool(value["band_antialiasing"], child(path, "band_antialiasing"));
-    // A "specular" or "rim" object turns it on unless it says "enabled": false.
-    if (value.contains("specular")) {
-      const Json& specular = value["specular"];
-      const std::string at = child(path, "specular");
-      checkKeys(specular, at, {"enabled", "size", "softness", "color"});
-      toon.specular.enabled = true;
-      if (specular.contains("enabled"))
-        toon.specular.enabled = readBool(specular["enabled"], child(at, "enabled"));
-      if (specular.contains("size"))
-        toon.specular.sizeDegrees = readNumber(specular["size"], child(at, "size"), 0.0f, 90.0f);
-      if (specular.contains("softness"))
-        toon.specular.softnessDegrees =
-            readNumber(specular["softness"], child(at, "softness"), 0.0f, 90.0f);
-      if (specular.contains("color"))
-        toon.specular.color = readColor(specular["color"], child(at, "color"), 1.0f);
-    }
-    if (value.contains("rim")) {
-      const Json& rim = value["rim"];
-      const std::string at = child(path, "rim");
-      checkKeys(rim, at, {"enabled", "width", "color"});
-      toon.rim.enabled = true;
-      if (rim.contains("enabled"))
-        toon.rim.enabled = readBool(rim["enabled"], child(at, "enabled"));
-      if (rim.contains("width"))
-        toon.rim.width = readNumber(rim["width"], child(at, "width"), 0.0f, 1.0f);
-      if (rim.contains("color")) toon.rim.color = readColor(rim["color"], child(at, "color"), 1.0f);
-    }
-    return toon;
-  }
-
-  bool readBool(const Json& value, const std::string& path) const {
-    if (!value.is_boolean()) fail(path, "expected true or false");
-    return value.get<bool>();
-  }
-
-  void checkKeys(const Json& object, const std::string& path,
-                 std::initializer_list<std::string_view> allowed) const {
-    if (!object.is_object()) fail(path, "expected an object with keys " + listOf(allowed));
-    for (const auto& [key, value] : object.items()) {
-      bool known = false;
-      for (std::string_view name : allowed) known = known || key == name;
-      if (!known) fail(child(path, key), "unknown key (expected one of " + listOf(allowed) + ")");
-    }
-  }
-
-  float readNumber(const Json& value, const std::string& path) const {
-    if (!value.is_number()) fail(path, "expected a number");
-    const double number = value.get<double>();
-    if (!std::isfinite(static_cast<float>(number))) fail(path, "number out of range");
-    return static_cast<float>(number);
-  }
-
-  float readNumber(const Json& value, const std::string& path, float min, float max) const {
-    const float number = readNumber(value, path);
-    if (number < min || number > max)
-      fail(path, "expected a number from " + formatted(min) + " to " + formatted(max));
-    return number;
-  }
-
-  std::uint32_t readWhole(const Json& value, const std::string& path, std::uint32_t min,
-                          std::uint32_t max) const {
-    const std::string expected =
-        "expected a whole number from " + std::to_string(min) + " to " + std::to_string(max);
-    if (!value.is_number()) fail(path, expected);
-    const double number = value.get<double>();
-    if (std::floor(number) != number || number < min || number > max) fail(path, expected);
-    return static_cast<std::uint32_t>(number);
-  }
-
-  glm::vec3 readVec3(const Json& value, const std::string& path) const {
-    if (!value.is_array() || value.size() != 3) fail(path, "expected an array of 3 numbers");
-    glm::vec3 result;
-    for (int i = 0; i < 3; ++i) {
-      if (!value[i].is_number()) fail(path, "expected an array of 3 numbers");
-      result[i] = readNumber(value[i], path);
-    }
-    return result;
-  }
-
-  // Colours are >= 0; material reflectances and the background also <= 1 (max 1).
-  glm::vec3 readColor(const Json& value, const std::string& path, float max) const {
-    const glm::vec3 color = readVec3(value, path);
-    for (int i = 0; i < 3; ++i)
-      if (color[i] < 0.0f || color[i] > max)
-        fail(path, std::isinf(max) ? "colour components must be >= 0"
-                                   : "colour components must be from 0 to " + formatted(max));
-    return color;
-  }
-
-  static std::string formatted(float number) {
-    std::ostringstream stream;
-    stream << number;
-    return stream.str();
   }
 
   void readModel(const Json& model, const std::string& path) {
@@ -426,7 +298,7 @@ class SceneParser {
   }
 
   Material readMaterial(const Json& value, const std::string& path) const {
-    checkKeys(value, path, {"ambient", "diffuse", "specular", "shininess", "alpha"});
+    checkKeys(value, path, {"ambient", "diffuse", "specular", "shininess", "alpha", "shade"});
     Material material = defaultMaterial();
     material.name = path;
     if (value.contains("ambient"))
@@ -441,6 +313,8 @@ class SceneParser {
     }
     if (value.contains("alpha"))
       material.alpha = readNumber(value["alpha"], child(path, "alpha"), 0.0f, 1.0f);
+    if (value.contains("shade"))
+      material.shadeColor = readColor(value["shade"], child(path, "shade"), 1.0f);
     return material;
   }
 
@@ -533,7 +407,6 @@ class SceneParser {
   }
 
   std::filesystem::path baseFolder_;
-  std::string displayName_;
   SceneDescription result_;
 };
 

@@ -15,7 +15,9 @@ static_assert(offsetof(FrameUniforms, shading) == 128);
 static_assert(offsetof(FrameUniforms, toonSpecularColor) == 144);
 static_assert(offsetof(FrameUniforms, toonSpecularShape) == 160);
 static_assert(offsetof(FrameUniforms, rim) == 176);
-static_assert(sizeof(FrameUniforms) == 192);
+static_assert(offsetof(FrameUniforms, toonShade) == 192);
+static_assert(offsetof(FrameUniforms, xtoon) == 208);
+static_assert(sizeof(FrameUniforms) == 224);
 
 static_assert(offsetof(Light, eyePosition) == 0);
 static_assert(offsetof(Light, eyeDirection) == 16);
@@ -37,6 +39,13 @@ static_assert(offsetof(MaterialUniforms, params) == 48);
 static_assert(sizeof(MaterialUniforms) == 64);
 static_assert(sizeof(MaterialsUniforms) == MAX_MATERIALS * 64);
 static_assert(sizeof(MaterialsUniforms) <= 16384, "Vulkan guarantees 16 KiB per UBO range");
+
+static_assert(offsetof(ToonMaterialUniforms, shade) == 0);
+static_assert(offsetof(ToonMaterialUniforms, mtoon) == 16);
+static_assert(offsetof(ToonMaterialUniforms, mtoonRim) == 32);
+static_assert(offsetof(ToonMaterialUniforms, mtoonOutline) == 48);
+static_assert(sizeof(ToonMaterialUniforms) == 64);
+static_assert(sizeof(ToonMaterialsUniforms) <= 16384, "Vulkan guarantees 16 KiB per UBO range");
 
 static_assert(offsetof(DrawConstants, model) == 0);
 static_assert(offsetof(DrawConstants, normalMatrix) == 64);

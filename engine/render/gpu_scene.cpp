@@ -12,6 +12,7 @@
 #include "core/context.h"
 #include "render/gpu_layout.h"
 #include "render/shading_pipelines.h"
+#include "render/toon_textures.h"
 #include "scene/mesh_processing.h"
 #include "scene/mesh_topology.h"
 
@@ -31,6 +32,24 @@ gpu::MaterialUniforms toGpu(const Material& material) {
           .params = glm::vec4(std::max(material.shininess, 1.0f), flags, 0.0f, 0.0f)};
 }
 
+gpu::ToonMaterialUniforms toonToGpu(const Material& material) {
+  gpu::ToonMaterialUniforms toon{};
+  if (material.shadeColor) toon.shade = glm::vec4(*material.shadeColor, 1.0f);
+  if (const std::optional<MToonMaterial>& mtoon = material.mtoon) {
+    toon.mtoon = glm::vec4(1.0f, mtoon->shadingShift, mtoon->shadingToony, mtoon->rimLightingMix);
+    // MToon's own guard against pow(x, 0) at x = 0.
+    toon.mtoonRim = glm::vec4(mtoon->rimColor, std::max(mtoon->rimFresnelPower, 1e-5f));
+    const glm::uvec4 bytes(
+        glm::round(glm::clamp(glm::vec4(mtoon->outlineColor, 1.0f), 0.0f, 1.0f) * 255.0f));
+    const uint32_t packed = bytes.r | bytes.g << 8 | bytes.b << 16 | bytes.a << 24;
+    float packedAsFloat;
+    std::memcpy(&packedAsFloat, &packed, sizeof(packed));
+    toon.mtoonOutline = glm::vec4(mtoon->rimLift, float(mtoon->outlineWidthMode),
+                                  mtoon->outlineWidth, packedAsFloat);
+  }
+  return toon;
+}
+
 gpu::Light toGpu(const Light& light, const glm::mat4& view) {
   glm::vec3 direction = glm::vec3(view * glm::vec4(light.direction, 0.0f));
   direction = glm::length(direction) > 0.0f ? glm::normalize(direction) : glm::vec3(0, 0, -1);
@@ -42,6 +61,14 @@ gpu::Light toGpu(const Light& light, const glm::mat4& view) {
           .specular = glm::vec4(light.specular, 1.0f),
           .spot = glm::vec4(std::max(light.exponent, 0.0f), 0.0f, 0.0f, 0.0f),
           .type = glm::uvec4(static_cast<uint32_t>(light.type), 0, 0, 0)};
+}
+
+// X-Toon's parameters; near = far = 0 means the camera's planes.
+glm::vec4 xtoonUniforms(const XToon& xtoon, const Camera& camera) {
+  const bool own = xtoon.nearDistance > 0.0f && xtoon.farDistance > xtoon.nearDistance;
+  return glm::vec4(float(static_cast<uint32_t>(xtoon.axis)),
+                   own ? xtoon.nearDistance : camera.nearPlane,
+                   own ? xtoon.farDistance : camera.farPlane, std::max(xtoon.power, 0.0f));
 }
 
 }  // namespace
@@ -71,10 +98,12 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
   for (const Texture& texture : scene.textures)
     textures_.push_back(uploadTexture(context, texture));
 
+  toonTextures_ = uploadToonTextures(context, scene);
+
   const uint32_t setCount = static_cast<uint32_t>(textures_.size());
   const std::array<VkDescriptorPoolSize, 2> poolSizes{{
-      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, setCount + 2 * frameSlots},
-      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, setCount},
+      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * setCount + 2 * frameSlots},
+      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, setCount + 2 * frameSlots},
   }};
   const VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                             .maxSets = setCount + frameSlots,
@@ -90,6 +119,12 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
   std::memset(materials_.mapped, 0, sizeof(gpu::MaterialsUniforms));
   auto* items = static_cast<gpu::MaterialsUniforms*>(materials_.mapped)->items;
   for (std::size_t i = 0; i < scene.materials.size(); ++i) items[i] = toGpu(scene.materials[i]);
+  toonMaterials_ = createBuffer(context, sizeof(gpu::ToonMaterialsUniforms),
+                                VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
+  std::memset(toonMaterials_.mapped, 0, sizeof(gpu::ToonMaterialsUniforms));
+  auto* toonItems = static_cast<gpu::ToonMaterialsUniforms*>(toonMaterials_.mapped)->items;
+  for (std::size_t i = 0; i < scene.materials.size(); ++i)
+    toonItems[i] = toonToGpu(scene.materials[i]);
 
   std::vector<VkDescriptorSetLayout> materialLayouts(setCount, pipelines.materialSetLayout());
   materialSets_.resize(setCount);
@@ -102,10 +137,12 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
   for (uint32_t i = 0; i < setCount; ++i) {
     const VkDescriptorBufferInfo bufferInfo{
         .buffer = materials_.get(), .offset = 0, .range = sizeof(gpu::MaterialsUniforms)};
+    const VkDescriptorBufferInfo toonInfo{
+        .buffer = toonMaterials_.get(), .offset = 0, .range = sizeof(gpu::ToonMaterialsUniforms)};
     const VkDescriptorImageInfo imageInfo{.sampler = textures_[i].sampler.get(),
                                           .imageView = textures_[i].image.view.get(),
                                           .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    const std::array<VkWriteDescriptorSet, 2> writes{{
+    const std::array<VkWriteDescriptorSet, 3> writes{{
         {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
          .dstSet = materialSets_[i],
          .dstBinding = BINDING_MATERIALS,
@@ -118,6 +155,12 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
          .descriptorCount = 1,
          .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
          .pImageInfo = &imageInfo},
+        {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+         .dstSet = materialSets_[i],
+         .dstBinding = BINDING_TOON_MATERIALS,
+         .descriptorCount = 1,
+         .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+         .pBufferInfo = &toonInfo},
     }};
     vkUpdateDescriptorSets(device, writes.size(), writes.data(), 0, nullptr);
   }
@@ -149,7 +192,14 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
     const VkDescriptorBufferInfo lightsInfo{.buffer = slot.uniforms.get(),
                                             .offset = lightsOffset_,
                                             .range = sizeof(gpu::LightsUniforms)};
-    const std::array<VkWriteDescriptorSet, 2> writes{{
+    const auto lookupInfo = [](const GpuTexture& texture) {
+      return VkDescriptorImageInfo{.sampler = texture.sampler.get(),
+                                   .imageView = texture.image.view.get(),
+                                   .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    };
+    const VkDescriptorImageInfo rampInfo = lookupInfo(toonTextures_.ramp);
+    const VkDescriptorImageInfo xtoonInfo = lookupInfo(toonTextures_.xtoon);
+    const std::array<VkWriteDescriptorSet, 4> writes{{
         {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
          .dstSet = slot.set,
          .dstBinding = BINDING_FRAME_UNIFORMS,
@@ -162,6 +212,18 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
          .descriptorCount = 1,
          .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
          .pBufferInfo = &lightsInfo},
+        {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+         .dstSet = slot.set,
+         .dstBinding = BINDING_TOON_RAMP,
+         .descriptorCount = 1,
+         .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+         .pImageInfo = &rampInfo},
+        {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+         .dstSet = slot.set,
+         .dstBinding = BINDING_TOON_XTOON,
+         .descriptorCount = 1,
+         .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+         .pImageInfo = &xtoonInfo},
     }};
     vkUpdateDescriptorSets(device, writes.size(), writes.data(), 0, nullptr);
   }
@@ -235,7 +297,9 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
       .shading = glm::uvec4(levels, 0, 0, 0),
       .toonSpecularColor = glm::vec4(toon.specular.color, 0.0f),
       .toonSpecularShape = glm::vec4(std::cos(size), std::cos(end), 0.0f, 0.0f),
-      .rim = glm::vec4(toon.rim.color, toon.rim.width)};
+      .rim = glm::vec4(toon.rim.color, toon.rim.width),
+      .toonShade = glm::vec4(toon.shade.color, toon.shade.override ? 1.0f : 0.0f),
+      .xtoon = xtoonUniforms(toon.xtoon, scene.camera)};
   gpu::LightsUniforms lights{};
   const std::size_t count = std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS);
   frame.lightCount = static_cast<uint32_t>(count);

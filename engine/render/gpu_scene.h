@@ -10,6 +10,7 @@
 #include "core/handle.h"
 #include "core/memory.h"
 #include "render/gpu_texture.h"
+#include "render/toon_textures.h"
 #include "scene/scene.h"
 #include "scene/screen_rect.h"
 #include "scene/toon.h"
@@ -102,7 +103,9 @@ class GpuScene {
   const Context& context_;
   DescriptorPoolHandle pool_;
   std::vector<GpuTexture> textures_;           // [0]: white; [i + 1]: scene.textures[i]
+  ToonTextures toonTextures_;                  // the scene's toon lookups (set 0)
   Buffer materials_;                           // one MaterialsUniforms
+  Buffer toonMaterials_;                       // one ToonMaterialsUniforms
   std::vector<VkDescriptorSet> materialSets_;  // one per textures_ entry, owned by pool_
   std::vector<GpuMesh> meshes_;
   std::vector<FrameSlot> frames_;

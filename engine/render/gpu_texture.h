@@ -3,6 +3,9 @@
 // One mip level: minification beyond 2:1 aliases; mipmaps are left for later.
 #pragma once
 
+#include <cstddef>
+#include <string>
+
 #include "core/handle.h"
 #include "core/memory.h"
 #include "scene/scene.h"
@@ -18,6 +21,15 @@ struct GpuTexture {
 
 // Throws celvk::Error when the image is empty or larger than the device allows.
 GpuTexture uploadTexture(const Context& context, const Texture& texture);
+
+// An image of `format` filled from `data` (`bytes`: tightly packed rows, top row first),
+// left readable by fragment shaders. Throws celvk::Error naming `name` when the extent is
+// empty or beyond the device's limit.
+Image uploadImage(const Context& context, VkExtent2D extent, VkFormat format, const void* data,
+                  std::size_t bytes, const std::string& name);
+
+SamplerHandle createSampler(const Context& context, TextureFilter magFilter,
+                            TextureFilter minFilter, TextureWrap wrapU, TextureWrap wrapV);
 
 // A 1x1 white texture: what materials without a base colour texture sample.
 Texture whiteTexture();

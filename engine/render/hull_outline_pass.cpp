@@ -59,7 +59,11 @@ HullOutlinePipelines::HullOutlinePipelines(const Context& context,
       {.binding = 0, .stride = sizeof(gpu::Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX},
       {.binding = 1, .stride = sizeof(glm::vec3), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX},
   }};
-  const std::array<VkVertexInputAttributeDescription, 2> attributes{{
+  const std::array<VkVertexInputAttributeDescription, 3> attributes{{
+      {.location = LOCATION_MATERIAL,  // an MToon material's own outline (toon materials)
+       .binding = 0,
+       .format = VK_FORMAT_R32_UINT,
+       .offset = offsetof(gpu::Vertex, material)},
       {.location = LOCATION_POSITION,
        .binding = 0,
        .format = VK_FORMAT_R32G32B32_SFLOAT,
@@ -153,10 +157,12 @@ constexpr ImageState kColorReadWrite{
     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
 
 gpu::HullOutlineConstants hullConstants(const OutlineSettings& settings, VkExtent2D extent,
-                                        glm::vec3 color, bool extruded) {
+                                        glm::vec3 color, bool extruded, uint32_t useMToon) {
   const bool world = settings.widthUnits == OutlineWidthUnits::World;
   const float pixels = std::clamp(settings.widthPixels, 1.0f, kMaxOutlineWidth);
-  const uint32_t packed = glm::packUnorm4x8(glm::vec4(glm::clamp(color, 0.0f, 1.0f), 1.0f));
+  const uint32_t packed =
+      (glm::packUnorm4x8(glm::vec4(glm::clamp(color, 0.0f, 1.0f), 0.0f)) & 0x00FFFFFFu) | useMToon
+                                                                                              << 24;
   float colorBits = 0.0f;
   std::memcpy(&colorBits, &packed, sizeof(colorBits));  // the shader reads the bits back
   return {.params = glm::vec4(extruded && world ? std::max(settings.widthWorld, 0.0f) : 0.0f,
@@ -213,9 +219,12 @@ void recordHullOutline(VkCommandBuffer commands, const HullOutlinePipelines& pip
   };
   // The mask: the objects themselves in black (no extrusion, back faces culled) hide the
   // hull inside the silhouette as the scene's depth does in the overlay.
-  if (mask) drawHulls(hullConstants(settings, targets.extent, glm::vec3(0.0f), false), false);
-  drawHulls(hullConstants(settings, targets.extent, mask ? glm::vec3(1.0f) : settings.color, true),
-            true);
+  // MToon materials draw their own outline width (and, but in the mask, colour).
+  if (mask) drawHulls(hullConstants(settings, targets.extent, glm::vec3(0.0f), false, 0), false);
+  drawHulls(
+      hullConstants(settings, targets.extent, mask ? glm::vec3(1.0f) : settings.color, true,
+                    mask ? HULL_USE_MTOON_WIDTH : HULL_USE_MTOON_WIDTH | HULL_USE_MTOON_COLOR),
+      true);
   vkCmdEndRendering(commands);
 }
 

@@ -61,6 +61,7 @@ ShadingPipelines::ShadingPipelines(const Context& context,
     throw Error("the device cannot draw wireframes (no fillModeNonSolid feature)");
   constexpr VkShaderStageFlags kBothStages =
       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  constexpr VkDescriptorType kSampler = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   frameSetLayout_ = createSetLayout(device, {{.binding = BINDING_FRAME_UNIFORMS,
                                               .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                                               .descriptorCount = 1,
@@ -68,16 +69,28 @@ ShadingPipelines::ShadingPipelines(const Context& context,
                                              {.binding = BINDING_LIGHTS,
                                               .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                                               .descriptorCount = 1,
-                                              .stageFlags = kBothStages}});
+                                              .stageFlags = kBothStages},
+                                             {.binding = BINDING_TOON_RAMP,
+                                              .descriptorType = kSampler,
+                                              .descriptorCount = 1,
+                                              .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT},
+                                             {.binding = BINDING_TOON_XTOON,
+                                              .descriptorType = kSampler,
+                                              .descriptorCount = 1,
+                                              .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT}});
   materialSetLayout_ =
       createSetLayout(device, {{.binding = BINDING_MATERIALS,
                                 .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                                 .descriptorCount = 1,
                                 .stageFlags = kBothStages},
                                {.binding = BINDING_BASE_COLOR_TEXTURE,
-                                .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                .descriptorType = kSampler,
                                 .descriptorCount = 1,
-                                .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT}});
+                                .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT},
+                               {.binding = BINDING_TOON_MATERIALS,
+                                .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                .descriptorCount = 1,
+                                .stageFlags = kBothStages}});
 
   std::array<VkDescriptorSetLayout, 2> setLayouts{};
   setLayouts[SET_FRAME] = frameSetLayout_.get();
@@ -101,6 +114,13 @@ ShadingPipelines::ShadingPipelines(const Context& context,
   VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
   cache_ = PipelineCacheHandle(device, cache);
 
+  build(context, shaderDirectory, 0, onlyFiles);
+}
+
+void ShadingPipelines::build(const Context& context, const std::filesystem::path& shaderDirectory,
+                             std::size_t firstToonSlot, const std::set<std::string>* onlyFiles) {
+  VkDevice device = context.device();
+  const bool wireframe = hasWireframe_;
   // State shared by every shading pipeline.
   const VkVertexInputBindingDescription vertexBinding{
       .binding = 0, .stride = sizeof(gpu::Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
@@ -212,7 +232,7 @@ ShadingPipelines::ShadingPipelines(const Context& context,
             createShaderModule(device, shaderDirectory / files.vertex);
         const ShaderModuleHandle fragmentModule =
             createShaderModule(device, shaderDirectory / fragment);
-        for (std::size_t toonSlot = 0; toonSlot < toonMasks_.size(); ++toonSlot) {
+        for (std::size_t toonSlot = firstToonSlot; toonSlot < toonMasks_.size(); ++toonSlot) {
           if (toonSlot > 0 && !takesToonOptions(info.shading)) break;
           for (const bool oneLight : {false, true}) {
             if (oneLight && !files.lit) break;
@@ -259,6 +279,25 @@ ShadingPipelines::ShadingPipelines(const Context& context,
         }
       }
     }
+  }
+}
+
+bool ShadingPipelines::hasToonVariant(uint32_t toonFeatures) const {
+  return std::find(toonMasks_.begin(), toonMasks_.end(), toonFeatures) != toonMasks_.end();
+}
+
+void ShadingPipelines::addToonVariant(const Context& context,
+                                      const std::filesystem::path& shaderDirectory,
+                                      uint32_t toonFeatures) {
+  if (hasToonVariant(toonFeatures)) return;
+  toonMasks_.push_back(toonFeatures);
+  pipelines_.resize(toonMasks_.size() * 8 * kShadings.size());
+  try {
+    build(context, shaderDirectory, toonMasks_.size() - 1, nullptr);
+  } catch (...) {
+    toonMasks_.pop_back();
+    pipelines_.resize(toonMasks_.size() * 8 * kShadings.size());
+    throw;
   }
 }
 

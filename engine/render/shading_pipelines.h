@@ -62,6 +62,13 @@ class ShadingPipelines {
   VkPipeline pipeline(Shading shading, bool normalDepth = false, bool wireframe = false,
                       uint32_t lightCount = UINT32_MAX, uint32_t toonFeatures = 0) const;
   bool hasWireframe() const { return hasWireframe_; }
+  // Whether the cel pipelines with `toonFeatures` were built; addToonVariant builds them
+  // (16 pipelines at most; celvk-demo, for options outside its up-front set, between two
+  // frames: the new pipelines are appended, the ones in use stay). Throws celvk::Error,
+  // with nothing added, when a file is missing or a pipeline fails.
+  bool hasToonVariant(uint32_t toonFeatures) const;
+  void addToonVariant(const Context& context, const std::filesystem::path& shaderDirectory,
+                      uint32_t toonFeatures);
   const std::vector<uint32_t>& toonVariants() const { return toonMasks_; }
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout frameSetLayout() const { return frameSetLayout_.get(); }
@@ -76,6 +83,10 @@ class ShadingPipelines {
   DescriptorSetLayoutHandle materialSetLayout_;
   PipelineLayoutHandle layout_;
   PipelineCacheHandle cache_;
+  // Creates the shading pipelines of toon slots [firstToonSlot, end) (only those using
+  // `onlyFiles`, when given) into pipelines_.
+  void build(const Context& context, const std::filesystem::path& shaderDirectory,
+             std::size_t firstToonSlot, const std::set<std::string>* onlyFiles);
   static std::size_t index(Shading shading, bool normalDepth, bool wireframe, bool oneLight,
                            std::size_t toonSlot) {
     return static_cast<std::size_t>(shading) + (normalDepth ? kShadings.size() : 0) +

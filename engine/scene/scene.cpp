@@ -35,4 +35,20 @@ Bounds objectBounds(const Scene& scene, std::uint32_t firstObject, std::uint32_t
   return bounds;
 }
 
+bool hasShadeColors(const Scene& scene) {
+  return std::any_of(scene.materials.begin(), scene.materials.end(),
+                     [](const Material& material) { return material.shadeColor.has_value(); });
+}
+
+bool hasMToonMaterials(const Scene& scene) {
+  return std::any_of(scene.materials.begin(), scene.materials.end(),
+                     [](const Material& material) { return material.mtoon.has_value(); });
+}
+
+bool hasMToonOutlines(const Scene& scene) {
+  return std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& material) {
+    return material.mtoon && material.mtoon->outlineWidthMode != MToonOutlineWidth::None;
+  });
+}
+
 }  // namespace celvk

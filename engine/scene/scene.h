@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,8 +13,27 @@
 #include "io/image_file.h"
 #include "scene/camera.h"
 #include "scene/mesh.h"
+#include "scene/toon_lookup.h"
 
 namespace celvk {
+
+// How an MToon outline's width is given (VRMC_materials_mtoon outlineWidthMode).
+enum class MToonOutlineWidth : std::uint32_t { None = 0, World = 1, Screen = 2 };
+
+// What celvk reads of a glTF material's VRMC_materials_mtoon extension (README "MToon"),
+// with the specification's defaults. The shade colour is Material::shadeColor.
+struct MToonMaterial {
+  float shadingShift = 0.0f;  // added to N.L before the toony step
+  float shadingToony = 0.9f;  // 0..1: 1 is a hard step at N.L + shift = 0
+  glm::vec3 rimColor{0.0f};   // parametric rim: colour * saturate(1 - N.V + lift)^power
+  float rimFresnelPower = 5.0f;
+  float rimLift = 0.0f;
+  float rimLightingMix = 1.0f;  // 0: the rim is emissive; 1: times the lights' colour
+  MToonOutlineWidth outlineWidthMode = MToonOutlineWidth::None;
+  float outlineWidth = 0.0f;  // world units, or a fraction of the target's height
+  glm::vec3 outlineColor{0.0f};
+  bool operator==(const MToonMaterial&) const = default;
+};
 
 // The paper's material: ambient, diffuse, specular and shininess.
 struct Material {
@@ -26,6 +46,10 @@ struct Material {
   // Index into Scene::textures multiplying diffuse (glTF baseColorTexture), -1 for none.
   std::int32_t baseColorTexture = -1;
   bool doubleSided = false;  // drawn without back-face culling
+  // Beyond the paper (scene/toon.h): the colour the unlit bands tend to with the shade
+  // option (ToonShade), and MToon's parameters; absent, the scene's defaults.
+  std::optional<glm::vec3> shadeColor;
+  std::optional<MToonMaterial> mtoon;
 };
 
 enum class TextureFilter : std::uint8_t { Nearest, Linear };
@@ -81,7 +105,17 @@ struct Scene {
   std::vector<Light> lights;  // at most MAX_LIGHTS
   Camera camera;
   glm::vec3 background{0.05f, 0.05f, 0.08f};
+  // The toon lookups of the cel pipelines (ToonSettings::ramp, ::xtoon); empty: the
+  // built-in defaults (toon_lookup.h).
+  ToonLookup toonRamp;
+  ToonLookup xtoonMap;
 };
+
+// Whether any material has its own shade colour / MToon data: the apps then turn the
+// shade / MToon options on, so a file's toon materials show without a flag.
+bool hasShadeColors(const Scene& scene);
+bool hasMToonMaterials(const Scene& scene);
+bool hasMToonOutlines(const Scene& scene);  // an MToon material with an outline width mode
 
 // World-space bounds of the objects [firstObject, firstObject + count) of `scene`.
 Bounds objectBounds(const Scene& scene, std::uint32_t firstObject, std::uint32_t count);

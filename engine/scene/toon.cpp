@@ -13,10 +13,14 @@ struct FeatureName {
   std::uint32_t bit;
   std::string_view name;
 };
-constexpr std::array<FeatureName, 3> kFeatureNames{{
+constexpr std::array<FeatureName, 7> kFeatureNames{{
     {TOON_BAND_AA, "band-aa"},
     {TOON_SPECULAR, "specular"},
     {TOON_RIM, "rim"},
+    {TOON_SHADE, "shade"},
+    {TOON_RAMP, "ramp"},
+    {TOON_XTOON, "xtoon"},
+    {TOON_MTOON, "mtoon"},
 }};
 
 }  // namespace
@@ -34,6 +38,16 @@ std::string debugViewList() {
   return list;
 }
 
+std::optional<XToonAxis> findXToonAxis(std::string_view name) {
+  if (name == "depth") return XToonAxis::Depth;
+  if (name == "n-dot-v") return XToonAxis::NDotV;
+  return std::nullopt;
+}
+
+std::string_view xtoonAxisName(XToonAxis axis) {
+  return axis == XToonAxis::NDotV ? "n-dot-v" : "depth";
+}
+
 std::uint32_t toonFeatures(const ToonSettings& settings) {
   if (settings.debugView != DebugView::None)
     return static_cast<std::uint32_t>(settings.debugView) << TOON_DEBUG_SHIFT;
@@ -41,6 +55,11 @@ std::uint32_t toonFeatures(const ToonSettings& settings) {
   if (settings.bandAntialiasing) features |= TOON_BAND_AA;
   if (settings.specular.enabled) features |= TOON_SPECULAR;
   if (settings.rim.enabled) features |= TOON_RIM;
+  if (settings.shade.enabled) features |= TOON_SHADE;
+  // With both, the shader draws X-Toon (toon.glsl's toonBandColor): it generalizes the ramp.
+  if (settings.ramp) features |= TOON_RAMP;
+  if (settings.xtoon.enabled) features |= TOON_XTOON;
+  if (settings.mtoon) features |= TOON_MTOON;
   return features;
 }
 
@@ -72,6 +91,10 @@ ToonSettings toonSettingsFor(std::uint32_t features) {
   settings.bandAntialiasing = (features & TOON_BAND_AA) != 0;
   settings.specular.enabled = (features & TOON_SPECULAR) != 0;
   settings.rim.enabled = (features & TOON_RIM) != 0;
+  settings.shade.enabled = (features & TOON_SHADE) != 0;
+  settings.ramp = (features & TOON_RAMP) != 0;
+  settings.xtoon.enabled = (features & TOON_XTOON) != 0;
+  settings.mtoon = (features & TOON_MTOON) != 0;
   return settings;
 }
 

@@ -39,6 +39,33 @@ struct ToonRim {
   bool operator==(const ToonRim&) const = default;
 };
 
+// Shadows tinted instead of darkened: the unlit bands tend to a shade colour,
+// mix(shade, base, band), where the shade stands in for the material's diffuse (so the
+// lights' colour, vertex colours and the base colour texture multiply it as they do the
+// base). Black is the paper exactly. Materials with their own (Material::shadeColor, or
+// MToon's shadeColorFactor) keep it unless `override` is set.
+struct ToonShade {
+  bool enabled = false;
+  glm::vec3 color{0.0f, 0.0f, 0.0f};  // for materials without their own
+  bool override = false;              // `color` for every material
+  bool operator==(const ToonShade&) const = default;
+};
+
+// The detail axis of the X-Toon map (Barla et al., NPAR 2006).
+enum class XToonAxis : std::uint32_t { Depth = 0, NDotV = 1 };
+
+// The band factor from an image indexed by (intensity, detail): detail from the eye
+// distance z, 1 - log(z / near) / log(far / near) (Barla's depth-based level of
+// abstraction; near = far = 0: the camera's planes), or from the orientation, |N.V|^power.
+struct XToon {
+  bool enabled = false;
+  XToonAxis axis = XToonAxis::Depth;
+  float nearDistance = 0.0f;  // 0 with far 0: the camera's near and far planes
+  float farDistance = 0.0f;
+  float power = 1.0f;  // N.V axis: >= 0
+  bool operator==(const XToon&) const = default;
+};
+
 // What the cel pipelines draw instead of their colour, for looking inside the shading
 // (the outline's edge mask is the outline's own view, OutlineSettings::maskOnly).
 enum class DebugView : std::uint32_t { None = 0, Normals, NDotL, Band, Depth };
@@ -53,11 +80,22 @@ struct ToonSettings {
   bool bandAntialiasing = false;
   ToonSpecular specular;
   ToonRim rim;
+  ToonShade shade;
+  // The band factor from the scene's 1D ramp (Scene::toonRamp, Lake et al., NPAR 2000)
+  // instead of toonify(); with X-Toon on as well, X-Toon wins.
+  bool ramp = false;
+  XToon xtoon;
+  // Materials that carry MToon (Material::mtoon) shade as VRMC_materials_mtoon does
+  // (README "MToon"); the others as before.
+  bool mtoon = false;
   // A debug view replaces the colour, so with one on the other options are not built in;
   // with a pipeline other than cel or cel-pixel, the renderer draws it with cel.
   DebugView debugView = DebugView::None;
   bool operator==(const ToonSettings&) const = default;
 };
+
+std::optional<XToonAxis> findXToonAxis(std::string_view name);  // "depth", "n-dot-v"
+std::string_view xtoonAxisName(XToonAxis axis);
 
 // The pipelines the toon options apply to; the others ignore them.
 constexpr bool takesToonOptions(Shading shading) {

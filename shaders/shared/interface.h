@@ -25,8 +25,18 @@ using uint = std::uint32_t;
 #define SET_MATERIAL 1  // per material: the paper's material
 #define BINDING_FRAME_UNIFORMS 0
 #define BINDING_LIGHTS 1
+// The toon lookups (TOON_RAMP, TOON_XTOON): one per scene, bound once per frame with set 0
+// (they change with the scene, never between draws), 1x1 white when the scene has none.
+#define BINDING_TOON_RAMP 2   // RGBA32F, N x 1: the 1D ramp, read with texelFetch
+#define BINDING_TOON_XTOON 3  // RGBA8 UNORM: the X-Toon map, sampled bilinear, clamped
 #define BINDING_MATERIALS 0           // the scene's material array
 #define BINDING_BASE_COLOR_TEXTURE 1  // one texture per set (lavapipe: no descriptor indexing)
+// The per-material toon data (shade colour, MToon) as a second array beside the paper's
+// materials rather than a larger MaterialUniforms: 256 materials of 64 bytes already fill
+// the 16 KiB UBO range every device guarantees, the glTF assets use up to ~100 materials
+// (so fewer, larger materials would shrink a limit that loaders hit first), and only the
+// pipelines with TOON_SHADE or TOON_MTOON read it, so the paper's cel pays nothing.
+#define BINDING_TOON_MATERIALS 2
 
 // Vertex input locations.
 #define LOCATION_POSITION 0
@@ -49,6 +59,10 @@ using uint = std::uint32_t;
 #define TOON_BAND_AA 1u   // each band step smoothed over about one pixel (fwidth)
 #define TOON_SPECULAR 2u  // a quantized Blinn-Phong highlight (FrameUniforms::toonSpecular*)
 #define TOON_RIM 4u       // a rim light from 1 - N.V (FrameUniforms::rim)
+#define TOON_SHADE 8u     // unlit bands tend to a shade colour: mix(shade, base, band)
+#define TOON_RAMP 16u     // the band factor from the 1D ramp (BINDING_TOON_RAMP)
+#define TOON_XTOON 32u    // the band factor from the X-Toon map (BINDING_TOON_XTOON)
+#define TOON_MTOON 64u    // materials with MToon data shade as VRMC_materials_mtoon
 // Debug views replace the cel pipelines' colour: TOON_DEBUG_* << TOON_DEBUG_SHIFT, alone.
 #define TOON_DEBUG_SHIFT 8u
 #define TOON_DEBUG_MASK 0x700u
@@ -77,7 +91,16 @@ struct FrameUniforms {
   // fully off; z, w: unused.
   vec4 toonSpecularShape;
   vec4 rim;  // rgb: rim light colour, a: width (0..1 of the 1 - N.V range)
+  // TOON_SHADE: rgb: the shade colour of materials without their own, a: 1 when it
+  // overrides the materials' own shade colours too, else 0.
+  vec4 toonShade;
+  // TOON_XTOON: x: XTOON_AXIS_*, y, z: the near and far eye distances of the depth axis
+  // (> 0, near < far), w: the exponent r of the N.V axis (detail = |N.V|^r).
+  vec4 xtoon;
 };
+
+#define XTOON_AXIS_DEPTH 0u
+#define XTOON_AXIS_N_DOT_V 1u
 
 // One light, already transformed into eye coordinates on the CPU once per frame
 // (the paper: positions are in eye coordinates before any lighting is computed).
@@ -113,6 +136,28 @@ struct MaterialsUniforms {
   MaterialUniforms items[MAX_MATERIALS];
 };
 
+#define MTOON_OUTLINE_NONE 0u
+#define MTOON_OUTLINE_WORLD 1u   // width in world units (MToon: metres)
+#define MTOON_OUTLINE_SCREEN 2u  // width as a fraction of the target's height
+
+// One material's toon data (scene.h's Material::shadeColor and ::mtoon); flags are floats
+// so the shaders blend with them instead of branching on a UBO value (see lighting.glsl).
+struct ToonMaterialUniforms {
+  vec4 shade;     // rgb: the material's shade colour, a: 1 when it has one, else 0
+  vec4 mtoon;     // x: 1 for an MToon material, else 0; y: shading shift, z: shading
+                  // toony, w: rim lighting mix
+  vec4 mtoonRim;  // rgb: parametric rim colour, a: rim fresnel power (> 0)
+  // x: rim lift; y: MTOON_OUTLINE_* as a float; z: outline width (its unit: y);
+  // w: outline colour as RGBA8 bits (packUnorm4x8), read with floatBitsToUint.
+  vec4 mtoonOutline;
+};
+
+// The scene's toon material data (set SET_MATERIAL, binding BINDING_TOON_MATERIALS),
+// indexed like MaterialsUniforms.
+struct ToonMaterialsUniforms {
+  ToonMaterialUniforms items[MAX_MATERIALS];
+};
+
 // Per-draw push constants (112 of the 128 bytes every Vulkan device guarantees).
 struct DrawConstants {
   mat4 model;           // object -> world
@@ -136,9 +181,14 @@ struct OutlineConstants {
 struct HullOutlineConstants {
   // x: width in world units (0 when the width is in pixels), y: 2 * width in pixels /
   // viewport width (0 when the width is in world units), z: viewport width / height,
-  // w: the line colour as RGBA8 bits (packUnorm4x8), read back with floatBitsToUint.
+  // w: the line colour as RGBA8 bits (packUnorm4x8), read back with floatBitsToUint; its
+  // alpha byte holds HULL_USE_MTOON_* bits (the line is drawn opaque).
   vec4 params;
 };
+// MToon materials' own outline width / colour (ToonMaterialUniforms::mtoonOutline) replace
+// the scene's; off for the mask's black silhouettes, the colour off in the mask.
+#define HULL_USE_MTOON_WIDTH 1u
+#define HULL_USE_MTOON_COLOR 2u
 
 // The vertex the GPU reads, binding 0, tightly packed (vertex input is not std140).
 struct Vertex {

@@ -143,6 +143,61 @@ TEST_F(RenderCliTest, UnknownFlag) {
   expectUsageError("--bogus", "--bogus");
 }
 
+// Inputs beside the test's folder, which must hold only what the program wrote.
+std::filesystem::path inputFolder() {
+  const std::filesystem::path folder = std::filesystem::path(CELVK_TEST_OUTPUT_DIR) / "cli-inputs";
+  std::filesystem::create_directories(folder);
+  return folder;
+}
+
+std::filesystem::path inputFile(const std::string& name, const std::string& text) {
+  std::ofstream(inputFolder() / name, std::ios::binary) << text;
+  return inputFolder() / name;
+}
+
+TEST_F(RenderCliTest, RampAndXToonFilesMustBeImages) {
+  const std::filesystem::path missing = inputFolder() / "missing-ramp.png";
+  expectUsageError("--ramp '" + missing.string() + "'",
+                   "--ramp: " + missing.string() + ": no such file");
+  const std::filesystem::path text = inputFile("ramp.png", "not an image\n");
+  expectUsageError("--ramp '" + text.string() + "'", "--ramp: " + text.string() + ": not an image");
+  const std::filesystem::path empty = inputFile("empty.png", "");
+  expectUsageError("--xtoon '" + empty.string() + "'",
+                   "--xtoon: " + empty.string() + ": empty file");
+  expectUsageError("--xtoon-axis height", "--xtoon-axis: unknown axis 'height'");
+  expectUsageError("--xtoon-range 5,1", "--xtoon-range");
+  expectUsageError("--shade-color 1,1", "--shade-color");
+}
+
+TEST_F(RenderCliTest, RampFromAnImageRenders) {
+  const std::filesystem::path ramp = inputFolder() / "three-tone.png";
+  RgbaImage strip{.width = 3, .height = 1};
+  strip.pixels = {60, 60, 90, 255, 150, 140, 140, 255, 255, 255, 255, 255};
+  writePng(ramp, strip);
+  const std::filesystem::path target = folder_ / "ramp.png";
+  const ProcessResult result =
+      runRender("--validation --size 64x64 --pipeline cel-pixel --ramp '" + ramp.string() +
+                "' --shade-color 0.2,0,0.3 --out '" + target.string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.err, "");
+  EXPECT_EQ(readImage(target).width, 64u);
+}
+
+TEST_F(RenderCliTest, BadRampStopsInASceneFileNameTheKey) {
+  const std::filesystem::path scene =
+      inputFile("bad-ramp.json", R"({"models": [{"source": "builtin:sphere"}],
+      "toon": {"ramp": [{"at": 0.6, "color": [1, 1, 1]}, {"at": 0.3, "color": [0, 0, 0]}]}})");
+  const std::filesystem::path target = folder_ / "never.png";
+  const ProcessResult result =
+      runRender("--scene '" + scene.string() + "' --out '" + target.string() + "'");
+  EXPECT_NE(result.exitCode, 0);
+  EXPECT_NE(result.err.find(scene.string() + ": toon.ramp[1].at: must be greater than"),
+            std::string::npos)
+      << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  EXPECT_TRUE(std::filesystem::is_empty(folder_));
+}
+
 TEST_F(RenderCliTest, UnwritableOutput) {
   const ProcessResult result = runRender("--out /nonexistent-folder/x.png");
   EXPECT_EQ(result.exitCode, 2);

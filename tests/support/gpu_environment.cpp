@@ -27,7 +27,16 @@ GpuEnvironment::GpuEnvironment()
       pipelines(context, resolveShaderDirectory(), {}, false, testToonVariants()) {}
 
 std::vector<uint32_t> testToonVariants() {
-  std::vector<uint32_t> variants{TOON_BAND_AA, TOON_SPECULAR, TOON_RIM, TOON_SPECULAR | TOON_RIM};
+  std::vector<uint32_t> variants{TOON_BAND_AA,
+                                 TOON_SPECULAR,
+                                 TOON_RIM,
+                                 TOON_SPECULAR | TOON_RIM,
+                                 TOON_SHADE,
+                                 TOON_RAMP,
+                                 TOON_RAMP | TOON_BAND_AA,
+                                 TOON_XTOON,
+                                 TOON_MTOON,
+                                 TOON_MTOON | TOON_SHADE};
   for (uint32_t view = 1; view < kDebugViewNames.size(); ++view)
     variants.push_back(view << TOON_DEBUG_SHIFT);
   return variants;
@@ -54,11 +63,19 @@ RgbaImage render(const BuiltinRender& request) {
   if (!mesh) throw Error("unknown built-in mesh " + request.mesh);
   Scene scene = makeSingleModelScene(std::move(*mesh), request.material, request.light);
   scene.background = request.background;
+  scene.toonRamp = request.ramp;
+  scene.xtoonMap = request.xtoon;
   GpuScene gpuScene(environment.context, environment.pipelines, scene);
   Renderer renderer(environment.context, environment.pipelines, request.size);
   return renderer.renderToImage(
       gpuScene, scene,
       {.shading = request.shading, .levels = request.levels, .toon = request.toon});
+}
+
+Camera renderCamera(const BuiltinRender& request) {
+  std::optional<Mesh> mesh = makeBuiltinMesh(request.mesh, request.detail);
+  if (!mesh) throw Error("unknown built-in mesh " + request.mesh);
+  return makeSingleModelScene(std::move(*mesh), request.material, request.light).camera;
 }
 
 std::string bandAntialiasingUntestable(Shading shading) {

@@ -51,7 +51,12 @@ struct BuiltinRender {
   Light light{};
   glm::vec3 background{0.05f, 0.05f, 0.08f};
   ToonSettings toon{};  // needs its variant in testToonVariants()
+  ToonLookup ramp;      // Scene::toonRamp, ::xtoonMap: empty for the built-in defaults
+  ToonLookup xtoon;
 };
+
+// The camera render() frames for `request` (for tests that need the eye distance).
+Camera renderCamera(const BuiltinRender& request);
 
 RgbaImage render(const BuiltinRender& request);
 

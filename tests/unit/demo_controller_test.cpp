@@ -173,6 +173,32 @@ TEST(DemoController, UAndIToggleTheToonHighlights) {
   EXPECT_EQ(controller.state().toon, ToonSettings{});
 }
 
+TEST(DemoController, YTogglesTheShadeColourShiftYMToonAndMCyclesTheBandSource) {
+  DemoController controller = makeController();
+  controller.onKey(key('Y'));
+  EXPECT_TRUE(controller.frameSettings(Shading::Cel).toon.shade.enabled);
+  controller.onKey(key('Y', true));
+  EXPECT_TRUE(controller.frameSettings(Shading::CelPixel).toon.mtoon);
+  EXPECT_NE(controller.statusLine("").find("toon shade+mtoon"), std::string::npos);
+  controller.onKey(key('Y'));
+  controller.onKey(key('Y', true));
+  EXPECT_EQ(controller.state().toon, ToonSettings{});
+  // M: bands -> ramp -> X-Toon by depth -> X-Toon by N.V -> bands.
+  const std::uint32_t expected[] = {TOON_RAMP, TOON_XTOON, TOON_XTOON, 0};
+  for (const std::uint32_t features : expected) {
+    controller.onKey(key('M'));
+    EXPECT_EQ(toonFeatures(controller.state().toon), features);
+  }
+  controller.onKey(key('M'));
+  controller.onKey(key('M'));
+  EXPECT_EQ(controller.state().toon.xtoon.axis, XToonAxis::Depth);
+  controller.onKey(key('M'));
+  EXPECT_EQ(controller.state().toon.xtoon.axis, XToonAxis::NDotV);
+  EXPECT_NE(controller.statusLine("").find("toon xtoon"), std::string::npos);
+  controller.onKey(key('M'));
+  EXPECT_FALSE(controller.state().toon.ramp || controller.state().toon.xtoon.enabled);
+}
+
 TEST(DemoController, XCyclesTheDebugViews) {
   DemoController controller = makeController();
   const std::vector<std::uint32_t> built = demoToonVariants();

@@ -26,6 +26,7 @@ TEST(GpuLayout, UniformStructSizesAreStd140Multiples) {
   EXPECT_EQ(sizeof(gpu::Light) % kStd140Alignment, 0u);
   EXPECT_EQ(sizeof(gpu::LightsUniforms) % kStd140Alignment, 0u);
   EXPECT_EQ(sizeof(gpu::MaterialUniforms) % kStd140Alignment, 0u);
+  EXPECT_EQ(sizeof(gpu::ToonMaterialUniforms) % kStd140Alignment, 0u);
 }
 
 TEST(GpuLayout, MembersAreVec4Sized) {
@@ -35,9 +36,10 @@ TEST(GpuLayout, MembersAreVec4Sized) {
   EXPECT_EQ(sizeof(gpu::mat4), 64u);
   EXPECT_EQ(sizeof(gpu::mat3x4), 48u);  // three vec4 columns: std140's mat3
   EXPECT_EQ(sizeof(gpu::FrameUniforms),
-            2 * sizeof(gpu::mat4) + sizeof(gpu::uvec4) + 3 * sizeof(gpu::vec4));
+            2 * sizeof(gpu::mat4) + sizeof(gpu::uvec4) + 5 * sizeof(gpu::vec4));
   EXPECT_EQ(sizeof(gpu::Light), 7 * sizeof(gpu::vec4));
   EXPECT_EQ(sizeof(gpu::MaterialUniforms), 4 * sizeof(gpu::vec4));
+  EXPECT_EQ(sizeof(gpu::ToonMaterialUniforms), 4 * sizeof(gpu::vec4));
 }
 
 TEST(GpuLayout, LightArrayMatchesMaxLights) {
@@ -58,6 +60,11 @@ TEST(GpuLayout, SetsAndBindingsAreDistinct) {
   // Two bindings in the same set must differ.
   EXPECT_NE(BINDING_FRAME_UNIFORMS, BINDING_LIGHTS);
   EXPECT_NE(BINDING_MATERIALS, BINDING_BASE_COLOR_TEXTURE);
+  EXPECT_NE(BINDING_TOON_MATERIALS, BINDING_MATERIALS);
+  EXPECT_NE(BINDING_TOON_MATERIALS, BINDING_BASE_COLOR_TEXTURE);
+  for (const int binding : {BINDING_FRAME_UNIFORMS, BINDING_LIGHTS})
+    for (const int lookup : {BINDING_TOON_RAMP, BINDING_TOON_XTOON}) EXPECT_NE(binding, lookup);
+  EXPECT_NE(BINDING_TOON_RAMP, BINDING_TOON_XTOON);
   const std::set<int> locations{LOCATION_POSITION, LOCATION_NORMAL, LOCATION_TEXCOORD,
                                 LOCATION_COLOR, LOCATION_MATERIAL};
   EXPECT_EQ(locations.size(), 5u);

@@ -146,6 +146,37 @@ TEST(RenderOptions, ToonFlags) {
   EXPECT_FALSE(isToonFlag("--outline"));
 }
 
+TEST(RenderOptions, ShadeRampAndXToonFlags) {
+  const RenderOptions shade = parseRenderOptions({"--shade-color", "0.2,0.1,0.3"});
+  EXPECT_TRUE(shade.toon.shade.enabled);
+  EXPECT_EQ(shade.toon.shade.color, glm::vec3(0.2f, 0.1f, 0.3f));
+  EXPECT_FALSE(shade.toon.shade.override);
+  EXPECT_TRUE(parseRenderOptions({"--shade-override"}).toon.shade.override);
+  expectUsageError({"--shade-color", "2,0,0"}, "--shade-color");
+  const RenderOptions ramp = parseRenderOptions({"--ramp", "ramp.png"});
+  EXPECT_TRUE(ramp.toon.ramp);
+  EXPECT_EQ(ramp.rampFile, "ramp.png");
+  expectUsageError({"--ramp="}, "--ramp");
+  const RenderOptions xtoon =
+      parseRenderOptions({"--xtoon", "map.png", "--xtoon-axis", "n-dot-v", "--xtoon-power", "2.5"});
+  EXPECT_TRUE(xtoon.toon.xtoon.enabled);
+  EXPECT_EQ(xtoon.xtoonFile, "map.png");
+  EXPECT_EQ(xtoon.toon.xtoon.axis, XToonAxis::NDotV);
+  EXPECT_EQ(xtoon.toon.xtoon.power, 2.5f);
+  const RenderOptions range = parseRenderOptions({"--xtoon-range", "1.5,20"});
+  EXPECT_TRUE(range.toon.xtoon.enabled) << "implied, with the built-in map";
+  EXPECT_EQ(range.toon.xtoon.nearDistance, 1.5f);
+  EXPECT_EQ(range.toon.xtoon.farDistance, 20.0f);
+  expectUsageError({"--xtoon-axis", "height"}, "--xtoon-axis");
+  expectUsageError({"--xtoon-range", "2,1"}, "--xtoon-range");
+  expectUsageError({"--xtoon-range", "0,1"}, "--xtoon-range");
+  expectUsageError({"--xtoon-range", "3"}, "--xtoon-range");
+  expectUsageError({"--xtoon-power", "-1"}, "--xtoon-power");
+  for (const char* flag : {"--shade-color", "--shade-override", "--ramp", "--xtoon", "--xtoon-axis",
+                           "--xtoon-range", "--xtoon-power"})
+    EXPECT_TRUE(isToonFlag(flag)) << flag;
+}
+
 TEST(RenderOptions, EveryPipelineByName) {
   for (const ShadingInfo& info : kShadings) {
     EXPECT_EQ(parseRenderOptions({"--pipeline", std::string(info.name)}).shading, info.shading);
