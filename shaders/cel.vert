@@ -29,9 +29,10 @@ void main() {
   outBaseColor = vec4(baseColor, diffuse.a);
   outTexcoord = inTexcoord;
   outEyePosition = v.position;
-  outMaterial = inMaterial;
-  outShade = vec3(0.0);
-  if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON))
+  // Written only for the options that read them: the paper's cel passes nothing more.
+  if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON)) {
     outShade = lightColorSum() * toonShadeColor(inMaterial);
-  outVertexColor = inColor.rgb;
+    outVertexColor = inColor.rgb;
+    outMaterial = inMaterial;
+  }
 }

@@ -11,26 +11,10 @@
 #include "scene/builtin_scene.h"
 #include "support/gpu_environment.h"
 #include "support/image_compare.h"
+#include "support/toon_pictures.h"
 
 namespace celvk::test {
 namespace {
-
-using Color = std::array<int, 4>;
-
-Color colorAt(const RgbaImage& image, std::size_t i) {
-  return {image.pixels[i * 4], image.pixels[i * 4 + 1], image.pixels[i * 4 + 2],
-          image.pixels[i * 4 + 3]};
-}
-
-std::size_t pixelCount(const RgbaImage& image) {
-  return std::size_t(image.width) * image.height;
-}
-
-std::set<Color> distinctColors(const RgbaImage& image) {
-  std::set<Color> colors;
-  for (std::size_t i = 0; i < pixelCount(image); ++i) colors.insert(colorAt(image, i));
-  return colors;
-}
 
 BuiltinRender mtoonRequest(Shading shading, MToonMaterial mtoon) {
   BuiltinRender r;

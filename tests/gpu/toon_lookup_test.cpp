@@ -7,26 +7,10 @@
 
 #include "support/gpu_environment.h"
 #include "support/image_compare.h"
+#include "support/toon_pictures.h"
 
 namespace celvk::test {
 namespace {
-
-using Color = std::array<int, 4>;
-
-Color colorAt(const RgbaImage& image, std::size_t i) {
-  return {image.pixels[i * 4], image.pixels[i * 4 + 1], image.pixels[i * 4 + 2],
-          image.pixels[i * 4 + 3]};
-}
-
-std::size_t pixelCount(const RgbaImage& image) {
-  return std::size_t(image.width) * image.height;
-}
-
-std::set<Color> distinctColors(const RgbaImage& image) {
-  std::set<Color> colors;
-  for (std::size_t i = 0; i < pixelCount(image); ++i) colors.insert(colorAt(image, i));
-  return colors;
-}
 
 Color expectedColor(const glm::vec3& color) {
   return {int(std::lround(color.r * 255.0f)), int(std::lround(color.g * 255.0f)),
@@ -37,18 +21,6 @@ bool near(const Color& a, const Color& b, int tolerance = 1) {
   for (int c = 0; c < 4; ++c)
     if (std::abs(a[c] - b[c]) > tolerance) return false;
   return true;
-}
-
-BuiltinRender request(Shading shading) {
-  BuiltinRender r;
-  r.mesh = "sphere";
-  r.shading = shading;
-  r.levels = 4;
-  r.light.position = {3.0f, 1.0f, 2.0f};
-  r.light.diffuse = {1.0f, 0.9f, 0.8f};  // as CelColorsTest: no rounding ties
-  r.material.diffuse = {0.72f, 0.42f, 0.4f};
-  r.background = {0.0f, 0.0f, 1.0f};
-  return r;
 }
 
 // The paper's M = 4 bands as ramp stops: 0 for intensity 0, then k / 4 up to each k / 4.
@@ -64,7 +36,7 @@ class CelLookupTest : public GpuTest, public ::testing::WithParamInterface<Shadi
 
 // A black shade colour is the paper exactly: mix(0, c, band) = c * band.
 TEST_P(CelLookupTest, BlackShadeIsThePaper) {
-  BuiltinRender r = request(GetParam());
+  BuiltinRender r = bandRequest(GetParam());
   const RgbaImage paper = render(r);
   r.toon.shade.enabled = true;
   const ImageDifference difference = compareImages(render(r), paper, 0);
@@ -74,7 +46,7 @@ TEST_P(CelLookupTest, BlackShadeIsThePaper) {
 // A shade colour changes every band but the fully lit one, keeps M + 1 flat bands, and the
 // unlit band becomes the shade colour lit by the light.
 TEST_P(CelLookupTest, ShadeColourTintsTheUnlitBands) {
-  BuiltinRender r = request(GetParam());
+  BuiltinRender r = bandRequest(GetParam());
   const RgbaImage paper = render(r);
   const glm::vec3 shade{0.3f, 0.1f, 0.45f};
   r.toon.shade = {.enabled = true, .color = shade};
@@ -111,7 +83,7 @@ TEST_P(CelLookupTest, ShadeColourTintsTheUnlitBands) {
 // edge (the ramp's floor(i * N) and the paper's ceil(i * M) disagree only at i = k / M) or
 // where 0 < i < 1/256 (the paper's first band, the ramp's black).
 TEST_P(CelLookupTest, RampOfThePaperBandsIsThePaper) {
-  BuiltinRender r = request(GetParam());
+  BuiltinRender r = bandRequest(GetParam());
   const RgbaImage paper = render(r);
   r.toon.ramp = true;
   r.ramp = paperRamp();
@@ -130,7 +102,7 @@ TEST_P(CelLookupTest, RampOfThePaperBandsIsThePaper) {
 // A ramp changes the band colours, not the band shapes: with a three-tone ramp, three
 // colours and the background, every pixel the colour of its intensity's texel.
 TEST_P(CelLookupTest, RampColoursTheBands) {
-  BuiltinRender r = request(GetParam());
+  BuiltinRender r = bandRequest(GetParam());
   r.toon.ramp = true;
   r.ramp = rampFromStops({{0.0f, glm::vec3(0.2f, 0.2f, 0.4f)},
                           {0.3f, glm::vec3(0.6f, 0.5f, 0.5f)},
@@ -147,7 +119,7 @@ TEST_P(CelLookupTest, RampColoursTheBands) {
 TEST_P(CelLookupTest, RampBandAntialiasingBlendsOnlyAtItsEdges) {
   if (const std::string why = bandAntialiasingUntestable(GetParam()); !why.empty())
     GTEST_SKIP() << why;
-  BuiltinRender r = request(GetParam());
+  BuiltinRender r = bandRequest(GetParam());
   r.toon.ramp = true;
   r.ramp = paperRamp();
   const RgbaImage hard = render(r);
@@ -173,7 +145,7 @@ TEST_P(CelLookupTest, RampBandAntialiasingBlendsOnlyAtItsEdges) {
 // the output c times the detail's factor: by N.V, 1 in the middle of the sphere and about
 // 0.25 at its silhouette; by depth, 1 at its nearest point and darker behind it.
 TEST_P(CelLookupTest, XToonFollowsItsDetailAxis) {
-  BuiltinRender r = request(GetParam());
+  BuiltinRender r = bandRequest(GetParam());
   r.light.position = {0.0f, 1.5f, 4.0f};  // from the eye: the middle is lit
   r.xtoon = {.width = 2, .height = 4};
   for (const float factor : {1.0f, 0.75f, 0.5f, 0.25f})

@@ -8,35 +8,10 @@
 
 #include "support/gpu_environment.h"
 #include "support/image_compare.h"
+#include "support/toon_pictures.h"
 
 namespace celvk::test {
 namespace {
-
-using Color = std::array<int, 4>;
-
-Color colorAt(const RgbaImage& image, std::size_t i) {
-  return {image.pixels[i * 4], image.pixels[i * 4 + 1], image.pixels[i * 4 + 2],
-          image.pixels[i * 4 + 3]};
-}
-
-std::set<Color> distinctColors(const RgbaImage& image) {
-  std::set<Color> colors;
-  for (std::size_t i = 0; i < std::size_t(image.width) * image.height; ++i)
-    colors.insert(colorAt(image, i));
-  return colors;
-}
-
-BuiltinRender bandRequest(Shading shading) {
-  BuiltinRender request;
-  request.mesh = "sphere";
-  request.shading = shading;
-  request.levels = 4;
-  request.light.position = {3.0f, 1.0f, 2.0f};
-  request.light.diffuse = {1.0f, 0.9f, 0.8f};  // as CelColorsTest: no rounding ties
-  request.material.diffuse = {0.72f, 0.42f, 0.4f};
-  request.background = {0.0f, 0.0f, 1.0f};
-  return request;
-}
 
 class BandAntialiasingTest : public GpuTest, public ::testing::WithParamInterface<Shading> {};
 
