@@ -9,26 +9,31 @@
 #include "toon.glsl"
 
 layout(location = 0) in vec4 inBaseColor;
-layout(location = 1) in float inIntensity;
+layout(location = 1) in vec4 inIntensity;  // x: intensity; yzw: vertex colour (cel.vert)
 layout(location = 2) in vec2 inTexcoord;
-layout(location = 3) in vec3 inEyePosition;  // for the toon highlights only
-layout(location = 4) flat in vec3 inShade;   // TOON_SHADE, TOON_MTOON only
-layout(location = 5) flat in uint inMaterial;
-layout(location = 6) in vec3 inVertexColor;  // TOON_SHADE, TOON_MTOON only
+layout(location = 3) in vec4 inEyePosition;  // xyz: for the toon options; w: material
 layout(location = 0) out vec4 outColor;
 
 void main() {
   writeNormalDepth();
   vec4 c = inBaseColor * texture(baseColorTexture, inTexcoord);
+  float intensity = inIntensity.x;
+  vec3 eyePosition = inEyePosition.xyz;
   // The highlights need a per-fragment normal: the one the vertex stage passes for the
   // outline (normal_depth.glsl); without TOON_SPECULAR or TOON_RIM they are not compiled.
-  vec3 highlights = toonHighlights(inEyePosition, inOutlineNormal);
-  vec3 shade = inShade * inVertexColor * texture(baseColorTexture, inTexcoord).rgb;
-  outColor = vec4(toonColor(c.rgb, shade, inIntensity, frame.shading.x, inEyePosition,
-                            inOutlineNormal, inMaterial) +
+  vec3 highlights = toonHighlights(eyePosition, inOutlineNormal);
+  // The material index interpolates to itself (all three vertices carry the same) but for
+  // rounding: round() makes it whole again.
+  uint material = uint(round(inEyePosition.w));
+  vec3 shade = vec3(0.0);
+  if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON))
+    shade = lightColorSum() * toonShadeColor(material) * inIntensity.yzw *
+            texture(baseColorTexture, inTexcoord).rgb;
+  outColor = vec4(toonColor(c.rgb, shade, intensity, frame.shading.x, eyePosition,
+                            inOutlineNormal, material) +
                       highlights,
                   c.a);
   if (toonDebugView() != 0u)
-    outColor = vec4(toonDebugColor(inIntensity, inEyePosition, inOutlineNormal, frame.shading.x),
-                    1.0);
+    outColor =
+        vec4(toonDebugColor(intensity, eyePosition, inOutlineNormal, frame.shading.x), 1.0);
 }

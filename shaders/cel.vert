@@ -9,30 +9,29 @@
 #include "normal_depth.glsl"
 
 layout(location = 0) out vec4 outBaseColor;
-layout(location = 1) out float outIntensity;
+// x: the raw intensity; yzw (TOON_SHADE, TOON_MTOON only): the vertex colour, which
+// multiplies the shade colour per fragment as it does c. Packed into the slots the paper's
+// cel has anyway: three more varyings (shade, material, vertex colour) made it 7 % slower
+// on llvmpipe even unused (celvk-bench cel over flat 1.12x against main's 1.05x).
+layout(location = 1) out vec4 outIntensity;
 layout(location = 2) out vec2 outTexcoord;
-// Only the toon highlights (toon.glsl) read it; the paper's cel ignores it.
-layout(location = 3) out vec3 outEyePosition;
-// TOON_SHADE, TOON_MTOON only: the shade colour lit as c is (toon.glsl's toonColor).
-// The shade is one colour per material (flat: exact); the vertex colour multiplies it per
-// fragment as it does c.
-layout(location = 4) flat out vec3 outShade;
-layout(location = 5) flat out uint outMaterial;
-layout(location = 6) out vec3 outVertexColor;
+// xyz: for the toon highlights only; w (TOON_SHADE, TOON_MTOON only): the material index.
+layout(location = 3) out vec4 outEyePosition;
 
 void main() {
   EyeVertex v = transformVertex();
   writeOutlineVaryings(v.position, v.normal);
   vec4 diffuse = vertexDiffuse(vertexMaterial());
   vec3 baseColor;
-  celInputs(v.position, v.normal, diffuse.rgb, baseColor, outIntensity);
+  float intensity;
+  celInputs(v.position, v.normal, diffuse.rgb, baseColor, intensity);
+  outIntensity.x = intensity;
   outBaseColor = vec4(baseColor, diffuse.a);
   outTexcoord = inTexcoord;
-  outEyePosition = v.position;
+  outEyePosition.xyz = v.position;
   // Written only for the options that read them: the paper's cel passes nothing more.
   if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON)) {
-    outShade = lightColorSum() * toonShadeColor(inMaterial);
-    outVertexColor = inColor.rgb;
-    outMaterial = inMaterial;
+    outIntensity.yzw = inColor.rgb;
+    outEyePosition.w = float(inMaterial);
   }
 }

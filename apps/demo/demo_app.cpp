@@ -261,20 +261,20 @@ void DemoApp::buildMissingToonVariant() {
   const uint32_t features = toonFeatures(controller_.state().toon);
   if (pipelines_.hasToonVariant(features)) return;
   const Clock::time_point start = Clock::now();
-  const std::filesystem::path folder = shaderReloader_
+  // The reloader's private copy once it has one (created on the first edit): the edits win.
+  const std::filesystem::path folder = shaderReloader_ && !shaderReloader_->spirvFolder().empty()
                                            ? shaderReloader_->spirvFolder()
                                            : resolveShaderDirectory(options_.render.shaderDir);
   try {
     pipelines_.addToonVariant(context_, folder, features);
-  } catch (const Error& error) {
-    std::cerr << "celvk-demo: cannot build the cel pipelines for " << toonFeatureNames(features)
-              << ": " << error.what() << "\n";
-    quit_ = true;
-    return;
+  } catch (const Error& error) {  // the frames in flight end as the demo unwinds
+    throw Error("cannot build the cel pipelines for " + toonFeatureNames(features) + ": " +
+                error.what());
   }
-  std::cout << "celvk-demo: built the cel pipelines for " << toonFeatureNames(features) << " in "
-            << std::chrono::duration<double>(Clock::now() - start).count() << " s\n"
-            << std::flush;
+  std::printf("celvk-demo: built the cel pipelines for %s in %.2f s\n",
+              toonFeatureNames(features).c_str(),
+              std::chrono::duration<double>(Clock::now() - start).count());
+  std::fflush(stdout);
 }
 
 DemoApp::~DemoApp() {

@@ -184,6 +184,44 @@ TEST_F(DemoWindowTest, ScriptedKeysChangeThePictureAsTheySay) {
   EXPECT_GT(statsOf(outline, 160, 320).blackPixels, statsOf(compare, 160, 320).blackPixels + 100);
 }
 
+// The shade, band-source and MToon keys reach pipelines built when first asked for (the
+// demo says so on stdout); each changes the picture, and pressing back restores it.
+TEST_F(DemoWindowTest, ToonKeysBuildTheirPipelinesOnFirstUse) {
+  const std::vector<std::pair<std::string, std::string>> steps = {
+      {"", "start"},          {"Y", "shade"},       {"M", "ramp"},  {"M", "xtoon-depth"},
+      {"M", "xtoon-n-dot-v"}, {"M", "shade-again"}, {"Y", "paper"},
+  };
+  std::string script;
+  std::uint32_t frame = 2;
+  for (const auto& [key, name] : steps) {
+    if (!key.empty()) script += std::to_string(frame) + " key " + key + "\n";
+    script += std::to_string(frame) + " screenshot " + file(name + ".png").string() + "\n";
+    frame += 2;
+  }
+  script += std::to_string(frame) + " quit\n";
+  writeText("script.txt", script);
+  const ProcessResult result =
+      runDemo("--size 320x240 --script '" + file("script.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
+  for (const char* variant : {"shade", "shade+ramp", "shade+xtoon"})
+    EXPECT_NE(result.out.find(std::string("built the cel pipelines for ") + variant + " in "),
+              std::string::npos)
+        << result.out;
+
+  const RgbaImage start = screenshot("start.png");
+  const PictureStats paper = statsOf(start);
+  EXPECT_GT(paper.blackPixels, 1000u) << "the paper's band 0 is black";
+  const RgbaImage shade = screenshot("shade.png");
+  EXPECT_EQ(statsOf(shade).blackPixels, 0u) << "the shade colour tints band 0";
+  EXPECT_EQ(statsOf(shade).objectColours, paper.objectColours);
+  EXPECT_LE(statsOf(screenshot("ramp.png")).objectColours, 3u) << "the three-tone ramp";
+  EXPECT_GT(differingPixels(screenshot("ramp.png"), screenshot("xtoon-depth.png")), 100u);
+  EXPECT_GT(differingPixels(screenshot("xtoon-depth.png"), screenshot("xtoon-n-dot-v.png")), 100u);
+  EXPECT_EQ(differingPixels(shade, screenshot("shade-again.png")), 0u);
+  EXPECT_EQ(differingPixels(start, screenshot("paper.png")), 0u);
+}
+
 TEST_F(DemoWindowTest, MouseDragScrollAndTheHelpKey) {
   writeText("script.txt", "2 screenshot " + file("a.png").string() +
                               "\n3 drag left 80 0\n4 screenshot " + file("orbit.png").string() +
