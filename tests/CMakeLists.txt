@@ -74,7 +74,8 @@ gtest_discover_tests(celvk_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 add_executable(celvk_cli_tests cli/render_cli_test.cpp)
 target_link_libraries(celvk_cli_tests PRIVATE celvk_test_support GTest::gtest_main)
 target_compile_definitions(celvk_cli_tests PRIVATE
-  CELVK_RENDER_EXE="$<TARGET_FILE:celvk-render>")
+  CELVK_RENDER_EXE="$<TARGET_FILE:celvk-render>"
+  CELVK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(celvk_cli_tests celvk-render)
 gtest_discover_tests(celvk_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 

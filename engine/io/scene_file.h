@@ -17,7 +17,8 @@
 //                        "scale": 2 or [x, y, z] },  translate; scale factors non-zero
 //                  or  { "matrix": [16 numbers] }    column-major, affine, non-singular
 //         "material": { "ambient": [r, g, b], "diffuse": [r, g, b], "specular": [r, g, b],
-//                       "shininess": 32, "alpha": 1 } replaces all the model's materials
+//                       "shininess": 32, "alpha": 1,
+//                       "shade": [r, g, b] }         replaces all the model's materials
 //                                                    (and drops its textures); missing
 //                                                    fields take defaultMaterial()'s values;
 //                                                    colours and alpha 0..1, shininess >= 1
@@ -38,7 +39,9 @@
 //     "pipeline": "cel",                             a name of shading.h's kShadings
 //     "levels": 4,                                   M, 1..255
 //     "outline": { ... },                            README "Scene files"
-//     "toon": { "band_antialiasing": false }         scene/toon.h's ToonSettings
+//     "toon": { "band_antialiasing": false, ... }    scene/toon.h's ToonSettings; its keys,
+//                                                    "ramp" and "xtoon" images (relative to
+//                                                    this file) too: io/scene_toon.h
 //   }
 // Camera framing: without "camera", or with "frame": true, the camera looks from its eye
 // (default (0, 1.5, 4), slightly from above) towards its target (default the origin) and is

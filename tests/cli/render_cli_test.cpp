@@ -2,6 +2,7 @@
 // output path, and no output file (or leftover temporary) when anything is wrong.
 #include <sys/wait.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -181,6 +182,23 @@ TEST_F(RenderCliTest, RampFromAnImageRenders) {
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_EQ(result.err, "");
   EXPECT_EQ(readImage(target).width, 64u);
+}
+
+// VRMC_materials_mtoon end to end: read, its options (and the hull) turned on, drawn with
+// no message; the triangle faces the light, so it is MToon's lit colour, the base colour.
+TEST_F(RenderCliTest, AnMToonModelRenders) {
+  const std::filesystem::path target = folder_ / "mtoon.png";
+  const ProcessResult result =
+      runRender("--validation --size 64x64 --model '" + std::string(CELVK_TEST_DATA_DIR) +
+                "/gltf/mtoon_outline.gltf' --out '" + target.string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.err, "") << "no warning, no validation message";
+  const RgbaImage image = readImage(target);
+  std::size_t lit = 0;  // (1, 0.8, 0.7) lit by a white light
+  for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4)
+    lit += image.pixels[i] == 255 && image.pixels[i + 1] == 204 &&
+           std::abs(int(image.pixels[i + 2]) - 179) <= 1;
+  EXPECT_GT(lit, 100u);
 }
 
 TEST_F(RenderCliTest, BadRampStopsInASceneFileNameTheKey) {

@@ -32,9 +32,11 @@ RgbaImage renderWithOptions(const RenderOptions& options) {
   const RenderScene built = buildRenderScene(options, aspect);
   GpuScene gpuScene(environment.context, environment.pipelines, built.scene);
   Renderer renderer(environment.context, environment.pipelines, options.size);
-  return renderer.renderToImage(
-      gpuScene, built.scene,
-      {.shading = built.shading, .levels = built.levels, .outline = built.outline});
+  return renderer.renderToImage(gpuScene, built.scene,
+                                {.shading = built.shading,
+                                 .levels = built.levels,
+                                 .outline = built.outline,
+                                 .toon = built.toon});
 }
 
 RenderOptions optionsFor(const std::filesystem::path& model) {
@@ -126,7 +128,7 @@ TEST_P(ExampleSceneTest, MatchesGolden) {
 INSTANTIATE_TEST_SUITE_P(Scenes, ExampleSceneTest,
                          ::testing::Values("paper-results.json", "several-lights.json",
                                            "spot-light.json", "outlined-pair.json",
-                                           "outlined-pair-hull.json"),
+                                           "outlined-pair-hull.json", "toon-shade-ramp.json"),
                          [](const ::testing::TestParamInfo<const char*>& param) {
                            std::string name = std::filesystem::path(param.param).stem().string();
                            for (char& c : name)

@@ -32,6 +32,7 @@ std::vector<uint32_t> testToonVariants() {
                                  TOON_RIM,
                                  TOON_SPECULAR | TOON_RIM,
                                  TOON_SHADE,
+                                 TOON_SHADE | TOON_RAMP,  // scenes/toon-shade-ramp.json
                                  TOON_RAMP,
                                  TOON_RAMP | TOON_BAND_AA,
                                  TOON_XTOON,

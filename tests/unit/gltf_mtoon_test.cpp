@@ -6,6 +6,7 @@
 
 #include "io/model_file.h"
 #include "loader_test_support.h"
+#include "render/render_scene.h"
 
 namespace celvk {
 namespace {
@@ -132,6 +133,24 @@ TEST(GltfMToon, UnimplementedPropertiesAreListedInOneLine) {
             std::string::npos)
       << model.warnings[0];
   EXPECT_TRUE(byName(model, "skin").mtoon) << "the rest is still read";
+}
+
+// A model whose materials carry MToon turns the MToon and shade options on, and its outline
+// the inverted hull, unless the command line set the outline.
+TEST(GltfMToon, AModelWithMToonTurnsItsOptionsOn) {
+  RenderOptions options;
+  options.model = (test_support::testDataDir() / "gltf" / "mtoon_outline.gltf").string();
+  const RenderScene built = buildRenderScene(options, 1.0f);
+  EXPECT_TRUE(built.toon.mtoon);
+  EXPECT_TRUE(built.toon.shade.enabled);
+  EXPECT_TRUE(built.outline.enabled);
+  EXPECT_EQ(built.outline.mode, OutlineMode::Hull);
+  EXPECT_EQ(toonFeatures(built.toon), TOON_SHADE | TOON_MTOON);
+  RenderOptions sobel = parseRenderOptions({"--model", options.model, "--outline-mode", "sobel"});
+  EXPECT_FALSE(buildRenderScene(sobel, 1.0f).outline.enabled) << "the flag set the outline";
+  RenderOptions plain;
+  plain.model = "builtin:knot";
+  EXPECT_EQ(toonFeatures(buildRenderScene(plain, 1.0f).toon), 0u);
 }
 
 }  // namespace
