@@ -417,6 +417,7 @@ std::string DemoController::statusLine(const std::string& timings) const {
        << outlineModeName(state_.outline.mode);
   const std::uint32_t toon = toonFeatures(state_.toon);
   if (toon != 0) line << "  toon " << toonFeatureNames(toon);
+  if (toon & TOON_XTOON) line << " (" << xtoonAxisName(state_.toon.xtoon.axis) << ")";
   if (state_.wireframe) line << "  wireframe";
   line << (state_.clockwiseFrontFaces ? "  cw" : "  ccw");
   if (!timings.empty()) line << "  " << timings;

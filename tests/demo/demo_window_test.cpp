@@ -90,6 +90,21 @@ class DemoWindowTest : public ::testing::Test {
         "CELVK_VALIDATION=1", folder_ / "run");
   }
 
+  // The demo at 320x240 pressing each step's key (none for "") and then taking a screenshot
+  // NAME.png, two frames apart (events at a frame run before it is drawn), then quitting.
+  ProcessResult runSteps(const std::vector<std::pair<std::string, std::string>>& steps) const {
+    std::string script;
+    std::uint32_t frame = 2;
+    for (const auto& [key, name] : steps) {
+      if (!key.empty()) script += std::to_string(frame) + " key " + key + "\n";
+      script += std::to_string(frame) + " screenshot " + file(name + ".png").string() + "\n";
+      frame += 2;
+    }
+    script += std::to_string(frame) + " quit\n";
+    writeText("script.txt", script);
+    return runDemo("--size 320x240 --script '" + file("script.txt").string() + "'");
+  }
+
   RgbaImage screenshot(const std::string& name) const {
     const std::filesystem::path path = file(name);
     EXPECT_TRUE(std::filesystem::exists(path)) << path;
@@ -115,18 +130,7 @@ TEST_F(DemoWindowTest, ScriptedKeysChangeThePictureAsTheySay) {
       {"Tab", "compare"},  // gouraud | cel
       {"O", "outline"},
   };
-  std::string script;
-  std::uint32_t frame = 2;
-  for (const auto& [key, name] : steps) {
-    if (!key.empty()) script += std::to_string(frame) + " key " + key + "\n";
-    script += std::to_string(frame) + " screenshot " + file(name + ".png").string() + "\n";
-    frame += 2;
-  }
-  script += std::to_string(frame) + " quit\n";
-  writeText("script.txt", script);
-
-  const ProcessResult result =
-      runDemo("--size 320x240 --script '" + file("script.txt").string() + "'");
+  const ProcessResult result = runSteps(steps);
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
 
@@ -191,17 +195,7 @@ TEST_F(DemoWindowTest, ToonKeysBuildTheirPipelinesOnFirstUse) {
       {"", "start"},          {"Y", "shade"},       {"M", "ramp"},  {"M", "xtoon-depth"},
       {"M", "xtoon-n-dot-v"}, {"M", "shade-again"}, {"Y", "paper"},
   };
-  std::string script;
-  std::uint32_t frame = 2;
-  for (const auto& [key, name] : steps) {
-    if (!key.empty()) script += std::to_string(frame) + " key " + key + "\n";
-    script += std::to_string(frame) + " screenshot " + file(name + ".png").string() + "\n";
-    frame += 2;
-  }
-  script += std::to_string(frame) + " quit\n";
-  writeText("script.txt", script);
-  const ProcessResult result =
-      runDemo("--size 320x240 --script '" + file("script.txt").string() + "'");
+  const ProcessResult result = runSteps(steps);
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
   for (const char* variant : {"shade", "shade+ramp", "shade+xtoon"})

@@ -194,7 +194,7 @@ TEST(DemoController, YTogglesTheShadeColourShiftYMToonAndMCyclesTheBandSource) {
   EXPECT_EQ(controller.state().toon.xtoon.axis, XToonAxis::Depth);
   controller.onKey(key('M'));
   EXPECT_EQ(controller.state().toon.xtoon.axis, XToonAxis::NDotV);
-  EXPECT_NE(controller.statusLine("").find("toon xtoon"), std::string::npos);
+  EXPECT_NE(controller.statusLine("").find("toon xtoon (n-dot-v)"), std::string::npos);
   controller.onKey(key('M'));
   EXPECT_FALSE(controller.state().toon.ramp || controller.state().toon.xtoon.enabled);
 }
