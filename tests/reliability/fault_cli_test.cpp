@@ -246,7 +246,9 @@ ProcessResult renderAndSignal(const std::vector<std::string>& arguments, int sig
 // A render far longer than the test (a million frames), stopped after it has started.
 // Start-up (instance, layer, pipelines) takes from under a second to many under ASan on a
 // loaded machine: a stop that came before the first frame is clean too, but not what this
-// test is about, so it is tried again with twice the delay.
+// test is about, so it is tried again with twice the delay. So is a signal that came before
+// main() could install its handlers (the dynamic loader alone took over 2 s at load 9): the
+// process dies of it silently. A program that never handles the signal fails at the end.
 void expectCleanStop(const std::filesystem::path& folder, int signal, const std::string& name) {
   const std::filesystem::path target = folder / "long.png";
   ProcessResult result;
@@ -254,8 +256,9 @@ void expectCleanStop(const std::filesystem::path& folder, int signal, const std:
     result =
         renderAndSignal({"--size", "64x64", "--frames", "1000000", "--out", target.string()},
                         signal, std::chrono::milliseconds(delay), folder.string() + "-capture");
-    if (!contains(result.err, "before the first frame")) break;
-    EXPECT_EQ(result.exitCode, 128 + signal) << result.err;
+    const bool beforeMain = result.exitCode == -1 && result.err.empty();
+    if (!beforeMain && !contains(result.err, "before the first frame")) break;
+    EXPECT_TRUE(beforeMain || result.exitCode == 128 + signal) << result.err;
     EXPECT_TRUE(std::filesystem::is_empty(folder)) << "a file was left behind";
   }
   EXPECT_EQ(result.exitCode, 128 + signal) << result.err;
