@@ -58,6 +58,7 @@ add_executable(celvk_gpu_tests
   gpu/profiler_test.cpp
   gpu/shader_loading_test.cpp
   gpu/shader_reload_test.cpp
+  gpu/target_format_test.cpp
   gpu/toon_test.cpp)
 target_link_libraries(celvk_gpu_tests PRIVATE celvk_test_support celvk_apps GTest::gtest_main)
 target_compile_definitions(celvk_gpu_tests PRIVATE

@@ -4,6 +4,7 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -61,14 +62,32 @@ double millisecondsBetween(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-// The swapchain image around the blit: the acquire semaphore is waited at the blit stage,
-// so the transition out of UNDEFINED is ordered after it; presenting needs no stage.
-constexpr ImageState kSwapchainAcquired{VK_PIPELINE_STAGE_2_BLIT_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED};
-constexpr ImageState kSwapchainBlitTarget{VK_PIPELINE_STAGE_2_BLIT_BIT,
-                                          VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL};
+// The swapchain image around the copy (or blit) into it: the acquire semaphore is waited at
+// the transfer stages, so the transition out of UNDEFINED is ordered after it; presenting
+// needs no stage.
+constexpr VkPipelineStageFlags2 kIntoSwapchainStages =
+    VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT;
+constexpr ImageState kSwapchainAcquired{kIntoSwapchainStages, 0, VK_IMAGE_LAYOUT_UNDEFINED};
+constexpr ImageState kSwapchainTransferTarget{kIntoSwapchainStages, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                              VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL};
 constexpr ImageState kSwapchainPresent{VK_PIPELINE_STAGE_2_NONE, 0,
                                        VK_IMAGE_LAYOUT_PRESENT_SRC_KHR};
+
+// The renderers draw in the window's format when they can, so that presenting is a plain
+// copy: a blit converts every texel (RGBA to the window's BGRA), 2.6 ms of a 13 ms frame at
+// 1280x720 on lavapipe. Screenshots read back as RGBA either way (Renderer::readbackImage).
+TargetFormats windowTargetFormats(const Context& context, VkSurfaceKHR surface) {
+  TargetFormats formats;
+  const VkFormat window = chooseSurfaceFormat(context, surface).format;
+  if (window != VK_FORMAT_B8G8R8A8_UNORM && window != VK_FORMAT_R8G8B8A8_UNORM) return formats;
+  VkFormatProperties properties{};
+  vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), window, &properties);
+  constexpr VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
+                                          VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
+                                          VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
+  if ((properties.optimalTilingFeatures & needed) == needed) formats.color = window;
+  return formats;
+}
 
 class Surface {
  public:
@@ -92,7 +111,7 @@ ContextOptions windowContextOptions(const DemoOptions& options) {
   return context;
 }
 
-// One view of the window: a pipeline drawn into its own renderer, blitted at x.
+// One view of the window: a pipeline drawn into its own renderer, copied in at x.
 struct View {
   Shading shading;
   std::unique_ptr<Renderer> renderer;
@@ -107,13 +126,18 @@ class DemoApp {
 
  private:
   struct Slot {
-    VkCommandBuffer commands = VK_NULL_HANDLE;  // owned by pool_
+    // Owned by pool_. The frame is two submissions: the passes into the renderers' own
+    // images, then (after the swapchain image is acquired) the copy into it.
+    VkCommandBuffer commands = VK_NULL_HANDLE;
+    VkCommandBuffer presentCommands = VK_NULL_HANDLE;
     FenceHandle fence;
     SemaphoreHandle imageAvailable;
     bool pending = false;  // submitted; results not yet collected
     std::uint64_t frame = 0;
     double cpuMilliseconds = 0.0;
     std::optional<double> intervalMilliseconds;
+    double acquireMilliseconds = 0.0;
+    double presentMilliseconds = 0.0;
   };
   struct Retired {
     std::uint64_t frame;  // the first frame that no longer uses it
@@ -170,8 +194,9 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
       window_(window),
       context_(windowContextOptions(options)),
       surface_(context_.instance(), window.createSurface(context_.instance())),
-      pipelines_(context_, resolveShaderDirectory(options.render.shaderDir), {},
-                 context_.wireframeSupported(), demoToonVariants()),
+      pipelines_(context_, resolveShaderDirectory(options.render.shaderDir),
+                 windowTargetFormats(context_, surface_.get()), context_.wireframeSupported(),
+                 demoToonVariants()),
       controller_(std::move(built.scene), built.state,
                   float(options.render.size.width) / float(options.render.size.height),
                   built.modelsFromFlags),
@@ -196,8 +221,11 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
         .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
         .commandPool = pool,
         .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
-        .commandBufferCount = 1};
-    VK_CHECK(vkAllocateCommandBuffers(device, &allocateInfo, &slot.commands));
+        .commandBufferCount = 2};
+    std::array<VkCommandBuffer, 2> buffers{};
+    VK_CHECK(vkAllocateCommandBuffers(device, &allocateInfo, buffers.data()));
+    slot.commands = buffers[0];
+    slot.presentCommands = buffers[1];
     const VkFenceCreateInfo fenceInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     VkFence fence = VK_NULL_HANDLE;
     VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
@@ -376,7 +404,9 @@ void DemoApp::collect(Slot& slot) {
   slot.pending = false;
   completedFrames_ = std::max(completedFrames_, slot.frame + 1);
   FrameTimes times{.cpuMilliseconds = slot.cpuMilliseconds,
-                   .intervalMilliseconds = slot.intervalMilliseconds};
+                   .intervalMilliseconds = slot.intervalMilliseconds,
+                   .acquireMilliseconds = slot.acquireMilliseconds,
+                   .presentMilliseconds = slot.presentMilliseconds};
   const auto index = static_cast<std::uint32_t>(&slot - slots_.data());
   if (profiler_.enabled()) times.gpu = profiler_.collect(index);
   const bool measuring = options_.benchmark || !options_.render.profile.empty();
@@ -385,103 +415,139 @@ void DemoApp::collect(Slot& slot) {
   if (recent_.size() > 30) recent_.pop_front();
 }
 
+// The frame's passes are submitted before the swapchain image is acquired: on a software
+// device acquiring waits (a round trip to the X server) until the server has taken the
+// previous frame, and the device renders this one meanwhile instead of idling.
 void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   const Clock::time_point start = Clock::now();
   VkDevice device = context_.device();
-  std::uint32_t imageIndex = 0;
-  const VkResult acquired =
-      vkAcquireNextImageKHR(device, swapchain_->handle(), UINT64_MAX, slot.imageAvailable.get(),
-                            VK_NULL_HANDLE, &imageIndex);
-  if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
-    swapchainStale_ = true;  // nothing was signalled; try again with a new swapchain
-    return;
-  }
-  if (acquired == VK_SUBOPTIMAL_KHR)
-    swapchainStale_ = true;  // still presentable: draw this frame, then recreate
-  else
-    VK_CHECK(acquired);
-
   const Scene& scene = controller_.scene();
   const VkExtent2D firstExtent = views_.front().renderer->extent();
   gpuScene_.updateFrame(slotIndex, scene, float(firstExtent.width) / float(firstExtent.height),
                         controller_.state().levels, controller_.state().toon);
 
-  VkCommandBuffer commands = slot.commands;
-  VK_CHECK(vkResetCommandBuffer(commands, 0));
   const VkCommandBufferBeginInfo beginInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
                                            .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
+  VkCommandBuffer commands = slot.commands;
+  VK_CHECK(vkResetCommandBuffer(commands, 0));
   VK_CHECK(vkBeginCommandBuffer(commands, &beginInfo));
   const PassClock clock = profiler_.beginFrame(commands, slotIndex);
+  clock.begin(commands, Pass::Frame);
+  for (std::size_t i = 0; i < views_.size(); ++i) {
+    FrameSettings settings = controller_.frameSettings(views_[i].shading);
+    settings.wireframe = settings.wireframe && pipelines_.hasWireframe();
+    // Each query is written once per frame: in the split view the right-hand view's
+    // passes are the ones timed.
+    views_[i].renderer->recordFrame(commands, gpuScene_, slotIndex, scene.background, settings,
+                                    i + 1 == views_.size() ? clock : PassClock{});
+  }
+  VK_CHECK(vkEndCommandBuffer(commands));
+  const VkCommandBufferSubmitInfo passesInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
+                                             .commandBuffer = commands};
+  const VkSubmitInfo2 passesSubmit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
+                                   .commandBufferInfoCount = 1,
+                                   .pCommandBufferInfos = &passesInfo};
+  VK_CHECK(vkQueueSubmit2(context_.graphicsQueue(), 1, &passesSubmit, VK_NULL_HANDLE));
+
+  const Clock::time_point acquireStart = Clock::now();
+  std::uint32_t imageIndex = 0;
+  const VkResult acquired =
+      vkAcquireNextImageKHR(device, swapchain_->handle(), UINT64_MAX, slot.imageAvailable.get(),
+                            VK_NULL_HANDLE, &imageIndex);
+  const Clock::time_point acquireEnd = Clock::now();
+  // Out of date: nothing was signalled and nothing is presented; the frame still completes
+  // (its fence, its timestamps), and the next one gets a new swapchain.
+  const bool presenting = acquired != VK_ERROR_OUT_OF_DATE_KHR;
+  if (!presenting || acquired == VK_SUBOPTIMAL_KHR)
+    swapchainStale_ = true;  // suboptimal: still presentable, draw this frame, then recreate
+  else
+    VK_CHECK(acquired);
+
+  VkCommandBuffer presentCommands = slot.presentCommands;
+  VK_CHECK(vkResetCommandBuffer(presentCommands, 0));
+  VK_CHECK(vkBeginCommandBuffer(presentCommands, &beginInfo));
   const bool screenshot = !screenshots_.empty();
-  clock.time(commands, Pass::Frame, [&] {
-    for (std::size_t i = 0; i < views_.size(); ++i) {
-      FrameSettings settings = controller_.frameSettings(views_[i].shading);
-      settings.wireframe = settings.wireframe && pipelines_.hasWireframe();
-      // Each query is written once per frame: in the split view the right-hand view's
-      // passes are the ones timed.
-      views_[i].renderer->recordFrame(commands, gpuScene_, slotIndex, scene.background, settings,
-                                      i + 1 == views_.size() ? clock : PassClock{});
-    }
+  if (presenting) {
     const VkImage target = swapchain_->image(imageIndex);
-    clock.time(commands, Pass::Present, [&] {
-      transitionImage(commands, target, VK_IMAGE_ASPECT_COLOR_BIT, kSwapchainAcquired,
-                      kSwapchainBlitTarget);
+    clock.time(presentCommands, Pass::Present, [&] {
+      transitionImage(presentCommands, target, VK_IMAGE_ASPECT_COLOR_BIT, kSwapchainAcquired,
+                      kSwapchainTransferTarget);
+      const bool sameFormat = pipelines_.formats().color == swapchain_->format();
       for (const View& view : views_) {
         const VkExtent2D extent = view.renderer->extent();
+        const VkImage source = view.renderer->colorTarget().get();
+        const VkImageSubresourceLayers layers{.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT,
+                                              .layerCount = 1};
+        if (sameFormat) {
+          const VkImageCopy region{.srcSubresource = layers,
+                                   .dstSubresource = layers,
+                                   .dstOffset = {view.x, 0, 0},
+                                   .extent = {extent.width, extent.height, 1}};
+          vkCmdCopyImage(presentCommands, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
+                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+          continue;
+        }
         const auto w = static_cast<int32_t>(extent.width), h = static_cast<int32_t>(extent.height);
-        const VkImageBlit region{
-            .srcSubresource = {.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .layerCount = 1},
-            .srcOffsets = {{0, 0, 0}, {w, h, 1}},
-            .dstSubresource = {.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .layerCount = 1},
-            .dstOffsets = {{view.x, 0, 0}, {view.x + w, h, 1}}};
-        vkCmdBlitImage(commands, view.renderer->colorTarget().get(),
-                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
+        const VkImageBlit region{.srcSubresource = layers,
+                                 .srcOffsets = {{0, 0, 0}, {w, h, 1}},
+                                 .dstSubresource = layers,
+                                 .dstOffsets = {{view.x, 0, 0}, {view.x + w, h, 1}}};
+        vkCmdBlitImage(presentCommands, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
       }
-      transitionImage(commands, target, VK_IMAGE_ASPECT_COLOR_BIT, kSwapchainBlitTarget,
+      transitionImage(presentCommands, target, VK_IMAGE_ASPECT_COLOR_BIT, kSwapchainTransferTarget,
                       kSwapchainPresent);
     });
-    if (screenshot)
-      for (const View& view : views_) view.renderer->recordReadback(commands);
-  });
-  VK_CHECK(vkEndCommandBuffer(commands));
+  }
+  if (screenshot)
+    for (const View& view : views_) view.renderer->recordReadback(presentCommands);
+  clock.end(presentCommands, Pass::Frame);
+  VK_CHECK(vkEndCommandBuffer(presentCommands));
 
   const VkSemaphoreSubmitInfo waitInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
                                        .semaphore = slot.imageAvailable.get(),
-                                       .stageMask = VK_PIPELINE_STAGE_2_BLIT_BIT};
+                                       .stageMask = kIntoSwapchainStages};
+  const VkSemaphore renderFinished =
+      presenting ? swapchain_->renderFinished(imageIndex) : VK_NULL_HANDLE;
   const VkSemaphoreSubmitInfo signalInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
-                                         .semaphore = swapchain_->renderFinished(imageIndex),
+                                         .semaphore = renderFinished,
                                          .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT};
-  const VkCommandBufferSubmitInfo commandInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
-                                              .commandBuffer = commands};
+  const VkCommandBufferSubmitInfo presentInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
+                                              .commandBuffer = presentCommands};
   const VkSubmitInfo2 submit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
-                             .waitSemaphoreInfoCount = 1,
+                             .waitSemaphoreInfoCount = presenting ? 1u : 0u,
                              .pWaitSemaphoreInfos = &waitInfo,
                              .commandBufferInfoCount = 1,
-                             .pCommandBufferInfos = &commandInfo,
-                             .signalSemaphoreInfoCount = 1,
+                             .pCommandBufferInfos = &presentInfo,
+                             .signalSemaphoreInfoCount = presenting ? 1u : 0u,
                              .pSignalSemaphoreInfos = &signalInfo};
+  // The fence covers both submissions: a fence's signal waits for all earlier work on the queue.
   const VkFence fence = slot.fence.get();
   VK_CHECK(vkResetFences(device, 1, &fence));
-  VK_CHECK(vkQueueSubmit2(context_.graphicsQueue(), 1, &submit, slot.fence.get()));
+  VK_CHECK(vkQueueSubmit2(context_.graphicsQueue(), 1, &submit, fence));
   slot.pending = true;
   slot.frame = frame_++;
 
-  const VkSemaphore renderFinished = swapchain_->renderFinished(imageIndex);
-  const VkSwapchainKHR swapchain = swapchain_->handle();
-  const VkPresentInfoKHR present{.sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR,
-                                 .waitSemaphoreCount = 1,
-                                 .pWaitSemaphores = &renderFinished,
-                                 .swapchainCount = 1,
-                                 .pSwapchains = &swapchain,
-                                 .pImageIndices = &imageIndex};
-  const VkResult presented = vkQueuePresentKHR(context_.graphicsQueue(), &present);
-  if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR)
-    swapchainStale_ = true;
-  else
-    VK_CHECK(presented);
+  Clock::time_point presentStart = Clock::now(), presentEnd = presentStart;
+  if (presenting) {
+    const VkSwapchainKHR swapchain = swapchain_->handle();
+    const VkPresentInfoKHR present{.sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR,
+                                   .waitSemaphoreCount = 1,
+                                   .pWaitSemaphores = &renderFinished,
+                                   .swapchainCount = 1,
+                                   .pSwapchains = &swapchain,
+                                   .pImageIndices = &imageIndex};
+    const VkResult presented = vkQueuePresentKHR(context_.graphicsQueue(), &present);
+    presentEnd = Clock::now();
+    if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR)
+      swapchainStale_ = true;
+    else
+      VK_CHECK(presented);
+  }
 
-  slot.cpuMilliseconds = millisecondsBetween(start, Clock::now());
+  slot.cpuMilliseconds = millisecondsBetween(start, presentEnd);
+  slot.acquireMilliseconds = millisecondsBetween(acquireStart, acquireEnd);
+  slot.presentMilliseconds = millisecondsBetween(presentStart, presentEnd);
   slot.intervalMilliseconds.reset();
   if (lastFrameStart_) slot.intervalMilliseconds = millisecondsBetween(*lastFrameStart_, start);
   lastFrameStart_ = start;
@@ -599,7 +665,7 @@ int DemoApp::run() {
                  makeRenderProfile(context_,
                                    {.profiler = profiler_,
                                     .framesInFlight = kFramesInFlight,
-                                    .readback = "present (blit)",
+                                    .readback = "present (copy or blit to the swapchain)",
                                     .frames = measured_},
                                    reported, controller_.frameSettings(controller_.state().shading),
                                    gpuScene_.triangleCount()));

@@ -47,6 +47,8 @@ DemoWindow::DemoWindow(VkExtent2D size, const std::string& title) {
   glfwSetCursorPosCallback(window_, onCursor);
   glfwSetScrollCallback(window_, onScroll);
   glfwSetFramebufferSizeCallback(window_, onFramebufferSize);
+  glfwSetWindowIconifyCallback(window_, onIconify);
+  glfwGetFramebufferSize(window_, &width_, &height_);
   glfwGetCursorPos(window_, &cursorX_, &cursorY_);
 }
 
@@ -88,10 +90,8 @@ void DemoWindow::requestClose() const {
 }
 
 VkExtent2D DemoWindow::framebufferSize() const {
-  int width = 0, height = 0;
-  glfwGetFramebufferSize(window_, &width, &height);
-  if (glfwGetWindowAttrib(window_, GLFW_ICONIFIED) == GLFW_TRUE) return {0, 0};
-  return {static_cast<uint32_t>(std::max(width, 0)), static_cast<uint32_t>(std::max(height, 0))};
+  if (iconified_) return {0, 0};
+  return {static_cast<uint32_t>(std::max(width_, 0)), static_cast<uint32_t>(std::max(height_, 0))};
 }
 
 bool DemoWindow::takeResized() {
@@ -153,8 +153,15 @@ void DemoWindow::onScroll(GLFWwindow* window, double, double dy) {
   owner(window).events_.push_back(event);
 }
 
-void DemoWindow::onFramebufferSize(GLFWwindow* window, int, int) {
-  owner(window).resized_ = true;
+void DemoWindow::onFramebufferSize(GLFWwindow* window, int width, int height) {
+  DemoWindow& self = owner(window);
+  self.resized_ = true;
+  self.width_ = width;
+  self.height_ = height;
+}
+
+void DemoWindow::onIconify(GLFWwindow* window, int iconified) {
+  owner(window).iconified_ = iconified == GLFW_TRUE;
 }
 
 }  // namespace celvk

@@ -45,7 +45,9 @@ class DemoWindow {
   bool shouldClose() const;
   void requestClose() const;
 
-  // The drawable size in pixels; 0x0 while minimised.
+  // The drawable size in pixels; 0x0 while minimised. Kept from GLFW's callbacks, not
+  // asked of the window system: on X11 asking is a round trip, which waits until the server
+  // has copied the last presented frame (a software device sends it whole every frame).
   VkExtent2D framebufferSize() const;
   // True once after the framebuffer was resized.
   bool takeResized();
@@ -58,12 +60,15 @@ class DemoWindow {
   static void onCursor(GLFWwindow* window, double x, double y);
   static void onScroll(GLFWwindow* window, double dx, double dy);
   static void onFramebufferSize(GLFWwindow* window, int width, int height);
+  static void onIconify(GLFWwindow* window, int iconified);
 
   GLFWwindow* window_ = nullptr;
   std::vector<InputEvent> events_;
   std::optional<MouseButton> dragging_;
   double cursorX_ = 0.0, cursorY_ = 0.0;
   bool resized_ = false;
+  int width_ = 0, height_ = 0;  // the framebuffer, as the last size callback gave it
+  bool iconified_ = false;
 };
 
 }  // namespace celvk

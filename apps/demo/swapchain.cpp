@@ -34,16 +34,22 @@ const char* presentModeName(VkPresentModeKHR mode) {
   }
 }
 
-// UNORM first: the paper's colours go to the screen unchanged, as in the headless PNGs.
-VkSurfaceFormatKHR chooseFormat(const std::vector<VkSurfaceFormatKHR>& formats) {
+}  // namespace
+
+VkSurfaceFormatKHR chooseSurfaceFormat(const Context& context, VkSurfaceKHR surface) {
+  uint32_t count = 0;
+  VK_CHECK(
+      vkGetPhysicalDeviceSurfaceFormatsKHR(context.physicalDevice(), surface, &count, nullptr));
+  std::vector<VkSurfaceFormatKHR> formats(count);
+  VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(context.physicalDevice(), surface, &count,
+                                                formats.data()));
+  if (formats.empty()) throw Error("the window surface offers no formats");
   for (VkFormat wanted : {VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM})
     for (const VkSurfaceFormatKHR& format : formats)
       if (format.format == wanted && format.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR)
         return format;
   return formats.front();
 }
-
-}  // namespace
 
 Swapchain::Swapchain(const Context& context, VkSurfaceKHR surface, VkExtent2D windowSize,
                      PresentMode wanted, VkSwapchainKHR old)
@@ -54,17 +60,14 @@ Swapchain::Swapchain(const Context& context, VkSurfaceKHR surface, VkExtent2D wi
   if (!(capabilities.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT))
     throw Error("the window surface cannot be a blit destination (no TRANSFER_DST usage)");
 
-  uint32_t count = 0;
-  VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(physical, surface, &count, nullptr));
-  std::vector<VkSurfaceFormatKHR> formats(count);
-  VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(physical, surface, &count, formats.data()));
-  if (formats.empty()) throw Error("the window surface offers no formats");
-  const VkSurfaceFormatKHR format = chooseFormat(formats);
+  const VkSurfaceFormatKHR format = chooseSurfaceFormat(context, surface);
+  format_ = format.format;
   VkFormatProperties formatProperties{};
   vkGetPhysicalDeviceFormatProperties(physical, format.format, &formatProperties);
   if (!(formatProperties.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT))
     throw Error("the window's format cannot be a blit destination");
 
+  uint32_t count = 0;
   VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(physical, surface, &count, nullptr));
   std::vector<VkPresentModeKHR> modes(count);
   VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(physical, surface, &count, modes.data()));

@@ -15,6 +15,10 @@ namespace celvk {
 
 class Context;
 
+// The surface format a Swapchain on `surface` takes: 8-bit UNORM, BGRA or RGBA, when offered
+// (the paper's colours reach the screen unchanged, as in the headless PNGs).
+VkSurfaceFormatKHR chooseSurfaceFormat(const Context& context, VkSurfaceKHR surface);
+
 class Swapchain {
  public:
   // `windowSize` is the framebuffer size (not 0x0); the surface's current extent wins when
@@ -27,6 +31,7 @@ class Swapchain {
 
   VkSwapchainKHR handle() const { return swapchain_; }
   VkExtent2D extent() const { return extent_; }
+  VkFormat format() const { return format_; }
   VkPresentModeKHR presentMode() const { return presentMode_; }
   VkImage image(uint32_t index) const { return images_.at(index); }
   VkSemaphore renderFinished(uint32_t index) const { return renderFinished_.at(index).get(); }
@@ -37,6 +42,7 @@ class Swapchain {
   VkDevice device_;
   VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
   VkExtent2D extent_{};
+  VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkPresentModeKHR presentMode_ = VK_PRESENT_MODE_FIFO_KHR;
   std::string presentModeDescription_;
   std::vector<VkImage> images_;

@@ -40,13 +40,18 @@ std::vector<TimingSeries> timingSeries(const std::vector<FrameTimes>& frames) {
   for (const FrameTimes& frame : frames) cpu.samples.push_back(frame.cpuMilliseconds);
   cpu.summary = summarize(cpu.samples);
   series.push_back(std::move(cpu));
-  TimingSeries interval{.name = "interval", .clock = "cpu"};
-  for (const FrameTimes& frame : frames)
-    if (frame.intervalMilliseconds) interval.samples.push_back(*frame.intervalMilliseconds);
-  if (!interval.samples.empty()) {
-    interval.summary = summarize(interval.samples);
-    series.push_back(std::move(interval));
-  }
+  // The optional CPU series, each only when some frame has it.
+  const auto addOptional = [&](const char* name, std::optional<double> FrameTimes::*member) {
+    TimingSeries optional{.name = name, .clock = "cpu"};
+    for (const FrameTimes& frame : frames)
+      if (frame.*member) optional.samples.push_back(*(frame.*member));
+    if (optional.samples.empty()) return;
+    optional.summary = summarize(optional.samples);
+    series.push_back(std::move(optional));
+  };
+  addOptional("acquire", &FrameTimes::acquireMilliseconds);
+  addOptional("present-call", &FrameTimes::presentMilliseconds);
+  addOptional("interval", &FrameTimes::intervalMilliseconds);
   return series;
 }
 

@@ -43,6 +43,11 @@ struct FrameTimes {
   // Wall time from the previous frame's fence to this one's, as the CPU saw them: the
   // frame period. Empty for the first frame of a run (no previous fence).
   std::optional<double> intervalMilliseconds;
+  // A presenting loop's waits inside the window system's calls, part of cpuMilliseconds:
+  // vkAcquireNextImageKHR and vkQueuePresentKHR (a software device's present waits for the
+  // frame and copies it to the window there). Empty for headless frames.
+  std::optional<double> acquireMilliseconds;
+  std::optional<double> presentMilliseconds;
   PassTimes gpu;  // per pass, empty without timestamps
 };
 
@@ -52,7 +57,8 @@ struct FrameLoopResult {
 };
 
 // The measured frames as series with their summaries: each GPU pass that has samples, in
-// Pass order, then "cpu" (the CPU work of each frame) and "interval" (the frame period).
+// Pass order, then "cpu" (the CPU work of each frame), "acquire" and "present-call" (when
+// the frames have them) and "interval" (the frame period).
 std::vector<TimingSeries> timingSeries(const std::vector<FrameTimes>& frames);
 
 class FrameLoop {

@@ -33,7 +33,9 @@ inline constexpr std::array<PassInfo, 5> kPasses{{
     {Pass::Outline, "outline",
      "the outline: Sobel edges blended over the colour, or the inverted hulls"},
     {Pass::Readback, "readback", "copy of the colour target into host memory"},
-    {Pass::Present, "present", "blit of the colour target into the swapchain image (celvk-demo)"},
+    {Pass::Present, "present",
+     "copy (or blit, when formats differ) of the colour target into the swapchain image "
+     "(celvk-demo)"},
 }};
 
 constexpr std::string_view passName(Pass pass) {

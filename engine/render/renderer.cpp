@@ -180,6 +180,11 @@ RgbaImage Renderer::readbackImage() const {
   image.height = extent_.height;
   image.pixels.resize(readback_.size);
   std::memcpy(image.pixels.data(), readback_.mapped, readback_.size);
+  // A target in the window's BGRA order (the demo's, so that presenting is a copy) reads
+  // back as RGBA like any other.
+  if (pipelines_.formats().color == VK_FORMAT_B8G8R8A8_UNORM)
+    for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4)
+      std::swap(image.pixels[i], image.pixels[i + 2]);
   return image;
 }
 
