@@ -305,6 +305,16 @@ TEST_F(DemoWindowTest, BenchmarkModeReportsFramesPerSecondAndPasses) {
     ASSERT_TRUE(json["timings"].contains(name)) << name;
     EXPECT_GT(json["timings"][name]["median"].get<double>(), 0.0) << name;
   }
+  // The waits inside the window system's calls are parts of each frame's CPU time, so no
+  // more than it in any frame, and so in the median.
+  const double cpu = json["timings"]["cpu"]["median"].get<double>();
+  for (const char* name : {"acquire", "present-call"}) {
+    EXPECT_NE(result.out.find(name), std::string::npos) << name << " in\n" << result.out;
+    ASSERT_TRUE(json["timings"].contains(name)) << name;
+    const double median = json["timings"][name]["median"].get<double>();
+    EXPECT_GE(median, 0.0) << name;
+    EXPECT_LE(median, cpu) << name;
+  }
 }
 
 TEST_F(DemoWindowTest, WithoutADisplayTheCompareFigureIsWrittenHeadless) {
