@@ -33,10 +33,12 @@ add_library(celvk_engine STATIC
   scene/builtin_scene.cpp
   scene/camera.cpp
   scene/mesh.cpp
+  scene/mesh_clusters.cpp
   scene/mesh_processing.cpp
   scene/mesh_topology.cpp
   scene/scene.cpp
   scene/screen_rect.cpp
+  scene/tile_cover.cpp
   scene/toon.cpp)
 
 target_include_directories(celvk_engine PUBLIC

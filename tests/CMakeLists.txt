@@ -17,6 +17,7 @@ add_executable(celvk_unit_tests
   unit/gltf_edge_cases_test.cpp
   unit/gltf_loader_test.cpp
   unit/gpu_layout_test.cpp
+  unit/mesh_clusters_test.cpp
   unit/mesh_topology_test.cpp
   unit/model_file_test.cpp
   unit/obj_loader_test.cpp
@@ -24,6 +25,7 @@ add_executable(celvk_unit_tests
   unit/render_options_test.cpp
   unit/scene_file_test.cpp
   unit/screen_rect_test.cpp
+  unit/tile_cover_test.cpp
   unit/timing_stats_test.cpp
   unit/toonify_test.cpp)
 target_link_libraries(celvk_unit_tests PRIVATE celvk_apps GTest::gtest_main)
@@ -54,6 +56,7 @@ add_executable(celvk_gpu_tests
   gpu/culling_test.cpp
   gpu/golden_test.cpp
   gpu/hull_outline_test.cpp
+  gpu/outline_coverage_test.cpp
   gpu/outline_test.cpp
   gpu/profiler_test.cpp
   gpu/shader_loading_test.cpp

@@ -12,6 +12,7 @@
 #include "core/context.h"
 #include "render/gpu_layout.h"
 #include "render/shading_pipelines.h"
+#include "scene/mesh_clusters.h"
 #include "scene/mesh_processing.h"
 #include "scene/mesh_topology.h"
 
@@ -175,6 +176,7 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
   gpuMesh.closed = isClosedSurface(mesh);
   for (uint32_t index : mesh.indices)
     if (index >= mesh.vertices.size()) throw Error("mesh '" + mesh.name + "': index out of range");
+  gpuMesh.clusters = clusterBounds(mesh, gpuMesh.bounds);
 
   // Group triangles by (texture, sidedness), keeping their order within each group: one
   // draw per group. The material of a triangle is that of its first vertex.
@@ -251,22 +253,21 @@ std::pair<std::size_t, std::size_t> GpuScene::objectSpan(ObjectRange objects) co
   return {first, first + std::min<std::size_t>(objects.count, objects_.size() - first)};
 }
 
-PixelRect GpuScene::screenRect(uint32_t slot, ObjectRange objects, uint32_t width,
-                               uint32_t height) const {
+void GpuScene::markCoverage(uint32_t slot, ObjectRange objects, int32_t margin,
+                            TileCover& cover) const {
   const FrameSlot& frame = frames_.at(slot);
+  const glm::mat4 clipFromWorld = frame.projection * frame.view;
   const auto [first, end] = objectSpan(objects);
-  PixelRect rect;
   for (std::size_t i = first; i < end; ++i) {
     const SceneObject& object = objects_[i];
     const GpuMesh& mesh = meshes_[object.mesh];
     if (mesh.ranges.empty()) continue;
-    const std::optional<PixelRect> objectRect =
-        projectedRect(frame.projection * frame.view * object.transform, mesh.bounds, width, height);
-    if (!objectRect)
-      return PixelRect{0, 0, static_cast<int32_t>(width), static_cast<int32_t>(height)};
-    rect = unite(rect, *objectRect);
+    if (!markProjected(cover, clipFromWorld * object.transform, mesh.bounds, mesh.clusters,
+                       margin)) {
+      cover.markAll();
+      return;
+    }
   }
-  return rect;
 }
 
 namespace {

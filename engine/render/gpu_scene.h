@@ -12,6 +12,7 @@
 #include "render/gpu_texture.h"
 #include "scene/scene.h"
 #include "scene/screen_rect.h"
+#include "scene/tile_cover.h"
 #include "scene/toon.h"
 
 namespace celvk {
@@ -58,10 +59,11 @@ class GpuScene {
   void draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout layout,
             const DrawOptions& options) const;
 
-  // The pixels of a `width` x `height` target that the objects in `objects` can cover in
-  // `slot`'s frame (as last written by updateFrame): the union of their boxes' screen
-  // rectangles, or the whole target when a box reaches behind the eye.
-  PixelRect screenRect(uint32_t slot, ObjectRange objects, uint32_t width, uint32_t height) const;
+  // Marks on `cover` (a grid over the target) every tile within `margin` pixels of a pixel
+  // that the objects in `objects` can cover in `slot`'s frame (as last written by
+  // updateFrame): the screen rectangles of each mesh's cluster boxes (mesh_clusters.h),
+  // those outside the view volume skipped; the whole target where a box has no rectangle.
+  void markCoverage(uint32_t slot, ObjectRange objects, int32_t margin, TileCover& cover) const;
 
   std::size_t triangleCount() const { return triangleCount_; }
   // The number of lights the last updateFrame() wrote for `slot` (0..MAX_LIGHTS): what the
@@ -82,8 +84,9 @@ class GpuScene {
     Buffer weldedNormals;  // one vec3 per vertex, for the inverted-hull outline
     Buffer indices;
     std::vector<DrawRange> ranges;
-    Bounds bounds;        // object space
-    bool closed = false;  // isClosedSurface(): back faces hidden from outside
+    Bounds bounds;                 // object space
+    std::vector<Bounds> clusters;  // object space, clusterBounds(): tighter screen coverage
+    bool closed = false;           // isClosedSurface(): back faces hidden from outside
   };
   struct FrameSlot {
     Buffer uniforms;  // FrameUniforms, then LightsUniforms at an aligned offset

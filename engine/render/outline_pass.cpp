@@ -175,8 +175,12 @@ OutlineInput::OutlineInput(const Context& context, const OutlinePipelines& pipel
   vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
 }
 
+std::int32_t outlineMargin(const OutlineSettings& settings) {
+  return std::int32_t(std::ceil(std::clamp(settings.widthPixels, 1.0f, kMaxOutlineWidth))) + 1;
+}
+
 void OutlineInput::record(VkCommandBuffer commands, const OutlinePipelines& pipelines,
-                          VkImageView target, VkExtent2D extent, const PixelRect& objects,
+                          VkImageView target, VkExtent2D extent, std::span<const PixelRect> regions,
                           const OutlineSettings& settings) const {
   const float width = std::clamp(settings.widthPixels, 1.0f, kMaxOutlineWidth);
   const VkRenderingAttachmentInfo colorAttachment{
@@ -192,24 +196,15 @@ void OutlineInput::record(VkCommandBuffer commands, const OutlinePipelines& pipe
                                       .colorAttachmentCount = 1,
                                       .pColorAttachments = &colorAttachment};
   vkCmdBeginRendering(commands, &renderingInfo);
+  if (regions.empty()) {  // nothing on screen: no line anywhere
+    vkCmdEndRendering(commands);
+    return;
+  }
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
                     settings.maskOnly ? pipelines.mask() : pipelines.overlay());
   const VkViewport viewport{
       .width = float(extent.width), .height = float(extent.height), .maxDepth = 1.0f};
   vkCmdSetViewport(commands, 0, 1, &viewport);
-  // A background pixel is marked when a surface lies `spacing` (width / 2) pixels away
-  // along an axis; one pixel more covers the rounding of the objects' rectangle.
-  const int32_t margin = int32_t(std::ceil(width)) + 1;
-  const int32_t x0 = std::max(objects.x0 - margin, 0);
-  const int32_t y0 = std::max(objects.y0 - margin, 0);
-  const int32_t x1 = std::min(objects.x1 + margin, int32_t(extent.width));
-  const int32_t y1 = std::min(objects.y1 + margin, int32_t(extent.height));
-  if (objects.empty() || x0 >= x1 || y0 >= y1) {  // nothing on screen: no line anywhere
-    vkCmdEndRendering(commands);
-    return;
-  }
-  const VkRect2D scissor{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
-  vkCmdSetScissor(commands, 0, 1, &scissor);
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 1,
                           &set_, 0, nullptr);
   const gpu::OutlineConstants constants{
@@ -219,7 +214,17 @@ void OutlineInput::record(VkCommandBuffer commands, const OutlinePipelines& pipe
       .mode = glm::uvec4(settings.maskOnly ? OUTLINE_MODE_MASK : OUTLINE_MODE_OVERLAY, 0, 0, 0)};
   vkCmdPushConstants(commands, pipelines.layout(), VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                      sizeof(constants), &constants);
-  vkCmdDraw(commands, 3, 1, 0, 0);
+  // The same full-screen triangle per region: the scissor alone decides what is shaded, and
+  // the regions are disjoint, so no pixel is shaded twice.
+  for (const PixelRect& region : regions) {
+    const int32_t x0 = std::max(region.x0, 0), y0 = std::max(region.y0, 0);
+    const int32_t x1 = std::min(region.x1, int32_t(extent.width));
+    const int32_t y1 = std::min(region.y1, int32_t(extent.height));
+    if (x0 >= x1 || y0 >= y1) continue;
+    const VkRect2D scissor{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+    vkCmdSetScissor(commands, 0, 1, &scissor);
+    vkCmdDraw(commands, 3, 1, 0, 0);
+  }
   vkCmdEndRendering(commands);
 }
 

@@ -5,7 +5,9 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
+#include <span>
 
 #include <glm/glm.hpp>
 
@@ -20,6 +22,9 @@ class Context;
 // hull of Raskar and Cohen, 1999 (render/hull_outline_pass.h).
 enum class OutlineMode { Sobel, Hull };
 enum class OutlineWidthUnits { Pixels, World };  // the hull's width; Sobel is always in pixels
+// Where the Sobel pass runs: on the tiles near the objects (the default), or over the
+// whole target, which gives the same picture (tests compare them) at more cost.
+enum class OutlineCoverage { Tiles, Target };
 
 struct OutlineSettings {
   bool enabled = false;
@@ -32,9 +37,18 @@ struct OutlineSettings {
   bool maskOnly = false;           // debug view: the edge mask alone, white on black
   OutlineWidthUnits widthUnits = OutlineWidthUnits::Pixels;  // hull only
   float widthWorld = 0.02f;  // hull width in world units, with widthUnits World
+  OutlineCoverage coverage = OutlineCoverage::Tiles;  // Sobel only
 };
 
 inline constexpr float kMaxOutlineWidth = 8.0f;
+// The tiles of the Sobel pass's coverage (scene/tile_cover.h): a multiple of llvmpipe's
+// 4 x 4 shading blocks; smaller tiles follow the silhouette closer, with more draws.
+inline constexpr std::uint32_t kOutlineTileSize = 16;
+
+// How far from a covered pixel the Sobel pass can mark one: a background pixel is marked
+// when a surface lies `spacing` (width / 2) pixels away along an axis or diagonal; one
+// pixel more covers the rounding of the objects' screen rectangles.
+std::int32_t outlineMargin(const OutlineSettings& settings);
 
 inline bool sobelOutline(const OutlineSettings& s) {
   return s.enabled && s.mode == OutlineMode::Sobel;
@@ -70,11 +84,13 @@ class OutlineInput {
 
   // Draws the outline into the colour attachment `target` (in COLOR_ATTACHMENT_OPTIMAL,
   // its contents kept); the normal-depth image must be in SHADER_READ_ONLY_OPTIMAL.
-  // `objects` are the pixels the scene's objects cover (GpuScene::screenRect): the pass
-  // shades them and a margin of the line width around them, and skips the rest of the
-  // target, where no line can be (the mask view clears it to black).
+  // `regions` are disjoint rectangles of the target that hold every pixel within
+  // outlineMargin() of the objects (TileCover::rects(), from GpuScene::markCoverage): the
+  // pass shades them, one draw each, and skips the rest of the target, where no line can
+  // be (the mask view clears it to black).
   void record(VkCommandBuffer commands, const OutlinePipelines& pipelines, VkImageView target,
-              VkExtent2D extent, const PixelRect& objects, const OutlineSettings& settings) const;
+              VkExtent2D extent, std::span<const PixelRect> regions,
+              const OutlineSettings& settings) const;
 
  private:
   SamplerHandle sampler_;

@@ -55,12 +55,16 @@ void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint
   clock.time(commands, Pass::Scene,
              [&] { recordScenePass(commands, scene, slot, background, settings); });
   if (sobelOutline(settings.outline)) {
-    // Lines lie within width pixels of the objects' pixels; further out the pass would
-    // find nothing but background, so it runs only over their screen rectangle.
-    const PixelRect objects =
-        scene.screenRect(slot, settings.objects, extent_.width, extent_.height);
+    // Lines lie within a few pixels of the objects' pixels; further out the pass would
+    // find nothing but background, so it runs only over the tiles near them.
+    TileCover cover(extent_.width, extent_.height, kOutlineTileSize);
+    if (settings.outline.coverage == OutlineCoverage::Tiles)
+      scene.markCoverage(slot, settings.objects, outlineMargin(settings.outline), cover);
+    else
+      cover.markAll();
+    const std::vector<PixelRect> regions = cover.rects();
     clock.time(commands, Pass::Outline, [&] {
-      outlineInput_.record(commands, pipelines_.outline(), color_.view.get(), extent_, objects,
+      outlineInput_.record(commands, pipelines_.outline(), color_.view.get(), extent_, regions,
                            settings.outline);
     });
   }

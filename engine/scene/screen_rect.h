@@ -23,8 +23,10 @@ PixelRect unite(const PixelRect& a, const PixelRect& b);
 
 // The pixels of a width x height target that `box` (object space) can cover under
 // `clipFromObject` (projection * view * model, Vulkan clip space, y down), clipped to the
-// target; empty when the box is off screen. nullopt when a corner lies at or behind the
-// eye plane (w <= 0): the projected corners then no longer bound the visible part.
+// target; empty when the box lies outside the view volume. A box that the near plane cuts
+// is cut there first, so a box reaching behind the eye still gets the rectangle of its
+// visible part. nullopt only where no rectangle bounds it (a non-finite corner, or a
+// projection that is not a perspective or orthographic one).
 // Conservative: every pixel whose centre a triangle inside the box covers is inside.
 std::optional<PixelRect> projectedRect(const glm::mat4& clipFromObject, const Bounds& box,
                                        std::uint32_t width, std::uint32_t height);

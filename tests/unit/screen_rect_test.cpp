@@ -67,12 +67,51 @@ TEST(ProjectedRect, ClipsToTheTargetAndIsEmptyOffScreen) {
   EXPECT_TRUE(none->empty());
 }
 
-TEST(ProjectedRect, GivesUpWhenTheBoxReachesBehindTheEye) {
+TEST(ProjectedRect, CutsABoxThatReachesBehindTheEyeAtTheNearPlane) {
   const glm::mat4 clip = clipFromWorld(glm::vec3(0.0f, 0.0f, 4.0f));
   const Bounds behind{glm::vec3(-1.0f, -1.0f, 5.0f), glm::vec3(1.0f, 1.0f, 6.0f)};
-  EXPECT_FALSE(projectedRect(clip, behind, kWidth, kHeight).has_value());
-  const Bounds straddling{glm::vec3(-1.0f, -1.0f, 3.0f), glm::vec3(1.0f, 1.0f, 5.0f)};
-  EXPECT_FALSE(projectedRect(clip, straddling, kWidth, kHeight).has_value());
+  const std::optional<PixelRect> none = projectedRect(clip, behind, kWidth, kHeight);
+  ASSERT_TRUE(none.has_value());
+  EXPECT_TRUE(none->empty());
+
+  // Beside the eye, from 1 unit in front of it to 1 behind: only its front part is drawn,
+  // on the right of the image.
+  const Bounds beside{glm::vec3(0.5f, -0.2f, 3.0f), glm::vec3(1.5f, 0.2f, 5.0f)};
+  const std::optional<PixelRect> rect = projectedRect(clip, beside, kWidth, kHeight);
+  ASSERT_TRUE(rect.has_value());
+  ASSERT_FALSE(rect->empty());
+  EXPECT_GT(rect->x0, int(kWidth) / 2);
+  EXPECT_EQ(rect->x1, int(kWidth));
+  constexpr int kSteps = 40;
+  std::size_t visible = 0;
+  for (int i = 0; i <= kSteps; ++i)
+    for (int j = 0; j <= kSteps; ++j)
+      for (int k = 0; k <= kSteps; ++k) {
+        const glm::vec3 t = glm::vec3(i, j, k) / float(kSteps);
+        const glm::vec4 c = clip * glm::vec4(glm::mix(beside.min, beside.max, t), 1.0f);
+        if (c.z < 0.0f) continue;  // in front of the near plane: not drawn
+        const glm::vec2 pixel = (glm::vec2(c) / c.w * 0.5f + 0.5f) * glm::vec2(kWidth, kHeight);
+        if (pixel.x < 0.0f || pixel.y < 0.0f || pixel.x >= kWidth || pixel.y >= kHeight) continue;
+        ++visible;
+        EXPECT_GE(int(pixel.x), rect->x0);
+        EXPECT_LT(int(pixel.x), rect->x1);
+        EXPECT_GE(int(pixel.y), rect->y0);
+        EXPECT_LT(int(pixel.y), rect->y1);
+      }
+  EXPECT_GT(visible, 100u);
+}
+
+TEST(ProjectedRect, IsEmptyOutsideEachPlaneOfTheViewVolume) {
+  const glm::mat4 clip = clipFromWorld(glm::vec3(0.0f, 0.0f, 4.0f));
+  for (const glm::vec3 offset : {glm::vec3(-30, 0, 0), glm::vec3(0, 30, 0), glm::vec3(0, -30, 0),
+                                 glm::vec3(0, 0, -200)}) {  // left, up, down, past the far plane
+    const Bounds box{offset - glm::vec3(0.5f), offset + glm::vec3(0.5f)};
+    const std::optional<PixelRect> rect = projectedRect(clip, box, kWidth, kHeight);
+    ASSERT_TRUE(rect.has_value());
+    EXPECT_TRUE(rect->empty()) << offset.x << " " << offset.y << " " << offset.z;
+  }
+  const Bounds nan{glm::vec3(NAN), glm::vec3(1.0f)};
+  EXPECT_FALSE(projectedRect(clip, nan, kWidth, kHeight).has_value());
 }
 
 TEST(ProjectedRect, UniteIgnoresEmptyRectangles) {
