@@ -47,7 +47,9 @@ float edgeAt(ivec2 pixel) {
   for (int i = 1; i < 9; i += 2) {
     float difference = n[i].w - center.w;
     nearSide = nearSide || n[i].w <= 0.0 || difference > threshold;
-    farSide = farSide || (n[i].w > 0.0 && -difference > threshold);
+    // On the background (depth 0) every surface neighbour is nearer; the difference
+    // would say farther.
+    farSide = farSide || (n[i].w > 0.0 && (!surface || -difference > threshold));
   }
   bool silhouette = surface ? (nearSide || (!oneSided && farSide)) : (!oneSided && farSide);
 

@@ -81,9 +81,17 @@ TEST_P(SphereRingTest, ClosedRingAtTheSilhouetteOnly) {
   for (std::size_t i = 0; i < inverted.object.size(); ++i) inverted.object[i] = !m.object[i];
   const std::vector<float> outward = distanceToBackground(inverted, int(width) + 2);
   std::size_t rim = 0, rimOutlined = 0, tooDeep = 0, tooFar = 0, interiorOutlined = 0;
+  std::size_t outerRim = 0, outerRimOutlined = 0;
   for (std::size_t i = 0; i < m.object.size(); ++i) {
     if (!m.object[i]) {
       if (m.outline[i] && outward[i] > backgroundSide + 0.01f) tooFar++;
+      const std::size_t x = i % m.width, y = i / m.width;
+      const bool nearBorder = x < 4 || y < 4 || x + 4 >= m.width || y + 4 >= m.height;
+      // The line's half on the background (the image border counts as "outside" above).
+      if (outward[i] <= backgroundSide + 0.01f && !nearBorder) {
+        outerRim++;
+        outerRimOutlined += m.outline[i];
+      }
       continue;
     }
     if (inward[i] <= 1.0f) {  // beside the background: the ring must cover it (closed)
@@ -99,6 +107,12 @@ TEST_P(SphereRingTest, ClosedRingAtTheSilhouetteOnly) {
   EXPECT_EQ(tooFar, 0u) << "outline pixels more than " << backgroundSide
                         << " px out on the background";
   EXPECT_EQ(interiorOutlined, 0u) << "outline pixels in the smooth interior";
+  // Width >= 2 straddles the silhouette: the background within width / 2 px is outlined.
+  // Pixels a diagonal step away are not reached by the axis neighbours: allow some.
+  if (width >= 2.0f) {
+    ASSERT_GT(outerRim, 100u);
+    EXPECT_GE(double(outerRimOutlined), 0.9 * double(outerRim)) << "no line on the background";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Widths, SphereRingTest, ::testing::Values(1.0f, 2.0f, 4.0f));
