@@ -17,6 +17,7 @@ add_executable(celvk_unit_tests
   unit/gltf_edge_cases_test.cpp
   unit/gltf_loader_test.cpp
   unit/gpu_layout_test.cpp
+  unit/mesh_clusters_test.cpp
   unit/mesh_topology_test.cpp
   unit/model_file_test.cpp
   unit/obj_loader_test.cpp
@@ -24,6 +25,7 @@ add_executable(celvk_unit_tests
   unit/render_options_test.cpp
   unit/scene_file_test.cpp
   unit/screen_rect_test.cpp
+  unit/tile_cover_test.cpp
   unit/timing_stats_test.cpp
   unit/toonify_test.cpp
   unit/toon_lookup_test.cpp
@@ -57,10 +59,12 @@ add_executable(celvk_gpu_tests
   gpu/culling_test.cpp
   gpu/golden_test.cpp
   gpu/hull_outline_test.cpp
+  gpu/outline_coverage_test.cpp
   gpu/outline_test.cpp
   gpu/profiler_test.cpp
   gpu/shader_loading_test.cpp
   gpu/shader_reload_test.cpp
+  gpu/target_format_test.cpp
   gpu/toon_test.cpp
   gpu/toon_lookup_test.cpp
   gpu/mtoon_test.cpp)

@@ -55,12 +55,16 @@ void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint
   clock.time(commands, Pass::Scene,
              [&] { recordScenePass(commands, scene, slot, background, settings); });
   if (sobelOutline(settings.outline)) {
-    // Lines lie within width pixels of the objects' pixels; further out the pass would
-    // find nothing but background, so it runs only over their screen rectangle.
-    const PixelRect objects =
-        scene.screenRect(slot, settings.objects, extent_.width, extent_.height);
+    // Lines lie within a few pixels of the objects' pixels; further out the pass would
+    // find nothing but background, so it runs only over the tiles near them.
+    TileCover cover(extent_.width, extent_.height, kOutlineTileSize);
+    if (settings.outline.coverage == OutlineCoverage::Tiles)
+      scene.markCoverage(slot, settings.objects, outlineMargin(settings.outline), cover);
+    else
+      cover.markAll();
+    const std::vector<PixelRect> regions = cover.rects();
     clock.time(commands, Pass::Outline, [&] {
-      outlineInput_.record(commands, pipelines_.outline(), color_.view.get(), extent_, objects,
+      outlineInput_.record(commands, pipelines_.outline(), color_.view.get(), extent_, regions,
                            settings.outline);
     });
   }
@@ -180,6 +184,11 @@ RgbaImage Renderer::readbackImage() const {
   image.height = extent_.height;
   image.pixels.resize(readback_.size);
   std::memcpy(image.pixels.data(), readback_.mapped, readback_.size);
+  // A target in the window's BGRA order (the demo's, so that presenting is a copy) reads
+  // back as RGBA like any other.
+  if (pipelines_.formats().color == VK_FORMAT_B8G8R8A8_UNORM)
+    for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4)
+      std::swap(image.pixels[i], image.pixels[i + 2]);
   return image;
 }
 
