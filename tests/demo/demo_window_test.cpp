@@ -83,10 +83,17 @@ class DemoWindowTest : public ::testing::Test {
   }
 
   // celvk-demo with `arguments` on a fresh Xvfb server, validation on.
+  // xvfb-run with the X authority file in the test's folder: by default it makes a
+  // temporary folder for it, and removing that failed now and then on a loaded machine
+  // (exit 5, "problem while cleaning up temporary directory", the demo's own code lost).
+  std::string xvfbRunFlags() const {
+    return "-a -f '" + (folder_ / "Xauthority").string() + "' -s '-screen 0 1280x1024x24' ";
+  }
+
   ProcessResult runDemo(const std::string& arguments) const {
     return runProgram(
         CELVK_XVFB_RUN,
-        "-a -s '-screen 0 1280x1024x24' '" + std::string(CELVK_DEMO_EXE) + "' " + arguments,
+        xvfbRunFlags() + "'" + std::string(CELVK_DEMO_EXE) + "' " + arguments,
         "CELVK_VALIDATION=1", folder_ / "run");
   }
 
@@ -237,7 +244,7 @@ TEST_F(DemoWindowTest, ResizingUnmappingAndMappingKeepRendering) {
   // last screenshot and Escape quits.
   const ProcessResult result =
       runProgram(CELVK_XVFB_RUN,
-                 "-a -s '-screen 0 1280x1024x24' bash '" + std::string(CELVK_RESIZE_SCRIPT) +
+                 xvfbRunFlags() + "bash '" + std::string(CELVK_RESIZE_SCRIPT) +
                      "' '" + std::string(CELVK_DEMO_EXE) + "' '" + folder_.string() + "'",
                  "CELVK_VALIDATION=1", folder_ / "run");
   ASSERT_EQ(result.exitCode, 0) << result.out << result.err;
@@ -253,7 +260,7 @@ TEST_F(DemoWindowTest, EditedShaderReloadsAndATypoKeepsThePicture) {
   // sphere is one colour): red after the edit, an error naming flat.frag:3 after a typo.
   const ProcessResult result =
       runProgram(CELVK_XVFB_RUN,
-                 "-a -s '-screen 0 1280x1024x24' bash '" + std::string(CELVK_RELOAD_SCRIPT) +
+                 xvfbRunFlags() + "bash '" + std::string(CELVK_RELOAD_SCRIPT) +
                      "' '" + std::string(CELVK_DEMO_EXE) + "' '" + CELVK_SHADER_SOURCE_DIR + "' '" +
                      folder_.string() + "'",
                  "CELVK_VALIDATION=1", folder_ / "run");
@@ -305,7 +312,7 @@ TEST_F(DemoWindowTest, SigtermQuitsCleanly) {
   // Once the window is up, SIGTERM ends the loop as Escape does; the exit code names it.
   const ProcessResult result =
       runProgram(CELVK_XVFB_RUN,
-                 "-a -s '-screen 0 1280x1024x24' bash -c '\"$0\" --size 160x120 & pid=$!; "
+                 xvfbRunFlags() + "bash -c '\"$0\" --size 160x120 & pid=$!; "
                  "w=$(timeout 60 xdotool search --sync --name celvk-demo | head -1); "
                  // The window opens before the pipelines are built; the status line in
                  // the title (" M=") says the frame loop runs.
