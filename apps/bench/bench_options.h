@@ -22,7 +22,8 @@ struct BenchPipeline {
   Shading shading = Shading::Flat;
   std::uint32_t toon = 0;  // TOON_* features (scene/toon.h); 0 for every other pipeline
   BenchPipeline() = default;
-  BenchPipeline(Shading shading, std::uint32_t toon = 0) : shading(shading), toon(toon) {}
+  BenchPipeline(Shading pipelineShading, std::uint32_t toonFeatures = 0)
+      : shading(pipelineShading), toon(toonFeatures) {}
   bool operator==(const BenchPipeline&) const = default;
 };
 

@@ -153,6 +153,7 @@ class DemoApp {
   void destroyRetired();
   void collect(Slot& slot);
   void renderFrame(Slot& slot, std::uint32_t slotIndex);
+  void recordIntoSwapchain(VkCommandBuffer commands, VkImage target) const;
   void writeScreenshot(const std::string& path);
   void reloadShaders();
   void buildMissingToonVariant();
@@ -440,6 +441,37 @@ void DemoApp::collect(Slot& slot) {
   if (recent_.size() > 30) recent_.pop_front();
 }
 
+// Every view's colour target into the acquired swapchain image at its x: a copy when the
+// renderers draw in the window's format (windowTargetFormats), a blit otherwise.
+void DemoApp::recordIntoSwapchain(VkCommandBuffer commands, VkImage target) const {
+  transitionImage(commands, target, VK_IMAGE_ASPECT_COLOR_BIT, kSwapchainAcquired,
+                  kSwapchainTransferTarget);
+  const bool sameFormat = pipelines_.formats().color == swapchain_->format();
+  for (const View& view : views_) {
+    const VkExtent2D extent = view.renderer->extent();
+    const VkImage source = view.renderer->colorTarget().get();
+    const VkImageSubresourceLayers layers{.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .layerCount = 1};
+    if (sameFormat) {
+      const VkImageCopy region{.srcSubresource = layers,
+                               .dstSubresource = layers,
+                               .dstOffset = {view.x, 0, 0},
+                               .extent = {extent.width, extent.height, 1}};
+      vkCmdCopyImage(commands, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
+                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+      continue;
+    }
+    const auto w = static_cast<int32_t>(extent.width), h = static_cast<int32_t>(extent.height);
+    const VkImageBlit region{.srcSubresource = layers,
+                             .srcOffsets = {{0, 0, 0}, {w, h, 1}},
+                             .dstSubresource = layers,
+                             .dstOffsets = {{view.x, 0, 0}, {view.x + w, h, 1}}};
+    vkCmdBlitImage(commands, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
+  }
+  transitionImage(commands, target, VK_IMAGE_ASPECT_COLOR_BIT, kSwapchainTransferTarget,
+                  kSwapchainPresent);
+}
+
 // The frame's passes are submitted before the swapchain image is acquired: on a software
 // device acquiring waits (a round trip to the X server) until the server has taken the
 // previous frame, and the device renders this one meanwhile instead of idling.
@@ -494,35 +526,8 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   const bool screenshot = !screenshots_.empty();
   if (presenting) {
     const VkImage target = swapchain_->image(imageIndex);
-    clock.time(presentCommands, Pass::Present, [&] {
-      transitionImage(presentCommands, target, VK_IMAGE_ASPECT_COLOR_BIT, kSwapchainAcquired,
-                      kSwapchainTransferTarget);
-      const bool sameFormat = pipelines_.formats().color == swapchain_->format();
-      for (const View& view : views_) {
-        const VkExtent2D extent = view.renderer->extent();
-        const VkImage source = view.renderer->colorTarget().get();
-        const VkImageSubresourceLayers layers{.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT,
-                                              .layerCount = 1};
-        if (sameFormat) {
-          const VkImageCopy region{.srcSubresource = layers,
-                                   .dstSubresource = layers,
-                                   .dstOffset = {view.x, 0, 0},
-                                   .extent = {extent.width, extent.height, 1}};
-          vkCmdCopyImage(presentCommands, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
-                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-          continue;
-        }
-        const auto w = static_cast<int32_t>(extent.width), h = static_cast<int32_t>(extent.height);
-        const VkImageBlit region{.srcSubresource = layers,
-                                 .srcOffsets = {{0, 0, 0}, {w, h, 1}},
-                                 .dstSubresource = layers,
-                                 .dstOffsets = {{view.x, 0, 0}, {view.x + w, h, 1}}};
-        vkCmdBlitImage(presentCommands, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
-                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
-      }
-      transitionImage(presentCommands, target, VK_IMAGE_ASPECT_COLOR_BIT, kSwapchainTransferTarget,
-                      kSwapchainPresent);
-    });
+    clock.time(presentCommands, Pass::Present,
+               [&] { recordIntoSwapchain(presentCommands, target); });
   }
   if (screenshot)
     for (const View& view : views_) view.renderer->recordReadback(presentCommands);
