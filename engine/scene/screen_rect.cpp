@@ -6,12 +6,6 @@
 
 namespace celvk {
 
-PixelRect unite(const PixelRect& a, const PixelRect& b) {
-  if (a.empty()) return b;
-  if (b.empty()) return a;
-  return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
-}
-
 std::optional<PixelRect> projectedRect(const glm::mat4& clipFromObject, const Bounds& box,
                                        std::uint32_t width, std::uint32_t height) {
   std::array<glm::vec4, 8> clip;

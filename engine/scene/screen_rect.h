@@ -18,9 +18,6 @@ struct PixelRect {
   bool empty() const { return x0 >= x1 || y0 >= y1; }
 };
 
-// Smallest rectangle containing both; an empty one adds nothing.
-PixelRect unite(const PixelRect& a, const PixelRect& b);
-
 // The pixels of a width x height target that `box` (object space) can cover under
 // `clipFromObject` (projection * view * model, Vulkan clip space, y down), clipped to the
 // target; empty when the box lies outside the view volume. A box that the near plane cuts

@@ -114,16 +114,5 @@ TEST(ProjectedRect, IsEmptyOutsideEachPlaneOfTheViewVolume) {
   EXPECT_FALSE(projectedRect(clip, nan, kWidth, kHeight).has_value());
 }
 
-TEST(ProjectedRect, UniteIgnoresEmptyRectangles) {
-  const PixelRect a{10, 20, 30, 40}, b{25, 5, 50, 35}, empty{};
-  const PixelRect both = unite(a, b);
-  EXPECT_EQ(both.x0, 10);
-  EXPECT_EQ(both.y0, 5);
-  EXPECT_EQ(both.x1, 50);
-  EXPECT_EQ(both.y1, 40);
-  EXPECT_EQ(unite(empty, a).x1, 30);
-  EXPECT_EQ(unite(a, empty).y0, 20);
-}
-
 }  // namespace
 }  // namespace celvk
