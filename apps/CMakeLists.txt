@@ -39,8 +39,14 @@ add_executable(celvk-demo
   demo/demo_app.cpp
   demo/demo_window.cpp
   demo/swapchain.cpp
+  demo/x11_present.cpp
   demo/shader_reload.cpp)
-target_link_libraries(celvk-demo PRIVATE celvk_apps glfw)
+# Xlib and its MIT-SHM extension: the software device's present path (demo/x11_present.h).
+find_package(X11 REQUIRED)
+if(NOT TARGET X11::Xext)
+  message(FATAL_ERROR "libXext (MIT-SHM) not found: run scripts/install-deps.sh")
+endif()
+target_link_libraries(celvk-demo PRIVATE celvk_apps glfw X11::X11 X11::Xext)
 # The default --shader-source: this source tree's GLSL, as the SPIR-V path comes from the build.
 target_compile_definitions(celvk-demo PRIVATE
   CELVK_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")

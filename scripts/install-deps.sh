@@ -12,6 +12,8 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools glslang-dev spirv-tools
   # libraries
   libglm-dev libglfw3-dev libtinygltf-dev libtinyobjloader-dev libopenimageio-dev
+  # Xlib and MIT-SHM for the demo's software present path (apps/demo/x11_present.h)
+  libx11-dev libxext-dev
   nlohmann-json3-dev
   # tests (the celvk-demo tests run the window under Xvfb and drive it with xdotool)
   libgtest-dev xvfb xauth xdotool

@@ -24,6 +24,7 @@
 #include "demo/demo_window.h"
 #include "demo/shader_reload.h"
 #include "demo/swapchain.h"
+#include "demo/x11_present.h"
 #include "io/profile_report.h"
 #include "render/frame_loop.h"
 #include "render/gpu_profiler.h"
@@ -73,19 +74,41 @@ constexpr ImageState kSwapchainTransferTarget{kIntoSwapchainStages, VK_ACCESS_2_
 constexpr ImageState kSwapchainPresent{VK_PIPELINE_STAGE_2_NONE, 0,
                                        VK_IMAGE_LAYOUT_PRESENT_SRC_KHR};
 
-// The renderers draw in the window's format when they can, so that presenting is a plain
-// copy: a blit converts every texel (RGBA to the window's BGRA), 2.6 ms of a 13 ms frame at
-// 1280x720 on lavapipe. Screenshots read back as RGBA either way (Renderer::readbackImage).
-TargetFormats windowTargetFormats(const Context& context, VkSurfaceKHR surface) {
-  TargetFormats formats;
-  const VkFormat window = chooseSurfaceFormat(context, surface).format;
-  if (window != VK_FORMAT_B8G8R8A8_UNORM && window != VK_FORMAT_R8G8B8A8_UNORM) return formats;
+// Whether the renderers can draw in `format` and copy out of it.
+bool canRenderIn(const Context& context, VkFormat format) {
   VkFormatProperties properties{};
-  vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), window, &properties);
+  vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &properties);
   constexpr VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
                                           VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
                                           VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
-  if ((properties.optimalTilingFeatures & needed) == needed) formats.color = window;
+  return (properties.optimalTilingFeatures & needed) == needed;
+}
+
+// Whether to present through X11 shared memory (x11_present.h): asked for, or by default on
+// a software device, which draws into host memory anyway. FIFO and mailbox are swapchain
+// modes.
+bool wantsShm(const DemoOptions& options, const Context& context) {
+  if (options.presentPath != PresentPath::Auto) return options.presentPath == PresentPath::X11Shm;
+  const bool software = context.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+  return software && (!options.presentModeGiven || options.presentMode == PresentMode::Immediate);
+}
+
+// The renderers draw in the window's format when they can, so that presenting is a plain
+// copy: a blit converts every texel (RGBA to the window's BGRA), 2.6 ms of a 13 ms frame at
+// 1280x720 on lavapipe. Screenshots read back as RGBA either way (Renderer::readbackImage).
+// The X11 path copies into the window's BGRX images without asking the surface (a 16-bit
+// X screen offers a software swapchain no format at all).
+TargetFormats targetFormats(const DemoOptions& options, const Context& context,
+                            VkSurfaceKHR surface) {
+  TargetFormats formats;
+  if (wantsShm(options, context) && canRenderIn(context, VK_FORMAT_B8G8R8A8_UNORM)) {
+    formats.color = VK_FORMAT_B8G8R8A8_UNORM;
+    return formats;
+  }
+  const VkFormat window = chooseSurfaceFormat(context, surface).format;
+  if ((window == VK_FORMAT_B8G8R8A8_UNORM || window == VK_FORMAT_R8G8B8A8_UNORM) &&
+      canRenderIn(context, window))
+    formats.color = window;
   return formats;
 }
 
@@ -132,7 +155,8 @@ class DemoApp {
     VkCommandBuffer presentCommands = VK_NULL_HANDLE;
     FenceHandle fence;
     SemaphoreHandle imageAvailable;
-    bool pending = false;  // submitted; results not yet collected
+    bool pending = false;          // submitted; results not yet collected
+    bool awaitingPresent = false;  // X11 path: shown when collected (ShmPresenter)
     std::uint64_t frame = 0;
     double cpuMilliseconds = 0.0;
     std::optional<double> intervalMilliseconds;
@@ -149,12 +173,20 @@ class DemoApp {
   void onAction(DemoAction action);
   bool prepareViews(VkExtent2D size);
   void recreateSwapchain(VkExtent2D size);
+  void resizeShmImages(VkExtent2D size);
+  VkExtent2D presentExtent() const;
+  std::string presentDescription() const;
   void retire(std::shared_ptr<void> object);
   void destroyRetired();
   void collect(Slot& slot);
+  void collectAll();
   void renderFrame(Slot& slot, std::uint32_t slotIndex);
+  void submitToSwapchain(Slot& slot, const PassClock& clock);
+  void submitToShm(Slot& slot, std::uint32_t slotIndex, const PassClock& clock);
   void recordIntoSwapchain(VkCommandBuffer commands, VkImage target) const;
+  void recordIntoHostBuffer(VkCommandBuffer commands, VkBuffer target) const;
   void writeScreenshot(const std::string& path);
+  void writeCapture(const std::string& path);
   void reloadShaders();
   void buildMissingToonVariant();
   void updateTitle();
@@ -173,6 +205,7 @@ class DemoApp {
   CommandPoolHandle pool_;
   std::vector<Slot> slots_;
   GpuProfiler profiler_;
+  std::unique_ptr<ShmPresenter> shm_;  // null: the swapchain presents
   std::unique_ptr<Swapchain> swapchain_;
   std::vector<View> views_;
   std::deque<Retired> retired_;
@@ -180,6 +213,7 @@ class DemoApp {
   bool quit_ = false;
   std::vector<std::string> screenshots_;  // to write from the next frame presented
   std::uint32_t screenshotCount_ = 0;
+  std::vector<std::string> captures_;  // the script's window captures, after the next frame
 
   std::uint64_t frame_ = 0;            // frames submitted
   std::uint64_t completedFrames_ = 0;  // every frame before this one has finished
@@ -197,17 +231,31 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
       context_(windowContextOptions(options)),
       surface_(context_.instance(), window.createSurface(context_.instance())),
       pipelines_(context_, resolveShaderDirectory(options.render.shaderDir),
-                 windowTargetFormats(context_, surface_.get()), context_.wireframeSupported(),
+                 targetFormats(options, context_, surface_.get()), context_.wireframeSupported(),
                  demoToonVariants()),
       controller_(std::move(built.scene), built.state,
                   float(options.render.size.width) / float(options.render.size.height),
                   built.modelsFromFlags),
       gpuScene_(context_, pipelines_, controller_.scene(), kFramesInFlight),
       profiler_(context_, kFramesInFlight) {
-  VkBool32 presentable = VK_FALSE;
-  VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(
-      context_.physicalDevice(), context_.graphicsQueueFamily(), surface_.get(), &presentable));
-  if (!presentable) throw Error("the Vulkan device's graphics queue cannot present to this window");
+  if (wantsShm(options, context_)) {
+    try {
+      if (pipelines_.formats().color != VK_FORMAT_B8G8R8A8_UNORM)
+        throw Error("the device cannot draw in the window's B8G8R8A8 order");
+      shm_ = std::make_unique<ShmPresenter>(context_, window.x11Target(), kFramesInFlight);
+    } catch (const Error& error) {
+      if (options.presentPath == PresentPath::X11Shm)
+        throw Error(std::string("--present-path x11-shm: ") + error.what());
+      std::cerr << "celvk-demo: presenting through the swapchain: " << error.what() << "\n";
+    }
+  }
+  if (!shm_) {
+    VkBool32 presentable = VK_FALSE;
+    VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(
+        context_.physicalDevice(), context_.graphicsQueueFamily(), surface_.get(), &presentable));
+    if (!presentable)
+      throw Error("the Vulkan device's graphics queue cannot present to this window");
+  }
   if (!options.script.empty()) script_ = loadScript(options.script);
 
   VkDevice device = context_.device();
@@ -347,6 +395,9 @@ void DemoApp::applyScript() {
       case ScriptEvent::Kind::Screenshot:
         screenshots_.push_back(event.path);
         break;
+      case ScriptEvent::Kind::Capture:
+        captures_.push_back(event.path);
+        break;
       case ScriptEvent::Kind::Quit:
         quit_ = true;
         break;
@@ -385,15 +436,32 @@ void DemoApp::destroyRetired() {
 
 void DemoApp::recreateSwapchain(VkExtent2D size) {
   std::shared_ptr<Swapchain> old(swapchain_.release());
-  swapchain_ = std::make_unique<Swapchain>(context_, surface_.get(), size, options_.presentMode,
-                                           old ? old->handle() : VK_NULL_HANDLE);
+  swapchain_ =
+      std::make_unique<Swapchain>(context_, surface_.get(), size, options_.presentMode,
+                                  pipelines_.formats().color, old ? old->handle() : VK_NULL_HANDLE);
   if (old) retire(std::move(old));
   swapchainStale_ = false;
   if (options_.presentModeGiven || options_.benchmark)
     std::cerr << "celvk-demo: present mode " << swapchain_->presentModeDescription() << "\n";
 }
 
-// Renderers for the current views at the swapchain's size; replaced ones are retired.
+// The X11 images follow the window's size. Frames in flight were copied at the old size:
+// they are shown first (a wait for at most two frames, on a resize only).
+void DemoApp::resizeShmImages(VkExtent2D size) {
+  collectAll();
+  shm_->resize(size);
+}
+
+VkExtent2D DemoApp::presentExtent() const {
+  return shm_ ? shm_->extent() : swapchain_->extent();
+}
+
+std::string DemoApp::presentDescription() const {
+  if (shm_) return "x11-shm (no swapchain)";
+  return swapchain_ ? swapchain_->presentModeDescription() : "none";
+}
+
+// Renderers for the current views at the presented size; replaced ones are retired.
 bool DemoApp::prepareViews(VkExtent2D size) {
   std::vector<Shading> shadings = controller_.views();
   // A window narrower than two pixels cannot be split: show the right-hand view alone.
@@ -429,16 +497,53 @@ void DemoApp::collect(Slot& slot) {
   VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
   slot.pending = false;
   completedFrames_ = std::max(completedFrames_, slot.frame + 1);
+  const auto index = static_cast<std::uint32_t>(&slot - slots_.data());
+  if (slot.awaitingPresent) {
+    // The X11 path's "acquire" is the wait for the server to have drawn the image's last
+    // frame, its "present call" the copy into the segment and the request.
+    const ShmPresenter::Timings shown = shm_->present(index);
+    slot.awaitingPresent = false;
+    slot.acquireMilliseconds = shown.waitMilliseconds;
+    slot.presentMilliseconds = shown.sendMilliseconds;
+    slot.cpuMilliseconds += shown.waitMilliseconds + shown.sendMilliseconds;
+  }
   FrameTimes times{.cpuMilliseconds = slot.cpuMilliseconds,
                    .intervalMilliseconds = slot.intervalMilliseconds,
                    .acquireMilliseconds = slot.acquireMilliseconds,
                    .presentMilliseconds = slot.presentMilliseconds};
-  const auto index = static_cast<std::uint32_t>(&slot - slots_.data());
   if (profiler_.enabled()) times.gpu = profiler_.collect(index);
   const bool measuring = options_.benchmark || !options_.render.profile.empty();
   if (measuring && slot.frame >= options_.render.warmup) measured_.push_back(times);
   recent_.push_back(times);
   if (recent_.size() > 30) recent_.pop_front();
+}
+
+// In submission order, so that the X11 path shows frames in order.
+void DemoApp::collectAll() {
+  std::vector<Slot*> order;
+  for (Slot& slot : slots_) order.push_back(&slot);
+  std::sort(order.begin(), order.end(),
+            [](const Slot* a, const Slot* b) { return a->frame < b->frame; });
+  for (Slot* slot : order) collect(*slot);
+}
+
+// Every view's colour target into the X11 path's host buffer at its x, as rows of the
+// window's width; then made visible to the host, which copies it into the shared segment.
+void DemoApp::recordIntoHostBuffer(VkCommandBuffer commands, VkBuffer target) const {
+  const std::uint32_t width = shm_->extent().width;
+  for (const View& view : views_) {
+    // The split view's halves interleave row by row; validation tracks a copy's whole span.
+    if (&view != &views_.front()) transferWriteAfterTransferWrite(commands, target);
+    const VkExtent2D extent = view.renderer->extent();
+    const VkBufferImageCopy region{
+        .bufferOffset = VkDeviceSize(view.x) * 4,
+        .bufferRowLength = width,
+        .imageSubresource = {.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .layerCount = 1},
+        .imageExtent = {extent.width, extent.height, 1}};
+    vkCmdCopyImageToBuffer(commands, view.renderer->colorTarget().get(),
+                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target, 1, &region);
+  }
+  transferWriteToHostRead(commands, target);
 }
 
 // Every view's colour target into the acquired swapchain image at its x: a copy when the
@@ -472,12 +577,10 @@ void DemoApp::recordIntoSwapchain(VkCommandBuffer commands, VkImage target) cons
                   kSwapchainPresent);
 }
 
-// The frame's passes are submitted before the swapchain image is acquired: on a software
-// device acquiring waits (a round trip to the X server) until the server has taken the
-// previous frame, and the device renders this one meanwhile instead of idling.
+// Records every view's passes into the slot's first command buffer, left open for the
+// present path to finish.
 void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   const Clock::time_point start = Clock::now();
-  VkDevice device = context_.device();
   const Scene& scene = controller_.scene();
   const VkExtent2D firstExtent = views_.front().renderer->extent();
   gpuScene_.updateFrame(slotIndex, scene, float(firstExtent.width) / float(firstExtent.height),
@@ -498,6 +601,60 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
     views_[i].renderer->recordFrame(commands, gpuScene_, slotIndex, scene.background, settings,
                                     i + 1 == views_.size() ? clock : PassClock{});
   }
+  const bool screenshot = !screenshots_.empty() || !captures_.empty();
+  if (shm_)
+    submitToShm(slot, slotIndex, clock);
+  else
+    submitToSwapchain(slot, clock);
+  slot.cpuMilliseconds = millisecondsBetween(start, Clock::now());
+  slot.intervalMilliseconds.reset();
+  if (lastFrameStart_) slot.intervalMilliseconds = millisecondsBetween(*lastFrameStart_, start);
+  lastFrameStart_ = start;
+  if (shm_) collect(slots_[(slotIndex + slots_.size() - 1) % slots_.size()]);
+
+  if (screenshot) {
+    // A screenshot is the one place the loop waits for its own frame: the picture must be
+    // the one just presented.
+    collect(slot);
+    for (const std::string& path : screenshots_) writeScreenshot(path);
+    screenshots_.clear();
+    for (const std::string& path : captures_) writeCapture(path);
+    captures_.clear();
+  }
+}
+
+// One submission: the passes, then the copy into the slot's host buffer. renderFrame then
+// shows the frame before this one (collect) while the device renders this one: the server
+// reads the shared segment meanwhile, where the swapchain's present would wait for the
+// queue and then send the frame over the socket.
+void DemoApp::submitToShm(Slot& slot, std::uint32_t slotIndex, const PassClock& clock) {
+  VkCommandBuffer commands = slot.commands;
+  clock.time(commands, Pass::Present,
+             [&] { recordIntoHostBuffer(commands, shm_->buffer(slotIndex)); });
+  if (!screenshots_.empty())
+    for (const View& view : views_) view.renderer->recordReadback(commands);
+  clock.end(commands, Pass::Frame);
+  VK_CHECK(vkEndCommandBuffer(commands));
+  const VkCommandBufferSubmitInfo commandsInfo{
+      .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, .commandBuffer = commands};
+  const VkSubmitInfo2 submit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
+                             .commandBufferInfoCount = 1,
+                             .pCommandBufferInfos = &commandsInfo};
+  const VkFence fence = slot.fence.get();
+  VK_CHECK(vkResetFences(context_.device(), 1, &fence));
+  VK_CHECK(vkQueueSubmit2(context_.graphicsQueue(), 1, &submit, fence));
+  slot.pending = true;
+  slot.awaitingPresent = true;
+  slot.frame = frame_++;
+  slot.acquireMilliseconds = slot.presentMilliseconds = 0.0;  // set when shown
+}
+
+// The frame's passes are submitted before the swapchain image is acquired: on a software
+// device acquiring waits (a round trip to the X server) until the server has taken the
+// previous frame, and the device renders this one meanwhile instead of idling.
+void DemoApp::submitToSwapchain(Slot& slot, const PassClock& clock) {
+  VkDevice device = context_.device();
+  VkCommandBuffer commands = slot.commands;
   VK_CHECK(vkEndCommandBuffer(commands));
   const VkCommandBufferSubmitInfo passesInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO,
                                              .commandBuffer = commands};
@@ -520,16 +677,17 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   else
     VK_CHECK(acquired);
 
+  const VkCommandBufferBeginInfo beginInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+                                           .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
   VkCommandBuffer presentCommands = slot.presentCommands;
   VK_CHECK(vkResetCommandBuffer(presentCommands, 0));
   VK_CHECK(vkBeginCommandBuffer(presentCommands, &beginInfo));
-  const bool screenshot = !screenshots_.empty();
   if (presenting) {
     const VkImage target = swapchain_->image(imageIndex);
     clock.time(presentCommands, Pass::Present,
                [&] { recordIntoSwapchain(presentCommands, target); });
   }
-  if (screenshot)
+  if (!screenshots_.empty())
     for (const View& view : views_) view.renderer->recordReadback(presentCommands);
   clock.end(presentCommands, Pass::Frame);
   VK_CHECK(vkEndCommandBuffer(presentCommands));
@@ -574,21 +732,25 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
     else
       VK_CHECK(presented);
   }
-
-  slot.cpuMilliseconds = millisecondsBetween(start, presentEnd);
   slot.acquireMilliseconds = millisecondsBetween(acquireStart, acquireEnd);
   slot.presentMilliseconds = millisecondsBetween(presentStart, presentEnd);
-  slot.intervalMilliseconds.reset();
-  if (lastFrameStart_) slot.intervalMilliseconds = millisecondsBetween(*lastFrameStart_, start);
-  lastFrameStart_ = start;
+}
 
-  if (screenshot) {
-    // A screenshot is the one place the loop waits for its own frame: the picture must be
-    // the one just presented.
-    collect(slot);
-    for (const std::string& path : screenshots_) writeScreenshot(path);
-    screenshots_.clear();
+// What the X server shows once this frame is presented: on the X11 path its own
+// connection's read follows its put; the swapchain sends on GLFW's connection, so that one
+// is synchronised first.
+void DemoApp::writeCapture(const std::string& path) {
+  const VkExtent2D extent = presentExtent();
+  RgbaImage image;
+  if (shm_) {
+    image = shm_->capture(extent);
+  } else {
+    window_.syncWithServer();
+    image = captureX11Window(window_.x11Target(), extent);
   }
+  writePng(path, image);
+  std::cout << "celvk-demo: capture " << std::filesystem::absolute(path).string() << "\n"
+            << std::flush;
 }
 
 void DemoApp::writeScreenshot(const std::string& path) {
@@ -623,15 +785,14 @@ void DemoApp::updateTitle() {
 void DemoApp::printBenchmark(double seconds) const {
   const std::vector<TimingSeries> series = timingSeries(measured_);
   const FrameSettings settings = controller_.frameSettings(controller_.state().shading);
-  const VkExtent2D extent = swapchain_ ? swapchain_->extent() : VkExtent2D{};
+  const VkExtent2D extent = shm_ || swapchain_ ? presentExtent() : VkExtent2D{};
   const std::string threads = lavapipeThreads();
   std::printf(
       "celvk-demo benchmark: %zu frames after %u warm-up, %ux%u, %s M=%u, outline %s, "
       "present %s, device %s, LP_NUM_THREADS=%s%s\n",
       measured_.size(), options_.render.warmup, extent.width, extent.height,
       std::string(shadingName(settings.shading)).c_str(), settings.levels,
-      settings.outline.enabled ? "on" : "off",
-      swapchain_ ? swapchain_->presentModeDescription().c_str() : "none",
+      settings.outline.enabled ? "on" : "off", presentDescription().c_str(),
       context_.properties().deviceName, threads.empty() ? "unset" : threads.c_str(),
       context_.freedMemoryKept() ? ", malloc keeps freed memory" : "");
   std::printf("  %.1f frames per second (%zu frames in %.2f s)\n",
@@ -659,13 +820,19 @@ int DemoApp::run() {
       window_.waitEvents();  // minimised: nothing to draw until it comes back
       continue;
     }
-    if (!swapchain_ || swapchainStale_ || window_.takeResized()) recreateSwapchain(size);
+    const bool resized = window_.takeResized();
+    if (shm_) {
+      const VkExtent2D shown = shm_->extent();
+      if (shown.width != size.width || shown.height != size.height) resizeShmImages(size);
+    } else if (!swapchain_ || swapchainStale_ || resized) {
+      recreateSwapchain(size);
+    }
 
     const auto slotIndex = static_cast<std::uint32_t>(frame_ % slots_.size());
     Slot& slot = slots_[slotIndex];
     collect(slot);
     destroyRetired();
-    prepareViews(swapchain_->extent());
+    prepareViews(presentExtent());
     if (options_.benchmark && frame_ == options_.render.warmup) measureStart = Clock::now();
     renderFrame(slot, slotIndex);
     updateTitle();
@@ -674,7 +841,7 @@ int DemoApp::run() {
       break;
     if (options_.benchmark && frame_ >= benchmarkFrames) break;
   }
-  for (Slot& slot : slots_) collect(slot);
+  collectAll();
   if (options_.benchmark) {
     if (frame_ < benchmarkFrames) {
       std::cerr << "celvk-demo: benchmark stopped after " << frame_ << " of " << benchmarkFrames
@@ -689,17 +856,19 @@ int DemoApp::run() {
     if (measured_.empty()) throw Error("--profile: no frame was measured after the warm-up");
     // The settings at exit: what the last measured frames were drawn with.
     RenderOptions reported = options_.render;
-    reported.size = swapchain_->extent();
+    reported.size = presentExtent();
     reported.model = controller_.scene().models[controller_.state().model].name;
     reported.frames = static_cast<std::uint32_t>(measured_.size());
-    writeProfile(options_.render.profile,
-                 makeRenderProfile(context_,
-                                   {.profiler = profiler_,
-                                    .framesInFlight = kFramesInFlight,
-                                    .readback = "present (copy or blit to the swapchain)",
-                                    .frames = measured_},
-                                   reported, controller_.frameSettings(controller_.state().shading),
-                                   gpuScene_.triangleCount()));
+    writeProfile(
+        options_.render.profile,
+        makeRenderProfile(context_,
+                          {.profiler = profiler_,
+                           .framesInFlight = kFramesInFlight,
+                           .readback = shm_ ? "present (copy to the X11 shared-memory image)"
+                                            : "present (copy or blit to the swapchain)",
+                           .frames = measured_},
+                          reported, controller_.frameSettings(controller_.state().shading),
+                          gpuScene_.triangleCount()));
     std::cout << std::filesystem::absolute(options_.render.profile).string() << "\n";
   }
   vkQueueWaitIdle(context_.graphicsQueue());

@@ -1,5 +1,6 @@
 // The windowed demo: the engine renders each view into images it owns (STYLE: headless
-// first), and this loop blits them into the swapchain and presents. Two frames in flight,
+// first), and this loop copies them into the swapchain and presents, or on a software
+// device into X11 shared-memory images (x11_present.h). Two frames in flight,
 // each with its command buffer, fence, acquire semaphore and timestamp queries; swapchains
 // and renderers replaced on resize are retired and destroyed once no frame in flight can
 // use them (never a vkDeviceWaitIdle in the loop).

@@ -120,6 +120,23 @@ const std::vector<DemoFlag>& demoFlags() {
                                       "' (known: fifo, mailbox, immediate)");
                    o.presentModeGiven = true;
                  }});
+    t.push_back({"--present-path", "auto|swapchain|x11-shm",
+                 "how frames reach the window: the Vulkan swapchain, or X11 shared memory "
+                 "(MIT-SHM; no vsync)",
+                 [](const DemoOptions&) {
+                   return std::string("auto: x11-shm on a software device, else swapchain");
+                 },
+                 [](DemoOptions& o, const std::string& flag, const std::string& value) {
+                   if (value == "auto")
+                     o.presentPath = PresentPath::Auto;
+                   else if (value == "swapchain")
+                     o.presentPath = PresentPath::Swapchain;
+                   else if (value == "x11-shm")
+                     o.presentPath = PresentPath::X11Shm;
+                   else
+                     throw UsageError(flag + ": unknown present path '" + value +
+                                      "' (known: auto, swapchain, x11-shm)");
+                 }});
     t.push_back({"--script", "FILE", "scripted input: key, mouse and screenshot events by frame",
                  [](const DemoOptions&) { return std::string("none"); },
                  [](DemoOptions& o, const std::string& flag, const std::string& value) {
@@ -200,6 +217,11 @@ DemoOptions parseDemoOptions(const std::vector<std::string>& arguments) {
       throw UsageError("--warmup: only used with --benchmark or --profile");
     if (has("--frames")) options.exitAfter = options.render.frames;
   }
+  if (options.presentPath == PresentPath::X11Shm && options.presentModeGiven &&
+      options.presentMode != PresentMode::Immediate)
+    throw UsageError(
+        "--present-mode: fifo and mailbox are swapchain modes; --present-path "
+        "x11-shm shows each frame at once");
   if (options.headless && (options.benchmark || !options.script.empty()))
     throw UsageError(std::string(options.benchmark ? "--benchmark" : "--script") +
                      ": needs a window, not --headless");

@@ -12,12 +12,16 @@
 namespace celvk {
 
 enum class PresentMode { Fifo, Mailbox, Immediate };
+// How frames reach the window. Auto: X11 shared memory on a software device (lavapipe),
+// where the swapchain's present copies each frame over the socket; the swapchain elsewhere.
+enum class PresentPath { Auto, Swapchain, X11Shm };
 
 struct DemoOptions {
   RenderOptions render;             // --scene, --pipeline, --levels, --size, --outline...
   std::vector<std::string> models;  // every --model, in order: the paper's array of models
   PresentMode presentMode = PresentMode::Fifo;
   bool presentModeGiven = false;
+  PresentPath presentPath = PresentPath::Auto;
   bool compare = false;  // start in the split view
   std::array<Shading, 2> compareShadings{Shading::Gouraud, Shading::Cel};
   std::string script;               // scripted input, see demo_script.h

@@ -41,6 +41,10 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
       expectWords(3, "FRAME screenshot FILE.png");
       event.kind = ScriptEvent::Kind::Screenshot;
       event.path = w[2];
+    } else if (kind == "capture") {
+      expectWords(3, "FRAME capture FILE.png");
+      event.kind = ScriptEvent::Kind::Capture;
+      event.path = w[2];
     } else if (kind == "drag") {
       expectWords(5, "FRAME drag left|right|middle DX DY");
       event.kind = ScriptEvent::Kind::Drag;
@@ -73,7 +77,7 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
       expectWords(2, "FRAME quit");
       event.kind = ScriptEvent::Kind::Quit;
     } else {
-      fail("unknown event '" + kind + "' (key, screenshot, drag, scroll, resize, quit)");
+      fail("unknown event '" + kind + "' (key, screenshot, capture, drag, scroll, resize, quit)");
     }
     events.push_back(event);
   }

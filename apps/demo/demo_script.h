@@ -3,6 +3,7 @@
 //   # a comment; blank lines are ignored
 //   10 key P                  a key chord as --help names it (Shift+N, F12, PageUp, =)
 //   20 screenshot out/p.png   the frame as shown, written after it is presented
+//   21 capture out/w.png      the window's pixels as the X server has them (X11 only)
 //   30 drag left 40 -10       mouse drag by (dx, dy) pixels: left, right or middle
 //   31 scroll 2               mouse wheel steps, + zooms in
 //   40 resize 640x360         the window's new size
@@ -22,11 +23,11 @@
 namespace celvk {
 
 struct ScriptEvent {
-  enum class Kind { Key, Screenshot, Drag, Scroll, Resize, Quit };
+  enum class Kind { Key, Screenshot, Capture, Drag, Scroll, Resize, Quit };
   std::uint32_t frame = 0;
   Kind kind = Kind::Key;
   KeyChord chord;                          // Key
-  std::string path;                        // Screenshot
+  std::string path;                        // Screenshot, Capture
   MouseButton button = MouseButton::Left;  // Drag
   double dx = 0.0, dy = 0.0;               // Drag; Scroll uses dy
   VkExtent2D size{};                       // Resize

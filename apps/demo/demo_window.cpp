@@ -8,6 +8,10 @@
 
 #include "core/check.h"
 
+// Last: Xlib's macros (None, Bool, Status) would rename words in the headers above.
+#define GLFW_EXPOSE_NATIVE_X11
+#include <GLFW/glfw3native.h>
+
 namespace celvk {
 namespace {
 
@@ -106,6 +110,16 @@ void DemoWindow::setSize(VkExtent2D size) const {
 
 void DemoWindow::setTitle(const std::string& title) const {
   glfwSetWindowTitle(window_, title.c_str());
+}
+
+X11Target DemoWindow::x11Target() const {
+  Display* display = glfwGetX11Display();
+  if (!display) throw Error("the window is not on an X11 display: " + glfwErrorText());
+  return {.display = DisplayString(display), .window = glfwGetX11Window(window_)};
+}
+
+void DemoWindow::syncWithServer() const {
+  if (Display* display = glfwGetX11Display()) XSync(display, False);
 }
 
 void DemoWindow::onKey(GLFWwindow* window, int key, int, int action, int mods) {

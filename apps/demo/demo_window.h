@@ -9,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include "demo/demo_controller.h"
+#include "demo/x11_present.h"
 
 struct GLFWwindow;
 
@@ -53,6 +54,12 @@ class DemoWindow {
   bool takeResized();
   void setSize(VkExtent2D size) const;
   void setTitle(const std::string& title) const;
+
+  // The X11 window, for presenting and capturing without the swapchain (x11_present.h).
+  X11Target x11Target() const;
+  // Returns once the server has handled every request on GLFW's connection, which is the
+  // one Mesa's X11 swapchain sends its frames on.
+  void syncWithServer() const;
 
  private:
   static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);

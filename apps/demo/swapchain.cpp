@@ -52,20 +52,24 @@ VkSurfaceFormatKHR chooseSurfaceFormat(const Context& context, VkSurfaceKHR surf
 }
 
 Swapchain::Swapchain(const Context& context, VkSurfaceKHR surface, VkExtent2D windowSize,
-                     PresentMode wanted, VkSwapchainKHR old)
+                     PresentMode wanted, VkFormat sourceFormat, VkSwapchainKHR old)
     : device_(context.device()) {
   VkPhysicalDevice physical = context.physicalDevice();
   VkSurfaceCapabilitiesKHR capabilities{};
   VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(physical, surface, &capabilities));
   if (!(capabilities.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT))
-    throw Error("the window surface cannot be a blit destination (no TRANSFER_DST usage)");
+    throw Error("the window surface cannot be a copy destination (no TRANSFER_DST usage)");
 
   const VkSurfaceFormatKHR format = chooseSurfaceFormat(context, surface);
   format_ = format.format;
   VkFormatProperties formatProperties{};
   vkGetPhysicalDeviceFormatProperties(physical, format.format, &formatProperties);
-  if (!(formatProperties.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT))
-    throw Error("the window's format cannot be a blit destination");
+  // A copy when the renderers draw in the window's format; a converting blit otherwise.
+  const VkFormatFeatureFlags needed =
+      format_ == sourceFormat ? VK_FORMAT_FEATURE_TRANSFER_DST_BIT : VK_FORMAT_FEATURE_BLIT_DST_BIT;
+  if ((formatProperties.optimalTilingFeatures & needed) != needed)
+    throw Error(std::string("the window's format cannot be a ") +
+                (format_ == sourceFormat ? "copy" : "blit") + " destination");
 
   uint32_t count = 0;
   VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(physical, surface, &count, nullptr));

@@ -1,4 +1,4 @@
-// The window's swapchain: images to blit the renderer's colour target into, and one
+// The window's swapchain: images to copy (or blit) the renderer's colour target into, and one
 // render-finished semaphore per image (an image's semaphore is reused only once that image
 // is acquired again, which is when its previous present is known to be done). Recreation
 // passes the old swapchain on and leaves its destruction to the caller's retirement.
@@ -22,9 +22,10 @@ VkSurfaceFormatKHR chooseSurfaceFormat(const Context& context, VkSurfaceKHR surf
 class Swapchain {
  public:
   // `windowSize` is the framebuffer size (not 0x0); the surface's current extent wins when
-  // it has one. Throws celvk::Error when the surface cannot take blits.
+  // it has one. `sourceFormat`: the renderers' colour format, copied in when it is the
+  // window's and blitted otherwise. Throws celvk::Error when the surface cannot take that.
   Swapchain(const Context& context, VkSurfaceKHR surface, VkExtent2D windowSize, PresentMode wanted,
-            VkSwapchainKHR old);
+            VkFormat sourceFormat, VkSwapchainKHR old);
   ~Swapchain();
   Swapchain(const Swapchain&) = delete;
   Swapchain& operator=(const Swapchain&) = delete;

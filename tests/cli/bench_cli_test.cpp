@@ -12,6 +12,7 @@
 
 #include "io/csv.h"
 #include "support/run_program.h"
+#include "support/test_output.h"
 
 namespace celvk::test {
 namespace {
@@ -24,7 +25,7 @@ class ProfileCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    folder_ = std::filesystem::path(CELVK_TEST_OUTPUT_DIR) / ("cli-profile-" + name);
+    folder_ = testOutputDir() / ("cli-profile-" + name);
     std::filesystem::remove_all(folder_);
     std::filesystem::create_directories(folder_);
   }

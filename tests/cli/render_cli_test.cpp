@@ -11,6 +11,7 @@
 
 #include "io/image_file.h"
 #include "support/run_program.h"
+#include "support/test_output.h"
 
 namespace celvk::test {
 namespace {
@@ -19,7 +20,7 @@ class RenderCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    folder_ = std::filesystem::path(CELVK_TEST_OUTPUT_DIR) / ("cli-" + name);
+    folder_ = testOutputDir() / ("cli-" + name);
     std::filesystem::remove_all(folder_);
     std::filesystem::create_directories(folder_);
   }
@@ -146,7 +147,7 @@ TEST_F(RenderCliTest, UnknownFlag) {
 
 // Inputs beside the test's folder, which must hold only what the program wrote.
 std::filesystem::path inputFolder() {
-  const std::filesystem::path folder = std::filesystem::path(CELVK_TEST_OUTPUT_DIR) / "cli-inputs";
+  const std::filesystem::path folder = testOutputDir() / "cli-inputs";
   std::filesystem::create_directories(folder);
   return folder;
 }

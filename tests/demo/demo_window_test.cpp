@@ -15,6 +15,7 @@
 
 #include "io/image_file.h"
 #include "support/run_program.h"
+#include "support/test_output.h"
 
 namespace celvk::test {
 namespace {
@@ -71,7 +72,7 @@ class DemoWindowTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    folder_ = std::filesystem::path(CELVK_TEST_OUTPUT_DIR) / ("demo-" + name);
+    folder_ = testOutputDir() / ("demo-" + name);
     std::filesystem::remove_all(folder_);
     std::filesystem::create_directories(folder_);
   }
@@ -91,10 +92,9 @@ class DemoWindowTest : public ::testing::Test {
   }
 
   ProcessResult runDemo(const std::string& arguments) const {
-    return runProgram(
-        CELVK_XVFB_RUN,
-        xvfbRunFlags() + "'" + std::string(CELVK_DEMO_EXE) + "' " + arguments,
-        "CELVK_VALIDATION=1", folder_ / "run");
+    return runProgram(CELVK_XVFB_RUN,
+                      xvfbRunFlags() + "'" + std::string(CELVK_DEMO_EXE) + "' " + arguments,
+                      "CELVK_VALIDATION=1", folder_ / "run");
   }
 
   // The demo at 320x240 pressing each step's key (none for "") and then taking a screenshot
@@ -244,8 +244,8 @@ TEST_F(DemoWindowTest, ResizingUnmappingAndMappingKeepRendering) {
   // last screenshot and Escape quits.
   const ProcessResult result =
       runProgram(CELVK_XVFB_RUN,
-                 xvfbRunFlags() + "bash '" + std::string(CELVK_RESIZE_SCRIPT) +
-                     "' '" + std::string(CELVK_DEMO_EXE) + "' '" + folder_.string() + "'",
+                 xvfbRunFlags() + "bash '" + std::string(CELVK_RESIZE_SCRIPT) + "' '" +
+                     std::string(CELVK_DEMO_EXE) + "' '" + folder_.string() + "'",
                  "CELVK_VALIDATION=1", folder_ / "run");
   ASSERT_EQ(result.exitCode, 0) << result.out << result.err;
   EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
@@ -260,8 +260,8 @@ TEST_F(DemoWindowTest, EditedShaderReloadsAndATypoKeepsThePicture) {
   // sphere is one colour): red after the edit, an error naming flat.frag:3 after a typo.
   const ProcessResult result =
       runProgram(CELVK_XVFB_RUN,
-                 xvfbRunFlags() + "bash '" + std::string(CELVK_RELOAD_SCRIPT) +
-                     "' '" + std::string(CELVK_DEMO_EXE) + "' '" + CELVK_SHADER_SOURCE_DIR + "' '" +
+                 xvfbRunFlags() + "bash '" + std::string(CELVK_RELOAD_SCRIPT) + "' '" +
+                     std::string(CELVK_DEMO_EXE) + "' '" + CELVK_SHADER_SOURCE_DIR + "' '" +
                      folder_.string() + "'",
                  "CELVK_VALIDATION=1", folder_ / "run");
   ASSERT_EQ(result.exitCode, 0) << result.out << result.err;
@@ -308,17 +308,40 @@ TEST_F(DemoWindowTest, ScriptedResizeToOnePixelAndBackInTheSplitView) {
   EXPECT_GT(statsOf(after, 150, 300).objectPixels, 1000u);
 }
 
+// What the X server shows is what the renderers drew, byte for byte, on both ways of
+// presenting: the X11 shared-memory images (the default on lavapipe) and the swapchain.
+// Split view after a resize, so the views' offsets and the new size are checked too.
+TEST_F(DemoWindowTest, TheWindowShowsTheRenderedFramesOnBothPresentPaths) {
+  for (const std::string path : {"x11-shm", "swapchain"}) {
+    SCOPED_TRACE(path);
+    writeText("script.txt", "2 key Tab\n3 resize 300x150\n8 screenshot " +
+                                file(path + "-drawn.png").string() + "\n10 capture " +
+                                file(path + "-shown.png").string() + "\n11 quit\n");
+    const ProcessResult result = runDemo("--size 400x300 --present-path " + path + " --script '" +
+                                         file("script.txt").string() + "'");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const RgbaImage drawn = screenshot(path + "-drawn.png");
+    const RgbaImage shown = screenshot(path + "-shown.png");
+    ASSERT_EQ(drawn.width, 300u);
+    ASSERT_EQ(drawn.height, 150u);
+    EXPECT_GT(statsOf(drawn, 0, 150).objectPixels, 1000u);
+    EXPECT_GT(statsOf(drawn, 150, 300).objectPixels, 1000u);
+    EXPECT_EQ(differingPixels(drawn, shown), 0u) << "the window does not show the frame drawn";
+  }
+}
+
 TEST_F(DemoWindowTest, SigtermQuitsCleanly) {
   // Once the window is up, SIGTERM ends the loop as Escape does; the exit code names it.
   const ProcessResult result =
       runProgram(CELVK_XVFB_RUN,
-                 xvfbRunFlags() + "bash -c '\"$0\" --size 160x120 & pid=$!; "
-                 "w=$(timeout 60 xdotool search --sync --name celvk-demo | head -1); "
-                 // The window opens before the pipelines are built; the status line in
-                 // the title (" M=") says the frame loop runs.
-                 "timeout 60 bash -c \"until xdotool getwindowname $w | grep -q \\\" M=\\\"; "
-                 "do sleep 0.2; done\"; sleep 1; "
-                 "kill -TERM $pid; wait $pid' '" +
+                 xvfbRunFlags() +
+                     "bash -c '\"$0\" --size 160x120 & pid=$!; "
+                     "w=$(timeout 60 xdotool search --sync --name celvk-demo | head -1); "
+                     // The window opens before the pipelines are built; the status line in
+                     // the title (" M=") says the frame loop runs.
+                     "timeout 60 bash -c \"until xdotool getwindowname $w | grep -q \\\" M=\\\"; "
+                     "do sleep 0.2; done\"; sleep 1; "
+                     "kill -TERM $pid; wait $pid' '" +
                      std::string(CELVK_DEMO_EXE) + "'",
                  "CELVK_VALIDATION=1", folder_ / "run");
   EXPECT_EQ(result.exitCode, 128 + 15) << result.err;
@@ -327,32 +350,40 @@ TEST_F(DemoWindowTest, SigtermQuitsCleanly) {
 }
 
 TEST_F(DemoWindowTest, BenchmarkModeReportsFramesPerSecondAndPasses) {
-  const std::filesystem::path profile = file("bench.json");
-  const ProcessResult result = runDemo(
-      "--benchmark --frames 20 --warmup 5 --size 320x180 "
-      "--outline --profile '" +
-      profile.string() + "'");
-  ASSERT_EQ(result.exitCode, 0) << result.err;
-  for (const char* text : {"frames per second", "20 frames after 5 warm-up", "scene", "outline",
-                           "present", "interval", "LP_NUM_THREADS="})
-    EXPECT_NE(result.out.find(text), std::string::npos) << text << " in\n" << result.out;
-  const nlohmann::json json = nlohmann::json::parse(slurp(profile));
-  EXPECT_EQ(json["settings"]["frames"], 20);
-  EXPECT_EQ(json["settings"]["width"], 320);
-  EXPECT_EQ(json["settings"]["outline"]["enabled"], true);
-  for (const char* name : {"frame", "scene", "outline", "present", "cpu", "interval"}) {
-    ASSERT_TRUE(json["timings"].contains(name)) << name;
-    EXPECT_GT(json["timings"][name]["median"].get<double>(), 0.0) << name;
-  }
-  // The waits inside the window system's calls are parts of each frame's CPU time, so no
-  // more than it in any frame, and so in the median.
-  const double cpu = json["timings"]["cpu"]["median"].get<double>();
-  for (const char* name : {"acquire", "present-call"}) {
-    EXPECT_NE(result.out.find(name), std::string::npos) << name << " in\n" << result.out;
-    ASSERT_TRUE(json["timings"].contains(name)) << name;
-    const double median = json["timings"][name]["median"].get<double>();
-    EXPECT_GE(median, 0.0) << name;
-    EXPECT_LE(median, cpu) << name;
+  // Both present paths: the default (X11 shared memory on a software device) and the swapchain.
+  for (const std::string path : {"auto", "swapchain"}) {
+    SCOPED_TRACE(path);
+    const std::filesystem::path profile = file(path + ".json");
+    const ProcessResult result =
+        runDemo("--benchmark --frames 20 --warmup 5 --size 320x180 --outline --present-path " +
+                path + " --profile '" + profile.string() + "'");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    for (const char* text : {"frames per second", "20 frames after 5 warm-up", "scene", "outline",
+                             "present", "interval", "LP_NUM_THREADS="})
+      EXPECT_NE(result.out.find(text), std::string::npos) << text << " in\n" << result.out;
+    const bool software = result.out.find("llvmpipe") != std::string::npos;
+    const bool shm = path == "auto" && software;
+    EXPECT_NE(result.out.find(shm ? "present x11-shm" : "present immediate"), std::string::npos)
+        << result.out;
+    const nlohmann::json json = nlohmann::json::parse(slurp(profile));
+    EXPECT_EQ(json["settings"]["frames"], 20);
+    EXPECT_EQ(json["settings"]["width"], 320);
+    EXPECT_EQ(json["settings"]["outline"]["enabled"], true);
+    for (const char* name : {"frame", "scene", "outline", "present", "cpu", "interval"}) {
+      ASSERT_TRUE(json["timings"].contains(name)) << name;
+      EXPECT_GT(json["timings"][name]["median"].get<double>(), 0.0) << name;
+    }
+    // The waits inside the window system's calls (on the X11 path: for the server to have
+    // drawn the image, and sending it) are parts of each frame's CPU time, so no more than
+    // it in any frame, and so in the median.
+    const double cpu = json["timings"]["cpu"]["median"].get<double>();
+    for (const char* name : {"acquire", "present-call"}) {
+      EXPECT_NE(result.out.find(name), std::string::npos) << name << " in\n" << result.out;
+      ASSERT_TRUE(json["timings"].contains(name)) << name;
+      const double median = json["timings"][name]["median"].get<double>();
+      EXPECT_GE(median, 0.0) << name;
+      EXPECT_LE(median, cpu) << name;
+    }
   }
 }
 
@@ -375,6 +406,22 @@ TEST_F(DemoWindowTest, BadFlagsAndScriptsFailWithOneLine) {
   ProcessResult result = runProgram(CELVK_DEMO_EXE, "--present-mode vsync", "", folder_ / "run");
   EXPECT_EQ(result.exitCode, 2);
   EXPECT_NE(result.err.find("--present-mode"), std::string::npos) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+
+  // A 16-bit screen has no BGRX visual: asked for, shared memory is a one-line error;
+  // by default the swapchain presents instead, said in one line.
+  const auto runOn16Bits = [&](const std::string& arguments) {
+    return runProgram(CELVK_XVFB_RUN,
+                      "-a -f '" + (folder_ / "Xauthority").string() +
+                          "' -s '-screen 0 640x480x16' '" + std::string(CELVK_DEMO_EXE) + "' " +
+                          arguments,
+                      "CELVK_VALIDATION=1", folder_ / "run");
+  };
+  result = runOn16Bits("--size 64x48 --frames 3 --present-path x11-shm");
+  EXPECT_EQ(result.exitCode, 1);
+  EXPECT_NE(result.err.find("--present-path x11-shm: the window's visual is not 24-bit BGRX"),
+            std::string::npos)
+      << result.err;
   EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
 
   writeText("bad.txt", "1 key P\n2 dance\n");

@@ -5,12 +5,13 @@
 #include "core/check.h"
 #include "core/shader_module.h"
 #include "support/gpu_environment.h"
+#include "support/test_output.h"
 
 namespace celvk::test {
 namespace {
 
 std::filesystem::path scratchFolder(const std::string& name) {
-  const std::filesystem::path folder = std::filesystem::path(CELVK_TEST_OUTPUT_DIR) / name;
+  const std::filesystem::path folder = testOutputDir() / name;
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   return folder;

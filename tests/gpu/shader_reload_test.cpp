@@ -14,6 +14,7 @@
 #include "scene/builtin_meshes.h"
 #include "scene/builtin_scene.h"
 #include "support/gpu_environment.h"
+#include "support/test_output.h"
 
 namespace celvk::test {
 namespace {
@@ -39,7 +40,7 @@ class ShaderReloadTest : public GpuTest {
  protected:
   void SetUp() override {
     GpuTest::SetUp();
-    folder_ = fs::path(CELVK_TEST_OUTPUT_DIR) / "shader-reload";
+    folder_ = testOutputDir() / "shader-reload";
     fs::remove_all(folder_);
     fs::create_directories(folder_);
     fs::copy(CELVK_SHADER_SOURCE_DIR, folder_ / "src", fs::copy_options::recursive);

@@ -20,6 +20,7 @@
 
 #include "core/shader_module.h"
 #include "support/run_program.h"
+#include "support/test_output.h"
 
 extern char** environ;
 
@@ -46,7 +47,7 @@ class FaultCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    folder_ = std::filesystem::path(CELVK_TEST_OUTPUT_DIR) / ("fault-" + name);
+    folder_ = testOutputDir() / ("fault-" + name);
     std::filesystem::remove_all(folder_);
     std::filesystem::create_directories(folder_);
     target_ = folder_ / "out.png";
@@ -81,8 +82,7 @@ TEST_F(FaultCliTest, NoVulkanDriverAtAll) {
 
 TEST_F(FaultCliTest, NoLavapipeLibrary) {
   // A manifest whose driver library is missing (lavapipe uninstalled under a stale manifest).
-  const std::filesystem::path manifest =
-      std::filesystem::path(CELVK_TEST_OUTPUT_DIR) / "fault-missing-lavapipe-icd.json";
+  const std::filesystem::path manifest = testOutputDir() / "fault-missing-lavapipe-icd.json";
   std::ofstream(manifest) << R"({"file_format_version": "1.0.0", "ICD": {"library_path": )"
                           << R"("/nonexistent/libvulkan_lvp.so", "api_version": "1.3.230"}})";
   const ProcessResult result = render("--size 32x32", "VK_ICD_FILENAMES=" + manifest.string() +
@@ -109,8 +109,7 @@ TEST_F(FaultCliTest, MissingSpirvFolder) {
 
 TEST_F(FaultCliTest, CorruptSpirvFile) {
   // A copy of the build's shaders with one file cut short, outside the output folder.
-  const std::filesystem::path shaders =
-      std::filesystem::path(CELVK_TEST_OUTPUT_DIR) / "fault-corrupt-spirv";
+  const std::filesystem::path shaders = testOutputDir() / "fault-corrupt-spirv";
   std::filesystem::remove_all(shaders);
   std::filesystem::create_directories(shaders);
   for (const auto& entry : std::filesystem::directory_iterator(resolveShaderDirectory()))

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "support/test_output.h"
 
 namespace celvk::test {
 namespace {
@@ -90,7 +91,7 @@ RgbaImage differenceImage(const RgbaImage& actual, const RgbaImage& expected,
   if (difference.sizesMatch && difference.differingFraction <= kMaxDifferingFraction)
     return ::testing::AssertionSuccess() << stats.str();
 
-  const std::filesystem::path output(CELVK_TEST_OUTPUT_DIR);
+  const std::filesystem::path output = testOutputDir();
   std::filesystem::create_directories(output);
   writePng(output / (name + "-actual.png"), actual);
   writePng(output / (name + "-diff.png"), differenceImage(actual, expected));

@@ -71,6 +71,23 @@ TEST(DemoOptions, CompareAndPresentMode) {
   EXPECT_NE(usageError({"--present-mode", "vsync"}).find("--present-mode"), std::string::npos);
 }
 
+TEST(DemoOptions, PresentPath) {
+  EXPECT_EQ(parseDemoOptions({}).presentPath, PresentPath::Auto);
+  EXPECT_EQ(parseDemoOptions({"--present-path", "swapchain"}).presentPath, PresentPath::Swapchain);
+  const DemoOptions shm =
+      parseDemoOptions({"--present-path", "x11-shm", "--present-mode", "immediate"});
+  EXPECT_EQ(shm.presentPath, PresentPath::X11Shm);
+  const std::string unknown = usageError({"--present-path", "wayland"});
+  EXPECT_NE(unknown.find("--present-path: unknown present path 'wayland'"), std::string::npos)
+      << unknown;
+  // Shared memory shows each frame at once: the swapchain's waiting modes do not apply.
+  for (const char* mode : {"fifo", "mailbox"})
+    EXPECT_NE(usageError({"--present-path", "x11-shm", "--present-mode", mode})
+                  .find("--present-mode: fifo and mailbox are swapchain modes"),
+              std::string::npos)
+        << mode;
+}
+
 TEST(DemoOptions, BenchmarkDefaultsTurnVsyncOff) {
   const DemoOptions options = parseDemoOptions({"--benchmark"});
   EXPECT_TRUE(options.benchmark);
@@ -120,6 +137,7 @@ TEST(DemoScript, ParsesEveryEventSortedByFrame) {
   const std::vector<ScriptEvent> events = parseScript(
       "# test\n"
       "20 screenshot out/a.png\n"
+      "21 capture out/w.png\n"
       "\n"
       "10 key Shift+N   # previous model\n"
       "10 drag right 4.5 -2\n"
@@ -127,7 +145,7 @@ TEST(DemoScript, ParsesEveryEventSortedByFrame) {
       "12 resize 64x32\n"
       "30 quit\n",
       "s.txt");
-  ASSERT_EQ(events.size(), 6u);
+  ASSERT_EQ(events.size(), 7u);
   EXPECT_EQ(events[0].kind, ScriptEvent::Kind::Key);
   EXPECT_EQ(events[0].frame, 10u);
   EXPECT_EQ(events[0].chord, (KeyChord{letterKey('N'), true}));
@@ -141,7 +159,9 @@ TEST(DemoScript, ParsesEveryEventSortedByFrame) {
   EXPECT_EQ(events[3].size.width, 64u);
   EXPECT_EQ(events[4].kind, ScriptEvent::Kind::Screenshot);
   EXPECT_EQ(events[4].path, "out/a.png");
-  EXPECT_EQ(events[5].kind, ScriptEvent::Kind::Quit);
+  EXPECT_EQ(events[5].kind, ScriptEvent::Kind::Capture);
+  EXPECT_EQ(events[5].path, "out/w.png");
+  EXPECT_EQ(events[6].kind, ScriptEvent::Kind::Quit);
 }
 
 TEST(DemoScript, ErrorsNameFileAndLine) {
@@ -153,6 +173,7 @@ TEST(DemoScript, ErrorsNameFileAndLine) {
   EXPECT_NE(scriptError("1 resize 0x5").find("size"), std::string::npos);
   EXPECT_NE(scriptError("1").find("missing event"), std::string::npos);
   EXPECT_NE(scriptError("1 quit now").find("FRAME quit"), std::string::npos);
+  EXPECT_NE(scriptError("1 capture").find("FRAME capture FILE.png"), std::string::npos);
   for (const char* text : {"x key P", "1 key", "1 scroll up"})
     EXPECT_EQ(scriptError(text).find('\n'), std::string::npos) << text;
 }
