@@ -206,6 +206,7 @@ class DemoApp {
   std::vector<Slot> slots_;
   GpuProfiler profiler_;
   std::unique_ptr<ShmPresenter> shm_;  // null: the swapchain presents
+  std::string shmUnavailable_;         // why the default X11 path was not taken, if it was not
   std::unique_ptr<Swapchain> swapchain_;
   std::vector<View> views_;
   std::deque<Retired> retired_;
@@ -246,7 +247,7 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
     } catch (const Error& error) {
       if (options.presentPath == PresentPath::X11Shm)
         throw Error(std::string("--present-path x11-shm: ") + error.what());
-      std::cerr << "celvk-demo: presenting through the swapchain: " << error.what() << "\n";
+      shmUnavailable_ = error.what();  // said with the present mode, and in a swapchain error
     }
   }
   if (!shm_) {
@@ -254,7 +255,8 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
     VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(
         context_.physicalDevice(), context_.graphicsQueueFamily(), surface_.get(), &presentable));
     if (!presentable)
-      throw Error("the Vulkan device's graphics queue cannot present to this window");
+      throw Error(std::string("the Vulkan device's graphics queue cannot present to this window") +
+                  (shmUnavailable_.empty() ? "" : "; and X11 shared memory: " + shmUnavailable_));
   }
   if (!options.script.empty()) script_ = loadScript(options.script);
 
@@ -436,13 +438,18 @@ void DemoApp::destroyRetired() {
 
 void DemoApp::recreateSwapchain(VkExtent2D size) {
   std::shared_ptr<Swapchain> old(swapchain_.release());
-  swapchain_ =
-      std::make_unique<Swapchain>(context_, surface_.get(), size, options_.presentMode,
-                                  pipelines_.formats().color, old ? old->handle() : VK_NULL_HANDLE);
+  try {
+    swapchain_ = std::make_unique<Swapchain>(context_, surface_.get(), size, options_.presentMode,
+                                             pipelines_.formats().color,
+                                             old ? old->handle() : VK_NULL_HANDLE);
+  } catch (const Error& error) {
+    if (shmUnavailable_.empty()) throw;
+    throw Error(std::string(error.what()) + "; and X11 shared memory: " + shmUnavailable_);
+  }
   if (old) retire(std::move(old));
   swapchainStale_ = false;
   if (options_.presentModeGiven || options_.benchmark)
-    std::cerr << "celvk-demo: present mode " << swapchain_->presentModeDescription() << "\n";
+    std::cerr << "celvk-demo: present mode " << presentDescription() << "\n";
 }
 
 // The X11 images follow the window's size. Frames in flight were copied at the old size:
@@ -458,7 +465,9 @@ VkExtent2D DemoApp::presentExtent() const {
 
 std::string DemoApp::presentDescription() const {
   if (shm_) return "x11-shm (no swapchain)";
-  return swapchain_ ? swapchain_->presentModeDescription() : "none";
+  std::string text = swapchain_ ? swapchain_->presentModeDescription() : "none";
+  if (!shmUnavailable_.empty()) text += " (x11-shm unavailable: " + shmUnavailable_ + ")";
+  return text;
 }
 
 // Renderers for the current views at the presented size; replaced ones are retired.
@@ -547,7 +556,7 @@ void DemoApp::recordIntoHostBuffer(VkCommandBuffer commands, VkBuffer target) co
 }
 
 // Every view's colour target into the acquired swapchain image at its x: a copy when the
-// renderers draw in the window's format (windowTargetFormats), a blit otherwise.
+// renderers draw in the window's format (targetFormats), a blit otherwise.
 void DemoApp::recordIntoSwapchain(VkCommandBuffer commands, VkImage target) const {
   transitionImage(commands, target, VK_IMAGE_ASPECT_COLOR_BIT, kSwapchainAcquired,
                   kSwapchainTransferTarget);

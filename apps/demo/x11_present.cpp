@@ -2,6 +2,7 @@
 // its own connection: GLFW's event loop would swallow the completion events on its one.
 #include "demo/x11_present.h"
 
+#include <poll.h>
 #include <sys/ipc.h>
 #include <sys/shm.h>
 
@@ -22,7 +23,8 @@ namespace {
 // Xlib reports protocol errors to one process-wide handler whose default exits. Around a
 // request that may fail (attaching a segment to a remote server, reading a window that
 // shrank), a trap records the error instead; the demo is single-threaded, as GLFW's own
-// trap assumes too.
+// trap assumes too. (A handler for the presenter's whole life would not stay: GLFW 3.3
+// resets the handler to Xlib's default after each of its own traps.)
 int trappedError = 0;
 extern "C" int trapXError(Display*, XErrorEvent* event) {
   trappedError = event->error_code;
@@ -61,20 +63,28 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
-// A mask's lowest set bit, for taking channels out of a pixel.
-int shiftOf(unsigned long mask) {
-  int shift = 0;
-  while (mask != 0 && (mask & 1ul) == 0) {
+// One channel of a pixel, by the visual's mask, scaled to 8 bits (a 16-bit screen's
+// channels have 5 or 6).
+std::uint8_t channel(unsigned long pixel, unsigned long mask) {
+  if (mask == 0) return 0;
+  while ((mask & 1ul) == 0) {
     mask >>= 1;
-    ++shift;
+    pixel >>= 1;
   }
-  return shift;
+  return std::uint8_t((pixel & mask) * 255ul / mask);
+}
+
+// The window's attributes, or a one-line error naming `purpose` (the window is gone).
+XWindowAttributes windowAttributes(Display* display, Window window, const char* purpose) {
+  XWindowAttributes attributes{};
+  ErrorTrap trap(display);
+  if (!XGetWindowAttributes(display, window, &attributes) || trap.error() != 0)
+    throw Error(std::string("cannot query the demo window ") + purpose);
+  return attributes;
 }
 
 RgbaImage readWindow(Display* display, Window window, VkExtent2D extent) {
-  XWindowAttributes attributes{};
-  if (!XGetWindowAttributes(display, window, &attributes))
-    throw Error("cannot query the demo window for a capture");
+  const XWindowAttributes attributes = windowAttributes(display, window, "for a capture");
   const auto width = std::min<unsigned>(extent.width, unsigned(attributes.width));
   const auto height = std::min<unsigned>(extent.height, unsigned(attributes.height));
   XImage* image = nullptr;
@@ -86,8 +96,6 @@ RgbaImage readWindow(Display* display, Window window, VkExtent2D extent) {
       throw Error("the X server refused to read back the demo window");
     }
   }
-  const int red = shiftOf(image->red_mask), green = shiftOf(image->green_mask),
-            blue = shiftOf(image->blue_mask);
   RgbaImage rgba;
   rgba.width = width;
   rgba.height = height;
@@ -96,9 +104,9 @@ RgbaImage readWindow(Display* display, Window window, VkExtent2D extent) {
     for (unsigned x = 0; x < width; ++x) {
       const unsigned long pixel = XGetPixel(image, int(x), int(y));
       std::uint8_t* out = &rgba.pixels[(std::size_t(y) * width + x) * 4];
-      out[0] = std::uint8_t((pixel & image->red_mask) >> red);
-      out[1] = std::uint8_t((pixel & image->green_mask) >> green);
-      out[2] = std::uint8_t((pixel & image->blue_mask) >> blue);
+      out[0] = channel(pixel, image->red_mask);
+      out[1] = channel(pixel, image->green_mask);
+      out[2] = channel(pixel, image->blue_mask);
       out[3] = 255;
     }
   XDestroyImage(image);
@@ -166,9 +174,7 @@ ShmPresenter::ShmPresenter(const Context& context, const X11Target& target, std:
   Bool pixmaps = False;
   if (!XShmQueryVersion(x_->display, &major, &minor, &pixmaps))
     throw Error("the X server has no MIT-SHM extension");
-  XWindowAttributes attributes{};
-  if (!XGetWindowAttributes(x_->display, x_->window, &attributes))
-    throw Error("cannot query the demo window");
+  const XWindowAttributes attributes = windowAttributes(x_->display, x_->window, "to present");
   const Visual* visual = attributes.visual;
   if (attributes.depth != 24 || visual->red_mask != 0xff0000 || visual->green_mask != 0xff00 ||
       visual->blue_mask != 0xff)
@@ -208,18 +214,22 @@ void ShmPresenter::resize(VkExtent2D extent) {
       throw Error("cannot create a shared memory segment of " + std::to_string(bytes) +
                   " bytes: " + std::strerror(errno));
     image->segment.shmaddr = static_cast<char*>(shmat(image->segment.shmid, nullptr, 0));
-    // Removed now, freed when the last process detaches: a crash leaves no segment behind.
-    shmctl(image->segment.shmid, IPC_RMID, nullptr);
-    if (image->segment.shmaddr == reinterpret_cast<char*>(-1))
-      throw Error(std::string("cannot map a shared memory segment: ") + std::strerror(errno));
+    const int mapError = errno;
     image->image->data = image->segment.shmaddr;
     image->segment.readOnly = True;
-    {
+    int attachError = 0;
+    if (image->segment.shmaddr != reinterpret_cast<char*>(-1)) {
       ErrorTrap trap(x_->display);
       XShmAttach(x_->display, &image->segment);
-      if (trap.error() != 0)
-        throw Error("the X server cannot attach shared memory (is it on another machine?)");
+      attachError = trap.error();  // waits until the server has attached it
     }
+    // Removed once both sides hold it, freed when the last one detaches: from here on a
+    // crash leaves no segment behind.
+    shmctl(image->segment.shmid, IPC_RMID, nullptr);
+    if (image->segment.shmaddr == reinterpret_cast<char*>(-1))
+      throw Error(std::string("cannot map a shared memory segment: ") + std::strerror(mapError));
+    if (attachError != 0)
+      throw Error("the X server cannot attach shared memory (is it on another machine?)");
     image->attached = true;
     image->buffer = createBuffer(context_, VkDeviceSize(extent.width) * extent.height * 4,
                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback);
@@ -228,7 +238,16 @@ void ShmPresenter::resize(VkExtent2D extent) {
 }
 
 void ShmPresenter::waitUntilDrawn(Image& image) {
+  // A put the server refused sends no completion (its error goes to Xlib's handler): a
+  // bounded wait, so that nothing can make the loop hang here.
+  constexpr int kTimeoutMilliseconds = 10000;
   while (image.drawing) {
+    if (XPending(x_->display) == 0) {
+      pollfd descriptor{.fd = ConnectionNumber(x_->display), .events = POLLIN, .revents = 0};
+      if (poll(&descriptor, 1, kTimeoutMilliseconds) == 0)
+        throw Error("the X server has not drawn a frame in 10 s");
+      continue;
+    }
     XEvent event;
     XNextEvent(x_->display, &event);  // this connection selects no input: only completions
     if (event.type != x_->completionEvent) continue;

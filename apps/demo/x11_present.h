@@ -6,7 +6,7 @@
 // calling thread: about 9 ms of a 23 ms frame at 1280x720, with the device idle. Here the
 // device copies each frame into a host buffer, the loop copies that into a segment the X
 // server maps too, and the server draws it while the device renders the next frame.
-// Only this file's .cpp includes Xlib.
+// Xlib is included only by this file's .cpp and demo_window.cpp (GLFW's native handles).
 #pragma once
 
 #include <cstdint>

@@ -3,6 +3,7 @@
 
 #include "core/context.h"
 #include "render/hull_outline_pass.h"
+#include "scene/toon.h"
 
 namespace celvk {
 namespace {
@@ -47,6 +48,8 @@ ProfileReport makeRenderProfile(const Context& context, const ProfiledRun& run,
       .model = modelLabel(options),
       .pipeline = std::string(shadingName(settings.shading)),
       .levels = settings.levels,
+      .toon = takesToonOptions(settings.shading) ? toonFeatureNames(toonFeatures(settings.toon))
+                                                 : std::string(),
       .outlineEnabled = settings.outline.enabled,
       .outlineWidth = settings.outline.widthUnits == OutlineWidthUnits::World
                           ? settings.outline.widthWorld

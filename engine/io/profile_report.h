@@ -27,6 +27,9 @@ struct ProfileSettings {
   std::string model;
   std::string pipeline;
   std::uint32_t levels = 0;  // M
+  // The toon features beyond the paper's bands (scene/toon.h toonFeatureNames), "none" for
+  // the paper's shader; "" where the pipeline takes no toon options.
+  std::string toon;
   // The outline pass's settings (render/outline_pass.h), as plain numbers.
   bool outlineEnabled = false;
   float outlineWidth = 0.0f;  // pixels

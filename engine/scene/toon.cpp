@@ -100,11 +100,16 @@ ToonSettings toonSettingsFor(std::uint32_t features) {
 
 std::string toonFeatureNames(std::uint32_t features) {
   std::string names;
+  // Appended piecewise: GCC 12's -Wrestrict misfires on "literal" + std::string.
+  const auto add = [&names](std::string_view prefix, std::string_view name) {
+    if (!names.empty()) names += '+';
+    names += prefix;
+    names += name;
+  };
   for (const FeatureName& feature : kFeatureNames)
-    if (features & feature.bit) names += (names.empty() ? "" : "+") + std::string(feature.name);
+    if (features & feature.bit) add("", feature.name);
   const std::uint32_t view = (features & TOON_DEBUG_MASK) >> TOON_DEBUG_SHIFT;
-  if (view != 0 && view < kDebugViewNames.size())
-    names += (names.empty() ? "debug-" : "+debug-") + std::string(kDebugViewNames[view]);
+  if (view != 0 && view < kDebugViewNames.size()) add("debug-", kDebugViewNames[view]);
   return names.empty() ? "none" : names;
 }
 

@@ -78,6 +78,7 @@ TEST_F(ProfileCliTest, RenderWritesAValidCompleteJsonProfile) {
   EXPECT_GT(json["settings"]["triangles"].get<std::uint64_t>(), 0u);
   EXPECT_EQ(json["settings"]["pipeline"], "cel");
   EXPECT_EQ(json["settings"]["levels"], 3);
+  EXPECT_EQ(json["settings"]["toon"], "none") << "the paper's cel shader";
   EXPECT_EQ(json["settings"]["outline"]["enabled"], true);
   EXPECT_EQ(json["settings"]["outline"]["width"], 2.0);
   EXPECT_EQ(json["settings"]["frames"], 4);
@@ -111,6 +112,21 @@ TEST_F(ProfileCliTest, RenderWritesAValidCompleteCsvProfile) {
   EXPECT_EQ(rows[5][0], "interval");
   const auto column = std::find(rows[0].begin(), rows[0].end(), "pipeline") - rows[0].begin();
   EXPECT_EQ(rows[1][std::size_t(column)], "flat");
+  const auto toon = std::find(rows[0].begin(), rows[0].end(), "toon") - rows[0].begin();
+  EXPECT_EQ(rows[1][std::size_t(toon)], "") << "flat takes no toon options";
+}
+
+// The toon settings a cel run was drawn with are in its profile, so that two profiles of
+// the same pipeline and M can be told apart.
+TEST_F(ProfileCliTest, RenderProfileNamesTheToonFeatures) {
+  const ProcessResult result = run(
+      CELVK_RENDER_EXE, "--size 32x32 --frames 2 --shade-color 0.2,0.1,0.3 --toon-specular --out " +
+                            path("r.png") + " --profile " + path("r.json"));
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const nlohmann::json json = nlohmann::json::parse(slurp(folder_ / "r.json"));
+  const std::string toon = json["settings"]["toon"].get<std::string>();
+  EXPECT_NE(toon.find("shade"), std::string::npos) << toon;
+  EXPECT_NE(toon.find("specular"), std::string::npos) << toon;
 }
 
 TEST_F(ProfileCliTest, RenderRefusesABadProfileName) {

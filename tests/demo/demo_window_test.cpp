@@ -310,22 +310,28 @@ TEST_F(DemoWindowTest, ScriptedResizeToOnePixelAndBackInTheSplitView) {
 
 // What the X server shows is what the renderers drew, byte for byte, on both ways of
 // presenting: the X11 shared-memory images (the default on lavapipe) and the swapchain.
-// Split view after a resize, so the views' offsets and the new size are checked too.
+// Split view after a resize, so the views' offsets and the new size are checked too; the
+// picture changes (M + 1) on the frame captured, so a capture of an earlier frame, or one
+// read before the server drew this frame, differs.
 TEST_F(DemoWindowTest, TheWindowShowsTheRenderedFramesOnBothPresentPaths) {
-  for (const std::string path : {"x11-shm", "swapchain"}) {
+  for (const std::string path : {"x11-shm", "swapchain --present-mode immediate"}) {
     SCOPED_TRACE(path);
+    const std::string name = path.substr(0, path.find(' '));
     writeText("script.txt", "2 key Tab\n3 resize 300x150\n8 screenshot " +
-                                file(path + "-drawn.png").string() + "\n10 capture " +
-                                file(path + "-shown.png").string() + "\n11 quit\n");
+                                file(name + "-before.png").string() + "\n10 key =\n10 screenshot " +
+                                file(name + "-drawn.png").string() + "\n10 capture " +
+                                file(name + "-shown.png").string() + "\n11 quit\n");
     const ProcessResult result = runDemo("--size 400x300 --present-path " + path + " --script '" +
                                          file("script.txt").string() + "'");
     ASSERT_EQ(result.exitCode, 0) << result.err;
-    const RgbaImage drawn = screenshot(path + "-drawn.png");
-    const RgbaImage shown = screenshot(path + "-shown.png");
+    const RgbaImage before = screenshot(name + "-before.png");
+    const RgbaImage drawn = screenshot(name + "-drawn.png");
+    const RgbaImage shown = screenshot(name + "-shown.png");
     ASSERT_EQ(drawn.width, 300u);
     ASSERT_EQ(drawn.height, 150u);
     EXPECT_GT(statsOf(drawn, 0, 150).objectPixels, 1000u);
     EXPECT_GT(statsOf(drawn, 150, 300).objectPixels, 1000u);
+    EXPECT_GT(differingPixels(before, drawn), 500u) << "M + 1 changes the cel view";
     EXPECT_EQ(differingPixels(drawn, shown), 0u) << "the window does not show the frame drawn";
   }
 }
@@ -408,8 +414,9 @@ TEST_F(DemoWindowTest, BadFlagsAndScriptsFailWithOneLine) {
   EXPECT_NE(result.err.find("--present-mode"), std::string::npos) << result.err;
   EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
 
-  // A 16-bit screen has no BGRX visual: asked for, shared memory is a one-line error;
-  // by default the swapchain presents instead, said in one line.
+  // A 16-bit screen has no BGRX visual: asked for, shared memory is a one-line error. By
+  // default the swapchain would present instead, but Mesa's software swapchain offers no
+  // format there either: one line names both.
   const auto runOn16Bits = [&](const std::string& arguments) {
     return runProgram(CELVK_XVFB_RUN,
                       "-a -f '" + (folder_ / "Xauthority").string() +
@@ -420,6 +427,12 @@ TEST_F(DemoWindowTest, BadFlagsAndScriptsFailWithOneLine) {
   result = runOn16Bits("--size 64x48 --frames 3 --present-path x11-shm");
   EXPECT_EQ(result.exitCode, 1);
   EXPECT_NE(result.err.find("--present-path x11-shm: the window's visual is not 24-bit BGRX"),
+            std::string::npos)
+      << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  result = runOn16Bits("--size 64x48 --frames 3");
+  EXPECT_EQ(result.exitCode, 1);
+  EXPECT_NE(result.err.find("; and X11 shared memory: the window's visual is not 24-bit BGRX"),
             std::string::npos)
       << result.err;
   EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;

@@ -156,6 +156,7 @@ ProfileReport sampleReport() {
                      .model = "builtin:knot",
                      .pipeline = "cel",
                      .levels = 4,
+                     .toon = "shade+ramp",
                      .outlineEnabled = true,
                      .outlineWidth = 2.0f,
                      .outlineDepthThreshold = 0.05f,
@@ -198,6 +199,7 @@ TEST(ProfileReport, JsonIsValidAndComplete) {
   EXPECT_EQ(settings["triangles"], 98304);
   EXPECT_EQ(settings["pipeline"], "cel");
   EXPECT_EQ(settings["levels"], 4);
+  EXPECT_EQ(settings["toon"], "shade+ramp");
   const nlohmann::json& outline = settings["outline"];
   EXPECT_EQ(outline["enabled"], true);
   EXPECT_EQ(outline["width"], 2.0);
@@ -230,7 +232,7 @@ TEST(ProfileReport, CsvIsValidAndComplete) {
   const std::vector<std::string>& header = rows[0];
   for (const char* column : {"series", "count", "min", "median", "p95", "mean", "device",
                              "driver_info", "lp_num_threads", "width", "height", "triangles",
-                             "pipeline", "levels", "outline", "outline_width"})
+                             "pipeline", "levels", "toon", "outline", "outline_width"})
     EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
   auto column = [&](const char* name) {
     return std::size_t(std::find(header.begin(), header.end(), name) - header.begin());
@@ -241,6 +243,7 @@ TEST(ProfileReport, CsvIsValidAndComplete) {
     EXPECT_EQ(rows[i][column("lp_num_threads")], "2");
     EXPECT_EQ(rows[i][column("width")], "640");
     EXPECT_EQ(rows[i][column("count")], "3");
+    EXPECT_EQ(rows[i][column("toon")], "shade+ramp");
     EXPECT_EQ(rows[i][column("outline")], "on");
     EXPECT_EQ(rows[i][column("outline_width")], "2.0");
   }
