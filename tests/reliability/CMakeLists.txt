@@ -26,10 +26,14 @@ add_test(NAME soak.short COMMAND celvk-soak --frames 3000 --quiet)
 set_tests_properties(soak.short PROPERTIES LABELS soak TIMEOUT 600)
 
 # GPU-assisted validation on top of synchronization validation: each GPU suite once more,
-# whole (one CTest entry per binary), with CELVK_GPU_AV=1 read by every Context.
+# whole (one CTest entry per binary), with CELVK_GPU_AV=1 read by every Context. Of the demo
+# suite, the tests that draw with every pipeline, toon variant and present path: the rest
+# (resizing, signals, bad flags, hot reload) draw the same shaders and took another 90 s.
+set(gpu_av_filter_celvk_demo_tests
+  "--gtest_filter=DemoWindowTest.ScriptedKeys*:DemoWindowTest.ToonKeys*:DemoWindowTest.TheWindowShows*:DemoWindowTest.Benchmark*")
 foreach(suite celvk_gpu_tests celvk_reliability_gpu_tests celvk_demo_tests)
   if(TARGET ${suite})
-    add_test(NAME gpu-av.${suite} COMMAND ${suite})
+    add_test(NAME gpu-av.${suite} COMMAND ${suite} ${gpu_av_filter_${suite}})
     set_tests_properties(gpu-av.${suite} PROPERTIES
       LABELS gpu-av ENVIRONMENT "CELVK_GPU_AV=1" TIMEOUT 900)
   endif()
