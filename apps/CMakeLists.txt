@@ -39,6 +39,7 @@ add_executable(celvk-demo
   demo/demo_app.cpp
   demo/demo_window.cpp
   demo/swapchain.cpp
+  demo/present_target.cpp
   demo/x11_present.cpp
   demo/shader_reload.cpp)
 # Xlib and its MIT-SHM extension: the software device's present path (demo/x11_present.h).

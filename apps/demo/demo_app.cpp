@@ -16,12 +16,12 @@
 #include <sstream>
 
 #include "common/validation_status.h"
-#include "core/barriers.h"
 #include "core/check.h"
 #include "core/context.h"
 #include "core/shader_module.h"
 #include "demo/demo_script.h"
 #include "demo/demo_window.h"
+#include "demo/present_target.h"
 #include "demo/shader_reload.h"
 #include "demo/swapchain.h"
 #include "demo/x11_present.h"
@@ -63,76 +63,9 @@ double millisecondsBetween(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-// The swapchain image around the copy (or blit) into it: the acquire semaphore is waited at
-// the transfer stages, so the transition out of UNDEFINED is ordered after it; presenting
-// needs no stage.
-constexpr VkPipelineStageFlags2 kIntoSwapchainStages =
-    VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT;
-constexpr ImageState kSwapchainAcquired{kIntoSwapchainStages, 0, VK_IMAGE_LAYOUT_UNDEFINED};
-constexpr ImageState kSwapchainTransferTarget{kIntoSwapchainStages, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                              VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL};
-constexpr ImageState kSwapchainPresent{VK_PIPELINE_STAGE_2_NONE, 0,
-                                       VK_IMAGE_LAYOUT_PRESENT_SRC_KHR};
-
-// Whether the renderers can draw in `format` and copy out of it.
-bool canRenderIn(const Context& context, VkFormat format) {
-  VkFormatProperties properties{};
-  vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &properties);
-  constexpr VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
-                                          VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
-                                          VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
-  return (properties.optimalTilingFeatures & needed) == needed;
-}
-
-// Whether to present through X11 shared memory (x11_present.h): asked for, or by default on
-// a software device, which draws into host memory anyway. FIFO and mailbox are swapchain
-// modes.
-bool wantsShm(const DemoOptions& options, const Context& context) {
-  if (options.presentPath != PresentPath::Auto) return options.presentPath == PresentPath::X11Shm;
-  const bool software = context.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
-  return software && (!options.presentModeGiven || options.presentMode == PresentMode::Immediate);
-}
-
-// The renderers draw in the window's format when they can, so that presenting is a plain
-// copy: a blit converts every texel (RGBA to the window's BGRA), 2.6 ms of a 13 ms frame at
-// 1280x720 on lavapipe. Screenshots read back as RGBA either way (Renderer::readbackImage).
-// The X11 path copies into the window's BGRX images without asking the surface (a 16-bit
-// X screen offers a software swapchain no format at all).
-TargetFormats targetFormats(const DemoOptions& options, const Context& context,
-                            VkSurfaceKHR surface) {
-  TargetFormats formats;
-  if (wantsShm(options, context) && canRenderIn(context, VK_FORMAT_B8G8R8A8_UNORM)) {
-    formats.color = VK_FORMAT_B8G8R8A8_UNORM;
-    return formats;
-  }
-  const VkFormat window = chooseSurfaceFormat(context, surface).format;
-  if ((window == VK_FORMAT_B8G8R8A8_UNORM || window == VK_FORMAT_R8G8B8A8_UNORM) &&
-      canRenderIn(context, window))
-    formats.color = window;
-  return formats;
-}
-
-class Surface {
- public:
-  Surface(VkInstance instance, VkSurfaceKHR surface) : instance_(instance), surface_(surface) {}
-  ~Surface() { vkDestroySurfaceKHR(instance_, surface_, nullptr); }
-  Surface(const Surface&) = delete;
-  Surface& operator=(const Surface&) = delete;
-  VkSurfaceKHR get() const { return surface_; }
-
- private:
-  VkInstance instance_;
-  VkSurfaceKHR surface_;
-};
-
-ContextOptions windowContextOptions(const DemoOptions& options) {
-  ContextOptions context = defaultContextOptions();
-  context.validation = context.validation || options.render.validation;
-  if (!options.render.device.empty()) context.deviceSelector = options.render.device;
-  context.instanceExtensions = DemoWindow::requiredInstanceExtensions();
-  context.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
-  return context;
-}
+constexpr VkCommandBufferBeginInfo kOneTimeSubmit{
+    .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+    .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
 
 // One view of the window: a pipeline drawn into its own renderer, copied in at x.
 struct View {
@@ -176,6 +109,8 @@ class DemoApp {
   void resizeShmImages(VkExtent2D size);
   VkExtent2D presentExtent() const;
   std::string presentDescription() const;
+  // A swapchain error, with why the default X11 path was not taken when it was not.
+  std::string withShmReason(const std::string& error) const;
   void retire(std::shared_ptr<void> object);
   void destroyRetired();
   void collect(Slot& slot);
@@ -183,8 +118,7 @@ class DemoApp {
   void renderFrame(Slot& slot, std::uint32_t slotIndex);
   void submitToSwapchain(Slot& slot, const PassClock& clock);
   void submitToShm(Slot& slot, std::uint32_t slotIndex, const PassClock& clock);
-  void recordIntoSwapchain(VkCommandBuffer commands, VkImage target) const;
-  void recordIntoHostBuffer(VkCommandBuffer commands, VkBuffer target) const;
+  ViewImages viewImages() const;
   void writeScreenshot(const std::string& path);
   void writeCapture(const std::string& path);
   void reloadShaders();
@@ -195,7 +129,7 @@ class DemoApp {
   const DemoOptions& options_;
   DemoWindow& window_;
   Context context_;
-  Surface surface_;
+  WindowSurface surface_;
   ShadingPipelines pipelines_;
   DemoController controller_;
   GpuScene gpuScene_;
@@ -229,11 +163,11 @@ class DemoApp {
 DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built)
     : options_(options),
       window_(window),
-      context_(windowContextOptions(options)),
+      context_(presentContextOptions(options)),
       surface_(context_.instance(), window.createSurface(context_.instance())),
       pipelines_(context_, resolveShaderDirectory(options.render.shaderDir),
-                 targetFormats(options, context_, surface_.get()), context_.wireframeSupported(),
-                 demoToonVariants()),
+                 presentTargetFormats(options, context_, surface_.get()),
+                 context_.wireframeSupported(), demoToonVariants()),
       controller_(std::move(built.scene), built.state,
                   float(options.render.size.width) / float(options.render.size.height),
                   built.modelsFromFlags),
@@ -255,8 +189,8 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
     VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(
         context_.physicalDevice(), context_.graphicsQueueFamily(), surface_.get(), &presentable));
     if (!presentable)
-      throw Error(std::string("the Vulkan device's graphics queue cannot present to this window") +
-                  (shmUnavailable_.empty() ? "" : "; and X11 shared memory: " + shmUnavailable_));
+      throw Error(
+          withShmReason("the Vulkan device's graphics queue cannot present to this window"));
   }
   if (!options.script.empty()) script_ = loadScript(options.script);
 
@@ -443,8 +377,7 @@ void DemoApp::recreateSwapchain(VkExtent2D size) {
                                              pipelines_.formats().color,
                                              old ? old->handle() : VK_NULL_HANDLE);
   } catch (const Error& error) {
-    if (shmUnavailable_.empty()) throw;
-    throw Error(std::string(error.what()) + "; and X11 shared memory: " + shmUnavailable_);
+    throw Error(withShmReason(error.what()));
   }
   if (old) retire(std::move(old));
   swapchainStale_ = false;
@@ -461,6 +394,10 @@ void DemoApp::resizeShmImages(VkExtent2D size) {
 
 VkExtent2D DemoApp::presentExtent() const {
   return shm_ ? shm_->extent() : swapchain_->extent();
+}
+
+std::string DemoApp::withShmReason(const std::string& error) const {
+  return shmUnavailable_.empty() ? error : error + "; and X11 shared memory: " + shmUnavailable_;
 }
 
 std::string DemoApp::presentDescription() const {
@@ -536,54 +473,11 @@ void DemoApp::collectAll() {
   for (Slot* slot : order) collect(*slot);
 }
 
-// Every view's colour target into the X11 path's host buffer at its x, as rows of the
-// window's width; then made visible to the host, which copies it into the shared segment.
-void DemoApp::recordIntoHostBuffer(VkCommandBuffer commands, VkBuffer target) const {
-  const std::uint32_t width = shm_->extent().width;
-  for (const View& view : views_) {
-    // The split view's halves interleave row by row; validation tracks a copy's whole span.
-    if (&view != &views_.front()) transferWriteAfterTransferWrite(commands, target);
-    const VkExtent2D extent = view.renderer->extent();
-    const VkBufferImageCopy region{
-        .bufferOffset = VkDeviceSize(view.x) * 4,
-        .bufferRowLength = width,
-        .imageSubresource = {.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .layerCount = 1},
-        .imageExtent = {extent.width, extent.height, 1}};
-    vkCmdCopyImageToBuffer(commands, view.renderer->colorTarget().get(),
-                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target, 1, &region);
-  }
-  transferWriteToHostRead(commands, target);
-}
-
-// Every view's colour target into the acquired swapchain image at its x: a copy when the
-// renderers draw in the window's format (targetFormats), a blit otherwise.
-void DemoApp::recordIntoSwapchain(VkCommandBuffer commands, VkImage target) const {
-  transitionImage(commands, target, VK_IMAGE_ASPECT_COLOR_BIT, kSwapchainAcquired,
-                  kSwapchainTransferTarget);
-  const bool sameFormat = pipelines_.formats().color == swapchain_->format();
-  for (const View& view : views_) {
-    const VkExtent2D extent = view.renderer->extent();
-    const VkImage source = view.renderer->colorTarget().get();
-    const VkImageSubresourceLayers layers{.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT, .layerCount = 1};
-    if (sameFormat) {
-      const VkImageCopy region{.srcSubresource = layers,
-                               .dstSubresource = layers,
-                               .dstOffset = {view.x, 0, 0},
-                               .extent = {extent.width, extent.height, 1}};
-      vkCmdCopyImage(commands, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
-                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-      continue;
-    }
-    const auto w = static_cast<int32_t>(extent.width), h = static_cast<int32_t>(extent.height);
-    const VkImageBlit region{.srcSubresource = layers,
-                             .srcOffsets = {{0, 0, 0}, {w, h, 1}},
-                             .dstSubresource = layers,
-                             .dstOffsets = {{view.x, 0, 0}, {view.x + w, h, 1}}};
-    vkCmdBlitImage(commands, source, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
-                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
-  }
-  transitionImage(commands, target, VK_IMAGE_ASPECT_COLOR_BIT, kSwapchainTransferTarget,
-                  kSwapchainPresent);
+ViewImages DemoApp::viewImages() const {
+  ViewImages result;
+  for (const View& view : views_)
+    result.add({view.renderer->colorTarget().get(), view.renderer->extent(), view.x});
+  return result;
 }
 
 // Records every view's passes into the slot's first command buffer, left open for the
@@ -595,11 +489,9 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   gpuScene_.updateFrame(slotIndex, scene, float(firstExtent.width) / float(firstExtent.height),
                         controller_.state().levels, controller_.state().toon);
 
-  const VkCommandBufferBeginInfo beginInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
-                                           .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
   VkCommandBuffer commands = slot.commands;
   VK_CHECK(vkResetCommandBuffer(commands, 0));
-  VK_CHECK(vkBeginCommandBuffer(commands, &beginInfo));
+  VK_CHECK(vkBeginCommandBuffer(commands, &kOneTimeSubmit));
   const PassClock clock = profiler_.beginFrame(commands, slotIndex);
   clock.begin(commands, Pass::Frame);
   for (std::size_t i = 0; i < views_.size(); ++i) {
@@ -638,8 +530,9 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
 // queue and then send the frame over the socket.
 void DemoApp::submitToShm(Slot& slot, std::uint32_t slotIndex, const PassClock& clock) {
   VkCommandBuffer commands = slot.commands;
-  clock.time(commands, Pass::Present,
-             [&] { recordIntoHostBuffer(commands, shm_->buffer(slotIndex)); });
+  clock.time(commands, Pass::Present, [&] {
+    recordIntoHostBuffer(commands, viewImages(), shm_->buffer(slotIndex), shm_->extent().width);
+  });
   if (!screenshots_.empty())
     for (const View& view : views_) view.renderer->recordReadback(commands);
   clock.end(commands, Pass::Frame);
@@ -655,7 +548,6 @@ void DemoApp::submitToShm(Slot& slot, std::uint32_t slotIndex, const PassClock& 
   slot.pending = true;
   slot.awaitingPresent = true;
   slot.frame = frame_++;
-  slot.acquireMilliseconds = slot.presentMilliseconds = 0.0;  // set when shown
 }
 
 // The frame's passes are submitted before the swapchain image is acquired: on a software
@@ -686,15 +578,15 @@ void DemoApp::submitToSwapchain(Slot& slot, const PassClock& clock) {
   else
     VK_CHECK(acquired);
 
-  const VkCommandBufferBeginInfo beginInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
-                                           .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
   VkCommandBuffer presentCommands = slot.presentCommands;
   VK_CHECK(vkResetCommandBuffer(presentCommands, 0));
-  VK_CHECK(vkBeginCommandBuffer(presentCommands, &beginInfo));
+  VK_CHECK(vkBeginCommandBuffer(presentCommands, &kOneTimeSubmit));
   if (presenting) {
     const VkImage target = swapchain_->image(imageIndex);
-    clock.time(presentCommands, Pass::Present,
-               [&] { recordIntoSwapchain(presentCommands, target); });
+    clock.time(presentCommands, Pass::Present, [&] {
+      recordIntoSwapchain(presentCommands, viewImages(), pipelines_.formats().color, target,
+                          swapchain_->format());
+    });
   }
   if (!screenshots_.empty())
     for (const View& view : views_) view.renderer->recordReadback(presentCommands);

@@ -19,6 +19,21 @@ class Context;
 // (the paper's colours reach the screen unchanged, as in the headless PNGs).
 VkSurfaceFormatKHR chooseSurfaceFormat(const Context& context, VkSurfaceKHR surface);
 
+// The window's Vulkan surface, destroyed before the instance it was made on.
+class WindowSurface {
+ public:
+  WindowSurface(VkInstance instance, VkSurfaceKHR surface)
+      : instance_(instance), surface_(surface) {}
+  ~WindowSurface() { vkDestroySurfaceKHR(instance_, surface_, nullptr); }
+  WindowSurface(const WindowSurface&) = delete;
+  WindowSurface& operator=(const WindowSurface&) = delete;
+  VkSurfaceKHR get() const { return surface_; }
+
+ private:
+  VkInstance instance_;
+  VkSurfaceKHR surface_;
+};
+
 class Swapchain {
  public:
   // `windowSize` is the framebuffer size (not 0x0); the surface's current extent wins when
