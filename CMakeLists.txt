@@ -19,19 +19,48 @@ option(CELVK_BUILD_TESTS "Build the test suite" ON)
 set(CELVK_ASSETS_DIR "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH
     "Third-party test assets (tests that need them are skipped when the folder is absent)")
 
-find_package(Vulkan 1.3 REQUIRED)
-find_package(glm REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)  # profile reports (JSON)
-find_package(tinyobjloader REQUIRED)  # OBJ models (Debian's compiled float library)
-find_package(Threads REQUIRED)  # glslang's exported targets name Threads::Threads without finding it
-find_package(glslang CONFIG REQUIRED)  # GLSL -> SPIR-V at run time (celvk-demo's shader reload)
-find_package(TinyGLTF REQUIRED)  # glTF models (Debian's shared library, stb_image inside)
+# System dependencies, each with the Debian package that provides it (cmake/: one line per
+# miss, then one fatal line; tests/packaging/ keeps scripts/install-deps.sh in step).
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
+include(SystemDependencies)
+celvk_require_package(pkg-config PkgConfig)
+celvk_require_package(libvulkan-dev Vulkan 1.3)
+celvk_require_package(libglm-dev glm)
+celvk_require_package(nlohmann-json3-dev nlohmann_json 3)  # profile reports (JSON)
+celvk_require_package(libtinyobjloader-dev tinyobjloader)  # OBJ (Debian's compiled float library)
+celvk_require_package(libc6-dev Threads)  # glslang's exported targets name Threads::Threads
+celvk_require_package(glslang-dev glslang CONFIG)  # GLSL -> SPIR-V at run time (shader reload)
+celvk_require_package(libtinygltf-dev TinyGLTF)  # glTF models (Debian's shared library, stb_image)
 # Debian 12 ships OpenImageIO's CMake package with targets for tools that live in another
 # package (openimageio-tools), so find_package(OpenImageIO) fails; pkg-config is complete.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
-find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
-find_program(SPIRV_VAL spirv-val REQUIRED)
+if(PkgConfig_FOUND)
+  pkg_check_modules(OpenImageIO QUIET IMPORTED_TARGET OpenImageIO)
+endif()
+if(NOT OpenImageIO_FOUND)
+  celvk_missing("pkg-config module OpenImageIO" libopenimageio-dev)
+endif()
+celvk_require_program(glslang-tools GLSLANG_VALIDATOR glslangValidator)
+celvk_require_program(spirv-tools SPIRV_VAL spirv-val)
+# celvk-demo: GLFW, Xlib and MIT-SHM (apps/demo/x11_present.h), and XRandR, which
+# GLFW/glfw3native.h includes but libglfw3-dev only Recommends.
+celvk_require_package(libglfw3-dev glfw3 3.3)
+celvk_require_package(libx11-dev X11)
+celvk_require_header(libx11-dev X11/Xlib.h)
+celvk_require_header(libxext-dev X11/extensions/XShm.h X11/Xlib.h)
+celvk_require_header(libxrandr-dev X11/extensions/Xrandr.h X11/Xlib.h)
+if(CELVK_BUILD_TESTS)
+  celvk_require_package(libgtest-dev GTest)
+  # What the tests run: Xvfb and xdotool for the window tests, lavapipe and the
+  # validation layer for every GPU test.
+  celvk_require_program(xvfb XVFB_RUN xvfb-run)
+  celvk_require_program(xauth XAUTH xauth)
+  celvk_require_program(xdotool XDOTOOL xdotool)
+  celvk_require_file(mesa-vulkan-drivers CELVK_LAVAPIPE_ICD lvp_icd.${CMAKE_SYSTEM_PROCESSOR}.json
+                     /usr/share/vulkan/icd.d)
+  celvk_require_file(vulkan-validationlayers CELVK_VALIDATION_LAYER
+                     VkLayer_khronos_validation.json /usr/share/vulkan/explicit_layer.d)
+endif()
+celvk_check_dependencies()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                     -Wno-missing-field-initializers)

@@ -33,7 +33,6 @@ target_link_libraries(celvk-load-bench PRIVATE celvk_apps)
 
 # celvk-demo: the windowed demo (GLFW). The controller, options, scene and script parsing are
 # in celvk_apps for the unit tests; the window, swapchain and frame loop only here.
-find_package(glfw3 3.3 REQUIRED)
 add_executable(celvk-demo
   demo/main.cpp
   demo/demo_app.cpp
@@ -42,11 +41,8 @@ add_executable(celvk-demo
   demo/present_target.cpp
   demo/x11_present.cpp
   demo/shader_reload.cpp)
-# Xlib and its MIT-SHM extension: the software device's present path (demo/x11_present.h).
-find_package(X11 REQUIRED)
-if(NOT TARGET X11::Xext)
-  message(FATAL_ERROR "libXext (MIT-SHM) not found: run scripts/install-deps.sh")
-endif()
+# Xlib and its MIT-SHM extension: the software device's present path (demo/x11_present.h);
+# GLFW, X11 and the headers are checked with the other system dependencies (cmake/).
 target_link_libraries(celvk-demo PRIVATE celvk_apps glfw X11::X11 X11::Xext)
 # The default --shader-source: this source tree's GLSL, as the SPIR-V path comes from the build.
 target_compile_definitions(celvk-demo PRIVATE

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Installs celvk's Debian 12 packages when any is missing. Idempotent: does nothing (and
 # needs no network) when all are present. Works as root or through sudo; otherwise it
-# prints the command to run and exits non-zero.
+# prints the command to run and exits non-zero. `--list` prints the list, one per line
+# (the packaging test, tests/packaging/, checks it covers every header the build includes).
+# Installs use --no-install-recommends: a package whose header the build includes must be
+# listed here or be a hard Depends of one that is, never only a Recommends.
 set -euo pipefail
 
 packages=(
@@ -12,8 +15,9 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools glslang-dev spirv-tools
   # libraries
   libglm-dev libglfw3-dev libtinygltf-dev libtinyobjloader-dev libopenimageio-dev
-  # Xlib and MIT-SHM for the demo's software present path (apps/demo/x11_present.h)
-  libx11-dev libxext-dev
+  # Xlib and MIT-SHM for the demo's software present path (apps/demo/x11_present.h);
+  # XRandR, which GLFW/glfw3native.h includes (only a Recommends of libglfw3-dev)
+  libx11-dev libxext-dev libxrandr-dev
   nlohmann-json3-dev
   # tests (the celvk-demo tests run the window under Xvfb and drive it with xdotool)
   libgtest-dev xvfb xauth xdotool
@@ -21,6 +25,11 @@ packages=(
   # readable sanitizer reports, unshare (private mounts for the full-disk test)
   clang libclang-rt-14-dev llvm-14 util-linux
 )
+
+if [[ "${1:-}" == --list ]]; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
 
 missing=()
 for package in "${packages[@]}"; do

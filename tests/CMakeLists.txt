@@ -1,7 +1,6 @@
 # Unit tests (pure CPU) and GPU tests (lavapipe, validation layer on, zero messages).
 # Labels: unit, gpu, cli. Golden images live in tests/golden; failures write
 # <name>-actual.png and <name>-diff.png into the build's tests/output folder.
-find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(CELVK_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/golden")
@@ -95,3 +94,4 @@ add_dependencies(celvk_bench_cli_tests celvk-render celvk-bench)
 gtest_discover_tests(celvk_bench_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 add_subdirectory(demo)
 add_subdirectory(reliability)
+add_subdirectory(packaging)

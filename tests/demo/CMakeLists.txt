@@ -1,13 +1,7 @@
 # celvk-demo end to end under Xvfb (label demo): scripted input and screenshots, resizing with
 # xdotool, the benchmark mode and the headless fallback. Each test starts its own X server
 # with xvfb-run; RESOURCE_LOCK keeps two from racing for the same display number.
-find_program(XVFB_RUN xvfb-run)
-find_program(XDOTOOL xdotool)
-if(NOT XVFB_RUN OR NOT XDOTOOL)
-  message(WARNING "xvfb-run or xdotool not found (Debian: xvfb, xauth, xdotool; "
-                  "scripts/install-deps.sh installs them): the celvk-demo tests are not built")
-  return()
-endif()
+# xvfb-run and xdotool are checked with the other system dependencies (cmake/).
 
 add_executable(celvk_demo_tests demo_window_test.cpp)
 target_link_libraries(celvk_demo_tests PRIVATE celvk_test_support nlohmann_json::nlohmann_json
