@@ -27,7 +27,7 @@ target_link_libraries(celvk_bench PUBLIC celvk_apps)
 add_executable(celvk-bench bench/main.cpp)
 target_link_libraries(celvk-bench PRIVATE celvk_bench)
 
-# Load and upload timings of model files (issue: scenes from files); a benchmark, not a test.
+# Load and upload timings of model files ; a benchmark, not a test.
 add_executable(celvk-load-bench load_bench/main.cpp)
 target_link_libraries(celvk-load-bench PRIVATE celvk_apps)
 

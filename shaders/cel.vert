@@ -12,7 +12,7 @@ layout(location = 0) out vec4 outBaseColor;
 // x: the raw intensity; yzw (TOON_SHADE, TOON_MTOON only): the vertex colour, which
 // multiplies the shade colour per fragment as it does c. Packed into the slots the paper's
 // cel has anyway: three more varyings (shade, material, vertex colour) made it 7 % slower
-// on llvmpipe even unused (celvk-bench cel over flat 1.12x against main's 1.05x).
+// on llvmpipe even unused (celvk-bench cel over flat 1.12x with them, 1.05x without).
 layout(location = 1) out vec4 outIntensity;
 layout(location = 2) out vec2 outTexcoord;
 // xyz: for the toon highlights only; w (TOON_SHADE, TOON_MTOON only): the material index.

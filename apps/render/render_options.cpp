@@ -145,7 +145,7 @@ const std::vector<Flag>& renderFlags() {
          }
          o.model = value;
        }},
-      {"--scene", "FILE", "JSON scene file (see README: Scene files); replaces --model",
+      {"--scene", "FILE", "JSON scene file (see docs/scene-files.md); replaces --model",
        [](auto& o) { return o.scene.empty() ? std::string("none") : o.scene; },
        [](RenderOptions& o, const std::string& flag, const std::string& value) {
          if (value.empty()) throw UsageError(flag + ": the file name is empty");

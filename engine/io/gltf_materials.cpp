@@ -170,7 +170,7 @@ void MaterialConverter::readMToonOf(int index, const tinygltf::Material& source,
   // One line for the whole model, rewritten as more materials add to it.
   std::string line = std::string(kMToonExtension) + ": not implemented, ignored:";
   for (const std::string& name : mtoonUnsupported_) line += " " + name;
-  line += " (README \"MToon\")";
+  line += " (docs/rendering.md \"MToon\")";
   if (mtoonWarning_ < 0) {
     mtoonWarning_ = static_cast<int>(out_.warnings.size());
     out_.warnings.push_back(line);

@@ -17,7 +17,7 @@ inline constexpr const char* kMToonExtension = "VRMC_materials_mtoon";
 // Reads `extension` (the extension's object) into `material`. A value of the wrong type, or
 // an outlineWidthMode other than none, worldCoordinates and screenCoordinates, throws with
 // one line naming the property; a number outside the specification's range is clamped into
-// it (README "MToon"). The properties celvk does not implement (textures, matcap, UV
+// it (docs/rendering.md "MToon"). The properties celvk does not implement (textures, matcap, UV
 // animation, ...) that the material uses are added to `unsupported`.
 void readMToon(const tinygltf::Value& extension, Material& material,
                std::set<std::string>& unsupported);

@@ -38,7 +38,7 @@
 //     "background": [r, g, b],                       0..1
 //     "pipeline": "cel",                             a name of shading.h's kShadings
 //     "levels": 4,                                   M, 1..255
-//     "outline": { ... },                            README "Scene files"
+//     "outline": { ... },                            docs/scene-files.md
 //     "toon": { "band_antialiasing": false, ... }    scene/toon.h's ToonSettings; its keys,
 //                                                    "ramp" and "xtoon" images (relative to
 //                                                    this file) too: io/scene_toon.h

@@ -1,4 +1,4 @@
-// The "toon" object of a scene file (format in scene_file.h and README "Scene files"): the
+// The "toon" object of a scene file (format in scene_file.h and docs/scene-files.md): the
 // cel pipelines' options beyond the paper, and the ramp and X-Toon images or colour stops,
 // which go into the Scene (Scene::toonRamp, ::xtoonMap) for GpuScene to upload.
 #pragma once

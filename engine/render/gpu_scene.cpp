@@ -340,7 +340,7 @@ namespace {
 // long as the near plane does not cut it open: so when the eye is farther than the near
 // plane's reach from the object's world box, culling the back faces of a double-sided
 // mesh changes no pixel and halves the triangles the rasterizer sets up (Venus, one
-// closed double-sided mesh of 31K triangles: README "Profiling").
+// closed double-sided mesh of 31K triangles: docs/performance.md).
 bool backFacesHidden(const glm::vec3& eye, float nearReach, const glm::mat4& transform,
                      const Bounds& bounds) {
   glm::vec3 low(INFINITY), high(-INFINITY);

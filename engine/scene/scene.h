@@ -20,7 +20,7 @@ namespace celvk {
 // How an MToon outline's width is given (VRMC_materials_mtoon outlineWidthMode).
 enum class MToonOutlineWidth : std::uint32_t { None = 0, World = 1, Screen = 2 };
 
-// What celvk reads of a glTF material's VRMC_materials_mtoon extension (README "MToon"),
+// What celvk reads of a glTF material's VRMC_materials_mtoon extension (docs/rendering.md "MToon"),
 // with the specification's defaults. The shade colour is Material::shadeColor.
 struct MToonMaterial {
   float shadingShift = 0.0f;  // added to N.L before the toony step

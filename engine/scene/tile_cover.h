@@ -1,6 +1,6 @@
 // Which parts of a target a screen pass must shade, on a grid of square tiles: marked from
 // the pixel rectangles of what is on screen, read back as a few disjoint scissor
-// rectangles. The outline pass shades only near the objects this way (README "Outline").
+// rectangles. The outline pass shades only near the objects this way (docs/rendering.md "Sobel").
 #pragma once
 
 #include <cstdint>

@@ -86,7 +86,7 @@ struct ToonSettings {
   bool ramp = false;
   XToon xtoon;
   // Materials that carry MToon (Material::mtoon) shade as VRMC_materials_mtoon does
-  // (README "MToon"); the others as before.
+  // (docs/rendering.md "MToon"); the others keep the paper's bands.
   bool mtoon = false;
   // A debug view replaces the colour, so with one on the other options are not built in;
   // with a pipeline other than cel or cel-pixel, the renderer draws it with cel.

@@ -1,4 +1,4 @@
-# libFuzzer targets for the model loaders and the scene-file parser (issue 7). Built only
+# libFuzzer targets for the model loaders and the scene-file parser. Built only
 # with CELVK_BUILD_FUZZERS (the asan preset turns it on; it needs clang, which also compiles
 # the engine with -fsanitize=fuzzer-no-link there, so the loaders' own code gives coverage).
 # tests/fuzz/run.sh runs each for a bounded time on seed corpora; scripts/test.sh calls it.

@@ -74,7 +74,7 @@ TEST_P(CelColorsTest, SphereShowsExactlyTheQuantizedColors) {
 
 INSTANTIATE_TEST_SUITE_P(Levels, CelColorsTest, ::testing::Values(1u, 2u, 3u, 4u, 6u, 8u));
 
-// The several-light rule (README: "Several lights in cel") must reduce to one light: two
+// The several-light rule (docs/rendering.md, "Pipelines") must reduce to one light: two
 // lights at the same place with half the diffuse colour each are one light of the full
 // colour, so both scenes render the same picture (up to float rounding at band edges).
 // The light sits at the eye so that no visible vertex faces away from it: there the rules

@@ -1,4 +1,4 @@
-# Reliability (issue 7): faults through the built celvk-render (label cli), device limits
+# Reliability: faults through the built celvk-render (label cli), device limits
 # and live-object counts on lavapipe (gpu), the fuzzers' regression files (unit), a short
 # soak run (soak; the 10,000-frame run is `celvk-soak --frames 10000`, a documented command),
 # and the GPU suites again under GPU-assisted validation (gpu-av).
@@ -16,7 +16,7 @@ add_executable(celvk_reliability_gpu_tests device_limits_test.cpp)
 target_link_libraries(celvk_reliability_gpu_tests PRIVATE celvk_test_support GTest::gtest_main)
 gtest_discover_tests(celvk_reliability_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 
-# The soak run: `celvk-soak --frames 10000` is the documented long run (see the README);
+# The soak run: `celvk-soak --frames 10000` is the documented long run (docs/reliability.md, "Soak");
 # CI runs a shorter one with the same checks.
 add_executable(celvk-soak soak_main.cpp)
 target_link_libraries(celvk-soak PRIVATE celvk_apps)

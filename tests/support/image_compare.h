@@ -37,7 +37,7 @@ int distanceToOtherColor(const RgbaImage& image, std::size_t index, int limit);
 
 // Compares with tests/golden/<name>.png. On failure writes <name>-actual.png and
 // <name>-diff.png into the build's tests/output folder. With CELVK_UPDATE_GOLDENS=1 it
-// writes the golden instead (see the README: goldens change only with a reason).
+// writes the golden instead (docs/testing.md: goldens change only with a reason).
 ::testing::AssertionResult matchesGolden(const std::string& name, const RgbaImage& actual);
 
 }  // namespace celvk::test
