@@ -5,5 +5,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset release >/dev/null
 cmake --build --preset release
-CELVK_UPDATE_GOLDENS=1 ctest --preset release -L gpu -R 'Golden' --output-on-failure
+CELVK_UPDATE_GOLDENS=1 ctest --test-dir build/release -L gpu -R '^single\..*Golden' --output-on-failure
 git status --short tests/golden

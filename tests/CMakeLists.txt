@@ -3,6 +3,37 @@
 # <name>-actual.png and <name>-diff.png into the build's tests/output folder.
 include(GoogleTest)
 
+# celvk_add_gtest_suite(TARGET LABEL [SHARDS N] [COST C]): a GoogleTest binary as CTest
+# entries, twice over:
+# - TARGET.shard-K-of-N (labels LABEL and whole), what the test presets run: the binary in
+#   N processes that GoogleTest splits round-robin (GTEST_TOTAL_SHARDS), so each pays
+#   process start-up (~0.6 s of shared-library loading: OpenImageIO's 260 dependencies),
+#   the Vulkan instance and the shared pipelines (~3 s for the GPU binary) once instead of
+#   once per test. The tests share them by design (support/gpu_environment.h); every
+#   fixture still checks its own validation messages, and N > 1 uses both cores.
+# - single.TEST (label LABEL), one entry per test, which the presets skip (by name): for
+#   running one test by name, `ctest --test-dir build/release -R single.NAME`.
+function(celvk_add_gtest_suite target label)
+  cmake_parse_arguments(suite "" "SHARDS;COST" "" ${ARGN})
+  if(NOT suite_SHARDS)
+    set(suite_SHARDS 1)
+  endif()
+  gtest_discover_tests(${target} TEST_PREFIX "single." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${label})
+  math(EXPR last "${suite_SHARDS} - 1")
+  foreach(shard RANGE ${last})
+    math(EXPR number "${shard} + 1")
+    set(name ${target}.shard-${number}-of-${suite_SHARDS})
+    add_test(NAME ${name} COMMAND ${target})
+    set_tests_properties(${name} PROPERTIES
+      LABELS "${label};whole" TIMEOUT 900
+      ENVIRONMENT "GTEST_TOTAL_SHARDS=${suite_SHARDS};GTEST_SHARD_INDEX=${shard}")
+    if(suite_COST)
+      set_tests_properties(${name} PROPERTIES COST ${suite_COST})
+    endif()
+  endforeach()
+endfunction()
+
 set(CELVK_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/golden")
 set(CELVK_TEST_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY "${CELVK_TEST_OUTPUT_DIR}")
@@ -38,7 +69,7 @@ target_compile_definitions(celvk_unit_tests PRIVATE
   CELVK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   CELVK_ASSETS_DIR="${CELVK_ASSETS_DIR}")
-gtest_discover_tests(celvk_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+celvk_add_gtest_suite(celvk_unit_tests unit)
 
 add_library(celvk_test_support STATIC
   support/gpu_environment.cpp
@@ -72,7 +103,7 @@ target_compile_definitions(celvk_gpu_tests PRIVATE
   CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   CELVK_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
   CELVK_ASSETS_DIR="${CELVK_ASSETS_DIR}")
-gtest_discover_tests(celvk_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
+celvk_add_gtest_suite(celvk_gpu_tests gpu SHARDS 2 COST 20)
 
 add_executable(celvk_cli_tests cli/render_cli_test.cpp)
 target_link_libraries(celvk_cli_tests PRIVATE celvk_test_support GTest::gtest_main)
@@ -80,7 +111,7 @@ target_compile_definitions(celvk_cli_tests PRIVATE
   CELVK_RENDER_EXE="$<TARGET_FILE:celvk-render>"
   CELVK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(celvk_cli_tests celvk-render)
-gtest_discover_tests(celvk_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+celvk_add_gtest_suite(celvk_cli_tests cli SHARDS 2 COST 10)
 
 # celvk-render --profile and celvk-bench as a user runs them.
 add_executable(celvk_bench_cli_tests cli/bench_cli_test.cpp)
@@ -91,7 +122,7 @@ target_compile_definitions(celvk_bench_cli_tests PRIVATE
   CELVK_BENCH_EXE="$<TARGET_FILE:celvk-bench>"
   CELVK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(celvk_bench_cli_tests celvk-render celvk-bench)
-gtest_discover_tests(celvk_bench_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+celvk_add_gtest_suite(celvk_bench_cli_tests cli COST 10)
 add_subdirectory(demo)
 add_subdirectory(reliability)
 add_subdirectory(packaging)

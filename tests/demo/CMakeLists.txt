@@ -1,6 +1,6 @@
 # celvk-demo end to end under Xvfb (label demo): scripted input and screenshots, resizing with
 # xdotool, the benchmark mode and the headless fallback. Each test starts its own X server
-# with xvfb-run; RESOURCE_LOCK keeps two from racing for the same display number.
+# with xvfb-run, on a display number of its own (demo_window_test.cpp).
 # xvfb-run and xdotool are checked with the other system dependencies (cmake/).
 
 add_executable(celvk_demo_tests demo_window_test.cpp)
@@ -13,4 +13,7 @@ target_compile_definitions(celvk_demo_tests PRIVATE
   CELVK_RELOAD_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/reload_demo.sh"
   CELVK_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
 add_dependencies(celvk_demo_tests celvk-demo)
-gtest_discover_tests(celvk_demo_tests PROPERTIES LABELS demo RESOURCE_LOCK xvfb TIMEOUT 300)
+# One entry per test (each runs the demo under its own X server for seconds, so the
+# process start-up is small beside it); each server's display number is its own, so the
+# tests run side by side.
+gtest_discover_tests(celvk_demo_tests PROPERTIES LABELS demo TIMEOUT 300 COST 15)

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <set>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
@@ -87,8 +89,14 @@ class DemoWindowTest : public ::testing::Test {
   // xvfb-run with the X authority file in the test's folder: by default it makes a
   // temporary folder for it, and removing that failed now and then on a loaded machine
   // (exit 5, "problem while cleaning up temporary directory", the demo's own code lost).
-  std::string xvfbRunFlags() const {
-    return "-a -f '" + (folder_ / "Xauthority").string() + "' -s '-screen 0 1280x1024x24' ";
+  // The display number is this process's own (its pid, times 16, plus a count), not
+  // xvfb-run -a's first free one: two test processes starting servers at the same moment
+  // would both pick that one, so the tests could not run side by side.
+  std::string xvfbRunFlags(const std::string& screen = "1280x1024x24") const {
+    static unsigned serversStarted = 0;
+    const unsigned display = unsigned(getpid()) * 16 + (serversStarted++ % 16);
+    return "-n " + std::to_string(display) + " -f '" + (folder_ / "Xauthority").string() +
+           "' -s '-screen 0 " + screen + "' ";
   }
 
   ProcessResult runDemo(const std::string& arguments) const {
@@ -419,8 +427,7 @@ TEST_F(DemoWindowTest, BadFlagsAndScriptsFailWithOneLine) {
   // format there either: one line names both.
   const auto runOn16Bits = [&](const std::string& arguments) {
     return runProgram(CELVK_XVFB_RUN,
-                      "-a -f '" + (folder_ / "Xauthority").string() +
-                          "' -s '-screen 0 640x480x16' '" + std::string(CELVK_DEMO_EXE) + "' " +
+                      xvfbRunFlags("640x480x16") + "'" + std::string(CELVK_DEMO_EXE) + "' " +
                           arguments,
                       "CELVK_VALIDATION=1", folder_ / "run");
   };
