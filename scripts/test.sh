@@ -17,6 +17,7 @@ if [[ "${CELVK_TEST_QUICK:-0}" == 1 ]]; then
 fi
 cmake --preset asan >/dev/null
 cmake --build --preset asan
+echo "celvk: asan build done after $((SECONDS - start)) s" >&2
 ctest --preset asan "$@"
 echo "celvk: asan suite done after $((SECONDS - start)) s" >&2
 tests/fuzz/run.sh build/asan "${CELVK_FUZZ_SECONDS:-30}"
