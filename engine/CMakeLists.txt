@@ -25,6 +25,7 @@ add_library(celvk_engine STATIC
   render/gpu_profiler.cpp
   render/gpu_scene.cpp
   render/gpu_texture.cpp
+  render/graphics_pipeline.cpp
   render/outline_pass.cpp
   render/hull_outline_pass.cpp
   render/renderer.cpp

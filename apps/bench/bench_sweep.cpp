@@ -116,8 +116,11 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   for (const VkExtent2D& size : options.sizes) validateExtent(context, size);
   std::vector<std::uint32_t> toonVariants;
   for (const BenchPipeline& pipeline : options.pipelines) toonVariants.push_back(pipeline.toon);
-  const ShadingPipelines pipelines(context, resolveShaderDirectory(options.shaderDir), {}, false,
-                                   toonVariants);
+  // With warm-up frames each pipeline is built in the first one that draws it, outside the
+  // timings; without, all of them before the first measured frame.
+  const ShadingPipelines pipelines(
+      context, resolveShaderDirectory(options.shaderDir), {}, false, toonVariants,
+      options.warmup > 0 ? PipelineBuild::OnFirstUse : PipelineBuild::UpFront);
   FrameLoop loop(context, options.framesInFlight);
   run.device = describeDevice(context);
   run.gpuTimestamps = loop.profiler().enabled();
@@ -137,7 +140,8 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
     for (const BenchPipeline& pipeline : options.pipelines) variants.push_back({pipeline, false});
   if (options.outline != OutlineSweep::Off)
     for (const OutlineMode mode : options.outlineModes)
-      for (const BenchPipeline& pipeline : options.pipelines) variants.push_back({pipeline, true, mode});
+      for (const BenchPipeline& pipeline : options.pipelines)
+        variants.push_back({pipeline, true, mode});
 
   // Every mesh and every size stay resident, so each round visits every configuration:
   // a drift in the machine's speed then lands in one round of every configuration alike,

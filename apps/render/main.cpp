@@ -102,8 +102,12 @@ int run(const celvk::RenderOptions& options) {
     std::cerr << "celvk-render: warning: " << warning << "\n";
   const Scene& scene = built.scene;
 
-  const ShadingPipelines pipelines(context, resolveShaderDirectory(options.shaderDir), {}, false,
-                                   {toonFeatures(built.toon)});
+  // A picture draws one or two of the pipelines: each is built when first drawn, but
+  // before the first timed frame when --profile runs without warm-up frames.
+  const bool timedFromTheFirstFrame = !options.profile.empty() && options.warmup == 0;
+  const ShadingPipelines pipelines(
+      context, resolveShaderDirectory(options.shaderDir), {}, false, {toonFeatures(built.toon)},
+      timedFromTheFirstFrame ? PipelineBuild::UpFront : PipelineBuild::OnFirstUse);
   GpuScene gpuScene(context, pipelines, scene, kFramesInFlight);
   if (options.compare) return renderCompare(context, pipelines, gpuScene, built, options);
   Renderer renderer(context, pipelines, options.size);

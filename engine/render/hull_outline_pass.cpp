@@ -13,6 +13,7 @@
 #include "core/context.h"
 #include "core/shader_module.h"
 #include "render/gpu_layout.h"
+#include "render/graphics_pipeline.h"
 
 namespace celvk {
 
@@ -43,16 +44,6 @@ HullOutlinePipelines::HullOutlinePipelines(const Context& context,
       createShaderModule(device, shaderDirectory / "hull_outline.vert.spv");
   const ShaderModuleHandle fragmentModule =
       createShaderModule(device, shaderDirectory / "hull_outline.frag.spv");
-  const std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
-      {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-       .stage = VK_SHADER_STAGE_VERTEX_BIT,
-       .module = vertexModule.get(),
-       .pName = "main"},
-      {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-       .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
-       .module = fragmentModule.get(),
-       .pName = "main"},
-  }};
   // Positions from the mesh's vertices (binding 0), normals from the welded stream
   // (binding 1, GpuScene::draw with DrawOptions::weldedNormals).
   const std::array<VkVertexInputBindingDescription, 2> bindings{{
@@ -73,73 +64,20 @@ HullOutlinePipelines::HullOutlinePipelines(const Context& context,
        .format = VK_FORMAT_R32G32B32_SFLOAT,
        .offset = 0},
   }};
-  const VkPipelineVertexInputStateCreateInfo vertexInput{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
-      .vertexBindingDescriptionCount = bindings.size(),
-      .pVertexBindingDescriptions = bindings.data(),
-      .vertexAttributeDescriptionCount = attributes.size(),
-      .pVertexAttributeDescriptions = attributes.data()};
-  const VkPipelineInputAssemblyStateCreateInfo inputAssembly{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
-      .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
-  const VkPipelineViewportStateCreateInfo viewport{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO,
-      .viewportCount = 1,
-      .scissorCount = 1};
   // Cull mode and front face are dynamic as in the shading pipelines: GpuScene::draw sets
   // them per object (front faces culled for the hull; back faces for the mask's fill).
-  const VkPipelineRasterizationStateCreateInfo rasterization{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
-      .polygonMode = VK_POLYGON_MODE_FILL,
-      .cullMode = VK_CULL_MODE_FRONT_BIT,
-      .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
-      .lineWidth = 1.0f};
-  const VkPipelineMultisampleStateCreateInfo multisample{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
-      .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
   // The scene's depth hides the hull inside the silhouette; LESS as in the scene pass.
-  const VkPipelineDepthStencilStateCreateInfo depthStencil{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
-      .depthTestEnable = VK_TRUE,
-      .depthWriteEnable = VK_TRUE,
-      .depthCompareOp = VK_COMPARE_OP_LESS};
-  const VkPipelineColorBlendAttachmentState noBlend{
-      .blendEnable = VK_FALSE,
-      .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                        VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
-  const VkPipelineColorBlendStateCreateInfo colorBlend{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
-      .attachmentCount = 1,
-      .pAttachments = &noBlend};
-  const std::array<VkDynamicState, 4> dynamicStates{
-      VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
-      VK_DYNAMIC_STATE_FRONT_FACE};
-  const VkPipelineDynamicStateCreateInfo dynamicState{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-      .dynamicStateCount = dynamicStates.size(),
-      .pDynamicStates = dynamicStates.data()};
-  const VkPipelineRenderingCreateInfo renderingInfo{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
-      .colorAttachmentCount = 1,
-      .pColorAttachmentFormats = &colorFormat,
-      .depthAttachmentFormat = depthFormat};
-  const VkGraphicsPipelineCreateInfo pipelineInfo{
-      .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
-      .pNext = &renderingInfo,
-      .stageCount = stages.size(),
-      .pStages = stages.data(),
-      .pVertexInputState = &vertexInput,
-      .pInputAssemblyState = &inputAssembly,
-      .pViewportState = &viewport,
-      .pRasterizationState = &rasterization,
-      .pMultisampleState = &multisample,
-      .pDepthStencilState = &depthStencil,
-      .pColorBlendState = &colorBlend,
-      .pDynamicState = &dynamicState,
-      .layout = layout_.get()};
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
-  pipeline_ = PipelineHandle(device, pipeline);
+  pipeline_ = createGraphicsPipeline(device, {.vertexShader = vertexModule.get(),
+                                              .fragmentShader = fragmentModule.get(),
+                                              .vertexBindings = bindings,
+                                              .vertexAttributes = attributes,
+                                              .cullMode = VK_CULL_MODE_FRONT_BIT,
+                                              .dynamicCulling = true,
+                                              .depthTest = true,
+                                              .depthWrite = true,
+                                              .colorFormats = {&colorFormat, 1},
+                                              .depthFormat = depthFormat,
+                                              .layout = layout_.get()});
 }
 
 PipelineHandle HullOutlinePipelines::replacePipeline(HullOutlinePipelines&& rebuilt) {

@@ -9,6 +9,7 @@
 #include "core/context.h"
 #include "core/shader_module.h"
 #include "render/gpu_layout.h"
+#include "render/graphics_pipeline.h"
 
 namespace celvk {
 
@@ -46,46 +47,6 @@ OutlinePipelines::OutlinePipelines(const Context& context,
       createShaderModule(device, shaderDirectory / "fullscreen.vert.spv");
   const ShaderModuleHandle fragmentModule =
       createShaderModule(device, shaderDirectory / "outline.frag.spv");
-  const std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
-      {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-       .stage = VK_SHADER_STAGE_VERTEX_BIT,
-       .module = vertexModule.get(),
-       .pName = "main"},
-      {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-       .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
-       .module = fragmentModule.get(),
-       .pName = "main"},
-  }};
-  const VkPipelineVertexInputStateCreateInfo vertexInput{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  const VkPipelineInputAssemblyStateCreateInfo inputAssembly{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
-      .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
-  const VkPipelineViewportStateCreateInfo viewport{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO,
-      .viewportCount = 1,
-      .scissorCount = 1};
-  const VkPipelineRasterizationStateCreateInfo rasterization{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
-      .polygonMode = VK_POLYGON_MODE_FILL,
-      .cullMode = VK_CULL_MODE_NONE,
-      .lineWidth = 1.0f};
-  const VkPipelineMultisampleStateCreateInfo multisample{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
-      .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
-  const VkPipelineDepthStencilStateCreateInfo depthStencil{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  const std::array<VkDynamicState, 2> dynamicStates{VK_DYNAMIC_STATE_VIEWPORT,
-                                                    VK_DYNAMIC_STATE_SCISSOR};
-  const VkPipelineDynamicStateCreateInfo dynamicState{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-      .dynamicStateCount = dynamicStates.size(),
-      .pDynamicStates = dynamicStates.data()};
-  const VkPipelineRenderingCreateInfo renderingInfo{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
-      .colorAttachmentCount = 1,
-      .pColorAttachmentFormats = &colorFormat};
-
   constexpr VkColorComponentFlags kRgba = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                           VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
   // Overlay: line colour over the image by the edge's alpha; the image's alpha is kept.
@@ -98,32 +59,15 @@ OutlinePipelines::OutlinePipelines(const Context& context,
       .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
       .alphaBlendOp = VK_BLEND_OP_ADD,
       .colorWriteMask = kRgba};
-  const VkPipelineColorBlendAttachmentState maskBlend{.blendEnable = VK_FALSE,
-                                                      .colorWriteMask = kRgba};
-  for (const bool overlay : {true, false}) {
-    const VkPipelineColorBlendStateCreateInfo colorBlend{
-        .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
-        .attachmentCount = 1,
-        .pAttachments = overlay ? &overlayBlend : &maskBlend};
-    const VkGraphicsPipelineCreateInfo pipelineInfo{
-        .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
-        .pNext = &renderingInfo,
-        .stageCount = stages.size(),
-        .pStages = stages.data(),
-        .pVertexInputState = &vertexInput,
-        .pInputAssemblyState = &inputAssembly,
-        .pViewportState = &viewport,
-        .pRasterizationState = &rasterization,
-        .pMultisampleState = &multisample,
-        .pDepthStencilState = &depthStencil,
-        .pColorBlendState = &colorBlend,
-        .pDynamicState = &dynamicState,
-        .layout = layout_.get()};
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    VK_CHECK(
-        vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
-    (overlay ? overlay_ : mask_) = PipelineHandle(device, pipeline);
-  }
+  // A full-screen triangle over the colour target: no vertex streams, no depth, no culling.
+  GraphicsPipelineDescription description{.vertexShader = vertexModule.get(),
+                                          .fragmentShader = fragmentModule.get(),
+                                          .colorFormats = {&colorFormat, 1},
+                                          .layout = layout_.get()};
+  description.blend = {&overlayBlend, 1};
+  overlay_ = createGraphicsPipeline(device, description);
+  description.blend = {};
+  mask_ = createGraphicsPipeline(device, description);
 }
 
 std::array<PipelineHandle, 2> OutlinePipelines::replacePipelines(OutlinePipelines&& rebuilt) {

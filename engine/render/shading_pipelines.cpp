@@ -9,6 +9,7 @@
 #include "core/context.h"
 #include "core/shader_module.h"
 #include "render/gpu_layout.h"
+#include "render/graphics_pipeline.h"
 #include "scene/toon.h"
 
 namespace celvk {
@@ -30,6 +31,40 @@ constexpr std::array<StageFiles, kShadings.size()> kStageFiles{{
     {"mesh.vert.spv", "cel_pixel.frag.spv", true},
 }};
 
+// "x.frag.spv" -> "x.frag.normal-depth.spv": the build's second variant, which also writes
+// the outline pass's normal-depth target.
+std::string fragmentFile(const StageFiles& files, bool normalDepth) {
+  std::string fragment = files.fragment;
+  if (normalDepth) fragment.insert(fragment.size() - 4, ".normal-depth");
+  return fragment;
+}
+
+constexpr VkVertexInputBindingDescription kVertexBinding{
+    .binding = 0, .stride = sizeof(gpu::Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
+constexpr std::array<VkVertexInputAttributeDescription, 5> kVertexAttributes{{
+    {.location = LOCATION_POSITION,
+     .binding = 0,
+     .format = VK_FORMAT_R32G32B32_SFLOAT,
+     .offset = offsetof(gpu::Vertex, position)},
+    {.location = LOCATION_NORMAL,
+     .binding = 0,
+     .format = VK_FORMAT_R32G32B32_SFLOAT,
+     .offset = offsetof(gpu::Vertex, normal)},
+    {.location = LOCATION_TEXCOORD,
+     .binding = 0,
+     .format = VK_FORMAT_R32G32_SFLOAT,
+     .offset = offsetof(gpu::Vertex, texcoord)},
+    // Packed RGBA8, red in the low byte: exactly R8G8B8A8_UNORM's memory order.
+    {.location = LOCATION_COLOR,
+     .binding = 0,
+     .format = VK_FORMAT_R8G8B8A8_UNORM,
+     .offset = offsetof(gpu::Vertex, color)},
+    {.location = LOCATION_MATERIAL,
+     .binding = 0,
+     .format = VK_FORMAT_R32_UINT,
+     .offset = offsetof(gpu::Vertex, material)},
+}};
+
 DescriptorSetLayoutHandle createSetLayout(
     VkDevice device, std::initializer_list<VkDescriptorSetLayoutBinding> bindings) {
   const VkDescriptorSetLayoutCreateInfo layoutInfo{
@@ -46,9 +81,11 @@ DescriptorSetLayoutHandle createSetLayout(
 ShadingPipelines::ShadingPipelines(const Context& context,
                                    const std::filesystem::path& shaderDirectory,
                                    TargetFormats formats, bool wireframe,
-                                   std::vector<uint32_t> toonVariants,
+                                   std::vector<uint32_t> toonVariants, PipelineBuild when,
                                    const std::set<std::string>* onlyFiles)
     : formats_(formats),
+      device_(context.device()),
+      build_(when),
       hasWireframe_(wireframe),
       outline_(context, shaderDirectory, formats.color) {
   toonMasks_.push_back(0);
@@ -114,84 +151,49 @@ ShadingPipelines::ShadingPipelines(const Context& context,
   VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
   cache_ = PipelineCacheHandle(device, cache);
 
-  build(context, shaderDirectory, 0, onlyFiles);
+  if (build_ == PipelineBuild::UpFront) {
+    build(shaderDirectory, 0, onlyFiles);
+    return;
+  }
+  for (const StageFiles& files : kStageFiles)
+    for (const bool normalDepth : {false, true})
+      for (const std::string& file : {std::string(files.vertex), fragmentFile(files, normalDepth)})
+        if (!modules_.contains(file))
+          modules_.emplace(file, createShaderModule(device, shaderDirectory / file));
 }
 
-void ShadingPipelines::build(const Context& context, const std::filesystem::path& shaderDirectory,
+void ShadingPipelines::build(const std::filesystem::path& shaderDirectory,
                              std::size_t firstToonSlot, const std::set<std::string>* onlyFiles) {
-  VkDevice device = context.device();
-  const bool wireframe = hasWireframe_;
-  // State shared by every shading pipeline.
-  const VkVertexInputBindingDescription vertexBinding{
-      .binding = 0, .stride = sizeof(gpu::Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
-  const std::array<VkVertexInputAttributeDescription, 5> vertexAttributes{{
-      {.location = LOCATION_POSITION,
-       .binding = 0,
-       .format = VK_FORMAT_R32G32B32_SFLOAT,
-       .offset = offsetof(gpu::Vertex, position)},
-      {.location = LOCATION_NORMAL,
-       .binding = 0,
-       .format = VK_FORMAT_R32G32B32_SFLOAT,
-       .offset = offsetof(gpu::Vertex, normal)},
-      {.location = LOCATION_TEXCOORD,
-       .binding = 0,
-       .format = VK_FORMAT_R32G32_SFLOAT,
-       .offset = offsetof(gpu::Vertex, texcoord)},
-      // Packed RGBA8, red in the low byte: exactly R8G8B8A8_UNORM's memory order.
-      {.location = LOCATION_COLOR,
-       .binding = 0,
-       .format = VK_FORMAT_R8G8B8A8_UNORM,
-       .offset = offsetof(gpu::Vertex, color)},
-      {.location = LOCATION_MATERIAL,
-       .binding = 0,
-       .format = VK_FORMAT_R32_UINT,
-       .offset = offsetof(gpu::Vertex, material)},
-  }};
-  const VkPipelineVertexInputStateCreateInfo vertexInput{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
-      .vertexBindingDescriptionCount = 1,
-      .pVertexBindingDescriptions = &vertexBinding,
-      .vertexAttributeDescriptionCount = vertexAttributes.size(),
-      .pVertexAttributeDescriptions = vertexAttributes.data()};
-  const VkPipelineInputAssemblyStateCreateInfo inputAssembly{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
-      .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
-  const VkPipelineViewportStateCreateInfo viewport{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO,
-      .viewportCount = 1,
-      .scissorCount = 1};
-  // Cull mode and front face are dynamic so the paper's clockwise/counter-clockwise toggle
-  // needs no extra pipelines.
-  VkPipelineRasterizationStateCreateInfo rasterization{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
-      .polygonMode = VK_POLYGON_MODE_FILL,
-      .cullMode = VK_CULL_MODE_BACK_BIT,
-      .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
-      .lineWidth = 1.0f};
-  // One sample, no blending: every pixel is the background or exactly one fragment's
-  // value, which is what makes the cel output's colour set exactly predictable.
-  const VkPipelineMultisampleStateCreateInfo multisample{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
-      .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
-  const VkPipelineDepthStencilStateCreateInfo depthStencil{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
-      .depthTestEnable = VK_TRUE,
-      .depthWriteEnable = VK_TRUE,
-      .depthCompareOp = VK_COMPARE_OP_LESS};
-  // Attachment 0: the shaded colour; attachment 1 (outline variants only): normal and depth.
-  const VkPipelineColorBlendAttachmentState noBlend{
-      .blendEnable = VK_FALSE,
-      .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                        VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
-  const std::array<VkPipelineColorBlendAttachmentState, 2> blendAttachments{noBlend, noBlend};
-  const std::array<VkDynamicState, 4> dynamicStates{
-      VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
-      VK_DYNAMIC_STATE_FRONT_FACE};
-  const VkPipelineDynamicStateCreateInfo dynamicState{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-      .dynamicStateCount = dynamicStates.size(),
-      .pDynamicStates = dynamicStates.data()};
-  const std::array<VkFormat, 2> colorFormats{formats_.color, formats_.normalDepth};
+  for (const bool lines : {false, true}) {
+    if (lines && !hasWireframe_) break;
+    for (const bool normalDepth : {false, true}) {
+      for (const ShadingInfo& info : kShadings) {
+        const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
+        const std::string fragment = fragmentFile(files, normalDepth);
+        if (onlyFiles && !onlyFiles->contains(files.vertex) && !onlyFiles->contains(fragment))
+          continue;
+        const ShaderModuleHandle vertexModule =
+            createShaderModule(device_, shaderDirectory / files.vertex);
+        const ShaderModuleHandle fragmentModule =
+            createShaderModule(device_, shaderDirectory / fragment);
+        for (std::size_t toonSlot = firstToonSlot; toonSlot < toonMasks_.size(); ++toonSlot) {
+          if (toonSlot > 0 && !takesToonOptions(info.shading)) break;
+          for (const bool oneLight : {false, true}) {
+            if (oneLight && !files.lit) break;
+            pipelines_[index(info.shading, normalDepth, lines, oneLight, toonSlot)] =
+                createShadingPipeline(vertexModule.get(), fragmentModule.get(), normalDepth, lines,
+                                      oneLight, toonMasks_[toonSlot]);
+          }
+        }
+      }
+    }
+  }
+}
+
+PipelineHandle ShadingPipelines::createShadingPipeline(VkShaderModule vertex,
+                                                       VkShaderModule fragment, bool normalDepth,
+                                                       bool lines, bool oneLight,
+                                                       uint32_t toonFeatures) const {
   // LIGHT_SLOTS (lighting.glsl: 1 in the one-light variants) and TOON_FEATURES (toon.glsl);
   // both stages get both, and a stage that does not declare one ignores it.
   struct SpecializationData {
@@ -206,94 +208,47 @@ void ShadingPipelines::build(const Context& context, const std::filesystem::path
        .offset = offsetof(SpecializationData, toonFeatures),
        .size = sizeof(uint32_t)},
   }};
-
-  for (const bool lines : {false, true}) {
-    if (lines && !wireframe) break;
-    rasterization.polygonMode = lines ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL;
-    for (const bool normalDepth : {false, true}) {
-      const uint32_t attachments = normalDepth ? 2u : 1u;
-      const VkPipelineColorBlendStateCreateInfo colorBlend{
-          .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
-          .attachmentCount = attachments,
-          .pAttachments = blendAttachments.data()};
-      const VkPipelineRenderingCreateInfo renderingInfo{
-          .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
-          .colorAttachmentCount = attachments,
-          .pColorAttachmentFormats = colorFormats.data(),
-          .depthAttachmentFormat = formats_.depth};
-      for (const ShadingInfo& info : kShadings) {
-        const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
-        // "x.frag.spv" -> "x.frag.normal-depth.spv": the build's second variant.
-        std::string fragment = files.fragment;
-        if (normalDepth) fragment.insert(fragment.size() - 4, ".normal-depth");
-        if (onlyFiles && !onlyFiles->contains(files.vertex) && !onlyFiles->contains(fragment))
-          continue;
-        const ShaderModuleHandle vertexModule =
-            createShaderModule(device, shaderDirectory / files.vertex);
-        const ShaderModuleHandle fragmentModule =
-            createShaderModule(device, shaderDirectory / fragment);
-        for (std::size_t toonSlot = firstToonSlot; toonSlot < toonMasks_.size(); ++toonSlot) {
-          if (toonSlot > 0 && !takesToonOptions(info.shading)) break;
-          for (const bool oneLight : {false, true}) {
-            if (oneLight && !files.lit) break;
-            const SpecializationData data{.lightSlots = oneLight ? 1u : uint32_t(MAX_LIGHTS),
-                                          .toonFeatures = toonMasks_[toonSlot]};
-            const VkSpecializationInfo specializationInfo{
-                .mapEntryCount = specializationEntries.size(),
-                .pMapEntries = specializationEntries.data(),
-                .dataSize = sizeof(data),
-                .pData = &data};
-            const VkSpecializationInfo* specialization = &specializationInfo;
-            const std::array<VkPipelineShaderStageCreateInfo, 2> stages{{
-                {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-                 .stage = VK_SHADER_STAGE_VERTEX_BIT,
-                 .module = vertexModule.get(),
-                 .pName = "main",
-                 .pSpecializationInfo = specialization},
-                {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
-                 .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
-                 .module = fragmentModule.get(),
-                 .pName = "main",
-                 .pSpecializationInfo = specialization},
-            }};
-            const VkGraphicsPipelineCreateInfo pipelineInfo{
-                .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
-                .pNext = &renderingInfo,
-                .stageCount = stages.size(),
-                .pStages = stages.data(),
-                .pVertexInputState = &vertexInput,
-                .pInputAssemblyState = &inputAssembly,
-                .pViewportState = &viewport,
-                .pRasterizationState = &rasterization,
-                .pMultisampleState = &multisample,
-                .pDepthStencilState = &depthStencil,
-                .pColorBlendState = &colorBlend,
-                .pDynamicState = &dynamicState,
-                .layout = layout_.get()};
-            VkPipeline pipeline = VK_NULL_HANDLE;
-            VK_CHECK(vkCreateGraphicsPipelines(device, cache_.get(), 1, &pipelineInfo, nullptr,
-                                               &pipeline));
-            pipelines_[index(info.shading, normalDepth, lines, oneLight, toonSlot)] =
-                PipelineHandle(device, pipeline);
-          }
-        }
-      }
-    }
-  }
+  const SpecializationData data{.lightSlots = oneLight ? 1u : uint32_t(MAX_LIGHTS),
+                                .toonFeatures = toonFeatures};
+  const VkSpecializationInfo specialization{.mapEntryCount = specializationEntries.size(),
+                                            .pMapEntries = specializationEntries.data(),
+                                            .dataSize = sizeof(data),
+                                            .pData = &data};
+  // Attachment 0: the shaded colour; attachment 1 (outline variants only): normal and depth.
+  const std::array<VkFormat, 2> colorFormats{formats_.color, formats_.normalDepth};
+  // Cull mode and front face are dynamic so the paper's clockwise/counter-clockwise toggle
+  // needs no extra pipelines.
+  return createGraphicsPipeline(device_,
+                                {.vertexShader = vertex,
+                                 .fragmentShader = fragment,
+                                 .specialization = &specialization,
+                                 .vertexBindings = {&kVertexBinding, 1},
+                                 .vertexAttributes = kVertexAttributes,
+                                 .polygonMode = lines ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL,
+                                 .cullMode = VK_CULL_MODE_BACK_BIT,
+                                 .dynamicCulling = true,
+                                 .depthTest = true,
+                                 .depthWrite = true,
+                                 .colorFormats = {colorFormats.data(), normalDepth ? 2u : 1u},
+                                 .depthFormat = formats_.depth,
+                                 .layout = layout_.get(),
+                                 .cache = cache_.get()});
 }
 
 bool ShadingPipelines::hasToonVariant(uint32_t toonFeatures) const {
-  return std::find(toonMasks_.begin(), toonMasks_.end(), toonFeatures) != toonMasks_.end();
+  return build_ == PipelineBuild::OnFirstUse ||
+         std::find(toonMasks_.begin(), toonMasks_.end(), toonFeatures) != toonMasks_.end();
 }
 
 void ShadingPipelines::addToonVariant(const Context& context,
                                       const std::filesystem::path& shaderDirectory,
                                       uint32_t toonFeatures) {
+  (void)context;  // the device is the one this set was made on
   if (hasToonVariant(toonFeatures)) return;
   toonMasks_.push_back(toonFeatures);
   pipelines_.resize(toonMasks_.size() * 8 * kShadings.size());
   try {
-    build(context, shaderDirectory, toonMasks_.size() - 1, nullptr);
+    build(shaderDirectory, toonMasks_.size() - 1, nullptr);
   } catch (...) {
     toonMasks_.pop_back();
     pipelines_.resize(toonMasks_.size() * 8 * kShadings.size());
@@ -306,13 +261,16 @@ std::vector<PipelineHandle> ShadingPipelines::rebuild(const Context& context,
                                                       const std::set<std::string>& changedFiles) {
   // Everything is built before anything is swapped: a failure leaves this set as it was.
   ShadingPipelines rebuilt(context, shaderDirectory, formats_, hasWireframe_, toonMasks_,
-                           &changedFiles);
+                           PipelineBuild::UpFront, &changedFiles);
   std::vector<PipelineHandle> retired;
   for (std::size_t i = 0; i < pipelines_.size(); ++i) {
     if (!rebuilt.pipelines_[i]) continue;
     retired.push_back(std::move(pipelines_[i]));
     pipelines_[i] = std::move(rebuilt.pipelines_[i]);
   }
+  // Pipelines made on first use from now on come from the new files.
+  for (auto& [file, module] : modules_)
+    if (changedFiles.contains(file)) module = createShaderModule(device_, shaderDirectory / file);
   if (changedFiles.contains("fullscreen.vert.spv") || changedFiles.contains("outline.frag.spv"))
     for (PipelineHandle& old : outline_.replacePipelines(std::move(rebuilt.outline_)))
       retired.push_back(std::move(old));
@@ -322,19 +280,31 @@ std::vector<PipelineHandle> ShadingPipelines::rebuild(const Context& context,
   return retired;
 }
 
+std::size_t ShadingPipelines::toonSlot(uint32_t toonFeatures) const {
+  const auto slot = std::find(toonMasks_.begin(), toonMasks_.end(), toonFeatures);
+  if (slot != toonMasks_.end()) return std::size_t(slot - toonMasks_.begin());
+  if (build_ != PipelineBuild::OnFirstUse)
+    throw Error("the cel pipelines with toon options " + toonFeatureNames(toonFeatures) +
+                " were not built (ShadingPipelines(..., toonVariants))");
+  toonMasks_.push_back(toonFeatures);
+  pipelines_.resize(toonMasks_.size() * 8 * kShadings.size());
+  return toonMasks_.size() - 1;
+}
+
 VkPipeline ShadingPipelines::pipeline(Shading shading, bool normalDepth, bool wireframe,
                                       uint32_t lightCount, uint32_t toonFeatures) const {
   if (wireframe && !hasWireframe_)
     throw Error("wireframe pipelines were not built (ShadingPipelines(..., wireframe = true))");
-  const bool oneLight = lightCount <= 1 && kStageFiles[static_cast<std::size_t>(shading)].lit;
+  const StageFiles& files = kStageFiles[static_cast<std::size_t>(shading)];
+  const bool oneLight = lightCount <= 1 && files.lit;
   if (!takesToonOptions(shading)) toonFeatures = 0;
-  const auto slot = std::find(toonMasks_.begin(), toonMasks_.end(), toonFeatures);
-  if (slot == toonMasks_.end())
-    throw Error("the cel pipelines with toon options " + toonFeatureNames(toonFeatures) +
-                " were not built (ShadingPipelines(..., toonVariants))");
-  return pipelines_[index(shading, normalDepth, wireframe, oneLight,
-                          std::size_t(slot - toonMasks_.begin()))]
-      .get();
+  const std::size_t slot = toonSlot(toonFeatures);
+  PipelineHandle& entry = pipelines_[index(shading, normalDepth, wireframe, oneLight, slot)];
+  if (!entry && build_ == PipelineBuild::OnFirstUse)
+    entry = createShadingPipeline(modules_.at(files.vertex).get(),
+                                  modules_.at(fragmentFile(files, normalDepth)).get(), normalDepth,
+                                  wireframe, oneLight, toonFeatures);
+  return entry.get();
 }
 
 }  // namespace celvk

@@ -1,12 +1,13 @@
-// Every shading pipeline of celvk, built once up front from the build's SPIR-V through one
-// pipeline cache, with the descriptor-set layouts and pipeline layout they share. Building
-// them all before any frame is what lets an app swap pipelines from one frame to the next
-// with no creation and no stall in the loop.
+// Every shading pipeline of celvk, from the build's SPIR-V through one pipeline cache, with
+// the descriptor-set layouts and pipeline layout they share: all built up front, which lets
+// an app swap pipelines from one frame to the next with no creation and no stall in the
+// loop, or each on its first use, for an app that draws a few of them.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -28,17 +29,28 @@ struct TargetFormats {
   VkFormat normalDepth = VK_FORMAT_R16G16B16A16_SFLOAT;
 };
 
+// When the shading pipelines are created. On lavapipe each one is an LLVM compile (about
+// 12 ms; 190 ms under ASan), and the toon and debug variants make hundreds.
+enum class PipelineBuild {
+  UpFront,     // all in the constructor: no frame ever waits (celvk-demo's keys)
+  OnFirstUse,  // each when pipeline() is first asked for it (celvk-render, the GPU tests)
+};
+
 class ShadingPipelines {
  public:
   // `wireframe`: also build line-mode variants (the demo's wireframe key); throws
   // celvk::Error when the device cannot draw lines (fillModeNonSolid).
   // `toonVariants`: the TOON_* feature masks (scene/toon.h) to build the cel pipelines
   // with, besides 0 (the paper's, always built); each mask adds 16 pipelines at most.
+  // `when`: OnFirstUse still loads every SPIR-V file here (a missing or corrupt one is
+  // the same error as up front) and keeps the modules for the pipelines made later; any
+  // toon mask is then accepted, toonVariants or not.
   // `onlyFiles` (shader hot reload): build only the shading pipelines that use one of
   // these SPIR-V files; the others stay empty (see rebuild()).
   ShadingPipelines(const Context& context, const std::filesystem::path& shaderDirectory,
                    TargetFormats formats, bool wireframe = false,
                    std::vector<uint32_t> toonVariants = {},
+                   PipelineBuild when = PipelineBuild::UpFront,
                    const std::set<std::string>* onlyFiles = nullptr);
 
   // Shader hot reload (celvk-demo): builds from `shaderDirectory` every pipeline (shading,
@@ -58,7 +70,9 @@ class ShadingPipelines {
   // renders the same pixels without evaluating the MAX_LIGHTS - 1 unused slots. The
   // default, any count, gets the variant that loops over every slot.
   // `toonFeatures`: TOON_* bits for the cel pipelines (ignored by the others); throws
-  // celvk::Error when that variant was not built.
+  // celvk::Error when that variant was not built (UpFront only).
+  // OnFirstUse creates the pipeline on the first call for it: const as a cache is, and
+  // like the recording that calls it, for one thread at a time.
   VkPipeline pipeline(Shading shading, bool normalDepth = false, bool wireframe = false,
                       uint32_t lightCount = UINT32_MAX, uint32_t toonFeatures = 0) const;
   bool hasWireframe() const { return hasWireframe_; }
@@ -83,10 +97,19 @@ class ShadingPipelines {
   DescriptorSetLayoutHandle materialSetLayout_;
   PipelineLayoutHandle layout_;
   PipelineCacheHandle cache_;
+  VkDevice device_ = VK_NULL_HANDLE;
+  PipelineBuild build_ = PipelineBuild::UpFront;
+  // OnFirstUse: every SPIR-V file the shading pipelines use, by file name.
+  std::map<std::string, ShaderModuleHandle> modules_;
   // Creates the shading pipelines of toon slots [firstToonSlot, end) (only those using
   // `onlyFiles`, when given) into pipelines_.
-  void build(const Context& context, const std::filesystem::path& shaderDirectory,
-             std::size_t firstToonSlot, const std::set<std::string>* onlyFiles);
+  void build(const std::filesystem::path& shaderDirectory, std::size_t firstToonSlot,
+             const std::set<std::string>* onlyFiles);
+  PipelineHandle createShadingPipeline(VkShaderModule vertex, VkShaderModule fragment,
+                                       bool normalDepth, bool lines, bool oneLight,
+                                       uint32_t toonFeatures) const;
+  // The slot of `toonFeatures` in toonMasks_; OnFirstUse adds one when it is new.
+  std::size_t toonSlot(uint32_t toonFeatures) const;
   static std::size_t index(Shading shading, bool normalDepth, bool wireframe, bool oneLight,
                            std::size_t toonSlot) {
     return static_cast<std::size_t>(shading) + (normalDepth ? kShadings.size() : 0) +
@@ -94,10 +117,12 @@ class ShadingPipelines {
            toonSlot * 8 * kShadings.size();
   }
   bool hasWireframe_ = false;
-  std::vector<uint32_t> toonMasks_;  // slot -> TOON_* mask; slot 0 is mask 0
+  // Both grow in pipeline() under OnFirstUse.
+  mutable std::vector<uint32_t> toonMasks_;  // slot -> TOON_* mask; slot 0 is mask 0
   // 8 * kShadings.size() per toon slot. The one-light half is empty for flat, which reads
-  // no light; slots other than 0 are empty except for the cel pipelines.
-  std::vector<PipelineHandle> pipelines_;
+  // no light; slots other than 0 are empty except for the cel pipelines; OnFirstUse leaves
+  // every pipeline empty until it is asked for.
+  mutable std::vector<PipelineHandle> pipelines_;
   OutlinePipelines outline_;
   HullOutlinePipelines hullOutline_;  // needs the set layouts above: built in the body
 };

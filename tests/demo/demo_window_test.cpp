@@ -426,10 +426,10 @@ TEST_F(DemoWindowTest, BadFlagsAndScriptsFailWithOneLine) {
   // default the swapchain would present instead, but Mesa's software swapchain offers no
   // format there either: one line names both.
   const auto runOn16Bits = [&](const std::string& arguments) {
-    return runProgram(CELVK_XVFB_RUN,
-                      xvfbRunFlags("640x480x16") + "'" + std::string(CELVK_DEMO_EXE) + "' " +
-                          arguments,
-                      "CELVK_VALIDATION=1", folder_ / "run");
+    return runProgram(
+        CELVK_XVFB_RUN,
+        xvfbRunFlags("640x480x16") + "'" + std::string(CELVK_DEMO_EXE) + "' " + arguments,
+        "CELVK_VALIDATION=1", folder_ / "run");
   };
   result = runOn16Bits("--size 64x48 --frames 3 --present-path x11-shm");
   EXPECT_EQ(result.exitCode, 1);

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <set>
+#include <vector>
 
 #include "support/gpu_environment.h"
 #include "support/image_compare.h"
@@ -58,18 +59,31 @@ struct Change {
   std::size_t colors = 0;          // distinct colours of the picture with the option
 };
 
-int distanceToBackground(const RgbaImage& image, std::size_t i, const Color& background) {
-  const int x = int(i % image.width), y = int(i / image.width);
-  for (int r = 1; r < int(image.width); ++r)
-    for (int dy = -r; dy <= r; ++dy)
-      for (int dx = -r; dx <= r; ++dx) {
-        const int nx = x + dx, ny = y + dy;
-        if (std::max(std::abs(dx), std::abs(dy)) != r || nx < 0 || ny < 0 ||
-            nx >= int(image.width) || ny >= int(image.height))
-          continue;
-        if (colorAt(image, std::size_t(ny) * image.width + std::size_t(nx)) == background) return r;
-      }
-  return int(image.width);
+// Each pixel's Chebyshev distance to the nearest background pixel (image.width where there
+// is none), by the two-pass chessboard distance transform, which is exact for that metric:
+// a search around every changed pixel took seconds for a highlight far from the silhouette.
+std::vector<int> distancesToBackground(const RgbaImage& image, const Color& background) {
+  const int width = int(image.width), height = int(image.height);
+  const int none = width + height;
+  std::vector<int> distance(std::size_t(width) * std::size_t(height), none);
+  const auto at = [&](int x, int y) -> int& { return distance[std::size_t(y * width + x)]; };
+  const auto relax = [&](int x, int y, int nx, int ny) {
+    if (nx >= 0 && ny >= 0 && nx < width && ny < height)
+      at(x, y) = std::min(at(x, y), at(nx, ny) + 1);
+  };
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      if (colorAt(image, std::size_t(y * width + x)) == background) at(x, y) = 0;
+      relax(x, y, x - 1, y), relax(x, y, x - 1, y - 1), relax(x, y, x, y - 1),
+          relax(x, y, x + 1, y - 1);
+    }
+  for (int y = height - 1; y >= 0; --y)
+    for (int x = width - 1; x >= 0; --x)
+      relax(x, y, x + 1, y), relax(x, y, x + 1, y + 1), relax(x, y, x, y + 1),
+          relax(x, y, x - 1, y + 1);
+  for (int& d : distance)
+    if (d >= none) d = width;
+  return distance;
 }
 
 Change changeFrom(const BuiltinRender& without, const ToonSettings& toon) {
@@ -80,13 +94,13 @@ Change changeFrom(const BuiltinRender& without, const ToonSettings& toon) {
   const Color background{0, 0, 255, 255};
   Change change;
   change.colors = distinctColors(after).size();
+  const std::vector<int> distances = distancesToBackground(after, background);
   for (std::size_t i = 0; i < std::size_t(after.width) * after.height; ++i) {
     const Color a = colorAt(after, i), b = colorAt(before, i);
     if (a == b) continue;
     ++change.pixels;
     for (int c = 0; c < 3; ++c) change.allBrighter = change.allBrighter && a[c] >= b[c];
-    change.farthestFromSilhouette =
-        std::max(change.farthestFromSilhouette, distanceToBackground(after, i, background));
+    change.farthestFromSilhouette = std::max(change.farthestFromSilhouette, distances[i]);
   }
   return change;
 }

@@ -44,6 +44,9 @@ TEST_F(DeviceLimitsTest, TextureWiderThanTheDeviceAllows) {
 
 TEST_F(DeviceLimitsTest, LiveObjectCountsReturnAfterAFrameLoop) {
   Context& context = gpu().context;
+  // The shared pipelines are made on first use and kept for the binary's other tests: the
+  // one this loop draws (cel, normal-depth for the outline, one light) is made first.
+  ASSERT_NE(gpu().pipelines.pipeline(Shading::Cel, true, false, 1), VK_NULL_HANDLE);
   const LiveObjectCounts before = liveObjectCounts();
   {
     Scene scene = makeSingleModelScene(*makeBuiltinMesh("torus"), Material{}, Light{});

@@ -24,7 +24,8 @@ ContextOptions testContextOptions() {
 
 GpuEnvironment::GpuEnvironment()
     : context(testContextOptions()),
-      pipelines(context, resolveShaderDirectory(), {}, false, testToonVariants()) {}
+      pipelines(context, resolveShaderDirectory(), {}, false, testToonVariants(),
+                PipelineBuild::OnFirstUse) {}
 
 std::vector<uint32_t> testToonVariants() {
   std::vector<uint32_t> variants{TOON_BAND_AA,
