@@ -2,6 +2,20 @@
 # Labels: unit, gpu, cli. Golden images live in tests/golden; failures write
 # <name>-actual.png and <name>-diff.png into the build's tests/output folder.
 include(GoogleTest)
+# The asan preset compiles the engine and apps as unity builds (a third less time); the
+# test files keep their own translation units, whose helpers may share names.
+set(CMAKE_UNITY_BUILD OFF)
+# Coverage instrumentation is for the fuzzers' view of the engine and loaders; the test
+# files need only the sanitizers (the fuzz targets below add -fsanitize=fuzzer themselves).
+string(REPLACE "-fsanitize=fuzzer-no-link" "" CMAKE_CXX_FLAGS "${CMAKE_CXX_FLAGS}")
+
+# The headers nearly every test file includes, compiled once per test binary: GoogleTest's
+# alone took a third of each test file's compile time under the asan preset.
+function(celvk_precompile_test_headers target)
+  target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <algorithm> <cmath> <filesystem>
+                            <fstream> <iostream> <set> <string> <vector> <glm/glm.hpp>
+                            <vulkan/vulkan.h>)
+endfunction()
 
 # celvk_add_gtest_suite(TARGET LABEL [SHARDS N] [COST C]): a GoogleTest binary as CTest
 # entries, twice over:
@@ -15,6 +29,7 @@ include(GoogleTest)
 #   running one test by name, `ctest --test-dir build/release -R single.NAME`.
 function(celvk_add_gtest_suite target label)
   cmake_parse_arguments(suite "" "SHARDS;COST" "" ${ARGN})
+  celvk_precompile_test_headers(${target})
   if(NOT suite_SHARDS)
     set(suite_SHARDS 1)
   endif()

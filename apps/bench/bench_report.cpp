@@ -18,11 +18,6 @@ constexpr double kCelTarget = 1.10;        // cel within 1.10x of flat on the sc
 constexpr double kExponentTarget = 1.10;   // time at most linear in pixels and triangles
 constexpr double kOtherCpuWarning = 0.05;  // other processes' share of the CPUs worth a warning
 
-std::string padded(std::string text, std::size_t width) {
-  if (text.size() < width) text += std::string(width - text.size(), ' ');
-  return text;
-}
-
 // A pipeline's name in an 11-character column, or one character wider than a long name
 // ("cel-pixel+band-aa"), so names never run into the next column.
 std::string pipelineCell(const BenchPipeline& pipeline) {
@@ -177,6 +172,11 @@ std::vector<std::string> targetLines(const BenchRun& run) {
 }
 
 }  // namespace
+
+std::string padded(std::string text, std::size_t width) {
+  if (text.size() < width) text += std::string(width - text.size(), ' ');
+  return text;
+}
 
 std::string benchHeader(const BenchRun& run) {
   std::ostringstream text;

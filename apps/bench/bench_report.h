@@ -10,6 +10,9 @@
 namespace celvk {
 
 // Device, driver, LP_NUM_THREADS, load, frames: what every figure below depends on.
+// `text` with spaces after it up to `width` characters (a table column).
+std::string padded(std::string text, std::size_t width);
+
 std::string benchHeader(const BenchRun& run);
 
 // One row per configuration: median and p95 of each pass, and scene time over flat's.

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "bench/bench_report.h"
 #include "core/check.h"
 #include "core/context.h"
 #include "core/shader_module.h"
@@ -69,11 +70,6 @@ std::string grouped(std::uint64_t value) {
     if (i > 0 && (digits.size() - i) % 3 == 0) text += ',';
     text += digits[i];
   }
-  return text;
-}
-
-std::string padded(std::string text, std::size_t width) {
-  if (text.size() < width) text += std::string(width - text.size(), ' ');
   return text;
 }
 

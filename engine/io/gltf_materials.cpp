@@ -50,7 +50,7 @@ double number(const tinygltf::Value& object, const char* key, double fallback) {
                                                                       : fallback;
 }
 
-glm::vec3 colour(const tinygltf::Value& object, const char* key, glm::vec3 fallback) {
+glm::vec3 colourOr(const tinygltf::Value& object, const char* key, glm::vec3 fallback) {
   if (!object.IsObject() || !object.Has(key)) return fallback;
   const tinygltf::Value& value = object.Get(key);
   if (!value.IsArray() || value.ArrayLen() != 3) return fallback;
@@ -116,7 +116,7 @@ Material mapMaterial(const tinygltf::Material& source) {
   const float f0 = static_cast<float>(std::pow((ior - 1.0) / (ior + 1.0), 2.0));
   const tinygltf::Value& specularExtension = extension(source, "KHR_materials_specular");
   const float specularFactor = unit(number(specularExtension, "specularFactor", 1.0));
-  const glm::vec3 specularColour = colour(specularExtension, "specularColorFactor", glm::vec3(1));
+  const glm::vec3 specularColour = colourOr(specularExtension, "specularColorFactor", glm::vec3(1));
   const glm::vec3 dielectric = specularFactor * glm::min(f0 * specularColour, glm::vec3(1.0f));
 
   Material material;

@@ -30,7 +30,7 @@ float number(const tinygltf::Value& object, const char* key, float fallback, flo
   return static_cast<float>(std::clamp(number, double(low), double(high)));
 }
 
-glm::vec3 colour(const tinygltf::Value& object, const char* key, glm::vec3 fallback) {
+glm::vec3 checkedColour(const tinygltf::Value& object, const char* key, glm::vec3 fallback) {
   if (!object.Has(key)) return fallback;
   const tinygltf::Value& value = object.Get(key);
   if (!value.IsArray() || value.ArrayLen() != 3) fail(key, "expected an array of 3 numbers");
@@ -73,23 +73,23 @@ void readMToon(const tinygltf::Value& extension, Material& material,
                std::set<std::string>& unsupported) {
   if (!extension.IsObject()) throw Error(std::string(kMToonExtension) + ": expected an object");
   MToonMaterial mtoon;
-  material.shadeColor = colour(extension, "shadeColorFactor", glm::vec3(1.0f));
+  material.shadeColor = checkedColour(extension, "shadeColorFactor", glm::vec3(1.0f));
   mtoon.shadingShift = number(extension, "shadingShiftFactor", 0.0f, -kUnbounded, kUnbounded);
   mtoon.shadingToony = number(extension, "shadingToonyFactor", 0.9f, 0.0f, 1.0f);
-  mtoon.rimColor = colour(extension, "parametricRimColorFactor", glm::vec3(0.0f));
+  mtoon.rimColor = checkedColour(extension, "parametricRimColorFactor", glm::vec3(0.0f));
   mtoon.rimFresnelPower =
       number(extension, "parametricRimFresnelPowerFactor", 5.0f, 0.0f, kUnbounded);
   mtoon.rimLift = number(extension, "parametricRimLiftFactor", 0.0f, -kUnbounded, kUnbounded);
   mtoon.rimLightingMix = number(extension, "rimLightingMixFactor", 1.0f, 0.0f, 1.0f);
   mtoon.outlineWidthMode = outlineMode(extension);
   mtoon.outlineWidth = number(extension, "outlineWidthFactor", 0.0f, 0.0f, kUnbounded);
-  mtoon.outlineColor = colour(extension, "outlineColorFactor", glm::vec3(0.0f));
+  mtoon.outlineColor = checkedColour(extension, "outlineColorFactor", glm::vec3(0.0f));
   for (std::string_view key : kUnsupportedTextures)
     if (extension.Has(std::string(key))) unsupported.insert(std::string(key));
   for (std::string_view key : kUnsupportedSpeeds)
     if (number(extension, std::string(key).c_str(), 0.0f, -kUnbounded, kUnbounded) != 0.0f)
       unsupported.insert("uvAnimation");
-  if (colour(extension, "matcapFactor", glm::vec3(0.0f)) != glm::vec3(0.0f) &&
+  if (checkedColour(extension, "matcapFactor", glm::vec3(0.0f)) != glm::vec3(0.0f) &&
       extension.Has("matcapTexture"))
     unsupported.insert("matcapTexture");
   if (number(extension, "outlineLightingMixFactor", 1.0f, 0.0f, 1.0f) != 0.0f &&

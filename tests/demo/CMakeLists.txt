@@ -13,6 +13,7 @@ target_compile_definitions(celvk_demo_tests PRIVATE
   CELVK_RELOAD_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/reload_demo.sh"
   CELVK_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
 add_dependencies(celvk_demo_tests celvk-demo)
+celvk_precompile_test_headers(celvk_demo_tests)
 # One entry per test (each runs the demo under its own X server for seconds, so the
 # process start-up is small beside it); each server's display number is its own, so the
 # tests run side by side.
