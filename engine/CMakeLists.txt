@@ -8,6 +8,7 @@ add_library(celvk_engine STATIC
   core/glsl_compiler.cpp
   core/memory.cpp
   core/shader_module.cpp
+  core/timing_stats.cpp
   io/atomic_file.cpp
   io/csv.cpp
   io/gltf_accessors.cpp
@@ -30,7 +31,6 @@ add_library(celvk_engine STATIC
   render/hull_outline_pass.cpp
   render/renderer.cpp
   render/shading_pipelines.cpp
-  render/timing_stats.cpp
   scene/builtin_meshes.cpp
   scene/builtin_scene.cpp
   scene/camera.cpp

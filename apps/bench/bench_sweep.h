@@ -14,7 +14,7 @@
 #include "bench/bench_options.h"
 #include "render/gpu_profiler.h"
 #include "render/outline_pass.h"
-#include "render/timing_stats.h"
+#include "core/timing_stats.h"
 #include "scene/shading.h"
 
 namespace celvk {

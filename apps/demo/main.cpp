@@ -37,8 +37,10 @@ int renderHeadless(const celvk::DemoOptions& options) {
     std::cerr << "celvk-demo: warning: " << warning << "\n";
   const DemoController controller(std::move(built.scene), built.state, aspect,
                                   built.modelsFromFlags);
+  // One figure: each of its two pipelines is built when first drawn.
   const ShadingPipelines pipelines(context, resolveShaderDirectory(options.render.shaderDir), {},
-                                   false, {toonFeatures(controller.state().toon)});
+                                   false, {toonFeatures(controller.state().toon)},
+                                   PipelineBuild::OnFirstUse);
   GpuScene gpuScene(context, pipelines, controller.scene());
   const RgbaImage image = renderSideBySide(context, pipelines, gpuScene, controller.scene(),
                                            controller.frameSettings(controller.state().shading),

@@ -1,23 +1,13 @@
-// 8-bit RGBA images on the host and their PNG files, through OpenImageIO.
+// The PNG files of RgbaImages (scene/rgba_image.h), through OpenImageIO.
 // Writes go to a temporary file beside the target and are renamed over it, so a failed
 // or interrupted write never leaves a partial file behind.
 #pragma once
 
-#include <cstdint>
 #include <filesystem>
-#include <vector>
+
+#include "scene/rgba_image.h"
 
 namespace celvk {
-
-struct RgbaImage {
-  uint32_t width = 0;
-  uint32_t height = 0;
-  std::vector<uint8_t> pixels;  // row-major, top row first, 4 bytes per pixel
-
-  const uint8_t* pixel(uint32_t x, uint32_t y) const {
-    return &pixels[(size_t(y) * width + x) * 4];
-  }
-};
 
 // Throws celvk::Error naming the file when it cannot be written.
 void writePng(const std::filesystem::path& path, const RgbaImage& image);

@@ -17,6 +17,7 @@
 #include <tiny_obj_loader.h>
 
 #include "core/check.h"
+#include "io/image_file.h"
 #include "io/model_file.h"
 #include "scene/mesh_processing.h"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "render/timing_stats.h"
+#include "core/timing_stats.h"
 
 namespace celvk {
 

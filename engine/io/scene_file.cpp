@@ -20,9 +20,9 @@
 #include "io/json_reader.h"
 #include "io/model_file.h"
 #include "io/scene_toon.h"
-#include "render/hull_outline_pass.h"
 #include "scene/builtin_meshes.h"
 #include "scene/builtin_scene.h"
+#include "scene/outline.h"
 
 namespace celvk {
 namespace {

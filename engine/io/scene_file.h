@@ -57,7 +57,7 @@
 #include <string>
 #include <vector>
 
-#include "render/outline_pass.h"
+#include "scene/outline.h"
 #include "scene/scene.h"
 #include "scene/shading.h"
 #include "scene/toon.h"

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "core/handle.h"
-#include "io/image_file.h"
+#include "scene/rgba_image.h"
 #include "render/gpu_profiler.h"
-#include "render/timing_stats.h"
+#include "core/timing_stats.h"
 
 namespace celvk {
 

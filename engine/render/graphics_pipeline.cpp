@@ -92,4 +92,18 @@ PipelineHandle createGraphicsPipeline(VkDevice device,
   return PipelineHandle(device, pipeline);
 }
 
+PipelineLayoutHandle createPipelineLayout(VkDevice device,
+                                          std::span<const VkDescriptorSetLayout> setLayouts,
+                                          const VkPushConstantRange& pushRange) {
+  const VkPipelineLayoutCreateInfo layoutInfo{
+      .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
+      .setLayoutCount = uint32_t(setLayouts.size()),
+      .pSetLayouts = setLayouts.data(),
+      .pushConstantRangeCount = 1,
+      .pPushConstantRanges = &pushRange};
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+  return PipelineLayoutHandle(device, layout);
+}
+
 }  // namespace celvk

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "core/handle.h"
+#include "render/gpu_layout.h"
 
 namespace celvk {
 
@@ -40,7 +41,32 @@ inline constexpr VkPipelineColorBlendAttachmentState kNoBlend{
     .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                       VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
 
+// The mesh vertex stream (gpu::Vertex in binding 0), one attribute per shader location:
+// written once for every pass that reads meshes.
+constexpr VkVertexInputBindingDescription kMeshVertexBinding{
+    .binding = 0, .stride = sizeof(gpu::Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
+constexpr VkVertexInputAttributeDescription meshVertexAttribute(uint32_t location) {
+  switch (location) {
+    case LOCATION_NORMAL:
+      return {location, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, normal)};
+    case LOCATION_TEXCOORD:
+      return {location, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(gpu::Vertex, texcoord)};
+    case LOCATION_COLOR:  // packed RGBA8, red in the low byte: R8G8B8A8_UNORM's memory order
+      return {location, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(gpu::Vertex, color)};
+    case LOCATION_MATERIAL:
+      return {location, 0, VK_FORMAT_R32_UINT, offsetof(gpu::Vertex, material)};
+    default:  // LOCATION_POSITION
+      return {location, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, position)};
+  }
+}
+
 PipelineHandle createGraphicsPipeline(VkDevice device,
                                       const GraphicsPipelineDescription& description);
+
+// A pipeline layout: the descriptor sets in set-number order and the pass's one range of
+// push constants.
+PipelineLayoutHandle createPipelineLayout(VkDevice device,
+                                          std::span<const VkDescriptorSetLayout> setLayouts,
+                                          const VkPushConstantRange& pushRange);
 
 }  // namespace celvk

@@ -30,15 +30,7 @@ HullOutlinePipelines::HullOutlinePipelines(const Context& context,
       .stageFlags = VK_SHADER_STAGE_VERTEX_BIT,
       .offset = 0,
       .size = HULL_OUTLINE_CONSTANTS_OFFSET + sizeof(gpu::HullOutlineConstants)};
-  const VkPipelineLayoutCreateInfo layoutInfo{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-      .setLayoutCount = setLayouts.size(),
-      .pSetLayouts = setLayouts.data(),
-      .pushConstantRangeCount = 1,
-      .pPushConstantRanges = &pushRange};
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-  layout_ = PipelineLayoutHandle(device, layout);
+  layout_ = createPipelineLayout(device, setLayouts, pushRange);
 
   const ShaderModuleHandle vertexModule =
       createShaderModule(device, shaderDirectory / "hull_outline.vert.spv");
@@ -46,24 +38,16 @@ HullOutlinePipelines::HullOutlinePipelines(const Context& context,
       createShaderModule(device, shaderDirectory / "hull_outline.frag.spv");
   // Positions from the mesh's vertices (binding 0), normals from the welded stream
   // (binding 1, GpuScene::draw with DrawOptions::weldedNormals).
-  const std::array<VkVertexInputBindingDescription, 2> bindings{{
-      {.binding = 0, .stride = sizeof(gpu::Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX},
-      {.binding = 1, .stride = sizeof(glm::vec3), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX},
-  }};
-  const std::array<VkVertexInputAttributeDescription, 3> attributes{{
-      {.location = LOCATION_MATERIAL,  // an MToon material's own outline (toon materials)
-       .binding = 0,
-       .format = VK_FORMAT_R32_UINT,
-       .offset = offsetof(gpu::Vertex, material)},
-      {.location = LOCATION_POSITION,
-       .binding = 0,
-       .format = VK_FORMAT_R32G32B32_SFLOAT,
-       .offset = offsetof(gpu::Vertex, position)},
+  const std::array<VkVertexInputBindingDescription, 2> bindings{
+      kMeshVertexBinding,
+      {.binding = 1, .stride = sizeof(glm::vec3), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX}};
+  const std::array<VkVertexInputAttributeDescription, 3> attributes{
+      meshVertexAttribute(LOCATION_MATERIAL),  // an MToon material's own outline
+      meshVertexAttribute(LOCATION_POSITION),
       {.location = LOCATION_SMOOTH_NORMAL,
        .binding = 1,
        .format = VK_FORMAT_R32G32B32_SFLOAT,
-       .offset = 0},
-  }};
+       .offset = 0}};
   // Cull mode and front face are dynamic as in the shading pipelines: GpuScene::draw sets
   // them per object (front faces culled for the hull; back faces for the mask's fill).
   // The scene's depth hides the hull inside the silhouette; LESS as in the scene pass.

@@ -7,8 +7,6 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <optional>
-#include <string_view>
 
 #include "core/handle.h"
 #include "render/gpu_scene.h"
@@ -17,24 +15,6 @@
 namespace celvk {
 
 class Context;
-
-// The names flags and scene files use: "sobel" / "hull", "pixels" / "world".
-constexpr std::string_view outlineModeName(OutlineMode mode) {
-  return mode == OutlineMode::Hull ? "hull" : "sobel";
-}
-constexpr std::string_view outlineWidthUnitsName(OutlineWidthUnits units) {
-  return units == OutlineWidthUnits::World ? "world" : "pixels";
-}
-constexpr std::optional<OutlineMode> outlineModeFromName(std::string_view name) {
-  if (name == "sobel") return OutlineMode::Sobel;
-  if (name == "hull") return OutlineMode::Hull;
-  return std::nullopt;
-}
-constexpr std::optional<OutlineWidthUnits> outlineWidthUnitsFromName(std::string_view name) {
-  if (name == "pixels") return OutlineWidthUnits::Pixels;
-  if (name == "world") return OutlineWidthUnits::World;
-  return std::nullopt;
-}
 
 class HullOutlinePipelines {
  public:

@@ -33,15 +33,7 @@ OutlinePipelines::OutlinePipelines(const Context& context,
   const VkPushConstantRange pushRange{.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT,
                                       .offset = 0,
                                       .size = sizeof(gpu::OutlineConstants)};
-  const VkPipelineLayoutCreateInfo layoutInfo{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-      .setLayoutCount = 1,
-      .pSetLayouts = &setLayout,
-      .pushConstantRangeCount = 1,
-      .pPushConstantRanges = &pushRange};
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-  layout_ = PipelineLayoutHandle(device, layout);
+  layout_ = createPipelineLayout(device, {&setLayout, 1}, pushRange);
 
   const ShaderModuleHandle vertexModule =
       createShaderModule(device, shaderDirectory / "fullscreen.vert.spv");

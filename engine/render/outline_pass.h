@@ -1,7 +1,7 @@
-// The optional Sobel outline pass: its settings, its pipelines (built with the shading
-// pipelines, before any frame), and the per-renderer descriptor set that points it at the
-// scene pass's normal-depth target. With the outline off none of this runs, and the scene
-// pass uses pipelines that write no normal-depth target.
+// The optional Sobel outline pass (its settings are scene data: scene/outline.h): its pipelines
+// (built with the shading pipelines, before any frame), and the per-renderer descriptor set that
+// points it at the scene pass's normal-depth target. With the outline off none of this runs, and
+// the scene pass uses pipelines that write no normal-depth target.
 #pragma once
 
 #include <array>
@@ -9,53 +9,18 @@
 #include <filesystem>
 #include <span>
 
-#include <glm/glm.hpp>
-
 #include "core/handle.h"
+#include "scene/outline.h"
 #include "scene/screen_rect.h"
 
 namespace celvk {
 
 class Context;
 
-// Sobel: edges found in the scene pass's normal and depth (this file). Hull: the inverted
-// hull of Raskar and Cohen, 1999 (render/hull_outline_pass.h).
-enum class OutlineMode { Sobel, Hull };
-enum class OutlineWidthUnits { Pixels, World };  // the hull's width; Sobel is always in pixels
-// Where the Sobel pass runs: on the tiles near the objects (the default), or over the
-// whole target, which gives the same picture (tests compare them) at more cost.
-enum class OutlineCoverage { Tiles, Target };
-
-struct OutlineSettings {
-  bool enabled = false;
-  OutlineMode mode = OutlineMode::Sobel;
-  glm::vec3 color{0.0f, 0.0f, 0.0f};
-  float widthPixels = 2.0f;        // line width in output pixels, 1..kMaxOutlineWidth
-  float depthThreshold = 0.05f;    // a silhouette where depth jumps by this fraction
-  float normalThreshold = 1.2f;    // Sobel magnitude of the normals that marks a crease
-  float grazingCorrection = 1.0f;  // raises the depth threshold on surfaces seen edge-on
-  bool maskOnly = false;           // debug view: the edge mask alone, white on black
-  OutlineWidthUnits widthUnits = OutlineWidthUnits::Pixels;  // hull only
-  float widthWorld = 0.02f;  // hull width in world units, with widthUnits World
-  OutlineCoverage coverage = OutlineCoverage::Tiles;  // Sobel only
-};
-
-inline constexpr float kMaxOutlineWidth = 8.0f;
-// The tiles of the Sobel pass's coverage (scene/tile_cover.h): a multiple of llvmpipe's
-// 4 x 4 shading blocks; smaller tiles follow the silhouette closer, with more draws.
-inline constexpr std::uint32_t kOutlineTileSize = 16;
-
 // How far from a covered pixel the Sobel pass can mark one: a background pixel is marked
 // when a surface lies `spacing` (width / 2) pixels away along an axis or diagonal; one
 // pixel more covers the rounding of the objects' screen rectangles.
 std::int32_t outlineMargin(const OutlineSettings& settings);
-
-inline bool sobelOutline(const OutlineSettings& s) {
-  return s.enabled && s.mode == OutlineMode::Sobel;
-}
-inline bool hullOutline(const OutlineSettings& s) {
-  return s.enabled && s.mode == OutlineMode::Hull;
-}
 
 class OutlinePipelines {
  public:

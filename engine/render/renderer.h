@@ -10,7 +10,7 @@
 
 #include "core/handle.h"
 #include "core/memory.h"
-#include "io/image_file.h"
+#include "scene/rgba_image.h"
 #include "render/gpu_profiler.h"
 #include "render/gpu_scene.h"
 #include "render/outline_pass.h"

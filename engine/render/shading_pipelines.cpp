@@ -39,31 +39,10 @@ std::string fragmentFile(const StageFiles& files, bool normalDepth) {
   return fragment;
 }
 
-constexpr VkVertexInputBindingDescription kVertexBinding{
-    .binding = 0, .stride = sizeof(gpu::Vertex), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
-constexpr std::array<VkVertexInputAttributeDescription, 5> kVertexAttributes{{
-    {.location = LOCATION_POSITION,
-     .binding = 0,
-     .format = VK_FORMAT_R32G32B32_SFLOAT,
-     .offset = offsetof(gpu::Vertex, position)},
-    {.location = LOCATION_NORMAL,
-     .binding = 0,
-     .format = VK_FORMAT_R32G32B32_SFLOAT,
-     .offset = offsetof(gpu::Vertex, normal)},
-    {.location = LOCATION_TEXCOORD,
-     .binding = 0,
-     .format = VK_FORMAT_R32G32_SFLOAT,
-     .offset = offsetof(gpu::Vertex, texcoord)},
-    // Packed RGBA8, red in the low byte: exactly R8G8B8A8_UNORM's memory order.
-    {.location = LOCATION_COLOR,
-     .binding = 0,
-     .format = VK_FORMAT_R8G8B8A8_UNORM,
-     .offset = offsetof(gpu::Vertex, color)},
-    {.location = LOCATION_MATERIAL,
-     .binding = 0,
-     .format = VK_FORMAT_R32_UINT,
-     .offset = offsetof(gpu::Vertex, material)},
-}};
+constexpr std::array<VkVertexInputAttributeDescription, 5> kVertexAttributes{
+    meshVertexAttribute(LOCATION_POSITION), meshVertexAttribute(LOCATION_NORMAL),
+    meshVertexAttribute(LOCATION_TEXCOORD), meshVertexAttribute(LOCATION_COLOR),
+    meshVertexAttribute(LOCATION_MATERIAL)};
 
 DescriptorSetLayoutHandle createSetLayout(
     VkDevice device, std::initializer_list<VkDescriptorSetLayoutBinding> bindings) {
@@ -134,15 +113,7 @@ ShadingPipelines::ShadingPipelines(const Context& context,
   setLayouts[SET_MATERIAL] = materialSetLayout_.get();
   const VkPushConstantRange pushRange{
       .stageFlags = VK_SHADER_STAGE_VERTEX_BIT, .offset = 0, .size = sizeof(gpu::DrawConstants)};
-  const VkPipelineLayoutCreateInfo layoutInfo{
-      .sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-      .setLayoutCount = setLayouts.size(),
-      .pSetLayouts = setLayouts.data(),
-      .pushConstantRangeCount = 1,
-      .pPushConstantRanges = &pushRange};
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-  layout_ = PipelineLayoutHandle(device, layout);
+  layout_ = createPipelineLayout(device, setLayouts, pushRange);
   hullOutline_ = HullOutlinePipelines(context, shaderDirectory, formats_.color, formats_.depth,
                                       frameSetLayout_.get(), materialSetLayout_.get());
 
@@ -222,7 +193,7 @@ PipelineHandle ShadingPipelines::createShadingPipeline(VkShaderModule vertex,
                                 {.vertexShader = vertex,
                                  .fragmentShader = fragment,
                                  .specialization = &specialization,
-                                 .vertexBindings = {&kVertexBinding, 1},
+                                 .vertexBindings = {&kMeshVertexBinding, 1},
                                  .vertexAttributes = kVertexAttributes,
                                  .polygonMode = lines ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL,
                                  .cullMode = VK_CULL_MODE_BACK_BIT,

@@ -10,7 +10,7 @@
 
 #include <glm/glm.hpp>
 
-#include "io/image_file.h"
+#include "scene/rgba_image.h"
 #include "scene/camera.h"
 #include "scene/mesh.h"
 #include "scene/toon_lookup.h"

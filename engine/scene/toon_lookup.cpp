@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "io/image_file.h"
 
 namespace celvk {
 namespace {

@@ -13,7 +13,7 @@
 
 #include <glm/glm.hpp>
 
-#include "io/image_file.h"
+#include "scene/rgba_image.h"
 
 namespace celvk {
 

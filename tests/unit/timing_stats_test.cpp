@@ -15,7 +15,7 @@
 #include "io/csv.h"
 #include "io/profile_report.h"
 #include "render/gpu_profiler.h"
-#include "render/timing_stats.h"
+#include "core/timing_stats.h"
 
 namespace celvk {
 namespace {

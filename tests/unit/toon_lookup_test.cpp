@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "io/image_file.h"
 #include "loader_test_support.h"
 
 namespace celvk {

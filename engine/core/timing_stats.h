@@ -1,6 +1,7 @@
 // Statistics over frame timings: min, median, p95 and mean of a window of samples, and the
 // least-squares power-law exponent the benchmark reports (time ~ pixels^k). Pure CPU, no
-// Vulkan; the profiler (render/gpu_profiler.h) produces the samples, io/ writes the results.
+// Vulkan, below both render/ (the profiler, render/gpu_profiler.h, produces the samples) and
+// io/ (which writes the results).
 #pragma once
 
 #include <cstddef>
