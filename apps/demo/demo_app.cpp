@@ -279,7 +279,7 @@ void DemoApp::buildMissingToonVariant() {
                                            ? shaderReloader_->spirvFolder()
                                            : resolveShaderDirectory(options_.render.shaderDir);
   try {
-    pipelines_.addToonVariant(context_, folder, features);
+    pipelines_.addToonVariant(folder, features);
   } catch (const Error& error) {  // the frames in flight end as the demo unwinds
     throw Error("cannot build the cel pipelines for " + toonFeatureNames(features) + ": " +
                 error.what());

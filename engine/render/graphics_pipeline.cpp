@@ -60,6 +60,7 @@ PipelineHandle createGraphicsPipeline(VkDevice device,
       .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
       .attachmentCount = uint32_t(blend.size()),
       .pAttachments = blend.data()};
+  // Viewport and scissor always; cull mode and front face, the last two, with dynamicCulling.
   const std::array<VkDynamicState, 4> dynamicStates{
       VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
       VK_DYNAMIC_STATE_FRONT_FACE};

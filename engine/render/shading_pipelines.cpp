@@ -211,10 +211,8 @@ bool ShadingPipelines::hasToonVariant(uint32_t toonFeatures) const {
          std::find(toonMasks_.begin(), toonMasks_.end(), toonFeatures) != toonMasks_.end();
 }
 
-void ShadingPipelines::addToonVariant(const Context& context,
-                                      const std::filesystem::path& shaderDirectory,
+void ShadingPipelines::addToonVariant(const std::filesystem::path& shaderDirectory,
                                       uint32_t toonFeatures) {
-  (void)context;  // the device is the one this set was made on
   if (hasToonVariant(toonFeatures)) return;
   toonMasks_.push_back(toonFeatures);
   pipelines_.resize(toonMasks_.size() * 8 * kShadings.size());

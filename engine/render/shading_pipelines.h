@@ -81,8 +81,7 @@ class ShadingPipelines {
   // frames: the new pipelines are appended, the ones in use stay). Throws celvk::Error,
   // with nothing added, when a file is missing or a pipeline fails.
   bool hasToonVariant(uint32_t toonFeatures) const;
-  void addToonVariant(const Context& context, const std::filesystem::path& shaderDirectory,
-                      uint32_t toonFeatures);
+  void addToonVariant(const std::filesystem::path& shaderDirectory, uint32_t toonFeatures);
   const std::vector<uint32_t>& toonVariants() const { return toonMasks_; }
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout frameSetLayout() const { return frameSetLayout_.get(); }
