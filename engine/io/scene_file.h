@@ -60,6 +60,7 @@
 #include "scene/outline.h"
 #include "scene/scene.h"
 #include "scene/shading.h"
+#include "scene/shadows.h"
 #include "scene/toon.h"
 
 namespace celvk {
@@ -70,6 +71,7 @@ struct SceneDescription {
   std::optional<std::uint32_t> levels;     // "levels" (M), when given
   std::optional<OutlineSettings> outline;  // "outline", when given
   std::optional<ToonSettings> toon;        // "toon", when given
+  std::optional<ShadowSettings> shadows;   // "shadows", when given
   std::vector<std::string> warnings;       // one line each (e.g. a loader's), the caller prints
   bool framed = false;  // the camera was auto-framed (for aspect 1); reframe() adapts it
 };

@@ -10,11 +10,12 @@
 
 #include "core/handle.h"
 #include "core/memory.h"
-#include "scene/rgba_image.h"
 #include "render/gpu_profiler.h"
 #include "render/gpu_scene.h"
 #include "render/outline_pass.h"
+#include "scene/rgba_image.h"
 #include "scene/shading.h"
+#include "scene/shadows.h"
 #include "scene/toon.h"
 
 namespace celvk {
@@ -29,8 +30,9 @@ struct FrameSettings {
   uint32_t levels = 4;  // M, >= 1
   bool cullBackFaces = true;
   bool clockwiseFrontFaces = false;  // the paper's counter-clockwise / clockwise toggle
-  OutlineSettings outline;  // the optional outline pass, Sobel or hull
-  ToonSettings toon;        // options of the cel pipelines beyond the paper (off: the paper)
+  OutlineSettings outline;           // the optional outline pass, Sobel or hull
+  ToonSettings toon;       // options of the cel pipelines beyond the paper (off: the paper)
+  ShadowSettings shadows;  // cast shadows of the lights that cast (off by default)
   bool wireframe = false;  // line-mode pipelines; ShadingPipelines must have been built with them
   // The objects drawn (the demo shows one model of the paper's array at a time); the
   // default draws every object.

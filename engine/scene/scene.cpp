@@ -3,11 +3,26 @@
 #include "scene/scene.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 
 #include <glm/common.hpp>
 
 namespace celvk {
+
+namespace {
+constexpr std::array<std::string_view, 3> kLightTypeNames{"point", "spot", "directional"};
+}  // namespace
+
+std::string_view lightTypeName(LightType type) {
+  return kLightTypeNames.at(static_cast<std::size_t>(type));
+}
+
+std::optional<LightType> findLightType(std::string_view name) {
+  for (std::size_t i = 0; i < kLightTypeNames.size(); ++i)
+    if (kLightTypeNames[i] == name) return static_cast<LightType>(i);
+  return std::nullopt;
+}
 
 // Exact: every vertex of every object is transformed, so a rotated object gets its tight
 // box, not the box of its rotated local box (which grows by up to sqrt(3) and would push

@@ -6,13 +6,14 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
 
-#include "scene/rgba_image.h"
 #include "scene/camera.h"
 #include "scene/mesh.h"
+#include "scene/rgba_image.h"
 #include "scene/toon_lookup.h"
 
 namespace celvk {
@@ -65,20 +66,31 @@ struct Texture {
   TextureWrap wrapV = TextureWrap::Repeat;
 };
 
-enum class LightType : std::uint32_t { Point = 0, Spot = 1 };
+// The values are shared/interface.h's LIGHT_TYPE_*.
+enum class LightType : std::uint32_t { Point = 0, Spot = 1, Directional = 2 };
 
 // The paper's light: a position and ambient, diffuse and specular colours; a spot light
-// adds a direction, a cutoff angle and an exponent (falloff towards the cutoff).
+// adds a direction, a cutoff angle and an exponent (falloff towards the cutoff). A
+// directional light (the sun, a toon shader's "main light") has a direction only: the
+// paper's intensity is then dot(-direction, N), the same everywhere.
 struct Light {
   LightType type = LightType::Point;
-  glm::vec3 position{2.0f, 2.0f, 3.0f};    // world space; the GPU gets it in eye space
-  glm::vec3 direction{0.0f, 0.0f, -1.0f};  // spot only: world space, normalized on upload
-  float cutoffDegrees = 30.0f;             // spot only: half-angle of the cone, 0..90
-  float exponent = 8.0f;                   // spot only: >= 0
+  glm::vec3 position{2.0f, 2.0f, 3.0f};  // point and spot: world space; the GPU gets eye space
+  // Spot and directional: the direction the light travels, world space, non-zero
+  // (normalized on upload).
+  glm::vec3 direction{0.0f, 0.0f, -1.0f};
+  float cutoffDegrees = 30.0f;  // spot only: half-angle of the cone, 0..90
+  float exponent = 8.0f;        // spot only: >= 0
   glm::vec3 ambient{0.2f, 0.2f, 0.2f};
   glm::vec3 diffuse{1.0f, 1.0f, 1.0f};
   glm::vec3 specular{1.0f, 1.0f, 1.0f};
+  // Whether the light casts shadows when they are on (ShadowSettings::enabled).
+  bool castShadows = true;
 };
+
+// Light types by name ("point", "spot", "directional") for files, flags and messages.
+std::string_view lightTypeName(LightType type);
+std::optional<LightType> findLightType(std::string_view name);
 
 // One drawn instance: a mesh of the scene placed by a transform. Its materials come from
 // the vertices' material indices. A transform with a negative determinant mirrors the

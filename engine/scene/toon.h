@@ -68,9 +68,11 @@ struct XToon {
 
 // What the cel pipelines draw instead of their colour, for looking inside the shading
 // (the outline's edge mask is the outline's own view, OutlineSettings::maskOnly).
-enum class DebugView : std::uint32_t { None = 0, Normals, NDotL, Band, Depth };
-inline constexpr std::array<std::string_view, 5> kDebugViewNames{"none", "normals", "n-dot-l",
-                                                                 "band", "depth"};
+// Shadow: the lights' shadow visibility, white where every light reaches the point, black
+// where none does (weighted like the intensity; white everywhere with shadows off).
+enum class DebugView : std::uint32_t { None = 0, Normals, NDotL, Band, Depth, Shadow };
+inline constexpr std::array<std::string_view, 6> kDebugViewNames{"none", "normals", "n-dot-l",
+                                                                 "band", "depth",   "shadow"};
 std::optional<DebugView> findDebugView(std::string_view name);
 std::string debugViewList();  // "none, normals, ..."
 

@@ -70,11 +70,13 @@ using uint = std::uint32_t;
 #define TOON_DEBUG_N_DOT_L 2u  // the pipeline's intensity (L.N), clamped, grey
 #define TOON_DEBUG_BAND 3u     // toonify(intensity): band k of M as grey k / M
 #define TOON_DEBUG_DEPTH 4u    // eye depth, white at the near plane, black at the far
+#define TOON_DEBUG_SHADOW 5u   // the lights' shadow visibility, weighted like the intensity
 // 256 materials of 64 bytes fill the 16 KiB every Vulkan device allows in one UBO range.
 #define MAX_MATERIALS 256
 
 #define LIGHT_TYPE_POINT 0u
 #define LIGHT_TYPE_SPOT 1u
+#define LIGHT_TYPE_DIRECTIONAL 2u
 
 #define MATERIAL_FLAG_BASE_COLOR_TEXTURE 1u
 
