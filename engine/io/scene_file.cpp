@@ -4,6 +4,7 @@
 #include "io/scene_file.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
@@ -42,7 +43,7 @@ class SceneParser : private JsonReader {
     if (!root.is_object()) throw Error(displayName_ + ": expected a JSON object at the top level");
     checkKeys(root, "",
               {"description", "models", "lights", "camera", "background", "pipeline", "levels",
-               "outline", "toon"});
+               "outline", "toon", "shadows"});
     if (root.contains("description") && !root["description"].is_string())
       fail("description", "expected a string");
 
@@ -81,6 +82,7 @@ class SceneParser : private JsonReader {
     if (root.contains("outline")) result_.outline = readOutline(root["outline"], "outline");
     if (root.contains("toon"))
       result_.toon = readToonSettings(*this, root["toon"], "toon", baseFolder_, result_.scene);
+    if (root.contains("shadows")) result_.shadows = readShadows(root["shadows"], "shadows");
     return std::move(result_);
   }
 
@@ -318,25 +320,67 @@ class SceneParser : private JsonReader {
     return material;
   }
 
+  // Like "outline", a "shadows" object turns them on unless it says "enabled": false; the
+  // other keys default to ShadowSettings{}.
+  ShadowSettings readShadows(const Json& value, const std::string& path) const {
+    checkKeys(value, path, {"enabled", "resolution", "bias", "slope_bias", "pcf"});
+    ShadowSettings shadows;
+    shadows.enabled = true;
+    if (value.contains("enabled"))
+      shadows.enabled = readBool(value["enabled"], child(path, "enabled"));
+    if (value.contains("resolution"))
+      shadows.resolution = readWhole(value["resolution"], child(path, "resolution"),
+                                     kMinShadowResolution, kMaxShadowResolution);
+    if (value.contains("bias")) shadows.bias = readNonNegative(value["bias"], child(path, "bias"));
+    if (value.contains("slope_bias"))
+      shadows.slopeBias = readNonNegative(value["slope_bias"], child(path, "slope_bias"));
+    if (value.contains("pcf")) {
+      // Whole numbers as readWhole takes them (3.0 is 3); anything else is not a kernel size.
+      const Json& pcf = value["pcf"];
+      const double size = pcf.is_number() ? pcf.get<double>() : 0.0;
+      if (!(size == 1.0 || size == 3.0 || size == 5.0))
+        fail(child(path, "pcf"), "expected 1 (hard edges), 3 or 5 (texels square)");
+      shadows.pcf = static_cast<std::uint32_t>(size);
+      assert(validShadowPcf(shadows.pcf));
+    }
+    return shadows;
+  }
+
+  float readNonNegative(const Json& value, const std::string& path) const {
+    const float number = readNumber(value, path);
+    if (number < 0.0f) fail(path, "expected a number >= 0");
+    return number;
+  }
+
   Light readLight(const Json& value, const std::string& path) const {
-    checkKeys(
-        value, path,
-        {"type", "position", "direction", "cutoff", "exponent", "ambient", "diffuse", "specular"});
+    checkKeys(value, path,
+              {"type", "position", "direction", "cutoff", "exponent", "ambient", "diffuse",
+               "specular", "cast_shadows"});
     Light light;
     if (value.contains("type")) {
       const Json& type = value["type"];
-      if (!type.is_string()) fail(child(path, "type"), "expected \"point\" or \"spot\"");
+      const std::string expected = "point, spot or directional";
+      if (!type.is_string()) fail(child(path, "type"), "expected " + expected);
       const std::string name = type.get<std::string>();
-      if (name == "point")
-        light.type = LightType::Point;
-      else if (name == "spot")
-        light.type = LightType::Spot;
-      else
-        fail(child(path, "type"), "unknown light type '" + name + "' (expected point or spot)");
+      const std::optional<LightType> known = findLightType(name);
+      if (!known)
+        fail(child(path, "type"), "unknown light type '" + name + "' (expected " + expected + ")");
+      light.type = *known;
     }
-    if (light.type != LightType::Spot)
-      for (const char* key : {"direction", "cutoff", "exponent"})
+    if (light.type == LightType::Directional) {
+      for (const char* key : {"position", "cutoff", "exponent"})
+        if (value.contains(key)) fail(child(path, key), "not used by a directional light");
+      // No default: a sun shining from a made-up direction would light the scene wrongly
+      // without a word.
+      if (!value.contains("direction"))
+        fail(child(path, "direction"),
+             "missing; a directional light needs the direction it shines in");
+    } else if (light.type == LightType::Point) {
+      if (value.contains("direction"))
+        fail(child(path, "direction"), "only spot and directional lights have this key");
+      for (const char* key : {"cutoff", "exponent"})
         if (value.contains(key)) fail(child(path, key), "only spot lights have this key");
+    }
     if (value.contains("position"))
       light.position = readVec3(value["position"], child(path, "position"));
     if (value.contains("direction")) {
@@ -346,10 +390,10 @@ class SceneParser : private JsonReader {
     }
     if (value.contains("cutoff"))
       light.cutoffDegrees = readNumber(value["cutoff"], child(path, "cutoff"), 0.0f, 90.0f);
-    if (value.contains("exponent")) {
-      light.exponent = readNumber(value["exponent"], child(path, "exponent"));
-      if (light.exponent < 0.0f) fail(child(path, "exponent"), "expected a number >= 0");
-    }
+    if (value.contains("exponent"))
+      light.exponent = readNonNegative(value["exponent"], child(path, "exponent"));
+    if (value.contains("cast_shadows"))
+      light.castShadows = readBool(value["cast_shadows"], child(path, "cast_shadows"));
     constexpr float kAnyBrightness = std::numeric_limits<float>::infinity();
     if (value.contains("ambient"))
       light.ambient = readColor(value["ambient"], child(path, "ambient"), kAnyBrightness);

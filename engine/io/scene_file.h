@@ -25,12 +25,14 @@
 //       } ],
 //     "lights": [                                    1..MAX_LIGHTS; absent: one default
 //                                                    point light (scene.h's Light{})
-//       { "type": "point" | "spot",                  default "point"
-//         "position": [x, y, z],
-//         "direction": [x, y, z],                    spot only, non-zero
+//       { "type": "point" | "spot" | "directional",  default "point"
+//         "position": [x, y, z],                     point and spot only
+//         "direction": [x, y, z],                    spot and directional (required for
+//                                                    directional: no made-up sun), non-zero
 //         "cutoff": 30,                              spot only, half-angle 0..90
 //         "exponent": 8,                             spot only, >= 0
-//         "ambient": [r, g, b], "diffuse": [r, g, b], "specular": [r, g, b] } ],  >= 0
+//         "ambient": [r, g, b], "diffuse": [r, g, b], "specular": [r, g, b],  >= 0
+//         "cast_shadows": true } ],                  when "shadows" are on; default true
 //     "camera": { "eye": [x, y, z], "target": [x, y, z], "up": [x, y, z],
 //                 "fov": 45,                         vertical, degrees, 0 < fov < 180
 //                 "near": 0.1, "far": 100,           0 < near < far
@@ -42,6 +44,10 @@
 //     "toon": { "band_antialiasing": false, ... }    scene/toon.h's ToonSettings; its keys,
 //                                                    "ramp" and "xtoon" images (relative to
 //                                                    this file) too: io/scene_toon.h
+//     "shadows": { "enabled": true,                  scene/shadows.h's ShadowSettings; the
+//                  "resolution": 2048,               object turns shadows on unless "enabled":
+//                  "bias": 1.0, "slope_bias": 1.5,   false; resolution 16..8192, biases >= 0
+//                  "pcf": 1 }                        (shadow-map texels), pcf 1, 3 or 5
 //   }
 // Camera framing: without "camera", or with "frame": true, the camera looks from its eye
 // (default (0, 1.5, 4), slightly from above) towards its target (default the origin) and is

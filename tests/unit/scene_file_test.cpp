@@ -206,7 +206,7 @@ TEST(SceneFile, ExampleScenesLoad) {
   };
   for (const Example& example :
        {Example{"paper-results.json", 1, 1}, Example{"several-lights.json", 2, 4},
-        Example{"spot-light.json", 2, 1}}) {
+        Example{"spot-light.json", 2, 1}, Example{"shadows.json", 2, 1}}) {
     SCOPED_TRACE(example.file);
     const SceneDescription description = loadSceneFile(test_support::scenesDir() / example.file);
     EXPECT_TRUE(description.warnings.empty());
@@ -218,6 +218,61 @@ TEST(SceneFile, ExampleScenesLoad) {
   }
   const SceneDescription spot = loadSceneFile(test_support::scenesDir() / "spot-light.json");
   EXPECT_EQ(spot.scene.lights[0].type, LightType::Spot);
+  EXPECT_FALSE(spot.shadows);
+  const SceneDescription sun = loadSceneFile(test_support::scenesDir() / "shadows.json");
+  EXPECT_EQ(sun.scene.lights[0].type, LightType::Directional);
+  EXPECT_TRUE(sun.scene.lights[0].castShadows);
+  EXPECT_LT(sun.scene.lights[0].direction.y, 0.0f) << "the sun shines down";
+  ASSERT_TRUE(sun.shadows);
+  EXPECT_TRUE(sun.shadows->enabled);
+}
+
+TEST(SceneFile, DirectionalLightsAndCastShadowsAreRead) {
+  const SceneDescription description = parse(withModel(R"(,
+    "lights": [{"type": "directional", "direction": [1, -2, 0.5], "diffuse": [1, 0.9, 0.8],
+                "cast_shadows": false},
+               {"type": "spot", "cast_shadows": true}, {"type": "point"}, {}])"));
+  const std::vector<Light>& lights = description.scene.lights;
+  ASSERT_EQ(lights.size(), 4u);
+  EXPECT_EQ(lights[0].type, LightType::Directional);
+  EXPECT_EQ(lights[0].direction, glm::vec3(1, -2, 0.5f));  // as given: normalized on upload
+  EXPECT_EQ(lights[0].diffuse, glm::vec3(1, 0.9f, 0.8f));
+  EXPECT_FALSE(lights[0].castShadows);
+  EXPECT_EQ(lights[1].type, LightType::Spot);
+  EXPECT_TRUE(lights[1].castShadows);
+  EXPECT_EQ(lights[2].type, LightType::Point);
+  EXPECT_TRUE(lights[3].castShadows) << "lights cast shadows unless they say otherwise";
+  EXPECT_FALSE(description.shadows) << "lights alone do not turn shadows on";
+}
+
+TEST(SceneFile, ShadowSettingsAreRead) {
+  EXPECT_FALSE(parse(withModel("")).shadows);
+  const SceneDescription full = parse(withModel(
+      R"(, "shadows": {"enabled": true, "resolution": 1024, "bias": 0.5, "slope_bias": 2,
+                       "pcf": 5})"));
+  ASSERT_TRUE(full.shadows);
+  EXPECT_EQ(*full.shadows,
+            (ShadowSettings{
+                .enabled = true, .resolution = 1024, .bias = 0.5f, .slopeBias = 2.0f, .pcf = 5}));
+  // An object turns shadows on, as "outline" does; the keys left out keep their defaults.
+  const SceneDescription empty = parse(withModel(R"(, "shadows": {})"));
+  ASSERT_TRUE(empty.shadows);
+  ShadowSettings on;
+  on.enabled = true;
+  EXPECT_EQ(*empty.shadows, on);
+  const SceneDescription off = parse(withModel(R"(, "shadows": {"enabled": false, "pcf": 3})"));
+  ASSERT_TRUE(off.shadows);
+  EXPECT_FALSE(off.shadows->enabled);
+  EXPECT_EQ(off.shadows->pcf, 3u);
+  // The range ends and zero biases.
+  const SceneDescription ends = parse(
+      withModel(R"(, "shadows": {"resolution": 16, "bias": 0, "slope_bias": 0, "pcf": 3.0})"));
+  EXPECT_EQ(ends.shadows->resolution, kMinShadowResolution);
+  EXPECT_EQ(ends.shadows->bias, 0.0f);
+  EXPECT_EQ(ends.shadows->slopeBias, 0.0f);
+  EXPECT_EQ(ends.shadows->pcf, 3u);
+  EXPECT_EQ(parse(withModel(R"(, "shadows": {"resolution": 8192})")).shadows->resolution,
+            kMaxShadowResolution);
 }
 
 TEST(SceneFile, ErrorsNameTheKeyPath) {
@@ -230,7 +285,7 @@ TEST(SceneFile, ErrorsNameTheKeyPath) {
            R"(, {"source": "builtin:cube", "transform": {"scale": "big"}}]})",
        "models[1].transform.scale: expected a number or an array of 3 numbers"},
       {withModel(R"(, "lights": [{"type": "area"}])"),
-       "lights[0].type: unknown light type 'area' (expected point or spot)"},
+       "lights[0].type: unknown light type 'area' (expected point, spot or directional)"},
       {withModel(R"(, "outline": {"width": 20})"), "outline.width: "},
       {withModel(R"(, "outline": {"colour": [0, 0, 0]})"), "outline.colour: unknown key"},
       {withModel(R"(, "outline": {"mask": 1})"), "outline.mask: expected true or false"},
@@ -247,12 +302,13 @@ TEST(SceneFile, ErrorsNameTheKeyPath) {
       {withModel(R"(, "toon": {"specular": true})"), "toon.specular: expected an object"},
       {withModel(R"(, "toon": {"rim": {"width": -1}})"), "toon.rim.width: "},
       {withModel(R"(, "toon": {"debug_view": "uv"})"),
-       "toon.debug_view: unknown view 'uv' (expected none, normals, n-dot-l, band, depth)"},
+       "toon.debug_view: unknown view 'uv' (expected none, normals, n-dot-l, band, depth, "
+       "shadow)"},
       {withModel(R"(, "toon": {"debug_view": 2})"), "toon.debug_view: expected a string"},
       {withModel(R"(, "toon": {"rim": {"colour": [1, 1, 1]}})"), "toon.rim.colour: unknown key"},
       {withModel(R"(, "sketch": {})"),
        "sketch: unknown key (expected one of description, models, lights, camera, background, "
-       "pipeline, levels, outline, toon)"},
+       "pipeline, levels, outline, toon, shadows)"},
       {R"({"models": [{"source": "builtin:cube", "transform": {"rotation": [0, 0, 0]}}]})",
        "models[0].transform.rotation: unknown key (expected one of translate, rotate, scale, "
        "matrix)"},
@@ -332,6 +388,56 @@ TEST(SceneFile, ErrorsNameTheKeyPath) {
        "lights[1].diffuse: duplicate key"},
       {R"({"models": [[1, [2]], {"a": 1, "a": 2}]})", "models[1].a: duplicate key"},
       {withModel(R"(, "description": 1)"), "description: expected a string"},
+      // Directional lights and cast shadows.
+      {withModel(R"(, "lights": [{"type": 2}])"),
+       "lights[0].type: expected point, spot or directional"},
+      {withModel(R"(, "lights": [{"type": "directional"}])"),
+       "lights[0].direction: missing; a directional light needs the direction it shines in"},
+      {withModel(R"(, "lights": [{"type": "directional", "direction": [0, 0, 0]}])"),
+       "lights[0].direction: must not be the zero vector"},
+      {withModel(R"(, "lights": [{"type": "directional", "direction": [0, 1]}])"),
+       "lights[0].direction: expected an array of 3 numbers"},
+      {withModel(R"(, "lights": [{"type": "directional", "direction": [0, -1, 0],
+                                   "position": [0, 5, 0]}])"),
+       "lights[0].position: not used by a directional light"},
+      {withModel(R"(, "lights": [{"type": "directional", "direction": [0, -1, 0], "cutoff": 20}])"),
+       "lights[0].cutoff: not used by a directional light"},
+      {withModel(R"(, "lights": [{}, {"type": "directional", "direction": [0, -1, 0],
+                                       "exponent": 2}])"),
+       "lights[1].exponent: not used by a directional light"},
+      {withModel(R"(, "lights": [{"direction": [0, -1, 0]}])"),
+       "lights[0].direction: only spot and directional lights have this key"},
+      {withModel(R"(, "lights": [{"cast_shadows": "yes"}])"),
+       "lights[0].cast_shadows: expected true or false"},
+      {withModel(R"(, "lights": [{"cast_shadow": false}])"),
+       "lights[0].cast_shadow: unknown key (expected one of type, position, direction, cutoff, "
+       "exponent, ambient, diffuse, specular, cast_shadows)"},
+      {withModel(R"(, "shadows": true)"),
+       "shadows: expected an object with keys enabled, resolution, bias, slope_bias, pcf"},
+      {withModel(R"(, "shadows": {"filter": 3})"),
+       "shadows.filter: unknown key (expected one of enabled, resolution, bias, slope_bias, pcf)"},
+      {withModel(R"(, "shadows": {"enabled": 1})"), "shadows.enabled: expected true or false"},
+      {withModel(R"(, "shadows": {"resolution": 8})"),
+       "shadows.resolution: expected a whole number from 16 to 8192"},
+      {withModel(R"(, "shadows": {"resolution": 8193})"),
+       "shadows.resolution: expected a whole number from 16 to 8192"},
+      {withModel(R"(, "shadows": {"resolution": 1024.5})"),
+       "shadows.resolution: expected a whole number from 16 to 8192"},
+      {withModel(R"(, "shadows": {"resolution": "2048"})"),
+       "shadows.resolution: expected a whole number from 16 to 8192"},
+      {withModel(R"(, "shadows": {"bias": -0.5})"), "shadows.bias: expected a number >= 0"},
+      {withModel(R"(, "shadows": {"bias": 1e39})"), "shadows.bias: number out of range"},
+      {withModel(R"(, "shadows": {"bias": "small"})"), "shadows.bias: expected a number"},
+      {withModel(R"(, "shadows": {"slope_bias": -1})"),
+       "shadows.slope_bias: expected a number >= 0"},
+      {withModel(R"(, "shadows": {"slope_bias": 1e39})"),
+       "shadows.slope_bias: number out of range"},
+      {withModel(R"(, "shadows": {"pcf": 2})"),
+       "shadows.pcf: expected 1 (hard edges), 3 or 5 (texels square)"},
+      {withModel(R"(, "shadows": {"pcf": 7})"), "shadows.pcf: expected 1 (hard edges), 3 or 5"},
+      {withModel(R"(, "shadows": {"pcf": 3.5})"), "shadows.pcf: expected 1 (hard edges), 3 or 5"},
+      {withModel(R"(, "shadows": {"pcf": "3"})"), "shadows.pcf: expected 1 (hard edges), 3 or 5"},
+      {withModel(R"(, "shadows": {"pcf": 1, "pcf": 3})"), "shadows.pcf: duplicate key"},
   };
   for (const Case& c : cases) {
     const std::string message = errorIn(c.json);
@@ -347,7 +453,8 @@ TEST(SceneFile, ExactMessagesOfTheBriefsExamples) {
           R"({"models": [{"source": "builtin:cube"}, {"source": "builtin:cube", "transform": {"scale": [1, 2]}}]})"),
       "test.json: models[1].transform.scale: expected a number or an array of 3 numbers");
   EXPECT_EQ(errorIn(withModel(R"(, "lights": [{"type": "area"}])")),
-            "test.json: lights[0].type: unknown light type 'area' (expected point or spot)");
+            "test.json: lights[0].type: unknown light type 'area' (expected point, spot or "
+            "directional)");
 }
 
 TEST(SceneFile, JsonSyntaxErrorsGiveLineAndColumn) {
