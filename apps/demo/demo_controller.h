@@ -14,6 +14,7 @@
 
 #include "render/renderer.h"
 #include "scene/scene.h"
+#include "scene/shadows.h"
 
 namespace celvk {
 
@@ -83,7 +84,8 @@ struct DemoState {
   bool clockwiseFrontFaces = false;
   bool lighting = true;  // off: the unlit material colour (flat), whatever the pipeline
   OutlineSettings outline;
-  ToonSettings toon;     // the cel pipelines' options beyond the paper
+  ToonSettings toon;  // the cel pipelines' options beyond the paper
+  ShadowSettings shadows;
   bool compare = false;  // split view: compareShadings side by side
   std::array<Shading, 2> compareShadings{Shading::Gouraud, Shading::Cel};
   std::uint32_t selectedLight = 0;

@@ -19,6 +19,7 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
   result.state.levels = render.levels;
   result.state.outline = render.outline;
   result.state.toon = render.toon;
+  result.state.shadows = render.shadows;
   result.state.compare = options.compare;
   result.state.compareShadings = options.compareShadings;
 
@@ -27,8 +28,9 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
     reframe(description, aspect);
     result.scene = std::move(description.scene);
     result.warnings = std::move(description.warnings);
-    applySceneFileChoices(description, options.given, result.state.shading, result.state.levels,
-                          result.state.outline, result.state.toon);
+    applySceneFileChoices(description, options.given,
+                          {result.state.shading, result.state.levels, result.state.outline,
+                           result.state.toon, result.state.shadows});
     result.modelsFromFlags = false;
     const auto objects = static_cast<std::uint32_t>(result.scene.objects.size());
     result.scene.models = {{.name = std::filesystem::path(render.scene).stem().string(),

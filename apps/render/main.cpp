@@ -59,10 +59,12 @@ int renderCompare(const celvk::Context& context, const celvk::ShadingPipelines& 
                   celvk::GpuScene& gpuScene, const celvk::RenderScene& built,
                   const celvk::RenderOptions& options) {
   using namespace celvk;
-  const RgbaImage image =
-      renderSideBySide(context, pipelines, gpuScene, built.scene,
-                       {.levels = built.levels, .outline = built.outline, .toon = built.toon},
-                       *options.compare, options.size);
+  const RgbaImage image = renderSideBySide(context, pipelines, gpuScene, built.scene,
+                                           {.levels = built.levels,
+                                            .outline = built.outline,
+                                            .toon = built.toon,
+                                            .shadows = built.shadows},
+                                           *options.compare, options.size);
   writePng(options.out, image);
   std::cout << std::filesystem::absolute(options.out).string() << "\n";
   return validationStatus(context, "celvk-render");
@@ -114,7 +116,8 @@ int run(const celvk::RenderOptions& options) {
   const FrameSettings settings{.shading = built.shading,
                                .levels = built.levels,
                                .outline = built.outline,
-                               .toon = built.toon};
+                               .toon = built.toon,
+                               .shadows = built.shadows};
   FrameLoop loop(context, kFramesInFlight);
   if (!options.profile.empty() && !loop.profiler().enabled())
     std::cerr << "celvk-render: " << loop.profiler().disabledReason() << "\n";

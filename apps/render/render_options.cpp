@@ -92,6 +92,23 @@ void applyOutlineWidth(RenderOptions& o) {
 
 }  // namespace
 
+bool isShadowFlag(const std::string& flag) {
+  return flag == "--shadows" || flag.rfind("--shadow-", 0) == 0;
+}
+
+void checkFlagConflicts(const std::set<std::string>& given) {
+  if (given.contains("--scene")) {
+    for (const char* conflicting : {"--model", "--detail", "--light-pos", "--light-dir",
+                                    "--light-diffuse", "--material-diffuse"})
+      if (given.contains(conflicting))
+        throw UsageError(std::string(conflicting) +
+                         ": not used with --scene (set it in the scene file instead)");
+  }
+  if (given.contains("--light-dir") && given.contains("--light-pos"))
+    throw UsageError(
+        "--light-dir: not used with --light-pos (a directional light has no position)");
+}
+
 bool isToonFlag(const std::string& flag) {
   return flag == "--band-aa" || flag == "--debug-view" || flag.rfind("--toon-specular", 0) == 0 ||
          flag.rfind("--rim", 0) == 0 || flag.rfind("--shade", 0) == 0 || flag == "--ramp" ||
@@ -200,6 +217,19 @@ const std::vector<Flag>& renderFlags() {
          const std::optional<glm::vec3> position = parseVec3(value);
          if (!position) throw UsageError(flag + ": '" + value + "' is not three numbers x,y,z");
          o.lightPosition = *position;
+       }},
+      {"--light-dir", "x,y,z",
+       "make the light directional (a sun), travelling this way; not with --light-pos",
+       [](auto& o) {
+         return o.lightDirection ? formatVec3(*o.lightDirection)
+                                 : std::string("off: a point light");
+       },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<glm::vec3> direction = parseVec3(value);
+         if (!direction) throw UsageError(flag + ": '" + value + "' is not three numbers x,y,z");
+         if (!(glm::length(*direction) > 1e-6f))
+           throw UsageError(flag + ": '" + value + "' is the zero vector, which has no direction");
+         o.lightDirection = *direction;
        }},
       {"--light-diffuse", "r,g,b", "diffuse colour of the light",
        [](auto& o) { return formatVec3(o.lightDiffuse); },
@@ -435,6 +465,44 @@ const std::vector<Flag>& renderFlags() {
          o.toon.xtoon.power = *power;
          o.toon.xtoon.enabled = true;
        }},
+      {"--shadows", "", "cast shadows from every light (a scene file's lights may opt out)",
+       [](auto& o) { return std::string(o.shadows.enabled ? "on" : "off"); },
+       [](RenderOptions& o, const std::string&, const std::string&) { o.shadows.enabled = true; }},
+      {"--shadow-resolution", "N",
+       "texels per side of each shadow map, " + std::to_string(kMinShadowResolution) + ".." +
+           std::to_string(kMaxShadowResolution) + " (implies --shadows)",
+       [](auto& o) { return std::to_string(o.shadows.resolution); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<std::uint32_t> resolution = parseUnsigned(value);
+         if (!resolution || *resolution < kMinShadowResolution ||
+             *resolution > kMaxShadowResolution)
+           throw UsageError(flag + ": '" + value + "' is not an integer in " +
+                            std::to_string(kMinShadowResolution) + ".." +
+                            std::to_string(kMaxShadowResolution));
+         o.shadows.resolution = *resolution;
+         o.shadows.enabled = true;
+       }},
+      {"--shadow-pcf", "N",
+       "shadow edge filter: 1 (hard, like the bands), 3 or 5 texels square (implies --shadows)",
+       [](auto& o) { return std::to_string(o.shadows.pcf); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<std::uint32_t> pcf = parseUnsigned(value);
+         if (!pcf || !validShadowPcf(*pcf))
+           throw UsageError(flag + ": '" + value + "' is not 1, 3 or 5");
+         o.shadows.pcf = *pcf;
+         o.shadows.enabled = true;
+       }},
+      {"--shadow-bias", "X",
+       "shadow bias in shadow-map texels against self-shadowing (acne), >= 0 (implies "
+       "--shadows)",
+       [](auto& o) { return formatNumber(o.shadows.bias); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<float> bias = parseFloat(value);
+         if (!bias || *bias < 0.0f)
+           throw UsageError(flag + ": '" + value + "' is not a number >= 0");
+         o.shadows.bias = *bias;
+         o.shadows.enabled = true;
+       }},
       {"--compare", "A,B",
        "two pipelines side by side in one image (the paper's figure: gouraud,cel)",
        [](auto& o) {
@@ -466,13 +534,7 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& arguments) {
     if (options.size.width < 2)
       throw UsageError("--size: --compare needs a width of at least 2 pixels");
   }
-  if (!options.scene.empty()) {
-    for (const char* conflicting :
-         {"--model", "--detail", "--light-pos", "--light-diffuse", "--material-diffuse"})
-      if (options.given.contains(conflicting))
-        throw UsageError(std::string(conflicting) +
-                         ": not used with --scene (set it in the scene file instead)");
-  }
+  checkFlagConflicts(options.given);
   return options;
 }
 

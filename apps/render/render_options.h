@@ -16,6 +16,7 @@
 #include "common/usage_error.h"
 #include "render/outline_pass.h"
 #include "scene/shading.h"
+#include "scene/shadows.h"
 #include "scene/toon.h"
 
 namespace celvk {
@@ -35,6 +36,8 @@ struct RenderOptions {
   VkExtent2D size{512, 512};
   std::string out = "celvk-render.png";
   glm::vec3 lightPosition{2.0f, 2.0f, 3.0f};
+  // --light-dir: the light is directional, travelling this way (non-zero); no position.
+  std::optional<glm::vec3> lightDirection;
   glm::vec3 lightDiffuse{1.0f, 1.0f, 1.0f};
   glm::vec3 materialDiffuse{0.25f, 0.55f, 0.9f};
   glm::vec3 background{0.05f, 0.05f, 0.08f};
@@ -49,6 +52,7 @@ struct RenderOptions {
   ToonSettings toon;                  // --band-aa and the other toon options of the cel pipelines
   std::string rampFile;               // --ramp: read when the scene is built (render_scene.h)
   std::string xtoonFile;              // --xtoon
+  ShadowSettings shadows;             // --shadows and its settings
   std::optional<std::array<Shading, 2>> compare;  // --compare A,B: side by side, left A
   bool help = false;
   std::set<std::string> given;  // the flags present on the command line
@@ -59,6 +63,13 @@ std::array<Shading, 2> parseShadingPair(const std::string& flag, const std::stri
 
 // The flags that set ToonSettings: any of them replaces a scene file's "toon" object.
 bool isToonFlag(const std::string& flag);
+
+// The flags that set ShadowSettings: any of them replaces a scene file's "shadows" object.
+bool isShadowFlag(const std::string& flag);
+
+// Throws UsageError for flags that cannot go together whatever the app: --scene with the
+// model and light flags, --light-dir with --light-pos. celvk-demo shares it.
+void checkFlagConflicts(const std::set<std::string>& given);
 
 // Every flag of celvk-render (celvk-demo reuses most of them).
 const std::vector<FlagSpec<RenderOptions>>& renderFlags();

@@ -15,16 +15,17 @@
 namespace celvk {
 
 void applySceneFileChoices(const SceneDescription& description, const std::set<std::string>& given,
-                           Shading& shading, std::uint32_t& levels, OutlineSettings& outline,
-                           ToonSettings& toon) {
-  if (description.shading && !given.contains("--pipeline")) shading = *description.shading;
-  if (description.levels && !given.contains("--levels")) levels = *description.levels;
+                           const SceneFileChoices& choices) {
+  if (description.shading && !given.contains("--pipeline")) choices.shading = *description.shading;
+  if (description.levels && !given.contains("--levels")) choices.levels = *description.levels;
   bool outlineFlag = false;
   for (const std::string& flag : given)
     outlineFlag = outlineFlag || flag.rfind("--outline", 0) == 0;
-  if (description.outline && !outlineFlag) outline = *description.outline;
+  if (description.outline && !outlineFlag) choices.outline = *description.outline;
   const bool toonFlag = std::any_of(given.begin(), given.end(), isToonFlag);
-  if (description.toon && !toonFlag) toon = *description.toon;
+  if (description.toon && !toonFlag) choices.toon = *description.toon;
+  const bool shadowFlag = std::any_of(given.begin(), given.end(), isShadowFlag);
+  if (description.shadows && !shadowFlag) choices.shadows = *description.shadows;
 }
 
 void applyToonFiles(const RenderOptions& options, Scene& scene, ToonSettings& toon,
@@ -61,14 +62,16 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
   result.levels = options.levels;
   result.outline = options.outline;
   result.toon = options.toon;
+  result.shadows = options.shadows;
 
   if (!options.scene.empty()) {
     SceneDescription description = loadSceneFile(options.scene);
     reframe(description, aspect);
     result.scene = std::move(description.scene);
     result.warnings = std::move(description.warnings);
-    applySceneFileChoices(description, options.given, result.shading, result.levels, result.outline,
-                          result.toon);
+    applySceneFileChoices(
+        description, options.given,
+        {result.shading, result.levels, result.outline, result.toon, result.shadows});
     if (options.given.contains("--background")) result.scene.background = options.background;
     applyToonFiles(options, result.scene, result.toon, result.outline);
     return result;
@@ -79,6 +82,10 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
   Light light;
   light.position = options.lightPosition;
   light.diffuse = options.lightDiffuse;
+  if (options.lightDirection) {
+    light.type = LightType::Directional;
+    light.direction = *options.lightDirection;
+  }
 
   const std::string prefix = "builtin:";
   if (options.model.rfind(prefix, 0) == 0) {

@@ -18,15 +18,25 @@ struct RenderScene {
   std::uint32_t levels = 4;
   OutlineSettings outline;
   ToonSettings toon;
+  ShadowSettings shadows;
   std::vector<std::string> warnings;
 };
 
-// A scene file's pipeline, M, outline and toon options, each unless the command line
+// What a scene file may choose and the command line override.
+struct SceneFileChoices {
+  Shading& shading;
+  std::uint32_t& levels;
+  OutlineSettings& outline;
+  ToonSettings& toon;
+  ShadowSettings& shadows;
+};
+
+// A scene file's pipeline, M, outline, toon and shadow options, each unless the command line
 // (`given` flags) chose its own; any --outline* flag replaces the file's whole outline, any
-// toon flag (isToonFlag) its whole "toon" object. celvk-demo shares it.
+// toon flag (isToonFlag) its whole "toon" object, any shadow flag (isShadowFlag) its whole
+// "shadows" object. celvk-demo shares it.
 void applySceneFileChoices(const SceneDescription& description, const std::set<std::string>& given,
-                           Shading& shading, std::uint32_t& levels, OutlineSettings& outline,
-                           ToonSettings& toon);
+                           const SceneFileChoices& choices);
 
 // Reads --ramp and --xtoon into `scene` (UsageError naming the flag and the file), and turns
 // the shade and MToon options on when the scene's materials carry their own, and the

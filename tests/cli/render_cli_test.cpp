@@ -144,6 +144,44 @@ TEST_F(RenderCliTest, BadColor) {
 TEST_F(RenderCliTest, UnknownFlag) {
   expectUsageError("--bogus", "--bogus");
 }
+TEST_F(RenderCliTest, BadLightDirection) {
+  expectUsageError("--light-dir 0,0,0", "--light-dir: '0,0,0' is the zero vector");
+  expectUsageError("--light-dir 1,2", "--light-dir");
+  expectUsageError("--light-dir 0,-1,0 --light-pos 1,2,3",
+                   "--light-dir: not used with --light-pos");
+}
+TEST_F(RenderCliTest, BadShadowSettings) {
+  expectUsageError("--shadow-resolution 8", "--shadow-resolution");
+  expectUsageError("--shadow-resolution 9000", "--shadow-resolution");
+  expectUsageError("--shadow-pcf 2", "--shadow-pcf");
+  expectUsageError("--shadow-bias -1", "--shadow-bias");
+}
+
+// The flags reach the renderer and a picture comes out; what the shadows look like is the
+// GPU tests' business.
+TEST_F(RenderCliTest, DirectionalLightAndShadowFlagsRender) {
+  const std::filesystem::path target = folder_ / "sun.png";
+  const ProcessResult result = runRender(
+      "--validation --size 64x64 --model builtin:sphere --light-dir 0.3,-1,-0.4 "
+      "--shadows --shadow-resolution 256 --shadow-pcf 3 --shadow-bias 0.5 --out '" +
+      target.string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.err, "") << "no warning, no validation message";
+  EXPECT_EQ(readImage(target).width, 64u);
+}
+
+TEST_F(RenderCliTest, TheShadowsSceneRenders) {
+  // The repository's scenes/ folder, beside tests/.
+  const std::filesystem::path scene =
+      std::filesystem::path(CELVK_TEST_DATA_DIR).parent_path().parent_path() / "scenes" /
+      "shadows.json";
+  const std::filesystem::path target = folder_ / "shadows.png";
+  const ProcessResult result = runRender("--validation --size 64x64 --scene '" + scene.string() +
+                                         "' --out '" + target.string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.err, "") << "no warning, no validation message";
+  EXPECT_EQ(readImage(target).height, 64u);
+}
 
 // Inputs beside the test's folder, which must hold only what the program wrote.
 std::filesystem::path inputFolder() {

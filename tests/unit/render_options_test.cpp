@@ -177,6 +177,55 @@ TEST(RenderOptions, ShadeRampAndXToonFlags) {
     EXPECT_TRUE(isToonFlag(flag)) << flag;
 }
 
+TEST(RenderOptions, LightDirectionMakesTheLightDirectional) {
+  EXPECT_FALSE(parseRenderOptions({}).lightDirection);
+  EXPECT_EQ(parseRenderOptions({"--light-dir", "0.5,-1,-0.25"}).lightDirection,
+            glm::vec3(0.5f, -1, -0.25f));
+  EXPECT_EQ(parseRenderOptions({"--light-dir=0,0,-1"}).lightDirection, glm::vec3(0, 0, -1));
+  expectUsageError({"--light-dir", "0,0,0"}, "--light-dir", {"'0,0,0'", "zero vector"});
+  expectUsageError({"--light-dir", "1,2"}, "--light-dir", {"three numbers"});
+  expectUsageError({"--light-dir", "1,nan,0"}, "--light-dir");
+  // A directional light has no position: both flags together are one error naming both.
+  for (const Arguments& both : {Arguments{"--light-dir", "0,-1,0", "--light-pos", "1,2,3"},
+                                Arguments{"--light-pos", "1,2,3", "--light-dir", "0,-1,0"}})
+    expectUsageError(both, "--light-dir", {"--light-pos"});
+  expectUsageError({"--scene", "s.json", "--light-dir", "0,-1,0"}, "--light-dir", {"--scene"});
+}
+
+TEST(RenderOptions, ShadowFlags) {
+  EXPECT_EQ(parseRenderOptions({}).shadows, ShadowSettings{});
+  EXPECT_TRUE(parseRenderOptions({"--shadows"}).shadows.enabled);
+  const RenderOptions options =
+      parseRenderOptions({"--shadow-resolution", "1024", "--shadow-pcf=5", "--shadow-bias", "0.5"});
+  EXPECT_TRUE(options.shadows.enabled) << "implied by its settings";
+  EXPECT_EQ(options.shadows.resolution, 1024u);
+  EXPECT_EQ(options.shadows.pcf, 5u);
+  EXPECT_EQ(options.shadows.bias, 0.5f);
+  EXPECT_EQ(options.shadows.slopeBias, ShadowSettings{}.slopeBias);
+  // The range ends.
+  EXPECT_EQ(parseRenderOptions({"--shadow-resolution", "16"}).shadows.resolution, 16u);
+  EXPECT_EQ(parseRenderOptions({"--shadow-resolution", "8192"}).shadows.resolution, 8192u);
+  EXPECT_EQ(parseRenderOptions({"--shadow-bias", "0"}).shadows.bias, 0.0f);
+  for (const char* pcf : {"1", "3", "5"})
+    EXPECT_EQ(parseRenderOptions({"--shadow-pcf", pcf}).shadows.pcf, std::stoul(pcf));
+  expectUsageError({"--shadow-resolution", "15"}, "--shadow-resolution", {"'15'", "16..8192"});
+  expectUsageError({"--shadow-resolution", "8193"}, "--shadow-resolution", {"16..8192"});
+  expectUsageError({"--shadow-resolution", "1024.5"}, "--shadow-resolution");
+  expectUsageError({"--shadow-resolution", "-16"}, "--shadow-resolution");
+  for (const char* pcf : {"0", "2", "4", "7", "3.0", "x"})
+    expectUsageError({"--shadow-pcf", pcf}, "--shadow-pcf", {"1, 3 or 5"});
+  expectUsageError({"--shadow-bias", "-0.5"}, "--shadow-bias", {">= 0"});
+  expectUsageError({"--shadow-bias", "inf"}, "--shadow-bias");
+  expectUsageError({"--shadow-bias", "nan"}, "--shadow-bias");
+  expectUsageError({"--shadows=1"}, "--shadows", {"no value"});
+  for (const char* flag : {"--shadows", "--shadow-resolution", "--shadow-pcf", "--shadow-bias"})
+    EXPECT_TRUE(isShadowFlag(flag)) << flag;
+  EXPECT_FALSE(isShadowFlag("--shade-color"));
+  EXPECT_FALSE(isToonFlag("--shadows"));
+  // Shadows are scene-wide settings, not the model's: a scene file takes them.
+  EXPECT_TRUE(parseRenderOptions({"--scene", "s.json", "--shadows"}).shadows.enabled);
+}
+
 TEST(RenderOptions, EveryPipelineByName) {
   for (const ShadingInfo& info : kShadings) {
     EXPECT_EQ(parseRenderOptions({"--pipeline", std::string(info.name)}).shading, info.shading);
@@ -263,7 +312,8 @@ TEST(RenderOptions, ModelFilesAndScenes) {
 }
 
 TEST(RenderOptionsErrors, SceneExcludesModelAndLightFlags) {
-  for (const char* flag : {"--model", "--light-pos", "--light-diffuse", "--material-diffuse"}) {
+  for (const char* flag :
+       {"--model", "--light-pos", "--light-dir", "--light-diffuse", "--material-diffuse"}) {
     const std::string value = std::string(flag) == "--model" ? "builtin:cube" : "1,1,1";
     expectUsageError({"--scene", "s.json", flag, value}, flag, {"--scene"});
   }
@@ -357,17 +407,20 @@ TEST(RenderOptionsErrors, OutlineModeAndWidth) {
 
 TEST(RenderUsage, MentionsEveryFlag) {
   const std::string usage = renderUsage();
-  for (const char* flag : {"--model", "--detail", "--pipeline", "--levels", "--size", "--out",
-                           "--light-pos", "--light-diffuse", "--material-diffuse", "--background",
-                           "--device", "--shader-dir", "--validation", "--help"})
+  for (const char* flag :
+       {"--model", "--detail", "--pipeline", "--levels", "--size", "--out", "--light-pos",
+        "--light-dir", "--light-diffuse", "--material-diffuse", "--background", "--device",
+        "--shader-dir", "--shadows", "--shadow-resolution", "--shadow-pcf", "--shadow-bias",
+        "--validation", "--help"})
     EXPECT_NE(usage.find(std::string("  ") + flag + " "), std::string::npos) << flag;
 }
 
 TEST(RenderUsage, ShowsTheDefaults) {
   const std::string usage = renderUsage();
-  for (const char* shown : {"(default 4)", "(default cel)", "(default builtin:knot)",
-                            "(default 512x512)", "(default celvk-render.png)", "(default 2,2,3)",
-                            "(default 1,1,1)", "(default 0)", "(default off)"})
+  for (const char* shown :
+       {"(default 4)", "(default cel)", "(default builtin:knot)", "(default 512x512)",
+        "(default celvk-render.png)", "(default 2,2,3)", "(default 1,1,1)", "(default 0)",
+        "(default off)", "(default off: a point light)", "(default 2048)", "(default 1)"})
     EXPECT_NE(usage.find(shown), std::string::npos) << shown;
 }
 
