@@ -123,6 +123,7 @@ class DemoApp {
   void writeCapture(const std::string& path);
   void reloadShaders();
   void buildMissingToonVariant();
+  void buildShadowVariantsWhenShadowsAreOn();
   void updateTitle();
   void printBenchmark(double seconds) const;
 
@@ -288,6 +289,16 @@ void DemoApp::buildMissingToonVariant() {
               toonFeatureNames(features).c_str(),
               std::chrono::duration<double>(Clock::now() - start).count());
   std::fflush(stdout);
+}
+
+// Shadows (--shadows, a scene file's "shadows", the Shift+S key) draw with the shadow
+// variants of the pipelines, which the demo does not build up front: they double the
+// pipelines, and most runs never turn shadows on. Called between two frames, as the toon
+// variants are; once built they stay.
+void DemoApp::buildShadowVariantsWhenShadowsAreOn() {
+  if (!controller_.state().shadows.enabled) return;
+  // SHADOW VARIANTS: the call that builds them (ShadingPipelines::addShadowVariants, with the
+  // folder buildMissingToonVariant() uses) goes here.
 }
 
 DemoApp::~DemoApp() {
@@ -716,6 +727,7 @@ int DemoApp::run() {
     if (quit_) break;
     reloadShaders();
     buildMissingToonVariant();
+    buildShadowVariantsWhenShadowsAreOn();
     const VkExtent2D size = window_.framebufferSize();
     if (size.width == 0 || size.height == 0) {
       window_.waitEvents();  // minimised: nothing to draw until it comes back

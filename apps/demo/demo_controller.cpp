@@ -184,9 +184,8 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
     t.push_back({{letterKey('M')},
                  "band factor: next of bands, ramp, X-Toon by depth, X-Toon by N.V",
                  changed([](C& c) { c.state_.toon = nextBandSource(c.state_.toon); })});
-    t.push_back({{letterKey('X')},
-                 "debug view: next (none, normals, n-dot-l, band, depth)",
-                 changed([](C& c) {
+    static const std::string nextDebugView = "debug view: next (" + debugViewList() + ")";
+    t.push_back({{letterKey('X')}, nextDebugView, changed([](C& c) {
                    const auto view = static_cast<std::size_t>(c.state_.toon.debugView);
                    c.state_.toon.debugView =
                        static_cast<DebugView>((view + 1) % kDebugViewNames.size());
@@ -213,6 +212,9 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
     t.push_back({{letterKey('L')},
                  "lighting on/off (off: unlit material colour)",
                  changed([](C& c) { c.state_.lighting = !c.state_.lighting; })});
+    t.push_back({{letterKey('S'), true},
+                 "cast shadows on/off (the lights that cast)",
+                 changed([](C& c) { c.state_.shadows.enabled = !c.state_.shadows.enabled; })});
     // Lights.
     t.push_back({{letterKey('J')}, "select the next light", changed([](C& c) {
                    c.state_.selectedLight = static_cast<std::uint32_t>(
@@ -240,17 +242,23 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
                      value = std::max(0.0f, std::round((value - 0.1f) * 10.0f) / 10.0f);
                    })});
     }
-    t.push_back(
-        {{letterKey('T')}, "selected light: point / spot (aimed at the model)", changed([](C& c) {
-           Light& light = c.selectedLight();
-           if (light.type == LightType::Point) {
-             light.type = LightType::Spot;
-             const glm::vec3 toModel = c.modelCenter() - light.position;
-             if (glm::length(toModel) > 1e-6f) light.direction = glm::normalize(toModel);
-           } else {
-             light.type = LightType::Point;
-           }
-         })});
+    t.push_back({{letterKey('T')},
+                 "selected light: point / spot / directional (aimed at the model)",
+                 changed([](C& c) {
+                   Light& light = c.selectedLight();
+                   switch (light.type) {
+                     case LightType::Point:
+                       light.type = LightType::Spot;
+                       break;
+                     case LightType::Spot:
+                       light.type = LightType::Directional;
+                       break;
+                     case LightType::Directional:
+                       light.type = LightType::Point;
+                       break;
+                   }
+                   if (light.type != LightType::Point) c.aimAtModel(light);
+                 })});
     const std::array<std::pair<Key, glm::vec3>, 6> lightMoves{{{Key::Left, {-1, 0, 0}},
                                                                {Key::Right, {1, 0, 0}},
                                                                {Key::Down, {0, -1, 0}},
@@ -290,7 +298,11 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
     for (std::size_t i = 0; i < lightMoves.size(); ++i) {
       const glm::vec3 direction = lightMoves[i].second;
       t.push_back({{lightMoves[i].first, true}, lightMoveHelp[i], changed([direction](C& c) {
-                     c.selectedLight().position += direction * 0.1f * c.modelRadius();
+                     Light& light = c.selectedLight();
+                     light.position += direction * 0.1f * c.modelRadius();
+                     // A directional light has no position of its own: the position is where
+                     // it is aimed from, so moving it swings the light around the model.
+                     if (light.type == LightType::Directional) c.aimAtModel(light);
                    })});
     }
     // The app.
@@ -396,6 +408,7 @@ FrameSettings DemoController::frameSettings(Shading shading) const {
           .clockwiseFrontFaces = state_.clockwiseFrontFaces,
           .outline = state_.outline,
           .toon = state_.toon,
+          .shadows = state_.shadows,
           .wireframe = state_.wireframe,
           .objects = {.first = model.firstObject, .count = model.objectCount}};
 }
@@ -411,13 +424,15 @@ std::string DemoController::statusLine(const std::string& timings) const {
        << " " << scene_.models[state_.model].name;
   const Light& light = scene_.lights[state_.selectedLight];
   line << "  light " << state_.selectedLight + 1 << "/" << scene_.lights.size() << " "
-       << (light.type == LightType::Spot ? "spot" : "point") << " " << formatColor(light.diffuse);
+       << lightTypeName(light.type) << " " << formatColor(light.diffuse);
   if (!state_.lighting) line << " (lighting off)";
   line << "  outline " << (state_.outline.enabled ? "on" : "off") << " "
        << outlineModeName(state_.outline.mode);
   const std::uint32_t toon = toonFeatures(state_.toon);
   if (toon != 0) line << "  toon " << toonFeatureNames(toon);
   if (toon & TOON_XTOON) line << " (" << xtoonAxisName(state_.toon.xtoon.axis) << ")";
+  if (state_.shadows.enabled)
+    line << "  shadows " << state_.shadows.resolution << " pcf " << state_.shadows.pcf;
   if (state_.wireframe) line << "  wireframe";
   line << (state_.clockwiseFrontFaces ? "  cw" : "  ccw");
   if (!timings.empty()) line << "  " << timings;
@@ -454,7 +469,14 @@ void DemoController::resetCamera() {
 
 void DemoController::placeLightsForModel() {
   // Where (2, 2, 3) is for a unit built-in, relative to the model's size.
-  scene_.lights.front().position = modelCenter() + modelRadius() * glm::vec3(1.0f, 1.0f, 1.5f);
+  Light& light = scene_.lights.front();
+  light.position = modelCenter() + modelRadius() * glm::vec3(1.0f, 1.0f, 1.5f);
+  if (light.type == LightType::Directional) aimAtModel(light);
+}
+
+void DemoController::aimAtModel(Light& light) const {
+  const glm::vec3 toModel = modelCenter() - light.position;
+  if (glm::length(toModel) > 1e-6f) light.direction = glm::normalize(toModel);
 }
 
 Light& DemoController::selectedLight() {

@@ -1,8 +1,8 @@
 // The paper's keyboard controller: every state variable of the Scene changes from a key
-// (models, wireframe, winding, lighting, light colours and placement, camera, M, pipeline,
-// outline, compare view), plus the mouse's orbit, pan and zoom. A plain class: key and
-// mouse events in, Scene and FrameSettings out, so the unit tests drive it without a window.
-// The window layer (demo_window.h) turns GLFW events into these calls.
+// (models, wireframe, winding, lighting, light colours, types and placement, camera, M,
+// pipeline, outline, shadows, compare view), plus the mouse's orbit, pan and zoom. A plain class:
+// key and mouse events in, Scene and FrameSettings out, so the unit tests drive it without a
+// window. The window layer (demo_window.h) turns GLFW events into these calls.
 #pragma once
 
 #include <array>
@@ -150,6 +150,7 @@ class DemoController {
   void zoom(float factor);          // < 1 moves closer
   void fitClipPlanes();
   void placeLightsForModel();
+  void aimAtModel(Light& light) const;
   Light& selectedLight();
   float modelRadius() const;
   glm::vec3 modelCenter() const;

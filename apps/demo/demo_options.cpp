@@ -15,13 +15,14 @@ namespace {
 using DemoFlag = FlagSpec<DemoOptions>;
 
 // celvk-render flags that mean the same in the demo (--model, --out and --compare differ).
-constexpr std::array<std::string_view, 39> kSharedFlags{
+constexpr std::array<std::string_view, 44> kSharedFlags{
     "--scene",
     "--detail",
     "--pipeline",
     "--levels",
     "--size",
     "--light-pos",
+    "--light-dir",
     "--light-diffuse",
     "--material-diffuse",
     "--background",
@@ -54,6 +55,10 @@ constexpr std::array<std::string_view, 39> kSharedFlags{
     "--xtoon-axis",
     "--xtoon-range",
     "--xtoon-power",
+    "--shadows",
+    "--shadow-resolution",
+    "--shadow-pcf",
+    "--shadow-bias",
     "--validation",
 };
 
@@ -199,14 +204,8 @@ DemoOptions parseDemoOptions(const std::vector<std::string>& arguments) {
   options.given = applyFlags(demoFlags(), arguments, options);
   options.render.given = options.given;
   checkOutlineWidth(options.render);
+  checkFlagConflicts(options.given);
   const auto has = [&](const char* flag) { return options.given.contains(flag); };
-  if (has("--scene")) {
-    for (const char* conflicting :
-         {"--model", "--detail", "--light-pos", "--light-diffuse", "--material-diffuse"})
-      if (has(conflicting))
-        throw UsageError(std::string(conflicting) +
-                         ": not used with --scene (set it in the scene file instead)");
-  }
   if (options.models.empty() && !has("--scene")) options.models = defaultDemoModels();
   if (options.benchmark) {
     if (!has("--frames")) options.render.frames = 300;

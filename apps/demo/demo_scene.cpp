@@ -62,9 +62,14 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
     Light light;
     light.position = render.lightPosition;
     light.diffuse = render.lightDiffuse;
+    if (render.lightDirection) {
+      light.type = LightType::Directional;
+      light.direction = *render.lightDirection;
+    }
     result.scene.lights.push_back(light);
     result.modelsFromFlags = true;
-    result.state.lightFollowsModel = !given("--light-pos");
+    // A --light-dir sun keeps its direction: it follows no model.
+    result.state.lightFollowsModel = !given("--light-pos") && !given("--light-dir");
   }
   if (given("--background") || render.scene.empty()) result.scene.background = render.background;
   applyToonFiles(render, result.scene, result.state.toon, result.state.outline);

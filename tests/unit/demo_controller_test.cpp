@@ -202,13 +202,14 @@ TEST(DemoController, YTogglesTheShadeColourShiftYMToonAndMCyclesTheBandSource) {
 TEST(DemoController, XCyclesTheDebugViews) {
   DemoController controller = makeController();
   const std::vector<std::uint32_t> built = demoToonVariants();
-  for (const DebugView expected :
-       {DebugView::Normals, DebugView::NDotL, DebugView::Band, DebugView::Depth, DebugView::None}) {
+  for (const DebugView expected : {DebugView::Normals, DebugView::NDotL, DebugView::Band,
+                                   DebugView::Depth, DebugView::Shadow, DebugView::None}) {
     controller.onKey(key('X'));
     EXPECT_EQ(controller.frameSettings(Shading::Cel).toon.debugView, expected);
     EXPECT_NE(std::find(built.begin(), built.end(), toonFeatures(controller.state().toon)),
               built.end());
   }
+  controller.onKey(key('X', true));
   controller.onKey(key('X', true));
   EXPECT_EQ(controller.state().toon.debugView, DebugView::Depth);
   EXPECT_NE(controller.statusLine("").find("debug-depth"), std::string::npos);
@@ -275,11 +276,13 @@ TEST(DemoController, LightColourPresetsAndChannels) {
 TEST(DemoController, LightTypeAndPosition) {
   DemoController controller = makeController();
   const glm::vec3 start = controller.scene().lights[0].position;
+  EXPECT_NE(controller.statusLine("").find("light 1/1 point"), std::string::npos);
   controller.onKey(key('T'));
   const Light& light = controller.scene().lights[0];
   EXPECT_EQ(light.type, LightType::Spot);
   // Aimed at the model (the sphere at the origin).
   EXPECT_GT(glm::dot(light.direction, glm::normalize(-light.position)), 0.999f);
+  EXPECT_NE(controller.statusLine("").find("light 1/1 spot"), std::string::npos);
   controller.onKey({Key::Up, true});
   controller.onKey({Key::Right, true});
   controller.onKey({Key::PageUp, true});
@@ -287,8 +290,52 @@ TEST(DemoController, LightTypeAndPosition) {
   EXPECT_GT(moved.x, 0.0f);
   EXPECT_GT(moved.y, 0.0f);
   EXPECT_GT(moved.z, 0.0f);
+  // The cycle: point, spot, directional, point.
   controller.onKey(key('T'));
-  EXPECT_EQ(controller.scene().lights[0].type, LightType::Point);
+  EXPECT_EQ(light.type, LightType::Directional);
+  EXPECT_GT(glm::dot(light.direction, glm::normalize(-light.position)), 0.999f)
+      << "aimed at the model from where the spot was";
+  EXPECT_NE(controller.statusLine("").find("light 1/1 directional"), std::string::npos);
+  controller.onKey(key('T'));
+  EXPECT_EQ(light.type, LightType::Point);
+  controller.onKey(key('T'));
+  EXPECT_EQ(light.type, LightType::Spot);
+}
+
+TEST(DemoController, MovingADirectionalLightSwingsItAroundTheModel) {
+  DemoController controller = makeController();
+  controller.onKey(key('T'));
+  controller.onKey(key('T'));
+  const Light& light = controller.scene().lights[0];
+  ASSERT_EQ(light.type, LightType::Directional);
+  const glm::vec3 before = light.direction;
+  for (int i = 0; i < 10; ++i) controller.onKey({Key::Left, true});
+  EXPECT_LT(glm::dot(light.direction, before), 0.999f) << "the direction changed";
+  EXPECT_NEAR(glm::length(light.direction), 1.0f, 1e-5f);
+  EXPECT_GT(glm::dot(light.direction, glm::normalize(-light.position)), 0.999f);
+  // The next model (the cube, 10x larger) places the light for it and aims it again.
+  controller.onKey(key('N'));
+  EXPECT_GT(glm::dot(light.direction, glm::normalize(-light.position)), 0.999f);
+}
+
+TEST(DemoController, ShiftSTogglesShadows) {
+  DemoState initial;
+  initial.shadows.pcf = 3;  // as --shadow-pcf or a scene file would start it
+  DemoController controller = makeController(initial);
+  EXPECT_FALSE(controller.frameSettings(Shading::Cel).shadows.enabled);
+  EXPECT_EQ(controller.statusLine("").find("shadows"), std::string::npos);
+  EXPECT_EQ(controller.onKey(key('S', true)), DemoAction::None);
+  const FrameSettings on = controller.frameSettings(Shading::Cel);
+  EXPECT_TRUE(on.shadows.enabled);
+  EXPECT_EQ(on.shadows.pcf, 3u) << "the other settings stay as they started";
+  EXPECT_EQ(on.shadows.resolution, ShadowSettings{}.resolution);
+  EXPECT_TRUE(controller.frameSettings(Shading::Phong).shadows.enabled) << "every view";
+  EXPECT_NE(controller.statusLine("").find("shadows 2048 pcf 3"), std::string::npos);
+  controller.onKey(key('S', true));
+  EXPECT_FALSE(controller.frameSettings(Shading::Cel).shadows.enabled);
+  // A start with shadows on (--shadows, a scene file) draws them from the first frame.
+  initial.shadows.enabled = true;
+  EXPECT_TRUE(makeController(initial).frameSettings(Shading::Cel).shadows.enabled);
 }
 
 TEST(DemoController, SelectingLightsCyclesThroughTheScene) {

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "demo/demo_options.h"
+#include "demo/demo_scene.h"
 #include "demo/demo_script.h"
+#include "loader_test_support.h"
 
 namespace celvk {
 namespace {
@@ -126,10 +128,49 @@ TEST(DemoOptions, ShaderSourceAndOutlineMode) {
   EXPECT_NE(demoUsage().find("--shader-source"), std::string::npos);
 }
 
+TEST(DemoOptions, DirectionalLightAndShadowFlags) {
+  const DemoOptions sun = parseDemoOptions({"--light-dir", "0,-1,-1", "--shadows"});
+  EXPECT_EQ(sun.render.lightDirection, glm::vec3(0, -1, -1));
+  EXPECT_TRUE(sun.render.shadows.enabled);
+  const DemoScene built = buildDemoScene(sun, 16.0f / 9.0f);
+  ASSERT_EQ(built.scene.lights.size(), 1u);
+  EXPECT_EQ(built.scene.lights[0].type, LightType::Directional);
+  EXPECT_EQ(built.scene.lights[0].direction, glm::vec3(0, -1, -1));
+  EXPECT_FALSE(built.state.lightFollowsModel) << "the sun keeps the direction given";
+  EXPECT_TRUE(built.state.shadows.enabled);
+  const DemoOptions filtered = parseDemoOptions({"--shadow-pcf", "5", "--shadow-resolution=512"});
+  EXPECT_EQ(buildDemoScene(filtered, 1.0f).state.shadows,
+            (ShadowSettings{.enabled = true, .resolution = 512, .pcf = 5}));
+  EXPECT_FALSE(buildDemoScene(parseDemoOptions({}), 1.0f).state.shadows.enabled);
+  EXPECT_NE(usageError({"--light-dir", "0,0,0"}).find("--light-dir"), std::string::npos);
+  EXPECT_NE(usageError({"--shadow-pcf", "4"}).find("--shadow-pcf"), std::string::npos);
+  const std::string both = usageError({"--light-pos", "1,2,3", "--light-dir", "0,-1,0"});
+  EXPECT_NE(both.find("--light-dir: not used with --light-pos"), std::string::npos) << both;
+  EXPECT_NE(usageError({"--scene", "a.json", "--light-dir", "0,-1,0"}).find("--scene"),
+            std::string::npos);
+}
+
+// A scene file's "shadows" start the demo with them, unless a shadow flag replaces them.
+TEST(DemoOptions, SceneFileShadowsStartTheDemo) {
+  const std::string scene = (test_support::scenesDir() / "shadows.json").string();
+  const DemoScene fromFile = buildDemoScene(parseDemoOptions({"--scene", scene}), 16.0f / 9.0f);
+  EXPECT_TRUE(fromFile.state.shadows.enabled);
+  EXPECT_EQ(fromFile.scene.lights[0].type, LightType::Directional);
+  const DemoScene replaced =
+      buildDemoScene(parseDemoOptions({"--scene", scene, "--shadow-pcf", "3"}), 1.0f);
+  EXPECT_TRUE(replaced.state.shadows.enabled);
+  EXPECT_EQ(replaced.state.shadows.pcf, 3u);
+  const DemoController controller(fromFile.scene, fromFile.state, 16.0f / 9.0f,
+                                  fromFile.modelsFromFlags);
+  EXPECT_TRUE(controller.frameSettings(controller.state().shading).shadows.enabled);
+}
+
 TEST(DemoOptions, HelpHasFlagsAndKeys) {
   const std::string usage = demoUsage();
-  for (const char* text : {"--model", "--compare", "--benchmark", "--script", "--present-mode",
-                           "Keys:", "Shift+N", "F12", "wireframe"})
+  for (const char* text :
+       {"--model", "--compare", "--benchmark", "--script", "--present-mode", "Keys:", "Shift+N",
+        "F12", "wireframe", "--light-dir", "--shadows", "--shadow-resolution", "--shadow-pcf",
+        "--shadow-bias", "Shift+S", "point / spot / directional"})
     EXPECT_NE(usage.find(text), std::string::npos) << text;
 }
 
