@@ -30,6 +30,7 @@ add_library(celvk_engine STATIC
   render/outline_pass.cpp
   render/hull_outline_pass.cpp
   render/renderer.cpp
+  render/shadow_pass.cpp
   render/shading_pipelines.cpp
   scene/builtin_meshes.cpp
   scene/builtin_scene.cpp
@@ -39,6 +40,7 @@ add_library(celvk_engine STATIC
   scene/mesh_processing.cpp
   scene/mesh_topology.cpp
   scene/scene.cpp
+  scene/shadow_projection.cpp
   scene/screen_rect.cpp
   scene/tile_cover.cpp
   scene/toon.cpp

@@ -53,6 +53,19 @@ foreach(source IN LISTS CELVK_NORMAL_DEPTH_SOURCES)
   celvk_compile_shader(${source} ".normal-depth" -DCELVK_WRITE_NORMAL_DEPTH)
 endforeach()
 
+# With shadows on, the lit shaders read the shadow maps: a third build of each, so the
+# pipelines used with shadows off read nothing extra. gouraud and cel-vertex light their
+# vertices, so they look up there; phong and cel-pixel per fragment; cel computes its
+# intensity per vertex, split by light (CELVK_SHADOW_TERMS), and weighs it per fragment.
+foreach(source IN ITEMS gouraud.vert cel_vertex.vert phong.frag cel.frag cel_pixel.frag)
+  celvk_compile_shader(${source} ".shadows" -DCELVK_SHADOWS)
+endforeach()
+foreach(source IN ITEMS phong.frag cel.frag cel_pixel.frag)
+  celvk_compile_shader(${source} ".normal-depth.shadows" -DCELVK_WRITE_NORMAL_DEPTH -DCELVK_SHADOWS)
+endforeach()
+celvk_compile_shader(cel.vert ".shadows" -DCELVK_SHADOW_TERMS)
+celvk_compile_shader(shadow.vert "")
+
 # Every variant with its source and definitions, for celvk-demo's shader hot reload,
 # which recompiles them the same way (apps/demo/shader_reload.h).
 get_property(variants GLOBAL PROPERTY CELVK_SHADER_VARIANTS)

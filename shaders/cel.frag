@@ -12,6 +12,9 @@ layout(location = 0) in vec4 inBaseColor;
 layout(location = 1) in vec4 inIntensity;  // x: intensity; yzw: vertex colour (cel.vert)
 layout(location = 2) in vec2 inTexcoord;
 layout(location = 3) in vec4 inEyePosition;  // xyz: for the toon options; w: material
+#ifdef CELVK_SHADOWS
+layout(location = 4) in vec4 inLightTerms[2];  // cel.vert's CELVK_SHADOW_TERMS build
+#endif
 layout(location = 0) out vec4 outColor;
 
 void main() {
@@ -19,6 +22,14 @@ void main() {
   vec4 c = inBaseColor * texture(baseColorTexture, inTexcoord);
   float intensity = inIntensity.x;
   vec3 eyePosition = inEyePosition.xyz;
+#ifdef CELVK_SHADOWS
+  // Per fragment, so the shadow's edge is as sharp as the map, not the triangles.
+  float terms[MAX_LIGHTS] = float[MAX_LIGHTS](inLightTerms[0].x, inLightTerms[0].y,
+                                              inLightTerms[0].z, inLightTerms[0].w,
+                                              inLightTerms[1].x, inLightTerms[1].y,
+                                              inLightTerms[1].z, inLightTerms[1].w);
+  intensity = celShadowedIntensity(terms, eyePosition);
+#endif
   // The highlights need a per-fragment normal: the one the vertex stage passes for the
   // outline (normal_depth.glsl); without TOON_SPECULAR or TOON_RIM they are not compiled.
   vec3 highlights = toonHighlights(eyePosition, inOutlineNormal);

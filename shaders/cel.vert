@@ -17,6 +17,11 @@ layout(location = 1) out vec4 outIntensity;
 layout(location = 2) out vec2 outTexcoord;
 // xyz: for the toon highlights only; w (TOON_SHADE, TOON_MTOON only): the material index.
 layout(location = 3) out vec4 outEyePosition;
+#ifdef CELVK_SHADOW_TERMS
+// The shadowed cel pipeline's build: the intensity split by light (celLightTerms), which
+// the fragment stage weighs by each light's visibility there.
+layout(location = 4) out vec4 outLightTerms[2];
+#endif
 
 void main() {
   EyeVertex v = transformVertex();
@@ -29,6 +34,12 @@ void main() {
   outBaseColor = vec4(baseColor, diffuse.a);
   outTexcoord = inTexcoord;
   outEyePosition.xyz = v.position;
+#ifdef CELVK_SHADOW_TERMS
+  float terms[MAX_LIGHTS];
+  celLightTerms(v.position, v.normal, terms);
+  outLightTerms[0] = vec4(terms[0], terms[1], terms[2], terms[3]);
+  outLightTerms[1] = vec4(terms[4], terms[5], terms[6], terms[7]);
+#endif
   // Written only for the options that read them: the paper's cel passes nothing more.
   if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON)) {
     outIntensity.yzw = inColor.rgb;

@@ -31,10 +31,17 @@ vec3 lightColorSum() {
   return sum;
 }
 
-// Unit vector from an eye-space point to the light.
+// Unit vector from an eye-space point to the light; a directional light's is the same
+// everywhere, against its direction of travel (the paper's intensity is then -D.N).
 vec3 directionToLight(Light light, vec3 eyePosition) {
-  return normalize(light.eyePosition.xyz - eyePosition);
+  vec3 toPosition = normalize(light.eyePosition.xyz - eyePosition);
+  return light.type.x == LIGHT_TYPE_DIRECTIONAL ? -light.eyeDirection.xyz : toPosition;
 }
+
+#include "shadows.glsl"
+
+// A light's weight in the several-light intensity (celInputs): its brightness.
+float lightWeight(Light light) { return dot(light.diffuse.rgb, vec3(0.2126, 0.7152, 0.0722)); }
 
 // 1 for point lights; for spot lights pow(cos(angle to the axis), exponent) inside the
 // cone and 0 outside it (the classic OpenGL spot light).
@@ -59,6 +66,8 @@ PhongTerms phongTerms(vec3 eyePosition, vec3 normal, MaterialUniforms material) 
     Light light = lighting.lights[i];
     vec3 toLight = directionToLight(light, eyePosition);
     float spot = spotFactor(light, toLight);
+    // A shadowed point gets the light's ambient only (shadows.glsl; 1 without shadows).
+    spot *= lightVisibility(i, eyePosition, toLight);
     float diffuseTerm = max(dot(normal, toLight), 0.0);
     // No highlight on faces turned away from the light, or it bleeds around the terminator.
     float specularTerm = diffuseTerm > 0.0
@@ -108,13 +117,67 @@ void celInputs(vec3 eyePosition, vec3 eyeNormal, vec3 materialDiffuse, out vec3 
     vec3 toLight = directionToLight(light, eyePosition);
     float lDotN = dot(toLight, normal);
     float spot = spotFactor(light, toLight);
-    float weight = dot(light.diffuse.rgb, vec3(0.2126, 0.7152, 0.0722));  // brightness
+    float weight = lightWeight(light);
+    // Shadows: a shadowed point's intensity for this light is 0 before quantization, so
+    // a shadow falls into band 0 with the faces turned away (1 without shadows).
+    spot *= lightVisibility(i, eyePosition, toLight);
     if (i == 0u) paperIntensity = lDotN * spot;
     baseColor += used ? light.diffuse.rgb * materialDiffuse : vec3(0.0);
     weightedSum += used ? weight * clamp(lDotN, 0.0, 1.0) * spot : 0.0;
     weights += used ? weight : 0.0;
   }
   intensity = count == 1u ? paperIntensity : (weights > 0.0 ? weightedSum / weights : 0.0);
+}
+
+// celInputs()'s intensity split by light, without shadows: the sum of terms[i] is the
+// intensity (light 0's raw L.N with one light, else each light's weighted share). The cel
+// pipeline computes these per vertex and, with shadows, weighs each by its light's
+// visibility per fragment (celShadowedIntensity), since the shadow edge crosses triangles.
+void celLightTerms(vec3 eyePosition, vec3 eyeNormal, out float terms[MAX_LIGHTS]) {
+  vec3 normal = normalize(eyeNormal);
+  uint count = lightCount();
+  float weights = 0.0;
+  for (uint i = 0u; i < MAX_LIGHTS; ++i) terms[i] = 0.0;
+  for (uint i = 0u; i < LIGHT_SLOTS; ++i) {
+    Light light = lighting.lights[i];
+    vec3 toLight = directionToLight(light, eyePosition);
+    float lDotN = dot(toLight, normal);
+    float spot = spotFactor(light, toLight);
+    float weight = i < count ? lightWeight(light) : 0.0;
+    weights += weight;
+    terms[i] = count == 1u ? (i == 0u ? lDotN * spot : 0.0)
+                           : weight * clamp(lDotN, 0.0, 1.0) * spot;
+  }
+  float scale = count == 1u ? 1.0 : (weights > 0.0 ? 1.0 / weights : 0.0);
+  for (uint i = 0u; i < LIGHT_SLOTS; ++i) terms[i] *= scale;
+}
+
+// The sum of celLightTerms' terms, each times its light's visibility at the eye-space point.
+float celShadowedIntensity(float terms[MAX_LIGHTS], vec3 eyePosition) {
+  float intensity = 0.0;
+  for (uint i = 0u; i < LIGHT_SLOTS; ++i) {
+    vec3 toLight = directionToLight(lighting.lights[i], eyePosition);
+    intensity += terms[i] * lightVisibility(i, eyePosition, toLight);
+  }
+  return intensity;
+}
+
+// The lights' visibility at the eye-space point, weighted as the intensity weighs them
+// (light 0's alone with one light): the shadow debug view, and MToon's shadow factor.
+float shadowFraction(vec3 eyePosition) {
+  uint count = lightCount();
+  float weightedSum = 0.0;
+  float weights = 0.0;
+  float first = 1.0;
+  for (uint i = 0u; i < LIGHT_SLOTS; ++i) {
+    Light light = lighting.lights[i];
+    float visibility = lightVisibility(i, eyePosition, directionToLight(light, eyePosition));
+    float weight = i < count ? lightWeight(light) : 0.0;
+    if (i == 0u) first = visibility;
+    weightedSum += weight * visibility;
+    weights += weight;
+  }
+  return count == 1u ? first : (weights > 0.0 ? weightedSum / weights : 1.0);
 }
 
 #endif

@@ -99,6 +99,7 @@ vec3 toonHighlights(vec3 eyePosition, vec3 eyeNormal) {
       float on = toonEdge(dot(normal, normalize(toLight + toViewer)), frame.toonSpecularShape.y,
                           frame.toonSpecularShape.x);
       bool reached = i < count && dot(normal, toLight) > 0.0 && spotFactor(light, toLight) > 0.0;
+      on *= lightVisibility(i, eyePosition, toLight);  // none in the light's shadow
       result += reached ? on * light.specular.rgb * frame.toonSpecularColor.rgb : vec3(0.0);
     }
   }
@@ -124,7 +125,9 @@ vec3 toonColor(vec3 lit, vec3 shade, float intensity, uint levels, vec3 eyePosit
   ToonMaterialUniforms toon = toonMaterials.items[material];
   float isMToon = toon.mtoon.x;
   float toony = toon.mtoon.z;
-  float mtoonBand = toonEdge(intensity + toon.mtoon.y, -1.0 + toony, 1.0 - toony);
+  // In a shadow MToon's band is 0 whatever the shift (MToon multiplies it by the shadow).
+  float mtoonBand = toonEdge(intensity + toon.mtoon.y, -1.0 + toony, 1.0 - toony) *
+                    shadowFraction(eyePosition);
   band = mix(band, vec3(mtoonBand), isMToon);
   float nDotV = dot(normalize(eyeNormal), normalize(-eyePosition));
   float fresnel = pow(clamp(1.0 - nDotV + toon.mtoonOutline.x, 0.0, 1.0), toon.mtoonRim.a);
@@ -142,6 +145,7 @@ vec3 toonDebugColor(float intensity, vec3 eyePosition, vec3 eyeNormal, uint leve
   if (view == TOON_DEBUG_NORMALS) return normalize(eyeNormal) * 0.5 + 0.5;
   if (view == TOON_DEBUG_N_DOT_L) return vec3(clamp(intensity, 0.0, 1.0));
   if (view == TOON_DEBUG_BAND) return vec3(toonify(intensity, levels));
+  if (view == TOON_DEBUG_SHADOW) return vec3(shadowFraction(eyePosition));
   float p22 = frame.projection[2][2], p32 = frame.projection[3][2];
   float near = p32 / p22, far = p32 / (p22 + 1.0);
   return vec3(clamp((far + eyePosition.z) / (far - near), 0.0, 1.0));

@@ -107,6 +107,7 @@ add_executable(celvk_gpu_tests
   gpu/outline_coverage_test.cpp
   gpu/outline_test.cpp
   gpu/profiler_test.cpp
+  gpu/shadow_test.cpp
   gpu/shader_loading_test.cpp
   gpu/shader_reload_test.cpp
   gpu/target_format_test.cpp

@@ -30,14 +30,18 @@ inline constexpr ImageState kTransferSource{
 inline constexpr ImageState kTransferDestination{VK_PIPELINE_STAGE_2_COPY_BIT,
                                                  VK_ACCESS_2_TRANSFER_WRITE_BIT,
                                                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL};
+// Sampled by the vertex and fragment stages (the shadow maps: gouraud looks up per vertex).
+inline constexpr ImageState kShaderRead{
+    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
 inline constexpr ImageState kFragmentShaderRead{VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                                                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
                                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
 }  // namespace image_state
 
-// Transition the whole image (one mip, one layer) from `before` to `after`.
+// Transition the whole image (one mip, `layers` layers) from `before` to `after`.
 void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags aspect,
-                     const ImageState& before, const ImageState& after);
+                     const ImageState& before, const ImageState& after, uint32_t layers = 1);
 
 // Make transfer writes to `buffer` visible to host reads after the submission's fence.
 void transferWriteToHostRead(VkCommandBuffer commands, VkBuffer buffer);

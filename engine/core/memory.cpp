@@ -103,7 +103,7 @@ Buffer createBufferWithData(const Context& context, const void* bytes, VkDeviceS
 }
 
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
-                  VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+                  VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t layers) {
   Image result;
   result.format = format;
   result.extent = extent;
@@ -113,7 +113,7 @@ Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
                                     .format = format,
                                     .extent = {extent.width, extent.height, 1},
                                     .mipLevels = 1,
-                                    .arrayLayers = 1,
+                                    .arrayLayers = layers,
                                     .samples = VK_SAMPLE_COUNT_1_BIT,
                                     .tiling = VK_IMAGE_TILING_OPTIMAL,
                                     .usage = usage,
@@ -132,9 +132,9 @@ Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
   const VkImageViewCreateInfo viewInfo{
       .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
       .image = image,
-      .viewType = VK_IMAGE_VIEW_TYPE_2D,
+      .viewType = layers == 1 ? VK_IMAGE_VIEW_TYPE_2D : VK_IMAGE_VIEW_TYPE_2D_ARRAY,
       .format = format,
-      .subresourceRange = {.aspectMask = aspect, .levelCount = 1, .layerCount = 1}};
+      .subresourceRange = {.aspectMask = aspect, .levelCount = 1, .layerCount = layers}};
   VkImageView view = VK_NULL_HANDLE;
   VK_CHECK(vkCreateImageView(context.device(), &viewInfo, nullptr, &view));
   result.view = ImageViewHandle(context.device(), view);

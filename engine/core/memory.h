@@ -54,8 +54,9 @@ struct Image {
   VkImage get() const { return image.get(); }
 };
 
-// A 2D, single-sample, single-mip image with a view of the whole image.
+// A 2D, single-sample, single-mip image of `layers` layers with a view of the whole image
+// (a 2D view for one layer, else a 2D array view).
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
-                  VkImageUsageFlags usage, VkImageAspectFlags aspect);
+                  VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t layers = 1);
 
 }  // namespace celvk

@@ -144,7 +144,8 @@ FrameLoopResult FrameLoop::run(Renderer& renderer, GpuScene& gpuScene, const Sce
     const auto cpuStart = std::chrono::steady_clock::now();
     const VkFence fence = slot.fence.get();
     VK_CHECK(vkResetFences(device, 1, &fence));
-    gpuScene.updateFrame(index, scene, aspect, settings.levels, settings.toon);
+    gpuScene.updateFrame(index, scene, aspect, settings.levels, settings.toon, settings.shadows,
+                         settings.objects);
 
     VK_CHECK(vkResetCommandBuffer(slot.commands, 0));
     const VkCommandBufferBeginInfo beginInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,

@@ -26,11 +26,19 @@ static_assert(offsetof(Light, diffuse) == 48);
 static_assert(offsetof(Light, specular) == 64);
 static_assert(offsetof(Light, spot) == 80);
 static_assert(offsetof(Light, type) == 96);
-static_assert(sizeof(Light) == 112);  // a multiple of 16: std140 array stride
+static_assert(offsetof(Light, shadow) == 112);
+static_assert(offsetof(Light, shadowDepthRange) == 128);
+static_assert(sizeof(Light) == 144);  // a multiple of 16: std140 array stride
 
 static_assert(offsetof(LightsUniforms, count) == 0);
 static_assert(offsetof(LightsUniforms, lights) == 16);
-static_assert(sizeof(LightsUniforms) == 16 + MAX_LIGHTS * 112);
+static_assert(sizeof(LightsUniforms) == 16 + MAX_LIGHTS * 144);
+
+static_assert(offsetof(ShadowUniforms, worldFromEye) == 0);
+static_assert(offsetof(ShadowUniforms, lights) == 64);
+static_assert(sizeof(ShadowUniforms) == 64 + MAX_LIGHTS * 64);
+static_assert(sizeof(ShadowUniforms) <= 16384, "Vulkan guarantees 16 KiB per UBO range");
+static_assert(sizeof(ShadowConstants) == 64);
 
 static_assert(offsetof(MaterialUniforms, ambient) == 0);
 static_assert(offsetof(MaterialUniforms, diffuse) == 16);

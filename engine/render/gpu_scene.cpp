@@ -16,6 +16,7 @@
 #include "scene/mesh_clusters.h"
 #include "scene/mesh_processing.h"
 #include "scene/mesh_topology.h"
+#include "scene/shadow_projection.h"
 
 namespace celvk {
 namespace {
@@ -52,10 +53,13 @@ gpu::ToonMaterialUniforms toonToGpu(const Material& material) {
 }
 
 gpu::Light toGpu(const Light& light, const glm::mat4& view) {
+  // A directional light has no position; eye space's origin keeps the UBO defined.
+  const glm::vec3 eyePosition =
+      light.type == LightType::Directional ? glm::vec3(0.0f) : toEyeSpace(view, light.position);
   glm::vec3 direction = glm::vec3(view * glm::vec4(light.direction, 0.0f));
   direction = glm::length(direction) > 0.0f ? glm::normalize(direction) : glm::vec3(0, 0, -1);
   const float cutoff = glm::radians(std::clamp(light.cutoffDegrees, 0.0f, 90.0f));
-  return {.eyePosition = glm::vec4(toEyeSpace(view, light.position), 1.0f),
+  return {.eyePosition = glm::vec4(eyePosition, 1.0f),
           .eyeDirection = glm::vec4(direction, std::cos(cutoff)),
           .ambient = glm::vec4(light.ambient, 1.0f),
           .diffuse = glm::vec4(light.diffuse, 1.0f),
@@ -103,7 +107,7 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
 
   const uint32_t setCount = static_cast<uint32_t>(textures_.size());
   const std::array<VkDescriptorPoolSize, 2> poolSizes{{
-      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * setCount + 2 * frameSlots},
+      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * setCount + 3 * frameSlots},
       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, setCount + 2 * frameSlots},
   }};
   const VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
@@ -175,7 +179,8 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
   // Frame slots: camera + lights UBO and set 0 each.
   const VkDeviceSize uboAlignment = context.properties().limits.minUniformBufferOffsetAlignment;
   lightsOffset_ = alignUp(sizeof(gpu::FrameUniforms), uboAlignment);
-  const VkDeviceSize frameBytes = lightsOffset_ + sizeof(gpu::LightsUniforms);
+  shadowsOffset_ = alignUp(lightsOffset_ + sizeof(gpu::LightsUniforms), uboAlignment);
+  const VkDeviceSize frameBytes = shadowsOffset_ + sizeof(gpu::ShadowUniforms);
   frames_.resize(frameSlots);
   for (FrameSlot& slot : frames_) {
     slot.uniforms =
@@ -200,7 +205,10 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
     };
     const VkDescriptorImageInfo rampInfo = lookupInfo(toonTextures_.ramp);
     const VkDescriptorImageInfo xtoonInfo = lookupInfo(toonTextures_.xtoon);
-    const std::array<VkWriteDescriptorSet, 4> writes{{
+    const VkDescriptorBufferInfo shadowsInfo{.buffer = slot.uniforms.get(),
+                                             .offset = shadowsOffset_,
+                                             .range = sizeof(gpu::ShadowUniforms)};
+    const std::array<VkWriteDescriptorSet, 5> writes{{
         {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
          .dstSet = slot.set,
          .dstBinding = BINDING_FRAME_UNIFORMS,
@@ -225,6 +233,12 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
          .descriptorCount = 1,
          .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
          .pImageInfo = &xtoonInfo},
+        {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+         .dstSet = slot.set,
+         .dstBinding = BINDING_SHADOWS,
+         .descriptorCount = 1,
+         .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+         .pBufferInfo = &shadowsInfo},
     }};
     vkUpdateDescriptorSets(device, writes.size(), writes.data(), 0, nullptr);
   }
@@ -282,7 +296,8 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
 }
 
 void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint32_t levels,
-                           const ToonSettings& toon) {
+                           const ToonSettings& toon, const ShadowSettings& shadows,
+                           ObjectRange shadowCasters) {
   FrameSlot& frame = frames_.at(slot);
   frame.view = scene.camera.view();
   frame.projection = scene.camera.projection(aspect);
@@ -307,9 +322,69 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
   frame.lightCount = static_cast<uint32_t>(count);
   lights.count = glm::uvec4(frame.lightCount, 0, 0, 0);
   for (std::size_t i = 0; i < count; ++i) lights.lights[i] = toGpu(scene.lights[i], frame.view);
+
+  // Shadows: the maps' plan for the shadow pass, and what the lit shaders read of it.
+  const std::vector<Light> shadowLights(scene.lights.begin(), scene.lights.begin() + count);
+  frame.shadowCasters = shadowCasters;
+  ShadowSettings plannable = shadows;  // a resolution out of range fails in the Renderer
+  plannable.resolution = std::clamp(shadows.resolution, kMinShadowResolution, kMaxShadowResolution);
+  frame.shadowPlan =
+      planShadowMaps(shadowLights, plannable, worldBounds(shadowCasters), scene.camera, aspect);
+  lights.count.y = validShadowPcf(shadows.pcf) ? (shadows.pcf - 1) / 2 : 0;
+  gpu::ShadowUniforms shadowUniforms{};
+  const glm::mat4 worldFromEye = glm::inverse(frame.view);
+  shadowUniforms.worldFromEye = glm::mat4(glm::mat3(worldFromEye));
+  for (const LightShadowMaps& maps : frame.shadowPlan.lights) {
+    gpu::Light& light = lights.lights[maps.light];
+    light.shadow = glm::vec4(float(maps.firstLayer), float(maps.layerCount), maps.bias,
+                             maps.perspective ? 1.0f : 0.0f);
+    light.shadowDepthRange = glm::vec4(maps.nearPlane, maps.farPlane, 0.0f, 0.0f);
+    if (maps.layerCount == 1)
+      shadowUniforms.lights[maps.light] = frame.shadowPlan.layers[maps.firstLayer] * worldFromEye;
+  }
   char* mapped = static_cast<char*>(frame.uniforms.mapped);
   std::memcpy(mapped, &frameUniforms, sizeof(frameUniforms));
   std::memcpy(mapped + lightsOffset_, &lights, sizeof(lights));
+  std::memcpy(mapped + shadowsOffset_, &shadowUniforms, sizeof(shadowUniforms));
+}
+
+Bounds GpuScene::worldBounds(ObjectRange objects) const {
+  Bounds bounds{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+  const auto [first, end] = objectSpan(objects);
+  for (std::size_t i = first; i < end; ++i) {
+    const GpuMesh& mesh = meshes_[objects_[i].mesh];
+    if (mesh.ranges.empty()) continue;
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::vec3 world =
+          glm::vec3(objects_[i].transform * glm::vec4(mesh.bounds.corner(corner), 1.0f));
+      bounds.min = glm::min(bounds.min, world);
+      bounds.max = glm::max(bounds.max, world);
+    }
+  }
+  if (glm::any(glm::greaterThan(bounds.min, bounds.max))) return Bounds{};
+  return bounds;
+}
+
+void GpuScene::drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32_t layer,
+                                 VkPipelineLayout layout) const {
+  const FrameSlot& frame = frames_.at(slot);
+  const glm::mat4& clipFromWorld = frame.shadowPlan.layers.at(layer);
+  const auto [first, end] = objectSpan(frame.shadowCasters);
+  for (std::size_t i = first; i < end; ++i) {
+    const SceneObject& object = objects_[i];
+    const GpuMesh& mesh = meshes_[object.mesh];
+    if (mesh.ranges.empty()) continue;
+    const gpu::ShadowConstants constants{.clipFromObject = clipFromWorld * object.transform};
+    vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(constants),
+                       &constants);
+    const VkDeviceSize offset = 0;
+    const VkBuffer vertices = mesh.vertices.get();
+    vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
+    vkCmdBindIndexBuffer(commands, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
+    // The ranges split the index buffer by material; depth needs none of that: one draw.
+    const DrawRange& last = mesh.ranges.back();
+    vkCmdDrawIndexed(commands, last.firstIndex + last.indexCount, 1, 0, 0, 0);
+  }
 }
 
 std::pair<std::size_t, std::size_t> GpuScene::objectSpan(ObjectRange objects) const {

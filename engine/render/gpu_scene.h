@@ -13,6 +13,8 @@
 #include "render/toon_textures.h"
 #include "scene/scene.h"
 #include "scene/screen_rect.h"
+#include "scene/shadow_projection.h"
+#include "scene/shadows.h"
 #include "scene/tile_cover.h"
 #include "scene/toon.h"
 
@@ -51,8 +53,19 @@ class GpuScene {
   // Writes the camera, M and the lights (transformed to eye space) for `slot`.
   // `aspect` is the target's width / height; `levels` is M (>= 1).
   // `toon`: the parameters of the cel pipelines' toon options (scene/toon.h).
+  // `shadows`: when enabled, plans the casting lights' maps over `shadowCasters` (what the
+  // frame draws: those objects cast and receive) for the shadow pass and the lit shaders.
   void updateFrame(uint32_t slot, const Scene& scene, float aspect, uint32_t levels,
-                   const ToonSettings& toon = {});
+                   const ToonSettings& toon = {}, const ShadowSettings& shadows = {},
+                   ObjectRange shadowCasters = {});
+
+  // The shadow maps the last updateFrame() planned for `slot`; no layers: no shadows.
+  const ShadowPlan& shadowPlan(uint32_t slot) const { return frames_.at(slot).shadowPlan; }
+  // Draws the planned casters' depth into shadow map `layer` of `slot`'s plan: positions
+  // only, one draw per object. The pipeline (ShadingPipelines::shadowCasterPipeline),
+  // viewport, scissor and depth bias are the caller's.
+  void drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32_t layer,
+                         VkPipelineLayout layout) const;
 
   // Binds set 0 of `slot` and draws every object: one draw per group of triangles that
   // share a texture and sidedness, front faces flipped for mirroring transforms.
@@ -97,11 +110,15 @@ class GpuScene {
     glm::vec3 eye{0.0f};      // world space
     float nearReach = 0.0f;   // farthest distance from the eye of a point on the near plane
     uint32_t lightCount = 0;  // lights.count.x as last written
+    ShadowPlan shadowPlan;
+    ObjectRange shadowCasters;
   };
 
   // [first, end) of objects_ that `objects` names, clipped to the scene.
   std::pair<std::size_t, std::size_t> objectSpan(ObjectRange objects) const;
   GpuMesh uploadMesh(const Mesh& mesh, const Scene& scene) const;
+  // The world box of `objects` (the zero box when they draw nothing).
+  Bounds worldBounds(ObjectRange objects) const;
 
   const Context& context_;
   DescriptorPoolHandle pool_;
@@ -114,6 +131,7 @@ class GpuScene {
   std::vector<FrameSlot> frames_;
   std::vector<SceneObject> objects_;
   VkDeviceSize lightsOffset_ = 0;
+  VkDeviceSize shadowsOffset_ = 0;  // ShadowUniforms in each frame slot's buffer
   std::size_t triangleCount_ = 0;
 };
 

@@ -42,6 +42,7 @@ PipelineHandle createGraphicsPipeline(VkDevice device,
       .polygonMode = description.polygonMode,
       .cullMode = description.cullMode,
       .frontFace = description.frontFace,
+      .depthBiasEnable = description.dynamicDepthBias ? VK_TRUE : VK_FALSE,
       .lineWidth = 1.0f};
   // One sample: every pixel is the background or exactly one fragment's value, which is
   // what makes the cel output's colour set exactly predictable.
@@ -60,13 +61,16 @@ PipelineHandle createGraphicsPipeline(VkDevice device,
       .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
       .attachmentCount = uint32_t(blend.size()),
       .pAttachments = blend.data()};
-  // Viewport and scissor always; cull mode and front face, the last two, with dynamicCulling.
-  const std::array<VkDynamicState, 4> dynamicStates{
-      VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE,
-      VK_DYNAMIC_STATE_FRONT_FACE};
+  // Viewport and scissor always; cull mode and front face with dynamicCulling; depth bias
+  // with dynamicDepthBias.
+  std::vector<VkDynamicState> dynamicStates{VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  if (description.dynamicCulling)
+    dynamicStates.insert(dynamicStates.end(),
+                         {VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_FRONT_FACE});
+  if (description.dynamicDepthBias) dynamicStates.push_back(VK_DYNAMIC_STATE_DEPTH_BIAS);
   const VkPipelineDynamicStateCreateInfo dynamicState{
       .sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
-      .dynamicStateCount = description.dynamicCulling ? 4u : 2u,
+      .dynamicStateCount = uint32_t(dynamicStates.size()),
       .pDynamicStates = dynamicStates.data()};
   const VkPipelineRenderingCreateInfo renderingInfo{
       .sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
@@ -76,7 +80,7 @@ PipelineHandle createGraphicsPipeline(VkDevice device,
   const VkGraphicsPipelineCreateInfo pipelineInfo{
       .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
       .pNext = &renderingInfo,
-      .stageCount = stages.size(),
+      .stageCount = description.fragmentShader ? 2u : 1u,
       .pStages = stages.data(),
       .pVertexInputState = &vertexInput,
       .pInputAssemblyState = &inputAssembly,

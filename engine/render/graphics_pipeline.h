@@ -13,7 +13,7 @@ namespace celvk {
 
 struct GraphicsPipelineDescription {
   VkShaderModule vertexShader = VK_NULL_HANDLE;
-  VkShaderModule fragmentShader = VK_NULL_HANDLE;
+  VkShaderModule fragmentShader = VK_NULL_HANDLE;        // none: a depth-only pass
   const VkSpecializationInfo* specialization = nullptr;  // the same for both stages
   // Empty for a full-screen pass, whose vertex shader makes its own triangle.
   std::span<const VkVertexInputBindingDescription> vertexBindings;
@@ -27,6 +27,8 @@ struct GraphicsPipelineDescription {
   bool depthTest = false;
   bool depthWrite = false;
   VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+  // Depth bias set per pass (vkCmdSetDepthBias): the shadow pass's slope-scaled bias.
+  bool dynamicDepthBias = false;
   std::span<const VkFormat> colorFormats;
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
   // One per colour attachment; empty: no blending, every channel written, for all of them.

@@ -47,13 +47,23 @@ Renderer::Renderer(const Context& context, const ShadingPipelines& pipelines, Vk
                                VK_IMAGE_ASPECT_COLOR_BIT)),
       readback_(createBuffer(context, VkDeviceSize(extent.width) * extent.height * 4,
                              VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Readback)),
-      outlineInput_(context, pipelines.outline(), normalDepth_.view.get()) {}
+      outlineInput_(context, pipelines.outline(), normalDepth_.view.get()),
+      shadowPass_(context, pipelines) {}
 
 void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
                            const glm::vec3& background, const FrameSettings& settings,
                            const PassClock& clock) const {
+  // No casting light (or shadows off): the pipelines without shadows, no shadow pass.
+  const uint32_t shadowLayers = uint32_t(scene.shadowPlan(slot).layers.size());
+  const bool shadows = settings.shadows.enabled && shadowLayers > 0;
+  if (shadows) {
+    validateShadowSettings(context_, pipelines_.formats().shadowDepth, settings.shadows);
+    shadowPass_.prepare(shadowLayers, settings.shadows.resolution);
+    clock.time(commands, Pass::Shadow,
+               [&] { shadowPass_.record(commands, scene, slot, settings.shadows); });
+  }
   clock.time(commands, Pass::Scene,
-             [&] { recordScenePass(commands, scene, slot, background, settings); });
+             [&] { recordScenePass(commands, scene, slot, background, settings, shadows); });
   if (sobelOutline(settings.outline)) {
     // Lines lie within a few pixels of the objects' pixels; further out the pass would
     // find nothing but background, so it runs only over the tiles near them.
@@ -87,7 +97,8 @@ void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint
 }
 
 void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
-                               const glm::vec3& background, const FrameSettings& settings) const {
+                               const glm::vec3& background, const FrameSettings& settings,
+                               bool shadows) const {
   // Previous contents are cleared, so the old layout can be UNDEFINED; the source stage
   // covers the previous frame's readback or blit of the same image.
   transitionImage(
@@ -142,9 +153,15 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
       settings.toon.debugView != DebugView::None && !takesToonOptions(settings.shading)
           ? Shading::Cel
           : settings.shading;
-  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                    pipelines_.pipeline(shading, outline, settings.wireframe,
-                                        scene.lightCount(slot), toonFeatures(settings.toon)));
+  vkCmdBindPipeline(
+      commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+      pipelines_.pipeline(shading, outline, settings.wireframe, scene.lightCount(slot),
+                          toonFeatures(settings.toon), shadows));
+  if (shadows) {
+    const VkDescriptorSet shadowSet = shadowPass_.set();
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout(),
+                            SET_SHADOW, 1, &shadowSet, 0, nullptr);
+  }
   const VkViewport viewport{.width = float(extent_.width),
                             .height = float(extent_.height),
                             .minDepth = 0.0f,
@@ -196,7 +213,7 @@ RgbaImage Renderer::renderToImage(GpuScene& gpuScene, const Scene& scene,
                                   const FrameSettings& settings) {
   if (settings.levels < 1) throw Error("the number of shading levels M must be at least 1");
   gpuScene.updateFrame(0, scene, float(extent_.width) / float(extent_.height), settings.levels,
-                       settings.toon);
+                       settings.toon, settings.shadows, settings.objects);
   context_.submitAndWait([&](VkCommandBuffer commands) {
     recordFrame(commands, gpuScene, 0, scene.background, settings);
     recordReadback(commands);

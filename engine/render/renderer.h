@@ -13,6 +13,7 @@
 #include "render/gpu_profiler.h"
 #include "render/gpu_scene.h"
 #include "render/outline_pass.h"
+#include "render/shadow_pass.h"
 #include "scene/rgba_image.h"
 #include "scene/shading.h"
 #include "scene/shadows.h"
@@ -45,7 +46,9 @@ class Renderer {
   Renderer(const Context& context, const ShadingPipelines& pipelines, VkExtent2D extent);
 
   // Records the frame's passes for `slot` of `scene`; the colour target ends as a transfer
-  // source, ready for readback or a blit. updateFrame() on `scene` must precede it.
+  // source, ready for readback or a blit. updateFrame() on `scene` must precede it, with
+  // settings.shadows (frameShadows()) for shadows to be drawn. Throws celvk::Error when the
+  // shadows cannot be drawn (validateShadowSettings) or their pipelines were not built.
   // `clock` times each pass (render/gpu_profiler.h); the default one writes nothing.
   void recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
                    const glm::vec3& background, const FrameSettings& settings,
@@ -62,10 +65,13 @@ class Renderer {
 
   VkExtent2D extent() const { return extent_; }
   const Image& colorTarget() const { return color_; }
+  // The shadow maps as last drawn (their layers and resolution; 0 before any shadow).
+  const ShadowPass& shadowPass() const { return shadowPass_; }
 
  private:
   void recordScenePass(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
-                       const glm::vec3& background, const FrameSettings& settings) const;
+                       const glm::vec3& background, const FrameSettings& settings,
+                       bool shadows) const;
 
   const Context& context_;
   const ShadingPipelines& pipelines_;
@@ -75,6 +81,9 @@ class Renderer {
   Image normalDepth_;  // eye normal and linear depth, written only with the outline on
   Buffer readback_;
   OutlineInput outlineInput_;
+  // Re-sized by recordFrame when a frame's plan needs other maps (a cache of the frame's
+  // inputs, as ShadingPipelines' first-use pipelines are): mutable.
+  mutable ShadowPass shadowPass_;
 };
 
 // Throws celvk::Error unless 1 <= levels and the extent fits the device.

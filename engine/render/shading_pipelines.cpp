@@ -18,24 +18,41 @@ namespace {
 struct StageFiles {
   const char* vertex;
   const char* fragment;
-  bool lit;  // reads the lights: also built with LIGHT_SLOTS = 1
+  bool lit;  // reads the lights: also built with LIGHT_SLOTS = 1, and with shadows
+  // Which stage reads the shadow maps in the shadow variant: its ".shadows" build
+  // (shaders/CMakeLists.txt) replaces the plain one.
+  bool vertexShadows;
+  bool fragmentShadows;
 };
 
 // Indexed by Shading; the file names are the build's outputs for the shaders/ sources.
 constexpr std::array<StageFiles, kShadings.size()> kStageFiles{{
-    {"mesh.vert.spv", "flat.frag.spv", false},
-    {"gouraud.vert.spv", "gouraud.frag.spv", true},
-    {"mesh.vert.spv", "phong.frag.spv", true},
-    {"cel.vert.spv", "cel.frag.spv", true},
-    {"cel_vertex.vert.spv", "textured_color.frag.spv", true},
-    {"mesh.vert.spv", "cel_pixel.frag.spv", true},
+    {"mesh.vert.spv", "flat.frag.spv", false, false, false},
+    {"gouraud.vert.spv", "gouraud.frag.spv", true, true, false},
+    {"mesh.vert.spv", "phong.frag.spv", true, false, true},
+    {"cel.vert.spv", "cel.frag.spv", true, true, true},
+    {"cel_vertex.vert.spv", "textured_color.frag.spv", true, true, false},
+    {"mesh.vert.spv", "cel_pixel.frag.spv", true, false, true},
 }};
 
+constexpr const char* kShadowCasterVertex = "shadow.vert.spv";
+
+// "x.spv" -> "x.SUFFIX.spv".
+std::string withSuffix(std::string file, const char* suffix) {
+  file.insert(file.size() - 4, suffix);
+  return file;
+}
+
+std::string vertexFile(const StageFiles& files, bool shadows) {
+  return shadows && files.vertexShadows ? withSuffix(files.vertex, ".shadows") : files.vertex;
+}
+
 // "x.frag.spv" -> "x.frag.normal-depth.spv": the build's second variant, which also writes
-// the outline pass's normal-depth target.
-std::string fragmentFile(const StageFiles& files, bool normalDepth) {
+// the outline pass's normal-depth target; ".shadows" after it for the shadow variant.
+std::string fragmentFile(const StageFiles& files, bool normalDepth, bool shadows) {
   std::string fragment = files.fragment;
-  if (normalDepth) fragment.insert(fragment.size() - 4, ".normal-depth");
+  if (normalDepth) fragment = withSuffix(fragment, ".normal-depth");
+  if (shadows && files.fragmentShadows) fragment = withSuffix(fragment, ".shadows");
   return fragment;
 }
 
@@ -71,7 +88,7 @@ ShadingPipelines::ShadingPipelines(const Context& context,
   for (const uint32_t mask : toonVariants)
     if (std::find(toonMasks_.begin(), toonMasks_.end(), mask) == toonMasks_.end())
       toonMasks_.push_back(mask);
-  pipelines_.resize(toonMasks_.size() * 8 * kShadings.size());
+  pipelines_.resize(toonMasks_.size() * kPipelinesPerToonSlot);
   VkDevice device = context.device();
   if (wireframe && !context.wireframeSupported())
     throw Error("the device cannot draw wireframes (no fillModeNonSolid feature)");
@@ -93,7 +110,15 @@ ShadingPipelines::ShadingPipelines(const Context& context,
                                              {.binding = BINDING_TOON_XTOON,
                                               .descriptorType = kSampler,
                                               .descriptorCount = 1,
-                                              .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT}});
+                                              .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT},
+                                             {.binding = BINDING_SHADOWS,
+                                              .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                              .descriptorCount = 1,
+                                              .stageFlags = kBothStages}});
+  shadowSetLayout_ = createSetLayout(device, {{.binding = BINDING_SHADOW_MAP,
+                                               .descriptorType = kSampler,
+                                               .descriptorCount = 1,
+                                               .stageFlags = kBothStages}});
   materialSetLayout_ =
       createSetLayout(device, {{.binding = BINDING_MATERIALS,
                                 .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
@@ -108,12 +133,16 @@ ShadingPipelines::ShadingPipelines(const Context& context,
                                 .descriptorCount = 1,
                                 .stageFlags = kBothStages}});
 
-  std::array<VkDescriptorSetLayout, 2> setLayouts{};
+  std::array<VkDescriptorSetLayout, 3> setLayouts{};
   setLayouts[SET_FRAME] = frameSetLayout_.get();
   setLayouts[SET_MATERIAL] = materialSetLayout_.get();
+  setLayouts[SET_SHADOW] = shadowSetLayout_.get();
   const VkPushConstantRange pushRange{
       .stageFlags = VK_SHADER_STAGE_VERTEX_BIT, .offset = 0, .size = sizeof(gpu::DrawConstants)};
   layout_ = createPipelineLayout(device, setLayouts, pushRange);
+  const VkPushConstantRange shadowPushRange{
+      .stageFlags = VK_SHADER_STAGE_VERTEX_BIT, .offset = 0, .size = sizeof(gpu::ShadowConstants)};
+  shadowCasterLayout_ = createPipelineLayout(device, {}, shadowPushRange);
   hullOutline_ = HullOutlinePipelines(context, shaderDirectory, formats_.color, formats_.depth,
                                       frameSetLayout_.get(), materialSetLayout_.get());
 
@@ -123,42 +152,101 @@ ShadingPipelines::ShadingPipelines(const Context& context,
   cache_ = PipelineCacheHandle(device, cache);
 
   if (build_ == PipelineBuild::UpFront) {
-    build(shaderDirectory, 0, onlyFiles);
+    build(shaderDirectory, 0, onlyFiles, {false});
     return;
   }
   for (const StageFiles& files : kStageFiles)
-    for (const bool normalDepth : {false, true})
-      for (const std::string& file : {std::string(files.vertex), fragmentFile(files, normalDepth)})
-        if (!modules_.contains(file))
-          modules_.emplace(file, createShaderModule(device, shaderDirectory / file));
+    for (const bool shadows : {false, true})
+      for (const bool normalDepth : {false, true})
+        for (const std::string& file :
+             {vertexFile(files, shadows), fragmentFile(files, normalDepth, shadows)})
+          if (!modules_.contains(file))
+            modules_.emplace(file, createShaderModule(device, shaderDirectory / file));
+  modules_.emplace(kShadowCasterVertex,
+                   createShaderModule(device, shaderDirectory / kShadowCasterVertex));
 }
 
 void ShadingPipelines::build(const std::filesystem::path& shaderDirectory,
-                             std::size_t firstToonSlot, const std::set<std::string>* onlyFiles) {
-  for (const bool lines : {false, true}) {
-    if (lines && !hasWireframe_) break;
-    for (const bool normalDepth : {false, true}) {
-      for (const ShadingInfo& info : kShadings) {
-        const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
-        const std::string fragment = fragmentFile(files, normalDepth);
-        if (onlyFiles && !onlyFiles->contains(files.vertex) && !onlyFiles->contains(fragment))
-          continue;
-        const ShaderModuleHandle vertexModule =
-            createShaderModule(device_, shaderDirectory / files.vertex);
-        const ShaderModuleHandle fragmentModule =
-            createShaderModule(device_, shaderDirectory / fragment);
-        for (std::size_t toonSlot = firstToonSlot; toonSlot < toonMasks_.size(); ++toonSlot) {
-          if (toonSlot > 0 && !takesToonOptions(info.shading)) break;
-          for (const bool oneLight : {false, true}) {
-            if (oneLight && !files.lit) break;
-            pipelines_[index(info.shading, normalDepth, lines, oneLight, toonSlot)] =
-                createShadingPipeline(vertexModule.get(), fragmentModule.get(), normalDepth, lines,
-                                      oneLight, toonMasks_[toonSlot]);
+                             std::size_t firstToonSlot, const std::set<std::string>* onlyFiles,
+                             std::initializer_list<bool> shadowModes) {
+  for (const bool shadows : shadowModes) {
+    if (shadows && (!onlyFiles || onlyFiles->contains(kShadowCasterVertex)))
+      shadowCaster_ = createShadowCasterPipeline(
+          createShaderModule(device_, shaderDirectory / kShadowCasterVertex).get());
+    for (const bool lines : {false, true}) {
+      if (lines && !hasWireframe_) break;
+      for (const bool normalDepth : {false, true}) {
+        for (const ShadingInfo& info : kShadings) {
+          const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
+          if (shadows && !files.lit) continue;
+          const std::string vertex = vertexFile(files, shadows);
+          const std::string fragment = fragmentFile(files, normalDepth, shadows);
+          if (onlyFiles && !onlyFiles->contains(vertex) && !onlyFiles->contains(fragment)) continue;
+          const ShaderModuleHandle vertexModule =
+              createShaderModule(device_, shaderDirectory / vertex);
+          const ShaderModuleHandle fragmentModule =
+              createShaderModule(device_, shaderDirectory / fragment);
+          for (std::size_t toonSlot = firstToonSlot; toonSlot < toonMasks_.size(); ++toonSlot) {
+            if (toonSlot > 0 && !takesToonOptions(info.shading)) break;
+            for (const bool oneLight : {false, true}) {
+              if (oneLight && !files.lit) break;
+              pipelines_[index(info.shading, normalDepth, lines, oneLight, shadows, toonSlot)] =
+                  createShadingPipeline(vertexModule.get(), fragmentModule.get(), normalDepth,
+                                        lines, oneLight, toonMasks_[toonSlot]);
+            }
           }
         }
       }
     }
   }
+}
+
+PipelineHandle ShadingPipelines::createShadowCasterPipeline(VkShaderModule vertex) const {
+  const std::array<VkVertexInputAttributeDescription, 1> attributes{
+      meshVertexAttribute(LOCATION_POSITION)};
+  // Both faces: open meshes (a floor, a leaf) cast from either side; the slope-scaled bias
+  // keeps lit faces from shadowing themselves.
+  return createGraphicsPipeline(device_, {.vertexShader = vertex,
+                                          .vertexBindings = {&kMeshVertexBinding, 1},
+                                          .vertexAttributes = attributes,
+                                          .cullMode = VK_CULL_MODE_NONE,
+                                          .depthTest = true,
+                                          .depthWrite = true,
+                                          .depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL,
+                                          .dynamicDepthBias = true,
+                                          .depthFormat = formats_.shadowDepth,
+                                          .layout = shadowCasterLayout_.get(),
+                                          .cache = cache_.get()});
+}
+
+bool ShadingPipelines::hasShadowVariants() const {
+  return build_ == PipelineBuild::OnFirstUse || hasShadows_;
+}
+
+void ShadingPipelines::addShadowVariants(const std::filesystem::path& shaderDirectory) {
+  if (hasShadowVariants()) return;
+  try {
+    build(shaderDirectory, 0, nullptr, {true});
+  } catch (...) {
+    for (std::size_t slot = 0; slot < toonMasks_.size(); ++slot)
+      for (const ShadingInfo& info : kShadings)
+        for (const bool normalDepth : {false, true})
+          for (const bool lines : {false, true})
+            for (const bool oneLight : {false, true})
+              pipelines_[index(info.shading, normalDepth, lines, oneLight, true, slot)] = {};
+    shadowCaster_ = {};
+    throw;
+  }
+  hasShadows_ = true;
+}
+
+VkPipeline ShadingPipelines::shadowCasterPipeline() const {
+  if (!shadowCaster_) {
+    if (build_ != PipelineBuild::OnFirstUse)
+      throw Error("the shadow pipelines were not built (ShadingPipelines::addShadowVariants)");
+    shadowCaster_ = createShadowCasterPipeline(modules_.at(kShadowCasterVertex).get());
+  }
+  return shadowCaster_.get();
 }
 
 PipelineHandle ShadingPipelines::createShadingPipeline(VkShaderModule vertex,
@@ -215,12 +303,15 @@ void ShadingPipelines::addToonVariant(const std::filesystem::path& shaderDirecto
                                       uint32_t toonFeatures) {
   if (hasToonVariant(toonFeatures)) return;
   toonMasks_.push_back(toonFeatures);
-  pipelines_.resize(toonMasks_.size() * 8 * kShadings.size());
+  pipelines_.resize(toonMasks_.size() * kPipelinesPerToonSlot);
   try {
-    build(shaderDirectory, toonMasks_.size() - 1, nullptr);
+    if (hasShadows_)
+      build(shaderDirectory, toonMasks_.size() - 1, nullptr, {false, true});
+    else
+      build(shaderDirectory, toonMasks_.size() - 1, nullptr, {false});
   } catch (...) {
     toonMasks_.pop_back();
-    pipelines_.resize(toonMasks_.size() * 8 * kShadings.size());
+    pipelines_.resize(toonMasks_.size() * kPipelinesPerToonSlot);
     throw;
   }
 }
@@ -231,6 +322,7 @@ std::vector<PipelineHandle> ShadingPipelines::rebuild(const Context& context,
   // Everything is built before anything is swapped: a failure leaves this set as it was.
   ShadingPipelines rebuilt(context, shaderDirectory, formats_, hasWireframe_, toonMasks_,
                            PipelineBuild::UpFront, &changedFiles);
+  if (hasShadows_) rebuilt.build(shaderDirectory, 0, &changedFiles, {true});
   std::vector<PipelineHandle> retired;
   for (std::size_t i = 0; i < pipelines_.size(); ++i) {
     if (!rebuilt.pipelines_[i]) continue;
@@ -240,6 +332,10 @@ std::vector<PipelineHandle> ShadingPipelines::rebuild(const Context& context,
   // Pipelines made on first use from now on come from the new files.
   for (auto& [file, module] : modules_)
     if (changedFiles.contains(file)) module = createShaderModule(device_, shaderDirectory / file);
+  if (rebuilt.shadowCaster_) {
+    retired.push_back(std::move(shadowCaster_));
+    shadowCaster_ = std::move(rebuilt.shadowCaster_);
+  }
   if (changedFiles.contains("fullscreen.vert.spv") || changedFiles.contains("outline.frag.spv"))
     for (PipelineHandle& old : outline_.replacePipelines(std::move(rebuilt.outline_)))
       retired.push_back(std::move(old));
@@ -256,23 +352,28 @@ std::size_t ShadingPipelines::toonSlot(uint32_t toonFeatures) const {
     throw Error("the cel pipelines with toon options " + toonFeatureNames(toonFeatures) +
                 " were not built (ShadingPipelines(..., toonVariants))");
   toonMasks_.push_back(toonFeatures);
-  pipelines_.resize(toonMasks_.size() * 8 * kShadings.size());
+  pipelines_.resize(toonMasks_.size() * kPipelinesPerToonSlot);
   return toonMasks_.size() - 1;
 }
 
 VkPipeline ShadingPipelines::pipeline(Shading shading, bool normalDepth, bool wireframe,
-                                      uint32_t lightCount, uint32_t toonFeatures) const {
+                                      uint32_t lightCount, uint32_t toonFeatures,
+                                      bool shadows) const {
   if (wireframe && !hasWireframe_)
     throw Error("wireframe pipelines were not built (ShadingPipelines(..., wireframe = true))");
   const StageFiles& files = kStageFiles[static_cast<std::size_t>(shading)];
+  shadows = shadows && files.lit;  // flat reads no light, so it casts no shadow either
+  if (shadows && !hasShadowVariants())
+    throw Error("the shadow pipelines were not built (ShadingPipelines::addShadowVariants)");
   const bool oneLight = lightCount <= 1 && files.lit;
   if (!takesToonOptions(shading)) toonFeatures = 0;
   const std::size_t slot = toonSlot(toonFeatures);
-  PipelineHandle& entry = pipelines_[index(shading, normalDepth, wireframe, oneLight, slot)];
+  PipelineHandle& entry =
+      pipelines_[index(shading, normalDepth, wireframe, oneLight, shadows, slot)];
   if (!entry && build_ == PipelineBuild::OnFirstUse)
-    entry = createShadingPipeline(modules_.at(files.vertex).get(),
-                                  modules_.at(fragmentFile(files, normalDepth)).get(), normalDepth,
-                                  wireframe, oneLight, toonFeatures);
+    entry = createShadingPipeline(modules_.at(vertexFile(files, shadows)).get(),
+                                  modules_.at(fragmentFile(files, normalDepth, shadows)).get(),
+                                  normalDepth, wireframe, oneLight, toonFeatures);
   return entry.get();
 }
 

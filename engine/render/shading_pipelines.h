@@ -27,6 +27,9 @@ struct TargetFormats {
   // Eye normal (xyz) and linear depth (w) for the outline pass: 16-bit float keeps depth
   // differences of a few pixels' size visible at the far plane.
   VkFormat normalDepth = VK_FORMAT_R16G16B16A16_SFLOAT;
+  // The shadow maps (render/shadow_pass.h): rendered as depth and sampled; the Renderer
+  // checks the device can do both before it draws shadows.
+  VkFormat shadowDepth = VK_FORMAT_D32_SFLOAT;
 };
 
 // When the shading pipelines are created. On lavapipe each one is an LLVM compile (about
@@ -73,9 +76,23 @@ class ShadingPipelines {
   // celvk::Error when that variant was not built (UpFront only).
   // OnFirstUse creates the pipeline on the first call for it: const as a cache is, and
   // like the recording that calls it, for one thread at a time.
+  // `shadows`: the variant that reads the shadow maps (set SET_SHADOW, the frame's
+  // ShadowUniforms); flat has none and ignores it. Throws celvk::Error when UpFront and
+  // addShadowVariants() was not called.
   VkPipeline pipeline(Shading shading, bool normalDepth = false, bool wireframe = false,
-                      uint32_t lightCount = UINT32_MAX, uint32_t toonFeatures = 0) const;
+                      uint32_t lightCount = UINT32_MAX, uint32_t toonFeatures = 0,
+                      bool shadows = false) const;
   bool hasWireframe() const { return hasWireframe_; }
+  // The shadow variants of every shading pipeline (and the toon variants built so far, and
+  // those added later) and the shadow pass's pipeline. UpFront builds them only when asked
+  // (twice the pipelines of a set that never draws shadows); OnFirstUse has them always.
+  // Throws celvk::Error, with nothing added, when a file is missing or a pipeline fails.
+  bool hasShadowVariants() const;
+  void addShadowVariants(const std::filesystem::path& shaderDirectory);
+  // The shadow pass's depth-only pipeline (shadow.vert) and its layout: push constants only.
+  VkPipeline shadowCasterPipeline() const;
+  VkPipelineLayout shadowCasterLayout() const { return shadowCasterLayout_.get(); }
+  VkDescriptorSetLayout shadowSetLayout() const { return shadowSetLayout_.get(); }
   // Whether the cel pipelines with `toonFeatures` were built; addToonVariant builds them
   // (16 pipelines at most; celvk-demo, for options outside its up-front set, between two
   // frames: the new pipelines are appended, the ones in use stay). Throws celvk::Error,
@@ -94,33 +111,41 @@ class ShadingPipelines {
   TargetFormats formats_;
   DescriptorSetLayoutHandle frameSetLayout_;
   DescriptorSetLayoutHandle materialSetLayout_;
+  DescriptorSetLayoutHandle shadowSetLayout_;
   PipelineLayoutHandle layout_;
+  PipelineLayoutHandle shadowCasterLayout_;
+  mutable PipelineHandle shadowCaster_;  // OnFirstUse creates it in shadowCasterPipeline()
+  bool hasShadows_ = false;              // UpFront: addShadowVariants() done
   PipelineCacheHandle cache_;
   VkDevice device_ = VK_NULL_HANDLE;
   PipelineBuild build_ = PipelineBuild::UpFront;
   // OnFirstUse: every SPIR-V file the shading pipelines use, by file name.
   std::map<std::string, ShaderModuleHandle> modules_;
   // Creates the shading pipelines of toon slots [firstToonSlot, end) (only those using
-  // `onlyFiles`, when given) into pipelines_.
+  // `onlyFiles`, when given) into pipelines_, without and/or with shadows as
+  // `shadowModes` lists (with shadows, the shadow caster pipeline too).
   void build(const std::filesystem::path& shaderDirectory, std::size_t firstToonSlot,
-             const std::set<std::string>* onlyFiles);
+             const std::set<std::string>* onlyFiles, std::initializer_list<bool> shadowModes);
+  PipelineHandle createShadowCasterPipeline(VkShaderModule vertex) const;
   PipelineHandle createShadingPipeline(VkShaderModule vertex, VkShaderModule fragment,
                                        bool normalDepth, bool lines, bool oneLight,
                                        uint32_t toonFeatures) const;
   // The slot of `toonFeatures` in toonMasks_; OnFirstUse adds one when it is new.
   std::size_t toonSlot(uint32_t toonFeatures) const;
+  static constexpr std::size_t kPipelinesPerToonSlot = 16 * kShadings.size();
   static std::size_t index(Shading shading, bool normalDepth, bool wireframe, bool oneLight,
-                           std::size_t toonSlot) {
+                           bool shadows, std::size_t toonSlot) {
     return static_cast<std::size_t>(shading) + (normalDepth ? kShadings.size() : 0) +
            (wireframe ? 2 * kShadings.size() : 0) + (oneLight ? 4 * kShadings.size() : 0) +
-           toonSlot * 8 * kShadings.size();
+           (shadows ? 8 * kShadings.size() : 0) + toonSlot * kPipelinesPerToonSlot;
   }
   bool hasWireframe_ = false;
   // Both grow in pipeline() under OnFirstUse.
   mutable std::vector<uint32_t> toonMasks_;  // slot -> TOON_* mask; slot 0 is mask 0
-  // 8 * kShadings.size() per toon slot. The one-light half is empty for flat, which reads
-  // no light; slots other than 0 are empty except for the cel pipelines; OnFirstUse leaves
-  // every pipeline empty until it is asked for.
+  // kPipelinesPerToonSlot per toon slot. The one-light and shadow halves are empty for
+  // flat, which reads no light; slots other than 0 are empty except for the cel pipelines;
+  // the shadow half is empty until addShadowVariants(); OnFirstUse leaves every pipeline
+  // empty until it is asked for.
   mutable std::vector<PipelineHandle> pipelines_;
   OutlinePipelines outline_;
   HullOutlinePipelines hullOutline_;  // needs the set layouts above: built in the body

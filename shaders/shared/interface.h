@@ -23,12 +23,18 @@ using uint = std::uint32_t;
 // Descriptor sets, split by update frequency (lavapipe has no descriptor indexing).
 #define SET_FRAME 0     // per frame: camera matrices, shading settings, lights
 #define SET_MATERIAL 1  // per material: the paper's material
+// The shadow maps (render/shadow_pass.h): bound once per frame, by the pipelines built with
+// shadows only (the CELVK_SHADOWS builds); the Renderer owns the maps, so they are a set of
+// their own rather than part of the scene's set 0.
+#define SET_SHADOW 2
+#define BINDING_SHADOW_MAP 0  // every map, one layer each: a 2D array of depth, texelFetch
 #define BINDING_FRAME_UNIFORMS 0
 #define BINDING_LIGHTS 1
 // The toon lookups (TOON_RAMP, TOON_XTOON): one per scene, bound once per frame with set 0
 // (they change with the scene, never between draws), 1x1 white when the scene has none.
 #define BINDING_TOON_RAMP 2   // RGBA32F, N x 1: the 1D ramp, read with texelFetch
 #define BINDING_TOON_XTOON 3  // RGBA8 UNORM: the X-Toon map, sampled bilinear, clamped
+#define BINDING_SHADOWS 4     // ShadowUniforms: the shadow maps' matrices
 #define BINDING_MATERIALS 0           // the scene's material array
 #define BINDING_BASE_COLOR_TEXTURE 1  // one texture per set (lavapipe: no descriptor indexing)
 // The per-material toon data (shade colour, MToon) as a second array beside the paper's
@@ -108,20 +114,56 @@ struct FrameUniforms {
 // (the paper: positions are in eye coordinates before any lighting is computed).
 struct Light {
   vec4 eyePosition;   // xyz: position in eye space, w: 1
-  vec4 eyeDirection;  // spot lights: xyz unit direction in eye space, w: cos(cutoff angle)
+  // Spot and directional lights: xyz the unit direction the light travels, in eye space;
+  // w: cos(cutoff angle) (spot only).
+  vec4 eyeDirection;
   vec4 ambient;       // rgb, a unused
   vec4 diffuse;       // rgb, a unused
   vec4 specular;      // rgb, a unused
   vec4 spot;          // x: spot exponent (falloff towards the cutoff), y, z, w: unused
   uvec4 type;         // x: LIGHT_TYPE_*, y, z, w: unused
+  // The light's shadow maps (shadows.glsl): x: its first layer in the shadow map array,
+  // y: its layer count (0: no shadow, 1: one map, 6: a cube of maps, faces in
+  // SHADOW_FACE_* order), z: the constant bias in eye units (orthographic maps; perspective
+  // maps: per unit of distance from the light), w: 1 for perspective maps, else 0.
+  vec4 shadow;
+  // A cube of maps: x, y: its faces' near and far planes (90-degree perspective maps
+  // looking along the world axes from the light); z, w: unused.
+  vec4 shadowDepthRange;
 };
 
 // All lights of the scene (set SET_FRAME, binding BINDING_LIGHTS).
 struct LightsUniforms {
-  // x: number of lights in use, 1..MAX_LIGHTS; y, z: unused, zero; w: always 0, the
-  // index the shaders read x at (lightCount() in lighting.glsl says why).
+  // x: number of lights in use, 1..MAX_LIGHTS; y: the shadows' PCF radius in texels (0:
+  // one tap; read like x, see shadows.glsl); z: unused, zero; w: always 0, the index the
+  // shaders read x and y at (lightCount() in lighting.glsl says why).
   uvec4 count;
   Light lights[MAX_LIGHTS];
+};
+
+// Every layer a light may need: six per light (a point light's cube).
+#define MAX_SHADOW_LAYERS (6 * MAX_LIGHTS)
+// The faces of a point light's cube of maps: the world axis each looks along.
+#define SHADOW_FACE_POSITIVE_X 0u
+#define SHADOW_FACE_NEGATIVE_X 1u
+#define SHADOW_FACE_POSITIVE_Y 2u
+#define SHADOW_FACE_NEGATIVE_Y 3u
+#define SHADOW_FACE_POSITIVE_Z 4u
+#define SHADOW_FACE_NEGATIVE_Z 5u
+
+// The shadow maps' matrices (set SET_FRAME, binding BINDING_SHADOWS), per frame slot.
+struct ShadowUniforms {
+  // Eye space -> world space, rotation only: a cube's face is chosen by the world axis the
+  // light-to-point direction is closest to, so the cube does not turn with the camera.
+  mat4 worldFromEye;
+  // Per light with one map: eye space -> its map's clip space (Vulkan depth 0..1). A cube's
+  // faces are computed from the direction (shadows.glsl), not read per fragment from here.
+  mat4 lights[MAX_LIGHTS];
+};
+
+// Push constants of the shadow pass (shadow.vert): object -> the layer's clip space.
+struct ShadowConstants {
+  mat4 clipFromObject;
 };
 
 // The paper's material: one element of the material array.

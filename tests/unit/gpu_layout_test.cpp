@@ -37,7 +37,7 @@ TEST(GpuLayout, MembersAreVec4Sized) {
   EXPECT_EQ(sizeof(gpu::mat3x4), 48u);  // three vec4 columns: std140's mat3
   EXPECT_EQ(sizeof(gpu::FrameUniforms),
             2 * sizeof(gpu::mat4) + sizeof(gpu::uvec4) + 5 * sizeof(gpu::vec4));
-  EXPECT_EQ(sizeof(gpu::Light), 7 * sizeof(gpu::vec4));
+  EXPECT_EQ(sizeof(gpu::Light), 9 * sizeof(gpu::vec4));
   EXPECT_EQ(sizeof(gpu::MaterialUniforms), 4 * sizeof(gpu::vec4));
   EXPECT_EQ(sizeof(gpu::ToonMaterialUniforms), 4 * sizeof(gpu::vec4));
 }
@@ -57,6 +57,11 @@ TEST(GpuLayout, LightArrayMatchesMaxLights) {
 
 TEST(GpuLayout, SetsAndBindingsAreDistinct) {
   EXPECT_NE(SET_FRAME, SET_MATERIAL);
+  EXPECT_NE(SET_SHADOW, SET_FRAME);
+  EXPECT_NE(SET_SHADOW, SET_MATERIAL);
+  for (const int binding : {BINDING_FRAME_UNIFORMS, BINDING_LIGHTS, BINDING_TOON_RAMP,
+                            BINDING_TOON_XTOON})
+    EXPECT_NE(binding, BINDING_SHADOWS);
   // Two bindings in the same set must differ.
   EXPECT_NE(BINDING_FRAME_UNIFORMS, BINDING_LIGHTS);
   EXPECT_NE(BINDING_MATERIALS, BINDING_BASE_COLOR_TEXTURE);

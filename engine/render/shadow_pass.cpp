@@ -1,0 +1,152 @@
+// The shadow maps' image, views and set, and the recording of the depth-only layers.
+#include "render/shadow_pass.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/barriers.h"
+#include "core/check.h"
+#include "core/context.h"
+#include "render/gpu_scene.h"
+#include "render/gpu_texture.h"
+#include "render/shading_pipelines.h"
+
+namespace celvk {
+
+void validateShadowSettings(const Context& context, VkFormat depthFormat,
+                            const ShadowSettings& settings) {
+  const uint32_t limit = context.properties().limits.maxImageDimension2D;
+  if (settings.resolution < kMinShadowResolution || settings.resolution > kMaxShadowResolution)
+    throw Error("shadow map resolution " + std::to_string(settings.resolution) + " is outside " +
+                std::to_string(kMinShadowResolution) + ".." + std::to_string(kMaxShadowResolution));
+  if (settings.resolution > limit)
+    throw Error("shadow map resolution " + std::to_string(settings.resolution) +
+                " exceeds the device limit of " + std::to_string(limit) + " pixels per side");
+  if (!validShadowPcf(settings.pcf))
+    throw Error("shadow PCF " + std::to_string(settings.pcf) + " is not 1, 3 or 5");
+  if (!(settings.bias >= 0.0f) || !std::isfinite(settings.bias) || !(settings.slopeBias >= 0.0f) ||
+      !std::isfinite(settings.slopeBias))
+    throw Error("shadow biases must be finite and at least 0");
+  VkFormatProperties properties{};
+  vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), depthFormat, &properties);
+  constexpr VkFormatFeatureFlags kNeeded =
+      VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
+  if ((properties.optimalTilingFeatures & kNeeded) != kNeeded)
+    throw Error(
+        "shadows need a depth format the device can draw into and sample; it cannot "
+        "do both with VK_FORMAT_D32_SFLOAT");
+}
+
+ShadowPass::ShadowPass(const Context& context, const ShadingPipelines& pipelines)
+    : context_(context), pipelines_(pipelines) {}
+
+void ShadowPass::prepare(uint32_t layers, uint32_t resolution) {
+  if (layers == layers_ && resolution == resolution_) return;
+  ShadowSettings settings;
+  settings.resolution = resolution;
+  validateShadowSettings(context_, pipelines_.formats().shadowDepth, settings);
+  const uint32_t layerLimit = context_.properties().limits.maxImageArrayLayers;
+  if (layers > layerLimit)
+    throw Error("the lights need " + std::to_string(layers) + " shadow maps; the device allows " +
+                std::to_string(layerLimit) + " layers");
+  VkDevice device = context_.device();
+  // Frames in flight may still read the old maps: this happens on a settings change only.
+  if (maps_.image) VK_CHECK(vkDeviceWaitIdle(device));
+
+  Image maps = createImage(context_, {resolution, resolution}, pipelines_.formats().shadowDepth,
+                           VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                           VK_IMAGE_ASPECT_DEPTH_BIT, layers);
+  // The shaders read a 2D array whatever the count; createImage's view is 2D for one layer.
+  auto createView = [&](VkImageViewType type, uint32_t first, uint32_t count) {
+    const VkImageViewCreateInfo viewInfo{
+        .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+        .image = maps.get(),
+        .viewType = type,
+        .format = maps.format,
+        .subresourceRange = {.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT,
+                             .levelCount = 1,
+                             .baseArrayLayer = first,
+                             .layerCount = count}};
+    VkImageView view = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateImageView(device, &viewInfo, nullptr, &view));
+    return ImageViewHandle(device, view);
+  };
+  maps.view = createView(VK_IMAGE_VIEW_TYPE_2D_ARRAY, 0, layers);
+  std::vector<ImageViewHandle> layerViews;
+  for (uint32_t layer = 0; layer < layers; ++layer)
+    layerViews.push_back(createView(VK_IMAGE_VIEW_TYPE_2D, layer, 1));
+
+  if (!pool_) {
+    sampler_ = createSampler(context_, TextureFilter::Nearest, TextureFilter::Nearest,
+                             TextureWrap::ClampToEdge, TextureWrap::ClampToEdge);
+    const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
+    const VkDescriptorPoolCreateInfo poolInfo{
+        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+        .maxSets = 1,
+        .poolSizeCount = 1,
+        .pPoolSizes = &size};
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
+    pool_ = DescriptorPoolHandle(device, pool);
+    const VkDescriptorSetLayout layout = pipelines_.shadowSetLayout();
+    const VkDescriptorSetAllocateInfo allocate{
+        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+        .descriptorPool = pool,
+        .descriptorSetCount = 1,
+        .pSetLayouts = &layout};
+    VK_CHECK(vkAllocateDescriptorSets(device, &allocate, &set_));
+  }
+  const VkDescriptorImageInfo imageInfo{.sampler = sampler_.get(),
+                                        .imageView = maps.view.get(),
+                                        .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                   .dstSet = set_,
+                                   .dstBinding = BINDING_SHADOW_MAP,
+                                   .descriptorCount = 1,
+                                   .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                   .pImageInfo = &imageInfo};
+  vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+  layerViews_ = std::move(layerViews);
+  maps_ = std::move(maps);
+  layers_ = layers;
+  resolution_ = resolution;
+}
+
+void ShadowPass::record(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
+                        const ShadowSettings& settings) const {
+  const uint32_t layers = uint32_t(scene.shadowPlan(slot).layers.size());
+  if (layers != layers_) throw Error("the shadow maps were prepared for another plan");
+  // The previous frame's lookups (vertex and fragment stages) finish before the clear; the
+  // old contents are not needed.
+  transitionImage(commands, maps_.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
+                  {image_state::kShaderRead.stage, 0, VK_IMAGE_LAYOUT_UNDEFINED},
+                  image_state::kDepthAttachment, layers);
+  const VkExtent2D extent{resolution_, resolution_};
+  const VkViewport viewport{
+      .width = float(extent.width), .height = float(extent.height), .maxDepth = 1.0f};
+  const VkRect2D scissor{{0, 0}, extent};
+  for (uint32_t layer = 0; layer < layers; ++layer) {
+    const VkRenderingAttachmentInfo depthAttachment{
+        .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+        .imageView = layerViews_[layer].get(),
+        .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+        .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+        .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+        .clearValue = {.depthStencil = {1.0f, 0}}};
+    const VkRenderingInfo renderingInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                                        .renderArea = scissor,
+                                        .layerCount = 1,
+                                        .pDepthAttachment = &depthAttachment};
+    vkCmdBeginRendering(commands, &renderingInfo);
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadowCasterPipeline());
+    vkCmdSetViewport(commands, 0, 1, &viewport);
+    vkCmdSetScissor(commands, 0, 1, &scissor);
+    vkCmdSetDepthBias(commands, 0.0f, 0.0f, settings.slopeBias);
+    scene.drawShadowCasters(commands, slot, layer, pipelines_.shadowCasterLayout());
+    vkCmdEndRendering(commands);
+  }
+  transitionImage(commands, maps_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, image_state::kDepthAttachment,
+                  image_state::kShaderRead, layers);
+}
+
+}  // namespace celvk
