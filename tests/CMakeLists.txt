@@ -70,6 +70,7 @@ add_executable(celvk_unit_tests
   unit/render_options_test.cpp
   unit/scene_file_test.cpp
   unit/screen_rect_test.cpp
+  unit/shadow_projection_test.cpp
   unit/tile_cover_test.cpp
   unit/timing_stats_test.cpp
   unit/toonify_test.cpp

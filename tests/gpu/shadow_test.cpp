@@ -16,6 +16,7 @@
 #include "scene/builtin_meshes.h"
 #include "scene/toon.h"
 #include "support/gpu_environment.h"
+#include "support/image_compare.h"
 
 namespace celvk::test {
 namespace {
@@ -235,6 +236,29 @@ TEST_F(GpuTest, PerVertexPipelinesShadowTheirVertices) {
     EXPECT_GT(count.shadowed - count.wrongShadowed, count.shadowed * 4 / 5) << shadingName(shading);
     EXPECT_LT(count.wrongLit, count.lit / 50) << shadingName(shading);
     EXPECT_EQ(off.shadowed - off.wrongShadowed, 0u) << shadingName(shading);
+  }
+}
+
+// The shadowed scene's pictures: the paper's cel, cel-pixel, the shade colour (a shadow in
+// the shade colour, not black) and PCF 5 (soft edges: the bands in between).
+TEST_F(GpuTest, ShadowedSceneMatchesGoldens) {
+  const Scene scene = sphereAboveFloor(directionalLight());
+  struct Case {
+    const char* name;
+    FrameSettings settings;
+  };
+  FrameSettings shade = shadowSettings(true);
+  shade.toon.shade = {.enabled = true, .color = {0.25f, 0.2f, 0.45f}};
+  FrameSettings pcf = shadowSettings(true);
+  pcf.shadows.pcf = 5;
+  pcf.shadows.resolution = 512;
+  for (const Case& golden : {Case{"shadow-cel", shadowSettings(true)},
+                             Case{"shadow-cel-pixel", shadowSettings(true, Shading::CelPixel)},
+                             Case{"shadow-cel-shade", shade}, Case{"shadow-cel-pcf5", pcf}}) {
+    const ::testing::AssertionResult result =
+        matchesGolden(golden.name, renderScene(scene, golden.settings));
+    std::cout << result.message() << "\n";
+    EXPECT_TRUE(result) << golden.name;
   }
 }
 

@@ -1,0 +1,190 @@
+// The shadow maps' projections on the CPU: which lights get which maps, that every caster
+// lands inside its map, that the directional fit does not move as the camera orbits (no
+// shimmering) and moves by whole texels when it pans, and that the cube faces' matrices are
+// the mapping shaders/shadows.glsl computes from the direction.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "scene/shadow_projection.h"
+
+namespace celvk {
+namespace {
+
+const Bounds kCasters{{-4.0f, -0.5f, -4.0f}, {4.0f, 2.5f, 4.0f}};
+
+Camera cameraAt(const glm::vec3& eye, const glm::vec3& target = glm::vec3(0.0f)) {
+  Camera camera;
+  camera.eye = eye;
+  camera.target = target;
+  camera.nearPlane = 0.5f;
+  camera.farPlane = 50.0f;
+  return camera;
+}
+
+Light light(LightType type, float cutoff = 30.0f) {
+  Light result;
+  result.type = type;
+  result.position = {1.0f, 6.0f, 0.5f};
+  result.direction = {0.3f, -1.0f, 0.2f};
+  result.cutoffDegrees = cutoff;
+  return result;
+}
+
+ShadowSettings on() {
+  ShadowSettings settings;
+  settings.enabled = true;
+  return settings;
+}
+
+glm::vec3 ndc(const glm::mat4& clipFromWorld, const glm::vec3& world) {
+  const glm::vec4 clip = clipFromWorld * glm::vec4(world, 1.0f);
+  return glm::vec3(clip) / clip.w;
+}
+
+TEST(ShadowProjection, EachLightTypeGetsItsMaps) {
+  const Camera camera = cameraAt({0, 6, 9});
+  const ShadowPlan plan =
+      planShadowMaps({light(LightType::Directional), light(LightType::Spot, 40.0f),
+                      light(LightType::Spot, 75.0f), light(LightType::Point)},
+                     on(), kCasters, camera, 1.0f);
+  ASSERT_EQ(plan.lights.size(), 4u);
+  const uint32_t expectedLayers[] = {1, 1, kCubeFaces, kCubeFaces};
+  uint32_t next = 0;
+  for (uint32_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(plan.lights[i].light, i);
+    EXPECT_EQ(plan.lights[i].firstLayer, next) << "layers are handed out in light order";
+    EXPECT_EQ(plan.lights[i].layerCount, expectedLayers[i]);
+    EXPECT_EQ(plan.lights[i].perspective, i > 0);
+    EXPECT_GT(plan.lights[i].bias, 0.0f);
+    next += expectedLayers[i];
+  }
+  EXPECT_EQ(plan.layers.size(), next);
+}
+
+TEST(ShadowProjection, NothingWhenOffOrNotCasting) {
+  const Camera camera = cameraAt({0, 6, 9});
+  EXPECT_TRUE(planShadowMaps({light(LightType::Point)}, {}, kCasters, camera, 1.0f).layers.empty());
+  Light quiet = light(LightType::Directional);
+  quiet.castShadows = false;
+  const ShadowPlan plan =
+      planShadowMaps({quiet, light(LightType::Point)}, on(), kCasters, camera, 1.0f);
+  ASSERT_EQ(plan.lights.size(), 1u);
+  EXPECT_EQ(plan.lights[0].light, 1u);
+  EXPECT_EQ(plan.layers.size(), kCubeFaces);
+}
+
+// With the whole box in view every caster lies inside the map, depth in 0..1.
+TEST(ShadowProjection, DirectionalMapHoldsEveryCaster) {
+  const ShadowPlan plan = planShadowMaps({light(LightType::Directional)}, on(), kCasters,
+                                         cameraAt({0, 8, 14}), 16.0f / 9.0f);
+  ASSERT_EQ(plan.layers.size(), 1u);
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p = ndc(plan.layers[0], kCasters.corner(corner));
+    EXPECT_LE(std::abs(p.x), 1.0f) << corner;
+    EXPECT_LE(std::abs(p.y), 1.0f) << corner;
+    EXPECT_GE(p.z, 0.0f) << corner;
+    EXPECT_LE(p.z, 1.0f) << corner;
+  }
+}
+
+// Orbiting around a scene it keeps in view, the camera sees the same part of the box: the
+// map does not change at all, so its texels cannot shimmer.
+TEST(ShadowProjection, DirectionalMapStaysPutAsTheCameraOrbits) {
+  const glm::mat4 first =
+      planShadowMaps({light(LightType::Directional)}, on(), kCasters, cameraAt({0, 8, 14}), 1.0f)
+          .layers[0];
+  for (const float degrees : {10.0f, 45.0f, 90.0f, 200.0f}) {
+    const float a = glm::radians(degrees);
+    const Camera orbit = cameraAt({14.0f * std::sin(a), 8.0f, 14.0f * std::cos(a)});
+    const glm::mat4 moved =
+        planShadowMaps({light(LightType::Directional)}, on(), kCasters, orbit, 1.0f).layers[0];
+    for (int column = 0; column < 4; ++column)
+      for (int row = 0; row < 4; ++row)
+        EXPECT_FLOAT_EQ(moved[column][row], first[column][row]) << degrees << " degrees";
+  }
+}
+
+// 1 / the map's half-size: the length of its x row.
+float rowScale(const glm::mat4& map) {
+  return glm::length(glm::vec3(map[0][0], map[1][0], map[2][0]));
+}
+
+// Close up the map covers only what the camera sees; panning moves it by whole texels, so
+// a world point keeps its place within its texel (no crawling edges).
+TEST(ShadowProjection, DirectionalMapMovesByWholeTexelsWhenPanning) {
+  ShadowSettings settings = on();
+  settings.resolution = 1024;
+  const glm::vec3 probe{0.7f, 0.2f, -0.3f};
+  std::optional<glm::vec2> firstFraction;
+  float firstScale = 0.0f;
+  for (const float pan : {0.0f, 0.013f, 0.05f, 0.11f}) {
+    // Looking down at the floor from close by: a small part of the box in view.
+    const Camera camera = cameraAt({pan, 1.0f, 0.0f}, {pan, -0.5f, -0.4f});
+    const glm::mat4 map =
+        planShadowMaps({light(LightType::Directional)}, settings, kCasters, camera, 1.0f).layers[0];
+    const glm::vec2 texel = (glm::vec2(ndc(map, probe)) * 0.5f + 0.5f) * 1024.0f;
+    const glm::vec2 fraction = texel - glm::floor(texel);
+    if (!firstFraction) {
+      firstFraction = fraction;
+      firstScale = rowScale(map);
+      // A smaller map than the box's bounding sphere: more texels on what is seen.
+      EXPECT_GT(firstScale, 2.0f / kCasters.radius());
+      continue;
+    }
+    ASSERT_FLOAT_EQ(rowScale(map), firstScale) << "the size changed within one step";
+    EXPECT_NEAR(fraction.x, firstFraction->x, 2e-3f) << pan;
+    EXPECT_NEAR(fraction.y, firstFraction->y, 2e-3f) << pan;
+  }
+}
+
+// shaders/shadows.glsl picks a cube face by the direction's major axis and computes its
+// coordinates from the face axes and the planes; those must be what the face's matrix,
+// which the shadow pass draws with, gives.
+TEST(ShadowProjection, CubeFacesMatchTheShadersMapping) {
+  const Light point = light(LightType::Point);
+  const ShadowPlan plan = planShadowMaps({point}, on(), kCasters, cameraAt({0, 6, 9}), 1.0f);
+  ASSERT_EQ(plan.layers.size(), kCubeFaces);
+  const LightShadowMaps& maps = plan.lights[0];
+  const glm::vec3 directions[] = {{1, 0.2f, -0.3f},  {-1, 0.5f, 0.1f}, {0.2f, 1, 0.4f},
+                                  {0.3f, -1, -0.6f}, {-0.1f, 0.4f, 1}, {0.7f, -0.2f, -1}};
+  for (uint32_t face = 0; face < kCubeFaces; ++face) {
+    const glm::vec3 d = directions[face] * 2.0f;
+    const CubeFaceAxes axes = cubeFaceAxes(face);
+    EXPECT_GT(glm::dot(d, axes.forward), 0.0f);
+    const glm::vec3 right = glm::normalize(glm::cross(axes.forward, axes.up));
+    const glm::vec3 up = glm::cross(right, axes.forward);
+    const float m = glm::dot(d, axes.forward);
+    const glm::vec3 shader(
+        glm::dot(d, right) / m, glm::dot(d, up) / m,
+        maps.farPlane * (m - maps.nearPlane) / ((maps.farPlane - maps.nearPlane) * m));
+    const glm::vec3 matrix = ndc(plan.layers[face], point.position + d);
+    EXPECT_NEAR(matrix.x, shader.x, 1e-5f) << face;
+    EXPECT_NEAR(matrix.y, shader.y, 1e-5f) << face;
+    EXPECT_NEAR(matrix.z, shader.z, 1e-5f) << face;
+    EXPECT_LE(std::abs(matrix.x), 1.0f);
+    EXPECT_LE(std::abs(matrix.y), 1.0f);
+  }
+}
+
+TEST(ShadowProjection, SpotMapCoversTheCone) {
+  Light spot = light(LightType::Spot, 40.0f);
+  spot.direction = {0.0f, -1.0f, 0.0f};
+  const ShadowPlan plan = planShadowMaps({spot}, on(), kCasters, cameraAt({0, 6, 9}), 1.0f);
+  ASSERT_EQ(plan.layers.size(), 1u);
+  // A point on the cone's edge, 4 units below the light, is inside the map.
+  const float r = 4.0f * std::tan(glm::radians(40.0f));
+  for (const glm::vec3 offset : {glm::vec3(r, -4, 0), glm::vec3(0, -4, -r), glm::vec3(-r, -4, 0)}) {
+    const glm::vec3 p = ndc(plan.layers[0], spot.position + offset);
+    EXPECT_LT(std::abs(p.x), 1.0f);
+    EXPECT_LT(std::abs(p.y), 1.0f);
+    EXPECT_GT(p.z, 0.0f);
+    EXPECT_LT(p.z, 1.0f);
+  }
+}
+
+}  // namespace
+}  // namespace celvk
