@@ -497,8 +497,10 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   const Clock::time_point start = Clock::now();
   const Scene& scene = controller_.scene();
   const VkExtent2D firstExtent = views_.front().renderer->extent();
+  // The shadow maps are planned over the objects drawn (the model shown), as they cast.
+  const FrameSettings frame = controller_.frameSettings(controller_.state().shading);
   gpuScene_.updateFrame(slotIndex, scene, float(firstExtent.width) / float(firstExtent.height),
-                        controller_.state().levels, controller_.state().toon);
+                        frame.levels, frame.toon, frame.shadows, frame.objects);
 
   VkCommandBuffer commands = slot.commands;
   VK_CHECK(vkResetCommandBuffer(commands, 0));
