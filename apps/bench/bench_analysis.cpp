@@ -39,7 +39,7 @@ double median(std::vector<double> values) {
 }
 
 std::string configurationLabel(const BenchCase& config) {
-  return sizeLabel(config.size) + " " + config.mesh + outlineLabel(config);
+  return sizeLabel(config.size) + " " + config.mesh + extraPassesLabel(config);
 }
 
 // Adds one configuration's ratio to its pipeline's summary; the geometric mean is summed
@@ -169,7 +169,7 @@ std::vector<RatioSummary> ratiosOverFlat(const std::vector<BenchMeasurement>& me
       measurements, series, [](const BenchCase& c) { return c.pipeline != Shading::Flat; },
       [](const BenchCase& c, const BenchCase& base) {
         return base.pipeline == Shading::Flat && sameSize(c.size, base.size) &&
-               c.mesh == base.mesh && sameOutline(c, base);
+               c.mesh == base.mesh && sameExtraPasses(c, base);
       });
 }
 
@@ -208,7 +208,7 @@ std::vector<RatioSummary> seriesRatios(const std::vector<BenchMeasurement>& meas
 std::vector<ExponentFit> pixelExponents(const std::vector<BenchMeasurement>& measurements,
                                         std::string_view series) {
   return fits(
-      measurements, series, [](const BenchCase& c) { return c.mesh + outlineLabel(c); },
+      measurements, series, [](const BenchCase& c) { return c.mesh + extraPassesLabel(c); },
       [](const BenchCase& c) { return double(c.size.width) * double(c.size.height); });
 }
 
@@ -222,7 +222,7 @@ std::vector<ExponentFit> triangleExponents(const std::vector<BenchMeasurement>& 
           key += ' ';
           key += c.family;
         }
-        key += outlineLabel(c);
+        key += extraPassesLabel(c);
         return key;
       },
       [](const BenchCase& c) { return double(c.triangles); });

@@ -15,6 +15,17 @@
 namespace celvk {
 namespace {
 
+std::string_view sweepName(OnOffSweep sweep) {
+  return sweep == OnOffSweep::Off ? "off" : sweep == OnOffSweep::On ? "on" : "both";
+}
+
+OnOffSweep parseSweep(const std::string& flag, const std::string& value) {
+  if (value == "off") return OnOffSweep::Off;
+  if (value == "on") return OnOffSweep::On;
+  if (value == "both") return OnOffSweep::Both;
+  throw UsageError(flag + ": '" + value + "' is not off, on or both");
+}
+
 constexpr std::uint32_t kMaxKnotDetail = 1024;  // as celvk-render's --detail
 constexpr std::uint32_t kMaxBenchFrames = 100000;
 
@@ -125,20 +136,22 @@ const std::vector<Flag>& flags() {
          o.modelFiles.push_back(value);
        }},
       {"--outline", "off|on|both", "without the outline pass, with it (default settings), or both",
-       [](const BenchOptions& o) {
-         return std::string(o.outline == OutlineSweep::Off  ? "off"
-                            : o.outline == OutlineSweep::On ? "on"
-                                                            : "both");
-       },
+       [](const BenchOptions& o) { return std::string(sweepName(o.outline)); },
        [](BenchOptions& o, const std::string& flag, const std::string& value) {
-         if (value == "off")
-           o.outline = OutlineSweep::Off;
-         else if (value == "on")
-           o.outline = OutlineSweep::On;
-         else if (value == "both")
-           o.outline = OutlineSweep::Both;
-         else
-           throw UsageError(flag + ": '" + value + "' is not off, on or both");
+         o.outline = parseSweep(flag, value);
+       }},
+      {"--shadows", "off|on|both",
+       "without cast shadows, with them (a 2048 map per casting light), or both",
+       [](const BenchOptions& o) { return std::string(sweepName(o.shadows)); },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         o.shadows = parseSweep(flag, value);
+       }},
+      {"--light", "point|spot|directional", "the type of the scenes' one light",
+       [](const BenchOptions& o) { return std::string(lightTypeName(o.light)); },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<LightType> type = findLightType(value);
+         if (!type) throw UsageError(flag + ": '" + value + "' is not point, spot or directional");
+         o.light = *type;
        }},
       {"--outline-mode", "sobel|hull|both", "the outline measured where it is on",
        [](const BenchOptions& o) {

@@ -10,11 +10,13 @@
 #include <vulkan/vulkan.h>
 
 #include "render/outline_pass.h"
+#include "scene/scene.h"
 #include "scene/shading.h"
 
 namespace celvk {
 
-enum class OutlineSweep { Off, On, Both };
+// Whether a pass is measured off, on, or both (the outline, the shadows).
+enum class OnOffSweep { Off, On, Both };
 
 // A benchmarked pipeline: a shading and the toon options of a cel pipeline ("cel+band-aa"),
 // so an option's cost shows as its own ratio over flat. Converts from a plain Shading.
@@ -35,10 +37,14 @@ struct BenchOptions {
   std::vector<VkExtent2D> sizes;         // default: 640x360, 1280x720, 1920x1080
   std::vector<std::uint32_t> details;    // built-in knot tessellations (16 d^2 triangles)
   std::vector<std::string> modelFiles;   // --model FILE, repeatable (not loadable yet)
-  OutlineSweep outline = OutlineSweep::Both;
+  OnOffSweep outline = OnOffSweep::Both;
   // The outline modes measured wherever the outline is on: the Sobel pass, the inverted
   // hull, or both (hull against Sobel in one run).
   std::vector<OutlineMode> outlineModes{OutlineMode::Sobel};
+  // Cast shadows (ShadowSettings' defaults: one 2048 map per casting light) off, on or both,
+  // from the scenes' one light, of type `light` (aimed at the model when not a point light).
+  OnOffSweep shadows = OnOffSweep::Off;
+  LightType light = LightType::Point;
   // lavapipe's speed drifts by whole factors over seconds on a shared machine, so the
   // measured frames of a configuration are spread over several short rounds, each round
   // visiting every pipeline: drift then hits every pipeline alike and ratios stay fair.

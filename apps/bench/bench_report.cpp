@@ -48,7 +48,7 @@ const BenchMeasurement* flatOf(const BenchRun& run, const BenchMeasurement& m) {
   for (const BenchMeasurement& c : run.measurements)
     if (c.config.pipeline == Shading::Flat && c.config.size.width == m.config.size.width &&
         c.config.size.height == m.config.size.height && c.config.mesh == m.config.mesh &&
-        sameOutline(c.config, m.config))
+        sameExtraPasses(c.config, m.config))
       return &c;
   return nullptr;
 }
@@ -402,7 +402,7 @@ std::string benchSvg(const BenchRun& run) {
   // One panel per mesh and size, in sweep order.
   std::vector<std::pair<std::string, std::string>> panels;  // mesh, size
   for (const BenchMeasurement& m : run.measurements) {
-    const std::pair<std::string, std::string> key{m.config.mesh + outlineLabel(m.config),
+    const std::pair<std::string, std::string> key{m.config.mesh + extraPassesLabel(m.config),
                                                   sizeLabel(m.config.size)};
     if (std::find(panels.begin(), panels.end(), key) == panels.end()) panels.push_back(key);
   }
@@ -410,7 +410,7 @@ std::string benchSvg(const BenchRun& run) {
     std::vector<const BenchMeasurement*> rows;
     double maxValue = 0.0;
     for (const BenchMeasurement& m : run.measurements) {
-      if (m.config.mesh + outlineLabel(m.config) != mesh || sizeLabel(m.config.size) != size)
+      if (m.config.mesh + extraPassesLabel(m.config) != mesh || sizeLabel(m.config.size) != size)
         continue;
       rows.push_back(&m);
       for (const TimingSeries& s : m.series) maxValue = std::max(maxValue, s.summary.p95);

@@ -75,13 +75,15 @@ std::string grouped(std::uint64_t value) {
 
 }  // namespace
 
-std::string outlineLabel(const BenchCase& config) {
-  if (!config.outline) return "";
-  return config.outlineMode == OutlineMode::Hull ? " hull" : " outline";
+std::string extraPassesLabel(const BenchCase& config) {
+  const std::string shadows = config.shadows ? " shadows" : "";
+  if (!config.outline) return shadows;
+  return (config.outlineMode == OutlineMode::Hull ? " hull" : " outline") + shadows;
 }
 
-bool sameOutline(const BenchCase& a, const BenchCase& b) {
-  return a.outline == b.outline && (!a.outline || a.outlineMode == b.outlineMode);
+bool sameExtraPasses(const BenchCase& a, const BenchCase& b) {
+  return a.outline == b.outline && (!a.outline || a.outlineMode == b.outlineMode) &&
+         a.shadows == b.shadows;
 }
 
 std::string sizeLabel(const VkExtent2D& size) {
@@ -114,9 +116,11 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   for (const BenchPipeline& pipeline : options.pipelines) toonVariants.push_back(pipeline.toon);
   // With warm-up frames each pipeline is built in the first one that draws it, outside the
   // timings; without, all of them before the first measured frame.
-  const ShadingPipelines pipelines(
+  ShadingPipelines pipelines(
       context, resolveShaderDirectory(options.shaderDir), {}, false, toonVariants,
       options.warmup > 0 ? PipelineBuild::OnFirstUse : PipelineBuild::UpFront);
+  if (options.shadows != OnOffSweep::Off)
+    pipelines.addShadowVariants(resolveShaderDirectory(options.shaderDir));
   FrameLoop loop(context, options.framesInFlight);
   run.device = describeDevice(context);
   run.gpuTimestamps = loop.profiler().enabled();
@@ -125,19 +129,26 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   if (!loop.profiler().enabled()) run.notes.push_back(loop.profiler().disabledReason());
 
   // Each configuration is a pipeline with the outline off, or on (the pass's defaults) in
-  // each of the outline modes asked for.
+  // each of the outline modes asked for, each without and/or with shadows.
   struct Variant {
     BenchPipeline pipeline;
     bool outline;
     OutlineMode outlineMode = OutlineMode::Sobel;
+    bool shadows = false;
   };
+  std::vector<bool> shadowModes;
+  if (options.shadows != OnOffSweep::On) shadowModes.push_back(false);
+  if (options.shadows != OnOffSweep::Off) shadowModes.push_back(true);
   std::vector<Variant> variants;
-  if (options.outline != OutlineSweep::On)
-    for (const BenchPipeline& pipeline : options.pipelines) variants.push_back({pipeline, false});
-  if (options.outline != OutlineSweep::Off)
-    for (const OutlineMode mode : options.outlineModes)
+  for (const bool shadows : shadowModes) {
+    if (options.outline != OnOffSweep::On)
       for (const BenchPipeline& pipeline : options.pipelines)
-        variants.push_back({pipeline, true, mode});
+        variants.push_back({pipeline, false, OutlineMode::Sobel, shadows});
+    if (options.outline != OnOffSweep::Off)
+      for (const OutlineMode mode : options.outlineModes)
+        for (const BenchPipeline& pipeline : options.pipelines)
+          variants.push_back({pipeline, true, mode, shadows});
+  }
 
   // Every mesh and every size stay resident, so each round visits every configuration:
   // a drift in the machine's speed then lands in one round of every configuration alike,
@@ -182,6 +193,13 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
     mesh.gpuScene =
         std::make_unique<GpuScene>(context, pipelines, mesh.scene, options.framesInFlight);
   }
+  // The one light of each scene as --light asks: spot and directional lights point from
+  // where the point light was towards the model's centre.
+  for (MeshSetup& mesh : meshes)
+    for (Light& light : mesh.scene.lights) {
+      light.type = options.light;
+      light.direction = mesh.center - light.position;
+    }
   std::vector<std::unique_ptr<Renderer>> renderers;
   for (const VkExtent2D& size : options.sizes)
     renderers.push_back(std::make_unique<Renderer>(context, pipelines, size));
@@ -207,6 +225,7 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
                                  .toon = toonSettingsFor(variants[v].pipeline.toon)};
           settings.outline.enabled = variants[v].outline;
           settings.outline.mode = variants[v].outlineMode;
+          settings.shadows.enabled = variants[v].shadows;
           const FrameLoopResult result =
               loop.run(*renderers[r], *mesh.gpuScene, mesh.scene, settings,
                        {.warmupFrames = options.warmup,
@@ -225,7 +244,8 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
                << (variants[v].outline ? variants[v].outlineMode == OutlineMode::Hull
                                              ? " + hull outline"
                                              : " + outline"
-                                       : "");
+                                       : "")
+               << (variants[v].shadows ? " + shadows" : "");
           for (const TimingSeries& series : cell.rounds.back())
             line << ", " << series.name << " " << formatNumber(series.summary.median, 3) << " ms";
           progress << line.str() << std::endl;
@@ -245,6 +265,7 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
         measurement.config.triangles = meshes[m].gpuScene->triangleCount();
         measurement.config.outline = variants[v].outline;
         measurement.config.outlineMode = variants[v].outlineMode;
+        measurement.config.shadows = variants[v].shadows;
         measurement.series = timingSeries(cell.frames);
         measurement.rounds = std::move(cell.rounds);
       }

@@ -12,9 +12,9 @@
 #include <vulkan/vulkan.h>
 
 #include "bench/bench_options.h"
+#include "core/timing_stats.h"
 #include "render/gpu_profiler.h"
 #include "render/outline_pass.h"
-#include "core/timing_stats.h"
 #include "scene/shading.h"
 
 namespace celvk {
@@ -27,13 +27,15 @@ struct BenchCase {
   std::uint64_t triangles = 0;
   bool outline = false;
   OutlineMode outlineMode = OutlineMode::Sobel;  // with the outline on
+  bool shadows = false;
 };
 
-// "" without the outline, " outline" with the Sobel pass, " hull" with the inverted hull:
-// what labels a configuration's mesh.
-std::string outlineLabel(const BenchCase& config);
-// The same outline: both off, or both on in the same mode.
-bool sameOutline(const BenchCase& a, const BenchCase& b);
+// The passes beyond the scene pass, which label a configuration's mesh: "" without the
+// outline, " outline" with the Sobel pass, " hull" with the inverted hull; " shadows" after
+// it with cast shadows.
+std::string extraPassesLabel(const BenchCase& config);
+// The same outline (both off, or both on in the same mode) and the same shadows.
+bool sameExtraPasses(const BenchCase& a, const BenchCase& b);
 
 struct BenchMeasurement {
   BenchCase config;

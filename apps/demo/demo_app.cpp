@@ -124,6 +124,7 @@ class DemoApp {
   void reloadShaders();
   void buildMissingToonVariant();
   void buildShadowVariantsWhenShadowsAreOn();
+  std::filesystem::path currentShaderFolder() const;  // where pipelines built now come from
   void updateTitle();
   void printBenchmark(double seconds) const;
 
@@ -271,16 +272,19 @@ void DemoApp::reloadShaders() {
 // is built the first time it is asked for, between two frames: one stall of up to 16
 // pipelines, said on stdout, instead of hundreds of combinations built before the first
 // frame. Built pipelines are appended; the ones frames in flight use stay where they are.
+std::filesystem::path DemoApp::currentShaderFolder() const {
+  // The reloader's private copy once it has one (created on the first edit): the edits win.
+  return shaderReloader_ && !shaderReloader_->spirvFolder().empty()
+             ? shaderReloader_->spirvFolder()
+             : resolveShaderDirectory(options_.render.shaderDir);
+}
+
 void DemoApp::buildMissingToonVariant() {
   const uint32_t features = toonFeatures(controller_.state().toon);
   if (pipelines_.hasToonVariant(features)) return;
   const Clock::time_point start = Clock::now();
-  // The reloader's private copy once it has one (created on the first edit): the edits win.
-  const std::filesystem::path folder = shaderReloader_ && !shaderReloader_->spirvFolder().empty()
-                                           ? shaderReloader_->spirvFolder()
-                                           : resolveShaderDirectory(options_.render.shaderDir);
   try {
-    pipelines_.addToonVariant(folder, features);
+    pipelines_.addToonVariant(currentShaderFolder(), features);
   } catch (const Error& error) {  // the frames in flight end as the demo unwinds
     throw Error("cannot build the cel pipelines for " + toonFeatureNames(features) + ": " +
                 error.what());
@@ -296,9 +300,16 @@ void DemoApp::buildMissingToonVariant() {
 // pipelines, and most runs never turn shadows on. Called between two frames, as the toon
 // variants are; once built they stay.
 void DemoApp::buildShadowVariantsWhenShadowsAreOn() {
-  if (!controller_.state().shadows.enabled) return;
-  // SHADOW VARIANTS: the call that builds them (ShadingPipelines::addShadowVariants, with the
-  // folder buildMissingToonVariant() uses) goes here.
+  if (!controller_.state().shadows.enabled || pipelines_.hasShadowVariants()) return;
+  const Clock::time_point start = Clock::now();
+  try {
+    pipelines_.addShadowVariants(currentShaderFolder());
+  } catch (const Error& error) {  // the frames in flight end as the demo unwinds
+    throw Error(std::string("cannot build the shadow pipelines: ") + error.what());
+  }
+  std::printf("celvk-demo: built the shadow pipelines in %.2f s\n",
+              std::chrono::duration<double>(Clock::now() - start).count());
+  std::fflush(stdout);
 }
 
 DemoApp::~DemoApp() {

@@ -22,6 +22,7 @@
 #include "render/render_scene.h"
 #include "render/renderer.h"
 #include "render/shading_pipelines.h"
+#include "render/shadow_pass.h"
 #include "render/side_by_side.h"
 #include "scene/builtin_meshes.h"
 #include "scene/builtin_scene.h"
@@ -107,9 +108,21 @@ int run(const celvk::RenderOptions& options) {
   // A picture draws one or two of the pipelines: each is built when first drawn, but
   // before the first timed frame when --profile runs without warm-up frames.
   const bool timedFromTheFirstFrame = !options.profile.empty() && options.warmup == 0;
-  const ShadingPipelines pipelines(
+  ShadingPipelines pipelines(
       context, resolveShaderDirectory(options.shaderDir), {}, false, {toonFeatures(built.toon)},
       timedFromTheFirstFrame ? PipelineBuild::UpFront : PipelineBuild::OnFirstUse);
+  if (built.shadows.enabled) {
+    // What the device cannot do is refused before anything is drawn or written.
+    try {
+      validateShadowSettings(context, pipelines.formats().shadowDepth, built.shadows);
+    } catch (const Error& error) {
+      throw Error((options.scene.empty() ? std::string("--shadows")
+                                         : options.scene + ": shadows (or --shadows)") +
+                  ": " + error.what());
+    }
+    if (timedFromTheFirstFrame)
+      pipelines.addShadowVariants(resolveShaderDirectory(options.shaderDir));
+  }
   GpuScene gpuScene(context, pipelines, scene, kFramesInFlight);
   if (options.compare) return renderCompare(context, pipelines, gpuScene, built, options);
   Renderer renderer(context, pipelines, options.size);

@@ -25,6 +25,13 @@ void validateExtent(const Context& context, VkExtent2D extent) {
 
 namespace {
 
+// Debug views are drawn by the cel pipelines; any other pipeline shows them through cel.
+Shading drawnShading(const FrameSettings& settings) {
+  return settings.toon.debugView != DebugView::None && !takesToonOptions(settings.shading)
+             ? Shading::Cel
+             : settings.shading;
+}
+
 // Validates first, so that no image is created for an impossible size.
 VkExtent2D checkedExtent(const Context& context, VkExtent2D extent) {
   validateExtent(context, extent);
@@ -53,9 +60,11 @@ Renderer::Renderer(const Context& context, const ShadingPipelines& pipelines, Vk
 void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
                            const glm::vec3& background, const FrameSettings& settings,
                            const PassClock& clock) const {
-  // No casting light (or shadows off): the pipelines without shadows, no shadow pass.
+  // No casting light, shadows off or a pipeline that reads no light: no shadow pass, and
+  // the pipelines without shadows.
   const uint32_t shadowLayers = uint32_t(scene.shadowPlan(slot).layers.size());
-  const bool shadows = settings.shadows.enabled && shadowLayers > 0;
+  const bool shadows =
+      settings.shadows.enabled && shadowLayers > 0 && readsLights(drawnShading(settings));
   if (shadows) {
     validateShadowSettings(context_, pipelines_.formats().shadowDepth, settings.shadows);
     shadowPass_.prepare(shadowLayers, settings.shadows.resolution);
@@ -148,11 +157,7 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
                                       .pColorAttachments = colorAttachments.data(),
                                       .pDepthAttachment = &depthAttachment};
   vkCmdBeginRendering(commands, &renderingInfo);
-  // Debug views are drawn by the cel pipelines; any other pipeline shows them through cel.
-  const Shading shading =
-      settings.toon.debugView != DebugView::None && !takesToonOptions(settings.shading)
-          ? Shading::Cel
-          : settings.shading;
+  const Shading shading = drawnShading(settings);
   vkCmdBindPipeline(
       commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
       pipelines_.pipeline(shading, outline, settings.wireframe, scene.lightCount(slot),

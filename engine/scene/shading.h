@@ -35,6 +35,11 @@ inline constexpr std::array<ShadingInfo, 6> kShadings{{
     {Shading::CelPixel, "cel-pixel", "cel with intensity per fragment (beyond the paper)"},
 }};
 
+// Whether the pipeline reads the lights (every one but flat): only those draw shadows.
+constexpr bool readsLights(Shading shading) {
+  return shading != Shading::Flat;
+}
+
 constexpr std::string_view shadingName(Shading shading) {
   return kShadings[static_cast<std::size_t>(shading)].name;
 }

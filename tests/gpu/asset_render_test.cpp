@@ -36,7 +36,8 @@ RgbaImage renderWithOptions(const RenderOptions& options) {
                                 {.shading = built.shading,
                                  .levels = built.levels,
                                  .outline = built.outline,
-                                 .toon = built.toon});
+                                 .toon = built.toon,
+                                 .shadows = built.shadows});
 }
 
 RenderOptions optionsFor(const std::filesystem::path& model) {
@@ -128,7 +129,8 @@ TEST_P(ExampleSceneTest, MatchesGolden) {
 INSTANTIATE_TEST_SUITE_P(Scenes, ExampleSceneTest,
                          ::testing::Values("paper-results.json", "several-lights.json",
                                            "spot-light.json", "outlined-pair.json",
-                                           "outlined-pair-hull.json", "toon-shade-ramp.json"),
+                                           "outlined-pair-hull.json", "toon-shade-ramp.json",
+                                           "shadows.json"),
                          [](const ::testing::TestParamInfo<const char*>& param) {
                            std::string name = std::filesystem::path(param.param).stem().string();
                            for (char& c : name)

@@ -46,7 +46,7 @@ TEST(BenchOptions, DefaultSweepCoversTheIssue) {
   ASSERT_GE(options.details.size(), 3u);
   const std::uint32_t largest = *std::max_element(options.details.begin(), options.details.end());
   EXPECT_GE(16ull * largest * largest, 1000000ull) << "the knot must reach 1M triangles";
-  EXPECT_EQ(options.outline, OutlineSweep::Both) << "with and without the outline";
+  EXPECT_EQ(options.outline, OnOffSweep::Both) << "with and without the outline";
 }
 
 TEST(BenchOptions, QuickIsSmallAndRefinable) {
@@ -79,7 +79,7 @@ TEST(BenchOptions, ListsAndCounts) {
   EXPECT_EQ(options.frames, 5u);
   EXPECT_EQ(options.warmup, 0u);
   EXPECT_EQ(options.rounds, 3u);
-  EXPECT_EQ(options.outline, OutlineSweep::Both);
+  EXPECT_EQ(options.outline, OnOffSweep::Both);
   EXPECT_EQ(options.modelFiles, (std::vector<std::string>{"a.gltf"}));
   EXPECT_EQ(options.csv, "o.csv");
   EXPECT_EQ(options.svg, "o.svg");
