@@ -20,28 +20,25 @@ layout(set = SET_SHADOW, binding = BINDING_SHADOW_MAP) uniform sampler2DArray sh
 // constant, for the reason lightCount() gives: a loop bound lavapipe would inline.
 int shadowPcfRadius() { return int(lighting.count[lighting.count.w + 1u]); }
 
-// A cube's faces look along the world axes (SHADOW_FACE_* order) with the up vectors the
-// CPU builds them with (scene/shadow_projection.cpp's cubeFaceAxes).
-uint shadowCubeFace(vec3 d) {
+// A cube's face for the world-space direction `d` from the light (the major axis), and its
+// normalized device coordinates there: xy as the face's 90-degree perspective map gives
+// them, z the Vulkan depth f (m - n) / ((f - n) m) for the distance m along the axis. The
+// faces look along the world axes with the up vectors scene/shadow_projection.cpp's
+// cubeFaceAxes gives; their right and up axes are written out here (+X: right +z, up +y;
+// +Y: right +x, up +z; +Z: right -x, up +y; each negative face mirrors right), so the
+// choice costs selects, not a matrix per face.
+vec3 shadowCubeCoordinates(vec3 d, float near, float far, out uint face) {
   vec3 a = abs(d);
+  bool xMajor = a.x >= a.y && a.x >= a.z;
+  bool yMajor = !xMajor && a.y >= a.z;
+  float m = max(xMajor ? a.x : (yMajor ? a.y : a.z), 1e-20);
+  vec2 xy = xMajor ? vec2(sign(d.x) * d.z, d.y)
+                   : (yMajor ? vec2(sign(d.y) * d.x, d.z) : vec2(-sign(d.z) * d.x, d.y));
   uint x = d.x > 0.0 ? SHADOW_FACE_POSITIVE_X : SHADOW_FACE_NEGATIVE_X;
   uint y = d.y > 0.0 ? SHADOW_FACE_POSITIVE_Y : SHADOW_FACE_NEGATIVE_Y;
   uint z = d.z > 0.0 ? SHADOW_FACE_POSITIVE_Z : SHADOW_FACE_NEGATIVE_Z;
-  return a.x >= a.y && a.x >= a.z ? x : (a.y >= a.z ? y : z);
-}
-
-// A cube face's normalized device coordinates of the world-space direction `d` from the
-// light: the 90-degree perspective map of a look-at along the face's axis, Vulkan depth
-// f (m - n) / ((f - n) m) for the distance m along the axis.
-vec3 shadowCubeCoordinates(vec3 d, uint face, float near, float far) {
-  uint axis = face >> 1u;
-  float sign = (face & 1u) == 0u ? 1.0 : -1.0;
-  vec3 forward = sign * vec3(axis == 0u ? 1.0 : 0.0, axis == 1u ? 1.0 : 0.0, axis == 2u ? 1.0 : 0.0);
-  vec3 up = axis == 1u ? vec3(0.0, 0.0, 1.0) : vec3(0.0, 1.0, 0.0);
-  vec3 right = normalize(cross(forward, up));
-  up = cross(right, forward);
-  float m = max(dot(d, forward), 1e-20);
-  return vec3(dot(d, right) / m, dot(d, up) / m, far * (m - near) / ((far - near) * m));
+  face = xMajor ? x : (yMajor ? y : z);
+  return vec3(xy / m, far * (m - near) / ((far - near) * m));
 }
 
 // How much of light `index` reaches the eye-space point: 1 lit, 0 in shadow, between at a
@@ -58,8 +55,8 @@ float shadowVisibility(uint index, vec3 eyePosition, vec3 toLight) {
   vec4 clip = shadowing.lights[index] * vec4(biased, 1.0);
   vec3 single = clip.xyz / max(clip.w, 1e-20);
   vec3 d = mat3(shadowing.worldFromEye) * (biased - light.eyePosition.xyz);
-  uint face = shadowCubeFace(d);
-  vec3 cube = shadowCubeCoordinates(d, face, light.shadowDepthRange.x, light.shadowDepthRange.y);
+  uint face;
+  vec3 cube = shadowCubeCoordinates(d, light.shadowDepthRange.x, light.shadowDepthRange.y, face);
   bool isCube = light.shadow.y > 1.5;
   vec3 ndc = isCube ? cube : single;
   int layer = int(light.shadow.x + 0.5) + (isCube ? int(face) : 0);

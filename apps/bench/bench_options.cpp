@@ -141,10 +141,16 @@ const std::vector<Flag>& flags() {
          o.outline = parseSweep(flag, value);
        }},
       {"--shadows", "off|on|both",
-       "without cast shadows, with them (a 2048 map per casting light), or both",
+       "without cast shadows, with them (one map per casting light, six for a point light), or "
+       "both",
        [](const BenchOptions& o) { return std::string(sweepName(o.shadows)); },
        [](BenchOptions& o, const std::string& flag, const std::string& value) {
          o.shadows = parseSweep(flag, value);
+       }},
+      {"--shadow-resolution", "N", "texels per side of each shadow map",
+       [](const BenchOptions& o) { return std::to_string(o.shadowResolution); },
+       [](BenchOptions& o, const std::string& flag, const std::string& value) {
+         o.shadowResolution = countValue(flag, value, kMinShadowResolution, kMaxShadowResolution);
        }},
       {"--light", "point|spot|directional", "the type of the scenes' one light",
        [](const BenchOptions& o) { return std::string(lightTypeName(o.light)); },

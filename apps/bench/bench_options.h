@@ -12,6 +12,7 @@
 #include "render/outline_pass.h"
 #include "scene/scene.h"
 #include "scene/shading.h"
+#include "scene/shadows.h"
 
 namespace celvk {
 
@@ -44,6 +45,7 @@ struct BenchOptions {
   // Cast shadows (ShadowSettings' defaults: one 2048 map per casting light) off, on or both,
   // from the scenes' one light, of type `light` (aimed at the model when not a point light).
   OnOffSweep shadows = OnOffSweep::Off;
+  std::uint32_t shadowResolution = ShadowSettings{}.resolution;
   LightType light = LightType::Point;
   // lavapipe's speed drifts by whole factors over seconds on a shared machine, so the
   // measured frames of a configuration are spread over several short rounds, each round

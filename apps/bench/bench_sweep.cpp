@@ -226,6 +226,7 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
           settings.outline.enabled = variants[v].outline;
           settings.outline.mode = variants[v].outlineMode;
           settings.shadows.enabled = variants[v].shadows;
+          settings.shadows.resolution = options.shadowResolution;
           const FrameLoopResult result =
               loop.run(*renderers[r], *mesh.gpuScene, mesh.scene, settings,
                        {.warmupFrames = options.warmup,

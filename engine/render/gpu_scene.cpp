@@ -377,6 +377,13 @@ void GpuScene::drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32
     const gpu::ShadowConstants constants{.clipFromObject = clipFromWorld * object.transform};
     vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(constants),
                        &constants);
+    // A closed mesh's far side from the light makes the same shadow as its near side, with
+    // half the fragments of both and no lit face comparing against itself: front faces
+    // culled. An open one (a floor, a leaf) casts with both.
+    const bool mirrored = glm::determinant(glm::mat3(object.transform)) < 0.0f;
+    vkCmdSetFrontFace(commands,
+                      mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    vkCmdSetCullMode(commands, mesh.closed ? VK_CULL_MODE_FRONT_BIT : VK_CULL_MODE_NONE);
     const VkDeviceSize offset = 0;
     const VkBuffer vertices = mesh.vertices.get();
     vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);

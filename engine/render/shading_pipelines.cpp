@@ -204,12 +204,13 @@ void ShadingPipelines::build(const std::filesystem::path& shaderDirectory,
 PipelineHandle ShadingPipelines::createShadowCasterPipeline(VkShaderModule vertex) const {
   const std::array<VkVertexInputAttributeDescription, 1> attributes{
       meshVertexAttribute(LOCATION_POSITION)};
-  // Both faces: open meshes (a floor, a leaf) cast from either side; the slope-scaled bias
-  // keeps lit faces from shadowing themselves.
+  // Culling per object (GpuScene::drawShadowCasters): closed meshes cast with their back
+  // faces, open ones with both; the biases keep lit faces from shadowing themselves.
   return createGraphicsPipeline(device_, {.vertexShader = vertex,
                                           .vertexBindings = {&kMeshVertexBinding, 1},
                                           .vertexAttributes = attributes,
                                           .cullMode = VK_CULL_MODE_NONE,
+                                          .dynamicCulling = true,
                                           .depthTest = true,
                                           .depthWrite = true,
                                           .depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL,

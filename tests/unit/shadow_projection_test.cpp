@@ -141,9 +141,22 @@ TEST(ShadowProjection, DirectionalMapMovesByWholeTexelsWhenPanning) {
   }
 }
 
-// shaders/shadows.glsl picks a cube face by the direction's major axis and computes its
-// coordinates from the face axes and the planes; those must be what the face's matrix,
-// which the shadow pass draws with, gives.
+// shaders/shadows.glsl's shadowCubeCoordinates, line for line: the face of the major axis
+// and its coordinates from written-out right and up axes.
+glm::vec3 shaderCubeCoordinates(const glm::vec3& d, float near, float far, uint32_t& face) {
+  const glm::vec3 a = glm::abs(d);
+  const bool xMajor = a.x >= a.y && a.x >= a.z;
+  const bool yMajor = !xMajor && a.y >= a.z;
+  const float m = std::max(xMajor ? a.x : (yMajor ? a.y : a.z), 1e-20f);
+  const glm::vec2 xy = xMajor ? glm::vec2(glm::sign(d.x) * d.z, d.y)
+                              : (yMajor ? glm::vec2(glm::sign(d.y) * d.x, d.z)
+                                        : glm::vec2(-glm::sign(d.z) * d.x, d.y));
+  face = xMajor ? (d.x > 0 ? 0 : 1) : (yMajor ? (d.y > 0 ? 2 : 3) : (d.z > 0 ? 4 : 5));
+  return {xy / m, far * (m - near) / ((far - near) * m)};
+}
+
+// The cube faces' matrices, which the shadow pass draws with, give what the shaders compute
+// from the direction, and the face the shaders pick holds the point.
 TEST(ShadowProjection, CubeFacesMatchTheShadersMapping) {
   const Light point = light(LightType::Point);
   const ShadowPlan plan = planShadowMaps({point}, on(), kCasters, cameraAt({0, 6, 9}), 1.0f);
@@ -151,16 +164,12 @@ TEST(ShadowProjection, CubeFacesMatchTheShadersMapping) {
   const LightShadowMaps& maps = plan.lights[0];
   const glm::vec3 directions[] = {{1, 0.2f, -0.3f},  {-1, 0.5f, 0.1f}, {0.2f, 1, 0.4f},
                                   {0.3f, -1, -0.6f}, {-0.1f, 0.4f, 1}, {0.7f, -0.2f, -1}};
-  for (uint32_t face = 0; face < kCubeFaces; ++face) {
-    const glm::vec3 d = directions[face] * 2.0f;
-    const CubeFaceAxes axes = cubeFaceAxes(face);
-    EXPECT_GT(glm::dot(d, axes.forward), 0.0f);
-    const glm::vec3 right = glm::normalize(glm::cross(axes.forward, axes.up));
-    const glm::vec3 up = glm::cross(right, axes.forward);
-    const float m = glm::dot(d, axes.forward);
-    const glm::vec3 shader(
-        glm::dot(d, right) / m, glm::dot(d, up) / m,
-        maps.farPlane * (m - maps.nearPlane) / ((maps.farPlane - maps.nearPlane) * m));
+  for (uint32_t expectedFace = 0; expectedFace < kCubeFaces; ++expectedFace) {
+    const glm::vec3 d = directions[expectedFace] * 2.0f;
+    uint32_t face = 99;
+    const glm::vec3 shader = shaderCubeCoordinates(d, maps.nearPlane, maps.farPlane, face);
+    ASSERT_EQ(face, expectedFace);
+    EXPECT_GT(glm::dot(d, cubeFaceAxes(face).forward), 0.0f);
     const glm::vec3 matrix = ndc(plan.layers[face], point.position + d);
     EXPECT_NEAR(matrix.x, shader.x, 1e-5f) << face;
     EXPECT_NEAR(matrix.y, shader.y, 1e-5f) << face;
