@@ -180,7 +180,18 @@ std::vector<RatioSummary> outlineRatios(const std::vector<BenchMeasurement>& mea
       [mode](const BenchCase& c) { return c.outline && c.outlineMode == mode; },
       [](const BenchCase& c, const BenchCase& base) {
         return !base.outline && base.pipeline == c.pipeline && sameSize(c.size, base.size) &&
-               c.mesh == base.mesh;
+               c.mesh == base.mesh && base.shadows == c.shadows;
+      });
+}
+
+std::vector<RatioSummary> shadowRatios(const std::vector<BenchMeasurement>& measurements,
+                                       std::string_view series) {
+  return ratios(
+      measurements, series, [](const BenchCase& c) { return c.shadows; },
+      [](const BenchCase& c, const BenchCase& base) {
+        return !base.shadows && base.pipeline == c.pipeline && sameSize(c.size, base.size) &&
+               c.mesh == base.mesh && base.outline == c.outline &&
+               (!c.outline || base.outlineMode == c.outlineMode);
       });
 }
 
@@ -191,7 +202,8 @@ std::vector<RatioSummary> hullOverSobelRatios(const std::vector<BenchMeasurement
       [](const BenchCase& c) { return c.outline && c.outlineMode == OutlineMode::Hull; },
       [](const BenchCase& c, const BenchCase& base) {
         return base.outline && base.outlineMode == OutlineMode::Sobel &&
-               base.pipeline == c.pipeline && sameSize(c.size, base.size) && c.mesh == base.mesh;
+               base.pipeline == c.pipeline && sameSize(c.size, base.size) && c.mesh == base.mesh &&
+               base.shadows == c.shadows;
       });
 }
 

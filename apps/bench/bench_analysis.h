@@ -36,6 +36,10 @@ std::vector<RatioSummary> ratiosOverFlat(const std::vector<BenchMeasurement>& me
 
 // The same with the outline over without it, per pipeline; empty when no configuration
 // was measured both ways.
+// Each configuration with shadows over the same one without (pipeline, size, mesh and
+// outline alike), per pipeline.
+std::vector<RatioSummary> shadowRatios(const std::vector<BenchMeasurement>& measurements,
+                                       std::string_view series);
 std::vector<RatioSummary> outlineRatios(const std::vector<BenchMeasurement>& measurements,
                                         std::string_view series,
                                         OutlineMode mode = OutlineMode::Sobel);

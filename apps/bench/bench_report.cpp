@@ -17,6 +17,7 @@ namespace {
 constexpr double kCelTarget = 1.10;        // cel within 1.10x of flat on the scene pass
 constexpr double kExponentTarget = 1.10;   // time at most linear in pixels and triangles
 constexpr double kOtherCpuWarning = 0.05;  // other processes' share of the CPUs worth a warning
+constexpr double kShadowTarget = 1.30;     // a frame with shadows within 1.30x of without
 
 // A pipeline's name in an 11-character column, or one character wider than a long name
 // ("cel-pixel+band-aa"), so names never run into the next column.
@@ -151,6 +152,12 @@ std::vector<std::string> targetLines(const BenchRun& run) {
   }
   if (!celFound)
     lines.push_back("cel within 1.100x of flat: not measured (needs cel and flat in --pipelines)");
+  // Judged on every configuration: the target is the Venus, cel + outline one.
+  for (const RatioSummary& r : shadowRatios(run.measurements, "frame"))
+    lines.push_back(benchPipelineName(r.pipeline) + ": frame with shadows within " +
+                    ratioText(kShadowTarget) + " of without: geometric mean " +
+                    ratioText(r.geometricMean) + ", max " + ratioText(r.max) + " at " + r.maxAt +
+                    ": " + (r.max <= kShadowTarget ? "met" : "NOT met") + "; " + threads);
   auto exponentLine = [&](const std::string& what, const std::vector<ExponentFit>& fitted) {
     if (fitted.empty()) {
       lines.push_back("scene time linear in " + what + ": not measured (needs two or more " +
@@ -208,8 +215,9 @@ std::string benchTable(const BenchRun& run) {
   std::ostringstream text;
   text << padded("pipeline", 11) << padded("size", 10) << padded("mesh", 13)
        << rightAligned("triangles", 10) << rightAligned("scene", 10) << rightAligned("p95", 9)
-       << rightAligned("outline", 9) << rightAligned("frame", 10) << rightAligned("p95", 9)
-       << rightAligned("cpu", 8) << rightAligned("scene/flat", 12) << "\n";
+       << rightAligned("outline", 9) << rightAligned("shadow", 9) << rightAligned("frame", 10)
+       << rightAligned("p95", 9) << rightAligned("cpu", 8) << rightAligned("scene/flat", 12)
+       << "\n";
   for (const BenchMeasurement& m : run.measurements) {
     std::string ratio = "-";
     const BenchMeasurement* flat = flatOf(run, m);
@@ -217,14 +225,17 @@ std::string benchTable(const BenchRun& run) {
       if (const std::optional<double> r = pairedRatio(m, *flat, "scene", "scene"))
         ratio = ratioText(*r);
     text << pipelineCell(m.config.pipeline) << padded(sizeLabel(m.config.size), 10)
-         << padded(m.config.mesh + (!m.config.outline                           ? ""
-                                    : m.config.outlineMode == OutlineMode::Hull ? "+h"
-                                                                                : "+o"),
+         << padded(m.config.mesh +
+                       (!m.config.outline                           ? ""
+                        : m.config.outlineMode == OutlineMode::Hull ? "+h"
+                                                                    : "+o") +
+                       (m.config.shadows ? "+s" : ""),
                    13)
          << rightAligned(std::to_string(m.config.triangles), 10)
          << rightAligned(summaryCell(m, "scene", false), 10)
          << rightAligned(summaryCell(m, "scene", true), 9)
          << rightAligned(summaryCell(m, "outline", false), 9)
+         << rightAligned(summaryCell(m, "shadow", false), 9)
          << rightAligned(summaryCell(m, "frame", false), 10)
          << rightAligned(summaryCell(m, "frame", true), 9)
          << rightAligned(summaryCell(m, "cpu", false), 8) << rightAligned(ratio, 12) << "\n";
@@ -272,6 +283,8 @@ std::string benchConclusions(const BenchRun& run) {
   ratioLines("Frame with the hull outline over with the Sobel outline",
              hullOverSobelRatios(run.measurements, "frame"),
              "not measured (needs --outline-mode both)");
+  ratioLines("Frame with shadows over without them (same pipeline, size, mesh and outline)",
+             shadowRatios(run.measurements, "frame"), "not measured (needs --shadows both)");
   ratioLines("Outline pass over the scene pass of the same frame",
              seriesRatios(run.measurements, "outline", "scene"),
              "not measured (needs --outline on or both)");

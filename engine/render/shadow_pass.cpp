@@ -33,8 +33,10 @@ void validateShadowSettings(const Context& context, VkFormat depthFormat,
       VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
   if ((properties.optimalTilingFeatures & kNeeded) != kNeeded)
     throw Error(
-        "shadows need a depth format the device can draw into and sample; it cannot "
-        "do both with VK_FORMAT_D32_SFLOAT");
+        "shadows need a depth format the device can both draw into and sample; it cannot "
+        "with format " +
+        (depthFormat == VK_FORMAT_D32_SFLOAT ? std::string("D32_SFLOAT")
+                                             : "number " + std::to_string(depthFormat)));
 }
 
 ShadowPass::ShadowPass(const Context& context, const ShadingPipelines& pipelines)

@@ -13,6 +13,7 @@
 #include "core/check.h"
 #include "render/gpu_scene.h"
 #include "render/renderer.h"
+#include "render/shadow_pass.h"
 #include "scene/builtin_meshes.h"
 #include "scene/toon.h"
 #include "support/gpu_environment.h"
@@ -260,6 +261,63 @@ TEST_F(GpuTest, ShadowedSceneMatchesGoldens) {
     std::cout << result.message() << "\n";
     EXPECT_TRUE(result) << golden.name;
   }
+}
+
+// Several lights: the intensity is their brightness-weighted mean, each light's term 0
+// where it is shadowed. Two equal lights from the same direction: where both cast, the
+// shadow is band 0; where only one does, the other still lights it, half as bright.
+TEST_F(GpuTest, SeveralLightsShadowEachByItsOwnMap) {
+  Scene scene = sphereAboveFloor(directionalLight());
+  scene.lights.push_back(scene.lights[0]);
+  const RgbaImage both = renderScene(scene, shadowSettings(true));
+  const FloorCount bothCount = judgeFloor(scene, both, Shading::Cel);
+  EXPECT_LE(double(bothCount.wrongShadowed), 0.01 * double(bothCount.shadowed));
+  EXPECT_LE(double(bothCount.wrongLit), 0.01 * double(bothCount.lit));
+  scene.lights[1].castShadows = false;
+  const RgbaImage one = renderScene(scene, shadowSettings(true));
+  std::size_t darker = 0, judged = 0;
+  for (uint32_t y = 0; y < kSize.height; ++y)
+    for (uint32_t x = 0; x < kSize.width; ++x) {
+      if (expectedFloorPixel(scene.camera, scene.lights[0], x, y) != Expect::Shadowed) continue;
+      const std::size_t i = (std::size_t(y) * kSize.width + x) * 4;
+      ++judged;
+      // c is the sum of the lights' colours, 1.6 x 0.8: lit by both, the intensity 0.91 is
+      // band 4 of 4 (255, clamped); by one of them half of it, band 2 (0.8: 204).
+      if (one.pixels[i] > 0 && one.pixels[i] < 250) ++darker;
+    }
+  EXPECT_GT(judged, 300u);
+  ASSERT_GT(bothCount.lit, 3000u);
+  EXPECT_GE(double(darker), 0.99 * double(judged))
+      << "where one of two lights is blocked, the floor is lit by the other, half as bright";
+}
+
+// What cannot be drawn is refused with one line before anything is: a resolution out of
+// range, and a depth format the device cannot both draw into and sample.
+TEST_F(GpuTest, ImpossibleShadowSettingsAreOneLineErrors) {
+  GpuEnvironment& environment = gpu();
+  ShadowSettings settings;
+  settings.enabled = true;
+  const auto messageOf = [&](VkFormat format, const ShadowSettings& shadows) {
+    try {
+      validateShadowSettings(environment.context, format, shadows);
+    } catch (const Error& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(messageOf(VK_FORMAT_D32_SFLOAT, settings), "");
+  const std::string format = messageOf(VK_FORMAT_R8G8B8A8_UNORM, settings);
+  EXPECT_NE(format.find("depth format"), std::string::npos) << format;
+  settings.resolution = kMaxShadowResolution + 1;
+  const std::string size = messageOf(VK_FORMAT_D32_SFLOAT, settings);
+  EXPECT_NE(size.find("8193"), std::string::npos) << size;
+  for (const std::string& message : {format, size})
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  // Through the renderer: the frame is refused, nothing is drawn.
+  const Scene scene = sphereAboveFloor(directionalLight());
+  FrameSettings frame = shadowSettings(true);
+  frame.shadows.resolution = 9000;
+  EXPECT_THROW(renderScene(scene, frame), Error);
 }
 
 // A lit plane never shadows itself (acne): the shadow debug view is white on every pixel
