@@ -123,7 +123,7 @@ class DemoApp {
   void writeCapture(const std::string& path);
   void reloadShaders();
   void buildMissingToonVariant();
-  void buildShadowVariantsWhenShadowsAreOn();
+  void loadShadowShadersWhenShadowsAreOn();
   std::filesystem::path currentShaderFolder() const;  // where pipelines built now come from
   void updateTitle();
   void printBenchmark(double seconds) const;
@@ -296,20 +296,17 @@ void DemoApp::buildMissingToonVariant() {
 }
 
 // Shadows (--shadows, a scene file's "shadows", the Shift+S key) draw with the shadow
-// variants of the pipelines, which the demo does not build up front: they double the
-// pipelines, and most runs never turn shadows on. Called between two frames, as the toon
-// variants are; once built they stay.
-void DemoApp::buildShadowVariantsWhenShadowsAreOn() {
+// variants of the pipelines, which are made as they are first drawn (a frame's stall of
+// one or two pipelines, tens of milliseconds, as a new toon variant's): all of them up front
+// would double the demo's pipelines for runs that never turn shadows on. This loads and
+// checks their SPIR-V when shadows first turn on, between two frames.
+void DemoApp::loadShadowShadersWhenShadowsAreOn() {
   if (!controller_.state().shadows.enabled || pipelines_.hasShadowVariants()) return;
-  const Clock::time_point start = Clock::now();
   try {
     pipelines_.addShadowVariants(currentShaderFolder());
   } catch (const Error& error) {  // the frames in flight end as the demo unwinds
-    throw Error(std::string("cannot build the shadow pipelines: ") + error.what());
+    throw Error(std::string("cannot load the shadow shaders: ") + error.what());
   }
-  std::printf("celvk-demo: built the shadow pipelines in %.2f s\n",
-              std::chrono::duration<double>(Clock::now() - start).count());
-  std::fflush(stdout);
 }
 
 DemoApp::~DemoApp() {
@@ -740,7 +737,7 @@ int DemoApp::run() {
     if (quit_) break;
     reloadShaders();
     buildMissingToonVariant();
-    buildShadowVariantsWhenShadowsAreOn();
+    loadShadowShadersWhenShadowsAreOn();
     const VkExtent2D size = window_.framebufferSize();
     if (size.width == 0 || size.height == 0) {
       window_.waitEvents();  // minimised: nothing to draw until it comes back

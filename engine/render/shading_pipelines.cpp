@@ -152,48 +152,52 @@ ShadingPipelines::ShadingPipelines(const Context& context,
   cache_ = PipelineCacheHandle(device, cache);
 
   if (build_ == PipelineBuild::UpFront) {
-    build(shaderDirectory, 0, onlyFiles, {false});
+    build(shaderDirectory, 0, onlyFiles);
     return;
   }
-  for (const StageFiles& files : kStageFiles)
-    for (const bool shadows : {false, true})
-      for (const bool normalDepth : {false, true})
-        for (const std::string& file :
-             {vertexFile(files, shadows), fragmentFile(files, normalDepth, shadows)})
-          if (!modules_.contains(file))
-            modules_.emplace(file, createShaderModule(device, shaderDirectory / file));
-  modules_.emplace(kShadowCasterVertex,
-                   createShaderModule(device, shaderDirectory / kShadowCasterVertex));
+  loadModules(shaderDirectory, {false, true});
+}
+
+void ShadingPipelines::loadModules(const std::filesystem::path& shaderDirectory,
+                                   std::initializer_list<bool> shadowModes) {
+  // Into a copy first: a missing or corrupt file leaves the set as it was.
+  std::map<std::string, ShaderModuleHandle> modules;
+  auto load = [&](const std::string& file) {
+    if (!modules_.contains(file) && !modules.contains(file))
+      modules.emplace(file, createShaderModule(device_, shaderDirectory / file));
+  };
+  for (const bool shadows : shadowModes) {
+    for (const StageFiles& files : kStageFiles) {
+      if (shadows && !files.lit) continue;
+      load(vertexFile(files, shadows));
+      for (const bool normalDepth : {false, true}) load(fragmentFile(files, normalDepth, shadows));
+    }
+    if (shadows) load(kShadowCasterVertex);
+  }
+  modules_.merge(modules);
 }
 
 void ShadingPipelines::build(const std::filesystem::path& shaderDirectory,
-                             std::size_t firstToonSlot, const std::set<std::string>* onlyFiles,
-                             std::initializer_list<bool> shadowModes) {
-  for (const bool shadows : shadowModes) {
-    if (shadows && (!onlyFiles || onlyFiles->contains(kShadowCasterVertex)))
-      shadowCaster_ = createShadowCasterPipeline(
-          createShaderModule(device_, shaderDirectory / kShadowCasterVertex).get());
-    for (const bool lines : {false, true}) {
-      if (lines && !hasWireframe_) break;
-      for (const bool normalDepth : {false, true}) {
-        for (const ShadingInfo& info : kShadings) {
-          const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
-          if (shadows && !files.lit) continue;
-          const std::string vertex = vertexFile(files, shadows);
-          const std::string fragment = fragmentFile(files, normalDepth, shadows);
-          if (onlyFiles && !onlyFiles->contains(vertex) && !onlyFiles->contains(fragment)) continue;
-          const ShaderModuleHandle vertexModule =
-              createShaderModule(device_, shaderDirectory / vertex);
-          const ShaderModuleHandle fragmentModule =
-              createShaderModule(device_, shaderDirectory / fragment);
-          for (std::size_t toonSlot = firstToonSlot; toonSlot < toonMasks_.size(); ++toonSlot) {
-            if (toonSlot > 0 && !takesToonOptions(info.shading)) break;
-            for (const bool oneLight : {false, true}) {
-              if (oneLight && !files.lit) break;
-              pipelines_[index(info.shading, normalDepth, lines, oneLight, shadows, toonSlot)] =
-                  createShadingPipeline(vertexModule.get(), fragmentModule.get(), normalDepth,
-                                        lines, oneLight, toonMasks_[toonSlot]);
-            }
+                             std::size_t firstToonSlot, const std::set<std::string>* onlyFiles) {
+  for (const bool lines : {false, true}) {
+    if (lines && !hasWireframe_) break;
+    for (const bool normalDepth : {false, true}) {
+      for (const ShadingInfo& info : kShadings) {
+        const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
+        const std::string vertex = files.vertex;
+        const std::string fragment = fragmentFile(files, normalDepth, false);
+        if (onlyFiles && !onlyFiles->contains(vertex) && !onlyFiles->contains(fragment)) continue;
+        const ShaderModuleHandle vertexModule =
+            createShaderModule(device_, shaderDirectory / vertex);
+        const ShaderModuleHandle fragmentModule =
+            createShaderModule(device_, shaderDirectory / fragment);
+        for (std::size_t toonSlot = firstToonSlot; toonSlot < toonMasks_.size(); ++toonSlot) {
+          if (toonSlot > 0 && !takesToonOptions(info.shading)) break;
+          for (const bool oneLight : {false, true}) {
+            if (oneLight && !files.lit) break;
+            pipelines_[index(info.shading, normalDepth, lines, oneLight, false, toonSlot)] =
+                createShadingPipeline(vertexModule.get(), fragmentModule.get(), normalDepth, lines,
+                                      oneLight, toonMasks_[toonSlot]);
           }
         }
       }
@@ -226,24 +230,13 @@ bool ShadingPipelines::hasShadowVariants() const {
 
 void ShadingPipelines::addShadowVariants(const std::filesystem::path& shaderDirectory) {
   if (hasShadowVariants()) return;
-  try {
-    build(shaderDirectory, 0, nullptr, {true});
-  } catch (...) {
-    for (std::size_t slot = 0; slot < toonMasks_.size(); ++slot)
-      for (const ShadingInfo& info : kShadings)
-        for (const bool normalDepth : {false, true})
-          for (const bool lines : {false, true})
-            for (const bool oneLight : {false, true})
-              pipelines_[index(info.shading, normalDepth, lines, oneLight, true, slot)] = {};
-    shadowCaster_ = {};
-    throw;
-  }
+  loadModules(shaderDirectory, {true});
   hasShadows_ = true;
 }
 
 VkPipeline ShadingPipelines::shadowCasterPipeline() const {
   if (!shadowCaster_) {
-    if (build_ != PipelineBuild::OnFirstUse)
+    if (!hasShadowVariants())
       throw Error("the shadow pipelines were not built (ShadingPipelines::addShadowVariants)");
     shadowCaster_ = createShadowCasterPipeline(modules_.at(kShadowCasterVertex).get());
   }
@@ -306,10 +299,7 @@ void ShadingPipelines::addToonVariant(const std::filesystem::path& shaderDirecto
   toonMasks_.push_back(toonFeatures);
   pipelines_.resize(toonMasks_.size() * kPipelinesPerToonSlot);
   try {
-    if (hasShadows_)
-      build(shaderDirectory, toonMasks_.size() - 1, nullptr, {false, true});
-    else
-      build(shaderDirectory, toonMasks_.size() - 1, nullptr, {false});
+    build(shaderDirectory, toonMasks_.size() - 1, nullptr);
   } catch (...) {
     toonMasks_.pop_back();
     pipelines_.resize(toonMasks_.size() * kPipelinesPerToonSlot);
@@ -323,20 +313,34 @@ std::vector<PipelineHandle> ShadingPipelines::rebuild(const Context& context,
   // Everything is built before anything is swapped: a failure leaves this set as it was.
   ShadingPipelines rebuilt(context, shaderDirectory, formats_, hasWireframe_, toonMasks_,
                            PipelineBuild::UpFront, &changedFiles);
-  if (hasShadows_) rebuilt.build(shaderDirectory, 0, &changedFiles, {true});
+  std::map<std::string, ShaderModuleHandle> changedModules;
+  for (const auto& [file, module] : modules_)
+    if (changedFiles.contains(file))
+      changedModules.emplace(file, createShaderModule(device_, shaderDirectory / file));
   std::vector<PipelineHandle> retired;
   for (std::size_t i = 0; i < pipelines_.size(); ++i) {
     if (!rebuilt.pipelines_[i]) continue;
     retired.push_back(std::move(pipelines_[i]));
     pipelines_[i] = std::move(rebuilt.pipelines_[i]);
   }
-  // Pipelines made on first use from now on come from the new files.
-  for (auto& [file, module] : modules_)
-    if (changedFiles.contains(file)) module = createShaderModule(device_, shaderDirectory / file);
-  if (rebuilt.shadowCaster_) {
+  // Pipelines made on first use from now on come from the new files; the shadow variants
+  // made from the old ones are dropped, to be made again from the new ones when next drawn.
+  for (auto& [file, module] : changedModules) modules_[file] = std::move(module);
+  for (std::size_t slot = 0; slot < toonMasks_.size(); ++slot)
+    for (const ShadingInfo& info : kShadings) {
+      const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
+      for (const bool normalDepth : {false, true})
+        for (const bool lines : {false, true})
+          for (const bool oneLight : {false, true}) {
+            PipelineHandle& entry =
+                pipelines_[index(info.shading, normalDepth, lines, oneLight, true, slot)];
+            if (entry && (changedFiles.contains(vertexFile(files, true)) ||
+                          changedFiles.contains(fragmentFile(files, normalDepth, true))))
+              retired.push_back(std::move(entry));
+          }
+    }
+  if (shadowCaster_ && changedFiles.contains(kShadowCasterVertex))
     retired.push_back(std::move(shadowCaster_));
-    shadowCaster_ = std::move(rebuilt.shadowCaster_);
-  }
   if (changedFiles.contains("fullscreen.vert.spv") || changedFiles.contains("outline.frag.spv"))
     for (PipelineHandle& old : outline_.replacePipelines(std::move(rebuilt.outline_)))
       retired.push_back(std::move(old));
@@ -371,7 +375,7 @@ VkPipeline ShadingPipelines::pipeline(Shading shading, bool normalDepth, bool wi
   const std::size_t slot = toonSlot(toonFeatures);
   PipelineHandle& entry =
       pipelines_[index(shading, normalDepth, wireframe, oneLight, shadows, slot)];
-  if (!entry && build_ == PipelineBuild::OnFirstUse)
+  if (!entry && (build_ == PipelineBuild::OnFirstUse || shadows))
     entry = createShadingPipeline(modules_.at(vertexFile(files, shadows)).get(),
                                   modules_.at(fragmentFile(files, normalDepth, shadows)).get(),
                                   normalDepth, wireframe, oneLight, toonFeatures);

@@ -83,10 +83,11 @@ class ShadingPipelines {
                       uint32_t lightCount = UINT32_MAX, uint32_t toonFeatures = 0,
                       bool shadows = false) const;
   bool hasWireframe() const { return hasWireframe_; }
-  // The shadow variants of every shading pipeline (and the toon variants built so far, and
-  // those added later) and the shadow pass's pipeline. UpFront builds them only when asked
-  // (twice the pipelines of a set that never draws shadows); OnFirstUse has them always.
-  // Throws celvk::Error, with nothing added, when a file is missing or a pipeline fails.
+  // The shadow variants of the shading pipelines and the shadow pass's pipeline: always
+  // made on first use, whatever `when` (all of them up front would double the pipelines,
+  // 232 more in celvk-demo, 8 s on 2 cores, for a set most runs never draw); this loads
+  // and checks their SPIR-V, which OnFirstUse does in the constructor. Throws
+  // celvk::Error, with nothing added, when a file is missing or corrupt.
   bool hasShadowVariants() const;
   void addShadowVariants(const std::filesystem::path& shaderDirectory);
   // The shadow pass's depth-only pipeline (shadow.vert) and its layout: push constants only.
@@ -114,18 +115,22 @@ class ShadingPipelines {
   DescriptorSetLayoutHandle shadowSetLayout_;
   PipelineLayoutHandle layout_;
   PipelineLayoutHandle shadowCasterLayout_;
-  mutable PipelineHandle shadowCaster_;  // OnFirstUse creates it in shadowCasterPipeline()
+  mutable PipelineHandle shadowCaster_;  // made in shadowCasterPipeline()
   bool hasShadows_ = false;              // UpFront: addShadowVariants() done
   PipelineCacheHandle cache_;
   VkDevice device_ = VK_NULL_HANDLE;
   PipelineBuild build_ = PipelineBuild::UpFront;
-  // OnFirstUse: every SPIR-V file the shading pipelines use, by file name.
+  // OnFirstUse: every SPIR-V file the shading pipelines use, by file name; UpFront: those
+  // of the shadow variants, after addShadowVariants().
   std::map<std::string, ShaderModuleHandle> modules_;
-  // Creates the shading pipelines of toon slots [firstToonSlot, end) (only those using
-  // `onlyFiles`, when given) into pipelines_, without and/or with shadows as
-  // `shadowModes` lists (with shadows, the shadow caster pipeline too).
+  // Creates the shading pipelines without shadows of toon slots [firstToonSlot, end)
+  // (only those using `onlyFiles`, when given) into pipelines_.
   void build(const std::filesystem::path& shaderDirectory, std::size_t firstToonSlot,
-             const std::set<std::string>* onlyFiles, std::initializer_list<bool> shadowModes);
+             const std::set<std::string>* onlyFiles);
+  // Loads into modules_ the SPIR-V of the pipelines without and/or with shadows, as
+  // `shadowModes` lists, for pipelines made on first use.
+  void loadModules(const std::filesystem::path& shaderDirectory,
+                   std::initializer_list<bool> shadowModes);
   PipelineHandle createShadowCasterPipeline(VkShaderModule vertex) const;
   PipelineHandle createShadingPipeline(VkShaderModule vertex, VkShaderModule fragment,
                                        bool normalDepth, bool lines, bool oneLight,
