@@ -107,7 +107,8 @@ class DemoWindowTest : public ::testing::Test {
 
   // The demo at 320x240 pressing each step's key (none for "") and then taking a screenshot
   // NAME.png, two frames apart (events at a frame run before it is drawn), then quitting.
-  ProcessResult runSteps(const std::vector<std::pair<std::string, std::string>>& steps) const {
+  ProcessResult runSteps(const std::vector<std::pair<std::string, std::string>>& steps,
+                         const std::string& arguments = "") const {
     std::string script;
     std::uint32_t frame = 2;
     for (const auto& [key, name] : steps) {
@@ -117,7 +118,8 @@ class DemoWindowTest : public ::testing::Test {
     }
     script += std::to_string(frame) + " quit\n";
     writeText("script.txt", script);
-    return runDemo("--size 320x240 --script '" + file("script.txt").string() + "'");
+    return runDemo("--size 320x240 " + arguments + " --script '" + file("script.txt").string() +
+                   "'");
   }
 
   RgbaImage screenshot(const std::string& name) const {
@@ -229,6 +231,26 @@ TEST_F(DemoWindowTest, ToonKeysBuildTheirPipelinesOnFirstUse) {
   EXPECT_GT(differingPixels(screenshot("xtoon-depth.png"), screenshot("xtoon-n-dot-v.png")), 100u);
   EXPECT_EQ(differingPixels(shade, screenshot("shade-again.png")), 0u);
   EXPECT_EQ(differingPixels(start, screenshot("paper.png")), 0u);
+}
+
+// scenes/shadows.json starts with its shadows on: the sphere's shadow is band 0 (black) on
+// the lit box. Shift+S takes it away and brings it back exactly; T turns the directional
+// light into a point light, which casts too, elsewhere.
+TEST_F(DemoWindowTest, ShadowKeyAndLightTypeChangeTheShadow) {
+  const std::vector<std::pair<std::string, std::string>> steps = {
+      {"", "shadowed"}, {"Shift+S", "unshadowed"}, {"Shift+S", "again"}, {"T", "point"}};
+  const ProcessResult result =
+      runSteps(steps, "--scene '" + std::string(CELVK_SCENES_DIR) + "/shadows.json'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const RgbaImage shadowed = screenshot("shadowed.png");
+  const std::size_t shadowPixels =
+      statsOf(shadowed).blackPixels - statsOf(screenshot("unshadowed.png")).blackPixels;
+  EXPECT_GT(shadowPixels, 300u) << "the shadow on the box is band 0";
+  EXPECT_EQ(differingPixels(shadowed, screenshot("again.png")), 0u);
+  EXPECT_GT(differingPixels(shadowed, screenshot("point.png")), 300u);
+  EXPECT_GT(statsOf(screenshot("point.png")).blackPixels,
+            statsOf(screenshot("unshadowed.png")).blackPixels)
+      << "the point light casts a shadow too";
 }
 
 TEST_F(DemoWindowTest, MouseDragScrollAndTheHelpKey) {
