@@ -4,6 +4,7 @@ add_library(celvk_engine STATIC
   core/barriers.cpp
   core/check.cpp
   core/context.cpp
+  core/descriptors.cpp
   core/cpu_driver_memory.cpp
   core/glsl_compiler.cpp
   core/memory.cpp

@@ -7,6 +7,7 @@
 
 #include "core/check.h"
 #include "core/context.h"
+#include "core/descriptors.h"
 #include "core/shader_module.h"
 #include "render/gpu_layout.h"
 #include "render/graphics_pipeline.h"
@@ -83,32 +84,10 @@ OutlineInput::OutlineInput(const Context& context, const OutlinePipelines& pipel
   VK_CHECK(vkCreateSampler(device, &samplerInfo, nullptr, &sampler));
   sampler_ = SamplerHandle(device, sampler);
 
-  const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
-  const VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                            .maxSets = 1,
-                                            .poolSizeCount = 1,
-                                            .pPoolSizes = &poolSize};
-  VkDescriptorPool pool = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-  pool_ = DescriptorPoolHandle(device, pool);
-
-  const VkDescriptorSetLayout setLayout = pipelines.setLayout();
-  const VkDescriptorSetAllocateInfo allocateInfo{
-      .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-      .descriptorPool = pool,
-      .descriptorSetCount = 1,
-      .pSetLayouts = &setLayout};
-  VK_CHECK(vkAllocateDescriptorSets(device, &allocateInfo, &set_));
-  const VkDescriptorImageInfo imageInfo{.sampler = sampler,
-                                        .imageView = normalDepth,
-                                        .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                                   .dstSet = set_,
-                                   .dstBinding = 0,
-                                   .descriptorCount = 1,
-                                   .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                   .pImageInfo = &imageInfo};
-  vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+  SamplerSet samplerSet = createSamplerSet(device, pipelines.setLayout());
+  pool_ = std::move(samplerSet.pool);
+  set_ = samplerSet.set;
+  writeSamplerSet(device, set_, 0, sampler, normalDepth);
 }
 
 std::int32_t outlineMargin(const OutlineSettings& settings) {

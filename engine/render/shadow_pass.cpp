@@ -7,6 +7,7 @@
 #include "core/barriers.h"
 #include "core/check.h"
 #include "core/context.h"
+#include "core/descriptors.h"
 #include "render/gpu_scene.h"
 #include "render/gpu_texture.h"
 #include "render/shading_pipelines.h"
@@ -81,33 +82,11 @@ void ShadowPass::prepare(uint32_t layers, uint32_t resolution) {
   if (!pool_) {
     sampler_ = createSampler(context_, TextureFilter::Nearest, TextureFilter::Nearest,
                              TextureWrap::ClampToEdge, TextureWrap::ClampToEdge);
-    const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
-    const VkDescriptorPoolCreateInfo poolInfo{
-        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-        .maxSets = 1,
-        .poolSizeCount = 1,
-        .pPoolSizes = &size};
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-    pool_ = DescriptorPoolHandle(device, pool);
-    const VkDescriptorSetLayout layout = pipelines_.shadowSetLayout();
-    const VkDescriptorSetAllocateInfo allocate{
-        .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-        .descriptorPool = pool,
-        .descriptorSetCount = 1,
-        .pSetLayouts = &layout};
-    VK_CHECK(vkAllocateDescriptorSets(device, &allocate, &set_));
+    SamplerSet samplerSet = createSamplerSet(device, pipelines_.shadowSetLayout());
+    pool_ = std::move(samplerSet.pool);
+    set_ = samplerSet.set;
   }
-  const VkDescriptorImageInfo imageInfo{.sampler = sampler_.get(),
-                                        .imageView = maps.view.get(),
-                                        .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                                   .dstSet = set_,
-                                   .dstBinding = BINDING_SHADOW_MAP,
-                                   .descriptorCount = 1,
-                                   .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                   .pImageInfo = &imageInfo};
-  vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+  writeSamplerSet(device, set_, BINDING_SHADOW_MAP, sampler_.get(), maps.view.get());
   layerViews_ = std::move(layerViews);
   maps_ = std::move(maps);
   layers_ = layers;

@@ -1,0 +1,24 @@
+// Descriptor sets of one combined image sampler (the Sobel outline's normal-depth input, the
+// shadow maps): a pool sized for exactly that set, and the write of its one binding.
+#pragma once
+
+#include <cstdint>
+
+#include "core/handle.h"
+
+namespace celvk {
+
+struct SamplerSet {
+  DescriptorPoolHandle pool;
+  VkDescriptorSet set = VK_NULL_HANDLE;  // owned by pool
+};
+
+// A pool with room for one set of `layout` holding one combined image sampler, and the set.
+SamplerSet createSamplerSet(VkDevice device, VkDescriptorSetLayout layout);
+
+// Points `binding` of `set` at `view` (in SHADER_READ_ONLY_OPTIMAL) through `sampler`; the
+// set must not be in use by a pending command buffer.
+void writeSamplerSet(VkDevice device, VkDescriptorSet set, uint32_t binding, VkSampler sampler,
+                     VkImageView view);
+
+}  // namespace celvk
