@@ -40,7 +40,8 @@ void main() {
   if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON))
     shade = lightColorSum() * toonShadeColor(material) * inIntensity.yzw *
             texture(baseColorTexture, inTexcoord).rgb;
-  outColor = vec4(toonColor(c.rgb, shade, intensity, frame.shading.x, eyePosition,
+  // inIntensity.x is the vertex stage's intensity, without shadows in either build.
+  outColor = vec4(toonColor(c.rgb, shade, intensity, inIntensity.x, frame.shading.x, eyePosition,
                             inOutlineNormal, material) +
                       highlights,
                   c.a);

@@ -28,8 +28,16 @@ void main() {
   if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON))
     shade = lightColorSum() * toonShadeColor(inMaterial) * inColor.rgb *
             texture(baseColorTexture, inTexcoord).rgb;
-  outColor = vec4(toonColor(c.rgb, shade, intensity, frame.shading.x, inEyePosition, inEyeNormal,
-                            inMaterial) +
+  float unshadowed = intensity;
+#ifdef CELVK_SHADOWS
+  // celInputs weighed each light by its visibility; MToon wants the intensity before that.
+  float terms[MAX_LIGHTS];
+  celLightTerms(inEyePosition, inEyeNormal, terms);
+  unshadowed = 0.0;
+  for (uint i = 0u; i < LIGHT_SLOTS; ++i) unshadowed += terms[i];
+#endif
+  outColor = vec4(toonColor(c.rgb, shade, intensity, unshadowed, frame.shading.x, inEyePosition,
+                            inEyeNormal, inMaterial) +
                       highlights,
                   c.a);
   if (toonDebugView() != 0u)

@@ -117,8 +117,10 @@ vec3 toonHighlights(vec3 eyePosition, vec3 eyeNormal) {
 // MToon's linearstep(-1 + toony, 1 - toony, N.L + shift) (toonEdge, so band AA widens a
 // hard step too), and its parametric rim, saturate(1 - N.V + lift)^power times the rim
 // colour and mix(1, the lights' colour, rimLightingMix), is added. M does not apply to them.
-vec3 toonColor(vec3 lit, vec3 shade, float intensity, uint levels, vec3 eyePosition,
-               vec3 eyeNormal, uint material) {
+// `unshadowedIntensity` is `intensity` before the shadows' visibility (the same without
+// shadows): MToon's band is of N.L + shift, then times the visibility, as MToon does.
+vec3 toonColor(vec3 lit, vec3 shade, float intensity, float unshadowedIntensity, uint levels,
+               vec3 eyePosition, vec3 eyeNormal, uint material) {
   vec3 band = toonBandColor(intensity, levels, eyePosition, eyeNormal);
   if (!toonFeature(TOON_SHADE) && !toonFeature(TOON_MTOON)) return lit * band;
   if (!toonFeature(TOON_MTOON)) return mix(shade, lit, band);
@@ -126,7 +128,7 @@ vec3 toonColor(vec3 lit, vec3 shade, float intensity, uint levels, vec3 eyePosit
   float isMToon = toon.mtoon.x;
   float toony = toon.mtoon.z;
   // In a shadow MToon's band is 0 whatever the shift (MToon multiplies it by the shadow).
-  float mtoonBand = toonEdge(intensity + toon.mtoon.y, -1.0 + toony, 1.0 - toony) *
+  float mtoonBand = toonEdge(unshadowedIntensity + toon.mtoon.y, -1.0 + toony, 1.0 - toony) *
                     shadowFraction(eyePosition);
   band = mix(band, vec3(mtoonBand), isMToon);
   float nDotV = dot(normalize(eyeNormal), normalize(-eyePosition));

@@ -25,6 +25,7 @@
 #include "render/render_scene.h"
 #include "render/renderer.h"
 #include "render/shading_pipelines.h"
+#include "render/shadow_pass.h"
 #include "scene/builtin_meshes.h"
 #include "scene/builtin_scene.h"
 #include "scene/toon.h"
@@ -115,12 +116,17 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   std::vector<std::uint32_t> toonVariants;
   for (const BenchPipeline& pipeline : options.pipelines) toonVariants.push_back(pipeline.toon);
   // With warm-up frames each pipeline is built in the first one that draws it, outside the
-  // timings; without, all of them before the first measured frame.
+  // timings; without, all of them before the first measured frame, except the shadow
+  // variants, which are always made when first drawn (so use warm-up frames with --shadows).
   ShadingPipelines pipelines(
       context, resolveShaderDirectory(options.shaderDir), {}, false, toonVariants,
       options.warmup > 0 ? PipelineBuild::OnFirstUse : PipelineBuild::UpFront);
-  if (options.shadows != OnOffSweep::Off)
+  if (options.shadows != OnOffSweep::Off) {
     pipelines.addShadowVariants(resolveShaderDirectory(options.shaderDir));
+    ShadowSettings shadows;
+    shadows.resolution = options.shadowResolution;
+    validateShadowSettings(context, pipelines.formats().shadowDepth, shadows);
+  }
   FrameLoop loop(context, options.framesInFlight);
   run.device = describeDevice(context);
   run.gpuTimestamps = loop.profiler().enabled();

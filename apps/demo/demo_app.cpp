@@ -32,6 +32,7 @@
 #include "render/render_profile.h"
 #include "render/renderer.h"
 #include "render/shading_pipelines.h"
+#include "render/shadow_pass.h"
 #include "render/side_by_side.h"
 
 namespace celvk {
@@ -303,9 +304,12 @@ void DemoApp::buildMissingToonVariant() {
 void DemoApp::loadShadowShadersWhenShadowsAreOn() {
   if (!controller_.state().shadows.enabled || pipelines_.hasShadowVariants()) return;
   try {
+    // What this device cannot draw ends the demo with one line, before a frame records it.
+    validateShadowSettings(context_, pipelines_.formats().shadowDepth, controller_.state().shadows);
     pipelines_.addShadowVariants(currentShaderFolder());
   } catch (const Error& error) {  // the frames in flight end as the demo unwinds
-    throw Error(std::string("cannot load the shadow shaders: ") + error.what());
+    throw Error(std::string("shadows (--shadows, Shift+S or the scene file's \"shadows\"): ") +
+                error.what());
   }
 }
 

@@ -106,7 +106,8 @@ int run(const celvk::RenderOptions& options) {
   const Scene& scene = built.scene;
 
   // A picture draws one or two of the pipelines: each is built when first drawn, but
-  // before the first timed frame when --profile runs without warm-up frames.
+  // before the first timed frame when --profile runs without warm-up frames (except the
+  // shadow variants, always made when first drawn: with --shadows that frame includes them).
   const bool timedFromTheFirstFrame = !options.profile.empty() && options.warmup == 0;
   ShadingPipelines pipelines(
       context, resolveShaderDirectory(options.shaderDir), {}, false, {toonFeatures(built.toon)},

@@ -2,6 +2,7 @@
 #include "render/render_options.h"
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -229,6 +230,8 @@ const std::vector<Flag>& renderFlags() {
          if (!direction) throw UsageError(flag + ": '" + value + "' is not three numbers x,y,z");
          if (!(glm::length(*direction) > 1e-6f))
            throw UsageError(flag + ": '" + value + "' is the zero vector, which has no direction");
+         if (!std::isfinite(glm::length(*direction)))
+           throw UsageError(flag + ": '" + value + "' is too large to normalize");
          o.lightDirection = *direction;
        }},
       {"--light-diffuse", "r,g,b", "diffuse colour of the light",
@@ -498,8 +501,9 @@ const std::vector<Flag>& renderFlags() {
        [](auto& o) { return formatNumber(o.shadows.bias); },
        [](RenderOptions& o, const std::string& flag, const std::string& value) {
          const std::optional<float> bias = parseFloat(value);
-         if (!bias || *bias < 0.0f)
-           throw UsageError(flag + ": '" + value + "' is not a number >= 0");
+         if (!bias || !(*bias >= 0.0f && *bias <= kMaxShadowBias))
+           throw UsageError(flag + ": '" + value + "' is not a number in 0.." +
+                            formatNumber(kMaxShadowBias));
          o.shadows.bias = *bias;
          o.shadows.enabled = true;
        }},

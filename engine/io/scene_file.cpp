@@ -331,9 +331,11 @@ class SceneParser : private JsonReader {
     if (value.contains("resolution"))
       shadows.resolution = readWhole(value["resolution"], child(path, "resolution"),
                                      kMinShadowResolution, kMaxShadowResolution);
-    if (value.contains("bias")) shadows.bias = readNonNegative(value["bias"], child(path, "bias"));
+    if (value.contains("bias"))
+      shadows.bias = readNumber(value["bias"], child(path, "bias"), 0.0f, kMaxShadowBias);
     if (value.contains("slope_bias"))
-      shadows.slopeBias = readNonNegative(value["slope_bias"], child(path, "slope_bias"));
+      shadows.slopeBias =
+          readNumber(value["slope_bias"], child(path, "slope_bias"), 0.0f, kMaxShadowBias);
     if (value.contains("pcf")) {
       // Whole numbers as readWhole takes them (3.0 is 3); anything else is not a kernel size.
       const Json& pcf = value["pcf"];
@@ -385,8 +387,9 @@ class SceneParser : private JsonReader {
       light.position = readVec3(value["position"], child(path, "position"));
     if (value.contains("direction")) {
       light.direction = readVec3(value["direction"], child(path, "direction"));
-      if (!(glm::length(light.direction) > 1e-6f))
-        fail(child(path, "direction"), "must not be the zero vector");
+      const float length = glm::length(light.direction);
+      if (!(length > 1e-6f)) fail(child(path, "direction"), "must not be the zero vector");
+      if (!std::isfinite(length)) fail(child(path, "direction"), "is too large to normalize");
     }
     if (value.contains("cutoff"))
       light.cutoffDegrees = readNumber(value["cutoff"], child(path, "cutoff"), 0.0f, 90.0f);

@@ -56,8 +56,8 @@ gpu::Light toGpu(const Light& light, const glm::mat4& view) {
   // A directional light has no position; eye space's origin keeps the UBO defined.
   const glm::vec3 eyePosition =
       light.type == LightType::Directional ? glm::vec3(0.0f) : toEyeSpace(view, light.position);
-  glm::vec3 direction = glm::vec3(view * glm::vec4(light.direction, 0.0f));
-  direction = glm::length(direction) > 0.0f ? glm::normalize(direction) : glm::vec3(0, 0, -1);
+  const glm::vec3 direction =
+      glm::normalize(glm::vec3(view * glm::vec4(lightDirection(light), 0.0f)));
   const float cutoff = glm::radians(std::clamp(light.cutoffDegrees, 0.0f, 90.0f));
   return {.eyePosition = glm::vec4(eyePosition, 1.0f),
           .eyeDirection = glm::vec4(direction, std::cos(cutoff)),

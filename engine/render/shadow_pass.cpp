@@ -1,6 +1,7 @@
 // The shadow maps' image, views and set, and the recording of the depth-only layers.
 #include "render/shadow_pass.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -25,9 +26,9 @@ void validateShadowSettings(const Context& context, VkFormat depthFormat,
                 " exceeds the device limit of " + std::to_string(limit) + " pixels per side");
   if (!validShadowPcf(settings.pcf))
     throw Error("shadow PCF " + std::to_string(settings.pcf) + " is not 1, 3 or 5");
-  if (!(settings.bias >= 0.0f) || !std::isfinite(settings.bias) || !(settings.slopeBias >= 0.0f) ||
-      !std::isfinite(settings.slopeBias))
-    throw Error("shadow biases must be finite and at least 0");
+  if (!(settings.bias >= 0.0f && settings.bias <= kMaxShadowBias) ||
+      !(settings.slopeBias >= 0.0f && settings.slopeBias <= kMaxShadowBias))
+    throw Error("shadow biases must lie in 0.." + std::to_string(int(kMaxShadowBias)));
   VkFormatProperties properties{};
   vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), depthFormat, &properties);
   constexpr VkFormatFeatureFlags kNeeded =
@@ -52,6 +53,20 @@ void ShadowPass::prepare(uint32_t layers, uint32_t resolution) {
   if (layers > layerLimit)
     throw Error("the lights need " + std::to_string(layers) + " shadow maps; the device allows " +
                 std::to_string(layerLimit) + " layers");
+  // Eight point lights at 8192 would be 12 GiB: say so rather than fail in the allocator.
+  const VkDeviceSize bytes = VkDeviceSize(layers) * resolution * resolution * 4;
+  VkDeviceSize largestHeap = 0;
+  const VkPhysicalDeviceMemoryProperties& memory = context_.memoryProperties();
+  for (uint32_t i = 0; i < memory.memoryHeapCount; ++i)
+    if (memory.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+      largestHeap = std::max(largestHeap, memory.memoryHeaps[i].size);
+  if (bytes > largestHeap)
+    throw Error("the lights' " + std::to_string(layers) + " shadow maps of " +
+                std::to_string(resolution) + "x" + std::to_string(resolution) + " need " +
+                std::to_string(bytes >> 20) + " MiB; the device's largest memory heap has " +
+                std::to_string(largestHeap >> 20) +
+                " MiB (a smaller resolution, or fewer lights "
+                "that cast)");
   VkDevice device = context_.device();
   // Frames in flight may still read the old maps: this happens on a settings change only.
   if (maps_.image) VK_CHECK(vkDeviceWaitIdle(device));

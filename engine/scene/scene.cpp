@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <cmath>
 
 #include <glm/common.hpp>
 
@@ -13,6 +14,14 @@ namespace celvk {
 namespace {
 constexpr std::array<std::string_view, 3> kLightTypeNames{"point", "spot", "directional"};
 }  // namespace
+
+glm::vec3 lightDirection(const Light& light) {
+  // Scaled by its largest component first, so that a finite but huge vector normalizes too.
+  const glm::vec3 d = light.direction;
+  const float largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+  if (!(largest > 0.0f) || !std::isfinite(largest)) return {0.0f, 0.0f, -1.0f};
+  return glm::normalize(d / largest);
+}
 
 std::string_view lightTypeName(LightType type) {
   return kLightTypeNames.at(static_cast<std::size_t>(type));

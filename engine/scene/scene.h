@@ -88,6 +88,11 @@ struct Light {
   bool castShadows = true;
 };
 
+// The unit world-space direction of a spot or directional light; (0, 0, -1) when its
+// direction is zero or too large to normalize (scene files and flags refuse both). The
+// lighting and the shadow maps both use this one.
+glm::vec3 lightDirection(const Light& light);
+
 // Light types by name ("point", "spot", "directional") for files, flags and messages.
 std::string_view lightTypeName(LightType type);
 std::optional<LightType> findLightType(std::string_view name);

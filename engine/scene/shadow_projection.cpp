@@ -50,7 +50,7 @@ Bounds visibleBounds(const Bounds& casters, const Camera& camera, float aspect) 
 
 LightShadowMaps directionalMap(const Light& light, const ShadowSettings& settings,
                                const Bounds& casters, const Bounds& visible, ShadowPlan& plan) {
-  const glm::vec3 w = normalizedOr(light.direction, {0.0f, 0.0f, -1.0f});
+  const glm::vec3 w = lightDirection(light);
   const glm::vec3 u = glm::normalize(glm::cross(upFor(w), w));
   const glm::vec3 v = glm::cross(w, u);
   // The half-size: the visible part's bounding radius, rounded up to a quarter octave of the
@@ -58,8 +58,11 @@ LightShadowMaps directionalMap(const Light& light, const ShadowSettings& setting
   const float whole = std::max(casters.radius(), 1e-4f);
   const float needed = std::max(visible.radius(), whole * 1e-3f);
   const float steps = std::ceil(std::log2(needed / whole) * 4.0f - 1e-4f);
-  const float half = std::min(whole * std::exp2(steps / 4.0f), whole) * 1.01f;
-  const float texel = 2.0f * half / float(settings.resolution);
+  const float stepped = std::min(whole * std::exp2(steps / 4.0f), whole) * 1.01f;
+  // Snapping moves the centre by up to a texel: one more on each side keeps what is seen in.
+  const float resolution = float(settings.resolution);
+  const float half = stepped * resolution / (resolution - 2.0f);
+  const float texel = 2.0f * half / resolution;
   const glm::vec3 center = visible.center();
   const float cu = std::floor(glm::dot(center, u) / texel) * texel;
   const float cv = std::floor(glm::dot(center, v) / texel) * texel;
@@ -126,7 +129,7 @@ ShadowPlan planShadowMaps(const std::vector<Light>& lights, const ShadowSettings
       if (light.type == LightType::Spot && cutoff <= kMaxSpotMapCutoffDegrees) {
         // A little wider than the cone, so its edge never falls on the map's border.
         const float fov = glm::radians(2.0f * cutoff + 2.0f);
-        const glm::vec3 forward = normalizedOr(light.direction, {0.0f, 0.0f, -1.0f});
+        const glm::vec3 forward = lightDirection(light);
         plan.layers.push_back(
             glm::perspectiveRH_ZO(fov, 1.0f, maps.nearPlane, maps.farPlane) *
             glm::lookAtRH(light.position, light.position + forward, upFor(forward)));

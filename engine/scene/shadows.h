@@ -11,14 +11,19 @@ namespace celvk {
 inline constexpr std::uint32_t kMinShadowResolution = 16;
 inline constexpr std::uint32_t kMaxShadowResolution = 8192;  // and the device's image limit
 
+// The largest biases accepted (texels; the rasterizer's slope factor): beyond them a
+// point moves off its map and every shadow disappears without a word.
+inline constexpr float kMaxShadowBias = 64.0f;
+
 struct ShadowSettings {
   bool enabled = false;
   std::uint32_t resolution = 2048;  // texels per side of each map, kMin..kMaxShadowResolution
   // Constant bias: the receiving point is moved this many shadow-map texels towards the
-  // light before it is compared, so a lit surface never shadows itself (acne). >= 0.
+  // light before it is compared, so a lit surface never shadows itself (acne).
+  // 0..kMaxShadowBias.
   float bias = 1.0f;
   // Slope-scaled bias, the rasterizer's depthBiasSlopeFactor in the shadow pass: the
-  // depth written grows with the surface's slope as the light sees it. >= 0.
+  // depth written grows with the surface's slope as the light sees it. 0..kMaxShadowBias.
   float slopeBias = 1.5f;
   // Percentage-closer filtering: 1 (off: hard edges, like the bands), 3 or 5 texels square.
   std::uint32_t pcf = 1;

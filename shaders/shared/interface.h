@@ -54,7 +54,7 @@ using uint = std::uint32_t;
 // vertex at the same position, so the extruded hull stays closed at hard edges.
 #define LOCATION_SMOOTH_NORMAL 5
 
-// The paper has one light; scenes may have up to MAX_LIGHTS point and spot lights.
+// The paper has one light; scenes may have up to MAX_LIGHTS point, spot and directional lights.
 #define MAX_LIGHTS 8
 // Specialization constant id of LIGHT_SLOTS (lighting.glsl): how many light slots the lit
 // shaders loop over; MAX_LIGHTS by default, 1 in the one-light pipelines.

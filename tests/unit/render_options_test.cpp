@@ -183,6 +183,8 @@ TEST(RenderOptions, LightDirectionMakesTheLightDirectional) {
             glm::vec3(0.5f, -1, -0.25f));
   EXPECT_EQ(parseRenderOptions({"--light-dir=0,0,-1"}).lightDirection, glm::vec3(0, 0, -1));
   expectUsageError({"--light-dir", "0,0,0"}, "--light-dir", {"'0,0,0'", "zero vector"});
+  expectUsageError({"--light-dir", "1e30,1e30,0"}, "--light-dir", {"too large to normalize"});
+  expectUsageError({"--shadow-bias", "65"}, "--shadow-bias", {"'65'", "0..64"});
   expectUsageError({"--light-dir", "1,2"}, "--light-dir", {"three numbers"});
   expectUsageError({"--light-dir", "1,nan,0"}, "--light-dir");
   // A directional light has no position: both flags together are one error naming both.
@@ -214,7 +216,7 @@ TEST(RenderOptions, ShadowFlags) {
   expectUsageError({"--shadow-resolution", "-16"}, "--shadow-resolution");
   for (const char* pcf : {"0", "2", "4", "7", "3.0", "x"})
     expectUsageError({"--shadow-pcf", pcf}, "--shadow-pcf", {"1, 3 or 5"});
-  expectUsageError({"--shadow-bias", "-0.5"}, "--shadow-bias", {">= 0"});
+  expectUsageError({"--shadow-bias", "-0.5"}, "--shadow-bias", {"0..64"});
   expectUsageError({"--shadow-bias", "inf"}, "--shadow-bias");
   expectUsageError({"--shadow-bias", "nan"}, "--shadow-bias");
   expectUsageError({"--shadows=1"}, "--shadows", {"no value"});

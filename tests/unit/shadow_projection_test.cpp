@@ -45,6 +45,20 @@ glm::vec3 ndc(const glm::mat4& clipFromWorld, const glm::vec3& world) {
   return glm::vec3(clip) / clip.w;
 }
 
+// The lighting and the maps share one direction: huge but finite vectors normalize, zero and
+// infinite ones fall back to (0, 0, -1).
+TEST(ShadowProjection, LightDirectionsNormalizeWhateverTheirSize) {
+  Light sun = light(LightType::Directional);
+  sun.direction = {3e30f, -4e30f, 0.0f};
+  const glm::vec3 huge = lightDirection(sun);
+  EXPECT_NEAR(huge.x, 0.6f, 1e-6f);
+  EXPECT_NEAR(huge.y, -0.8f, 1e-6f);
+  for (const glm::vec3 bad : {glm::vec3(0.0f), glm::vec3(INFINITY, 0.0f, 0.0f)}) {
+    sun.direction = bad;
+    EXPECT_EQ(lightDirection(sun), glm::vec3(0.0f, 0.0f, -1.0f));
+  }
+}
+
 TEST(ShadowProjection, EachLightTypeGetsItsMaps) {
   const Camera camera = cameraAt({0, 6, 9});
   const ShadowPlan plan =
