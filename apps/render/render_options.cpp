@@ -496,7 +496,7 @@ const std::vector<Flag>& renderFlags() {
          o.shadows.enabled = true;
        }},
       {"--shadow-bias", "X",
-       "shadow bias in shadow-map texels against self-shadowing (acne), >= 0 (implies "
+       "shadow bias in shadow-map texels against self-shadowing (acne), 0..64 (implies "
        "--shadows)",
        [](auto& o) { return formatNumber(o.shadows.bias); },
        [](RenderOptions& o, const std::string& flag, const std::string& value) {
