@@ -46,7 +46,7 @@
 //                                                    this file) too: io/scene_toon.h
 //     "shadows": { "enabled": true,                  scene/shadows.h's ShadowSettings; the
 //                  "resolution": 2048,               object turns shadows on unless "enabled":
-//                  "bias": 1.0, "slope_bias": 1.5,   false; resolution 16..8192, biases >= 0
+//                  "bias": 1.0, "slope_bias": 1.5,   false; resolution 16..8192, biases 0..64
 //                  "pcf": 1 }                        (shadow-map texels), pcf 1, 3 or 5
 //   }
 // Camera framing: without "camera", or with "frame": true, the camera looks from its eye
