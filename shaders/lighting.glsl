@@ -129,6 +129,7 @@ void celInputs(vec3 eyePosition, vec3 eyeNormal, vec3 materialDiffuse, out vec3 
   intensity = count == 1u ? paperIntensity : (weights > 0.0 ? weightedSum / weights : 0.0);
 }
 
+#if defined(CELVK_SHADOWS) || defined(CELVK_SHADOW_TERMS)
 // celInputs()'s intensity split by light, without shadows: the sum of terms[i] is the
 // intensity (light 0's raw L.N with one light, else each light's weighted share). The cel
 // pipeline computes these per vertex and, with shadows, weighs each by its light's
@@ -162,6 +163,9 @@ float celShadowedIntensity(float terms[MAX_LIGHTS], vec3 eyePosition) {
   return intensity;
 }
 
+#endif
+
+#ifdef CELVK_SHADOWS
 // The lights' visibility at the eye-space point, weighted as the intensity weighs them
 // (light 0's alone with one light): the shadow debug view, and MToon's shadow factor.
 float shadowFraction(vec3 eyePosition) {
@@ -179,5 +183,12 @@ float shadowFraction(vec3 eyePosition) {
   }
   return count == 1u ? first : (weights > 0.0 ? weightedSum / weights : 1.0);
 }
+
+#else
+// Without shadows every light reaches every point. (The shadow helpers are compiled only
+// into the shadow builds: in every other pipeline they would be SPIR-V that lavapipe
+// translates, optimizes away and keeps per pipeline, about 15 % more of cel.frag.)
+float shadowFraction(vec3 eyePosition) { return 1.0; }
+#endif
 
 #endif

@@ -79,13 +79,14 @@ float shadowVisibility(uint index, vec3 eyePosition, vec3 toLight) {
 
 #endif
 
-// The visibility of light `index` at an eye-space point (1 without CELVK_SHADOWS).
-float lightVisibility(uint index, vec3 eyePosition, vec3 toLight) {
+// The visibility of light `index` at an eye-space point: 1 without CELVK_SHADOWS, as a
+// macro, so the pipelines without shadows get exactly the SPIR-V they had before shadows.
 #ifdef CELVK_SHADOWS
+float lightVisibility(uint index, vec3 eyePosition, vec3 toLight) {
   return shadowVisibility(index, eyePosition, toLight);
-#else
-  return 1.0;
-#endif
 }
+#else
+#define lightVisibility(index, eyePosition, toLight) 1.0
+#endif
 
 #endif

@@ -332,10 +332,13 @@ ToonSettings nextBandSource(ToonSettings toon) {
 }
 
 std::vector<std::uint32_t> demoToonVariants() {
-  // Every combination of the toggled options, and each debug view (which ignores them).
+  // Every combination of the toggled options, and each debug view (which ignores them) but
+  // the shadow view: white without shadows, and with them drawn by a shadow variant, which
+  // is made on first use anyway; up front it was 16 more pipelines (40 MiB, 0.3 s).
   std::vector<std::uint32_t> variants = featureSubsets(TOON_BAND_AA | TOON_SPECULAR | TOON_RIM);
   for (std::uint32_t view = 1; view < kDebugViewNames.size(); ++view)
-    variants.push_back(view << TOON_DEBUG_SHIFT);
+    if (static_cast<DebugView>(view) != DebugView::Shadow)
+      variants.push_back(view << TOON_DEBUG_SHIFT);
   return variants;
 }
 

@@ -206,8 +206,10 @@ TEST(DemoController, XCyclesTheDebugViews) {
                                    DebugView::Depth, DebugView::Shadow, DebugView::None}) {
     controller.onKey(key('X'));
     EXPECT_EQ(controller.frameSettings(Shading::Cel).toon.debugView, expected);
-    EXPECT_NE(std::find(built.begin(), built.end(), toonFeatures(controller.state().toon)),
-              built.end());
+    // Up front but for the shadow view, which is built when first shown.
+    EXPECT_EQ(std::find(built.begin(), built.end(), toonFeatures(controller.state().toon)) !=
+                  built.end(),
+              expected != DebugView::Shadow);
   }
   controller.onKey(key('X', true));
   controller.onKey(key('X', true));
