@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "core/handle.h"
-#include "scene/rgba_image.h"
-#include "render/gpu_profiler.h"
 #include "core/timing_stats.h"
+#include "render/gpu_profiler.h"
+#include "scene/rgba_image.h"
 
 namespace celvk {
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <span>
 #include <string>
 
 #include "core/check.h"
@@ -20,6 +21,17 @@
 
 namespace celvk {
 namespace {
+
+// The world box of an object-space box under `transform`: the box of its eight corners.
+Bounds worldBox(const glm::mat4& transform, const Bounds& box) {
+  Bounds world{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p = glm::vec3(transform * glm::vec4(box.corner(corner), 1.0f));
+    world.min = glm::min(world.min, p);
+    world.max = glm::max(world.max, p);
+  }
+  return world;
+}
 
 VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
   return (value + alignment - 1) / alignment * alignment;
@@ -323,13 +335,17 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
   lights.count = glm::uvec4(frame.lightCount, 0, 0, 0);
   for (std::size_t i = 0; i < count; ++i) lights.lights[i] = toGpu(scene.lights[i], frame.view);
 
-  // Shadows: the maps' plan for the shadow pass, and what the lit shaders read of it.
-  const std::vector<Light> shadowLights(scene.lights.begin(), scene.lights.begin() + count);
+  // Shadows: the maps' plan for the shadow pass, and what the lit shaders read of it
+  // (nothing to plan with shadows off: the casters' box is not even needed).
   frame.shadowCasters = shadowCasters;
-  ShadowSettings plannable = shadows;  // a resolution out of range fails in the Renderer
-  plannable.resolution = std::clamp(shadows.resolution, kMinShadowResolution, kMaxShadowResolution);
-  frame.shadowPlan =
-      planShadowMaps(shadowLights, plannable, worldBounds(shadowCasters), scene.camera, aspect);
+  frame.shadowPlan = {};
+  if (shadows.enabled) {
+    ShadowSettings plannable = shadows;  // a resolution out of range fails in the Renderer
+    plannable.resolution =
+        std::clamp(shadows.resolution, kMinShadowResolution, kMaxShadowResolution);
+    frame.shadowPlan = planShadowMaps(std::span(scene.lights).first(count), plannable,
+                                      worldBounds(shadowCasters), scene.camera, aspect);
+  }
   lights.count.y = validShadowPcf(shadows.pcf) ? (shadows.pcf - 1) / 2 : 0;
   gpu::ShadowUniforms shadowUniforms{};
   const glm::mat4 worldFromEye = glm::inverse(frame.view);
@@ -354,12 +370,9 @@ Bounds GpuScene::worldBounds(ObjectRange objects) const {
   for (std::size_t i = first; i < end; ++i) {
     const GpuMesh& mesh = meshes_[objects_[i].mesh];
     if (mesh.ranges.empty()) continue;
-    for (int corner = 0; corner < 8; ++corner) {
-      const glm::vec3 world =
-          glm::vec3(objects_[i].transform * glm::vec4(mesh.bounds.corner(corner), 1.0f));
-      bounds.min = glm::min(bounds.min, world);
-      bounds.max = glm::max(bounds.max, world);
-    }
+    const Bounds box = worldBox(objects_[i].transform, mesh.bounds);
+    bounds.min = glm::min(bounds.min, box.min);
+    bounds.max = glm::max(bounds.max, box.max);
   }
   if (glm::any(glm::greaterThan(bounds.min, bounds.max))) return Bounds{};
   return bounds;
@@ -425,15 +438,10 @@ namespace {
 // closed double-sided mesh of 31K triangles: docs/performance.md).
 bool backFacesHidden(const glm::vec3& eye, float nearReach, const glm::mat4& transform,
                      const Bounds& bounds) {
-  glm::vec3 low(INFINITY), high(-INFINITY);
-  for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec3 world = glm::vec3(transform * glm::vec4(bounds.corner(corner), 1.0f));
-    low = glm::min(low, world);
-    high = glm::max(high, world);
-  }
+  const Bounds world = worldBox(transform, bounds);
   const glm::vec3 margin(nearReach * 1.01f + 1e-4f);
-  return glm::any(glm::lessThan(eye, low - margin)) ||
-         glm::any(glm::greaterThan(eye, high + margin));
+  return glm::any(glm::lessThan(eye, world.min - margin)) ||
+         glm::any(glm::greaterThan(eye, world.max + margin));
 }
 
 }  // namespace

@@ -66,8 +66,7 @@ void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint
   const bool shadows =
       settings.shadows.enabled && shadowLayers > 0 && readsLights(drawnShading(settings));
   if (shadows) {
-    validateShadowSettings(context_, pipelines_.formats().shadowDepth, settings.shadows);
-    shadowPass_.prepare(shadowLayers, settings.shadows.resolution);
+    shadowPass_.prepare(shadowLayers, settings.shadows);
     clock.time(commands, Pass::Shadow,
                [&] { shadowPass_.record(commands, scene, slot, settings.shadows); });
   }

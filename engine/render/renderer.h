@@ -46,9 +46,9 @@ class Renderer {
   Renderer(const Context& context, const ShadingPipelines& pipelines, VkExtent2D extent);
 
   // Records the frame's passes for `slot` of `scene`; the colour target ends as a transfer
-  // source, ready for readback or a blit. updateFrame() on `scene` must precede it, with
-  // settings.shadows (frameShadows()) for shadows to be drawn. Throws celvk::Error when the
-  // shadows cannot be drawn (validateShadowSettings) or their pipelines were not built.
+  // source, ready for readback or a blit. updateFrame() on `scene` must precede it, given
+  // settings.shadows for shadows to be drawn. Throws celvk::Error when the shadows cannot
+  // be drawn (validateShadowSettings) or their pipelines were not built.
   // `clock` times each pass (render/gpu_profiler.h); the default one writes nothing.
   void recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
                    const glm::vec3& background, const FrameSettings& settings,

@@ -44,11 +44,13 @@ void validateShadowSettings(const Context& context, VkFormat depthFormat,
 ShadowPass::ShadowPass(const Context& context, const ShadingPipelines& pipelines)
     : context_(context), pipelines_(pipelines) {}
 
-void ShadowPass::prepare(uint32_t layers, uint32_t resolution) {
+void ShadowPass::prepare(uint32_t layers, const ShadowSettings& settings) {
+  if (settings != validated_) {
+    validateShadowSettings(context_, pipelines_.formats().shadowDepth, settings);
+    validated_ = settings;
+  }
+  const uint32_t resolution = settings.resolution;
   if (layers == layers_ && resolution == resolution_) return;
-  ShadowSettings settings;
-  settings.resolution = resolution;
-  validateShadowSettings(context_, pipelines_.formats().shadowDepth, settings);
   const uint32_t layerLimit = context_.properties().limits.maxImageArrayLayers;
   if (layers > layerLimit)
     throw Error("the lights need " + std::to_string(layers) + " shadow maps; the device allows " +

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/handle.h"
@@ -22,10 +23,10 @@ class ShadowPass {
  public:
   ShadowPass(const Context& context, const ShadingPipelines& pipelines);
 
-  // Makes the maps `layers` layers of resolution x resolution texels. Throws celvk::Error,
-  // keeping the maps it had, when the resolution is outside kMin..kMaxShadowResolution or
-  // the device's limits, or the device cannot draw and sample the depth format.
-  void prepare(uint32_t layers, uint32_t resolution);
+  // Makes the maps `layers` layers of settings.resolution squared texels, checking
+  // `settings` against the device (validateShadowSettings) when they change, not every
+  // frame. Throws celvk::Error, keeping the maps it had, when they cannot be drawn.
+  void prepare(uint32_t layers, const ShadowSettings& settings);
 
   // Draws every layer of `slot`'s plan (prepare() with its layer count first) and leaves the
   // maps readable by the vertex and fragment stages.
@@ -47,6 +48,7 @@ class ShadowPass {
   VkDescriptorSet set_ = VK_NULL_HANDLE;  // owned by pool_
   uint32_t layers_ = 0;
   uint32_t resolution_ = 0;
+  std::optional<ShadowSettings> validated_;  // the settings last checked against the device
 };
 
 // Throws celvk::Error unless `settings` can be drawn on the device: the resolution in

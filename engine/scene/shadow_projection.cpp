@@ -110,7 +110,7 @@ CubeFaceAxes cubeFaceAxes(std::uint32_t face) {
   return {forward, up};
 }
 
-ShadowPlan planShadowMaps(const std::vector<Light>& lights, const ShadowSettings& settings,
+ShadowPlan planShadowMaps(std::span<const Light> lights, const ShadowSettings& settings,
                           const Bounds& casters, const Camera& camera, float aspect) {
   ShadowPlan plan;
   if (!settings.enabled) return plan;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -53,7 +54,7 @@ CubeFaceAxes cubeFaceAxes(std::uint32_t face);
 // The maps of every light of `lights` that casts (Light::castShadows), in light order; none
 // when shadows are off. `casters` is the world box of what is drawn (every object can cast
 // and receive); `aspect` is the target's width / height.
-ShadowPlan planShadowMaps(const std::vector<Light>& lights, const ShadowSettings& settings,
+ShadowPlan planShadowMaps(std::span<const Light> lights, const ShadowSettings& settings,
                           const Bounds& casters, const Camera& camera, float aspect);
 
 }  // namespace celvk

@@ -61,10 +61,10 @@ TEST(ShadowProjection, LightDirectionsNormalizeWhateverTheirSize) {
 
 TEST(ShadowProjection, EachLightTypeGetsItsMaps) {
   const Camera camera = cameraAt({0, 6, 9});
-  const ShadowPlan plan =
-      planShadowMaps({light(LightType::Directional), light(LightType::Spot, 40.0f),
-                      light(LightType::Spot, 75.0f), light(LightType::Point)},
-                     on(), kCasters, camera, 1.0f);
+  const ShadowPlan plan = planShadowMaps(
+      std::vector<Light>{light(LightType::Directional), light(LightType::Spot, 40.0f),
+                         light(LightType::Spot, 75.0f), light(LightType::Point)},
+      on(), kCasters, camera, 1.0f);
   ASSERT_EQ(plan.lights.size(), 4u);
   const uint32_t expectedLayers[] = {1, 1, kCubeFaces, kCubeFaces};
   uint32_t next = 0;
@@ -81,11 +81,13 @@ TEST(ShadowProjection, EachLightTypeGetsItsMaps) {
 
 TEST(ShadowProjection, NothingWhenOffOrNotCasting) {
   const Camera camera = cameraAt({0, 6, 9});
-  EXPECT_TRUE(planShadowMaps({light(LightType::Point)}, {}, kCasters, camera, 1.0f).layers.empty());
+  EXPECT_TRUE(
+      planShadowMaps(std::vector<Light>{light(LightType::Point)}, {}, kCasters, camera, 1.0f)
+          .layers.empty());
   Light quiet = light(LightType::Directional);
   quiet.castShadows = false;
-  const ShadowPlan plan =
-      planShadowMaps({quiet, light(LightType::Point)}, on(), kCasters, camera, 1.0f);
+  const ShadowPlan plan = planShadowMaps(std::vector<Light>{quiet, light(LightType::Point)}, on(),
+                                         kCasters, camera, 1.0f);
   ASSERT_EQ(plan.lights.size(), 1u);
   EXPECT_EQ(plan.lights[0].light, 1u);
   EXPECT_EQ(plan.layers.size(), kCubeFaces);
@@ -93,8 +95,8 @@ TEST(ShadowProjection, NothingWhenOffOrNotCasting) {
 
 // With the whole box in view every caster lies inside the map, depth in 0..1.
 TEST(ShadowProjection, DirectionalMapHoldsEveryCaster) {
-  const ShadowPlan plan = planShadowMaps({light(LightType::Directional)}, on(), kCasters,
-                                         cameraAt({0, 8, 14}), 16.0f / 9.0f);
+  const ShadowPlan plan = planShadowMaps(std::vector<Light>{light(LightType::Directional)}, on(),
+                                         kCasters, cameraAt({0, 8, 14}), 16.0f / 9.0f);
   ASSERT_EQ(plan.layers.size(), 1u);
   for (int corner = 0; corner < 8; ++corner) {
     const glm::vec3 p = ndc(plan.layers[0], kCasters.corner(corner));
@@ -108,14 +110,15 @@ TEST(ShadowProjection, DirectionalMapHoldsEveryCaster) {
 // Orbiting around a scene it keeps in view, the camera sees the same part of the box: the
 // map does not change at all, so its texels cannot shimmer.
 TEST(ShadowProjection, DirectionalMapStaysPutAsTheCameraOrbits) {
-  const glm::mat4 first =
-      planShadowMaps({light(LightType::Directional)}, on(), kCasters, cameraAt({0, 8, 14}), 1.0f)
-          .layers[0];
+  const glm::mat4 first = planShadowMaps(std::vector<Light>{light(LightType::Directional)}, on(),
+                                         kCasters, cameraAt({0, 8, 14}), 1.0f)
+                              .layers[0];
   for (const float degrees : {10.0f, 45.0f, 90.0f, 200.0f}) {
     const float a = glm::radians(degrees);
     const Camera orbit = cameraAt({14.0f * std::sin(a), 8.0f, 14.0f * std::cos(a)});
-    const glm::mat4 moved =
-        planShadowMaps({light(LightType::Directional)}, on(), kCasters, orbit, 1.0f).layers[0];
+    const glm::mat4 moved = planShadowMaps(std::vector<Light>{light(LightType::Directional)}, on(),
+                                           kCasters, orbit, 1.0f)
+                                .layers[0];
     for (int column = 0; column < 4; ++column)
       for (int row = 0; row < 4; ++row)
         EXPECT_FLOAT_EQ(moved[column][row], first[column][row]) << degrees << " degrees";
@@ -138,8 +141,9 @@ TEST(ShadowProjection, DirectionalMapMovesByWholeTexelsWhenPanning) {
   for (const float pan : {0.0f, 0.013f, 0.05f, 0.11f}) {
     // Looking down at the floor from close by: a small part of the box in view.
     const Camera camera = cameraAt({pan, 1.0f, 0.0f}, {pan, -0.5f, -0.4f});
-    const glm::mat4 map =
-        planShadowMaps({light(LightType::Directional)}, settings, kCasters, camera, 1.0f).layers[0];
+    const glm::mat4 map = planShadowMaps(std::vector<Light>{light(LightType::Directional)},
+                                         settings, kCasters, camera, 1.0f)
+                              .layers[0];
     const glm::vec2 texel = (glm::vec2(ndc(map, probe)) * 0.5f + 0.5f) * 1024.0f;
     const glm::vec2 fraction = texel - glm::floor(texel);
     if (!firstFraction) {
@@ -173,7 +177,8 @@ glm::vec3 shaderCubeCoordinates(const glm::vec3& d, float near, float far, uint3
 // from the direction, and the face the shaders pick holds the point.
 TEST(ShadowProjection, CubeFacesMatchTheShadersMapping) {
   const Light point = light(LightType::Point);
-  const ShadowPlan plan = planShadowMaps({point}, on(), kCasters, cameraAt({0, 6, 9}), 1.0f);
+  const ShadowPlan plan =
+      planShadowMaps(std::vector<Light>{point}, on(), kCasters, cameraAt({0, 6, 9}), 1.0f);
   ASSERT_EQ(plan.layers.size(), kCubeFaces);
   const LightShadowMaps& maps = plan.lights[0];
   const glm::vec3 directions[] = {{1, 0.2f, -0.3f},  {-1, 0.5f, 0.1f}, {0.2f, 1, 0.4f},
@@ -196,7 +201,8 @@ TEST(ShadowProjection, CubeFacesMatchTheShadersMapping) {
 TEST(ShadowProjection, SpotMapCoversTheCone) {
   Light spot = light(LightType::Spot, 40.0f);
   spot.direction = {0.0f, -1.0f, 0.0f};
-  const ShadowPlan plan = planShadowMaps({spot}, on(), kCasters, cameraAt({0, 6, 9}), 1.0f);
+  const ShadowPlan plan =
+      planShadowMaps(std::vector<Light>{spot}, on(), kCasters, cameraAt({0, 6, 9}), 1.0f);
   ASSERT_EQ(plan.layers.size(), 1u);
   // A point on the cone's edge, 4 units below the light, is inside the map.
   const float r = 4.0f * std::tan(glm::radians(40.0f));
