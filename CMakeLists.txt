@@ -31,6 +31,7 @@ celvk_require_package(libtinyobjloader-dev tinyobjloader)  # OBJ (Debian's compi
 celvk_require_package(libc6-dev Threads)  # glslang's exported targets name Threads::Threads
 celvk_require_package(glslang-dev glslang CONFIG)  # GLSL -> SPIR-V at run time (shader reload)
 celvk_require_package(libtinygltf-dev TinyGLTF)  # glTF models (Debian's shared library, stb_image)
+celvk_require_package(libpng-dev PNG)  # PNG output, and input beside stb_image (io/image_file.cpp)
 # Debian 12 ships OpenImageIO's CMake package with targets for tools that live in another
 # package (openimageio-tools), so find_package(OpenImageIO) fails; pkg-config is complete.
 if(PkgConfig_FOUND)

@@ -2,6 +2,8 @@
 add_library(celvk_apps STATIC
   common/output_path.cpp
   common/parse.cpp
+  common/process_memory.cpp
+  common/process_time.cpp
   render/render_options.cpp
   render/render_scene.cpp
   render/render_profile.cpp

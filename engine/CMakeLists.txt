@@ -1,6 +1,7 @@
 # The engine library: Vulkan core, CPU scene data, GPU scene, renderer and image I/O.
 # No windowing here: everything runs headless.
 add_library(celvk_engine STATIC
+  core/atomic_file.cpp
   core/barriers.cpp
   core/check.cpp
   core/context.cpp
@@ -8,9 +9,10 @@ add_library(celvk_engine STATIC
   core/cpu_driver_memory.cpp
   core/glsl_compiler.cpp
   core/memory.cpp
+  core/out_of_memory.cpp
+  core/pipeline_cache.cpp
   core/shader_module.cpp
   core/timing_stats.cpp
-  io/atomic_file.cpp
   io/csv.cpp
   io/gltf_accessors.cpp
   io/gltf_images.cpp
@@ -53,7 +55,7 @@ add_library(celvk_engine STATIC
 target_include_directories(celvk_engine PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}"
   "${PROJECT_SOURCE_DIR}/shaders")
-target_link_libraries(celvk_engine PUBLIC Vulkan::Vulkan glm::glm PRIVATE PkgConfig::OpenImageIO
+target_link_libraries(celvk_engine PUBLIC Vulkan::Vulkan glm::glm PRIVATE PNG::PNG ${CMAKE_DL_LIBS}
   nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 # Debian's glslang is built without RTTI, so its classes have no typeinfo; UBSan's vptr
@@ -63,3 +65,13 @@ target_compile_definitions(celvk_engine PRIVATE
   CELVK_BUILD_SHADER_DIR="${CELVK_SHADER_OUTPUT_DIR}"
   CELVK_VALIDATION_DEFAULT=$<BOOL:${CELVK_ENABLE_VALIDATION}>)
 add_dependencies(celvk_engine celvk_shaders)
+
+# OpenImageIO reads the image formats stb_image does not (io/image_file.cpp). Linked into
+# every app, its 260 libraries cost each process 0.6 s and 130 MiB before main(); as a
+# module, only a run that reads such an image loads it, from where the build put it.
+add_library(celvk_oiio MODULE io/oiio_module.cpp)
+target_include_directories(celvk_oiio PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(celvk_oiio PRIVATE PkgConfig::OpenImageIO)
+set_target_properties(celvk_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden)
+add_dependencies(celvk_engine celvk_oiio)
+target_compile_definitions(celvk_engine PRIVATE CELVK_OIIO_MODULE="$<TARGET_FILE:celvk_oiio>")

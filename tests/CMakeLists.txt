@@ -21,9 +21,8 @@ endfunction()
 # entries, twice over:
 # - TARGET.shard-K-of-N (labels LABEL and whole), what the test presets run: the binary in
 #   N processes that GoogleTest splits round-robin (GTEST_TOTAL_SHARDS), so each pays
-#   process start-up (~0.6 s of shared-library loading: OpenImageIO's 260 dependencies),
-#   the Vulkan instance and the shared pipelines (~3 s for the GPU binary) once instead of
-#   once per test. The tests share them by design (support/gpu_environment.h); every
+#   process start-up, the Vulkan instance and the shared pipelines (~3 s for the GPU binary)
+#   once instead of once per test. The tests share them by design (support/gpu_environment.h); every
 #   fixture still checks its own validation messages, and N > 1 uses both cores.
 # - single.TEST (label LABEL), one entry per test, which the presets skip (by name): for
 #   running one test by name, `ctest --test-dir build/release -R single.NAME`.
@@ -34,7 +33,7 @@ function(celvk_add_gtest_suite target label)
     set(suite_SHARDS 1)
   endif()
   gtest_discover_tests(${target} TEST_PREFIX "single." DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS ${label})
+                       PROPERTIES LABELS ${label} ENVIRONMENT "${CELVK_TEST_ENVIRONMENT}")
   math(EXPR last "${suite_SHARDS} - 1")
   foreach(shard RANGE ${last})
     math(EXPR number "${shard} + 1")
@@ -42,7 +41,8 @@ function(celvk_add_gtest_suite target label)
     add_test(NAME ${name} COMMAND ${target})
     set_tests_properties(${name} PROPERTIES
       LABELS "${label};whole" TIMEOUT 900
-      ENVIRONMENT "GTEST_TOTAL_SHARDS=${suite_SHARDS};GTEST_SHARD_INDEX=${shard}")
+      ENVIRONMENT
+        "${CELVK_TEST_ENVIRONMENT};GTEST_TOTAL_SHARDS=${suite_SHARDS};GTEST_SHARD_INDEX=${shard}")
     if(suite_COST)
       set_tests_properties(${name} PROPERTIES COST ${suite_COST})
     endif()
@@ -52,6 +52,10 @@ endfunction()
 set(CELVK_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/golden")
 set(CELVK_TEST_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY "${CELVK_TEST_OUTPUT_DIR}")
+# Every test's environment: the apps the tests run keep their pipeline cache (and Mesa and
+# the validation layer their shader caches) under the build's test output, never in the
+# user's ~/.cache. A test that needs a cache of its own sets XDG_CACHE_HOME itself.
+set(CELVK_TEST_ENVIRONMENT "XDG_CACHE_HOME=${CELVK_TEST_OUTPUT_DIR}/xdg-cache")
 
 add_executable(celvk_unit_tests
   unit/bench_test.cpp
@@ -66,7 +70,9 @@ add_executable(celvk_unit_tests
   unit/mesh_topology_test.cpp
   unit/model_file_test.cpp
   unit/obj_loader_test.cpp
+  unit/out_of_memory_test.cpp
   unit/parse_test.cpp
+  unit/pipeline_cache_file_test.cpp
   unit/render_options_test.cpp
   unit/scene_file_test.cpp
   unit/screen_rect_test.cpp
@@ -76,7 +82,8 @@ add_executable(celvk_unit_tests
   unit/toonify_test.cpp
   unit/toon_lookup_test.cpp
   unit/scene_toon_test.cpp
-  unit/gltf_mtoon_test.cpp)
+  unit/gltf_mtoon_test.cpp
+  unit/image_file_test.cpp)
 target_link_libraries(celvk_unit_tests PRIVATE celvk_apps GTest::gtest_main)
 target_link_libraries(celvk_unit_tests PRIVATE celvk_bench nlohmann_json::nlohmann_json)
 # Model and scene file tests: small files in tests/data, the example scenes, and the shared
@@ -99,6 +106,7 @@ target_compile_definitions(celvk_test_support PUBLIC
 
 add_executable(celvk_gpu_tests
   gpu/asset_render_test.cpp
+  gpu/background_pipelines_test.cpp
   gpu/cel_colors_test.cpp
   gpu/cel_pixel_test.cpp
   gpu/context_test.cpp
@@ -107,6 +115,7 @@ add_executable(celvk_gpu_tests
   gpu/hull_outline_test.cpp
   gpu/outline_coverage_test.cpp
   gpu/outline_test.cpp
+  gpu/pipeline_cache_test.cpp
   gpu/profiler_test.cpp
   gpu/shadow_test.cpp
   gpu/shader_loading_test.cpp

@@ -226,6 +226,10 @@ const std::vector<Flag>& flags() {
       {"--validation", "", "enable the validation layer (slow: for checking, not timing)",
        [](const BenchOptions& o) { return std::string(o.validation ? "on" : "off"); },
        [](BenchOptions& o, auto&, auto&) { o.validation = true; }},
+      {"--no-pipeline-cache", "",
+       "neither load nor save the pipeline cache in $XDG_CACHE_HOME/celvk (or ~/.cache/celvk)",
+       [](const BenchOptions& o) { return std::string(o.pipelineCache ? "off" : "on"); },
+       [](BenchOptions& o, auto&, auto&) { o.pipelineCache = false; }},
       {"--help", "", "print this help and exit", [](auto&) { return std::string(); },
        [](BenchOptions& o, auto&, auto&) { o.help = true; }},
   };

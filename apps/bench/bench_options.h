@@ -61,6 +61,7 @@ struct BenchOptions {
   std::string shaderDir;
   bool quick = false;
   bool validation = false;
+  bool pipelineCache = true;  // false (--no-pipeline-cache): no pipeline cache file
   bool help = false;
 };
 

@@ -203,7 +203,8 @@ std::string benchHeader(const BenchRun& run) {
        << run.frames << " measured frames after " << run.warmup << " warm-up, x " << run.rounds
        << " round(s), " << run.framesInFlight << " frames in flight, M = " << run.levels
        << ", no readback; times in ms, GPU timestamps "
-       << (run.gpuTimestamps ? "on" : "OFF (CPU times only)") << "\n";
+       << (run.gpuTimestamps ? "on" : "OFF (CPU times only)") << "\n"
+       << "peak resident memory " << formatNumber(run.peakResidentMiB, 0) << " MiB\n";
   // Other work competing for the CPUs makes lavapipe's times (and their ratios) unreliable.
   if (run.otherCpuShare > kOtherCpuWarning)
     text << "warning: other processes used more than " << formatNumber(100.0 * kOtherCpuWarning, 0)
@@ -324,7 +325,7 @@ std::string benchCsv(const BenchRun& run) {
                              "driver_info", "lp_num_threads",
                              "frames",      "warmup",
                              "rounds",      "frames_in_flight",
-                             "levels"});
+                             "levels",      "peak_resident_mib"});
   for (const BenchMeasurement& m : run.measurements) {
     for (const TimingSeries& s : m.series) {
       text += csvRow({benchPipelineName(m.config.pipeline),
@@ -351,7 +352,8 @@ std::string benchCsv(const BenchRun& run) {
                       std::to_string(run.warmup),
                       std::to_string(run.rounds),
                       std::to_string(run.framesInFlight),
-                      std::to_string(run.levels)});
+                      std::to_string(run.levels),
+                      formatNumber(run.peakResidentMiB, 1)});
     }
   }
   return text;

@@ -16,8 +16,10 @@
 #include <thread>
 
 #include "bench/bench_report.h"
+#include "common/process_memory.h"
 #include "core/check.h"
 #include "core/context.h"
+#include "core/pipeline_cache.h"
 #include "core/shader_module.h"
 #include "io/csv.h"
 #include "render/frame_loop.h"
@@ -111,6 +113,7 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   ContextOptions contextOptions = defaultContextOptions();
   contextOptions.validation = contextOptions.validation || options.validation;
   if (!options.device.empty()) contextOptions.deviceSelector = options.device;
+  if (options.pipelineCache) contextOptions.pipelineCacheFolder = defaultPipelineCacheFolder();
   Context context(contextOptions);
   for (const VkExtent2D& size : options.sizes) validateExtent(context, size);
   std::vector<std::uint32_t> toonVariants;
@@ -288,6 +291,8 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   if (context.validationCounters().total() > 0)
     throw Error(std::to_string(context.validationCounters().total()) +
                 " Vulkan validation message(s) during the benchmark (see above)");
+  context.savePipelineCache();
+  run.peakResidentMiB = peakResidentMiB();
   return run;
 }
 

@@ -65,6 +65,9 @@ struct BenchRun {
   std::uint32_t rounds = 0;
   std::uint32_t framesInFlight = 0;
   std::uint32_t levels = 0;
+  // The process's peak resident memory at the end of the sweep, in MiB (VmHWM,
+  // common/process_memory.h): every mesh, target and lavapipe's device memory at once.
+  double peakResidentMiB = 0.0;
   std::vector<std::string> notes;  // what was asked for but not measured, and why
   std::vector<BenchMeasurement> measurements;
 };

@@ -2,12 +2,13 @@
 // the sweep (progress on stderr), print the table and conclusions, write CSV and SVG.
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 #include "bench/bench_options.h"
 #include "bench/bench_report.h"
 #include "bench/bench_sweep.h"
 #include "common/output_path.h"
-#include "io/atomic_file.h"
+#include "core/atomic_file.h"
 #include "render/render_options.h"
 
 int main(int argc, char** argv) {
@@ -37,6 +38,10 @@ int main(int argc, char** argv) {
   } catch (const celvk::UsageError& error) {
     std::cerr << "celvk-bench: " << error.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    // Last resort: what allocates in proportion to the input says what it needed itself.
+    std::cerr << "celvk-bench: out of memory (try smaller --sizes or --details)\n";
+    return 1;
   } catch (const std::exception& error) {
     std::cerr << "celvk-bench: " << error.what() << "\n";
     return 1;

@@ -15,6 +15,8 @@
 #include <set>
 #include <sstream>
 
+#include "common/process_memory.h"
+#include "common/process_time.h"
 #include "common/validation_status.h"
 #include "core/check.h"
 #include "core/context.h"
@@ -75,6 +77,18 @@ struct View {
   int32_t x = 0;
 };
 
+// What a key asks for that needs other pipelines, for the line that says they are built.
+std::string describeLook(const PipelineKey& key) {
+  std::string look(shadingName(key.shading));
+  if (takesToonOptions(key.shading) && key.toonFeatures != 0)
+    look += " " + toonFeatureNames(key.toonFeatures);
+  if (key.normalDepth) look += ", Sobel outline";
+  if (key.wireframe) look += ", wireframe";
+  if (key.shadows) look += ", shadows";
+  if (!key.oneLight && readsLights(key.shading)) look += ", several lights";
+  return look;
+}
+
 class DemoApp {
  public:
   DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built);
@@ -123,7 +137,12 @@ class DemoApp {
   void writeScreenshot(const std::string& path);
   void writeCapture(const std::string& path);
   void reloadShaders();
-  void buildMissingToonVariant();
+  void finishShaderReload();
+  // The settings view `index` draws this frame: `wanted` once its pipelines are built, and
+  // meanwhile what the pipelines depend on as last drawn (the rest as asked).
+  FrameSettings drawableSettings(std::size_t index, const FrameSettings& wanted,
+                                 std::uint32_t slotIndex);
+  void prefetchLikelyPipelines();
   void loadShadowShadersWhenShadowsAreOn();
   std::filesystem::path currentShaderFolder() const;  // where pipelines built now come from
   void updateTitle();
@@ -161,6 +180,20 @@ class DemoApp {
   Clock::time_point lastTitle_ = Clock::now();
   std::unique_ptr<ShaderReloader> shaderReloader_;  // null: no hot reload
   std::string shaderError_;  // the last reload's first error, shown in the title until fixed
+  std::set<std::string> reloadingSources_;  // the edited sources a rebuild is building
+  bool reloadHadErrors_ = false;
+
+  // Per view position: the settings last drawn as asked, and since when (and for how many
+  // frames) the view shows them while the pipelines of a newer look are built.
+  struct ShownLook {
+    std::optional<FrameSettings> drawn;
+    std::optional<Clock::time_point> waitingSince;
+    std::uint64_t framesBehind = 0;
+  };
+  std::array<ShownLook, 2> shown_;
+  bool behind_ = false;           // this frame, a view shows the previous look
+  bool screenshotFrame_ = false;  // this frame is read back for the screenshots asked for
+  std::optional<double> firstFrameSeconds_;  // from the process's start to the first frame
 };
 
 DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built)
@@ -170,7 +203,7 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
       surface_(context_.instance(), window.createSurface(context_.instance())),
       pipelines_(context_, resolveShaderDirectory(options.render.shaderDir),
                  presentTargetFormats(options, context_, surface_.get()),
-                 context_.wireframeSupported(), demoToonVariants()),
+                 context_.wireframeSupported(), {}, PipelineBuild::Background),
       controller_(std::move(built.scene), built.state,
                   float(options.render.size.width) / float(options.render.size.height),
                   built.modelsFromFlags),
@@ -238,11 +271,16 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
         sourceFolder, resolveShaderDirectory(options.render.shaderDir));
 }
 
-// Between frames, never inside a recording: the new pipelines are used from the next
-// frame on; the replaced ones are retired until every frame in flight that used them is
+// Between frames, never inside a recording: the edited files' pipelines are built on the
+// pipeline worker while the frames go on, swapped in when all are built (the next frame on
+// uses them), and the replaced ones retired until every frame in flight that used them is
 // done (no wait for the device). A compile error keeps the old pipeline.
 void DemoApp::reloadShaders() {
   if (!shaderReloader_) return;
+  if (pipelines_.rebuilding()) {
+    finishShaderReload();
+    return;
+  }
   const std::optional<ShaderReloader::Reload> reload = shaderReloader_->poll();
   if (!reload) return;
   // Variants of one source (with and without the normal-depth target) fail alike: once.
@@ -253,13 +291,10 @@ void DemoApp::reloadShaders() {
     shaderError_ = reload->errors.front().substr(0, reload->errors.front().find('\n'));
   if (!reload->spirvFiles.empty()) {
     try {
-      auto retired = std::make_shared<std::vector<PipelineHandle>>(
-          pipelines_.rebuild(context_, shaderReloader_->spirvFolder(), reload->spirvFiles));
-      std::cout << "celvk-demo: shaders reloaded:";
-      for (const std::string& source : reload->sources) std::cout << " " << source;
-      std::cout << " (" << retired->size() << " pipelines)\n" << std::flush;
-      retire(std::move(retired));
-      if (reload->errors.empty()) shaderError_.clear();
+      pipelines_.beginRebuild(context_, shaderReloader_->spirvFolder(), reload->spirvFiles);
+      reloadingSources_ = std::set<std::string>(reload->sources.begin(), reload->sources.end());
+      reloadHadErrors_ = !reload->errors.empty();
+      finishShaderReload();  // at once when nothing it replaces was built yet
     } catch (const Error& error) {
       std::cerr << "celvk-demo: shader reload failed, old pipelines kept: " << error.what() << "\n";
       shaderError_ = error.what();
@@ -269,10 +304,23 @@ void DemoApp::reloadShaders() {
   lastTitle_ = Clock::time_point{};  // show the outcome in the title now
 }
 
-// A toon combination outside demoToonVariants() (the shade, ramp, X-Toon and MToon keys)
-// is built the first time it is asked for, between two frames: one stall of up to 16
-// pipelines, said on stdout, instead of hundreds of combinations built before the first
-// frame. Built pipelines are appended; the ones frames in flight use stay where they are.
+void DemoApp::finishShaderReload() {
+  try {
+    std::optional<ShadingPipelines::Rebuilt> rebuilt = pipelines_.finishRebuild();
+    if (!rebuilt) return;
+    std::cout << "celvk-demo: shaders reloaded:";
+    for (const std::string& source : reloadingSources_) std::cout << " " << source;
+    std::cout << " (" << rebuilt->pipelines << " pipelines)\n" << std::flush;
+    retire(std::make_shared<std::vector<PipelineHandle>>(std::move(rebuilt->retired)));
+    if (!reloadHadErrors_) shaderError_.clear();
+  } catch (const Error& error) {
+    std::cerr << "celvk-demo: shader reload failed, old pipelines kept: " << error.what() << "\n"
+              << std::flush;
+    shaderError_ = error.what();
+  }
+  lastTitle_ = Clock::time_point{};
+}
+
 std::filesystem::path DemoApp::currentShaderFolder() const {
   // The reloader's private copy once it has one (created on the first edit): the edits win.
   return shaderReloader_ && !shaderReloader_->spirvFolder().empty()
@@ -280,20 +328,69 @@ std::filesystem::path DemoApp::currentShaderFolder() const {
              : resolveShaderDirectory(options_.render.shaderDir);
 }
 
-void DemoApp::buildMissingToonVariant() {
-  const uint32_t features = toonFeatures(controller_.state().toon);
-  if (pipelines_.hasToonVariant(features)) return;
-  const Clock::time_point start = Clock::now();
-  try {
-    pipelines_.addToonVariant(currentShaderFolder(), features);
-  } catch (const Error& error) {  // the frames in flight end as the demo unwinds
-    throw Error("cannot build the cel pipelines for " + toonFeatureNames(features) + ": " +
-                error.what());
+// A look whose pipelines are not built yet (a toon, outline, wireframe or pipeline key, a
+// second light, shadows) is asked of the pipeline worker, first in its queue, and the view
+// keeps the pipeline-related settings it last drew until they are built: a key never
+// stalls a frame. Only a view's first frame (the demo's first, a new split view's) waits,
+// for its own one or two pipelines.
+FrameSettings DemoApp::drawableSettings(std::size_t index, const FrameSettings& wanted,
+                                        std::uint32_t slotIndex) {
+  ShownLook& shown = shown_[index];
+  const Renderer& renderer = *views_[index].renderer;
+  const std::vector<PipelineKey> keys = renderer.pipelineKeys(gpuScene_, slotIndex, wanted);
+  if (!shown.drawn || pipelines_.ready(keys)) {
+    if (shown.waitingSince) {
+      std::printf(
+          "celvk-demo: built the pipelines for %s in %.2f s; %llu frames showed the "
+          "previous look meanwhile\n",
+          describeLook(keys.front()).c_str(),
+          std::chrono::duration<double>(Clock::now() - *shown.waitingSince).count(),
+          static_cast<unsigned long long>(shown.framesBehind));
+      std::fflush(stdout);
+      shown.waitingSince.reset();
+      lastTitle_ = Clock::time_point{};
+    }
+    shown.drawn = wanted;
+    return wanted;
   }
-  std::printf("celvk-demo: built the cel pipelines for %s in %.2f s\n",
-              toonFeatureNames(features).c_str(),
-              std::chrono::duration<double>(Clock::now() - start).count());
-  std::fflush(stdout);
+  FrameSettings previous = wanted;  // M, colours, thresholds and objects as asked
+  previous.shading = shown.drawn->shading;
+  previous.outline = shown.drawn->outline;
+  previous.toon = shown.drawn->toon;
+  previous.shadows = shown.drawn->shadows;
+  previous.wireframe = shown.drawn->wireframe;
+  // The look before needs a pipeline the worker has not built either (a light added
+  // while its any-count variant builds): drawn as asked, built now, the one stall left.
+  if (!pipelines_.ready(renderer.pipelineKeys(gpuScene_, slotIndex, previous))) {
+    shown.drawn = wanted;
+    return wanted;
+  }
+  if (!shown.waitingSince) {
+    shown.waitingSince = Clock::now();
+    shown.framesBehind = 0;
+    lastTitle_ = Clock::time_point{};
+  }
+  ++shown.framesBehind;
+  behind_ = true;
+  return previous;
+}
+
+// After the first frame: what one key press reaches from it, the pipeline key (P) and the
+// outline (O) first, for this light count and any. The toon, debug, wireframe and shadow
+// variants are built when first asked for: each pipeline built and never drawn would hold
+// lavapipe's 1-2.5 MiB for nothing.
+void DemoApp::prefetchLikelyPipelines() {
+  const FrameSettings now = controller_.frameSettings(controller_.state().shading);
+  const bool shadows = now.shadows.enabled && pipelines_.hasShadowVariants();
+  const bool sobel = sobelOutline(now.outline);
+  const auto lights = static_cast<std::uint32_t>(controller_.scene().lights.size());
+  std::vector<PipelineKey> keys;
+  for (const bool normalDepth : {sobel, !sobel})
+    for (const std::uint32_t lightCount : {lights, std::uint32_t(MAX_LIGHTS)})
+      for (const ShadingInfo& info : kShadings)
+        keys.push_back(ShadingPipelines::key(info.shading, normalDepth, now.wireframe, lightCount,
+                                             toonFeatures(now.toon), shadows));
+  pipelines_.prefetch(keys);
 }
 
 // Shadows (--shadows, a scene file's "shadows", the Shift+S key) draw with the shadow
@@ -336,7 +433,9 @@ void DemoApp::handleInput() {
 }
 
 void DemoApp::applyScript() {
-  while (nextScriptEvent_ < script_.size() && script_[nextScriptEvent_].frame <= frame_) {
+  // A screenshot or capture not yet taken (its look still building) holds the events after it.
+  while (nextScriptEvent_ < script_.size() && script_[nextScriptEvent_].frame <= frame_ &&
+         screenshots_.empty() && captures_.empty()) {
     const ScriptEvent& event = script_[nextScriptEvent_++];
     switch (event.kind) {
       case ScriptEvent::Kind::Key:
@@ -466,6 +565,7 @@ void DemoApp::collect(Slot& slot) {
   VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
   slot.pending = false;
   completedFrames_ = std::max(completedFrames_, slot.frame + 1);
+  if (slot.frame == 0) firstFrameSeconds_ = secondsSinceProcessStart();
   const auto index = static_cast<std::uint32_t>(&slot - slots_.data());
   if (slot.awaitingPresent) {
     // The X11 path's "acquire" is the wait for the server to have drawn the image's last
@@ -519,15 +619,20 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   VK_CHECK(vkBeginCommandBuffer(commands, &kOneTimeSubmit));
   const PassClock clock = profiler_.beginFrame(commands, slotIndex);
   clock.begin(commands, Pass::Frame);
+  behind_ = false;
   for (std::size_t i = 0; i < views_.size(); ++i) {
-    FrameSettings settings = controller_.frameSettings(views_[i].shading);
-    settings.wireframe = settings.wireframe && pipelines_.hasWireframe();
+    FrameSettings wanted = controller_.frameSettings(views_[i].shading);
+    wanted.wireframe = wanted.wireframe && pipelines_.hasWireframe();
+    const FrameSettings settings = drawableSettings(i, wanted, slotIndex);
     // Each query is written once per frame: in the split view the right-hand view's
     // passes are the ones timed.
     views_[i].renderer->recordFrame(commands, gpuScene_, slotIndex, scene.background, settings,
                                     i + 1 == views_.size() ? clock : PassClock{});
   }
-  const bool screenshot = !screenshots_.empty() || !captures_.empty();
+  // Screenshots and captures show the look asked for: they wait (and the script with them,
+  // applyScript) for the frame that draws it.
+  screenshotFrame_ = !behind_ && (!screenshots_.empty() || !captures_.empty());
+  const bool screenshot = screenshotFrame_;
   if (shm_)
     submitToShm(slot, slotIndex, clock);
   else
@@ -558,7 +663,7 @@ void DemoApp::submitToShm(Slot& slot, std::uint32_t slotIndex, const PassClock& 
   clock.time(commands, Pass::Present, [&] {
     recordIntoHostBuffer(commands, viewImages(), shm_->buffer(slotIndex), shm_->extent().width);
   });
-  if (!screenshots_.empty())
+  if (screenshotFrame_)
     for (const View& view : views_) view.renderer->recordReadback(commands);
   clock.end(commands, Pass::Frame);
   VK_CHECK(vkEndCommandBuffer(commands));
@@ -613,7 +718,7 @@ void DemoApp::submitToSwapchain(Slot& slot, const PassClock& clock) {
                           swapchain_->format());
     });
   }
-  if (!screenshots_.empty())
+  if (screenshotFrame_)
     for (const View& view : views_) view.renderer->recordReadback(presentCommands);
   clock.end(presentCommands, Pass::Frame);
   VK_CHECK(vkEndCommandBuffer(presentCommands));
@@ -705,6 +810,7 @@ void DemoApp::updateTitle() {
     }
   }
   window_.setTitle("celvk-demo  " + controller_.statusLine(timings.str()) +
+                   (behind_ ? "  (building its pipelines: showing the previous look)" : "") +
                    (shaderError_.empty() ? "" : "  shader error: " + shaderError_));
 }
 
@@ -721,12 +827,18 @@ void DemoApp::printBenchmark(double seconds) const {
       settings.outline.enabled ? "on" : "off", presentDescription().c_str(),
       context_.properties().deviceName, threads.empty() ? "unset" : threads.c_str(),
       context_.freedMemoryKept() ? ", malloc keeps freed memory" : "");
+  std::printf(
+      "  first frame %.2f s after the process started; peak resident memory %.0f MiB; %zu "
+      "pipelines built, %zu queued\n",
+      firstFrameSeconds_.value_or(0.0), peakResidentMiB(), pipelines_.builtCount(),
+      pipelines_.queuedCount());
   std::printf("  %.1f frames per second (%zu frames in %.2f s)\n",
               seconds > 0.0 ? double(measured_.size()) / seconds : 0.0, measured_.size(), seconds);
-  std::printf("  %-10s %-5s %10s %10s %10s\n", "series", "clock", "median ms", "p95 ms", "mean ms");
+  std::printf("  %-10s %-5s %10s %10s %10s %10s\n", "series", "clock", "median ms", "p95 ms",
+              "mean ms", "max ms");
   for (const TimingSeries& s : series)
-    std::printf("  %-10s %-5s %10.3f %10.3f %10.3f\n", s.name.c_str(), s.clock.c_str(),
-                s.summary.median, s.summary.p95, s.summary.mean);
+    std::printf("  %-10s %-5s %10.3f %10.3f %10.3f %10.3f\n", s.name.c_str(), s.clock.c_str(),
+                s.summary.median, s.summary.p95, s.summary.mean, s.summary.max);
   std::fflush(stdout);
 }
 
@@ -740,7 +852,6 @@ int DemoApp::run() {
     handleInput();
     if (quit_) break;
     reloadShaders();
-    buildMissingToonVariant();
     loadShadowShadersWhenShadowsAreOn();
     const VkExtent2D size = window_.framebufferSize();
     if (size.width == 0 || size.height == 0) {
@@ -762,9 +873,12 @@ int DemoApp::run() {
     prepareViews(presentExtent());
     if (options_.benchmark && frame_ == options_.render.warmup) measureStart = Clock::now();
     renderFrame(slot, slotIndex);
+    // A benchmark draws one look, unless a script presses keys: a worker compiling beside
+    // it would only slow its frames.
+    if (frame_ == 1 && (!options_.benchmark || !script_.empty())) prefetchLikelyPipelines();
     updateTitle();
     if (options_.exitAfter > 0 && frame_ >= options_.exitAfter &&
-        nextScriptEvent_ >= script_.size())
+        nextScriptEvent_ >= script_.size() && screenshots_.empty() && captures_.empty())
       break;
     if (options_.benchmark && frame_ >= benchmarkFrames) break;
   }
@@ -799,6 +913,7 @@ int DemoApp::run() {
     std::cout << std::filesystem::absolute(options_.render.profile).string() << "\n";
   }
   vkQueueWaitIdle(context_.graphicsQueue());
+  context_.savePipelineCache();
   if (validationStatus(context_, "celvk-demo") != 0) return 1;
   if (stopSignal != 0) {
     std::cerr << "celvk-demo: stopped by signal " << stopSignal << " after " << frame_

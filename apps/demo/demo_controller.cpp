@@ -331,17 +331,6 @@ ToonSettings nextBandSource(ToonSettings toon) {
   return toon;
 }
 
-std::vector<std::uint32_t> demoToonVariants() {
-  // Every combination of the toggled options, and each debug view (which ignores them) but
-  // the shadow view: white without shadows, and with them drawn by a shadow variant, which
-  // is made on first use anyway; up front it was 16 more pipelines (40 MiB, 0.3 s).
-  std::vector<std::uint32_t> variants = featureSubsets(TOON_BAND_AA | TOON_SPECULAR | TOON_RIM);
-  for (std::uint32_t view = 1; view < kDebugViewNames.size(); ++view)
-    if (static_cast<DebugView>(view) != DebugView::Shadow)
-      variants.push_back(view << TOON_DEBUG_SHIFT);
-  return variants;
-}
-
 DemoController::DemoController(Scene scene, DemoState initial, float aspect, bool modelsFromFlags)
     : scene_(std::move(scene)), state_(initial), aspect_(aspect) {
   if (scene_.models.empty()) throw Error("the demo needs at least one model");

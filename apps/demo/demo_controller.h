@@ -95,12 +95,6 @@ struct DemoState {
   bool lightFollowsModel = true;
 };
 
-// The toon variants (TOON_* masks) built up front: every combination of band AA, specular
-// and rim, and the debug views, so those toggles swap pipelines without a stall. The
-// shade, MToon and band-source keys reach variants the demo builds when first asked for
-// (DemoApp::buildMissingToonVariant).
-std::vector<std::uint32_t> demoToonVariants();
-
 // The M key's cycle: toonify()'s bands, the ramp, X-Toon by depth, X-Toon by N.V, bands.
 ToonSettings nextBandSource(ToonSettings toon);
 

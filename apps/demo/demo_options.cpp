@@ -15,7 +15,7 @@ namespace {
 using DemoFlag = FlagSpec<DemoOptions>;
 
 // celvk-render flags that mean the same in the demo (--model, --out and --compare differ).
-constexpr std::array<std::string_view, 44> kSharedFlags{
+constexpr std::array<std::string_view, 45> kSharedFlags{
     "--scene",
     "--detail",
     "--pipeline",
@@ -60,6 +60,7 @@ constexpr std::array<std::string_view, 44> kSharedFlags{
     "--shadow-pcf",
     "--shadow-bias",
     "--validation",
+    "--no-pipeline-cache",
 };
 
 std::optional<FlagSpec<RenderOptions>> renderFlag(std::string_view name) {

@@ -3,11 +3,13 @@
 // and hand over to the frame loop.
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 #include "common/output_path.h"
 #include "common/validation_status.h"
 #include "core/check.h"
 #include "core/context.h"
+#include "core/pipeline_cache.h"
 #include "core/shader_module.h"
 #include "demo/demo_app.h"
 #include "demo/demo_options.h"
@@ -27,6 +29,8 @@ int renderHeadless(const celvk::DemoOptions& options) {
   ContextOptions contextOptions = defaultContextOptions();
   contextOptions.validation = contextOptions.validation || options.render.validation;
   if (!options.render.device.empty()) contextOptions.deviceSelector = options.render.device;
+  if (options.render.pipelineCache)
+    contextOptions.pipelineCacheFolder = defaultPipelineCacheFolder();
   Context context(contextOptions);
   validateExtent(context, options.render.size);
 
@@ -47,6 +51,7 @@ int renderHeadless(const celvk::DemoOptions& options) {
                                            options.compareShadings, size);
   writePng(options.out, image);
   std::cout << std::filesystem::absolute(options.out).string() << "\n";
+  context.savePipelineCache();
   return validationStatus(context, "celvk-demo");
 }
 
@@ -83,6 +88,10 @@ int main(int argc, char** argv) {
   } catch (const celvk::UsageError& error) {
     std::cerr << "celvk-demo: " << error.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    // Last resort: what allocates in proportion to the input says what it needed itself.
+    std::cerr << "celvk-demo: out of memory (try a smaller --size, --detail or fewer models)\n";
+    return 1;
   } catch (const std::exception& error) {
     std::cerr << "celvk-demo: " << error.what() << "\n";
     return 1;

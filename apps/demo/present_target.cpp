@@ -3,6 +3,7 @@
 
 #include "core/barriers.h"
 #include "core/context.h"
+#include "core/pipeline_cache.h"
 #include "demo/demo_window.h"
 #include "demo/swapchain.h"
 
@@ -34,6 +35,7 @@ ContextOptions presentContextOptions(const DemoOptions& options) {
   ContextOptions context = defaultContextOptions();
   context.validation = context.validation || options.render.validation;
   if (!options.render.device.empty()) context.deviceSelector = options.render.device;
+  if (options.render.pipelineCache) context.pipelineCacheFolder = defaultPipelineCacheFolder();
   context.instanceExtensions = DemoWindow::requiredInstanceExtensions();
   context.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
   return context;

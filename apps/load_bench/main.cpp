@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -147,6 +148,10 @@ int main(int argc, char** argv) {
     }
     std::filesystem::remove_all(folder);
     return 0;
+  } catch (const std::bad_alloc&) {
+    // Last resort: the loaders and the upload say what they needed themselves.
+    std::cerr << "celvk-load-bench: out of memory (try a smaller model file)\n";
+    return 1;
   } catch (const std::exception& error) {
     std::cerr << "celvk-load-bench: " << error.what() << "\n";
     return 1;

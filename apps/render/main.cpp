@@ -9,11 +9,14 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 #include "common/output_path.h"
 #include "common/validation_status.h"
 #include "core/check.h"
 #include "core/context.h"
+#include "core/out_of_memory.h"
+#include "core/pipeline_cache.h"
 #include "core/shader_module.h"
 #include "render/frame_loop.h"
 #include "render/gpu_scene.h"
@@ -56,9 +59,9 @@ void stopIfSignalled(const std::string& when) {
 }
 
 // --compare A,B: one frame of each pipeline, side by side.
-int renderCompare(const celvk::Context& context, const celvk::ShadingPipelines& pipelines,
-                  celvk::GpuScene& gpuScene, const celvk::RenderScene& built,
-                  const celvk::RenderOptions& options) {
+void renderCompare(const celvk::Context& context, const celvk::ShadingPipelines& pipelines,
+                   celvk::GpuScene& gpuScene, const celvk::RenderScene& built,
+                   const celvk::RenderOptions& options) {
   using namespace celvk;
   const RgbaImage image = renderSideBySide(context, pipelines, gpuScene, built.scene,
                                            {.levels = built.levels,
@@ -68,7 +71,6 @@ int renderCompare(const celvk::Context& context, const celvk::ShadingPipelines& 
                                            *options.compare, options.size);
   writePng(options.out, image);
   std::cout << std::filesystem::absolute(options.out).string() << "\n";
-  return validationStatus(context, "celvk-render");
 }
 
 // Refuse an unwritable output before spending time on the render.
@@ -85,6 +87,43 @@ void checkWritable(const std::filesystem::path& out) {
     throw celvk::UsageError("--out: folder " + folder.string() + " is not writable");
 }
 
+// The frames of one picture (and the profile's), then the PNG.
+void renderFrames(const celvk::Context& context, const celvk::ShadingPipelines& pipelines,
+                  celvk::GpuScene& gpuScene, const celvk::RenderScene& built,
+                  const celvk::RenderOptions& options) {
+  using namespace celvk;
+  const Scene& scene = built.scene;
+  Renderer renderer(context, pipelines, options.size);
+  const FrameSettings settings{.shading = built.shading,
+                               .levels = built.levels,
+                               .outline = built.outline,
+                               .toon = built.toon,
+                               .shadows = built.shadows};
+  FrameLoop loop(context, kFramesInFlight);
+  if (!options.profile.empty() && !loop.profiler().enabled())
+    std::cerr << "celvk-render: " << loop.profiler().disabledReason() << "\n";
+  stopIfSignalled("before the first frame");
+  const std::uint32_t totalFrames = options.warmup + options.frames;
+  const FrameLoopResult frames =
+      loop.run(renderer, gpuScene, scene, settings,
+               {.warmupFrames = options.warmup,
+                .measuredFrames = options.frames,
+                .readback = Readback::EveryFrame},
+               [&](std::uint32_t done, std::uint32_t) {
+                 if (done < totalFrames)
+                   stopIfSignalled("after " + std::to_string(done) + " of " +
+                                   std::to_string(totalFrames) + " frames");
+               });
+  stopIfSignalled("after the last frame, before writing");
+  writePng(options.out, frames.image);
+  std::cout << std::filesystem::absolute(options.out).string() << "\n";
+  if (!options.profile.empty()) {
+    writeProfile(options.profile, makeRenderProfile(context, loop, options, settings,
+                                                    gpuScene.triangleCount(), frames));
+    std::cout << std::filesystem::absolute(options.profile).string() << "\n";
+  }
+}
+
 int run(const celvk::RenderOptions& options) {
   using namespace celvk;
   checkWritable(options.out);
@@ -93,6 +132,7 @@ int run(const celvk::RenderOptions& options) {
   ContextOptions contextOptions = defaultContextOptions();
   contextOptions.validation = contextOptions.validation || options.validation;
   if (!options.device.empty()) contextOptions.deviceSelector = options.device;
+  if (options.pipelineCache) contextOptions.pipelineCacheFolder = defaultPipelineCacheFolder();
   Context context(contextOptions);
   validateExtent(context, options.size);
 
@@ -125,36 +165,18 @@ int run(const celvk::RenderOptions& options) {
       pipelines.addShadowVariants(resolveShaderDirectory(options.shaderDir));
   }
   GpuScene gpuScene(context, pipelines, scene, kFramesInFlight);
-  if (options.compare) return renderCompare(context, pipelines, gpuScene, built, options);
-  Renderer renderer(context, pipelines, options.size);
-  const FrameSettings settings{.shading = built.shading,
-                               .levels = built.levels,
-                               .outline = built.outline,
-                               .toon = built.toon,
-                               .shadows = built.shadows};
-  FrameLoop loop(context, kFramesInFlight);
-  if (!options.profile.empty() && !loop.profiler().enabled())
-    std::cerr << "celvk-render: " << loop.profiler().disabledReason() << "\n";
-  stopIfSignalled("before the first frame");
-  const std::uint32_t totalFrames = options.warmup + options.frames;
-  const FrameLoopResult frames =
-      loop.run(renderer, gpuScene, scene, settings,
-               {.warmupFrames = options.warmup,
-                .measuredFrames = options.frames,
-                .readback = Readback::EveryFrame},
-               [&](std::uint32_t done, std::uint32_t) {
-                 if (done < totalFrames)
-                   stopIfSignalled("after " + std::to_string(done) + " of " +
-                                   std::to_string(totalFrames) + " frames");
-               });
-  stopIfSignalled("after the last frame, before writing");
-  writePng(options.out, frames.image);
-  std::cout << std::filesystem::absolute(options.out).string() << "\n";
-  if (!options.profile.empty()) {
-    writeProfile(options.profile, makeRenderProfile(context, loop, options, settings,
-                                                    gpuScene.triangleCount(), frames));
-    std::cout << std::filesystem::absolute(options.profile).string() << "\n";
-  }
+  // Per pixel: the colour (4 bytes), depth (4) and normal-depth (8) targets, the read-back
+  // buffer and the image it fills (4 each), and the PNG encoder's copy (about 4).
+  const std::uint64_t pixels = std::uint64_t(options.size.width) * options.size.height;
+  explainOutOfMemory("rendering a " + std::to_string(options.size.width) + "x" +
+                         std::to_string(options.size.height) + " image",
+                     "about " + formatBytes(28 * pixels), [&] {
+                       if (options.compare)
+                         renderCompare(context, pipelines, gpuScene, built, options);
+                       else
+                         renderFrames(context, pipelines, gpuScene, built, options);
+                     });
+  context.savePipelineCache();
   return validationStatus(context, "celvk-render");
 }
 
@@ -177,6 +199,11 @@ int main(int argc, char** argv) {
   } catch (const celvk::UsageError& error) {
     std::cerr << "celvk-render: " << error.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    // Last resort: what allocates in proportion to the input says what it needed itself
+    // (core/out_of_memory.h); this line allocates nothing.
+    std::cerr << "celvk-render: out of memory (try a smaller --size, --detail or model)\n";
+    return 1;
   } catch (const std::exception& error) {
     std::cerr << "celvk-render: " << error.what() << "\n";
     return 1;

@@ -520,6 +520,10 @@ const std::vector<Flag>& renderFlags() {
       {"--validation", "", "enable the Khronos validation layer (or CELVK_VALIDATION=1)",
        [](auto& o) { return std::string(o.validation ? "on" : "off"); },
        [](RenderOptions& o, const std::string&, const std::string&) { o.validation = true; }},
+      {"--no-pipeline-cache", "",
+       "neither load nor save the pipeline cache in $XDG_CACHE_HOME/celvk (or ~/.cache/celvk)",
+       [](auto& o) { return std::string(o.pipelineCache ? "off" : "on"); },
+       [](RenderOptions& o, const std::string&, const std::string&) { o.pipelineCache = false; }},
       {"--help", "", "print this help and exit", [](auto&) { return std::string(); },
        [](RenderOptions& o, const std::string&, const std::string&) { o.help = true; }},
   };

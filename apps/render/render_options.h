@@ -44,6 +44,8 @@ struct RenderOptions {
   std::string device;     // empty: CELVK_DEVICE or automatic
   std::string shaderDir;  // empty: CELVK_SHADER_DIR or the build's
   bool validation = false;
+  // false (--no-pipeline-cache): the pipeline cache file is neither read nor written.
+  bool pipelineCache = true;
   std::uint32_t frames = 1;           // measured frames; the PNG is the last one
   std::uint32_t warmup = 0;           // frames rendered before the measured ones
   std::string profile;                // .json or .csv file for per-pass timings; empty: none

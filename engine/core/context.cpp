@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +15,7 @@
 #include "core/check.h"
 #include "core/cpu_driver_memory.h"
 #include "core/handle.h"
+#include "core/pipeline_cache.h"
 
 #ifndef CELVK_VALIDATION_DEFAULT
 #define CELVK_VALIDATION_DEFAULT 0
@@ -212,6 +214,32 @@ VkPhysicalDevice choosePhysicalDevice(VkInstance instance, const std::string& se
   return best;
 }
 
+// A problem the run survives, as the app's own warnings look ("celvk-render: warning: ...");
+// the engine does not know the app's name, glibc does.
+void printWarning(const std::string& message) {
+  std::fprintf(stderr, "%s: warning: %s\n", program_invocation_short_name, message.c_str());
+}
+
+// The cache's data; empty when the driver has no host memory left to copy them into
+// (or, against the specification, returns not even its header).
+std::vector<std::uint8_t> pipelineCacheData(VkDevice device, VkPipelineCache cache) {
+  std::vector<std::uint8_t> data;
+  for (;;) {
+    std::size_t size = 0;
+    VkResult result = vkGetPipelineCacheData(device, cache, &size, nullptr);
+    if (result == VK_ERROR_OUT_OF_HOST_MEMORY) return {};
+    VK_CHECK(result);
+    data.resize(size);
+    result = vkGetPipelineCacheData(device, cache, &size, data.data());
+    // INCOMPLETE: the cache grew between the two calls (another thread made a pipeline).
+    if (result == VK_INCOMPLETE) continue;
+    if (result == VK_ERROR_OUT_OF_HOST_MEMORY) return {};
+    VK_CHECK(result);
+    data.resize(size);
+    return data;
+  }
+}
+
 bool environmentFlag(const char* name, bool fallback) {
   const char* value = std::getenv(name);
   if (!value || !*value) return fallback;
@@ -354,6 +382,22 @@ Context::Context(const ContextOptions& options)
     VK_CHECK(vkCreateDevice(physicalDevice_, &deviceInfo, nullptr, &device_));
     vkGetDeviceQueue(device_, graphicsQueueFamily_, 0, &graphicsQueue_);
 
+    // Whatever the file holds has passed every check in readPipelineCacheFile before the
+    // driver sees it: a driver may trust its own header and crash on a damaged body.
+    if (!options.pipelineCacheFolder.empty()) {
+      pipelineCacheFile_ = celvk::pipelineCacheFile(options.pipelineCacheFolder, properties_);
+      PipelineCacheFileContents loaded = readPipelineCacheFile(pipelineCacheFile_, properties_);
+      if (!loaded.problem.empty())
+        printWarning("pipeline cache " + pipelineCacheFile_.string() + " " + loaded.problem +
+                     "; ignored, starting with an empty cache");
+      savedPipelineCacheData_ = std::move(loaded.data);
+    }
+    const VkPipelineCacheCreateInfo cacheInfo{
+        .sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO,
+        .initialDataSize = savedPipelineCacheData_.size(),
+        .pInitialData = savedPipelineCacheData_.empty() ? nullptr : savedPipelineCacheData_.data()};
+    VK_CHECK(vkCreatePipelineCache(device_, &cacheInfo, nullptr, &pipelineCache_));
+
     const VkCommandPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
                                            .flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
                                            .queueFamilyIndex = graphicsQueueFamily_};
@@ -372,9 +416,11 @@ void Context::destroy() noexcept {
   if (device_) {
     vkDeviceWaitIdle(device_);  // shutdown only; never in a frame loop
     if (uploadPool_) vkDestroyCommandPool(device_, uploadPool_, nullptr);
+    if (pipelineCache_) vkDestroyPipelineCache(device_, pipelineCache_, nullptr);
     vkDestroyDevice(device_, nullptr);
   }
   uploadPool_ = VK_NULL_HANDLE;
+  pipelineCache_ = VK_NULL_HANDLE;
   device_ = VK_NULL_HANDLE;
   if (messenger_) {
     auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
@@ -384,6 +430,22 @@ void Context::destroy() noexcept {
   }
   if (instance_) vkDestroyInstance(instance_, nullptr);
   instance_ = VK_NULL_HANDLE;
+}
+
+void Context::savePipelineCache() {
+  if (pipelineCacheFile_.empty()) return;
+  std::vector<std::uint8_t> data = pipelineCacheData(device_, pipelineCache_);
+  if (data.empty()) {
+    printWarning("pipeline cache not saved: the driver gave no cache data");
+    return;
+  }
+  if (data == savedPipelineCacheData_) return;  // lavapipe's header-only data, every run
+  if (std::string problem = writePipelineCacheFile(pipelineCacheFile_, properties_, data);
+      !problem.empty()) {
+    printWarning("pipeline cache not saved: " + problem);
+    return;
+  }
+  savedPipelineCacheData_ = std::move(data);
 }
 
 void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) const {

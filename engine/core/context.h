@@ -1,9 +1,12 @@
 // The Vulkan instance, the optional validation messenger, the chosen physical device,
-// the logical device and its graphics queue. Owns nothing else; every other object is
-// owned by whoever created it from this context and must die before it.
+// the logical device, its graphics queue and the device's one pipeline cache (loaded from
+// and saved to a file when asked: core/pipeline_cache.h). Owns nothing else; every other
+// object is owned by whoever created it from this context and must die before it.
 #pragma once
 
 #include <atomic>
+#include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -34,10 +37,15 @@ struct ContextOptions {
   // process instead of letting glibc return it to the kernel (core/cpu_driver_memory.h).
   // CELVK_KEEP_FREED_MEMORY=0 turns it off, to measure what it saves.
   bool keepFreedMemoryOnCpuDevice = true;
+  // Where the pipeline cache persists between runs (one file per device and driver in it,
+  // core/pipeline_cache.h); empty: the cache lives in memory only and nothing is read or
+  // written. The apps pass defaultPipelineCacheFolder() unless --no-pipeline-cache.
+  std::filesystem::path pipelineCacheFolder;
 };
 
 // Options from the build defaults and the environment: CELVK_VALIDATION, CELVK_DEVICE.
-// (CELVK_GPU_AV is read by the Context itself, whatever options it is given.)
+// (CELVK_GPU_AV is read by the Context itself, whatever options it is given.) No pipeline
+// cache folder: tests and tools that do not ask for one never touch the user's cache.
 ContextOptions defaultContextOptions();
 
 // What the messenger saw; shared with the callback, so it outlives the instance.
@@ -73,6 +81,18 @@ class Context {
   bool freedMemoryKept() const { return freedMemoryKept_; }
   const ValidationCounters& validationCounters() const { return *counters_; }
 
+  // The one pipeline cache of the device, for every vkCreate*Pipelines call. When the
+  // options named a folder, it starts from that folder's file for this device, if the file
+  // passed every check; a file that did not is ignored with one warning line on stderr.
+  VkPipelineCache pipelineCache() const { return pipelineCache_; }
+  // The file the cache is loaded from and saved to; empty without a folder.
+  const std::filesystem::path& pipelineCacheFile() const { return pipelineCacheFile_; }
+  // Writes the cache to pipelineCacheFile() (a temporary file renamed over it), creating
+  // the folder if needed; does nothing without a folder or when the cache's data are what
+  // the file already holds. Call it when a run ends well. A failure to write is one warning
+  // line on stderr, never an error: the next run only builds its pipelines again.
+  void savePipelineCache();
+
   // Records with `record` into a one-time command buffer, submits it and waits for it.
   // For uploads and other set-up work, never inside a frame loop.
   void submitAndWait(const std::function<void(VkCommandBuffer)>& record) const;
@@ -88,7 +108,10 @@ class Context {
   VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue graphicsQueue_ = VK_NULL_HANDLE;
+  VkPipelineCache pipelineCache_ = VK_NULL_HANDLE;
   VkCommandPool uploadPool_ = VK_NULL_HANDLE;
+  std::filesystem::path pipelineCacheFile_;
+  std::vector<std::uint8_t> savedPipelineCacheData_;  // what the file holds now, to skip rewrites
   uint32_t graphicsQueueFamily_ = 0;
   uint32_t timestampValidBits_ = 0;
   bool wireframeSupported_ = false;

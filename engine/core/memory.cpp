@@ -6,6 +6,7 @@
 
 #include "core/check.h"
 #include "core/context.h"
+#include "core/out_of_memory.h"
 
 namespace celvk {
 namespace {
@@ -43,8 +44,8 @@ MemoryHandle allocate(const Context& context, const VkMemoryRequirements& requir
   VkDeviceMemory memory = VK_NULL_HANDLE;
   if (VkResult result = vkAllocateMemory(context.device(), &allocateInfo, nullptr, &memory);
       result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
-    throw Error("out of memory allocating " + std::to_string(requirements.size) + " bytes (" +
-                resultName(result) + ")");
+    throw OutOfMemoryError("allocating " + formatBytes(requirements.size) +
+                           " of device memory: out of memory (" + resultName(result) + ")");
   else
     VK_CHECK(result);
   return MemoryHandle(context.device(), memory, requirements.size);

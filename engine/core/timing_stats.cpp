@@ -18,6 +18,7 @@ TimingSummary summarize(std::span<const double> samples) {
   const std::size_t n = sorted.size();
   summary.count = n;
   summary.min = sorted.front();
+  summary.max = sorted.back();
   summary.median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
   // Nearest rank: the smallest sample with at least 95 % of the window at or below it.
   // Integer arithmetic avoids 0.95 * n landing just above a whole number (ceil(19.000001)).

@@ -18,6 +18,7 @@ struct TimingSummary {
   double median = 0.0;  // the middle sample, or the mean of the two middle ones
   double p95 = 0.0;     // nearest rank: the ceil(0.95 n)-th smallest sample
   double mean = 0.0;
+  double max = 0.0;  // the worst: a stall shows here first
 };
 
 TimingSummary summarize(std::span<const double> samples);

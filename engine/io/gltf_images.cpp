@@ -22,14 +22,10 @@ std::uint32_t bigEndian32(const std::uint8_t* b) {
   return bigEndian16(b) << 16 | bigEndian16(b + 2);
 }
 
-struct Size {
-  std::uint32_t width = 0;
-  std::uint32_t height = 0;
-};
+}  // namespace
 
-// Width and height from a PNG's IHDR or a JPEG's SOF segment without decoding; nothing for
-// other formats or truncated headers (stb_image then decodes and the size is checked after).
-std::optional<Size> peekSize(const std::uint8_t* bytes, std::size_t size) {
+std::optional<ImageSize> peekImageSize(const std::uint8_t* bytes, std::size_t size) {
+  using Size = ImageSize;
   static const std::uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
   if (size >= 24 && std::memcmp(bytes, kPng, 8) == 0 && std::memcmp(bytes + 12, "IHDR", 4) == 0)
     return Size{bigEndian32(bytes + 16), bigEndian32(bytes + 20)};
@@ -59,6 +55,8 @@ std::optional<Size> peekSize(const std::uint8_t* bytes, std::size_t size) {
   }
   return std::nullopt;
 }
+
+namespace {
 
 std::string tooLarge(int index, std::uint32_t width, std::uint32_t height) {
   return "image " + std::to_string(index) + " is " + std::to_string(width) + "x" +
@@ -95,7 +93,8 @@ bool decode(tinygltf::Image* image, const int index, std::string* err, std::stri
     decoder.failures[index] = {false, "image " + std::to_string(index) + " has no data"};
     return true;
   }
-  if (const std::optional<Size> peeked = peekSize(bytes, static_cast<std::size_t>(size))) {
+  if (const std::optional<ImageSize> peeked =
+          peekImageSize(bytes, static_cast<std::size_t>(size))) {
     if (peeked->width > kMaxTextureSide || peeked->height > kMaxTextureSide) {
       decoder.failures[index] = {true, tooLarge(index, peeked->width, peeked->height)};
       return true;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <tiny_gltf.h>
@@ -16,6 +17,16 @@ namespace celvk::gltf {
 
 // The largest texture side accepted (what every desktop Vulkan device supports).
 inline constexpr std::uint32_t kMaxTextureSide = 16384;
+
+struct ImageSize {
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+};
+
+// Width and height from a PNG's IHDR or a JPEG's SOF segment without decoding, so that a
+// header claiming a huge image is refused before stb_image allocates its pixels; nothing for
+// other formats or truncated headers (the size is then checked after decoding).
+std::optional<ImageSize> peekImageSize(const std::uint8_t* bytes, std::size_t size);
 
 // Why an image has no pixels after loading, by image index.
 struct ImageFailure {

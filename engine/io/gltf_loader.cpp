@@ -454,7 +454,7 @@ LoadedModel loadGltf(const std::filesystem::path& path) {
   try {
     return load(path);
   } catch (const std::bad_alloc&) {
-    throw Error(file + ": out of memory");
+    throw modelFileOutOfMemory(path);
   } catch (const std::exception& error) {
     // readBytes names the file itself; nothing else does.
     const std::string what = error.what();

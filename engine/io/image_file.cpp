@@ -1,67 +1,177 @@
-// PNG output (encoded in memory, written by temporary file and rename); image input
-// converted to RGBA8.
+// PNG output through libpng, encoded in memory and written by temporary file and rename.
+// Input through stb_image (the decoder Debian's tinygltf links, already loaded for glTF
+// textures): PNG, JPEG, BMP, TGA, GIF, PSD, HDR and PNM. Any other format goes to
+// OpenImageIO, which is a module loaded the first time one is read (io/oiio_module.cpp):
+// linked into the process, its 260 libraries cost every run 0.6 s and 130 MiB before main.
 #include "io/image_file.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
+#include <png.h>
 
+#include <csetjmp>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <mutex>
 #include <string_view>
 
+#include "core/atomic_file.h"
 #include "core/check.h"
-#include "io/atomic_file.h"
+#include "io/gltf_images.h"
+#include "io/oiio_module.h"
 
 namespace celvk {
+namespace {
+
+struct PngWriteState {
+  std::vector<unsigned char>* bytes;
+  char error[256];
+};
+
+extern "C" void onPngError(png_structp png, png_const_charp message) {
+  auto* state = static_cast<PngWriteState*>(png_get_error_ptr(png));
+  std::snprintf(state->error, sizeof(state->error), "%s", message);
+  png_longjmp(png, 1);
+}
+
+extern "C" void onPngWarning(png_structp, png_const_charp) {}
+
+extern "C" void onPngWrite(png_structp png, png_bytep data, png_size_t length) {
+  auto* state = static_cast<PngWriteState*>(png_get_io_ptr(png));
+  bool grown = true;
+  try {
+    state->bytes->insert(state->bytes->end(), data, data + length);
+  } catch (const std::bad_alloc&) {
+    grown = false;
+  }
+  if (!grown) png_error(png, "out of memory for the encoded image");
+}
+
+extern "C" void onPngFlush(png_structp) {}
+
+// libpng reports errors by longjmp: this frame holds nothing with a destructor, so the
+// jump skips none (the vectors live in the caller).
+bool encodePng(png_structp png, png_infop info, const RgbaImage& image, png_bytep* rows,
+               PngWriteState* state) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_write_fn(png, state, onPngWrite, onPngFlush);
+  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB_ALPHA,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  // Renders are flat bands and lines: level 6 with adaptive filters keeps them small at a
+  // fraction of level 9's time.
+  png_set_compression_level(png, 6);
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  return true;
+}
+
+std::string fileBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read image " + path.string() + ": " + std::strerror(errno));
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw Error("cannot read image " + path.string() + ": read error");
+  return bytes;
+}
+
+// OpenImageIO's module, loaded once; null with `why` when it cannot be.
+struct OiioModule {
+  ReadRgba8Function read = nullptr;
+  FreeRgba8Function free = nullptr;
+  std::string why;
+};
+
+const OiioModule& oiioModule() {
+  static OiioModule module;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    void* handle = dlopen(CELVK_OIIO_MODULE, RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      module.why = std::string("cannot load OpenImageIO's module: ") + dlerror();
+      return;
+    }
+    module.read = reinterpret_cast<ReadRgba8Function>(dlsym(handle, kReadRgba8Symbol));
+    module.free = reinterpret_cast<FreeRgba8Function>(dlsym(handle, kFreeRgba8Symbol));
+    if (!module.read || !module.free) {
+      module.read = nullptr;
+      module.why = std::string(CELVK_OIIO_MODULE) + " lacks its entry points";
+    }
+  });
+  return module;
+}
+
+RgbaImage readWithOpenImageIO(const std::filesystem::path& path) {
+  const OiioModule& module = oiioModule();
+  if (!module.read) throw Error("cannot read image " + path.string() + ": " + module.why);
+  Rgba8Result result{};
+  module.read(path.c_str(), &result);
+  if (result.error[0] != '\0') {
+    module.free(&result);
+    throw Error("cannot read image " + path.string() + ": " + result.error);
+  }
+  RgbaImage image;
+  image.width = result.width;
+  image.height = result.height;
+  try {
+    image.pixels.assign(result.pixels,
+                        result.pixels + std::size_t(result.width) * result.height * 4);
+  } catch (...) {
+    module.free(&result);
+    throw;
+  }
+  module.free(&result);
+  return image;
+}
+
+}  // namespace
 
 void writePng(const std::filesystem::path& path, const RgbaImage& image) {
   auto fail = [&](const std::string& why) {
     throw Error("cannot write " + path.string() + ": " + why);
   };
-  // Encoded in memory, then written by writeFileAtomically, which checks every write: the
-  // PNG writer's own file output ignores a full disk and would leave a truncated file.
+  if (image.width == 0 || image.height == 0 ||
+      image.pixels.size() != std::size_t(image.width) * image.height * 4)
+    fail("the image is empty or its pixels do not match its size");
   std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput memory(bytes);
-  std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create("png");
-  if (!output) fail("OpenImageIO has no PNG writer");
-  if (!output->set_ioproxy(&memory)) fail("OpenImageIO's PNG writer cannot write to memory");
-  const OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 4,
-                             OIIO::TypeDesc::UINT8);
-  if (!output->open(path.filename().string(), spec)) fail(output->geterror());
-  if (!output->write_image(OIIO::TypeDesc::UINT8, image.pixels.data())) {
-    const std::string why = output->geterror();
-    output->close();
-    fail(why);
-  }
-  if (!output->close()) fail(output->geterror());
+  std::vector<png_bytep> rows(image.height);
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    rows[y] = const_cast<png_bytep>(&image.pixels[std::size_t(y) * image.width * 4]);
+  PngWriteState state{.bytes = &bytes, .error = {}};
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, onPngError, onPngWarning);
+  if (!png) fail("libpng cannot start a PNG");
+  png_infop info = png_create_info_struct(png);
+  const bool encoded = info && encodePng(png, info, image, rows.data(), &state);
+  png_destroy_write_struct(&png, info ? &info : nullptr);
+  if (!encoded) fail(state.error[0] ? state.error : "libpng cannot encode it");
+  // writeFileAtomically checks every write: a full disk leaves no truncated file.
   writeFileAtomically(path,
                       std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 RgbaImage readImage(const std::filesystem::path& path) {
-  std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path.string());
-  if (!input) throw Error("cannot read image " + path.string() + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = input->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throw Error("cannot read image " + path.string() + ": empty image");
-  RgbaImage image;
-  image.width = static_cast<uint32_t>(spec.width);
-  image.height = static_cast<uint32_t>(spec.height);
-  const int channels = spec.nchannels;
-  std::vector<uint8_t> source(size_t(image.width) * image.height * channels);
-  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, source.data()))
-    throw Error("cannot read image " + path.string() + ": " + input->geterror());
-  image.pixels.resize(size_t(image.width) * image.height * 4);
-  for (size_t i = 0; i < size_t(image.width) * image.height; ++i) {
-    const uint8_t* in = &source[i * channels];
-    uint8_t* out = &image.pixels[i * 4];
-    if (channels >= 3) {
-      out[0] = in[0], out[1] = in[1], out[2] = in[2];
-      out[3] = channels >= 4 ? in[3] : 255;
-    } else {  // grey, or grey and alpha
-      out[0] = out[1] = out[2] = in[0];
-      out[3] = channels == 2 ? in[1] : 255;
+  const std::string bytes = fileBytes(path);
+  const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
+  if (bytes.empty()) throw Error("cannot read image " + path.string() + ": the file is empty");
+  if (const std::optional<gltf::ImageSize> size = gltf::peekImageSize(data, bytes.size());
+      size && (size->width > gltf::kMaxTextureSide || size->height > gltf::kMaxTextureSide))
+    throw Error("cannot read image " + path.string() + ": it is " + std::to_string(size->width) +
+                "x" + std::to_string(size->height) + ", larger than the " +
+                std::to_string(gltf::kMaxTextureSide) + " pixels per side allowed");
+  if (bytes.size() <= std::size_t(INT32_MAX)) {
+    tinygltf::Image decoded;
+    std::string error, warning;
+    if (tinygltf::LoadImageData(&decoded, 0, &error, &warning, 0, 0, data,
+                                static_cast<int>(bytes.size()), nullptr)) {
+      try {
+        return gltf::toRgba8(decoded, 0);
+      } catch (const Error& bad) {
+        throw Error("cannot read image " + path.string() + ": " + bad.what());
+      }
     }
   }
-  return image;
+  return readWithOpenImageIO(path);  // a format stb_image does not know
 }
 
 }  // namespace celvk

@@ -26,6 +26,14 @@ Material defaultMaterial() {
   return material;
 }
 
+OutOfMemoryError modelFileOutOfMemory(const std::filesystem::path& path) {
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  return OutOfMemoryError(path.string() + ": loading it" +
+                          (error ? std::string() : " (a " + formatBytes(size) + " file)") +
+                          " needs more memory than is available: out of memory");
+}
+
 LoadedModel loadModelFile(const std::filesystem::path& path) {
   std::error_code ignored;
   if (!std::filesystem::exists(path, ignored)) throw Error(path.string() + ": no such file");

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/out_of_memory.h"
 #include "scene/scene.h"
 
 namespace celvk {
@@ -29,6 +30,10 @@ Material defaultMaterial();
 LoadedModel loadGltf(const std::filesystem::path& path);
 LoadedModel loadObj(const std::filesystem::path& path);
 LoadedModel loadModelFile(const std::filesystem::path& path);  // by extension
+
+// What the loaders throw when a file's meshes, textures or the library's parse of it do not
+// fit in memory: the file and its size (what it decodes to is known only once it is read).
+OutOfMemoryError modelFileOutOfMemory(const std::filesystem::path& path);
 
 // Appends `model` to `scene` as one Model placed by `transform`, offsetting every index.
 // With `materialOverride`, the model's materials are all replaced by that one material.

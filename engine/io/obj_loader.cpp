@@ -312,9 +312,7 @@ void translateWarnings(const std::filesystem::path& path, const std::string& tex
   }
 }
 
-}  // namespace
-
-LoadedModel loadObj(const std::filesystem::path& path) {
+LoadedModel readObj(const std::filesystem::path& path) {
   const std::string where = path.string() + ": ";
   std::error_code ignored;
   if (!std::filesystem::exists(path, ignored)) throw Error(where + "no such file");
@@ -413,6 +411,16 @@ LoadedModel loadObj(const std::filesystem::path& path) {
   model.meshes.push_back(std::move(mesh));
   model.objects.push_back(SceneObject{.mesh = 0, .transform = glm::mat4(1.0f)});
   return model;
+}
+
+}  // namespace
+
+LoadedModel loadObj(const std::filesystem::path& path) {
+  try {
+    return readObj(path);
+  } catch (const std::bad_alloc&) {
+    throw modelFileOutOfMemory(path);
+  }
 }
 
 }  // namespace celvk

@@ -11,6 +11,7 @@
 
 #include "core/check.h"
 #include "core/context.h"
+#include "core/out_of_memory.h"
 #include "render/gpu_layout.h"
 #include "render/shading_pipelines.h"
 #include "render/toon_textures.h"
@@ -86,6 +87,16 @@ glm::vec4 xtoonUniforms(const XToon& xtoon, const Camera& camera) {
   return glm::vec4(float(static_cast<uint32_t>(xtoon.axis)),
                    own ? xtoon.nearDistance : camera.nearPlane,
                    own ? xtoon.farDistance : camera.farPlane, std::max(xtoon.power, 0.0f));
+}
+
+// About the most uploadMesh holds at once beside the mesh itself, for the out-of-memory
+// message: at its end, the draw-order indices with their sort keys and the index buffer's
+// staging and device copies (16 bytes an index) beside the device copies of the vertices and
+// of the welded normals, and the welded normals themselves (64 bytes a vertex). The
+// closed-surface check before them (scene/mesh_topology.cpp) needs less: a map of the
+// positions (about 50 bytes a vertex) and the sorted directed edges (8 bytes an index).
+std::uint64_t uploadPeakBytes(const Mesh& mesh) {
+  return 64 * std::uint64_t(mesh.vertices.size()) + 16 * std::uint64_t(mesh.indices.size());
 }
 
 }  // namespace
@@ -183,7 +194,12 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
   }
 
   meshes_.reserve(scene.meshes.size());
-  for (const Mesh& mesh : scene.meshes) meshes_.push_back(uploadMesh(mesh, scene));
+  for (const Mesh& mesh : scene.meshes)
+    meshes_.push_back(explainOutOfMemory(
+        "uploading mesh '" + mesh.name + "' (" + formatCount(mesh.vertices.size()) + " vertices, " +
+            formatCount(mesh.indices.size() / 3) + " triangles)",
+        "about " + formatBytes(uploadPeakBytes(mesh)) + " beside the mesh",
+        [&] { return uploadMesh(mesh, scene); }));
   for (const SceneObject& object : objects_)
     for (const DrawRange& range : meshes_[object.mesh].ranges)
       triangleCount_ += range.indexCount / 3;

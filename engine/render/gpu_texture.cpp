@@ -7,6 +7,7 @@
 #include "core/barriers.h"
 #include "core/check.h"
 #include "core/context.h"
+#include "core/out_of_memory.h"
 
 namespace celvk {
 namespace {
@@ -89,8 +90,14 @@ GpuTexture uploadTexture(const Context& context, const Texture& texture) {
     throw Error("texture '" + texture.name +
                 "' is empty or its pixel data does not match its size");
   GpuTexture result;
-  result.image = uploadImage(context, {image.width, image.height}, VK_FORMAT_R8G8B8A8_SRGB,
-                             image.pixels.data(), image.pixels.size(), texture.name);
+  // The staging buffer and the image: two copies of the pixels on a CPU device (lavapipe).
+  result.image = explainOutOfMemory(
+      "uploading texture '" + texture.name + "' (" + std::to_string(image.width) + "x" +
+          std::to_string(image.height) + ")",
+      formatBytes(2 * image.pixels.size()) + " for its staging and device copies", [&] {
+        return uploadImage(context, {image.width, image.height}, VK_FORMAT_R8G8B8A8_SRGB,
+                           image.pixels.data(), image.pixels.size(), texture.name);
+      });
   result.sampler =
       createSampler(context, texture.magFilter, texture.minFilter, texture.wrapU, texture.wrapV);
   return result;

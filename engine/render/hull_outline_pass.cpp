@@ -61,7 +61,8 @@ HullOutlinePipelines::HullOutlinePipelines(const Context& context,
                                               .depthWrite = true,
                                               .colorFormats = {&colorFormat, 1},
                                               .depthFormat = depthFormat,
-                                              .layout = layout_.get()});
+                                              .layout = layout_.get(),
+                                              .cache = context.pipelineCache()});
 }
 
 PipelineHandle HullOutlinePipelines::replacePipeline(HullOutlinePipelines&& rebuilt) {

@@ -56,7 +56,8 @@ OutlinePipelines::OutlinePipelines(const Context& context,
   GraphicsPipelineDescription description{.vertexShader = vertexModule.get(),
                                           .fragmentShader = fragmentModule.get(),
                                           .colorFormats = {&colorFormat, 1},
-                                          .layout = layout_.get()};
+                                          .layout = layout_.get(),
+                                          .cache = context.pipelineCache()};
   description.blend = {&overlayBlend, 1};
   overlay_ = createGraphicsPipeline(device, description);
   description.blend = {};

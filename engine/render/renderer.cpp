@@ -60,18 +60,14 @@ Renderer::Renderer(const Context& context, const ShadingPipelines& pipelines, Vk
 void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
                            const glm::vec3& background, const FrameSettings& settings,
                            const PassClock& clock) const {
-  // No casting light, shadows off or a pipeline that reads no light: no shadow pass, and
-  // the pipelines without shadows.
-  const uint32_t shadowLayers = uint32_t(scene.shadowPlan(slot).layers.size());
-  const bool shadows =
-      settings.shadows.enabled && shadowLayers > 0 && readsLights(drawnShading(settings));
-  if (shadows) {
-    shadowPass_.prepare(shadowLayers, settings.shadows);
+  const PipelineKey scenePipeline = pipelineKeys(scene, slot, settings).front();
+  if (scenePipeline.shadows) {
+    shadowPass_.prepare(uint32_t(scene.shadowPlan(slot).layers.size()), settings.shadows);
     clock.time(commands, Pass::Shadow,
                [&] { shadowPass_.record(commands, scene, slot, settings.shadows); });
   }
   clock.time(commands, Pass::Scene,
-             [&] { recordScenePass(commands, scene, slot, background, settings, shadows); });
+             [&] { recordScenePass(commands, scene, slot, background, settings, scenePipeline); });
   if (sobelOutline(settings.outline)) {
     // Lines lie within a few pixels of the objects' pixels; further out the pass would
     // find nothing but background, so it runs only over the tiles near them.
@@ -104,9 +100,21 @@ void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint
                   image_state::kTransferSource);
 }
 
+std::vector<PipelineKey> Renderer::pipelineKeys(const GpuScene& scene, uint32_t slot,
+                                                const FrameSettings& settings) const {
+  // No casting light, shadows off or a pipeline that reads no light (key() leaves shadows
+  // off for it): no shadow pass, and the pipelines without shadows.
+  const bool casting = settings.shadows.enabled && !scene.shadowPlan(slot).layers.empty();
+  std::vector<PipelineKey> keys{ShadingPipelines::key(
+      drawnShading(settings), sobelOutline(settings.outline), settings.wireframe,
+      scene.lightCount(slot), toonFeatures(settings.toon), casting)};
+  if (keys.front().shadows) keys.push_back({.shadowCaster = true});
+  return keys;
+}
+
 void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
                                const glm::vec3& background, const FrameSettings& settings,
-                               bool shadows) const {
+                               const PipelineKey& pipeline) const {
   // Previous contents are cleared, so the old layout can be UNDEFINED; the source stage
   // covers the previous frame's readback or blit of the same image.
   transitionImage(
@@ -156,12 +164,8 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
                                       .pColorAttachments = colorAttachments.data(),
                                       .pDepthAttachment = &depthAttachment};
   vkCmdBeginRendering(commands, &renderingInfo);
-  const Shading shading = drawnShading(settings);
-  vkCmdBindPipeline(
-      commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-      pipelines_.pipeline(shading, outline, settings.wireframe, scene.lightCount(slot),
-                          toonFeatures(settings.toon), shadows));
-  if (shadows) {
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.pipeline(pipeline));
+  if (pipeline.shadows) {
     const VkDescriptorSet shadowSet = shadowPass_.set();
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.layout(),
                             SET_SHADOW, 1, &shadowSet, 0, nullptr);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -13,6 +14,7 @@
 #include "render/gpu_profiler.h"
 #include "render/gpu_scene.h"
 #include "render/outline_pass.h"
+#include "render/shading_pipelines.h"
 #include "render/shadow_pass.h"
 #include "scene/rgba_image.h"
 #include "scene/shading.h"
@@ -54,6 +56,13 @@ class Renderer {
                    const glm::vec3& background, const FrameSettings& settings,
                    const PassClock& clock = {}) const;
 
+  // The pipelines recordFrame draws `settings` with, for `slot` of `scene` (updateFrame()
+  // done): the scene pass's, and the shadow pass's when it runs. An app building
+  // pipelines in the background (PipelineBuild::Background) asks ShadingPipelines::ready()
+  // with them before it records.
+  std::vector<PipelineKey> pipelineKeys(const GpuScene& scene, uint32_t slot,
+                                        const FrameSettings& settings) const;
+
   // Copies the colour target (a transfer source after recordFrame) into the host-visible
   // readback buffer; readbackImage() returns it once the submission's fence signalled.
   // The buffer is shared by every frame in flight; each copy is ordered after the last.
@@ -69,9 +78,10 @@ class Renderer {
   const ShadowPass& shadowPass() const { return shadowPass_; }
 
  private:
+  // `pipeline`: pipelineKeys()' first, which says whether the pass reads shadows.
   void recordScenePass(VkCommandBuffer commands, const GpuScene& scene, uint32_t slot,
                        const glm::vec3& background, const FrameSettings& settings,
-                       bool shadows) const;
+                       const PipelineKey& pipeline) const;
 
   const Context& context_;
   const ShadingPipelines& pipelines_;

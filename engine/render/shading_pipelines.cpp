@@ -2,8 +2,17 @@
 // and one graphics pipeline per Shading for dynamic rendering into the scene targets.
 #include "render/shading_pipelines.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
 #include <string>
+#include <thread>
 
 #include "core/check.h"
 #include "core/context.h"
@@ -77,18 +86,13 @@ DescriptorSetLayoutHandle createSetLayout(
 ShadingPipelines::ShadingPipelines(const Context& context,
                                    const std::filesystem::path& shaderDirectory,
                                    TargetFormats formats, bool wireframe,
-                                   std::vector<uint32_t> toonVariants, PipelineBuild when,
-                                   const std::set<std::string>* onlyFiles)
+                                   std::vector<uint32_t> toonVariants, PipelineBuild when)
     : formats_(formats),
+      cache_(context.pipelineCache()),
       device_(context.device()),
       build_(when),
       hasWireframe_(wireframe),
       outline_(context, shaderDirectory, formats.color) {
-  toonMasks_.push_back(0);
-  for (const uint32_t mask : toonVariants)
-    if (std::find(toonMasks_.begin(), toonMasks_.end(), mask) == toonMasks_.end())
-      toonMasks_.push_back(mask);
-  pipelines_.resize(toonMasks_.size() * kPipelinesPerToonSlot);
   VkDevice device = context.device();
   if (wireframe && !context.wireframeSupported())
     throw Error("the device cannot draw wireframes (no fillModeNonSolid feature)");
@@ -146,63 +150,241 @@ ShadingPipelines::ShadingPipelines(const Context& context,
   hullOutline_ = HullOutlinePipelines(context, shaderDirectory, formats_.color, formats_.depth,
                                       frameSetLayout_.get(), materialSetLayout_.get());
 
-  const VkPipelineCacheCreateInfo cacheInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
-  VkPipelineCache cache = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
-  cache_ = PipelineCacheHandle(device, cache);
-
-  if (build_ == PipelineBuild::UpFront) {
-    build(shaderDirectory, 0, onlyFiles);
-    return;
-  }
-  loadModules(shaderDirectory, {false, true});
-}
-
-void ShadingPipelines::loadModules(const std::filesystem::path& shaderDirectory,
-                                   std::initializer_list<bool> shadowModes) {
-  // Into a copy first: a missing or corrupt file leaves the set as it was.
-  std::map<std::string, ShaderModuleHandle> modules;
-  auto load = [&](const std::string& file) {
-    if (!modules_.contains(file) && !modules.contains(file))
-      modules.emplace(file, createShaderModule(device_, shaderDirectory / file));
-  };
-  for (const bool shadows : shadowModes) {
-    for (const StageFiles& files : kStageFiles) {
-      if (shadows && !files.lit) continue;
-      load(vertexFile(files, shadows));
-      for (const bool normalDepth : {false, true}) load(fragmentFile(files, normalDepth, shadows));
-    }
-    if (shadows) load(kShadowCasterVertex);
-  }
-  modules_.merge(modules);
-}
-
-void ShadingPipelines::build(const std::filesystem::path& shaderDirectory,
-                             std::size_t firstToonSlot, const std::set<std::string>* onlyFiles) {
+  loadModules(shaderDirectory, false);
+  if (build_ != PipelineBuild::UpFront) loadModules(shaderDirectory, true);
+  hasShadows_ = build_ != PipelineBuild::UpFront;
+  if (build_ == PipelineBuild::Background) worker_ = std::make_unique<Worker>(*this);
+  if (build_ != PipelineBuild::UpFront) return;
+  std::vector<uint32_t> masks{0};
+  for (const uint32_t mask : toonVariants)
+    if (std::find(masks.begin(), masks.end(), mask) == masks.end()) masks.push_back(mask);
+  upFrontToonMasks_ = masks;
   for (const bool lines : {false, true}) {
     if (lines && !hasWireframe_) break;
-    for (const bool normalDepth : {false, true}) {
-      for (const ShadingInfo& info : kShadings) {
-        const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
-        const std::string vertex = files.vertex;
-        const std::string fragment = fragmentFile(files, normalDepth, false);
-        if (onlyFiles && !onlyFiles->contains(vertex) && !onlyFiles->contains(fragment)) continue;
-        const ShaderModuleHandle vertexModule =
-            createShaderModule(device_, shaderDirectory / vertex);
-        const ShaderModuleHandle fragmentModule =
-            createShaderModule(device_, shaderDirectory / fragment);
-        for (std::size_t toonSlot = firstToonSlot; toonSlot < toonMasks_.size(); ++toonSlot) {
-          if (toonSlot > 0 && !takesToonOptions(info.shading)) break;
-          for (const bool oneLight : {false, true}) {
-            if (oneLight && !files.lit) break;
-            pipelines_[index(info.shading, normalDepth, lines, oneLight, false, toonSlot)] =
-                createShadingPipeline(vertexModule.get(), fragmentModule.get(), normalDepth, lines,
-                                      oneLight, toonMasks_[toonSlot]);
+    for (const bool normalDepth : {false, true})
+      for (const ShadingInfo& info : kShadings)
+        for (const uint32_t mask : masks) {
+          if (mask != 0 && !takesToonOptions(info.shading)) break;
+          for (const uint32_t lights : {uint32_t(MAX_LIGHTS), 1u}) {
+            const PipelineKey built = key(info.shading, normalDepth, lines, lights, mask);
+            if (!pipelines_.contains(built)) pipelines_.emplace(built, create(built));
           }
         }
-      }
+  }
+}
+
+ShadingPipelines::~ShadingPipelines() = default;
+
+void ShadingPipelines::loadModules(const std::filesystem::path& shaderDirectory, bool shadows) {
+  // Into a copy first: a missing or corrupt file leaves the set as it was.
+  std::map<std::string, std::shared_ptr<const ShaderModuleHandle>> modules;
+  auto load = [&](const std::string& file) {
+    if (!modules.contains(file))
+      modules.emplace(file, std::make_shared<const ShaderModuleHandle>(
+                                createShaderModule(device_, shaderDirectory / file)));
+  };
+  for (const StageFiles& files : kStageFiles) {
+    if (shadows && !files.lit) continue;
+    load(vertexFile(files, shadows));
+    for (const bool normalDepth : {false, true}) load(fragmentFile(files, normalDepth, shadows));
+  }
+  if (shadows) load(kShadowCasterVertex);
+  const std::lock_guard lock(mutex_);
+  modules.merge(modules_);  // files already loaded keep their modules
+  modules_ = std::move(modules);
+}
+
+PipelineKey ShadingPipelines::key(Shading shading, bool normalDepth, bool wireframe,
+                                  uint32_t lightCount, uint32_t toonFeatures, bool shadows) {
+  const bool lit = kStageFiles[static_cast<std::size_t>(shading)].lit;
+  return {.shading = shading,
+          .normalDepth = normalDepth,
+          .wireframe = wireframe,
+          .oneLight = lit && lightCount <= 1,
+          .shadows = lit && shadows,  // flat reads no light, so it draws no shadow either
+          .toonFeatures = takesToonOptions(shading) ? toonFeatures : 0};
+}
+
+bool ShadingPipelines::usesAny(const PipelineKey& key, const std::set<std::string>& files) const {
+  if (key.shadowCaster) return files.contains(kShadowCasterVertex);
+  const StageFiles& stages = kStageFiles[static_cast<std::size_t>(key.shading)];
+  return files.contains(vertexFile(stages, key.shadows)) ||
+         files.contains(fragmentFile(stages, key.normalDepth, key.shadows));
+}
+
+void ShadingPipelines::checkBuildable(const PipelineKey& key) const {
+  if (key.wireframe && !hasWireframe_)
+    throw Error("wireframe pipelines were not built (ShadingPipelines(..., wireframe = true))");
+  if ((key.shadows || key.shadowCaster) && !hasShadowVariants())
+    throw Error("the shadow pipelines were not built (ShadingPipelines::addShadowVariants)");
+  if (build_ == PipelineBuild::UpFront && !key.shadows && !key.shadowCaster &&
+      std::find(upFrontToonMasks_.begin(), upFrontToonMasks_.end(), key.toonFeatures) ==
+          upFrontToonMasks_.end())
+    throw Error("the cel pipelines with toon options " + toonFeatureNames(key.toonFeatures) +
+                " were not built (ShadingPipelines(..., toonVariants))");
+}
+
+PipelineHandle ShadingPipelines::create(const PipelineKey& key) const {
+  std::shared_ptr<const ShaderModuleHandle> vertex, fragment;
+  {
+    const std::lock_guard lock(mutex_);
+    if (key.shadowCaster) {
+      vertex = modules_.at(kShadowCasterVertex);
+    } else {
+      const StageFiles& files = kStageFiles[static_cast<std::size_t>(key.shading)];
+      vertex = modules_.at(vertexFile(files, key.shadows));
+      fragment = modules_.at(fragmentFile(files, key.normalDepth, key.shadows));
     }
   }
+  return key.shadowCaster ? createShadowCasterPipeline(vertex->get())
+                          : createShadingPipeline(vertex->get(), fragment->get(), key);
+}
+
+VkPipeline ShadingPipelines::store(const PipelineKey& key, PipelineHandle pipeline) const {
+  const std::lock_guard lock(mutex_);
+  // Built twice (the worker and the recording thread at once): the first one stays.
+  return pipelines_.try_emplace(key, std::move(pipeline)).first->second.get();
+}
+
+VkPipeline ShadingPipelines::pipeline(const PipelineKey& key) const {
+  checkBuildable(key);
+  {
+    const std::lock_guard lock(mutex_);
+    if (const auto built = pipelines_.find(key); built != pipelines_.end())
+      return built->second.get();
+    if (key.oneLight && build_ == PipelineBuild::Background) {
+      PipelineKey anyCount = key;
+      anyCount.oneLight = false;
+      if (const auto built = pipelines_.find(anyCount); built != pipelines_.end())
+        return built->second.get();
+    }
+  }
+  return store(key, create(key));
+}
+
+// The worker: one thread, lowered in priority so the frames (recording, and lavapipe's
+// rasterizer threads) come first on a machine with few cores. Keys asked for by a frame go
+// to the front, prefetched ones to the back, a rebuild before either.
+class ShadingPipelines::Worker {
+ public:
+  explicit Worker(const ShadingPipelines& owner) : owner_(owner), thread_([this] { loop(); }) {}
+  ~Worker() {
+    {
+      const std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_one();
+    thread_.join();
+  }
+
+  void ask(std::span<const PipelineKey> keys, bool urgent) {
+    {
+      const std::lock_guard lock(mutex_);
+      for (const PipelineKey& key : keys) {
+        const auto queued = std::find(queue_.begin(), queue_.end(), key);
+        if (queued != queue_.end()) {
+          if (!urgent) continue;
+          queue_.erase(queued);
+        }
+        if (urgent)
+          queue_.push_front(key);
+        else
+          queue_.push_back(key);
+      }
+    }
+    wake_.notify_one();
+  }
+  void run(std::function<void()> job) {
+    {
+      const std::lock_guard lock(mutex_);
+      jobs_.push_back(std::move(job));
+    }
+    wake_.notify_one();
+  }
+  std::size_t queued() const {
+    const std::lock_guard lock(mutex_);
+    return queue_.size() + jobs_.size() + (busy_ ? 1 : 0);
+  }
+
+ private:
+  void loop() {
+    // Nice 10 for this thread alone (Linux gives each thread its own nice value).
+    setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
+    std::unique_lock lock(mutex_);
+    while (true) {
+      wake_.wait(lock, [&] { return stop_ || !queue_.empty() || !jobs_.empty(); });
+      if (stop_) return;
+      busy_ = true;
+      if (!jobs_.empty()) {
+        std::function<void()> job = std::move(jobs_.front());
+        jobs_.pop_front();
+        lock.unlock();
+        job();
+      } else {
+        const PipelineKey key = queue_.front();
+        queue_.pop_front();
+        lock.unlock();
+        owner_.buildInBackground(key);
+      }
+      lock.lock();
+      busy_ = false;
+    }
+  }
+
+  const ShadingPipelines& owner_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<PipelineKey> queue_;
+  std::deque<std::function<void()>> jobs_;
+  bool busy_ = false;
+  bool stop_ = false;
+  std::thread thread_;  // last: starts once the rest is constructed
+};
+
+void ShadingPipelines::buildInBackground(const PipelineKey& key) const {
+  {
+    const std::lock_guard lock(mutex_);
+    if (pipelines_.contains(key) || failed_.contains(key)) return;
+  }
+  try {
+    checkBuildable(key);
+    store(key, create(key));
+  } catch (const std::exception&) {
+    const std::lock_guard lock(mutex_);
+    failed_.insert(key);
+  }
+}
+
+bool ShadingPipelines::ready(std::span<const PipelineKey> keys) const {
+  if (build_ != PipelineBuild::Background) return true;
+  std::vector<PipelineKey> missing;
+  bool drawable = true;
+  {
+    const std::lock_guard lock(mutex_);
+    for (const PipelineKey& key : keys) {
+      if (pipelines_.contains(key) || failed_.contains(key)) continue;
+      missing.push_back(key);
+      PipelineKey anyCount = key;
+      anyCount.oneLight = false;
+      // A one-light key draws with the any-count pipeline meanwhile (the same pixels).
+      if (!key.oneLight || !pipelines_.contains(anyCount)) drawable = false;
+    }
+  }
+  if (!missing.empty()) worker_->ask(missing, true);
+  return drawable;
+}
+
+void ShadingPipelines::prefetch(std::span<const PipelineKey> keys) const {
+  if (build_ == PipelineBuild::Background) worker_->ask(keys, false);
+}
+
+std::size_t ShadingPipelines::queuedCount() const {
+  return worker_ ? worker_->queued() : 0;
+}
+
+std::size_t ShadingPipelines::builtCount() const {
+  const std::lock_guard lock(mutex_);
+  return pipelines_.size();
 }
 
 PipelineHandle ShadingPipelines::createShadowCasterPipeline(VkShaderModule vertex) const {
@@ -221,32 +403,24 @@ PipelineHandle ShadingPipelines::createShadowCasterPipeline(VkShaderModule verte
                                           .dynamicDepthBias = true,
                                           .depthFormat = formats_.shadowDepth,
                                           .layout = shadowCasterLayout_.get(),
-                                          .cache = cache_.get()});
+                                          .cache = cache_});
 }
 
 bool ShadingPipelines::hasShadowVariants() const {
-  return build_ == PipelineBuild::OnFirstUse || hasShadows_;
+  const std::lock_guard lock(mutex_);
+  return hasShadows_;
 }
 
 void ShadingPipelines::addShadowVariants(const std::filesystem::path& shaderDirectory) {
   if (hasShadowVariants()) return;
-  loadModules(shaderDirectory, {true});
+  loadModules(shaderDirectory, true);
+  const std::lock_guard lock(mutex_);
   hasShadows_ = true;
 }
 
-VkPipeline ShadingPipelines::shadowCasterPipeline() const {
-  if (!shadowCaster_) {
-    if (!hasShadowVariants())
-      throw Error("the shadow pipelines were not built (ShadingPipelines::addShadowVariants)");
-    shadowCaster_ = createShadowCasterPipeline(modules_.at(kShadowCasterVertex).get());
-  }
-  return shadowCaster_.get();
-}
-
 PipelineHandle ShadingPipelines::createShadingPipeline(VkShaderModule vertex,
-                                                       VkShaderModule fragment, bool normalDepth,
-                                                       bool lines, bool oneLight,
-                                                       uint32_t toonFeatures) const {
+                                                       VkShaderModule fragment,
+                                                       const PipelineKey& key) const {
   // LIGHT_SLOTS (lighting.glsl: 1 in the one-light variants) and TOON_FEATURES (toon.glsl);
   // both stages get both, and a stage that does not declare one ignores it.
   struct SpecializationData {
@@ -261,8 +435,8 @@ PipelineHandle ShadingPipelines::createShadingPipeline(VkShaderModule vertex,
        .offset = offsetof(SpecializationData, toonFeatures),
        .size = sizeof(uint32_t)},
   }};
-  const SpecializationData data{.lightSlots = oneLight ? 1u : uint32_t(MAX_LIGHTS),
-                                .toonFeatures = toonFeatures};
+  const SpecializationData data{.lightSlots = key.oneLight ? 1u : uint32_t(MAX_LIGHTS),
+                                .toonFeatures = key.toonFeatures};
   const VkSpecializationInfo specialization{.mapEntryCount = specializationEntries.size(),
                                             .pMapEntries = specializationEntries.data(),
                                             .dataSize = sizeof(data),
@@ -271,115 +445,128 @@ PipelineHandle ShadingPipelines::createShadingPipeline(VkShaderModule vertex,
   const std::array<VkFormat, 2> colorFormats{formats_.color, formats_.normalDepth};
   // Cull mode and front face are dynamic so the paper's clockwise/counter-clockwise toggle
   // needs no extra pipelines.
-  return createGraphicsPipeline(device_,
-                                {.vertexShader = vertex,
-                                 .fragmentShader = fragment,
-                                 .specialization = &specialization,
-                                 .vertexBindings = {&kMeshVertexBinding, 1},
-                                 .vertexAttributes = kVertexAttributes,
-                                 .polygonMode = lines ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL,
-                                 .cullMode = VK_CULL_MODE_BACK_BIT,
-                                 .dynamicCulling = true,
-                                 .depthTest = true,
-                                 .depthWrite = true,
-                                 .colorFormats = {colorFormats.data(), normalDepth ? 2u : 1u},
-                                 .depthFormat = formats_.depth,
-                                 .layout = layout_.get(),
-                                 .cache = cache_.get()});
+  return createGraphicsPipeline(
+      device_, {.vertexShader = vertex,
+                .fragmentShader = fragment,
+                .specialization = &specialization,
+                .vertexBindings = {&kMeshVertexBinding, 1},
+                .vertexAttributes = kVertexAttributes,
+                .polygonMode = key.wireframe ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL,
+                .cullMode = VK_CULL_MODE_BACK_BIT,
+                .dynamicCulling = true,
+                .depthTest = true,
+                .depthWrite = true,
+                .colorFormats = {colorFormats.data(), key.normalDepth ? 2u : 1u},
+                .depthFormat = formats_.depth,
+                .layout = layout_.get(),
+                .cache = cache_});
 }
 
-bool ShadingPipelines::hasToonVariant(uint32_t toonFeatures) const {
-  return build_ == PipelineBuild::OnFirstUse ||
-         std::find(toonMasks_.begin(), toonMasks_.end(), toonFeatures) != toonMasks_.end();
-}
+// What a reload builds before anything is swapped.
+struct ShadingPipelines::PendingRebuild {
+  const Context* context = nullptr;
+  std::filesystem::path directory;
+  std::set<std::string> files;
+  // The files' modules before the reload, put back when a pipeline fails.
+  std::map<std::string, std::shared_ptr<const ShaderModuleHandle>> oldModules;
+  std::map<PipelineKey, PipelineHandle> pipelines;
+  std::optional<OutlinePipelines> outline;
+  std::optional<HullOutlinePipelines> hullOutline;
+  std::string error;
+  std::atomic<bool> done{false};
+};
 
-void ShadingPipelines::addToonVariant(const std::filesystem::path& shaderDirectory,
-                                      uint32_t toonFeatures) {
-  if (hasToonVariant(toonFeatures)) return;
-  toonMasks_.push_back(toonFeatures);
-  pipelines_.resize(toonMasks_.size() * kPipelinesPerToonSlot);
-  try {
-    build(shaderDirectory, toonMasks_.size() - 1, nullptr);
-  } catch (...) {
-    toonMasks_.pop_back();
-    pipelines_.resize(toonMasks_.size() * kPipelinesPerToonSlot);
-    throw;
+void ShadingPipelines::beginRebuild(const Context& context,
+                                    const std::filesystem::path& shaderDirectory,
+                                    const std::set<std::string>& changedFiles) {
+  if (rebuild_) throw Error("a shader reload is still building (finishRebuild first)");
+  auto rebuild = std::make_unique<PendingRebuild>();
+  rebuild->context = &context;
+  rebuild->directory = shaderDirectory;
+  rebuild->files = changedFiles;
+  std::map<std::string, std::shared_ptr<const ShaderModuleHandle>> loaded;
+  {
+    const std::lock_guard lock(mutex_);
+    for (const auto& [file, module] : modules_)
+      if (changedFiles.contains(file)) loaded.emplace(file, nullptr);
   }
-}
-
-std::vector<PipelineHandle> ShadingPipelines::rebuild(const Context& context,
-                                                      const std::filesystem::path& shaderDirectory,
-                                                      const std::set<std::string>& changedFiles) {
-  // Everything is built before anything is swapped: a failure leaves this set as it was.
-  ShadingPipelines rebuilt(context, shaderDirectory, formats_, hasWireframe_, toonMasks_,
-                           PipelineBuild::UpFront, &changedFiles);
-  std::map<std::string, ShaderModuleHandle> changedModules;
-  for (const auto& [file, module] : modules_)
-    if (changedFiles.contains(file))
-      changedModules.emplace(file, createShaderModule(device_, shaderDirectory / file));
-  std::vector<PipelineHandle> retired;
-  for (std::size_t i = 0; i < pipelines_.size(); ++i) {
-    if (!rebuilt.pipelines_[i]) continue;
-    retired.push_back(std::move(pipelines_[i]));
-    pipelines_[i] = std::move(rebuilt.pipelines_[i]);
-  }
-  // Pipelines made on first use from now on come from the new files; the shadow variants
-  // made from the old ones are dropped, to be made again from the new ones when next drawn.
-  for (auto& [file, module] : changedModules) modules_[file] = std::move(module);
-  for (std::size_t slot = 0; slot < toonMasks_.size(); ++slot)
-    for (const ShadingInfo& info : kShadings) {
-      const StageFiles& files = kStageFiles[static_cast<std::size_t>(info.shading)];
-      for (const bool normalDepth : {false, true})
-        for (const bool lines : {false, true})
-          for (const bool oneLight : {false, true}) {
-            PipelineHandle& entry =
-                pipelines_[index(info.shading, normalDepth, lines, oneLight, true, slot)];
-            if (entry && (changedFiles.contains(vertexFile(files, true)) ||
-                          changedFiles.contains(fragmentFile(files, normalDepth, true))))
-              retired.push_back(std::move(entry));
-          }
+  for (auto& [file, module] : loaded)  // a missing or corrupt file throws here
+    module = std::make_shared<const ShaderModuleHandle>(
+        createShaderModule(device_, shaderDirectory / file));
+  {
+    const std::lock_guard lock(mutex_);
+    for (auto& [file, module] : loaded) {
+      rebuild->oldModules[file] = std::move(modules_[file]);
+      modules_[file] = std::move(module);
     }
-  if (shadowCaster_ && changedFiles.contains(kShadowCasterVertex))
-    retired.push_back(std::move(shadowCaster_));
-  if (changedFiles.contains("fullscreen.vert.spv") || changedFiles.contains("outline.frag.spv"))
-    for (PipelineHandle& old : outline_.replacePipelines(std::move(rebuilt.outline_)))
-      retired.push_back(std::move(old));
-  if (changedFiles.contains("hull_outline.vert.spv") ||
-      changedFiles.contains("hull_outline.frag.spv"))
-    retired.push_back(hullOutline_.replacePipeline(std::move(rebuilt.hullOutline_)));
-  return retired;
+  }
+  rebuild_ = std::move(rebuild);
+  PendingRebuild* pending = rebuild_.get();
+  if (worker_) {
+    worker_->run([this, pending] { buildRebuild(*pending); });
+  } else {
+    buildRebuild(*pending);
+  }
 }
 
-std::size_t ShadingPipelines::toonSlot(uint32_t toonFeatures) const {
-  const auto slot = std::find(toonMasks_.begin(), toonMasks_.end(), toonFeatures);
-  if (slot != toonMasks_.end()) return std::size_t(slot - toonMasks_.begin());
-  if (build_ != PipelineBuild::OnFirstUse)
-    throw Error("the cel pipelines with toon options " + toonFeatureNames(toonFeatures) +
-                " were not built (ShadingPipelines(..., toonVariants))");
-  toonMasks_.push_back(toonFeatures);
-  pipelines_.resize(toonMasks_.size() * kPipelinesPerToonSlot);
-  return toonMasks_.size() - 1;
+// Every pipeline built so far that uses a changed file, from the new modules; on the worker
+// (which builds one thing at a time, so every key it built before is in the list).
+void ShadingPipelines::buildRebuild(PendingRebuild& rebuild) const {
+  try {
+    std::vector<PipelineKey> keys;
+    {
+      const std::lock_guard lock(mutex_);
+      for (const auto& [key, pipeline] : pipelines_)
+        if (usesAny(key, rebuild.files)) keys.push_back(key);
+    }
+    for (const PipelineKey& key : keys) rebuild.pipelines.emplace(key, create(key));
+    const auto changed = [&](const char* file) { return rebuild.files.contains(file); };
+    if (changed("fullscreen.vert.spv") || changed("outline.frag.spv"))
+      rebuild.outline.emplace(*rebuild.context, rebuild.directory, formats_.color);
+    if (changed("hull_outline.vert.spv") || changed("hull_outline.frag.spv"))
+      rebuild.hullOutline.emplace(*rebuild.context, rebuild.directory, formats_.color,
+                                  formats_.depth, frameSetLayout_.get(), materialSetLayout_.get());
+  } catch (const std::exception& error) {
+    rebuild.error = error.what();
+  }
+  rebuild.done = true;
 }
 
-VkPipeline ShadingPipelines::pipeline(Shading shading, bool normalDepth, bool wireframe,
-                                      uint32_t lightCount, uint32_t toonFeatures,
-                                      bool shadows) const {
-  if (wireframe && !hasWireframe_)
-    throw Error("wireframe pipelines were not built (ShadingPipelines(..., wireframe = true))");
-  const StageFiles& files = kStageFiles[static_cast<std::size_t>(shading)];
-  shadows = shadows && files.lit;  // flat reads no light, so it casts no shadow either
-  if (shadows && !hasShadowVariants())
-    throw Error("the shadow pipelines were not built (ShadingPipelines::addShadowVariants)");
-  const bool oneLight = lightCount <= 1 && files.lit;
-  if (!takesToonOptions(shading)) toonFeatures = 0;
-  const std::size_t slot = toonSlot(toonFeatures);
-  PipelineHandle& entry =
-      pipelines_[index(shading, normalDepth, wireframe, oneLight, shadows, slot)];
-  if (!entry && (build_ == PipelineBuild::OnFirstUse || shadows))
-    entry = createShadingPipeline(modules_.at(vertexFile(files, shadows)).get(),
-                                  modules_.at(fragmentFile(files, normalDepth, shadows)).get(),
-                                  normalDepth, wireframe, oneLight, toonFeatures);
-  return entry.get();
+std::optional<ShadingPipelines::Rebuilt> ShadingPipelines::finishRebuild() {
+  if (!rebuild_ || !rebuild_->done) return std::nullopt;
+  const std::unique_ptr<PendingRebuild> rebuild = std::move(rebuild_);
+  Rebuilt result;
+  const std::lock_guard lock(mutex_);
+  if (!rebuild->error.empty()) {
+    for (auto& [file, module] : rebuild->oldModules) modules_[file] = std::move(module);
+    throw Error(rebuild->error);
+  }
+  for (auto& [key, pipeline] : rebuild->pipelines) {
+    PipelineHandle& entry = pipelines_[key];
+    if (entry) result.retired.push_back(std::move(entry));
+    entry = std::move(pipeline);
+    ++result.pipelines;
+  }
+  if (rebuild->outline)
+    for (PipelineHandle& old : outline_.replacePipelines(std::move(*rebuild->outline))) {
+      result.retired.push_back(std::move(old));
+      ++result.pipelines;
+    }
+  if (rebuild->hullOutline) {
+    result.retired.push_back(hullOutline_.replacePipeline(std::move(*rebuild->hullOutline)));
+    ++result.pipelines;
+  }
+  return result;
+}
+
+ShadingPipelines::Rebuilt ShadingPipelines::rebuild(const Context& context,
+                                                    const std::filesystem::path& shaderDirectory,
+                                                    const std::set<std::string>& changedFiles) {
+  beginRebuild(context, shaderDirectory, changedFiles);
+  while (true) {
+    if (std::optional<Rebuilt> rebuilt = finishRebuild()) return std::move(*rebuilt);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 }  // namespace celvk

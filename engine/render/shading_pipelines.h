@@ -1,14 +1,19 @@
-// Every shading pipeline of celvk, from the build's SPIR-V through one pipeline cache, with
-// the descriptor-set layouts and pipeline layout they share: all built up front, which lets
-// an app swap pipelines from one frame to the next with no creation and no stall in the
-// loop, or each on its first use, for an app that draws a few of them.
+// Every shading pipeline of celvk, from the build's SPIR-V through the Context's pipeline
+// cache, with the descriptor-set layouts and pipeline layout they share: all built up front
+// (a timed run never creates one), each on its first use (an app that draws a few of them),
+// or on a worker thread while the frames go on (celvk-demo: the first frame waits only for
+// its own, and a key never stalls a frame).
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,72 +40,107 @@ struct TargetFormats {
 // When the shading pipelines are created. On lavapipe each one is an LLVM compile (about
 // 12 ms; 190 ms under ASan), and the toon and debug variants make hundreds.
 enum class PipelineBuild {
-  UpFront,     // all in the constructor: no frame ever waits (celvk-demo's keys)
+  UpFront,     // all in the constructor: no frame ever waits (celvk-bench's timed runs)
   OnFirstUse,  // each when pipeline() is first asked for it (celvk-render, the GPU tests)
+  // On a worker thread (celvk-demo): ready() says whether a pipeline exists, and asks for it
+  // first when it does not; prefetch() queues the likely next ones behind. pipeline() still
+  // builds on the calling thread what is not ready, which only the first frame should need.
+  Background,
+};
+
+// One shading pipeline, or the shadow pass's depth-only one (shadowCaster; the other
+// fields then default). ShadingPipelines::key() makes them in normal form.
+struct PipelineKey {
+  Shading shading = Shading::Cel;
+  bool normalDepth = false;  // also writes the Sobel outline pass's normal-depth target
+  bool wireframe = false;
+  bool oneLight = false;  // LIGHT_SLOTS = 1: the same pixels as the any-count one, cheaper
+  bool shadows = false;   // reads the shadow maps
+  uint32_t toonFeatures = 0;
+  bool shadowCaster = false;
+  auto operator<=>(const PipelineKey&) const = default;
 };
 
 class ShadingPipelines {
  public:
-  // `wireframe`: also build line-mode variants (the demo's wireframe key); throws
-  // celvk::Error when the device cannot draw lines (fillModeNonSolid).
-  // `toonVariants`: the TOON_* feature masks (scene/toon.h) to build the cel pipelines
-  // with, besides 0 (the paper's, always built); each mask adds 16 pipelines at most.
-  // `when`: OnFirstUse still loads every SPIR-V file here (a missing or corrupt one is
-  // the same error as up front) and keeps the modules for the pipelines made later; any
-  // toon mask is then accepted, toonVariants or not.
-  // `onlyFiles` (shader hot reload): build only the shading pipelines that use one of
-  // these SPIR-V files; the others stay empty (see rebuild()).
+  // `wireframe`: line-mode variants can be asked for (the demo's wireframe key), and UpFront
+  // builds them; throws celvk::Error when the device cannot draw lines (fillModeNonSolid).
+  // `toonVariants`: UpFront only: the TOON_* feature masks (scene/toon.h) to build the cel
+  // pipelines with, besides 0 (the paper's, always built); each mask adds 16 pipelines at
+  // most. The other modes take any mask.
+  // Every mode loads and checks every SPIR-V file of the pipelines without shadows here (a
+  // missing or corrupt one is an error before any frame) and keeps the modules.
   ShadingPipelines(const Context& context, const std::filesystem::path& shaderDirectory,
                    TargetFormats formats, bool wireframe = false,
                    std::vector<uint32_t> toonVariants = {},
-                   PipelineBuild when = PipelineBuild::UpFront,
-                   const std::set<std::string>* onlyFiles = nullptr);
+                   PipelineBuild when = PipelineBuild::UpFront);
+  ~ShadingPipelines();  // joins the worker (Background), which may be mid-compile
+  ShadingPipelines(const ShadingPipelines&) = delete;
+  ShadingPipelines& operator=(const ShadingPipelines&) = delete;
 
-  // Shader hot reload (celvk-demo): builds from `shaderDirectory` every pipeline (shading,
-  // outline, hull) that uses one of `changedFiles` (SPIR-V file names such as
-  // "cel.frag.spv") and swaps it in, layouts unchanged (the new pipelines come from
-  // identically defined ones, so they are compatible). Returns the replaced pipelines for
-  // the caller to destroy once no frame in flight uses them (STYLE rule 3). Throws
-  // celvk::Error, with nothing swapped, when a file is missing or a pipeline fails.
-  std::vector<PipelineHandle> rebuild(const Context& context,
-                                      const std::filesystem::path& shaderDirectory,
-                                      const std::set<std::string>& changedFiles);
+  // Shader hot reload (celvk-demo): replaces every built pipeline (shading, outline, hull)
+  // that uses one of `changedFiles` (SPIR-V file names such as "cel.frag.spv") with one
+  // built from `shaderDirectory`'s, layouts unchanged (the new pipelines come from
+  // identically defined ones, so they are compatible). beginRebuild loads the new files on
+  // the calling thread: a missing or corrupt one throws celvk::Error with nothing changed.
+  // The pipelines are then built on the worker (Background) or at once (the other modes);
+  // finishRebuild(), between two frames, swaps them in once built and returns the
+  // replaced ones for the caller to destroy once no frame in flight uses them (STYLE rule
+  // 3), or nothing while they are still building. A pipeline that fails keeps the old set
+  // and files, and finishRebuild throws celvk::Error. Pipelines made from then on use the
+  // new files. One rebuild at a time: beginRebuild finishes (waits for) the one before.
+  struct Rebuilt {
+    std::vector<PipelineHandle> retired;
+    std::size_t pipelines = 0;  // how many were replaced
+  };
+  void beginRebuild(const Context& context, const std::filesystem::path& shaderDirectory,
+                    const std::set<std::string>& changedFiles);
+  std::optional<Rebuilt> finishRebuild();
+  bool rebuilding() const { return rebuild_ != nullptr; }
+  // Both at once, waiting for the pipelines: for tests and apps without a frame loop.
+  Rebuilt rebuild(const Context& context, const std::filesystem::path& shaderDirectory,
+                  const std::set<std::string>& changedFiles);
 
-  // `normalDepth`: the variant that also writes the outline pass's normal-depth target.
-  // `wireframe`: the line-mode variant, which exists only when built with it.
-  // `lightCount`: the lights in the frame's UBO (GpuScene::lightCount); with at most one,
-  // lit shadings get their one-light variant (LIGHT_SLOTS = 1 in lighting.glsl), which
-  // renders the same pixels without evaluating the MAX_LIGHTS - 1 unused slots. The
-  // default, any count, gets the variant that loops over every slot.
-  // `toonFeatures`: TOON_* bits for the cel pipelines (ignored by the others); throws
-  // celvk::Error when that variant was not built (UpFront only).
-  // OnFirstUse creates the pipeline on the first call for it: const as a cache is, and
-  // like the recording that calls it, for one thread at a time.
-  // `shadows`: the variant that reads the shadow maps (set SET_SHADOW, the frame's
-  // ShadowUniforms); flat has none and ignores it. Throws celvk::Error when UpFront and
-  // addShadowVariants() was not called.
+  // The key of the pipeline that draws `shading` so: `lightCount` is the lights in the
+  // frame's UBO (GpuScene::lightCount): with at most one, lit shadings get their one-light
+  // variant (LIGHT_SLOTS = 1 in lighting.glsl). The default, any count, gets the variant
+  // that loops over every slot. `toonFeatures` matter to the cel pipelines only, and
+  // `shadows` to the lit ones (flat reads no light).
+  static PipelineKey key(Shading shading, bool normalDepth = false, bool wireframe = false,
+                         uint32_t lightCount = UINT32_MAX, uint32_t toonFeatures = 0,
+                         bool shadows = false);
+  // The pipeline for `key`, created now when it does not exist yet (OnFirstUse,
+  // Background); for a one-light key the any-count pipeline when that one exists and the
+  // one-light one not yet. Throws celvk::Error when the wireframe was not asked for, when
+  // UpFront did not build the toon variant, or when the shadow variants were not added.
+  // For the recording thread; Background's worker builds beside it.
+  VkPipeline pipeline(const PipelineKey& key) const;
   VkPipeline pipeline(Shading shading, bool normalDepth = false, bool wireframe = false,
                       uint32_t lightCount = UINT32_MAX, uint32_t toonFeatures = 0,
-                      bool shadows = false) const;
+                      bool shadows = false) const {
+    return pipeline(key(shading, normalDepth, wireframe, lightCount, toonFeatures, shadows));
+  }
+  // Whether pipeline(key) would return at once for every key; Background puts those that
+  // are not ready at the front of the worker's queue. Always true in the other modes.
+  bool ready(std::span<const PipelineKey> keys) const;
+  // Background: queues `keys` behind what is asked for, most likely first; the others ignore it.
+  void prefetch(std::span<const PipelineKey> keys) const;
+  // Background: pipelines the worker has yet to build (queued or in progress).
+  std::size_t queuedCount() const;
+  std::size_t builtCount() const;
+  PipelineBuild buildMode() const { return build_; }
+
   bool hasWireframe() const { return hasWireframe_; }
   // The shadow variants of the shading pipelines and the shadow pass's pipeline: always
-  // made on first use, whatever `when` (all of them up front would double the pipelines,
-  // 232 more in celvk-demo, 8 s on 2 cores, for a set most runs never draw); this loads
-  // and checks their SPIR-V, which OnFirstUse does in the constructor. Throws
-  // celvk::Error, with nothing added, when a file is missing or corrupt.
+  // made on first use (UpFront: pipeline() makes them; all of them up front would double
+  // the pipelines for a set most runs never draw); this loads and checks their SPIR-V.
+  // Throws celvk::Error, with nothing added, when a file is missing or corrupt.
   bool hasShadowVariants() const;
   void addShadowVariants(const std::filesystem::path& shaderDirectory);
   // The shadow pass's depth-only pipeline (shadow.vert) and its layout: push constants only.
-  VkPipeline shadowCasterPipeline() const;
+  VkPipeline shadowCasterPipeline() const { return pipeline(PipelineKey{.shadowCaster = true}); }
   VkPipelineLayout shadowCasterLayout() const { return shadowCasterLayout_.get(); }
   VkDescriptorSetLayout shadowSetLayout() const { return shadowSetLayout_.get(); }
-  // Whether the cel pipelines with `toonFeatures` were built; addToonVariant builds them
-  // (16 pipelines at most; celvk-demo, for options outside its up-front set, between two
-  // frames: the new pipelines are appended, the ones in use stay). Throws celvk::Error,
-  // with nothing added, when a file is missing or a pipeline fails.
-  bool hasToonVariant(uint32_t toonFeatures) const;
-  void addToonVariant(const std::filesystem::path& shaderDirectory, uint32_t toonFeatures);
-  const std::vector<uint32_t>& toonVariants() const { return toonMasks_; }
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout frameSetLayout() const { return frameSetLayout_.get(); }
   VkDescriptorSetLayout materialSetLayout() const { return materialSetLayout_.get(); }
@@ -109,51 +149,52 @@ class ShadingPipelines {
   const HullOutlinePipelines& hullOutline() const { return hullOutline_; }
 
  private:
+  struct Modules;
+  struct PendingRebuild;
+  class Worker;
+
   TargetFormats formats_;
   DescriptorSetLayoutHandle frameSetLayout_;
   DescriptorSetLayoutHandle materialSetLayout_;
   DescriptorSetLayoutHandle shadowSetLayout_;
   PipelineLayoutHandle layout_;
   PipelineLayoutHandle shadowCasterLayout_;
-  mutable PipelineHandle shadowCaster_;  // made in shadowCasterPipeline()
-  bool hasShadows_ = false;              // UpFront: addShadowVariants() done
-  PipelineCacheHandle cache_;
+  VkPipelineCache cache_ = VK_NULL_HANDLE;  // the Context's, shared by every pipeline
   VkDevice device_ = VK_NULL_HANDLE;
   PipelineBuild build_ = PipelineBuild::UpFront;
-  // OnFirstUse: every SPIR-V file the shading pipelines use, by file name; UpFront: those
-  // of the shadow variants, after addShadowVariants().
-  std::map<std::string, ShaderModuleHandle> modules_;
-  // Creates the shading pipelines without shadows of toon slots [firstToonSlot, end)
-  // (only those using `onlyFiles`, when given) into pipelines_.
-  void build(const std::filesystem::path& shaderDirectory, std::size_t firstToonSlot,
-             const std::set<std::string>* onlyFiles);
-  // Loads into modules_ the SPIR-V of the pipelines without and/or with shadows, as
-  // `shadowModes` lists, for pipelines made on first use.
-  void loadModules(const std::filesystem::path& shaderDirectory,
-                   std::initializer_list<bool> shadowModes);
-  PipelineHandle createShadowCasterPipeline(VkShaderModule vertex) const;
-  PipelineHandle createShadingPipeline(VkShaderModule vertex, VkShaderModule fragment,
-                                       bool normalDepth, bool lines, bool oneLight,
-                                       uint32_t toonFeatures) const;
-  // The slot of `toonFeatures` in toonMasks_; OnFirstUse adds one when it is new.
-  std::size_t toonSlot(uint32_t toonFeatures) const;
-  static constexpr std::size_t kPipelinesPerToonSlot = 16 * kShadings.size();
-  static std::size_t index(Shading shading, bool normalDepth, bool wireframe, bool oneLight,
-                           bool shadows, std::size_t toonSlot) {
-    return static_cast<std::size_t>(shading) + (normalDepth ? kShadings.size() : 0) +
-           (wireframe ? 2 * kShadings.size() : 0) + (oneLight ? 4 * kShadings.size() : 0) +
-           (shadows ? 8 * kShadings.size() : 0) + toonSlot * kPipelinesPerToonSlot;
-  }
   bool hasWireframe_ = false;
-  // Both grow in pipeline() under OnFirstUse.
-  mutable std::vector<uint32_t> toonMasks_;  // slot -> TOON_* mask; slot 0 is mask 0
-  // kPipelinesPerToonSlot per toon slot. The one-light and shadow halves are empty for
-  // flat, which reads no light; slots other than 0 are empty except for the cel pipelines;
-  // the shadow half is empty until addShadowVariants(); OnFirstUse leaves every pipeline
-  // empty until it is asked for.
-  mutable std::vector<PipelineHandle> pipelines_;
+  std::vector<uint32_t> upFrontToonMasks_;  // UpFront: the masks built (0 first)
+
+  // Guards modules_, pipelines_ and hasShadows_: the recording thread and the worker both
+  // read and add to them.
+  mutable std::mutex mutex_;
+  // Every SPIR-V file the pipelines use, by file name; the shadow builds' after
+  // addShadowVariants(). Shared, so a build that took a module can finish with it while a
+  // reload replaces it.
+  std::map<std::string, std::shared_ptr<const ShaderModuleHandle>> modules_;
+  mutable std::map<PipelineKey, PipelineHandle> pipelines_;
+  // Background: keys the worker could not build; ready() says yes to them, so that
+  // pipeline() builds them on the recording thread and throws the error there.
+  mutable std::set<PipelineKey> failed_;
+  bool hasShadows_ = false;
+  std::unique_ptr<PendingRebuild> rebuild_;
+
   OutlinePipelines outline_;
   HullOutlinePipelines hullOutline_;  // needs the set layouts above: built in the body
+  std::unique_ptr<Worker> worker_;    // Background only; last, so it stops first
+
+  void loadModules(const std::filesystem::path& shaderDirectory, bool shadows);
+  bool usesAny(const PipelineKey& key, const std::set<std::string>& files) const;
+  // Builds `key`'s pipeline from the modules it names (taken under the lock, built outside it).
+  PipelineHandle create(const PipelineKey& key) const;
+  // Keeps `pipeline` for `key` unless one is there already; returns the one kept.
+  VkPipeline store(const PipelineKey& key, PipelineHandle pipeline) const;
+  void checkBuildable(const PipelineKey& key) const;
+  PipelineHandle createShadowCasterPipeline(VkShaderModule vertex) const;
+  PipelineHandle createShadingPipeline(VkShaderModule vertex, VkShaderModule fragment,
+                                       const PipelineKey& key) const;
+  void buildRebuild(PendingRebuild& rebuild) const;      // the worker's (or the caller's) part
+  void buildInBackground(const PipelineKey& key) const;  // the worker's, for one key
 };
 
 }  // namespace celvk

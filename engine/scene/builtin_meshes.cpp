@@ -13,16 +13,27 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/out_of_memory.h"
+
 namespace celvk {
 namespace {
 
 constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
 
-// Index buffers are uint32, so every vertex must be addressable by one.
+// Index buffers are uint32, so every vertex must be addressable by one. Every generator
+// reserves its exact counts here first: the only allocations that grow with the detail, so
+// running out of memory is found (and explained) before any vertex is computed.
 void reserveMesh(Mesh& mesh, std::uint64_t vertexCount, std::uint64_t triangleCount) {
   assert(vertexCount <= std::numeric_limits<std::uint32_t>::max());
-  mesh.vertices.reserve(static_cast<std::size_t>(vertexCount));
-  mesh.indices.reserve(static_cast<std::size_t>(3 * triangleCount));
+  try {
+    mesh.vertices.reserve(static_cast<std::size_t>(vertexCount));
+    mesh.indices.reserve(static_cast<std::size_t>(3 * triangleCount));
+  } catch (const std::bad_alloc&) {
+    throw OutOfMemoryError(
+        formatCount(vertexCount) + " vertices and " + formatCount(triangleCount) +
+        " triangles need " + formatBytes(vertexCount * sizeof(Vertex)) + " of vertices and " +
+        formatBytes(3 * triangleCount * sizeof(std::uint32_t)) + " of indices: out of memory");
+  }
 }
 
 // One grid cell with corners a = (i, j), b = (i, j + 1), c = (i + 1, j), d = (i + 1, j + 1).
@@ -216,7 +227,7 @@ std::span<const BuiltinMeshInfo> builtinMeshes() {
   return kBuiltinMeshes;
 }
 
-std::optional<Mesh> makeBuiltinMesh(std::string_view name, std::uint32_t detail) {
+std::optional<Mesh> makeBuiltinMesh(std::string_view name, std::uint32_t detail) try {
   // Each count is linear in detail; see the header for the resulting triangle counts.
   std::optional<Mesh> mesh;
   if (name == "sphere") {
@@ -236,6 +247,11 @@ std::optional<Mesh> makeBuiltinMesh(std::string_view name, std::uint32_t detail)
   }
   mesh->name = name;
   return mesh;
+} catch (const OutOfMemoryError& error) {
+  throw OutOfMemoryError("building builtin:" + std::string(name) +
+                         (detail == 0 ? std::string(" at its default detail")
+                                      : " at detail " + std::to_string(detail)) +
+                         ": " + error.what());
 }
 
 }  // namespace celvk

@@ -65,6 +65,8 @@ std::span<const BuiltinMeshInfo> builtinMeshes();
 //           p = 2, q = 3, tube radius 0.3; tubular clamps to >= 60, so the formula is exact
 //           from d = 8; d = 256 gives 1,048,576 triangles
 //   cube:   ignores detail, half extent 1 (12 triangles)
+// Throws OutOfMemoryError (core/out_of_memory.h) naming the mesh, its detail, its counts and
+// bytes when they do not fit in memory.
 std::optional<Mesh> makeBuiltinMesh(std::string_view name, std::uint32_t detail = 0);
 
 }  // namespace celvk

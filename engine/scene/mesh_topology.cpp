@@ -1,5 +1,6 @@
 #include "scene/mesh_topology.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <unordered_map>
@@ -43,8 +44,10 @@ bool isClosedSurface(const Mesh& mesh) {
     welded[i] =
         ids.emplace(keyOf(mesh.vertices[i].position), std::uint32_t(ids.size())).first->second;
 
-  // Each directed edge counts +1 for a->b; its twin must balance it exactly once.
-  std::unordered_map<std::uint64_t, int> directed;
+  // Closed and consistently wound: every directed edge a->b appears once, and its twin b->a
+  // too. Sorted keys rather than a hash map of counts: a third of the time on a 30k-triangle
+  // model, which celvk-demo spends before its first frame.
+  std::vector<std::uint64_t> directed;
   directed.reserve(mesh.indices.size());
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const std::uint32_t corner[3] = {welded[mesh.indices[t]], welded[mesh.indices[t + 1]],
@@ -52,14 +55,14 @@ bool isClosedSurface(const Mesh& mesh) {
     // A triangle with two corners at one position (a sphere's pole) covers no area.
     if (corner[0] == corner[1] || corner[1] == corner[2] || corner[2] == corner[0]) continue;
     for (int k = 0; k < 3; ++k)
-      if (++directed[(std::uint64_t(corner[k]) << 32) | corner[(k + 1) % 3]] > 1) return false;
+      directed.push_back((std::uint64_t(corner[k]) << 32) | corner[(k + 1) % 3]);
   }
   if (directed.empty()) return false;
-  for (const auto& [edge, count] : directed) {
-    const std::uint64_t twin = (edge << 32) | (edge >> 32);
-    const auto found = directed.find(twin);
-    if (found == directed.end() || found->second != 1) return false;
-  }
+  std::sort(directed.begin(), directed.end());
+  if (std::adjacent_find(directed.begin(), directed.end()) != directed.end()) return false;
+  for (const std::uint64_t edge : directed)
+    if (!std::binary_search(directed.begin(), directed.end(), (edge << 32) | (edge >> 32)))
+      return false;
   return true;
 }
 

@@ -39,7 +39,7 @@ ToonLookup readLookupFile(const std::filesystem::path& path, bool firstRow) {
   try {
     image = readImage(path);
   } catch (const Error&) {
-    throw Error(path.string() + ": not an image OpenImageIO can read");
+    throw Error(path.string() + ": not an image stb_image or OpenImageIO can read");
   }
   return firstRow ? rampFromImage(image) : lookupFromImage(image);
 }

@@ -150,7 +150,7 @@ TEST_F(ProfileCliTest, QuickBenchPrintsTableRatiosAndWritesCsvAndSvg) {
   for (const char* text :
        {"LP_NUM_THREADS 1", "scene/flat", "Each pipeline over flat", "cel within 1.100x of flat",
         "pixels^k", "triangles^k", "Frame with the outline over without it",
-        "Outline pass over the scene pass"})
+        "Outline pass over the scene pass", "peak resident memory "})
     EXPECT_NE(result.out.find(text), std::string::npos) << text << " in\n" << result.out;
 
   const auto rows = parseCsv(slurp(folder_ / "b.csv"));
@@ -158,9 +158,14 @@ TEST_F(ProfileCliTest, QuickBenchPrintsTableRatiosAndWritesCsvAndSvg) {
       << "a row per configuration and series: frame, scene, cpu, interval, and outline with it";
   const auto threads =
       std::find(rows[0].begin(), rows[0].end(), "lp_num_threads") - rows[0].begin();
+  const auto peak =
+      std::find(rows[0].begin(), rows[0].end(), "peak_resident_mib") - rows[0].begin();
+  ASSERT_LT(std::size_t(peak), rows[0].size());
   for (std::size_t i = 1; i < rows.size(); ++i) {
     ASSERT_EQ(rows[i].size(), rows[0].size());
     EXPECT_EQ(rows[i][std::size_t(threads)], "1");
+    // Lavapipe's device memory is the process's: a sweep holds tens of MiB at least.
+    EXPECT_GT(std::stod(rows[i][std::size_t(peak)]), 10.0) << rows[i][std::size_t(peak)];
   }
 
   const std::string svg = slurp(folder_ / "b.svg");
@@ -235,8 +240,9 @@ TEST_F(ProfileCliTest, BenchErrorsNameTheFlag) {
 TEST_F(ProfileCliTest, BenchHelpListsTheFlags) {
   const ProcessResult result = run(CELVK_BENCH_EXE, "--help");
   EXPECT_EQ(result.exitCode, 0);
-  for (const char* flag : {"--quick", "--pipelines", "--sizes", "--details", "--model", "--outline",
-                           "--frames", "--warmup", "--rounds", "--csv", "--svg"})
+  for (const char* flag :
+       {"--quick", "--pipelines", "--sizes", "--details", "--model", "--outline", "--frames",
+        "--warmup", "--rounds", "--csv", "--svg", "--no-pipeline-cache"})
     EXPECT_NE(result.out.find(flag), std::string::npos) << flag;
 }
 

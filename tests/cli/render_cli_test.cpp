@@ -61,8 +61,9 @@ TEST_F(RenderCliTest, RendersAPngAndPrintsItsPath) {
 TEST_F(RenderCliTest, HelpListsEveryFlagWithDefaults) {
   const ProcessResult result = runRender("--help");
   EXPECT_EQ(result.exitCode, 0);
-  for (const char* flag : {"--model", "--pipeline", "--levels", "--size", "--out", "--light-pos",
-                           "--light-diffuse", "--material-diffuse", "--background", "--help"})
+  for (const char* flag :
+       {"--model", "--pipeline", "--levels", "--size", "--out", "--light-pos", "--light-diffuse",
+        "--material-diffuse", "--background", "--no-pipeline-cache", "--help"})
     EXPECT_NE(result.out.find(flag), std::string::npos) << flag;
   EXPECT_NE(result.out.find("(default 4)"), std::string::npos);
   EXPECT_NE(result.out.find("cel-vertex"), std::string::npos);
@@ -261,6 +262,58 @@ TEST_F(RenderCliTest, UnwritableOutput) {
   EXPECT_NE(result.err.find("--out"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("/nonexistent-folder"), std::string::npos) << result.err;
   EXPECT_FALSE(std::filesystem::exists("/nonexistent-folder"));
+}
+
+// The pipeline cache as a user meets it: one file in $XDG_CACHE_HOME/celvk after a run, none
+// with --no-pipeline-cache. (Mesa keeps its own shader cache in XDG_CACHE_HOME too.)
+TEST_F(RenderCliTest, PipelineCacheIsSavedUnlessTurnedOff) {
+  const std::filesystem::path target = folder_ / "x.png";
+  const std::filesystem::path xdg = folder_ / "xdg";
+  const std::string environment = "XDG_CACHE_HOME='" + xdg.string() + "'";
+  const std::string arguments = "--validation --size 32x32 --out '" + target.string() + "'";
+  ProcessResult result = runRender(arguments + " --no-pipeline-cache", environment);
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(xdg / "celvk"));
+
+  for (int run = 0; run < 2; ++run) {  // written, then loaded (and left as it is)
+    result = runRender(arguments, environment);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_EQ(result.err, "") << "run " << run;
+    ASSERT_TRUE(std::filesystem::is_directory(xdg / "celvk"));
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(xdg / "celvk"))
+      names.push_back(entry.path().filename().string());
+    ASSERT_EQ(names.size(), 1u) << "a temporary file was left beside the cache";
+    EXPECT_EQ(names[0].rfind("pipeline-cache-", 0), 0u) << names[0];
+  }
+}
+
+// A damaged cache costs one warning line naming the file, never the run; the run's own cache
+// replaces it.
+TEST_F(RenderCliTest, CorruptPipelineCacheIsOneWarningAndExitZero) {
+  const std::filesystem::path target = folder_ / "x.png";
+  const std::filesystem::path xdg = folder_ / "xdg";
+  const std::string environment = "XDG_CACHE_HOME='" + xdg.string() + "'";
+  const std::string arguments = "--validation --size 32x32 --out '" + target.string() + "'";
+  ASSERT_EQ(runRender(arguments, environment).exitCode, 0);
+  ASSERT_TRUE(std::filesystem::is_directory(xdg / "celvk"));
+  const std::filesystem::path cache = std::filesystem::directory_iterator(xdg / "celvk")->path();
+  std::string bytes = slurp(cache);
+  ASSERT_FALSE(bytes.empty());
+  bytes.back() = char(bytes.back() ^ 0x5a);
+  std::ofstream(cache, std::ios::binary | std::ios::trunc) << bytes;
+  std::filesystem::remove(target);
+
+  ProcessResult result = runRender(arguments, environment);
+  EXPECT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  EXPECT_EQ(result.err.rfind("celvk-render: warning: pipeline cache " + cache.string(), 0), 0u)
+      << result.err;
+  EXPECT_NE(result.err.find("corrupt"), std::string::npos) << result.err;
+  EXPECT_TRUE(std::filesystem::is_regular_file(target));
+
+  result = runRender(arguments, environment);
+  EXPECT_EQ(result.err, "") << "the damaged cache was not replaced";
 }
 
 TEST_F(RenderCliTest, MissingShadersNameTheFile) {

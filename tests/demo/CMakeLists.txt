@@ -18,4 +18,5 @@ celvk_precompile_test_headers(celvk_demo_tests)
 # One entry per test (each runs the demo under its own X server for seconds, so the
 # process start-up is small beside it); each server's display number is its own, so the
 # tests run side by side.
-gtest_discover_tests(celvk_demo_tests PROPERTIES LABELS demo TIMEOUT 300 COST 15)
+gtest_discover_tests(celvk_demo_tests PROPERTIES LABELS demo TIMEOUT 300 COST 15
+                     ENVIRONMENT "${CELVK_TEST_ENVIRONMENT}")

@@ -5,6 +5,8 @@
 // Every run has the validation layer on (with synchronization validation): the demo exits
 // with 1 on any message, so exit code 0 means zero messages.
 #include <algorithm>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -205,8 +207,9 @@ TEST_F(DemoWindowTest, ScriptedKeysChangeThePictureAsTheySay) {
   EXPECT_GT(statsOf(outline, 160, 320).blackPixels, statsOf(compare, 160, 320).blackPixels + 100);
 }
 
-// The shade, band-source and MToon keys reach pipelines built when first asked for (the
-// demo says so on stdout); each changes the picture, and pressing back restores it.
+// The shade and band-source keys reach pipelines the demo builds in the background when
+// first asked for, showing the previous look meanwhile (it says so on stdout; a screenshot
+// waits for the look asked for); each changes the picture, and pressing back restores it.
 TEST_F(DemoWindowTest, ToonKeysBuildTheirPipelinesOnFirstUse) {
   const std::vector<std::pair<std::string, std::string>> steps = {
       {"", "start"},          {"Y", "shade"},       {"M", "ramp"},  {"M", "xtoon-depth"},
@@ -216,9 +219,19 @@ TEST_F(DemoWindowTest, ToonKeysBuildTheirPipelinesOnFirstUse) {
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
   for (const char* variant : {"shade", "shade+ramp", "shade+xtoon"})
-    EXPECT_NE(result.out.find(std::string("built the cel pipelines for ") + variant + " in "),
+    EXPECT_NE(result.out.find(std::string("built the pipelines for cel ") + variant + " in "),
               std::string::npos)
         << result.out;
+  // Each look asked for is drawn within a bounded number of frames: a pipeline takes tens
+  // of milliseconds on lavapipe (a few hundred under ASan), frames at 320x240 a few each.
+  std::size_t looks = 0;
+  for (std::size_t at = result.out.find(" frames showed the previous look");
+       at != std::string::npos; at = result.out.find(" frames showed the previous look", at + 1)) {
+    const std::size_t number = result.out.rfind(' ', at - 1) + 1;
+    EXPECT_LE(std::stoul(result.out.substr(number, at - number)), 300u) << result.out;
+    ++looks;
+  }
+  EXPECT_GE(looks, 3u) << result.out;
 
   const RgbaImage start = screenshot("start.png");
   const PictureStats paper = statsOf(start);
@@ -306,9 +319,15 @@ TEST_F(DemoWindowTest, EditedShaderReloadsAndATypoKeepsThePicture) {
   EXPECT_NE(err.find("undeclaredThing"), std::string::npos) << err;
   EXPECT_NE(slurp("title.txt").find("shader error: " + flat + ":3:"), std::string::npos)
       << slurp("title.txt");
-  EXPECT_NE(slurp("out.log").find("shaders reloaded: flat.frag (4 pipelines)"), std::string::npos)
-      << slurp("out.log")
-      << " (flat filled and wireframe, with and without the normal-depth target)";
+  // Only the flat pipelines built so far are rebuilt: at least the one drawn, and at most
+  // filled and wireframe, with and without the normal-depth target.
+  const std::string out = slurp("out.log");
+  const std::size_t reloaded = out.find("shaders reloaded: flat.frag (");
+  ASSERT_NE(reloaded, std::string::npos) << out;
+  const int rebuilt =
+      std::atoi(out.c_str() + reloaded + std::strlen("shaders reloaded: flat.frag ("));
+  EXPECT_GE(rebuilt, 1) << out;
+  EXPECT_LE(rebuilt, 4) << out;
 
   auto centre = [](const RgbaImage& image) {
     const std::uint8_t* p =
@@ -395,7 +414,8 @@ TEST_F(DemoWindowTest, BenchmarkModeReportsFramesPerSecondAndPasses) {
                 path + " --profile '" + profile.string() + "'");
     ASSERT_EQ(result.exitCode, 0) << result.err;
     for (const char* text : {"frames per second", "20 frames after 5 warm-up", "scene", "outline",
-                             "present", "interval", "LP_NUM_THREADS="})
+                             "present", "interval", "LP_NUM_THREADS=", "max ms",
+                             "s after the process started; peak resident memory "})
       EXPECT_NE(result.out.find(text), std::string::npos) << text << " in\n" << result.out;
     const bool software = result.out.find("llvmpipe") != std::string::npos;
     const bool shm = path == "auto" && software;

@@ -23,7 +23,8 @@ target_link_libraries(celvk-soak PRIVATE celvk_apps)
 target_compile_definitions(celvk-soak PRIVATE
   CELVK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 add_test(NAME soak.short COMMAND celvk-soak --frames 3000 --quiet)
-set_tests_properties(soak.short PROPERTIES LABELS soak TIMEOUT 600)
+set_tests_properties(soak.short PROPERTIES LABELS soak TIMEOUT 600
+                     ENVIRONMENT "${CELVK_TEST_ENVIRONMENT}")
 
 # GPU-assisted validation on top of synchronization validation: what it adds is the
 # instrumented shaders (bounds of every descriptor access), so each GPU suite once more,
@@ -37,7 +38,7 @@ foreach(suite celvk_gpu_tests celvk_reliability_gpu_tests celvk_demo_tests)
   if(TARGET ${suite})
     add_test(NAME gpu-av.${suite} COMMAND ${suite} ${gpu_av_filter_${suite}})
     set_tests_properties(gpu-av.${suite} PROPERTIES
-      LABELS gpu-av ENVIRONMENT "CELVK_GPU_AV=1" TIMEOUT 900 COST 30)
+      LABELS gpu-av ENVIRONMENT "${CELVK_TEST_ENVIRONMENT};CELVK_GPU_AV=1" TIMEOUT 900 COST 30)
   endif()
 endforeach()
 

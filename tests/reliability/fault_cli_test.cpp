@@ -1,6 +1,7 @@
 // Faults as a user meets them, through the built celvk-render: no Vulkan driver or device,
 // missing or corrupt SPIR-V, a model beyond the device's limits, an output that cannot be
-// written (read-only folder, a device node, a full disk) and SIGINT / SIGTERM mid-render.
+// written (read-only folder, a device node, a full disk), running out of memory and
+// SIGINT / SIGTERM mid-render.
 // Each must give one line on stderr, a non-zero exit code and no output file (nor a
 // leftover temporary file) at all.
 #include <fcntl.h>
@@ -37,6 +38,21 @@ bool contains(const std::string& text, const std::string& part) {
 
 // A private mount namespace (user namespaces need no root) in which a tmpfs can be mounted
 // read-only or tiny; false when the kernel or container forbids it.
+// AddressSanitizer reserves terabytes of address space for its shadow memory, so a process
+// under `ulimit -v` cannot even start: the out-of-memory tests run in the other builds.
+constexpr bool kAddressSanitizer =
+#if defined(__SANITIZE_ADDRESS__)
+    true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    true;
+#else
+    false;
+#endif
+#else
+    false;
+#endif
+
 bool privateMountsAvailable() {
   static const bool available =
       std::system("unshare --user --map-root-user --mount true >/dev/null 2>&1") == 0;
@@ -266,6 +282,39 @@ void expectCleanStop(const std::filesystem::path& folder, int signal, const std:
   EXPECT_TRUE(contains(result.err, " of 1000000 frames; no file written")) << result.err;
   EXPECT_EQ(result.out, "");
   EXPECT_TRUE(std::filesystem::is_empty(folder)) << "a file was left behind";
+}
+
+// runProgram's environment is shell text before the program: here an address-space limit.
+// Two rasterizer threads, so that lavapipe's own start-up (a malloc arena per thread) takes
+// the same share of the limit on any machine.
+std::string addressSpaceLimit(int kibibytes) {
+  return "ulimit -v " + std::to_string(kibibytes) + "; LP_NUM_THREADS=2";
+}
+
+// The knot at --detail 1024 is 8,388,608 vertices and 16,777,216 triangles (512 MiB): past a
+// 1 GB limit it cannot even be built; nothing of the driver's runs short of memory first.
+TEST_F(FaultCliTest, OutOfMemoryBuildingAMesh) {
+  if (kAddressSanitizer) GTEST_SKIP() << "ASan cannot run under an address-space limit";
+  const ProcessResult result =
+      render("--model builtin:knot --detail 1024 --no-pipeline-cache", addressSpaceLimit(1000000));
+  expectFault(result, 1,
+              {"celvk-render: building builtin:knot at detail 1024: ", "8,388,608 vertices",
+               "320 MiB of vertices and 192 MiB of indices: out of memory"});
+  EXPECT_FALSE(contains(result.err, "bad_alloc")) << result.err;
+}
+
+// Under a 2 GB limit the knot at --detail 1024 (512 MiB) is built, and the driver builds the
+// outline's pipelines beside it with room to spare; preparing and uploading it (about 1.2 GiB
+// more) does not fit: a std::bad_alloc or a failed vkAllocateMemory, named either way.
+TEST_F(FaultCliTest, OutOfMemoryUploadingAMesh) {
+  if (kAddressSanitizer) GTEST_SKIP() << "ASan cannot run under an address-space limit";
+  const ProcessResult result =
+      render("--model builtin:knot --detail 1024 --no-pipeline-cache", addressSpaceLimit(2000000));
+  expectFault(result, 1,
+              {"celvk-render: uploading mesh 'knot' (8,388,608 vertices, 16,777,216 triangles) "
+               "needs about ",
+               "out of memory"});
+  EXPECT_FALSE(contains(result.err, "bad_alloc")) << result.err;
 }
 
 TEST_F(FaultCliTest, SigintDuringALongRender) {

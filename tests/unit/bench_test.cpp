@@ -8,6 +8,7 @@
 #include "bench/bench_analysis.h"
 #include "bench/bench_options.h"
 #include "bench/bench_report.h"
+#include "common/process_memory.h"
 #include "io/csv.h"
 #include "render/gpu_layout.h"
 #include "render/render_options.h"
@@ -56,6 +57,8 @@ TEST(BenchOptions, QuickIsSmallAndRefinable) {
   const BenchOptions refined = parseBenchOptions({"--pipelines", "flat,cel,phong", "--quick"});
   EXPECT_EQ(refined.pipelines.size(), 3u);
   EXPECT_EQ(refined.sizes.size(), quick.sizes.size());
+  EXPECT_TRUE(quick.pipelineCache);
+  EXPECT_FALSE(parseBenchOptions({"--quick", "--no-pipeline-cache"}).pipelineCache);
 }
 
 // Toon options are benchmarked as pipelines of their own, so each shows its ratio over flat.
@@ -115,6 +118,7 @@ BenchRun syntheticRun(double celFactor) {
   BenchRun run;
   run.device.name = "test device, with a comma";
   run.lpNumThreads = "2";
+  run.peakResidentMiB = 812.4;
   run.frames = 5;
   run.warmup = 1;
   run.rounds = 1;
@@ -248,6 +252,10 @@ TEST(BenchReport, CsvHasARowPerConfigurationAndSeries) {
   EXPECT_EQ(rows[1][column("lp_num_threads")], "2");
   EXPECT_EQ(rows[1][column("device")], "test device, with a comma");
   EXPECT_EQ(rows[1][column("pixels")], "230400");
+  ASSERT_LT(column("peak_resident_mib"), rows[0].size());
+  EXPECT_EQ(rows[1][column("peak_resident_mib")], "812.4");
+  EXPECT_NE(benchHeader(run).find("\npeak resident memory 812 MiB\n"), std::string::npos)
+      << benchHeader(run);
 }
 
 TEST(BenchReport, SvgIsSelfContainedWithABarPerPass) {
@@ -295,6 +303,18 @@ TEST(BenchAnalysis, HullIsComparedWithSobelInTheSameConfiguration) {
   const std::vector<RatioSummary> hull = outlineRatios(measurements, "frame", OutlineMode::Hull);
   ASSERT_EQ(hull.size(), 1u);
   EXPECT_NEAR(hull[0].geometricMean, 1.4, 1e-9);
+}
+
+// The high-water mark only grows: after 64 MiB are touched it holds at least that much,
+// whatever earlier tests held.
+TEST(ProcessMemory, PeakResidentCountsTouchedMemory) {
+  const double before = peakResidentMiB();
+  EXPECT_GT(before, 1.0);
+  std::vector<char> block(std::size_t(64) << 20, 1);
+  EXPECT_EQ(block[block.size() / 2], 1);  // keeps the writes
+  const double after = peakResidentMiB();
+  EXPECT_GE(after, before);
+  EXPECT_GE(after, 64.0);
 }
 
 }  // namespace

@@ -134,10 +134,7 @@ TEST(DemoController, SixSelectsCelPixelAndZTogglesBandAntialiasing) {
   controller.onKey(key('Z'));
   EXPECT_TRUE(controller.frameSettings(Shading::Cel).toon.bandAntialiasing);
   EXPECT_NE(controller.statusLine("").find("toon band-aa"), std::string::npos);
-  // Every combination the keys reach is among the variants the demo builds up front.
-  const std::vector<std::uint32_t> built = demoToonVariants();
-  EXPECT_NE(std::find(built.begin(), built.end(), toonFeatures(controller.state().toon)),
-            built.end());
+  EXPECT_EQ(toonFeatures(controller.state().toon), std::uint32_t(TOON_BAND_AA));
   controller.onKey(key('Z'));
   EXPECT_EQ(controller.frameSettings(Shading::Cel).toon, ToonSettings{});
 }
@@ -163,9 +160,8 @@ TEST(DemoController, UAndIToggleTheToonHighlights) {
   controller.onKey(key('I'));
   EXPECT_TRUE(controller.frameSettings(Shading::Cel).toon.rim.enabled);
   controller.onKey(key('Z'));
-  const std::vector<std::uint32_t> built = demoToonVariants();
-  EXPECT_NE(std::find(built.begin(), built.end(), toonFeatures(controller.state().toon)),
-            built.end());
+  EXPECT_EQ(toonFeatures(controller.state().toon),
+            std::uint32_t(TOON_BAND_AA | TOON_SPECULAR | TOON_RIM));
   EXPECT_NE(controller.statusLine("").find("toon band-aa+specular+rim"), std::string::npos);
   controller.onKey(key('U'));
   controller.onKey(key('I'));
@@ -201,15 +197,12 @@ TEST(DemoController, YTogglesTheShadeColourShiftYMToonAndMCyclesTheBandSource) {
 
 TEST(DemoController, XCyclesTheDebugViews) {
   DemoController controller = makeController();
-  const std::vector<std::uint32_t> built = demoToonVariants();
   for (const DebugView expected : {DebugView::Normals, DebugView::NDotL, DebugView::Band,
                                    DebugView::Depth, DebugView::Shadow, DebugView::None}) {
     controller.onKey(key('X'));
     EXPECT_EQ(controller.frameSettings(Shading::Cel).toon.debugView, expected);
-    // Up front but for the shadow view, which is built when first shown.
-    EXPECT_EQ(std::find(built.begin(), built.end(), toonFeatures(controller.state().toon)) !=
-                  built.end(),
-              expected != DebugView::Shadow);
+    EXPECT_EQ((toonFeatures(controller.state().toon) & TOON_DEBUG_MASK) >> TOON_DEBUG_SHIFT,
+              static_cast<std::uint32_t>(expected));
   }
   controller.onKey(key('X', true));
   controller.onKey(key('X', true));

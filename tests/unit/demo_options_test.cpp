@@ -58,6 +58,8 @@ TEST(DemoOptions, SharedFlagsMeanWhatTheyMeanInCelvkRender) {
   EXPECT_EQ(options.render.size.width, 320u);
   EXPECT_TRUE(options.render.outline.enabled);
   EXPECT_FLOAT_EQ(options.render.outline.widthPixels, 3.0f);
+  EXPECT_TRUE(options.render.pipelineCache);
+  EXPECT_FALSE(parseDemoOptions({"--no-pipeline-cache"}).render.pipelineCache);
   EXPECT_NE(usageError({"--levels", "0"}).find("--levels"), std::string::npos);
 }
 

@@ -58,6 +58,7 @@ TEST(RenderOptions, Defaults) {
   EXPECT_TRUE(options.device.empty());
   EXPECT_TRUE(options.shaderDir.empty());
   EXPECT_FALSE(options.validation);
+  EXPECT_TRUE(options.pipelineCache);
   EXPECT_FALSE(options.help);
 }
 
@@ -87,6 +88,7 @@ RenderOptions parseEveryFlag(bool inlineValues) {
     }
   }
   arguments.push_back("--validation");
+  arguments.push_back("--no-pipeline-cache");
   return parseRenderOptions(arguments);
 }
 
@@ -105,6 +107,7 @@ void expectEveryFlagApplied(const RenderOptions& options) {
   EXPECT_EQ(options.device, "llvmpipe");
   EXPECT_EQ(options.shaderDir, "/tmp/spirv");
   EXPECT_TRUE(options.validation);
+  EXPECT_FALSE(options.pipelineCache);
   EXPECT_FALSE(options.help);
 }
 

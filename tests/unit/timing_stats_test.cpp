@@ -10,12 +10,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.h"
 #include "core/check.h"
-#include "io/atomic_file.h"
+#include "core/timing_stats.h"
 #include "io/csv.h"
 #include "io/profile_report.h"
 #include "render/gpu_profiler.h"
-#include "core/timing_stats.h"
 
 namespace celvk {
 namespace {

@@ -86,7 +86,7 @@ TEST(ToonLookup, FilesReadTheirRowsAndFailInOneLine) {
   EXPECT_EQ(errorOf([&] { readRampFile(empty); }), empty.string() + ": empty file, not an image");
   const std::filesystem::path text = scratch.write("text.png", "not a picture\n");
   EXPECT_EQ(errorOf([&] { readXToonFile(text); }),
-            text.string() + ": not an image OpenImageIO can read");
+            text.string() + ": not an image stb_image or OpenImageIO can read");
   EXPECT_EQ(errorOf([&] { readRampFile(scratch.path()); }),
             scratch.path().string() + ": is a folder, not an image");
 }

@@ -1,5 +1,5 @@
 // Temporary file, flush, close, rename; on any failure the temporary file is removed.
-#include "io/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <unistd.h>
 
