@@ -188,6 +188,7 @@ class DemoApp {
   struct ShownLook {
     std::optional<FrameSettings> drawn;
     std::optional<Clock::time_point> waitingSince;
+    std::optional<PipelineKey> awaited;  // the look whose pipelines are building
     std::uint64_t framesBehind = 0;
   };
   std::array<ShownLook, 2> shown_;
@@ -339,7 +340,9 @@ FrameSettings DemoApp::drawableSettings(std::size_t index, const FrameSettings& 
   const Renderer& renderer = *views_[index].renderer;
   const std::vector<PipelineKey> keys = renderer.pipelineKeys(gpuScene_, slotIndex, wanted);
   if (!shown.drawn || pipelines_.ready(keys)) {
-    if (shown.waitingSince) {
+    // Said once the look waited for is drawn; a key that went back to a built look before
+    // (pressed twice in quick succession) ends the wait without a word.
+    if (shown.waitingSince && shown.awaited == keys.front()) {
       std::printf(
           "celvk-demo: built the pipelines for %s in %.2f s; %llu frames showed the "
           "previous look meanwhile\n",
@@ -347,9 +350,10 @@ FrameSettings DemoApp::drawableSettings(std::size_t index, const FrameSettings& 
           std::chrono::duration<double>(Clock::now() - *shown.waitingSince).count(),
           static_cast<unsigned long long>(shown.framesBehind));
       std::fflush(stdout);
-      shown.waitingSince.reset();
-      lastTitle_ = Clock::time_point{};
     }
+    if (shown.waitingSince) lastTitle_ = Clock::time_point{};
+    shown.waitingSince.reset();
+    shown.awaited.reset();
     shown.drawn = wanted;
     return wanted;
   }
@@ -362,11 +366,14 @@ FrameSettings DemoApp::drawableSettings(std::size_t index, const FrameSettings& 
   // The look before needs a pipeline the worker has not built either (a light added
   // while its any-count variant builds): drawn as asked, built now, the one stall left.
   if (!pipelines_.ready(renderer.pipelineKeys(gpuScene_, slotIndex, previous))) {
+    shown.waitingSince.reset();
+    shown.awaited.reset();
     shown.drawn = wanted;
     return wanted;
   }
-  if (!shown.waitingSince) {
+  if (!shown.waitingSince || shown.awaited != keys.front()) {
     shown.waitingSince = Clock::now();
+    shown.awaited = keys.front();
     shown.framesBehind = 0;
     lastTitle_ = Clock::time_point{};
   }
