@@ -42,6 +42,7 @@ add_library(celvk_engine STATIC
   scene/mesh_clusters.cpp
   scene/mesh_processing.cpp
   scene/mesh_topology.cpp
+  scene/mipmaps.cpp
   scene/scene.cpp
   scene/shadow_projection.cpp
   scene/screen_rect.cpp

@@ -83,7 +83,8 @@ add_executable(celvk_unit_tests
   unit/toon_lookup_test.cpp
   unit/scene_toon_test.cpp
   unit/gltf_mtoon_test.cpp
-  unit/image_file_test.cpp)
+  unit/image_file_test.cpp
+  unit/mipmaps_test.cpp)
 target_link_libraries(celvk_unit_tests PRIVATE celvk_apps GTest::gtest_main)
 target_link_libraries(celvk_unit_tests PRIVATE celvk_bench nlohmann_json::nlohmann_json)
 # Model and scene file tests: small files in tests/data, the example scenes, and the shared
@@ -123,7 +124,8 @@ add_executable(celvk_gpu_tests
   gpu/target_format_test.cpp
   gpu/toon_test.cpp
   gpu/toon_lookup_test.cpp
-  gpu/mtoon_test.cpp)
+  gpu/mtoon_test.cpp
+  gpu/mipmap_test.cpp)
 target_link_libraries(celvk_gpu_tests PRIVATE celvk_test_support celvk_apps GTest::gtest_main)
 target_compile_definitions(celvk_gpu_tests PRIVATE
   CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"

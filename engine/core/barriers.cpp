@@ -4,7 +4,8 @@
 namespace celvk {
 
 void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags aspect,
-                     const ImageState& before, const ImageState& after, uint32_t layers) {
+                     const ImageState& before, const ImageState& after, uint32_t layers,
+                     uint32_t levels) {
   const VkImageMemoryBarrier2 barrier{
       .sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
       .srcStageMask = before.stage,
@@ -16,7 +17,7 @@ void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags
       .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
       .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
       .image = image,
-      .subresourceRange = {.aspectMask = aspect, .levelCount = 1, .layerCount = layers}};
+      .subresourceRange = {.aspectMask = aspect, .levelCount = levels, .layerCount = layers}};
   const VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
                                     .imageMemoryBarrierCount = 1,
                                     .pImageMemoryBarriers = &barrier};

@@ -40,8 +40,10 @@ inline constexpr ImageState kFragmentShaderRead{VK_PIPELINE_STAGE_2_FRAGMENT_SHA
 }  // namespace image_state
 
 // Transition the whole image (one mip, `layers` layers) from `before` to `after`.
+// Every one of `layers` array layers and `levels` mip levels.
 void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags aspect,
-                     const ImageState& before, const ImageState& after, uint32_t layers = 1);
+                     const ImageState& before, const ImageState& after, uint32_t layers = 1,
+                     uint32_t levels = 1);
 
 // Make transfer writes to `buffer` visible to host reads after the submission's fence.
 void transferWriteToHostRead(VkCommandBuffer commands, VkBuffer buffer);

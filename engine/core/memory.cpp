@@ -104,7 +104,8 @@ Buffer createBufferWithData(const Context& context, const void* bytes, VkDeviceS
 }
 
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
-                  VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t layers) {
+                  VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t layers,
+                  uint32_t levels) {
   Image result;
   result.format = format;
   result.extent = extent;
@@ -113,7 +114,7 @@ Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
                                     .imageType = VK_IMAGE_TYPE_2D,
                                     .format = format,
                                     .extent = {extent.width, extent.height, 1},
-                                    .mipLevels = 1,
+                                    .mipLevels = levels,
                                     .arrayLayers = layers,
                                     .samples = VK_SAMPLE_COUNT_1_BIT,
                                     .tiling = VK_IMAGE_TILING_OPTIMAL,
@@ -135,7 +136,7 @@ Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
       .image = image,
       .viewType = layers == 1 ? VK_IMAGE_VIEW_TYPE_2D : VK_IMAGE_VIEW_TYPE_2D_ARRAY,
       .format = format,
-      .subresourceRange = {.aspectMask = aspect, .levelCount = 1, .layerCount = layers}};
+      .subresourceRange = {.aspectMask = aspect, .levelCount = levels, .layerCount = layers}};
   VkImageView view = VK_NULL_HANDLE;
   VK_CHECK(vkCreateImageView(context.device(), &viewInfo, nullptr, &view));
   result.view = ImageViewHandle(context.device(), view);

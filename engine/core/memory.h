@@ -56,7 +56,9 @@ struct Image {
 
 // A 2D, single-sample, single-mip image of `layers` layers with a view of the whole image
 // (a 2D view for one layer, else a 2D array view).
+// `levels`: mip levels (the view covers all of them).
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
-                  VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t layers = 1);
+                  VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t layers = 1,
+                  uint32_t levels = 1);
 
 }  // namespace celvk

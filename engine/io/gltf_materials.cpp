@@ -87,6 +87,20 @@ TextureFilter filter(int glFilter, const char* which, int sampler) {
   }
 }
 
+// The mip levels a minification filter reads (its validity is filter()'s to check).
+TextureMipmap mipmap(int glMinFilter) {
+  switch (glMinFilter) {
+    case TINYGLTF_TEXTURE_FILTER_NEAREST:
+    case TINYGLTF_TEXTURE_FILTER_LINEAR:
+      return TextureMipmap::None;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST:
+      return TextureMipmap::Nearest;
+    default:  // *_MIPMAP_LINEAR, and undefined: the renderer's choice, trilinear
+      return TextureMipmap::Linear;
+  }
+}
+
 TextureWrap wrap(int glWrap, const char* which, int sampler) {
   switch (glWrap) {
     case TINYGLTF_TEXTURE_WRAP_REPEAT:  // 10497
@@ -225,6 +239,7 @@ std::int32_t MaterialConverter::texture(int index) {
       const tinygltf::Sampler& sampler = model_.samplers[static_cast<std::size_t>(source.sampler)];
       texture.magFilter = filter(sampler.magFilter, "magFilter", source.sampler);
       texture.minFilter = filter(sampler.minFilter, "minFilter", source.sampler);
+      texture.mipmap = mipmap(sampler.minFilter);
       texture.wrapU = wrap(sampler.wrapS, "wrapS", source.sampler);
       texture.wrapV = wrap(sampler.wrapT, "wrapT", source.sampler);
     }

@@ -55,6 +55,10 @@ struct Material {
 
 enum class TextureFilter : std::uint8_t { Nearest, Linear };
 enum class TextureWrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
+// How a minified texture reads its mip levels (glTF's *_MIPMAP_* minification filters): not
+// at all (level 0 only, as GL's NEAREST and LINEAR ask), the nearest level, or a blend of
+// the two nearest.
+enum class TextureMipmap : std::uint8_t { None, Nearest, Linear };
 
 // A colour texture: 8-bit RGBA, sRGB-encoded as glTF base colour textures are.
 struct Texture {
@@ -62,6 +66,7 @@ struct Texture {
   RgbaImage image;
   TextureFilter magFilter = TextureFilter::Linear;
   TextureFilter minFilter = TextureFilter::Linear;
+  TextureMipmap mipmap = TextureMipmap::Linear;  // undefined in glTF: trilinear
   TextureWrap wrapU = TextureWrap::Repeat;
   TextureWrap wrapV = TextureWrap::Repeat;
 };

@@ -1,0 +1,82 @@
+#include "scene/mipmaps.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace celvk {
+namespace {
+
+// sRGB's transfer function (IEC 61966-2-1), both ways.
+float decodeSrgb(float encoded) {
+  return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
+}
+
+std::uint8_t encodeSrgb(float linear) {
+  const float encoded =
+      linear <= 0.0031308f ? linear * 12.92f : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+  return static_cast<std::uint8_t>(std::lround(std::clamp(encoded, 0.0f, 1.0f) * 255.0f));
+}
+
+const std::array<float, 256>& linearOfByte() {
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> values{};
+    for (int i = 0; i < 256; ++i) values[std::size_t(i)] = decodeSrgb(float(i) / 255.0f);
+    return values;
+  }();
+  return table;
+}
+
+RgbaImage halve(const RgbaImage& above) {
+  const std::array<float, 256>& linear = linearOfByte();
+  RgbaImage level;
+  level.width = std::max(above.width / 2, 1u);
+  level.height = std::max(above.height / 2, 1u);
+  level.pixels.resize(std::size_t(level.width) * level.height * 4);
+  for (std::uint32_t y = 0; y < level.height; ++y)
+    for (std::uint32_t x = 0; x < level.width; ++x) {
+      // The texels above this one: two per axis where the level above has two.
+      const std::uint32_t x0 = std::min(2 * x, above.width - 1);
+      const std::uint32_t x1 = std::min(2 * x + 1, above.width - 1);
+      const std::uint32_t y0 = std::min(2 * y, above.height - 1);
+      const std::uint32_t y1 = std::min(2 * y + 1, above.height - 1);
+      const std::array<std::uint32_t, 4> xs{x0, x1, x0, x1};
+      const std::array<std::uint32_t, 4> ys{y0, y0, y1, y1};
+      std::array<float, 4> sum{};
+      std::size_t taken = 0;
+      for (std::size_t k = 0; k < 4; ++k) {
+        if ((k & 1) && x1 == x0) continue;
+        if ((k & 2) && y1 == y0) continue;
+        const std::uint8_t* texel = &above.pixels[(std::size_t(ys[k]) * above.width + xs[k]) * 4];
+        for (std::size_t c = 0; c < 3; ++c) sum[c] += linear[texel[c]];
+        sum[3] += float(texel[3]);
+        ++taken;
+      }
+      std::uint8_t* out = &level.pixels[(std::size_t(y) * level.width + x) * 4];
+      for (std::size_t c = 0; c < 3; ++c) out[c] = encodeSrgb(sum[c] / float(taken));
+      out[3] = static_cast<std::uint8_t>(std::lround(sum[3] / float(taken)));
+    }
+  return level;
+}
+
+}  // namespace
+
+std::uint32_t mipLevelCount(std::uint32_t width, std::uint32_t height) {
+  std::uint32_t levels = 1;
+  for (std::uint32_t side = std::max(width, height); side > 1; side /= 2) ++levels;
+  return levels;
+}
+
+std::vector<RgbaImage> mipChain(const RgbaImage& image) {
+  std::vector<RgbaImage> levels;
+  const std::uint32_t count = mipLevelCount(image.width, image.height);
+  if (count > 1) levels.reserve(count - 1);
+  const RgbaImage* above = &image;
+  for (std::uint32_t level = 1; level < count; ++level) {
+    levels.push_back(halve(*above));
+    above = &levels.back();
+  }
+  return levels;
+}
+
+}  // namespace celvk

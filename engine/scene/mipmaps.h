@@ -1,0 +1,22 @@
+// The mip chain of a colour texture, made on the CPU at upload: each level half the one above
+// (rounded down, at least 1), every texel the mean of the 2x2 (at an odd edge, 1x2 or 2x1)
+// texels above it, the colour averaged in linear light (the texels are sRGB-encoded, and
+// averaging the encoded values would darken every edge between light and dark) and alpha as
+// it is. On the CPU rather than by blits on the device: the same bytes on every driver, so
+// the goldens of minified textures do not depend on a blit's filter.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "scene/rgba_image.h"
+
+namespace celvk {
+
+// floor(log2(max(width, height))) + 1: the levels down to 1x1.
+std::uint32_t mipLevelCount(std::uint32_t width, std::uint32_t height);
+
+// Levels 1 .. mipLevelCount - 1 of `image` (level 0 is `image` itself), largest first.
+std::vector<RgbaImage> mipChain(const RgbaImage& image);
+
+}  // namespace celvk
