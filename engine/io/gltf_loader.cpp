@@ -42,7 +42,7 @@ constexpr std::size_t kMaxMessageFragment = 300;              // tinygltf quotes
 // shading is read into the toon options, io/gltf_mtoon.h, and what is not drawn is listed.)
 const std::set<std::string> kSupportedExtensions = {
     "KHR_materials_specular", "KHR_materials_ior", "KHR_materials_emissive_strength",
-    "KHR_mesh_quantization", "VRMC_materials_mtoon"};
+    "KHR_mesh_quantization", "KHR_texture_transform", "VRMC_materials_mtoon"};
 
 // Lines joined with "; ", runs of spaces squeezed, cut at kMaxMessageFragment characters.
 std::string oneLine(const std::string& text) {

@@ -193,11 +193,81 @@ void MaterialConverter::readMToonOf(int index, const tinygltf::Material& source,
   }
 }
 
+namespace {
+
+constexpr const char* kTextureTransform = "KHR_texture_transform";
+
+// The base colour texture's KHR_texture_transform object of glTF material `index`, or a
+// null value (none, or no such material or texture).
+const tinygltf::Value& baseColorTransform(const tinygltf::Model& model, int index) {
+  static const tinygltf::Value kNone;
+  if (index < 0 || static_cast<std::size_t>(index) >= model.materials.size()) return kNone;
+  const tinygltf::TextureInfo& info =
+      model.materials[static_cast<std::size_t>(index)].pbrMetallicRoughness.baseColorTexture;
+  if (info.index < 0) return kNone;
+  const auto found = info.extensions.find(kTextureTransform);
+  return found == info.extensions.end() ? kNone : found->second;
+}
+
+// `key` of a transform as `size` finite numbers, or `fallback` when absent.
+glm::vec2 transformNumbers(const tinygltf::Value& transform, const char* key, int size,
+                           glm::vec2 fallback, const std::string& where) {
+  if (!transform.Has(key)) return fallback;
+  const tinygltf::Value& value = transform.Get(key);
+  auto finite = [](const tinygltf::Value& v) {
+    return v.IsNumber() && std::isfinite(v.GetNumberAsDouble());
+  };
+  if (size == 1) {
+    if (!finite(value)) throw Error(where + "." + key + ": expected a finite number");
+    return glm::vec2(static_cast<float>(value.GetNumberAsDouble()), 0.0f);
+  }
+  if (!value.IsArray() || value.ArrayLen() != std::size_t(size))
+    throw Error(where + "." + key + ": expected an array of " + std::to_string(size) + " numbers");
+  glm::vec2 result(0.0f);
+  for (int i = 0; i < size; ++i) {
+    if (!finite(value.Get(i)))
+      throw Error(where + "." + key + ": expected an array of " + std::to_string(size) +
+                  " finite numbers");
+    result[i] = static_cast<float>(value.Get(i).GetNumberAsDouble());
+  }
+  return result;
+}
+
+}  // namespace
+
 int MaterialConverter::texcoordSet(int index) const {
   if (index < 0 || static_cast<std::size_t>(index) >= model_.materials.size()) return 0;
   const tinygltf::TextureInfo& info =
       model_.materials[static_cast<std::size_t>(index)].pbrMetallicRoughness.baseColorTexture;
+  const tinygltf::Value& transform = baseColorTransform(model_, index);
+  if (transform.IsObject() && transform.Has("texCoord")) {
+    const tinygltf::Value& set = transform.Get("texCoord");
+    if (!set.IsInt() || set.GetNumberAsInt() < 0)
+      throw Error("material " + std::to_string(index) + " baseColorTexture " + kTextureTransform +
+                  ".texCoord: expected a non-negative integer");
+    return set.GetNumberAsInt();
+  }
   return info.index >= 0 && info.texCoord >= 0 ? info.texCoord : 0;
+}
+
+glm::mat3 MaterialConverter::texcoordTransform(int index) const {
+  const tinygltf::Value& transform = baseColorTransform(model_, index);
+  if (transform.Type() == tinygltf::NULL_TYPE) return glm::mat3(1.0f);
+  const std::string where =
+      "material " + std::to_string(index) + " baseColorTexture " + kTextureTransform;
+  if (!transform.IsObject()) throw Error(where + ": expected an object");
+  const glm::vec2 offset = transformNumbers(transform, "offset", 2, glm::vec2(0.0f), where);
+  const float rotation = transformNumbers(transform, "rotation", 1, glm::vec2(0.0f), where).x;
+  const glm::vec2 scale = transformNumbers(transform, "scale", 2, glm::vec2(1.0f), where);
+  // T * R * S of (u, v, 1), glm's constructors column by column. The rotation is
+  // u' = cos u + sin v, v' = -sin u + cos v: what the extension's example ("offset [0, 1],
+  // rotation pi/2, scale 0.5: the lower left quadrant") and TextureTransformTest's markers
+  // need. Its GLSL snippet, read column-major as GLSL does, would turn the other way.
+  const float c = std::cos(rotation), s = std::sin(rotation);
+  const glm::mat3 translation(1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, offset.x, offset.y, 1.0f);
+  const glm::mat3 turn(c, -s, 0.0f, s, c, 0.0f, 0.0f, 0.0f, 1.0f);
+  const glm::mat3 scaling(scale.x, 0.0f, 0.0f, 0.0f, scale.y, 0.0f, 0.0f, 0.0f, 1.0f);
+  return translation * turn * scaling;
 }
 
 std::int32_t MaterialConverter::texture(int index) {

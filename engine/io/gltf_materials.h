@@ -32,8 +32,16 @@ class MaterialConverter {
   // added once. Throws when the index does not exist or MAX_MATERIALS would be exceeded.
   std::uint32_t material(int index);
 
-  // The TEXCOORD_n set the base colour texture of glTF material `index` reads (0 by default).
+  // The TEXCOORD_n set the base colour texture of glTF material `index` reads (0 by default;
+  // KHR_texture_transform's texCoord overrides the textureInfo's).
   int texcoordSet(int index) const;
+
+  // The base colour texture's KHR_texture_transform of glTF material `index`: the matrix
+  // the specification composes, translation * rotation * scale, for (u, v, 1); identity
+  // without one. The texture coordinates are transformed with it as they are read: the base
+  // colour texture is the one texture a material samples, so the vertex's coordinates serve
+  // it alone. Throws celvk::Error naming the material for a malformed value.
+  glm::mat3 texcoordTransform(int index) const;
 
   std::size_t count() const { return out_.materials.size(); }
 

@@ -122,6 +122,7 @@ Mesh readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim
   const std::uint32_t material = materials.material(primitive.material);
   const std::string texcoordName =
       "TEXCOORD_" + std::to_string(materials.texcoordSet(primitive.material));
+  const glm::mat3 texcoordTransform = materials.texcoordTransform(primitive.material);
   auto attribute = [&](const std::string& name) {
     const auto found = primitive.attributes.find(name);
     return found == primitive.attributes.end() ? -1 : found->second;
@@ -144,7 +145,9 @@ Mesh readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim
     vertex.normal = hasNormals ? glm::vec3(normals.at(i, 0), normals.at(i, 1), normals.at(i, 2))
                                : glm::vec3(0.0f);
     vertex.texcoord =
-        texcoords.count ? glm::vec2(texcoords.at(i, 0), texcoords.at(i, 1)) : glm::vec2(0.0f);
+        texcoords.count
+            ? glm::vec2(texcoordTransform * glm::vec3(texcoords.at(i, 0), texcoords.at(i, 1), 1.0f))
+            : glm::vec2(0.0f);
     vertex.color = colors.count ? packColor(colors, i) : kWhite;
     vertex.material = material;
   }

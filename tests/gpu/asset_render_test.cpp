@@ -91,7 +91,9 @@ INSTANTIATE_TEST_SUITE_P(
                       AssetCase{"asset-fox", "Fox/glTF/Fox.gltf"},
                       AssetCase{"asset-suzanne-obj", "Suzanne/obj/suzanne.obj"},
                       AssetCase{"asset-teapot", "Teapot/obj/teapot.obj"},
-                      AssetCase{"asset-retro-ufo", "RetroUFO/glb/retroufo.glb"}),
+                      AssetCase{"asset-retro-ufo", "RetroUFO/glb/retroufo.glb"},
+                      AssetCase{"asset-texture-transform",
+                                "TextureTransformTest/glTF/TextureTransformTest.gltf"}),
     [](const ::testing::TestParamInfo<AssetCase>& param) {
       std::string name = std::filesystem::path(param.param.path).filename().string();
       for (char& c : name)

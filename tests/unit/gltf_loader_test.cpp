@@ -162,6 +162,69 @@ TEST(GltfLoader, NormalizedColorsAndTexcoords) {
   EXPECT_FLOAT_EQ(vertices[2].texcoord.y, 32768.0f / 65535.0f);
 }
 
+// colors_texcoords.gltf with a material whose base colour texture (a 1x1 PNG) carries
+// `transform` as its KHR_texture_transform, and `required` listed in extensionsRequired.
+std::string withTextureTransform(const std::string& transform, const std::string& required = "") {
+  std::string json = readText(gltfFile("colors_texcoords.gltf"));
+  const std::string attributes = R"("TEXCOORD_0":3}})";
+  json.replace(json.find(attributes), attributes.size(), R"("TEXCOORD_0":3},"material":0})");
+  const std::string extras =
+      R"("materials": [{"pbrMetallicRoughness":{"baseColorTexture":{"index":0,"extensions":)"
+      R"({"KHR_texture_transform":)" +
+      transform +
+      R"(}}}}],
+  "textures": [{"source":0}],
+  "images": [{"uri":"data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR4nGP43+DwHwAHAAK/K9fH4gAAAABJRU5ErkJggg=="}],
+  "extensionsUsed": ["KHR_texture_transform"],
+  )" + (required.empty() ? std::string() : R"("extensionsRequired": [")" + required + R"("],)") +
+      "\n  ";
+  json.insert(json.find(R"("accessors")"), extras);
+  return json;
+}
+
+// The specification's T * R * S on every texture coordinate: scale (2, 3), a quarter turn
+// (u' = v, v' = -u) and offset (0.5, 0.25); a file that requires the extension loads.
+TEST(GltfLoader, TextureTransformMovesTheTextureCoordinates) {
+  ScratchDir scratch;
+  const std::filesystem::path file = scratch.write(
+      "transformed.gltf",
+      withTextureTransform(R"({"offset":[0.5,0.25],"rotation":1.5707963267948966,"scale":[2,3]})",
+                           "KHR_texture_transform"));
+  const LoadedModel model = loadGltf(file);
+  EXPECT_EQ(countContaining(model.warnings, "KHR_texture_transform"), 0u);
+  const std::vector<Vertex>& vertices = model.meshes.at(0).vertices;
+  ASSERT_EQ(vertices.size(), 3u);
+  // (0, 0), (1, 0) and (0, 32768 / 65535) before.
+  EXPECT_NEAR(vertices[0].texcoord.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(vertices[0].texcoord.y, 0.25f, 1e-6f);
+  EXPECT_NEAR(vertices[1].texcoord.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(vertices[1].texcoord.y, 0.25f - 2.0f, 1e-6f);
+  EXPECT_NEAR(vertices[2].texcoord.x, 0.5f + 3.0f * 32768.0f / 65535.0f, 1e-5f);
+  EXPECT_NEAR(vertices[2].texcoord.y, 0.25f, 1e-6f);
+}
+
+TEST(GltfLoader, MalformedTextureTransformsAreOneLineNamingTheMaterial) {
+  ScratchDir scratch;
+  struct Case {
+    const char* transform;
+    const char* error;
+  };
+  for (const Case& c : {
+           Case{R"({"offset":"x"})", "KHR_texture_transform.offset: expected an array of 2"},
+           Case{R"({"scale":[1,"y"]})", "KHR_texture_transform.scale: expected an array of 2"},
+           Case{R"({"rotation":[1]})", "KHR_texture_transform.rotation: expected a finite number"},
+           Case{R"({"texCoord":-1})", "KHR_texture_transform.texCoord: expected a non-negative"},
+       }) {
+    SCOPED_TRACE(c.transform);
+    const std::filesystem::path file = scratch.write("bad.gltf", withTextureTransform(c.transform));
+    const std::string message = errorOf([&] { loadGltf(file); });
+    EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find("material 0 baseColorTexture"), std::string::npos) << message;
+    EXPECT_NE(message.find(c.error), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
 TEST(GltfLoader, SparseAccessorOverInterleavedView) {
   const LoadedModel model = load("sparse_interleaved.gltf");
   const std::vector<Vertex>& vertices = model.meshes.at(0).vertices;
