@@ -920,6 +920,7 @@ int DemoApp::run() {
     std::cout << std::filesystem::absolute(options_.render.profile).string() << "\n";
   }
   vkQueueWaitIdle(context_.graphicsQueue());
+  pipelines_.stopBackgroundBuilds();  // nothing builds while the cache is saved or checked
   context_.savePipelineCache();
   if (validationStatus(context_, "celvk-demo") != 0) return 1;
   if (stopSignal != 0) {

@@ -356,7 +356,7 @@ void ShadingPipelines::buildInBackground(const PipelineKey& key) const {
 }
 
 bool ShadingPipelines::ready(std::span<const PipelineKey> keys) const {
-  if (build_ != PipelineBuild::Background) return true;
+  if (!worker_) return true;
   std::vector<PipelineKey> missing;
   bool drawable = true;
   {
@@ -375,7 +375,11 @@ bool ShadingPipelines::ready(std::span<const PipelineKey> keys) const {
 }
 
 void ShadingPipelines::prefetch(std::span<const PipelineKey> keys) const {
-  if (build_ == PipelineBuild::Background) worker_->ask(keys, false);
+  if (worker_) worker_->ask(keys, false);
+}
+
+void ShadingPipelines::stopBackgroundBuilds() {
+  worker_.reset();
 }
 
 std::size_t ShadingPipelines::queuedCount() const {
@@ -502,7 +506,7 @@ void ShadingPipelines::beginRebuild(const Context& context,
   }
   rebuild_ = std::move(rebuild);
   PendingRebuild* pending = rebuild_.get();
-  if (worker_) {
+  if (worker_) {  // else (stopped, or another mode) built here
     worker_->run([this, pending] { buildRebuild(*pending); });
   } else {
     buildRebuild(*pending);

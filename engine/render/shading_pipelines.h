@@ -127,6 +127,11 @@ class ShadingPipelines {
   void prefetch(std::span<const PipelineKey> keys) const;
   // Background: pipelines the worker has yet to build (queued or in progress).
   std::size_t queuedCount() const;
+  // Background: stops the worker after the pipeline it is building and drops its queue; from
+  // then on pipeline() builds what is missing, as OnFirstUse does. An app calls it before it
+  // saves the pipeline cache and checks the validation messages at exit, so that no build
+  // runs beside either.
+  void stopBackgroundBuilds();
   std::size_t builtCount() const;
   PipelineBuild buildMode() const { return build_; }
 

@@ -222,13 +222,18 @@ TEST_F(DemoWindowTest, ToonKeysBuildTheirPipelinesOnFirstUse) {
     EXPECT_NE(result.out.find(std::string("built the pipelines for cel ") + variant + " in "),
               std::string::npos)
         << result.out;
-  // Each look asked for is drawn within a bounded number of frames: a pipeline takes tens
-  // of milliseconds on lavapipe (a few hundred under ASan), frames at 320x240 a few each.
+  // Each look asked for is drawn within a bounded time, and at least one frame showed the
+  // previous look meanwhile (no frame waited for the build). The bound is time, not frames:
+  // at 320x240 a frame takes milliseconds, and on a loaded machine the worker, at a lower
+  // priority than the frames, may take a second or more for a pipeline.
   std::size_t looks = 0;
-  for (std::size_t at = result.out.find(" frames showed the previous look");
-       at != std::string::npos; at = result.out.find(" frames showed the previous look", at + 1)) {
+  const std::string marker = " frames showed the previous look";
+  for (std::size_t at = result.out.find(marker); at != std::string::npos;
+       at = result.out.find(marker, at + 1)) {
     const std::size_t number = result.out.rfind(' ', at - 1) + 1;
-    EXPECT_LE(std::stoul(result.out.substr(number, at - number)), 300u) << result.out;
+    EXPECT_GE(std::stoul(result.out.substr(number, at - number)), 1u) << result.out;
+    const std::size_t seconds = result.out.rfind(" in ", at) + 4;
+    EXPECT_LE(std::stod(result.out.substr(seconds)), 30.0) << result.out;
     ++looks;
   }
   EXPECT_GE(looks, 3u) << result.out;
