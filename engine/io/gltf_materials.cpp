@@ -163,8 +163,10 @@ std::uint32_t MaterialConverter::material(int index) {
     const tinygltf::Material& source = model_.materials[static_cast<std::size_t>(index)];
     converted = mapMaterial(source);
     if (converted.name.empty()) converted.name = "material " + std::to_string(index);
+    const bool opaqueMaterial = opaque(index);
+    if (opaqueMaterial) converted.alpha = 1.0f;
     const int textureIndex = source.pbrMetallicRoughness.baseColorTexture.index;
-    if (textureIndex >= 0) converted.baseColorTexture = texture(textureIndex);
+    if (textureIndex >= 0) converted.baseColorTexture = texture(textureIndex, opaqueMaterial);
     if (source.extensions.contains(kMToonExtension)) readMToonOf(index, source, converted);
   }
   const std::uint32_t slot = append(std::move(converted));
@@ -270,7 +272,13 @@ glm::mat3 MaterialConverter::texcoordTransform(int index) const {
   return translation * turn * scaling;
 }
 
-std::int32_t MaterialConverter::texture(int index) {
+bool MaterialConverter::opaque(int index) const {
+  if (index < 0 || static_cast<std::size_t>(index) >= model_.materials.size()) return true;
+  const std::string& mode = model_.materials[static_cast<std::size_t>(index)].alphaMode;
+  return mode.empty() || mode == "OPAQUE";
+}
+
+std::int32_t MaterialConverter::texture(int index, bool opaque) {
   if (static_cast<std::size_t>(index) >= model_.textures.size())
     throw Error("texture " + std::to_string(index) + " does not exist (" +
                 std::to_string(model_.textures.size()) + " textures)");
@@ -286,7 +294,7 @@ std::int32_t MaterialConverter::texture(int index) {
   if (source.sampler < -1 || source.sampler >= static_cast<int>(model_.samplers.size()))
     throw Error(name + " uses sampler " + std::to_string(source.sampler) +
                 ", which does not exist (" + std::to_string(model_.samplers.size()) + " samplers)");
-  const auto key = std::make_pair(source.source, source.sampler);
+  const auto key = std::make_tuple(source.source, source.sampler, opaque);
   if (const auto found = textures_.find(key); found != textures_.end()) return found->second;
 
   const tinygltf::Image& image = model_.images[static_cast<std::size_t>(source.source)];
@@ -305,6 +313,9 @@ std::int32_t MaterialConverter::texture(int index) {
                    : !image.uri.empty()  ? image.uri
                                          : name;
     texture.image = toRgba8(image, source.source);
+    if (opaque)
+      for (std::size_t i = 3; i < texture.image.pixels.size(); i += 4)
+        texture.image.pixels[i] = 255;
     if (source.sampler >= 0) {
       const tinygltf::Sampler& sampler = model_.samplers[static_cast<std::size_t>(source.sampler)];
       texture.magFilter = filter(sampler.magFilter, "magFilter", source.sampler);

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -43,10 +44,17 @@ class MaterialConverter {
   // it alone. Throws celvk::Error naming the material for a malformed value.
   glm::mat3 texcoordTransform(int index) const;
 
+  // Whether glTF material `index` (-1: the default material) is alphaMode OPAQUE (the
+  // default): then every alpha is ignored and the output opaque (glTF 2.0, 3.9.4), so its
+  // material alpha is 1, its base colour texture a copy with alpha 255, and the primitives
+  // using it read COLOR_0's alpha as 1. MASK and BLEND keep their alpha.
+  bool opaque(int index) const;
+
   std::size_t count() const { return out_.materials.size(); }
 
  private:
-  std::int32_t texture(int index);  // index into out.textures, -1 when it has no pixels
+  // Index into out.textures, -1 when it has no pixels; `opaque`: the copy with alpha 255.
+  std::int32_t texture(int index, bool opaque);
   std::uint32_t append(Material material);
   // VRMC_materials_mtoon into `converted`, and the model's one line on what is ignored.
   void readMToonOf(int index, const tinygltf::Material& source, Material& converted);
@@ -54,8 +62,9 @@ class MaterialConverter {
   const tinygltf::Model& model_;
   const ImageDecoder& images_;
   LoadedModel& out_;
-  std::map<int, std::uint32_t> materials_;                // glTF material -> out index
-  std::map<std::pair<int, int>, std::int32_t> textures_;  // (image, sampler) -> out index
+  std::map<int, std::uint32_t> materials_;  // glTF material -> out index
+  // (image, sampler, opaque) -> out index
+  std::map<std::tuple<int, int, bool>, std::int32_t> textures_;
   std::set<std::string> mtoonUnsupported_;  // MToon properties the model uses, not drawn
   int mtoonWarning_ = -1;                   // its line in out_.warnings, -1 before one
 };

@@ -123,6 +123,7 @@ Mesh readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim
   const std::string texcoordName =
       "TEXCOORD_" + std::to_string(materials.texcoordSet(primitive.material));
   const glm::mat3 texcoordTransform = materials.texcoordTransform(primitive.material);
+  const bool opaque = materials.opaque(primitive.material);
   auto attribute = [&](const std::string& name) {
     const auto found = primitive.attributes.find(name);
     return found == primitive.attributes.end() ? -1 : found->second;
@@ -149,6 +150,7 @@ Mesh readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim
             ? glm::vec2(texcoordTransform * glm::vec3(texcoords.at(i, 0), texcoords.at(i, 1), 1.0f))
             : glm::vec2(0.0f);
     vertex.color = colors.count ? packColor(colors, i) : kWhite;
+    if (opaque) vertex.color |= 0xFF000000u;  // alpha in the high byte, ignored when OPAQUE
     vertex.material = material;
   }
 

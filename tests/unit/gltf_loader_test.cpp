@@ -154,32 +154,62 @@ TEST(GltfLoader, NormalizedColorsAndTexcoords) {
   const LoadedModel model = load("colors_texcoords.gltf");
   const std::vector<Vertex>& vertices = model.meshes.at(0).vertices;
   ASSERT_EQ(vertices.size(), 3u);
-  // RGBA8, red in the low byte: (255,0,0,255), (0,255,0,128), (0,0,255,0).
+  // RGBA8, red in the low byte: (255,0,0,255), (0,255,0,128), (0,0,255,0) in the file; the
+  // default material is OPAQUE, which ignores COLOR_0's alpha.
   EXPECT_EQ(vertices[0].color, 0xFF0000FFu);
-  EXPECT_EQ(vertices[1].color, 0x8000FF00u);
-  EXPECT_EQ(vertices[2].color, 0x00FF0000u);
+  EXPECT_EQ(vertices[1].color, 0xFF00FF00u);
+  EXPECT_EQ(vertices[2].color, 0xFFFF0000u);
   EXPECT_EQ(vertices[1].texcoord, glm::vec2(1.0f, 0.0f));
   EXPECT_FLOAT_EQ(vertices[2].texcoord.y, 32768.0f / 65535.0f);
 }
 
 // colors_texcoords.gltf with a material whose base colour texture (a 1x1 PNG) carries
 // `transform` as its KHR_texture_transform, and `required` listed in extensionsRequired.
-std::string withTextureTransform(const std::string& transform, const std::string& required = "") {
+// colors_texcoords.gltf drawn with `material` (JSON), whose base colour texture 0 is a 1x1
+// PNG of (255, 128, 64, 64); `required` listed in extensionsRequired.
+std::string withMaterial(const std::string& material, const std::string& required = "") {
   std::string json = readText(gltfFile("colors_texcoords.gltf"));
   const std::string attributes = R"("TEXCOORD_0":3}})";
   json.replace(json.find(attributes), attributes.size(), R"("TEXCOORD_0":3},"material":0})");
-  const std::string extras =
-      R"("materials": [{"pbrMetallicRoughness":{"baseColorTexture":{"index":0,"extensions":)"
-      R"({"KHR_texture_transform":)" +
-      transform +
-      R"(}}}}],
+  const std::string extras = R"("materials": [)" + material + R"(],
   "textures": [{"source":0}],
-  "images": [{"uri":"data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR4nGP43+DwHwAHAAK/K9fH4gAAAABJRU5ErkJggg=="}],
+  "images": [{"uri":"data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR4nGP43+DgAAAGQQIALLPF7QAAAABJRU5ErkJggg=="}],
   "extensionsUsed": ["KHR_texture_transform"],
   )" + (required.empty() ? std::string() : R"("extensionsRequired": [")" + required + R"("],)") +
-      "\n  ";
+                             "\n  ";
   json.insert(json.find(R"("accessors")"), extras);
   return json;
+}
+
+// The same with `transform` as the base colour texture's KHR_texture_transform.
+std::string withTextureTransform(const std::string& transform, const std::string& required = "") {
+  return withMaterial(R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":0,"extensions":)"
+                      R"({"KHR_texture_transform":)" +
+                          transform + "}}}}",
+                      required);
+}
+
+// OPAQUE (the default) ignores every alpha: the factor's, the texture's and COLOR_0's; BLEND
+// and MASK keep them (the texture is then a copy of its own).
+TEST(GltfLoader, OpaqueMaterialsIgnoreAlphaAndBlendKeepsIt) {
+  ScratchDir scratch;
+  for (const char* mode :
+       {"", R"("alphaMode":"OPAQUE",)", R"("alphaMode":"BLEND",)", R"("alphaMode":"MASK",)"}) {
+    SCOPED_TRACE(mode);
+    const bool opaque = std::string(mode).find("BLEND") == std::string::npos &&
+                        std::string(mode).find("MASK") == std::string::npos;
+    const std::filesystem::path file = scratch.write(
+        "alpha.gltf", withMaterial(std::string("{") + mode +
+                                   R"("pbrMetallicRoughness":{"baseColorFactor":[1,1,1,0.5],)"
+                                   R"("baseColorTexture":{"index":0}}})"));
+    const LoadedModel model = loadGltf(file);
+    ASSERT_EQ(model.materials.size(), 1u);
+    EXPECT_FLOAT_EQ(model.materials[0].alpha, opaque ? 1.0f : 0.5f);
+    ASSERT_EQ(model.textures.size(), 1u);
+    EXPECT_EQ(model.textures[0].image.pixels,
+              (std::vector<std::uint8_t>{255, 128, 64, std::uint8_t(opaque ? 255 : 64)}));
+    EXPECT_EQ(model.meshes.at(0).vertices[1].color >> 24, opaque ? 255u : 128u);
+  }
 }
 
 // The specification's T * R * S on every texture coordinate: scale (2, 3), a quarter turn
@@ -267,7 +297,7 @@ TEST(GltfLoader, MaterialMappingRoughDielectric) {
   const Material& rough = model.materials[0];
   EXPECT_EQ(rough.name, "rough");
   expectVec3(rough.diffuse, {0.5f, 0.25f, 1.0f});
-  EXPECT_FLOAT_EQ(rough.alpha, 0.5f);
+  EXPECT_FLOAT_EQ(rough.alpha, 1.0f) << "OPAQUE (the default alphaMode) ignores the factor's 0.5";
   expectVec3(rough.ambient, {0.1f, 0.05f, 0.2f});  // 0.2 * diffuse
   expectVec3(rough.specular, {0, 0, 0});           // * (1 - roughness)
   EXPECT_FLOAT_EQ(rough.shininess, 1.0f);          // 2 / 1 - 2 = 0, clamped to 1
