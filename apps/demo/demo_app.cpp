@@ -194,7 +194,8 @@ class DemoApp {
   std::array<ShownLook, 2> shown_;
   bool behind_ = false;           // this frame, a view shows the previous look
   bool screenshotFrame_ = false;  // this frame is read back for the screenshots asked for
-  std::optional<double> firstFrameSeconds_;  // from the process's start to the first frame
+  std::optional<double> firstFrameSeconds_;         // from the process's start to the first frame
+  std::optional<ShadowSettings> validatedShadows_;  // checked against the device, or none
 };
 
 DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built)
@@ -332,8 +333,9 @@ std::filesystem::path DemoApp::currentShaderFolder() const {
 // A look whose pipelines are not built yet (a toon, outline, wireframe or pipeline key, a
 // second light, shadows) is asked of the pipeline worker, first in its queue, and the view
 // keeps the pipeline-related settings it last drew until they are built: a key never
-// stalls a frame. Only a view's first frame (the demo's first, a new split view's) waits,
-// for its own one or two pipelines.
+// stalls a frame. Only a view's first frame ever (the demo's first, the first split view's
+// left view) waits, for its own one or two pipelines; a view opened again starts from the
+// look it last drew.
 FrameSettings DemoApp::drawableSettings(std::size_t index, const FrameSettings& wanted,
                                         std::uint32_t slotIndex) {
   ShownLook& shown = shown_[index];
@@ -388,7 +390,7 @@ FrameSettings DemoApp::drawableSettings(std::size_t index, const FrameSettings& 
 // lavapipe's 1-2.5 MiB for nothing.
 void DemoApp::prefetchLikelyPipelines() {
   const FrameSettings now = controller_.frameSettings(controller_.state().shading);
-  const bool shadows = now.shadows.enabled && pipelines_.hasShadowVariants();
+  const bool shadows = now.shadows.enabled;  // Background loads the shadow shaders up front
   const bool sobel = sobelOutline(now.outline);
   const auto lights = static_cast<std::uint32_t>(controller_.scene().lights.size());
   std::vector<PipelineKey> keys;
@@ -406,11 +408,13 @@ void DemoApp::prefetchLikelyPipelines() {
 // would double the demo's pipelines for runs that never turn shadows on. This loads and
 // checks their SPIR-V when shadows first turn on, between two frames.
 void DemoApp::loadShadowShadersWhenShadowsAreOn() {
-  if (!controller_.state().shadows.enabled || pipelines_.hasShadowVariants()) return;
+  const ShadowSettings& shadows = controller_.state().shadows;
+  if (!shadows.enabled || validatedShadows_ == shadows) return;
   try {
     // What this device cannot draw ends the demo with one line, before a frame records it.
     validateShadowSettings(context_, pipelines_.formats().shadowDepth, controller_.state().shadows);
     pipelines_.addShadowVariants(currentShaderFolder());
+    validatedShadows_ = shadows;
   } catch (const Error& error) {  // the frames in flight end as the demo unwinds
     throw Error(std::string("shadows (--shadows, Shift+S or the scene file's \"shadows\"): ") +
                 error.what());

@@ -101,6 +101,21 @@ const OiioModule& oiioModule() {
   return module;
 }
 
+// The format `bytes` start like, among those stb_image reads by signature; null for others
+// (TGA has none).
+const char* stbFormat(std::string_view bytes) {
+  const auto startsWith = [&](std::string_view magic) {
+    return bytes.substr(0, magic.size()) == magic;
+  };
+  if (startsWith("\x89PNG\r\n\x1a\n")) return "PNG";
+  if (startsWith("\xff\xd8\xff")) return "JPEG";
+  if (startsWith("BM")) return "BMP";
+  if (startsWith("GIF87a") || startsWith("GIF89a")) return "GIF";
+  if (startsWith("8BPS")) return "PSD";
+  if (startsWith("#?RADIANCE") || startsWith("#?RGBE")) return "HDR";
+  return nullptr;
+}
+
 RgbaImage readWithOpenImageIO(const std::filesystem::path& path) {
   const OiioModule& module = oiioModule();
   if (!module.read) throw Error("cannot read image " + path.string() + ": " + module.why);
@@ -171,6 +186,10 @@ RgbaImage readImage(const std::filesystem::path& path) {
       }
     }
   }
+  // A file that says it is one of stb_image's formats but did not decode is corrupt: said
+  // as such, without loading OpenImageIO for a second opinion.
+  if (const char* format = stbFormat(bytes))
+    throw Error("cannot read image " + path.string() + ": not a valid " + format + " file");
   return readWithOpenImageIO(path);  // a format stb_image does not know
 }
 

@@ -24,7 +24,10 @@ constexpr int kMaxSide = 16384;
 
 void read(const char* path, Rgba8Result* result) {
   std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path);
-  if (!input) return fail(result, OIIO::geterror());
+  if (!input) {
+    const std::string why = OIIO::geterror();
+    return fail(result, why.empty() ? "not an image OpenImageIO can read" : why);
+  }
   const OIIO::ImageSpec& spec = input->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     return fail(result, "empty image");
@@ -35,8 +38,10 @@ void read(const char* path, Rgba8Result* result) {
   const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
   const int channels = spec.nchannels;
   std::vector<std::uint8_t> source(pixels * std::size_t(channels));
-  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, source.data()))
-    return fail(result, input->geterror());
+  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, source.data())) {
+    const std::string why = input->geterror();
+    return fail(result, why.empty() ? "OpenImageIO cannot decode its pixels" : why);
+  }
   auto* out = static_cast<std::uint8_t*>(std::malloc(pixels * 4));
   if (!out) return fail(result, "out of memory for its pixels");
   for (std::size_t i = 0; i < pixels; ++i) {

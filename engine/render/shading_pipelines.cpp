@@ -313,9 +313,11 @@ class ShadingPipelines::Worker {
     std::unique_lock lock(mutex_);
     while (true) {
       wake_.wait(lock, [&] { return stop_ || !queue_.empty() || !jobs_.empty(); });
-      if (stop_) return;
+      // Stopping drops the queued keys (whoever asks again builds them on its own thread) but
+      // runs the queued jobs: a reload's finishRebuild() waits for its job's `done`.
+      if (stop_ && jobs_.empty()) return;
       busy_ = true;
-      if (!jobs_.empty()) {
+      if (!jobs_.empty()) {  // a reload before any key
         std::function<void()> job = std::move(jobs_.front());
         jobs_.pop_front();
         lock.unlock();
@@ -484,6 +486,11 @@ void ShadingPipelines::beginRebuild(const Context& context,
                                     const std::filesystem::path& shaderDirectory,
                                     const std::set<std::string>& changedFiles) {
   if (rebuild_) throw Error("a shader reload is still building (finishRebuild first)");
+  {
+    // Keys that failed against the old files get another chance with the new ones.
+    const std::lock_guard lock(mutex_);
+    std::erase_if(failed_, [&](const PipelineKey& key) { return usesAny(key, changedFiles); });
+  }
   auto rebuild = std::make_unique<PendingRebuild>();
   rebuild->context = &context;
   rebuild->directory = shaderDirectory;
@@ -542,7 +549,10 @@ std::optional<ShadingPipelines::Rebuilt> ShadingPipelines::finishRebuild() {
   Rebuilt result;
   const std::lock_guard lock(mutex_);
   if (!rebuild->error.empty()) {
+    // The old files again, and another chance for the keys that failed against the new ones.
+    // Pipelines built from the new files meanwhile stay: they were built, so they work.
     for (auto& [file, module] : rebuild->oldModules) modules_[file] = std::move(module);
+    std::erase_if(failed_, [&](const PipelineKey& key) { return usesAny(key, rebuild->files); });
     throw Error(rebuild->error);
   }
   for (auto& [key, pipeline] : rebuild->pipelines) {

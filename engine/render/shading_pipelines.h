@@ -68,8 +68,9 @@ class ShadingPipelines {
   // `toonVariants`: UpFront only: the TOON_* feature masks (scene/toon.h) to build the cel
   // pipelines with, besides 0 (the paper's, always built); each mask adds 16 pipelines at
   // most. The other modes take any mask.
-  // Every mode loads and checks every SPIR-V file of the pipelines without shadows here (a
-  // missing or corrupt one is an error before any frame) and keeps the modules.
+  // Every mode loads and checks here every SPIR-V file of the pipelines without shadows, and
+  // OnFirstUse and Background those with shadows too (a missing or corrupt one is an error
+  // before any frame), and keeps the modules.
   ShadingPipelines(const Context& context, const std::filesystem::path& shaderDirectory,
                    TargetFormats formats, bool wireframe = false,
                    std::vector<uint32_t> toonVariants = {},
@@ -87,8 +88,9 @@ class ShadingPipelines {
   // finishRebuild(), between two frames, swaps them in once built and returns the
   // replaced ones for the caller to destroy once no frame in flight uses them (STYLE rule
   // 3), or nothing while they are still building. A pipeline that fails keeps the old set
-  // and files, and finishRebuild throws celvk::Error. Pipelines made from then on use the
-  // new files. One rebuild at a time: beginRebuild finishes (waits for) the one before.
+  // and files (pipelines built from the new files meanwhile stay), and finishRebuild throws
+  // celvk::Error. Pipelines made from then on use the new files. One rebuild at a time:
+  // beginRebuild throws while one is building (rebuilding()).
   struct Rebuilt {
     std::vector<PipelineHandle> retired;
     std::size_t pipelines = 0;  // how many were replaced

@@ -1,9 +1,12 @@
 // The mip chain of a colour texture, made on the CPU at upload: each level half the one above
-// (rounded down, at least 1), every texel the mean of the 2x2 (at an odd edge, 1x2 or 2x1)
-// texels above it, the colour averaged in linear light (the texels are sRGB-encoded, and
-// averaging the encoded values would darken every edge between light and dark) and alpha as
-// it is. On the CPU rather than by blits on the device: the same bytes on every driver, so
-// the goldens of minified textures do not depend on a blit's filter.
+// (rounded down, at least 1), every texel the mean of the 2x2 texels above it (1x2 or 2x1
+// once a side is 1; an odd side's last row or column is left out, as a box filter does), the
+// colour averaged in linear light (the texels are sRGB-encoded, and averaging the encoded
+// values would darken every edge between light and dark) and alpha as it is. Colour is not
+// weighted by alpha: for the alpha modes that read it (MASK, BLEND) the smaller levels of a
+// cut-out may pick up the colour of its transparent texels. On the CPU rather than by blits on the
+// device: the same bytes on every driver, so the goldens of minified textures do not depend on a
+// blit's filter.
 #pragma once
 
 #include <cstdint>

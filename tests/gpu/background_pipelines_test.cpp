@@ -96,6 +96,25 @@ TEST_F(BackgroundPipelinesTest, PrefetchedKeysAreBuiltAndAOneLightKeyDrawsWithIt
   EXPECT_EQ(background.builtCount(), keys.size() + 1) << "the one-light pipeline follows";
 }
 
+// A reload is a job on the worker: stopping the worker runs it first, so finishRebuild()
+// returns the swapped pipelines instead of waiting for ever.
+TEST_F(BackgroundPipelinesTest, AReloadQueuedWhenTheWorkerStopsStillFinishes) {
+  GpuEnvironment& environment = gpu();
+  ShadingPipelines background(environment.context, resolveShaderDirectory(), {}, false, {},
+                              PipelineBuild::Background);
+  const std::array<PipelineKey, 1> flat{ShadingPipelines::key(Shading::Flat)};
+  ASSERT_TRUE(becomesReady(background, flat));
+  background.beginRebuild(environment.context, resolveShaderDirectory(), {"flat.frag.spv"});
+  EXPECT_TRUE(background.rebuilding());
+  background.stopBackgroundBuilds();
+  std::optional<ShadingPipelines::Rebuilt> rebuilt = background.finishRebuild();
+  ASSERT_TRUE(rebuilt);
+  EXPECT_EQ(rebuilt->pipelines, 1u);
+  EXPECT_EQ(rebuilt->retired.size(), 1u);
+  EXPECT_FALSE(background.rebuilding());
+  EXPECT_TRUE(background.ready(flat)) << "without a worker, pipeline() builds what is missing";
+}
+
 TEST_F(BackgroundPipelinesTest, DestroyingWithWorkQueuedStopsTheWorker) {
   GpuEnvironment& environment = gpu();
   const Clock::time_point start = Clock::now();

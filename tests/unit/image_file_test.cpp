@@ -156,6 +156,10 @@ TEST(ImageFile, UnreadableFilesAreOneLineNamingTheFile) {
   const std::string error = errorOf(text);
   EXPECT_EQ(error.rfind("cannot read image " + text.string() + ": ", 0), 0u) << error;
   EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  // A PNG signature over garbage is a corrupt PNG, said so (OpenImageIO is not asked).
+  const std::filesystem::path corrupt =
+      scratch.write("corrupt.png", std::string("\x89PNG\r\n\x1a\n", 8) + "garbage");
+  EXPECT_EQ(errorOf(corrupt), "cannot read image " + corrupt.string() + ": not a valid PNG file");
   // A header claiming 100000 x 100000 pixels is refused before anything is allocated.
   std::string huge = std::string("\x89PNG\r\n\x1a\n", 8) + std::string("\0\0\0\x0dIHDR", 8);
   put32(huge, 0);
