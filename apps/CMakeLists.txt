@@ -42,7 +42,8 @@ add_executable(celvk-demo
   demo/swapchain.cpp
   demo/present_target.cpp
   demo/x11_present.cpp
-  demo/shader_reload.cpp)
+  demo/shader_reload.cpp
+  demo/view_looks.cpp)
 # Xlib and its MIT-SHM extension: the software device's present path (demo/x11_present.h);
 # GLFW, X11 and the headers are checked with the other system dependencies (cmake/).
 target_link_libraries(celvk-demo PRIVATE celvk_apps glfw X11::X11 X11::Xext)

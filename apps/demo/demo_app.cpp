@@ -26,6 +26,7 @@
 #include "demo/present_target.h"
 #include "demo/shader_reload.h"
 #include "demo/swapchain.h"
+#include "demo/view_looks.h"
 #include "demo/x11_present.h"
 #include "io/profile_report.h"
 #include "render/frame_loop.h"
@@ -77,18 +78,6 @@ struct View {
   int32_t x = 0;
 };
 
-// What a key asks for that needs other pipelines, for the line that says they are built.
-std::string describeLook(const PipelineKey& key) {
-  std::string look(shadingName(key.shading));
-  if (takesToonOptions(key.shading) && key.toonFeatures != 0)
-    look += " " + toonFeatureNames(key.toonFeatures);
-  if (key.normalDepth) look += ", Sobel outline";
-  if (key.wireframe) look += ", wireframe";
-  if (key.shadows) look += ", shadows";
-  if (!key.oneLight && readsLights(key.shading)) look += ", several lights";
-  return look;
-}
-
 class DemoApp {
  public:
   DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built);
@@ -138,10 +127,6 @@ class DemoApp {
   void writeCapture(const std::string& path);
   void reloadShaders();
   void finishShaderReload();
-  // The settings view `index` draws this frame: `wanted` once its pipelines are built, and
-  // meanwhile what the pipelines depend on as last drawn (the rest as asked).
-  FrameSettings drawableSettings(std::size_t index, const FrameSettings& wanted,
-                                 std::uint32_t slotIndex);
   void prefetchLikelyPipelines();
   void loadShadowShadersWhenShadowsAreOn();
   std::filesystem::path currentShaderFolder() const;  // where pipelines built now come from
@@ -183,16 +168,7 @@ class DemoApp {
   std::set<std::string> reloadingSources_;  // the edited sources a rebuild is building
   bool reloadHadErrors_ = false;
 
-  // Per view position: the settings last drawn as asked, and since when (and for how many
-  // frames) the view shows them while the pipelines of a newer look are built.
-  struct ShownLook {
-    std::optional<FrameSettings> drawn;
-    std::optional<Clock::time_point> waitingSince;
-    std::optional<PipelineKey> awaited;  // the look whose pipelines are building
-    std::uint64_t framesBehind = 0;
-  };
-  std::array<ShownLook, 2> shown_;
-  bool behind_ = false;           // this frame, a view shows the previous look
+  ViewLooks looks_;               // what each view draws while its pipelines build
   bool screenshotFrame_ = false;  // this frame is read back for the screenshots asked for
   std::optional<double> firstFrameSeconds_;         // from the process's start to the first frame
   std::optional<ShadowSettings> validatedShadows_;  // checked against the device, or none
@@ -308,12 +284,12 @@ void DemoApp::reloadShaders() {
 
 void DemoApp::finishShaderReload() {
   try {
-    std::optional<ShadingPipelines::Rebuilt> rebuilt = pipelines_.finishRebuild();
-    if (!rebuilt) return;
+    std::optional<std::vector<PipelineHandle>> retired = pipelines_.finishRebuild();
+    if (!retired) return;
     std::cout << "celvk-demo: shaders reloaded:";
     for (const std::string& source : reloadingSources_) std::cout << " " << source;
-    std::cout << " (" << rebuilt->pipelines << " pipelines)\n" << std::flush;
-    retire(std::make_shared<std::vector<PipelineHandle>>(std::move(rebuilt->retired)));
+    std::cout << " (" << retired->size() << " pipelines)\n" << std::flush;
+    retire(std::make_shared<std::vector<PipelineHandle>>(std::move(*retired)));
     if (!reloadHadErrors_) shaderError_.clear();
   } catch (const Error& error) {
     std::cerr << "celvk-demo: shader reload failed, old pipelines kept: " << error.what() << "\n"
@@ -328,60 +304,6 @@ std::filesystem::path DemoApp::currentShaderFolder() const {
   return shaderReloader_ && !shaderReloader_->spirvFolder().empty()
              ? shaderReloader_->spirvFolder()
              : resolveShaderDirectory(options_.render.shaderDir);
-}
-
-// A look whose pipelines are not built yet (a toon, outline, wireframe or pipeline key, a
-// second light, shadows) is asked of the pipeline worker, first in its queue, and the view
-// keeps the pipeline-related settings it last drew until they are built: a key never
-// stalls a frame. Only a view's first frame ever (the demo's first, the first split view's
-// left view) waits, for its own one or two pipelines; a view opened again starts from the
-// look it last drew.
-FrameSettings DemoApp::drawableSettings(std::size_t index, const FrameSettings& wanted,
-                                        std::uint32_t slotIndex) {
-  ShownLook& shown = shown_[index];
-  const Renderer& renderer = *views_[index].renderer;
-  const std::vector<PipelineKey> keys = renderer.pipelineKeys(gpuScene_, slotIndex, wanted);
-  if (!shown.drawn || pipelines_.ready(keys)) {
-    // Said once the look waited for is drawn; a key that went back to a built look before
-    // (pressed twice in quick succession) ends the wait without a word.
-    if (shown.waitingSince && shown.awaited == keys.front()) {
-      std::printf(
-          "celvk-demo: built the pipelines for %s in %.2f s; %llu frames showed the "
-          "previous look meanwhile\n",
-          describeLook(keys.front()).c_str(),
-          std::chrono::duration<double>(Clock::now() - *shown.waitingSince).count(),
-          static_cast<unsigned long long>(shown.framesBehind));
-      std::fflush(stdout);
-    }
-    if (shown.waitingSince) lastTitle_ = Clock::time_point{};
-    shown.waitingSince.reset();
-    shown.awaited.reset();
-    shown.drawn = wanted;
-    return wanted;
-  }
-  FrameSettings previous = wanted;  // M, colours, thresholds and objects as asked
-  previous.shading = shown.drawn->shading;
-  previous.outline = shown.drawn->outline;
-  previous.toon = shown.drawn->toon;
-  previous.shadows = shown.drawn->shadows;
-  previous.wireframe = shown.drawn->wireframe;
-  // The look before needs a pipeline the worker has not built either (a light added
-  // while its any-count variant builds): drawn as asked, built now, the one stall left.
-  if (!pipelines_.ready(renderer.pipelineKeys(gpuScene_, slotIndex, previous))) {
-    shown.waitingSince.reset();
-    shown.awaited.reset();
-    shown.drawn = wanted;
-    return wanted;
-  }
-  if (!shown.waitingSince || shown.awaited != keys.front()) {
-    shown.waitingSince = Clock::now();
-    shown.awaited = keys.front();
-    shown.framesBehind = 0;
-    lastTitle_ = Clock::time_point{};
-  }
-  ++shown.framesBehind;
-  behind_ = true;
-  return previous;
 }
 
 // After the first frame: what one key press reaches from it, the pipeline key (P) and the
@@ -630,11 +552,12 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   VK_CHECK(vkBeginCommandBuffer(commands, &kOneTimeSubmit));
   const PassClock clock = profiler_.beginFrame(commands, slotIndex);
   clock.begin(commands, Pass::Frame);
-  behind_ = false;
+  looks_.beginFrame();
   for (std::size_t i = 0; i < views_.size(); ++i) {
     FrameSettings wanted = controller_.frameSettings(views_[i].shading);
     wanted.wireframe = wanted.wireframe && pipelines_.hasWireframe();
-    const FrameSettings settings = drawableSettings(i, wanted, slotIndex);
+    const FrameSettings settings =
+        looks_.drawable(i, wanted, *views_[i].renderer, gpuScene_, slotIndex, pipelines_);
     // Each query is written once per frame: in the split view the right-hand view's
     // passes are the ones timed.
     views_[i].renderer->recordFrame(commands, gpuScene_, slotIndex, scene.background, settings,
@@ -642,8 +565,8 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   }
   // Screenshots and captures show the look asked for: they wait (and the script with them,
   // applyScript) for the frame that draws it.
-  screenshotFrame_ = !behind_ && (!screenshots_.empty() || !captures_.empty());
-  const bool screenshot = screenshotFrame_;
+  screenshotFrame_ = !looks_.behind() && (!screenshots_.empty() || !captures_.empty());
+  if (looks_.takeChanged()) lastTitle_ = Clock::time_point{};  // shown in the title at once
   if (shm_)
     submitToShm(slot, slotIndex, clock);
   else
@@ -654,7 +577,7 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   lastFrameStart_ = start;
   if (shm_) collect(slots_[(slotIndex + slots_.size() - 1) % slots_.size()]);
 
-  if (screenshot) {
+  if (screenshotFrame_) {
     // A screenshot is the one place the loop waits for its own frame: the picture must be
     // the one just presented.
     collect(slot);
@@ -820,9 +743,10 @@ void DemoApp::updateTitle() {
       timings << std::fixed << series.summary.median << " ms";
     }
   }
-  window_.setTitle("celvk-demo  " + controller_.statusLine(timings.str()) +
-                   (behind_ ? "  (building its pipelines: showing the previous look)" : "") +
-                   (shaderError_.empty() ? "" : "  shader error: " + shaderError_));
+  window_.setTitle(
+      "celvk-demo  " + controller_.statusLine(timings.str()) +
+      (looks_.behind() ? "  (building its pipelines: showing the previous look)" : "") +
+      (shaderError_.empty() ? "" : "  shader error: " + shaderError_));
 }
 
 void DemoApp::printBenchmark(double seconds) const {

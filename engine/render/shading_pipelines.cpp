@@ -13,6 +13,7 @@
 #include <functional>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "core/check.h"
 #include "core/context.h"
@@ -543,10 +544,10 @@ void ShadingPipelines::buildRebuild(PendingRebuild& rebuild) const {
   rebuild.done = true;
 }
 
-std::optional<ShadingPipelines::Rebuilt> ShadingPipelines::finishRebuild() {
+std::optional<std::vector<PipelineHandle>> ShadingPipelines::finishRebuild() {
   if (!rebuild_ || !rebuild_->done) return std::nullopt;
   const std::unique_ptr<PendingRebuild> rebuild = std::move(rebuild_);
-  Rebuilt result;
+  std::vector<PipelineHandle> retired;
   const std::lock_guard lock(mutex_);
   if (!rebuild->error.empty()) {
     // The old files again, and another chance for the keys that failed against the new ones.
@@ -555,30 +556,25 @@ std::optional<ShadingPipelines::Rebuilt> ShadingPipelines::finishRebuild() {
     std::erase_if(failed_, [&](const PipelineKey& key) { return usesAny(key, rebuild->files); });
     throw Error(rebuild->error);
   }
-  for (auto& [key, pipeline] : rebuild->pipelines) {
-    PipelineHandle& entry = pipelines_[key];
-    if (entry) result.retired.push_back(std::move(entry));
-    entry = std::move(pipeline);
-    ++result.pipelines;
-  }
+  // Every key rebuilt was in the map when its job ran, and entries leave it only here: one
+  // replaced pipeline per new one.
+  for (auto& [key, pipeline] : rebuild->pipelines)
+    retired.push_back(std::exchange(pipelines_[key], std::move(pipeline)));
   if (rebuild->outline)
-    for (PipelineHandle& old : outline_.replacePipelines(std::move(*rebuild->outline))) {
-      result.retired.push_back(std::move(old));
-      ++result.pipelines;
-    }
-  if (rebuild->hullOutline) {
-    result.retired.push_back(hullOutline_.replacePipeline(std::move(*rebuild->hullOutline)));
-    ++result.pipelines;
-  }
-  return result;
+    for (PipelineHandle& old : outline_.replacePipelines(std::move(*rebuild->outline)))
+      retired.push_back(std::move(old));
+  if (rebuild->hullOutline)
+    retired.push_back(hullOutline_.replacePipeline(std::move(*rebuild->hullOutline)));
+  return retired;
 }
 
-ShadingPipelines::Rebuilt ShadingPipelines::rebuild(const Context& context,
-                                                    const std::filesystem::path& shaderDirectory,
-                                                    const std::set<std::string>& changedFiles) {
+std::vector<PipelineHandle> ShadingPipelines::rebuild(const Context& context,
+                                                      const std::filesystem::path& shaderDirectory,
+                                                      const std::set<std::string>& changedFiles) {
   beginRebuild(context, shaderDirectory, changedFiles);
   while (true) {
-    if (std::optional<Rebuilt> rebuilt = finishRebuild()) return std::move(*rebuilt);
+    if (std::optional<std::vector<PipelineHandle>> retired = finishRebuild())
+      return std::move(*retired);
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
 }

@@ -91,17 +91,14 @@ class ShadingPipelines {
   // and files (pipelines built from the new files meanwhile stay), and finishRebuild throws
   // celvk::Error. Pipelines made from then on use the new files. One rebuild at a time:
   // beginRebuild throws while one is building (rebuilding()).
-  struct Rebuilt {
-    std::vector<PipelineHandle> retired;
-    std::size_t pipelines = 0;  // how many were replaced
-  };
   void beginRebuild(const Context& context, const std::filesystem::path& shaderDirectory,
                     const std::set<std::string>& changedFiles);
-  std::optional<Rebuilt> finishRebuild();
+  std::optional<std::vector<PipelineHandle>> finishRebuild();
   bool rebuilding() const { return rebuild_ != nullptr; }
   // Both at once, waiting for the pipelines: for tests and apps without a frame loop.
-  Rebuilt rebuild(const Context& context, const std::filesystem::path& shaderDirectory,
-                  const std::set<std::string>& changedFiles);
+  std::vector<PipelineHandle> rebuild(const Context& context,
+                                      const std::filesystem::path& shaderDirectory,
+                                      const std::set<std::string>& changedFiles);
 
   // The key of the pipeline that draws `shading` so: `lightCount` is the lights in the
   // frame's UBO (GpuScene::lightCount): with at most one, lit shadings get their one-light

@@ -33,28 +33,23 @@ RgbaImage halve(const RgbaImage& above) {
   level.width = std::max(above.width / 2, 1u);
   level.height = std::max(above.height / 2, 1u);
   level.pixels.resize(std::size_t(level.width) * level.height * 4);
+  // The texels above each one: two per axis where the level above has two.
+  const std::uint32_t columns = above.width > 1 ? 2 : 1;
+  const std::uint32_t rows = above.height > 1 ? 2 : 1;
+  const auto taken = float(columns * rows);
   for (std::uint32_t y = 0; y < level.height; ++y)
     for (std::uint32_t x = 0; x < level.width; ++x) {
-      // The texels above this one: two per axis where the level above has two.
-      const std::uint32_t x0 = std::min(2 * x, above.width - 1);
-      const std::uint32_t x1 = std::min(2 * x + 1, above.width - 1);
-      const std::uint32_t y0 = std::min(2 * y, above.height - 1);
-      const std::uint32_t y1 = std::min(2 * y + 1, above.height - 1);
-      const std::array<std::uint32_t, 4> xs{x0, x1, x0, x1};
-      const std::array<std::uint32_t, 4> ys{y0, y0, y1, y1};
       std::array<float, 4> sum{};
-      std::size_t taken = 0;
-      for (std::size_t k = 0; k < 4; ++k) {
-        if ((k & 1) && x1 == x0) continue;
-        if ((k & 2) && y1 == y0) continue;
-        const std::uint8_t* texel = &above.pixels[(std::size_t(ys[k]) * above.width + xs[k]) * 4];
-        for (std::size_t c = 0; c < 3; ++c) sum[c] += linear[texel[c]];
-        sum[3] += float(texel[3]);
-        ++taken;
-      }
+      for (std::uint32_t dy = 0; dy < rows; ++dy)
+        for (std::uint32_t dx = 0; dx < columns; ++dx) {
+          const std::uint8_t* texel =
+              &above.pixels[(std::size_t(2 * y + dy) * above.width + 2 * x + dx) * 4];
+          for (std::size_t c = 0; c < 3; ++c) sum[c] += linear[texel[c]];
+          sum[3] += float(texel[3]);
+        }
       std::uint8_t* out = &level.pixels[(std::size_t(y) * level.width + x) * 4];
-      for (std::size_t c = 0; c < 3; ++c) out[c] = encodeSrgb(sum[c] / float(taken));
-      out[3] = static_cast<std::uint8_t>(std::lround(sum[3] / float(taken)));
+      for (std::size_t c = 0; c < 3; ++c) out[c] = encodeSrgb(sum[c] / taken);
+      out[3] = static_cast<std::uint8_t>(std::lround(sum[3] / taken));
     }
   return level;
 }

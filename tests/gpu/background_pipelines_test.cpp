@@ -107,10 +107,9 @@ TEST_F(BackgroundPipelinesTest, AReloadQueuedWhenTheWorkerStopsStillFinishes) {
   background.beginRebuild(environment.context, resolveShaderDirectory(), {"flat.frag.spv"});
   EXPECT_TRUE(background.rebuilding());
   background.stopBackgroundBuilds();
-  std::optional<ShadingPipelines::Rebuilt> rebuilt = background.finishRebuild();
-  ASSERT_TRUE(rebuilt);
-  EXPECT_EQ(rebuilt->pipelines, 1u);
-  EXPECT_EQ(rebuilt->retired.size(), 1u);
+  std::optional<std::vector<PipelineHandle>> retired = background.finishRebuild();
+  ASSERT_TRUE(retired);
+  EXPECT_EQ(retired->size(), 1u);
   EXPECT_FALSE(background.rebuilding());
   EXPECT_TRUE(background.ready(flat)) << "without a worker, pipeline() builds what is missing";
 }

@@ -89,10 +89,9 @@ TEST_F(ShaderReloadTest, CompiledSourceRebuildsThePipelineAndAnErrorKeepsIt) {
   const GlslCompileResult red = compileGlsl(flat, folder_ / "src");
   ASSERT_TRUE(red.ok()) << red.error;
   writeSpirv(folder_ / "spirv" / "flat.frag.spv", red.spirv);
-  const ShadingPipelines::Rebuilt rebuilt =
+  const std::vector<PipelineHandle> retired =
       pipelines.rebuild(environment.context, folder_ / "spirv", {"flat.frag.spv"});
-  EXPECT_EQ(rebuilt.retired.size(), 1u) << "flat without the outline, filled (no wireframe built)";
-  EXPECT_EQ(rebuilt.pipelines, 1u);
+  EXPECT_EQ(retired.size(), 1u) << "flat without the outline, filled (no wireframe built)";
   EXPECT_EQ(centre(pipelines), (std::array<uint8_t, 3>{255, 0, 0}));
 
   // A typo on line 3 of the shader: file:line in the error, no SPIR-V, the pipeline kept.
