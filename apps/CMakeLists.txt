@@ -4,6 +4,7 @@ add_library(celvk_apps STATIC
   common/parse.cpp
   common/process_memory.cpp
   common/process_time.cpp
+  render/render_animation.cpp
   render/render_options.cpp
   render/render_scene.cpp
   render/render_profile.cpp

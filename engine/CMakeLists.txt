@@ -15,6 +15,7 @@ add_library(celvk_engine STATIC
   core/timing_stats.cpp
   io/csv.cpp
   io/gltf_accessors.cpp
+  io/gltf_animation.cpp
   io/gltf_images.cpp
   io/gltf_loader.cpp
   io/gltf_materials.cpp
@@ -32,9 +33,11 @@ add_library(celvk_engine STATIC
   render/graphics_pipeline.cpp
   render/outline_pass.cpp
   render/hull_outline_pass.cpp
+  render/mesh_deformer.cpp
   render/renderer.cpp
   render/shadow_pass.cpp
   render/shading_pipelines.cpp
+  scene/animation.cpp
   scene/builtin_meshes.cpp
   scene/builtin_scene.cpp
   scene/camera.cpp
@@ -43,6 +46,7 @@ add_library(celvk_engine STATIC
   scene/mesh_processing.cpp
   scene/mesh_topology.cpp
   scene/mipmaps.cpp
+  scene/rig.cpp
   scene/scene.cpp
   scene/shadow_projection.cpp
   scene/screen_rect.cpp

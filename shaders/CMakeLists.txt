@@ -15,7 +15,8 @@ set(CELVK_SHADER_SOURCES
     fullscreen.vert
     outline.frag
     hull_outline.vert
-    hull_outline.frag)
+    hull_outline.frag
+    deform.comp)
 
 set(CELVK_SHADER_OUTPUT_DIR "${CMAKE_BINARY_DIR}/shaders" CACHE INTERNAL "")
 set(spirv_outputs)

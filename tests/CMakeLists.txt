@@ -58,6 +58,7 @@ file(MAKE_DIRECTORY "${CELVK_TEST_OUTPUT_DIR}")
 set(CELVK_TEST_ENVIRONMENT "XDG_CACHE_HOME=${CELVK_TEST_OUTPUT_DIR}/xdg-cache")
 
 add_executable(celvk_unit_tests
+  unit/animation_test.cpp
   unit/bench_test.cpp
   unit/builtin_meshes_test.cpp
   unit/camera_test.cpp
@@ -86,7 +87,7 @@ add_executable(celvk_unit_tests
   unit/image_file_test.cpp
   unit/mipmaps_test.cpp)
 target_link_libraries(celvk_unit_tests PRIVATE celvk_apps GTest::gtest_main)
-target_link_libraries(celvk_unit_tests PRIVATE celvk_bench nlohmann_json::nlohmann_json)
+target_link_libraries(celvk_unit_tests PRIVATE celvk_bench nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 # Model and scene file tests: small files in tests/data, the example scenes, and the shared
 # third-party assets (CELVK_ASSETS_DIR, overridable by the environment variable).
 target_compile_definitions(celvk_unit_tests PRIVATE

@@ -780,7 +780,7 @@ void DemoApp::printBenchmark(double seconds) const {
 int DemoApp::run() {
   const std::uint64_t benchmarkFrames =
       std::uint64_t(options_.render.warmup) + options_.render.frames;
-  std::optional<Clock::time_point> measureStart;
+  std::optional<Clock::time_point> measureStart, lastAdvance;
   while (!quit_ && !window_.shouldClose() && stopSignal == 0) {
     window_.pollEvents();
     applyScript();
@@ -807,6 +807,11 @@ int DemoApp::run() {
     destroyRetired();
     prepareViews(presentExtent());
     if (options_.benchmark && frame_ == options_.render.warmup) measureStart = Clock::now();
+    // The clip plays in real time; a long stall (a pipeline build) jumps at most 0.1 s.
+    const Clock::time_point now = Clock::now();
+    if (lastAdvance)
+      controller_.advance(float(std::min(millisecondsBetween(*lastAdvance, now) / 1000.0, 0.1)));
+    lastAdvance = now;
     renderFrame(slot, slotIndex);
     // A benchmark draws one look, unless a script presses keys: a worker compiling beside
     // it would only slow its frames.

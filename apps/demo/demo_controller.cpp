@@ -19,8 +19,12 @@ struct NamedKey {
   Key key;
   std::string_view name;
 };
-constexpr std::array<NamedKey, 17> kNamedKeys{{
+constexpr std::array<NamedKey, 21> kNamedKeys{{
     {Key::Space, "Space"},
+    {Key::Comma, ","},
+    {Key::Period, "."},
+    {Key::LeftBracket, "["},
+    {Key::RightBracket, "]"},
     {Key::Minus, "-"},
     {Key::Equal, "="},
     {Key::Escape, "Escape"},
@@ -307,6 +311,22 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
     }
     // The app.
     t.push_back({{Key::F12}, "screenshot to PNG", [](C&) { return DemoAction::Screenshot; }});
+    // Animation.
+    t.push_back({{Key::Space}, "animation: pause / play", changed([](C& c) {
+                   c.state_.animationPaused = !c.state_.animationPaused;
+                 })});
+    t.push_back({{Key::RightBracket}, "animation: next clip of the model", changed([](C& c) {
+                   c.chooseAnimation(+1);
+                 })});
+    t.push_back({{Key::LeftBracket}, "animation: previous clip of the model", changed([](C& c) {
+                   c.chooseAnimation(-1);
+                 })});
+    t.push_back({{Key::Period},
+                 "animation: pause and step one frame (1/60 s) forward",
+                 changed([](C& c) { c.stepAnimation(kAnimationStepSeconds); })});
+    t.push_back({{Key::Comma}, "animation: pause and step one frame back", changed([](C& c) {
+                   c.stepAnimation(-kAnimationStepSeconds);
+                 })});
     t.push_back({{letterKey('H')}, "print this help", [](C&) { return DemoAction::Help; }});
     t.push_back({{Key::F1}, "print this help", [](C&) { return DemoAction::Help; }});
     t.push_back({{Key::Escape}, "quit", [](C&) { return DemoAction::Quit; }});
@@ -337,10 +357,13 @@ DemoController::DemoController(Scene scene, DemoState initial, float aspect, boo
   if (scene_.lights.empty()) scene_.lights.push_back(Light{});
   state_.model = std::min<std::uint32_t>(state_.model, scene_.models.size() - 1);
   state_.selectedLight = 0;
-  if (modelsFromFlags)
+  if (modelsFromFlags) {
     showModel(state_.model);
-  else
+  } else {
     state_.lightFollowsModel = false;
+    state_.animation = shownRig() ? std::optional<std::uint32_t>(0) : std::nullopt;
+    poseShownModel();
+  }
 }
 
 DemoAction DemoController::onKey(const KeyChord& chord) {
@@ -427,12 +450,65 @@ std::string DemoController::statusLine(const std::string& timings) const {
     line << "  shadows " << state_.shadows.resolution << " pcf " << state_.shadows.pcf;
   if (state_.wireframe) line << "  wireframe";
   line << (state_.clockwiseFrontFaces ? "  cw" : "  ccw");
+  if (const std::string clip = animationStatus(); !clip.empty()) line << "  " << clip;
   if (!timings.empty()) line << "  " << timings;
   return line.str();
 }
 
+const Rig* DemoController::shownRig() const {
+  const Model& model = scene_.models[state_.model];
+  return model.rig && !model.rig->animations.empty() ? model.rig.get() : nullptr;
+}
+
+void DemoController::poseShownModel() {
+  if (scene_.models[state_.model].rig)
+    poseModel(scene_, state_.model, state_.animation, state_.animationTime);
+}
+
+void DemoController::advance(float seconds) {
+  const Rig* rig = shownRig();
+  if (!rig || !state_.animation || state_.animationPaused) return;
+  const float duration = rig->animations[*state_.animation].duration;
+  state_.animationTime += std::max(seconds, 0.0f);
+  state_.animationTime = duration > 0.0f ? std::fmod(state_.animationTime, duration) : 0.0f;
+  poseShownModel();
+}
+
+void DemoController::chooseAnimation(int step) {
+  const Rig* rig = shownRig();
+  if (!rig) return;
+  const auto count = static_cast<int>(rig->animations.size());
+  const int current = state_.animation ? static_cast<int>(*state_.animation) : 0;
+  state_.animation = static_cast<std::uint32_t>(((current + step) % count + count) % count);
+  state_.animationTime = 0.0f;
+  poseShownModel();
+}
+
+void DemoController::stepAnimation(float seconds) {
+  const Rig* rig = shownRig();
+  if (!rig || !state_.animation) return;
+  state_.animationPaused = true;
+  const float duration = rig->animations[*state_.animation].duration;
+  state_.animationTime = std::clamp(state_.animationTime + seconds, 0.0f, duration);
+  poseShownModel();
+}
+
+std::string DemoController::animationStatus() const {
+  const Rig* rig = shownRig();
+  if (!rig || !state_.animation) return {};
+  const Animation& clip = rig->animations[*state_.animation];
+  char line[160];
+  std::snprintf(line, sizeof(line), "%s %.2f/%.2f s%s", clip.name.c_str(), state_.animationTime,
+                clip.duration, state_.animationPaused ? " (paused)" : "");
+  return line;
+}
+
 void DemoController::showModel(std::uint32_t model) {
   state_.model = model;
+  // Its first clip plays from the start, and the camera frames that first pose once.
+  state_.animation = shownRig() ? std::optional<std::uint32_t>(0) : std::nullopt;
+  state_.animationTime = 0.0f;
+  poseShownModel();
   resetCamera();
   if (state_.lightFollowsModel) placeLightsForModel();
 }

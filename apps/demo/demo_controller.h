@@ -22,12 +22,16 @@ namespace celvk {
 // others are GLFW's codes, so the window layer passes GLFW's key through unchanged.
 enum class Key : int {
   Space = 32,
+  Comma = 44,
   Minus = 45,
+  Period = 46,
   Equal = 61,
   Num1 = 49,
   Num5 = 53,
   A = 65,
   Z = 90,
+  LeftBracket = 91,
+  RightBracket = 93,
   Escape = 256,
   Tab = 258,
   Right = 262,
@@ -93,7 +97,14 @@ struct DemoState {
   // The first light is placed relative to each model as it is shown (off once the user
   // places it with --light-pos, and for scene files).
   bool lightFollowsModel = true;
+  // The shown model's animation (scene/rig.h): its first plays when it is shown.
+  std::optional<std::uint32_t> animation;  // index into the model's Rig::animations
+  float animationTime = 0.0f;              // seconds into the clip
+  bool animationPaused = false;
 };
+
+// What the step keys move a paused clip by: one frame at 60 frames a second.
+inline constexpr float kAnimationStepSeconds = 1.0f / 60.0f;
 
 // The M key's cycle: toonify()'s bands, the ramp, X-Toon by depth, X-Toon by N.V, bands.
 ToonSettings nextBandSource(ToonSettings toon);
@@ -120,6 +131,10 @@ class DemoController {
   void onScroll(double steps);
   // The view's aspect changed (resize, compare mode): the projection follows it.
   void setAspect(float aspect) { aspect_ = aspect; }
+  // Plays the shown model's clip on by `seconds` (looping) unless paused, and poses it.
+  void advance(float seconds);
+  // The clip playing, e.g. "Walk 1.25/2.00 s (paused)"; empty when the model has none.
+  std::string animationStatus() const;
 
   const Scene& scene() const { return scene_; }
   const DemoState& state() const { return state_; }
@@ -137,6 +152,10 @@ class DemoController {
  private:
   friend struct DemoKeyMap;  // the key table's handlers (demo_controller.cpp)
   void showModel(std::uint32_t model);
+  const Rig* shownRig() const;
+  void chooseAnimation(int step);  // +1 / -1 through the clips
+  void stepAnimation(float seconds);
+  void poseShownModel();
   void centreOnModel();
   void resetCamera();
   void orbit(float yawDegrees, float pitchDegrees);

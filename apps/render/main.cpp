@@ -20,6 +20,7 @@
 #include "core/shader_module.h"
 #include "render/frame_loop.h"
 #include "render/gpu_scene.h"
+#include "render/render_animation.h"
 #include "render/render_options.h"
 #include "render/render_profile.h"
 #include "render/render_scene.h"
@@ -71,6 +72,26 @@ void renderCompare(const celvk::Context& context, const celvk::ShadingPipelines&
                                            *options.compare, options.size);
   writePng(options.out, image);
   std::cout << std::filesystem::absolute(options.out).string() << "\n";
+}
+
+// --sequence: the clip's frames into a new folder.
+void renderClip(const celvk::Context& context, const celvk::ShadingPipelines& pipelines,
+                celvk::GpuScene& gpuScene, celvk::RenderScene& built,
+                const celvk::RenderOptions& options) {
+  using namespace celvk;
+  const ClipChoice clips = chooseClips(built.scene, options);
+  const std::uint32_t frames =
+      renderSequence(context, pipelines, gpuScene, built.scene, clips,
+                     {.shading = built.shading,
+                      .levels = built.levels,
+                      .outline = built.outline,
+                      .toon = built.toon,
+                      .shadows = built.shadows},
+                     options, [](std::uint32_t done) {
+                       stopIfSignalled("after " + std::to_string(done) + " frames of the sequence");
+                     });
+  std::cout << std::filesystem::absolute(options.sequence).string() << " (" << frames
+            << " frames)\n";
 }
 
 // Refuse an unwritable output before spending time on the render.
@@ -126,7 +147,10 @@ void renderFrames(const celvk::Context& context, const celvk::ShadingPipelines& 
 
 int run(const celvk::RenderOptions& options) {
   using namespace celvk;
-  checkWritable(options.out);
+  if (options.sequence.empty())
+    checkWritable(options.out);
+  else
+    checkSequenceFolder(options);
   if (!options.profile.empty()) checkWritableOutput("--profile", options.profile);
 
   ContextOptions contextOptions = defaultContextOptions();
@@ -173,6 +197,8 @@ int run(const celvk::RenderOptions& options) {
                      "about " + formatBytes(28 * pixels), [&] {
                        if (options.compare)
                          renderCompare(context, pipelines, gpuScene, built, options);
+                       else if (!options.sequence.empty())
+                         renderClip(context, pipelines, gpuScene, built, options);
                        else
                          renderFrames(context, pipelines, gpuScene, built, options);
                      });

@@ -517,6 +517,47 @@ const std::vector<Flag>& renderFlags() {
        [](RenderOptions& o, const std::string& flag, const std::string& value) {
          o.compare = parseShadingPair(flag, value);
        }},
+      {"--animation", "NAME|INDEX",
+       "pose the models by this animation (by name, or its index in the file) at --time",
+       [](auto& o) { return o.animation.empty() ? std::string("the first") : o.animation; },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": the animation's name or index is empty");
+         o.animation = value;
+       }},
+      {"--time", "SECONDS", "the time in the animation to render (with --animation: 0)",
+       [](auto& o) { return o.time ? formatNumber(*o.time) : std::string("the rest pose"); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<float> time = parseFloat(value);
+         if (!time || !(*time >= 0.0f && *time <= kMaxAnimationTime))
+           throw UsageError(flag + ": '" + value + "' is not a number of seconds in 0.." +
+                            formatNumber(kMaxAnimationTime));
+         o.time = *time;
+       }},
+      {"--sequence", "DIR",
+       "write the animation as DIR/frame_0000.png ... (a new folder, whole or not at all)",
+       [](auto& o) { return o.sequence.empty() ? std::string("off") : o.sequence; },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": the folder name is empty");
+         o.sequence = value;
+       }},
+      {"--fps", "N", "frames per second of --sequence",
+       [](auto& o) { return std::to_string(o.fps); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<std::uint32_t> fps = parseUnsigned(value);
+         if (!fps || *fps < 1 || *fps > kMaxSequenceFps)
+           throw UsageError(flag + ": '" + value + "' is not an integer in 1.." +
+                            std::to_string(kMaxSequenceFps));
+         o.fps = *fps;
+       }},
+      {"--duration", "SECONDS", "length of --sequence (from --time, or 0)",
+       [](auto& o) { return o.duration ? formatNumber(*o.duration) : std::string("the clip's"); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<float> duration = parseFloat(value);
+         if (!duration || !(*duration >= 0.0f && *duration <= kMaxAnimationTime))
+           throw UsageError(flag + ": '" + value + "' is not a number of seconds in 0.." +
+                            formatNumber(kMaxAnimationTime));
+         o.duration = *duration;
+       }},
       {"--validation", "", "enable the Khronos validation layer (or CELVK_VALIDATION=1)",
        [](auto& o) { return std::string(o.validation ? "on" : "off"); },
        [](RenderOptions& o, const std::string&, const std::string&) { o.validation = true; }},
@@ -541,6 +582,18 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& arguments) {
                          ": not used with --compare (it renders one still image)");
     if (options.size.width < 2)
       throw UsageError("--size: --compare needs a width of at least 2 pixels");
+  }
+  if (options.sequence.empty()) {
+    for (const char* needsSequence : {"--fps", "--duration"})
+      if (options.given.contains(needsSequence))
+        throw UsageError(std::string(needsSequence) + ": only with --sequence DIR");
+  } else {
+    for (const char* conflicting : {"--compare", "--frames", "--warmup", "--profile"})
+      if (options.given.contains(conflicting))
+        throw UsageError(std::string(conflicting) +
+                         ": not used with --sequence (it renders each frame once)");
+    if (options.given.contains("--out"))
+      throw UsageError("--out: not used with --sequence (the frames go into its folder)");
   }
   checkFlagConflicts(options.given);
   return options;

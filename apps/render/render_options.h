@@ -26,6 +26,8 @@ namespace celvk {
 inline constexpr std::uint32_t kMaxImageSide = 16384;
 inline constexpr std::uint32_t kMaxLevels = 255;  // more bands than 8-bit output can show
 inline constexpr std::uint32_t kMaxFrames = 1000000;
+inline constexpr float kMaxAnimationTime = 1.0e6f;  // seconds: 11 days of clip
+inline constexpr std::uint32_t kMaxSequenceFps = 240;
 
 struct RenderOptions {
   std::string model = "builtin:knot";  // builtin:NAME or a .gltf, .glb or .obj file
@@ -56,6 +58,12 @@ struct RenderOptions {
   std::string xtoonFile;              // --xtoon
   ShadowSettings shadows;             // --shadows and its settings
   std::optional<std::array<Shading, 2>> compare;  // --compare A,B: side by side, left A
+  // Animation (scene/rig.h). With neither --animation nor --time, the files' rest poses.
+  std::string animation;          // --animation NAME|INDEX; empty: the first
+  std::optional<float> time;      // --time SECONDS into the clip
+  std::string sequence;           // --sequence DIR: the clip as numbered PNGs
+  std::uint32_t fps = 24;         // --fps: frames per second of the sequence
+  std::optional<float> duration;  // --duration S of the sequence; absent: the clip's
   bool help = false;
   std::set<std::string> given;  // the flags present on the command line
 };

@@ -9,6 +9,7 @@
 #include "core/check.h"
 #include "io/model_file.h"
 #include "io/scene_file.h"
+#include "render/render_animation.h"
 #include "scene/builtin_meshes.h"
 #include "scene/builtin_scene.h"
 
@@ -66,6 +67,8 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
 
   if (!options.scene.empty()) {
     SceneDescription description = loadSceneFile(options.scene);
+    poseClips(description.scene, chooseClips(description.scene, options),
+              options.time.value_or(0.0f));
     reframe(description, aspect);
     result.scene = std::move(description.scene);
     result.warnings = std::move(description.warnings);
@@ -100,6 +103,7 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
     std::optional<Material> override;
     if (options.given.contains("--material-diffuse")) override = material;
     addModel(scene, std::move(model), glm::mat4(1.0f), override);
+    poseClips(scene, chooseClips(scene, options), options.time.value_or(0.0f));
     const Bounds bounds = objectBounds(scene, 0, static_cast<std::uint32_t>(scene.objects.size()));
     // Files come in any unit: unless asked, put the light where (2, 2, 3) is for a
     // built-in, relative to the model's size, so it is never inside the model.

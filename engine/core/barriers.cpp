@@ -55,4 +55,18 @@ void transferWriteAfterTransferWrite(VkCommandBuffer commands, VkBuffer buffer) 
                      VK_ACCESS_2_TRANSFER_WRITE_BIT);
 }
 
+void memoryDependency(VkCommandBuffer commands, VkPipelineStageFlags2 beforeStage,
+                      VkAccessFlags2 beforeAccess, VkPipelineStageFlags2 afterStage,
+                      VkAccessFlags2 afterAccess) {
+  const VkMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
+                                 .srcStageMask = beforeStage,
+                                 .srcAccessMask = beforeAccess,
+                                 .dstStageMask = afterStage,
+                                 .dstAccessMask = afterAccess};
+  const VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
+                                    .memoryBarrierCount = 1,
+                                    .pMemoryBarriers = &barrier};
+  vkCmdPipelineBarrier2(commands, &dependency);
+}
+
 }  // namespace celvk

@@ -52,4 +52,10 @@ void transferWriteToHostRead(VkCommandBuffer commands, VkBuffer buffer);
 // write: a readback buffer that every frame in flight copies into).
 void transferWriteAfterTransferWrite(VkCommandBuffer commands, VkBuffer buffer);
 
+// A global memory dependency: `before`'s accesses happen before, and are visible to,
+// `after`'s (the skin pre-pass: its buffers are many and all handled alike).
+void memoryDependency(VkCommandBuffer commands, VkPipelineStageFlags2 beforeStage,
+                      VkAccessFlags2 beforeAccess, VkPipelineStageFlags2 afterStage,
+                      VkAccessFlags2 afterAccess);
+
 }  // namespace celvk

@@ -153,6 +153,7 @@ std::string unsuitableReason(VkPhysicalDevice device) {
   vkGetPhysicalDeviceFeatures2(device, &features);
   if (!features13.dynamicRendering) return "no dynamic rendering";
   if (!features13.synchronization2) return "no synchronization2";
+  if (!features13.maintenance4) return "no maintenance4";
   if (!graphicsFamily(device)) return "no graphics queue";
   return {};
 }
@@ -367,7 +368,10 @@ Context::Context(const ContextOptions& options)
     VkPhysicalDeviceVulkan13Features features13{
         .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES,
         .synchronization2 = VK_TRUE,
-        .dynamicRendering = VK_TRUE};
+        .dynamicRendering = VK_TRUE,
+        // Required of every 1.3 device; SPIR-V 1.6 compute shaders size their workgroups
+        // with LocalSizeId, which needs it on (deform.comp).
+        .maintenance4 = VK_TRUE};
     const VkPhysicalDeviceFeatures2 features{
         .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
         .pNext = &features13,

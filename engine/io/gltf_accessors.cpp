@@ -43,9 +43,12 @@ int componentCount(int type) {
     case TINYGLTF_TYPE_VEC3:
       return 3;
     case TINYGLTF_TYPE_VEC4:
+    case TINYGLTF_TYPE_MAT2:  // float only: no column padding (byte and short matrices have)
       return 4;
+    case TINYGLTF_TYPE_MAT4:  // inverse bind matrices, float only
+      return 16;
     default:
-      return 0;  // matrices: no attribute we read is one
+      return 0;  // MAT3: no attribute we read is one
   }
 }
 

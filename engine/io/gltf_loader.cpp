@@ -23,6 +23,8 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/check.h"
+#include "io/gltf_accessors.h"
+#include "io/gltf_animation.h"
 #include "io/gltf_images.h"
 #include "io/gltf_materials.h"
 #include "io/gltf_primitives.h"
@@ -41,8 +43,8 @@ constexpr std::size_t kMaxMessageFragment = 300;              // tinygltf quotes
 // (emissive_strength scales an emission the paper's material does not have; MToon's
 // shading is read into the toon options, io/gltf_mtoon.h, and what is not drawn is listed.)
 const std::set<std::string> kSupportedExtensions = {
-    "KHR_materials_specular", "KHR_materials_ior", "KHR_materials_emissive_strength",
-    "KHR_mesh_quantization", "KHR_texture_transform", "VRMC_materials_mtoon"};
+    "KHR_materials_specular", "KHR_materials_ior",     "KHR_materials_emissive_strength",
+    "KHR_mesh_quantization",  "KHR_texture_transform", "VRMC_materials_mtoon"};
 
 // Lines joined with "; ", runs of spaces squeezed, cut at kMaxMessageFragment characters.
 std::string oneLine(const std::string& text) {
@@ -152,16 +154,27 @@ bool finite(const glm::mat4& m) {
   return std::all_of(values, values + 16, [](float v) { return std::isfinite(v); });
 }
 
-// The node's matrix, or its translation * rotation * scale.
-glm::mat4 localTransform(const tinygltf::Node& node, int index) {
+glm::mat4 restTransform(const RigNode& node) {
+  if (node.matrix) return *node.matrix;
+  return glm::translate(glm::mat4(1.0f), node.translation) * glm::mat4_cast(node.rotation) *
+         glm::scale(glm::mat4(1.0f), node.scale);
+}
+
+// The node's rest pose: its matrix, or its translation, rotation and scale; and its morph
+// weights (the node's, else its mesh's).
+RigNode restNode(const tinygltf::Model& model, const tinygltf::Node& node, int index) {
   const std::string name = "node " + std::to_string(index);
-  glm::mat4 transform(1.0f);
+  RigNode rest;
+  rest.source = static_cast<std::uint32_t>(index);
+  auto f = [](double v) { return static_cast<float>(v); };
   if (!node.matrix.empty()) {
     if (node.matrix.size() != 16)
       throw Error(name + " has a matrix of " + std::to_string(node.matrix.size()) +
                   " numbers, not 16");
+    glm::mat4 matrix(1.0f);
     for (int k = 0; k < 16; ++k)  // column-major, as glm
-      transform[k / 4][k % 4] = static_cast<float>(node.matrix[static_cast<std::size_t>(k)]);
+      matrix[k / 4][k % 4] = f(node.matrix[static_cast<std::size_t>(k)]);
+    rest.matrix = matrix;
   } else {
     auto sized = [&](const std::vector<double>& values, std::size_t n, const char* what) {
       if (!values.empty() && values.size() != n)
@@ -169,26 +182,42 @@ glm::mat4 localTransform(const tinygltf::Node& node, int index) {
                     " numbers, not " + std::to_string(n));
       return !values.empty();
     };
-    auto f = [](double v) { return static_cast<float>(v); };
-    glm::vec3 translation(0.0f), scale(1.0f);
-    glm::quat rotation(1.0f, 0.0f, 0.0f, 0.0f);
     if (sized(node.translation, 3, "translation"))
-      translation = {f(node.translation[0]), f(node.translation[1]), f(node.translation[2])};
+      rest.translation = {f(node.translation[0]), f(node.translation[1]), f(node.translation[2])};
     if (sized(node.rotation, 4, "rotation")) {  // glTF order x, y, z, w
-      rotation = glm::quat(f(node.rotation[3]), f(node.rotation[0]), f(node.rotation[1]),
-                           f(node.rotation[2]));
-      const float length = glm::length(rotation);
+      rest.rotation = glm::quat(f(node.rotation[3]), f(node.rotation[0]), f(node.rotation[1]),
+                                f(node.rotation[2]));
+      const float length = glm::length(rest.rotation);
       if (!(length > 0.0f) || !std::isfinite(length))
         throw Error(name + " has a rotation that is not a unit quaternion");
-      rotation /= length;  // exporters round; glTF requires unit length
+      rest.rotation /= length;  // exporters round; glTF requires unit length
     }
     if (sized(node.scale, 3, "scale"))
-      scale = {f(node.scale[0]), f(node.scale[1]), f(node.scale[2])};
-    transform = glm::translate(glm::mat4(1.0f), translation) * glm::mat4_cast(rotation) *
-                glm::scale(glm::mat4(1.0f), scale);
+      rest.scale = {f(node.scale[0]), f(node.scale[1]), f(node.scale[2])};
   }
-  if (!finite(transform)) throw Error(name + " has a NaN or infinite transform");
-  return transform;
+  if (!finite(restTransform(rest))) throw Error(name + " has a NaN or infinite transform");
+
+  if (node.mesh >= 0) {
+    const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(node.mesh)];
+    const std::size_t targets = mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size();
+    for (std::size_t p = 1; p < mesh.primitives.size(); ++p)
+      if (mesh.primitives[p].targets.size() != targets)
+        throw Error("mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(p) +
+                    " has " + std::to_string(mesh.primitives[p].targets.size()) +
+                    " morph targets, primitive 0 has " + std::to_string(targets));
+    const std::vector<double>& weights = node.weights.empty() ? mesh.weights : node.weights;
+    const std::string owner = node.weights.empty() ? "mesh " + std::to_string(node.mesh) : name;
+    if (!weights.empty() && weights.size() != targets)
+      throw Error(owner + " has " + std::to_string(weights.size()) + " morph weights for " +
+                  std::to_string(targets) + " morph targets");
+    rest.weights.assign(targets, 0.0f);
+    for (std::size_t t = 0; t < weights.size(); ++t) {
+      rest.weights[t] = f(weights[t]);
+      if (!std::isfinite(rest.weights[t]))
+        throw Error(owner + " has a NaN or infinite morph weight");
+    }
+  }
+  return rest;
 }
 
 // Refuses children that do not exist; returns whether each node is some node's child.
@@ -258,6 +287,47 @@ std::vector<int> sceneRoots(const tinygltf::Model& model, const std::vector<char
   return roots;
 }
 
+constexpr std::size_t kMaxJoints = std::size_t(1) << 16;  // per skin
+
+// The first parent of every node (-1 for roots), for joints the scene never visits.
+std::vector<int> firstParents(const std::vector<tinygltf::Node>& nodes) {
+  std::vector<int> parents(nodes.size(), -1);
+  for (std::size_t i = nodes.size(); i-- > 0;)  // backwards, so the first parent wins
+    for (const int child : nodes[i].children) parents[static_cast<std::size_t>(child)] = int(i);
+  return parents;
+}
+
+// The inverse bind matrices of `skin` (identity when it has none), one per joint.
+std::vector<glm::mat4> inverseBindMatrices(const tinygltf::Model& model, const tinygltf::Skin& skin,
+                                           int index) {
+  const std::string name = "skin " + std::to_string(index);
+  std::vector<glm::mat4> matrices(skin.joints.size(), glm::mat4(1.0f));
+  if (skin.inverseBindMatrices < 0) return matrices;
+  const std::string what = name + " inverseBindMatrices";
+  const gltf::AttributeRule rule{
+      what.c_str(), {TINYGLTF_TYPE_MAT4}, {{TINYGLTF_COMPONENT_TYPE_FLOAT, false}}};
+  const gltf::FloatArray values = gltf::readFloats(model, skin.inverseBindMatrices, rule);
+  if (values.count < skin.joints.size())
+    throw Error(what + " (accessor " + std::to_string(skin.inverseBindMatrices) + ") has " +
+                std::to_string(values.count) + " matrices for " +
+                std::to_string(skin.joints.size()) + " joints");
+  for (std::size_t j = 0; j < matrices.size(); ++j) {
+    for (int k = 0; k < 16; ++k) matrices[j][k / 4][k % 4] = values.at(j, k);
+    if (!finite(matrices[j]))
+      throw Error(what + " (accessor " + std::to_string(skin.inverseBindMatrices) + ") matrix " +
+                  std::to_string(j) + " is NaN or infinite");
+  }
+  return matrices;
+}
+
+std::uint32_t largestJoint(const Mesh& mesh) {
+  std::uint32_t largest = 0;
+  for (const SkinInfluence& influence : mesh.skin)
+    for (int k = 0; k < 4; ++k)
+      if (influence.weights[k] > 0.0f) largest = std::max(largest, influence.joints[k]);
+  return largest;
+}
+
 class SceneBuilder {
  public:
   SceneBuilder(const tinygltf::Model& model, const gltf::ImageDecoder& images, LoadedModel& out)
@@ -268,58 +338,74 @@ class SceneBuilder {
 
   // Depth first from the scene's roots with an explicit stack (no recursion to overflow),
   // once the hierarchy is known to be acyclic. Visits are bounded because a DAG can
-  // multiply paths exponentially.
+  // multiply paths exponentially. Each visit is a RigNode, so that an animation moves
+  // every path of a node; then the skins, animations and the rest pose.
   void build() {
     const std::vector<char> isChild = childFlags(model_.nodes);
     checkAcyclic(model_.nodes);
-    std::vector<glm::mat4> local;
-    local.reserve(model_.nodes.size());
+    std::vector<RigNode> rest;
+    rest.reserve(model_.nodes.size());
     for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
       const tinygltf::Node& node = model_.nodes[i];
       if (node.mesh < -1 || node.mesh >= static_cast<int>(model_.meshes.size()))
         throw Error("node " + std::to_string(i) + " uses mesh " + std::to_string(node.mesh) +
                     ", which does not exist (" + std::to_string(model_.meshes.size()) + " meshes)");
-      local.push_back(localTransform(node, static_cast<int>(i)));
+      if (node.skin < -1 || node.skin >= static_cast<int>(model_.skins.size()))
+        throw Error("node " + std::to_string(i) + " uses skin " + std::to_string(node.skin) +
+                    ", which does not exist (" + std::to_string(model_.skins.size()) + " skins)");
+      rest.push_back(restNode(model_, node, static_cast<int>(i)));
     }
     if (model_.nodes.empty() && model_.scenes.empty()) {
       // Geometry without placement: draw each mesh once where it stands.
       for (std::size_t mesh = 0; mesh < model_.meshes.size(); ++mesh)
-        place(static_cast<int>(mesh), glm::mat4(1.0f));
+        place(static_cast<int>(mesh), glm::mat4(1.0f), -1, -1);
       return;
     }
     struct Step {
       int node;
+      std::int32_t parent;  // the parent's visit, an index into rig_.nodes
       glm::mat4 parentTransform;
     };
     std::vector<Step> stack;
     const std::vector<int> roots = sceneRoots(model_, isChild);
     for (auto root = roots.rbegin(); root != roots.rend(); ++root)
-      stack.push_back({*root, glm::mat4(1.0f)});
-    std::size_t visits = 0;
+      stack.push_back({*root, -1, glm::mat4(1.0f)});
+    firstVisit_.assign(model_.nodes.size(), -1);
     while (!stack.empty()) {
       const Step step = stack.back();
       stack.pop_back();
-      if (++visits > kMaxNodeVisits)
+      if (rig_.nodes.size() >= kMaxNodeVisits)
         throw Error("the scene visits more than " + std::to_string(kMaxNodeVisits) + " nodes");
       const auto index = static_cast<std::size_t>(step.node);
       const tinygltf::Node& node = model_.nodes[index];
-      const glm::mat4 transform = step.parentTransform * local[index];
+      const auto visit = static_cast<std::int32_t>(rig_.nodes.size());
+      rig_.nodes.push_back(rest[index]);
+      rig_.nodes.back().parent = step.parent;
+      if (firstVisit_[index] < 0) firstVisit_[index] = visit;
+      const glm::mat4 transform = step.parentTransform * restTransform(rest[index]);
       if (!finite(transform))
         throw Error("node " + std::to_string(step.node) + " has a NaN or infinite world transform");
-      if (node.skin >= 0) skinned_ = true;
-      if (node.mesh >= 0) place(node.mesh, transform);
+      if (node.mesh >= 0) place(node.mesh, transform, visit, node.skin);
       for (auto child = node.children.rbegin(); child != node.children.rend(); ++child)
-        stack.push_back({*child, transform});
+        stack.push_back({*child, visit, transform});
     }
+    buildSkins(rest);
+    rig_.animations = gltf::readAnimations(model_);
+    const bool moves = !rig_.animations.empty() || !rig_.skins.empty() ||
+                       std::any_of(out_.meshes.begin(), out_.meshes.end(),
+                                   [](const Mesh& mesh) { return !mesh.targets.empty(); });
+    if (!moves) return;
+    poseRig(rig_, std::nullopt, 0.0f, glm::mat4(1.0f), out_.objects);
+    out_.rig = std::make_shared<const Rig>(std::move(rig_));
   }
 
   const gltf::PrimitiveStats& stats() const { return stats_; }
-  bool skinned() const { return skinned_; }
   bool placedAnyMesh() const { return !parts_.empty(); }
 
  private:
-  // One object per drawn primitive of `mesh`, converting the mesh on its first use.
-  void place(int mesh, const glm::mat4& transform) {
+  // One object per drawn primitive of `mesh`, converting the mesh on its first use;
+  // `visit` is its node's RigNode (-1: none) and `skin` the node's glTF skin.
+  void place(int mesh, const glm::mat4& transform, std::int32_t visit, int skin) {
     auto found = parts_.find(mesh);
     if (found == parts_.end()) {
       std::vector<std::uint32_t> parts;
@@ -337,7 +423,67 @@ class SceneBuilder {
     for (const std::uint32_t part : found->second) {
       if (out_.objects.size() >= kMaxObjects)
         throw Error("places more than " + std::to_string(kMaxObjects) + " objects");
+      if (visit >= 0) {
+        // A skin moves only a mesh with JOINTS_0 and WEIGHTS_0; without them the node's
+        // transform places it as usual.
+        const bool skinned = skin >= 0 && !out_.meshes[part].skin.empty();
+        rig_.objects.push_back({.object = static_cast<std::uint32_t>(out_.objects.size()),
+                                .node = static_cast<std::uint32_t>(visit),
+                                .skin = skinned ? skin : -1});
+      }
       out_.objects.push_back(SceneObject{part, transform});
+    }
+  }
+
+  // The RigNode of file node `node`: its first visit, or, for a joint outside the drawn
+  // scene, new RigNodes for it and the ancestors not visited yet.
+  std::uint32_t visitOf(int node, const std::vector<RigNode>& rest,
+                        const std::vector<int>& parents) {
+    std::vector<int> chain;
+    for (int n = node; n >= 0 && firstVisit_[std::size_t(n)] < 0; n = parents[std::size_t(n)])
+      chain.push_back(n);
+    for (auto n = chain.rbegin(); n != chain.rend(); ++n) {
+      const int parent = parents[std::size_t(*n)];
+      rig_.nodes.push_back(rest[std::size_t(*n)]);
+      rig_.nodes.back().parent = parent >= 0 ? firstVisit_[std::size_t(parent)] : -1;
+      firstVisit_[std::size_t(*n)] = static_cast<std::int32_t>(rig_.nodes.size() - 1);
+    }
+    return static_cast<std::uint32_t>(firstVisit_[std::size_t(node)]);
+  }
+
+  // The skins the placed objects use, in the rig's numbering, their joints checked
+  // against the meshes' JOINTS_0.
+  void buildSkins(const std::vector<RigNode>& rest) {
+    const std::vector<int> parents = firstParents(model_.nodes);
+    std::map<int, std::int32_t> built;  // glTF skin -> rig skin
+    for (RigObject& bound : rig_.objects) {
+      if (bound.skin < 0) continue;
+      const int index = bound.skin;
+      const tinygltf::Skin& file = model_.skins[static_cast<std::size_t>(index)];
+      const std::string name = "skin " + std::to_string(index);
+      auto found = built.find(index);
+      if (found == built.end()) {
+        if (file.joints.empty()) throw Error(name + " has no joints");
+        if (file.joints.size() > kMaxJoints)
+          throw Error(name + " has " + std::to_string(file.joints.size()) +
+                      " joints, more than the " + std::to_string(kMaxJoints) + " allowed");
+        Skin skin;
+        for (const int joint : file.joints) {
+          if (joint < 0 || static_cast<std::size_t>(joint) >= model_.nodes.size())
+            throw Error(name + " has joint " + std::to_string(joint) + ", which does not exist (" +
+                        std::to_string(model_.nodes.size()) + " nodes)");
+          skin.joints.push_back(visitOf(joint, rest, parents));
+        }
+        skin.inverseBind = inverseBindMatrices(model_, file, index);
+        rig_.skins.push_back(std::move(skin));
+        found = built.emplace(index, std::int32_t(rig_.skins.size() - 1)).first;
+      }
+      const Mesh& mesh = out_.meshes[out_.objects[bound.object].mesh];
+      const std::uint32_t joint = largestJoint(mesh);
+      if (joint >= file.joints.size())
+        throw Error("mesh '" + mesh.name + "' uses joint " + std::to_string(joint) + " but " +
+                    name + " has " + std::to_string(file.joints.size()) + " joints");
+      bound.skin = found->second;
     }
   }
 
@@ -347,7 +493,8 @@ class SceneBuilder {
   gltf::PrimitiveOptions options_;
   gltf::PrimitiveStats stats_;
   std::map<int, std::vector<std::uint32_t>> parts_;  // glTF mesh -> out.meshes indices
-  bool skinned_ = false;
+  Rig rig_;
+  std::vector<std::int32_t> firstVisit_;  // file node -> its first RigNode, -1: none yet
 };
 
 std::string plural(std::size_t n, const char* one, const char* many) {
@@ -395,8 +542,9 @@ void addSummaryWarnings(const SceneBuilder& builder, std::vector<std::string>& w
   if (stats.leftoverIndices)
     warnings.push_back("ignored " + plural(stats.leftoverIndices, "index", "indices") +
                        " left over after the last whole triangle");
-  if (builder.skinned() || stats.withMorphTargets)
-    warnings.push_back("skins and morph targets are ignored; the bind pose is drawn");
+  if (stats.extraJointSets)
+    warnings.push_back(plural(stats.extraJointSets, "primitive has", "primitives have") +
+                       " JOINTS_1: only the first four joints of each vertex move it");
 }
 
 LoadedModel load(const std::filesystem::path& path) {

@@ -102,6 +102,72 @@ std::string meshName(const tinygltf::Mesh& mesh, int meshIndex, int primitive) {
   return name;
 }
 
+const AttributeRule kJointsRule{
+    "JOINTS_0", {TINYGLTF_TYPE_VEC4}, {{kUnsignedByte, false}, {kUnsignedShort, false}}};
+const AttributeRule kWeightsRule{"WEIGHTS_0",
+                                 {TINYGLTF_TYPE_VEC4},
+                                 {{kFloat, false}, {kUnsignedByte, true}, {kUnsignedShort, true}}};
+
+// JOINTS_0 and WEIGHTS_0 (both or neither; the file's skin checks the joint indices). The
+// weights must be finite and non-negative; a sum off 1 (exporters round, or normalize
+// bytes badly) is renormalized, a sum of 0 refused.
+std::vector<SkinInfluence> readSkin(const tinygltf::Model& model, int joints, int weights) {
+  if (joints < 0 && weights < 0) return {};
+  if (joints < 0 || weights < 0)
+    throw Error(joints < 0 ? "has WEIGHTS_0 without JOINTS_0" : "has JOINTS_0 without WEIGHTS_0");
+  const FloatArray jointValues = readFloats(model, joints, kJointsRule);
+  const FloatArray weightValues = readFloats(model, weights, kWeightsRule);
+  std::vector<SkinInfluence> skin(jointValues.count);
+  for (std::size_t i = 0; i < skin.size(); ++i) {
+    float sum = 0.0f;
+    for (int k = 0; k < 4; ++k) {
+      skin[i].joints[k] = static_cast<std::uint32_t>(jointValues.at(i, k));
+      const float weight = weightValues.at(i, k);
+      if (!std::isfinite(weight) || weight < 0.0f)
+        throw Error("WEIGHTS_0 (accessor " + std::to_string(weights) + ") of vertex " +
+                    std::to_string(i) + " has a negative, NaN or infinite weight");
+      skin[i].weights[k] = weight;
+      sum += weight;
+    }
+    if (!(sum > 1e-6f))
+      throw Error("WEIGHTS_0 (accessor " + std::to_string(weights) + ") of vertex " +
+                  std::to_string(i) + " sum to 0");
+    skin[i].weights /= sum;
+  }
+  return skin;
+}
+
+// The primitive's morph targets: POSITION and NORMAL offsets, one per vertex (TANGENT and
+// the rest are not drawn).
+std::vector<MorphTarget> readTargets(const tinygltf::Model& model,
+                                     const tinygltf::Primitive& primitive, std::size_t count,
+                                     const PrimitiveOptions& options) {
+  std::vector<MorphTarget> targets;
+  for (std::size_t t = 0; t < primitive.targets.size(); ++t) {
+    MorphTarget& target = targets.emplace_back();
+    for (const auto& [name, index] : primitive.targets[t]) {
+      if (name != "POSITION" && name != "NORMAL") continue;
+      const std::string what = "morph target " + std::to_string(t) + " " + name;
+      AttributeRule rule{what.c_str(), {TINYGLTF_TYPE_VEC3}, {{kFloat, false}}};
+      if (options.quantized)
+        for (int type : {kByte, kShort}) rule.encodings.push_back({type, true});
+      const FloatArray values = readFloats(model, index, rule);
+      if (values.count != count)
+        throw Error(what + " has " + std::to_string(values.count) + " elements but POSITION has " +
+                    std::to_string(count));
+      std::vector<glm::vec3>& offsets = name == "POSITION" ? target.positions : target.normals;
+      offsets.resize(count);
+      for (std::size_t i = 0; i < count; ++i) {
+        offsets[i] = {values.at(i, 0), values.at(i, 1), values.at(i, 2)};
+        if (!std::isfinite(offsets[i].x + offsets[i].y + offsets[i].z))
+          throw Error(what + " (accessor " + std::to_string(index) + ") of vertex " +
+                      std::to_string(i) + " is NaN or infinite");
+      }
+    }
+  }
+  return targets;
+}
+
 // The primitive's vertices and triangle list, before validation.
 Mesh readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
                    MaterialConverter& materials, const PrimitiveOptions& options,
@@ -117,7 +183,6 @@ Mesh readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim
       throw Error("attribute " + name + " has " + std::to_string(attributeCount) +
                   " elements but POSITION has " + std::to_string(count));
   }
-  if (!primitive.targets.empty()) stats.withMorphTargets++;
 
   const std::uint32_t material = materials.material(primitive.material);
   const std::string texcoordName =
@@ -153,6 +218,11 @@ Mesh readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim
     if (opaque) vertex.color |= 0xFF000000u;  // alpha in the high byte, ignored when OPAQUE
     vertex.material = material;
   }
+
+  mesh.skin = readSkin(model, attribute("JOINTS_0"), attribute("WEIGHTS_0"));
+  mesh.targets = readTargets(model, primitive, count, options);
+  if (!mesh.targets.empty()) stats.withMorphTargets++;
+  if (attribute("JOINTS_1") >= 0) stats.extraJointSets++;
 
   std::vector<std::uint32_t> sequence;
   if (primitive.indices >= 0) {

@@ -19,7 +19,8 @@ struct PrimitiveStats {
   std::size_t notTriangles = 0;         // points and lines: skipped
   std::size_t withoutPositions = 0;     // skipped, as the spec says
   std::size_t degenerateTriangles = 0;  // removed by validateMesh
-  std::size_t withMorphTargets = 0;     // targets ignored: the base shape is drawn
+  std::size_t withMorphTargets = 0;     // drawn as their weights say
+  std::size_t extraJointSets = 0;       // JOINTS_1 and up: only the first four influences
   std::size_t leftoverIndices = 0;      // of triangle lists not a multiple of 3: dropped
 };
 

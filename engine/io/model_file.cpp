@@ -90,15 +90,17 @@ void addModel(Scene& scene, LoadedModel model, const glm::mat4& transform,
     scene.materials.push_back(std::move(material));
   }
   for (Texture& texture : model.textures) scene.textures.push_back(std::move(texture));
-  for (SceneObject object : model.objects) {
+  for (SceneObject& object : model.objects) {
     assert(object.mesh < model.meshes.size());
     object.mesh += meshOffset;
     object.transform = transform * object.transform;
-    scene.objects.push_back(object);
+    scene.objects.push_back(std::move(object));
   }
   scene.models.push_back(Model{.name = model.name,
                                .firstObject = objectOffset,
-                               .objectCount = static_cast<std::uint32_t>(model.objects.size())});
+                               .objectCount = static_cast<std::uint32_t>(model.objects.size()),
+                               .placement = transform,
+                               .rig = std::move(model.rig)});
 }
 
 }  // namespace celvk

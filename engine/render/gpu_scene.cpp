@@ -18,6 +18,7 @@
 #include "scene/mesh_clusters.h"
 #include "scene/mesh_processing.h"
 #include "scene/mesh_topology.h"
+#include "scene/rig.h"
 #include "scene/shadow_projection.h"
 
 namespace celvk {
@@ -103,7 +104,9 @@ std::uint64_t uploadPeakBytes(const Mesh& mesh) {
 
 GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, const Scene& scene,
                    uint32_t frameSlots)
-    : context_(context), objects_(scene.objects) {
+    : context_(context),
+      objects_(scene.objects),
+      deformer_(context, pipelines.shaderDirectory(), frameSlots) {
   VkDevice device = context.device();
   if (scene.lights.size() > MAX_LIGHTS)
     throw Error("the scene has " + std::to_string(scene.lights.size()) + " lights; at most " +
@@ -204,12 +207,24 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
     for (const DrawRange& range : meshes_[object.mesh].ranges)
       triangleCount_ += range.indexCount / 3;
 
+  // Objects that a skin or morph targets move get their posed copies (MeshDeformer).
+  deformed_.assign(objects_.size(), kNotDeformed);
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    const Mesh& mesh = scene.meshes[objects_[i].mesh];
+    const GpuMesh& gpuMesh = meshes_[objects_[i].mesh];
+    const bool skinned = !mesh.skin.empty() && !objects_[i].joints.empty();
+    if (!gpuMesh.ranges.empty() && (skinned || !mesh.targets.empty()))
+      deformed_[i] = deformer_.add(mesh, objects_[i], gpuMesh.vertices, gpuMesh.weldedNormals);
+  }
+  deformer_.finish();
+
   // Frame slots: camera + lights UBO and set 0 each.
   const VkDeviceSize uboAlignment = context.properties().limits.minUniformBufferOffsetAlignment;
   lightsOffset_ = alignUp(sizeof(gpu::FrameUniforms), uboAlignment);
   shadowsOffset_ = alignUp(lightsOffset_ + sizeof(gpu::LightsUniforms), uboAlignment);
   const VkDeviceSize frameBytes = shadowsOffset_ + sizeof(gpu::ShadowUniforms);
   frames_.resize(frameSlots);
+  for (uint32_t index = 0; index < frameSlots; ++index) updatePoses(frames_[index], index, scene);
   for (FrameSlot& slot : frames_) {
     slot.uniforms =
         createBuffer(context, frameBytes, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
@@ -310,13 +325,15 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
     gpuMesh.ranges.back().indexCount += 3;
   }
 
-  gpuMesh.vertices =
-      createBufferWithData(context_, mesh.vertices.data(), mesh.vertices.size() * sizeof(Vertex),
-                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  // A deformable mesh is also what the skin and morph pre-pass reads.
+  const VkBufferUsageFlags usage =
+      VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
+      (mesh.deformable() ? VkBufferUsageFlags(VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) : 0);
+  gpuMesh.vertices = createBufferWithData(context_, mesh.vertices.data(),
+                                          mesh.vertices.size() * sizeof(Vertex), usage);
   const std::vector<glm::vec3> welded = weldedNormals(mesh);
   gpuMesh.weldedNormals =
-      createBufferWithData(context_, welded.data(), welded.size() * sizeof(glm::vec3),
-                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+      createBufferWithData(context_, welded.data(), welded.size() * sizeof(glm::vec3), usage);
   gpuMesh.indices =
       createBufferWithData(context_, indices.data(), indices.size() * sizeof(uint32_t),
                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
@@ -327,6 +344,7 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
                            const ToonSettings& toon, const ShadowSettings& shadows,
                            ObjectRange shadowCasters) {
   FrameSlot& frame = frames_.at(slot);
+  updatePoses(frame, slot, scene);
   frame.view = scene.camera.view();
   frame.projection = scene.camera.projection(aspect);
   frame.eye = scene.camera.eye;
@@ -360,7 +378,7 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
     plannable.resolution =
         std::clamp(shadows.resolution, kMinShadowResolution, kMaxShadowResolution);
     frame.shadowPlan = planShadowMaps(std::span(scene.lights).first(count), plannable,
-                                      worldBounds(shadowCasters), scene.camera, aspect);
+                                      worldBounds(frame, shadowCasters), scene.camera, aspect);
   }
   lights.count.y = validShadowPcf(shadows.pcf) ? (shadows.pcf - 1) / 2 : 0;
   gpu::ShadowUniforms shadowUniforms{};
@@ -380,13 +398,39 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
   std::memcpy(mapped + shadowsOffset_, &shadowUniforms, sizeof(shadowUniforms));
 }
 
-Bounds GpuScene::worldBounds(ObjectRange objects) const {
+void GpuScene::updatePoses(FrameSlot& frame, uint32_t slot, const Scene& scene) {
+  if (scene.objects.size() != objects_.size())
+    throw Error("the scene has " + std::to_string(scene.objects.size()) + " objects, " +
+                std::to_string(objects_.size()) + " were uploaded");
+  frame.transforms.resize(objects_.size());
+  frame.bounds.resize(objects_.size());
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    const SceneObject& object = scene.objects[i];
+    frame.transforms[i] = object.transform;
+    const uint32_t mesh = objects_[i].mesh;
+    if (deformed_[i] == kNotDeformed) {
+      frame.bounds[i] = meshes_[mesh].bounds;
+      continue;
+    }
+    frame.bounds[i] = deformedBounds(scene.meshes[mesh], meshes_[mesh].bounds, object);
+    deformer_.updatePose(slot, deformed_[i], object);
+  }
+}
+
+std::array<VkBuffer, 2> GpuScene::vertexBuffers(uint32_t slot, std::size_t i) const {
+  if (deformed_[i] != kNotDeformed)
+    return {deformer_.vertices(slot, deformed_[i]), deformer_.welded(slot, deformed_[i])};
+  const GpuMesh& mesh = meshes_[objects_[i].mesh];
+  return {mesh.vertices.get(), mesh.weldedNormals.get()};
+}
+
+Bounds GpuScene::worldBounds(const FrameSlot& frame, ObjectRange objects) const {
   Bounds bounds{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
   const auto [first, end] = objectSpan(objects);
   for (std::size_t i = first; i < end; ++i) {
     const GpuMesh& mesh = meshes_[objects_[i].mesh];
     if (mesh.ranges.empty()) continue;
-    const Bounds box = worldBox(objects_[i].transform, mesh.bounds);
+    const Bounds box = worldBox(frame.transforms[i], frame.bounds[i]);
     bounds.min = glm::min(bounds.min, box.min);
     bounds.max = glm::max(bounds.max, box.max);
   }
@@ -400,21 +444,21 @@ void GpuScene::drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32
   const glm::mat4& clipFromWorld = frame.shadowPlan.layers.at(layer);
   const auto [first, end] = objectSpan(frame.shadowCasters);
   for (std::size_t i = first; i < end; ++i) {
-    const SceneObject& object = objects_[i];
-    const GpuMesh& mesh = meshes_[object.mesh];
+    const GpuMesh& mesh = meshes_[objects_[i].mesh];
     if (mesh.ranges.empty()) continue;
-    const gpu::ShadowConstants constants{.clipFromObject = clipFromWorld * object.transform};
+    const glm::mat4& transform = frame.transforms[i];
+    const gpu::ShadowConstants constants{.clipFromObject = clipFromWorld * transform};
     vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(constants),
                        &constants);
     // A closed mesh's far side from the light makes the same shadow as its near side, with
     // half the fragments of both and no lit face comparing against itself: front faces
     // culled. An open one (a floor, a leaf) casts with both.
-    const bool mirrored = glm::determinant(glm::mat3(object.transform)) < 0.0f;
+    const bool mirrored = glm::determinant(glm::mat3(transform)) < 0.0f;
     vkCmdSetFrontFace(commands,
                       mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
     vkCmdSetCullMode(commands, mesh.closed ? VK_CULL_MODE_FRONT_BIT : VK_CULL_MODE_NONE);
     const VkDeviceSize offset = 0;
-    const VkBuffer vertices = mesh.vertices.get();
+    const VkBuffer vertices = vertexBuffers(slot, i)[0];
     vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(commands, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
     // The ranges split the index buffer by material; depth needs none of that: one draw.
@@ -434,10 +478,13 @@ void GpuScene::markCoverage(uint32_t slot, ObjectRange objects, int32_t margin,
   const glm::mat4 clipFromWorld = frame.projection * frame.view;
   const auto [first, end] = objectSpan(objects);
   for (std::size_t i = first; i < end; ++i) {
-    const SceneObject& object = objects_[i];
-    const GpuMesh& mesh = meshes_[object.mesh];
+    const GpuMesh& mesh = meshes_[objects_[i].mesh];
     if (mesh.ranges.empty()) continue;
-    if (!markProjected(cover, clipFromWorld * object.transform, mesh.bounds, mesh.clusters,
+    // A posed mesh's clusters moved with it: only its whole box is known.
+    const std::span<const Bounds> clusters = deformed_[i] == kNotDeformed
+                                                 ? std::span<const Bounds>(mesh.clusters)
+                                                 : std::span<const Bounds>();
+    if (!markProjected(cover, clipFromWorld * frame.transforms[i], frame.bounds[i], clusters,
                        margin)) {
       cover.markAll();
       return;
@@ -469,29 +516,28 @@ void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout la
                           &frame.set, 0, nullptr);
   const auto [first, end] = objectSpan(options.objects);
   for (std::size_t i = first; i < end; ++i) {
-    const SceneObject& object = objects_[i];
-    const GpuMesh& mesh = meshes_[object.mesh];
+    const GpuMesh& mesh = meshes_[objects_[i].mesh];
     if (mesh.ranges.empty()) continue;
+    const glm::mat4& transform = frame.transforms[i];
     const gpu::DrawConstants constants{
-        .model = object.transform,
-        .normalMatrix = glm::mat3x4(eyeNormalMatrix(frame.view, object.transform))};
+        .model = transform, .normalMatrix = glm::mat3x4(eyeNormalMatrix(frame.view, transform))};
     vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(constants),
                        &constants);
     // A mirroring transform turns counter-clockwise triangles clockwise on screen.
-    const bool mirrored = glm::determinant(glm::mat3(object.transform)) < 0.0f;
+    const bool mirrored = glm::determinant(glm::mat3(transform)) < 0.0f;
     vkCmdSetFrontFace(commands, options.clockwiseFrontFaces != mirrored
                                     ? VK_FRONT_FACE_CLOCKWISE
                                     : VK_FRONT_FACE_COUNTER_CLOCKWISE);
     const std::array<VkDeviceSize, 2> offsets{0, 0};
-    const std::array<VkBuffer, 2> vertexBuffers{mesh.vertices.get(), mesh.weldedNormals.get()};
-    vkCmdBindVertexBuffers(commands, 0, options.weldedNormals ? 2 : 1, vertexBuffers.data(),
+    const std::array<VkBuffer, 2> buffers = vertexBuffers(slot, i);
+    vkCmdBindVertexBuffers(commands, 0, options.weldedNormals ? 2 : 1, buffers.data(),
                            offsets.data());
     vkCmdBindIndexBuffer(commands, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
     // With the winding toggled, "back" faces are the near side: never culled when
     // double-sided, or the picture would change.
     const bool cullDoubleSided =
         options.cullBackFaces && !options.clockwiseFrontFaces && mesh.closed &&
-        backFacesHidden(frame.eye, frame.nearReach, object.transform, mesh.bounds);
+        backFacesHidden(frame.eye, frame.nearReach, transform, frame.bounds[i]);
     for (const DrawRange& range : mesh.ranges) {
       vkCmdSetCullMode(commands, options.cullFrontFaces ? VK_CULL_MODE_FRONT_BIT
                                  : options.cullBackFaces && (!range.doubleSided || cullDoubleSided)

@@ -3,6 +3,7 @@
 // Built once from a Scene; per-frame data is rewritten with updateFrame() before drawing.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "core/handle.h"
 #include "core/memory.h"
 #include "render/gpu_texture.h"
+#include "render/mesh_deformer.h"
 #include "render/toon_textures.h"
 #include "scene/scene.h"
 #include "scene/screen_rect.h"
@@ -50,7 +52,9 @@ class GpuScene {
   GpuScene(const Context& context, const ShadingPipelines& pipelines, const Scene& scene,
            uint32_t frameSlots = 1);
 
-  // Writes the camera, M and the lights (transformed to eye space) for `slot`.
+  // Writes the camera, M, the lights (transformed to eye space) and the objects' poses
+  // (transforms, joint matrices, morph weights: scene/rig.h) for `slot`. `scene` must
+  // have the objects it was built from, posed as it likes.
   // `aspect` is the target's width / height; `levels` is M (>= 1).
   // `toon`: the parameters of the cel pipelines' toon options (scene/toon.h).
   // `shadows`: when enabled, plans the casting lights' maps over `shadowCasters` (what the
@@ -66,6 +70,12 @@ class GpuScene {
   // viewport, scissor and depth bias are the caller's.
   void drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32_t layer,
                          VkPipelineLayout layout) const;
+
+  // The skin and morph pre-pass of `slot` (MeshDeformer), before any pass that draws.
+  void recordDeformation(VkCommandBuffer commands, uint32_t slot) const {
+    deformer_.record(commands, slot);
+  }
+  bool hasDeformedObjects() const { return !deformer_.empty(); }
 
   // Binds set 0 of `slot` and draws every object: one draw per group of triangles that
   // share a texture and sidedness, front faces flipped for mirroring transforms.
@@ -112,13 +122,20 @@ class GpuScene {
     uint32_t lightCount = 0;  // lights.count.x as last written
     ShadowPlan shadowPlan;
     ObjectRange shadowCasters;
+    // Per object as last posed: object -> world, and the object-space box of its vertices.
+    std::vector<glm::mat4> transforms;
+    std::vector<Bounds> bounds;
   };
+  static constexpr uint32_t kNotDeformed = UINT32_MAX;
 
   // [first, end) of objects_ that `objects` names, clipped to the scene.
   std::pair<std::size_t, std::size_t> objectSpan(ObjectRange objects) const;
   GpuMesh uploadMesh(const Mesh& mesh, const Scene& scene) const;
-  // The world box of `objects` (the zero box when they draw nothing).
-  Bounds worldBounds(ObjectRange objects) const;
+  // The world box of `objects` in `frame` (the zero box when they draw nothing).
+  Bounds worldBounds(const FrameSlot& frame, ObjectRange objects) const;
+  void updatePoses(FrameSlot& frame, uint32_t slot, const Scene& scene);
+  // The vertex buffers object `i` draws in `slot`: the mesh's, or its posed copy.
+  std::array<VkBuffer, 2> vertexBuffers(uint32_t slot, std::size_t i) const;
 
   const Context& context_;
   DescriptorPoolHandle pool_;
@@ -130,6 +147,8 @@ class GpuScene {
   std::vector<GpuMesh> meshes_;
   std::vector<FrameSlot> frames_;
   std::vector<SceneObject> objects_;
+  std::vector<uint32_t> deformed_;  // per object: its MeshDeformer index, or kNotDeformed
+  MeshDeformer deformer_;
   VkDeviceSize lightsOffset_ = 0;
   VkDeviceSize shadowsOffset_ = 0;  // ShadowUniforms in each frame slot's buffer
   std::size_t triangleCount_ = 0;

@@ -91,6 +91,7 @@ ShadingPipelines::ShadingPipelines(const Context& context,
     : formats_(formats),
       cache_(context.pipelineCache()),
       device_(context.device()),
+      shaderDirectory_(shaderDirectory),
       build_(when),
       hasWireframe_(wireframe),
       outline_(context, shaderDirectory, formats.color) {

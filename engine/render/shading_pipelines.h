@@ -152,6 +152,9 @@ class ShadingPipelines {
   const OutlinePipelines& outline() const { return outline_; }
   const HullOutlinePipelines& hullOutline() const { return hullOutline_; }
 
+  // Where the pipelines' SPIR-V came from (the skin pre-pass loads its shader there too).
+  const std::filesystem::path& shaderDirectory() const { return shaderDirectory_; }
+
  private:
   struct Modules;
   struct PendingRebuild;
@@ -165,6 +168,7 @@ class ShadingPipelines {
   PipelineLayoutHandle shadowCasterLayout_;
   VkPipelineCache cache_ = VK_NULL_HANDLE;  // the Context's, shared by every pipeline
   VkDevice device_ = VK_NULL_HANDLE;
+  std::filesystem::path shaderDirectory_;
   PipelineBuild build_ = PipelineBuild::UpFront;
   bool hasWireframe_ = false;
   std::vector<uint32_t> upFrontToonMasks_;  // UpFront: the masks built (0 first)

@@ -21,10 +21,30 @@ inline Vertex makeVertex(const glm::vec3& position, const glm::vec3& normal) {
   return Vertex{position, normal, glm::vec2(0.0f), kWhite, 0u};
 }
 
+// A vertex's skin: up to four joints (indices into its object's SceneObject::joints) and
+// their weights, which sum to 1.
+struct SkinInfluence {
+  glm::uvec4 joints{0u};
+  glm::vec4 weights{1.0f, 0.0f, 0.0f, 0.0f};
+};
+
+// A morph target: per-vertex offsets added, times the target's weight, to the base mesh.
+// An empty array offsets nothing.
+struct MorphTarget {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+};
+
 struct Mesh {
   std::string name;
   std::vector<Vertex> vertices;
   std::vector<std::uint32_t> indices;  // three per triangle
+  // Deformation (scene/rig.h poses it, the GPU applies it): one influence per vertex or
+  // none; morph targets with one offset per vertex in each array they have.
+  std::vector<SkinInfluence> skin;
+  std::vector<MorphTarget> targets;
+
+  bool deformable() const { return !skin.empty() || !targets.empty(); }
 
   std::size_t triangleCount() const { return indices.size() / 3; }
 };

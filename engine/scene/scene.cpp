@@ -48,9 +48,12 @@ Bounds objectBounds(const Scene& scene, std::uint32_t firstObject, std::uint32_t
     const SceneObject& object = scene.objects[i];
     assert(object.mesh < scene.meshes.size());
     if (object.mesh >= scene.meshes.size()) continue;
-    for (const Vertex& vertex : scene.meshes[object.mesh].vertices) {
-      // Object transforms are affine (w stays 1).
-      const glm::vec3 point = glm::vec3(object.transform * glm::vec4(vertex.position, 1.0f));
+    const Mesh& mesh = scene.meshes[object.mesh];
+    for (std::uint32_t v = 0; v < mesh.vertices.size(); ++v) {
+      // As posed (scene/rig.h); object transforms are affine (w stays 1).
+      const glm::vec3 local =
+          mesh.deformable() ? deformedPosition(mesh, object, v) : mesh.vertices[v].position;
+      const glm::vec3 point = glm::vec3(object.transform * glm::vec4(local, 1.0f));
       bounds.min = empty ? point : glm::min(bounds.min, point);
       bounds.max = empty ? point : glm::max(bounds.max, point);
       empty = false;

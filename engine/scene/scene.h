@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,6 +15,7 @@
 #include "scene/camera.h"
 #include "scene/mesh.h"
 #include "scene/rgba_image.h"
+#include "scene/rig.h"
 #include "scene/toon_lookup.h"
 
 namespace celvk {
@@ -105,9 +107,15 @@ std::optional<LightType> findLightType(std::string_view name);
 // One drawn instance: a mesh of the scene placed by a transform. Its materials come from
 // the vertices' material indices. A transform with a negative determinant mirrors the
 // mesh, and the renderer flips the front face for it.
+// A skinned object's vertices are placed by its joints instead (glTF ignores the skinned
+// mesh node's own transform): world = transform * sum(weight * joints[j]) * position.
 struct SceneObject {
   std::uint32_t mesh = 0;     // index into Scene::meshes
   glm::mat4 transform{1.0f};  // object -> world
+  // The pose (scene/rig.h): joint matrices of a skinned object (empty: not skinned) and a
+  // weight per morph target of its mesh (missing ones are 0).
+  std::vector<glm::mat4> joints;
+  std::vector<float> morphWeights;
 };
 
 // A model as the user sees it: what one file or built-in added (the paper's array of
@@ -116,6 +124,10 @@ struct Model {
   std::string name;
   std::uint32_t firstObject = 0;
   std::uint32_t objectCount = 0;
+  glm::mat4 placement{1.0f};  // model -> world, as added (addModel)
+  // The file's node hierarchy, skins and animations; null for a model that cannot move.
+  // Shared: immutable once loaded, so copies of a Scene share it.
+  std::shared_ptr<const Rig> rig;
 };
 
 struct Scene {

@@ -243,6 +243,29 @@ struct Vertex {
   uint material;  // index into the material array
 };
 
+// The skin and morph pre-pass (deform.comp, render/mesh_deformer.h): one set per deformed
+// object and frame slot, storage buffers only. It writes the posed Vertex array and the
+// posed welded normals that every pass then draws as if they were the mesh's own.
+#define DEFORM_GROUP_SIZE 64
+#define BINDING_DEFORM_BASE_VERTICES 0   // Vertex[], read as uint words
+#define BINDING_DEFORM_BASE_WELDED 1     // vec3[] tightly packed, read as floats
+#define BINDING_DEFORM_INFLUENCES 2      // SkinInfluence[] per vertex
+#define BINDING_DEFORM_TARGETS 3         // vec4 pairs (position, normal) [target][vertex]
+#define BINDING_DEFORM_JOINTS 4          // mat4 pairs (skin, normal) per joint, this frame
+#define BINDING_DEFORM_WEIGHTS 5         // float per morph target, this frame
+#define BINDING_DEFORM_OUT_VERTICES 6    // Vertex[] as uint words
+#define BINDING_DEFORM_OUT_WELDED 7      // vec3[] as floats
+#define DEFORM_BINDING_COUNT 8
+
+struct DeformConstants {
+  uvec4 counts;  // x: vertices, y: joints (0: not skinned), z: morph targets, w: 0
+};
+
+struct SkinInfluence {
+  uvec4 joints;
+  vec4 weights;  // sum to 1
+};
+
 #ifdef __cplusplus
 }  // namespace celvk::gpu
 #endif

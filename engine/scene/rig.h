@@ -1,0 +1,79 @@
+// What makes a loaded model move: its node hierarchy (glTF nodes, each with a rest
+// translation, rotation and scale), skins (joints and inverse bind matrices), the nodes its
+// objects hang from, and its animations. Posing evaluates the hierarchy at a time of an
+// animation (or at rest) and writes every object's transform, joint matrices and morph
+// weights, which is all the renderer reads (SceneObject). CPU only, glm only.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "scene/animation.h"
+
+namespace celvk {
+
+struct Bounds;
+struct Mesh;
+struct Scene;
+struct SceneObject;
+
+// One visit of a file's node: a node reached along two paths of a DAG is two RigNodes.
+struct RigNode {
+  std::uint32_t source = 0;  // the file's node index: what animation channels name
+  std::int32_t parent = -1;  // index into Rig::nodes, always before this one; -1: a root
+  glm::vec3 translation{0.0f};
+  glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::vec3 scale{1.0f};
+  std::optional<glm::mat4> matrix;  // given instead of the three above (never animated)
+  std::vector<float> weights;       // morph weights at rest (the node's, else its mesh's)
+};
+
+struct Skin {
+  std::vector<std::uint32_t> joints;   // indices into Rig::nodes
+  std::vector<glm::mat4> inverseBind;  // one per joint
+};
+
+// An object of the model (its index among the model's objects) and what moves it.
+struct RigObject {
+  std::uint32_t object = 0;
+  std::uint32_t node = 0;  // index into Rig::nodes
+  std::int32_t skin = -1;  // index into Rig::skins; -1: placed by its node
+};
+
+struct Rig {
+  std::vector<RigNode> nodes;  // parents first
+  std::vector<Skin> skins;
+  std::vector<RigObject> objects;
+  std::vector<Animation> animations;
+};
+
+// Writes the pose of `rig` into `objects` (the model's objects, as RigObject::object
+// indexes them): `animation` (an index into rig.animations; none: the rest pose) sampled
+// at `time` seconds, clamped to the clip. Every position ends in world space through
+// `placement` (Model::placement).
+void poseRig(const Rig& rig, std::optional<std::uint32_t> animation, float time,
+             const glm::mat4& placement, std::span<SceneObject> objects);
+
+// poseRig for model `model` of `scene`; a model without a rig is left as it is.
+void poseModel(Scene& scene, std::uint32_t model, std::optional<std::uint32_t> animation,
+               float time);
+
+// The animation of `rig` named `name`, or the index `name` spells; none when neither.
+std::optional<std::uint32_t> findAnimation(const Rig& rig, const std::string& name);
+
+// The object-space box that holds `mesh` as `object` deforms it: the rest box grown by the
+// weighted morph offsets, then, when skinned, the union of that box under every joint
+// matrix (a skinned vertex is a convex mix of its joints' images, as the weights sum to 1).
+Bounds deformedBounds(const Mesh& mesh, const Bounds& rest, const SceneObject& object);
+
+// A vertex of `mesh` as `object` deforms it, in object space (the GPU's pre-pass does the
+// same): the reference the tests compare against.
+glm::vec3 deformedPosition(const Mesh& mesh, const SceneObject& object, std::uint32_t vertex);
+
+}  // namespace celvk
