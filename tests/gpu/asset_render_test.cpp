@@ -57,6 +57,9 @@ bool drewSomething(const RgbaImage& image) {
 struct AssetCase {
   const char* name;  // golden name
   const char* path;  // relative to the assets folder
+  // A pose of an animation (celvk-render's --animation and --time); none: the rest pose.
+  const char* animation = "";
+  std::optional<float> time;
 };
 
 class AssetGoldenTest : public GpuTest, public ::testing::WithParamInterface<AssetCase> {};
@@ -66,7 +69,10 @@ TEST_P(AssetGoldenTest, MatchesGolden) {
   if (!assets) GTEST_SKIP() << "third-party assets not found (set CELVK_ASSETS_DIR)";
   const std::filesystem::path model = *assets / GetParam().path;
   if (!std::filesystem::exists(model)) GTEST_SKIP() << model << " is absent";
-  const RgbaImage image = renderWithOptions(optionsFor(model));
+  RenderOptions options = optionsFor(model);
+  options.animation = GetParam().animation;
+  options.time = GetParam().time;
+  const RgbaImage image = renderWithOptions(options);
   EXPECT_TRUE(drewSomething(image));
   const ::testing::AssertionResult result = matchesGolden(GetParam().name, image);
   std::cout << result.message() << "\n";
@@ -93,7 +99,21 @@ INSTANTIATE_TEST_SUITE_P(
                       AssetCase{"asset-teapot", "Teapot/obj/teapot.obj"},
                       AssetCase{"asset-retro-ufo", "RetroUFO/glb/retroufo.glb"},
                       AssetCase{"asset-texture-transform",
-                                "TextureTransformTest/glTF/TextureTransformTest.gltf"}),
+                                "TextureTransformTest/glTF/TextureTransformTest.gltf"},
+                      // Skins, morph targets and node animation at fixed times; CesiumMan's
+                      // three containers must give the same pose.
+                      AssetCase{"asset-cesium-man-walk-1s", "CesiumMan/glTF/CesiumMan.gltf", "",
+                                1.0f},
+                      AssetCase{"asset-cesium-man-walk-1s", "CesiumMan/glTF-Binary/CesiumMan.glb",
+                                "", 1.0f},
+                      AssetCase{"asset-cesium-man-walk-1s",
+                                "CesiumMan/glTF-Embedded/CesiumMan.gltf", "", 1.0f},
+                      AssetCase{"asset-fox-run", "Fox/glTF/Fox.gltf", "Run", 0.4f},
+                      AssetCase{"asset-fox-survey", "Fox/glTF/Fox.gltf", "0", 2.0f},
+                      AssetCase{"asset-box-animated", "BoxAnimated/glTF/BoxAnimated.gltf", "",
+                                1.5f},
+                      AssetCase{"asset-animated-morph-cube",
+                                "AnimatedMorphCube/glTF/AnimatedMorphCube.gltf", "", 1.0f}),
     [](const ::testing::TestParamInfo<AssetCase>& param) {
       std::string name = std::filesystem::path(param.param.path).filename().string();
       for (char& c : name)
