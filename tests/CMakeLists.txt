@@ -120,6 +120,7 @@ add_executable(celvk_gpu_tests
   gpu/pipeline_cache_test.cpp
   gpu/profiler_test.cpp
   gpu/shadow_test.cpp
+  gpu/skinning_test.cpp
   gpu/shader_loading_test.cpp
   gpu/shader_reload_test.cpp
   gpu/target_format_test.cpp
