@@ -12,7 +12,8 @@ target_compile_definitions(celvk_demo_tests PRIVATE
   CELVK_RESIZE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/resize_demo.sh"
   CELVK_RELOAD_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/reload_demo.sh"
   CELVK_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
-  CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+  CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  CELVK_ASSETS_DIR="${CELVK_ASSETS_DIR}")
 add_dependencies(celvk_demo_tests celvk-demo)
 celvk_precompile_test_headers(celvk_demo_tests)
 # One entry per test (each runs the demo under its own X server for seconds, so the

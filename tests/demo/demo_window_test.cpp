@@ -287,6 +287,38 @@ TEST_F(DemoWindowTest, MouseDragScrollAndTheHelpKey) {
   EXPECT_NE(result.out.find("wireframe"), std::string::npos);
 }
 
+// A skinned model's first clip plays from the start: the picture changes while it plays,
+// stays while paused (Space), and the step keys move it by one frame and back.
+TEST_F(DemoWindowTest, AnimationPlaysPausesAndSteps) {
+  const char* fromEnvironment = std::getenv("CELVK_ASSETS_DIR");
+  const std::filesystem::path assets =
+      fromEnvironment && *fromEnvironment ? fromEnvironment : CELVK_ASSETS_DIR;
+  const std::filesystem::path model = assets / "CesiumMan/glTF-Binary/CesiumMan.glb";
+  if (!std::filesystem::exists(model))
+    GTEST_SKIP() << model << " is absent (third-party assets: set CELVK_ASSETS_DIR)";
+  // Frames 2 and 40 lie a few hundred milliseconds of the walk apart.
+  writeText("script.txt", "2 screenshot " + file("playing-a.png").string() + "\n" +
+                              "40 screenshot " + file("playing-b.png").string() + "\n" +
+                              "41 key Space\n" + "43 screenshot " +
+                              file("paused-a.png").string() + "\n" + "60 screenshot " +
+                              file("paused-b.png").string() + "\n" + "61 key .\n" +
+                              "63 screenshot " + file("stepped.png").string() + "\n" +
+                              "64 key ,\n" + "66 screenshot " +
+                              file("stepped-back.png").string() + "\n" + "68 quit\n");
+  const ProcessResult result =
+      runDemo("--size 320x240 --model '" + model.string() + "' --script '" +
+              file("script.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.err.find("ignored"), std::string::npos) << result.err;
+  const RgbaImage pausedA = screenshot("paused-a.png");
+  ASSERT_GT(statsOf(pausedA).objectPixels, 1000u);
+  EXPECT_GT(differingPixels(screenshot("playing-a.png"), screenshot("playing-b.png")), 50u)
+      << "the walk moves while it plays";
+  EXPECT_EQ(differingPixels(pausedA, screenshot("paused-b.png")), 0u) << "paused: still";
+  EXPECT_GT(differingPixels(pausedA, screenshot("stepped.png")), 0u) << ". steps 1/60 s";
+  EXPECT_LE(differingPixels(pausedA, screenshot("stepped-back.png")), 10u) << ", steps back";
+}
+
 TEST_F(DemoWindowTest, ResizingUnmappingAndMappingKeepRendering) {
   // xdotool drives the window as a window manager would; F12 (through XTEST) takes the
   // last screenshot and Escape quits.
