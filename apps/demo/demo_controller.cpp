@@ -355,7 +355,7 @@ DemoController::DemoController(Scene scene, DemoState initial, float aspect, boo
     : scene_(std::move(scene)), state_(initial), aspect_(aspect) {
   if (scene_.models.empty()) throw Error("the demo needs at least one model");
   if (scene_.lights.empty()) scene_.lights.push_back(Light{});
-  state_.model = std::min<std::uint32_t>(state_.model, scene_.models.size() - 1);
+  state_.model = std::min(state_.model, static_cast<std::uint32_t>(scene_.models.size() - 1));
   state_.selectedLight = 0;
   if (modelsFromFlags) {
     showModel(state_.model);

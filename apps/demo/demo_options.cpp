@@ -167,6 +167,9 @@ const std::vector<DemoFlag>& demoFlags() {
          "vsync off, fixed frames: print frames per second, CPU and GPU frame times",
          [](const DemoOptions&) { return std::string("off"); },
          [](DemoOptions& o, const std::string&, const std::string&) { o.benchmark = true; }});
+    t.push_back({"--paused", "", "start with the model's animation paused (Space plays it)",
+                 [](const DemoOptions&) { return std::string("playing"); },
+                 [](DemoOptions& o, const std::string&, const std::string&) { o.paused = true; }});
     t.push_back(
         {"--headless", "", "no window: render the compare figure to --out and exit",
          [](const DemoOptions&) { return std::string("only without a display"); },

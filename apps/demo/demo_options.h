@@ -31,6 +31,7 @@ struct DemoOptions {
   std::string shaderSource;
   std::uint32_t exitAfter = 0;  // --frames N without --benchmark: quit after N frames
   bool benchmark = false;
+  bool paused = false;  // --paused: the animation starts paused (Space plays it)
   bool headless = false;               // render the compare figure to --out without a window
   std::string out = "celvk-demo.png";  // the headless figure
   bool help = false;

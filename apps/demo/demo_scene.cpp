@@ -21,6 +21,7 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
   result.state.toon = render.toon;
   result.state.shadows = render.shadows;
   result.state.compare = options.compare;
+  result.state.animationPaused = options.paused;
   result.state.compareShadings = options.compareShadings;
 
   if (!render.scene.empty()) {

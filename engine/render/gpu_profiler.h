@@ -19,7 +19,7 @@ class Context;
 
 // The timed passes. To time a new one (outline, composite, blit to the swapchain): add it
 // here and to kPasses, then record it inside `clock.time(commands, Pass::X, [&] { ... })`.
-enum class Pass : std::uint32_t { Frame, Shadow, Scene, Outline, Readback, Present };
+enum class Pass : std::uint32_t { Frame, Skin, Shadow, Scene, Outline, Readback, Present };
 
 struct PassInfo {
   Pass pass;
@@ -27,8 +27,10 @@ struct PassInfo {
   std::string_view description;
 };
 
-inline constexpr std::array<PassInfo, 6> kPasses{{
+inline constexpr std::array<PassInfo, 7> kPasses{{
     {Pass::Frame, "frame", "the whole command buffer of the frame"},
+    {Pass::Skin, "skin",
+     "skins and morph targets: the compute pre-pass that poses the deformed objects"},
     {Pass::Shadow, "shadow", "depth of the drawn objects into each casting light's shadow maps"},
     {Pass::Scene, "scene", "clear, draw every object into colour and depth, transitions"},
     {Pass::Outline, "outline",

@@ -61,7 +61,8 @@ void Renderer::recordFrame(VkCommandBuffer commands, const GpuScene& scene, uint
                            const glm::vec3& background, const FrameSettings& settings,
                            const PassClock& clock) const {
   const PipelineKey scenePipeline = pipelineKeys(scene, slot, settings).front();
-  scene.recordDeformation(commands, slot);
+  if (scene.hasDeformedObjects())
+    clock.time(commands, Pass::Skin, [&] { scene.recordDeformation(commands, slot); });
   if (scenePipeline.shadows) {
     shadowPass_.prepare(uint32_t(scene.shadowPlan(slot).layers.size()), settings.shadows);
     clock.time(commands, Pass::Shadow,
