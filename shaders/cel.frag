@@ -4,6 +4,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "alpha_mask.glsl"
 #include "normal_depth.glsl"
 #include "lighting.glsl"
 #include "toon.glsl"
@@ -36,6 +37,7 @@ void main() {
   // The material index interpolates to itself (all three vertices carry the same) but for
   // rounding: round() makes it whole again.
   uint material = uint(round(inEyePosition.w));
+  c.a = cutOut(material, c.a);
   vec3 shade = vec3(0.0);
   if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON))
     shade = lightColorSum() * toonShadeColor(material) * inIntensity.yzw *

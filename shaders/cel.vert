@@ -34,6 +34,7 @@ void main() {
   outBaseColor = vec4(baseColor, diffuse.a);
   outTexcoord = inTexcoord;
   outEyePosition.xyz = v.position;
+  outEyePosition.w = float(inMaterial);  // for alphaMode MASK and the toon options
 #ifdef CELVK_SHADOW_TERMS
   float terms[MAX_LIGHTS];
   celLightTerms(v.position, v.normal, terms);
@@ -41,8 +42,5 @@ void main() {
   outLightTerms[1] = vec4(terms[4], terms[5], terms[6], terms[7]);
 #endif
   // Written only for the options that read them: the paper's cel passes nothing more.
-  if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON)) {
-    outIntensity.yzw = inColor.rgb;
-    outEyePosition.w = float(inMaterial);
-  }
+  if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON)) outIntensity.yzw = inColor.rgb;
 }

@@ -5,6 +5,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "alpha_mask.glsl"
 #include "normal_depth.glsl"
 #include "lighting.glsl"
 #include "toon.glsl"
@@ -23,6 +24,7 @@ void main() {
   float intensity;
   celInputs(inEyePosition, inEyeNormal, diffuse.rgb, baseColor, intensity);
   vec4 c = vec4(baseColor, diffuse.a) * texture(baseColorTexture, inTexcoord);
+  c.a = cutOut(inMaterial, c.a);
   vec3 highlights = toonHighlights(inEyePosition, inEyeNormal);
   vec3 shade = vec3(0.0);
   if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON))

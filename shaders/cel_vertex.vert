@@ -10,6 +10,7 @@
 
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out vec2 outTexcoord;
+layout(location = LOCATION_FLAT_MATERIAL) flat out uint outMaterial;
 
 void main() {
   EyeVertex v = transformVertex();
@@ -20,4 +21,5 @@ void main() {
   celInputs(v.position, v.normal, diffuse.rgb, baseColor, intensity);
   outColor = vec4(baseColor * toonify(intensity, frame.shading.x), diffuse.a);
   outTexcoord = inTexcoord;
+  outMaterial = inMaterial;
 }

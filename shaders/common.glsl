@@ -25,6 +25,10 @@ layout(std140, set = SET_MATERIAL, binding = BINDING_TOON_MATERIALS) uniform Too
 // White (1x1) for materials without a base colour texture, so every path samples.
 layout(set = SET_MATERIAL, binding = BINDING_BASE_COLOR_TEXTURE) uniform sampler2D baseColorTexture;
 
+// The material index passed flat from the vertex stage by the shaders whose fragment stage
+// otherwise reads no material (gouraud, cel-vertex).
+#define LOCATION_FLAT_MATERIAL 7
+
 layout(push_constant) uniform DrawBlock {
   DrawConstants draw;
 };

@@ -2,6 +2,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "alpha_mask.glsl"
 #include "normal_depth.glsl"
 
 layout(location = 0) in vec3 inEyePosition;
@@ -14,4 +15,5 @@ layout(location = 0) out vec4 outColor;
 void main() {
   writeNormalDepth();
   outColor = materials.items[inMaterial].diffuse * inColor * texture(baseColorTexture, inTexcoord);
+  outColor.a = cutOut(inMaterial, outColor.a);
 }

@@ -3,16 +3,18 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "alpha_mask.glsl"
 #include "normal_depth.glsl"
 
 layout(location = 0) in vec3 inDiffuse;
 layout(location = 1) in vec3 inRest;
 layout(location = 2) in vec2 inTexcoord;
 layout(location = 3) in float inAlpha;
+layout(location = LOCATION_FLAT_MATERIAL) flat in uint inMaterial;
 layout(location = 0) out vec4 outColor;
 
 void main() {
   writeNormalDepth();
   vec4 texel = texture(baseColorTexture, inTexcoord);
-  outColor = vec4(inRest + inDiffuse * texel.rgb, inAlpha * texel.a);
+  outColor = vec4(inRest + inDiffuse * texel.rgb, cutOut(inMaterial, inAlpha * texel.a));
 }

@@ -11,6 +11,7 @@ layout(location = 0) out vec3 outDiffuse;  // light diffuse * N.L * material dif
 layout(location = 1) out vec3 outRest;     // ambient + specular
 layout(location = 2) out vec2 outTexcoord;
 layout(location = 3) out float outAlpha;
+layout(location = LOCATION_FLAT_MATERIAL) flat out uint outMaterial;
 
 void main() {
   EyeVertex v = transformVertex();
@@ -22,4 +23,5 @@ void main() {
   outRest = terms.rest;
   outTexcoord = inTexcoord;
   outAlpha = diffuse.a;
+  outMaterial = inMaterial;
 }

@@ -2,6 +2,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "alpha_mask.glsl"
 #include "normal_depth.glsl"
 #include "lighting.glsl"
 
@@ -17,5 +18,5 @@ void main() {
   MaterialUniforms material = materials.items[inMaterial];
   vec4 diffuse = material.diffuse * inColor * texture(baseColorTexture, inTexcoord);
   PhongTerms terms = phongTerms(inEyePosition, normalize(inEyeNormal), material);
-  outColor = vec4(terms.rest + terms.diffuseLight * diffuse.rgb, diffuse.a);
+  outColor = vec4(terms.rest + terms.diffuseLight * diffuse.rgb, cutOut(inMaterial, diffuse.a));
 }

@@ -2,13 +2,16 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "alpha_mask.glsl"
 #include "normal_depth.glsl"
 
 layout(location = 0) in vec4 inColor;
 layout(location = 1) in vec2 inTexcoord;
+layout(location = LOCATION_FLAT_MATERIAL) flat in uint inMaterial;
 layout(location = 0) out vec4 outColor;
 
 void main() {
   outColor = inColor * texture(baseColorTexture, inTexcoord);
+  outColor.a = cutOut(inMaterial, outColor.a);
   writeNormalDepth();
 }

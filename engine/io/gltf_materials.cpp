@@ -165,6 +165,12 @@ std::uint32_t MaterialConverter::material(int index) {
     if (converted.name.empty()) converted.name = "material " + std::to_string(index);
     const bool opaqueMaterial = opaque(index);
     if (opaqueMaterial) converted.alpha = 1.0f;
+    if (source.alphaMode == "MASK") {
+      if (!std::isfinite(source.alphaCutoff) || source.alphaCutoff < 0.0)
+        throw Error("material " + std::to_string(index) + " has the alphaCutoff " +
+                    std::to_string(source.alphaCutoff) + " (must be a number >= 0)");
+      converted.alphaCutoff = static_cast<float>(source.alphaCutoff);
+    }
     const int textureIndex = source.pbrMetallicRoughness.baseColorTexture.index;
     if (textureIndex >= 0) converted.baseColorTexture = texture(textureIndex, opaqueMaterial);
     if (source.extensions.contains(kMToonExtension)) readMToonOf(index, source, converted);

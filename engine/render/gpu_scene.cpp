@@ -40,12 +40,13 @@ VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
 }
 
 gpu::MaterialUniforms toGpu(const Material& material) {
-  const float flags =
-      material.baseColorTexture >= 0 ? float(MATERIAL_FLAG_BASE_COLOR_TEXTURE) : 0.0f;
+  const uint32_t flags = (material.baseColorTexture >= 0 ? MATERIAL_FLAG_BASE_COLOR_TEXTURE : 0u) |
+                         (material.alphaCutoff ? MATERIAL_FLAG_ALPHA_MASK : 0u);
   return {.ambient = glm::vec4(material.ambient, 1.0f),
           .diffuse = glm::vec4(material.diffuse, material.alpha),
           .specular = glm::vec4(material.specular, 1.0f),
-          .params = glm::vec4(std::max(material.shininess, 1.0f), flags, 0.0f, 0.0f)};
+          .params = glm::vec4(std::max(material.shininess, 1.0f), float(flags),
+                              material.alphaCutoff.value_or(0.0f), 0.0f)};
 }
 
 gpu::ToonMaterialUniforms toonToGpu(const Material& material) {

@@ -46,6 +46,9 @@ struct Material {
   glm::vec3 specular{0.5f, 0.5f, 0.5f};
   float shininess = 32.0f;  // Phong exponent, >= 1
   float alpha = 1.0f;       // passed through untouched by the cel shader, as the paper does
+  // glTF alphaMode MASK: fragments whose alpha (material x texture x vertex colour) is
+  // below the cutoff are not drawn, the rest are opaque. Unset: alpha passes through.
+  std::optional<float> alphaCutoff;
   // Index into Scene::textures multiplying diffuse (glTF baseColorTexture), -1 for none.
   std::int32_t baseColorTexture = -1;
   bool doubleSided = false;  // drawn without back-face culling

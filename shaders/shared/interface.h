@@ -85,6 +85,7 @@ using uint = std::uint32_t;
 #define LIGHT_TYPE_DIRECTIONAL 2u
 
 #define MATERIAL_FLAG_BASE_COLOR_TEXTURE 1u
+#define MATERIAL_FLAG_ALPHA_MASK 2u  // glTF alphaMode MASK: cut out below params.z (cutOut())
 
 // Per-frame camera and shading settings (set SET_FRAME, binding BINDING_FRAME_UNIFORMS).
 struct FrameUniforms {
@@ -171,7 +172,7 @@ struct MaterialUniforms {
   vec4 ambient;   // rgb, a unused
   vec4 diffuse;   // rgb; a is the alpha the cel shader passes through untouched
   vec4 specular;  // rgb, a unused
-  vec4 params;    // x: Phong shininess exponent, y: MATERIAL_FLAG_* bits as a float, z, w: 0
+  vec4 params;    // x: Phong shininess exponent, y: MATERIAL_FLAG_* bits as a float, z: alpha cutoff, w: 0
 };
 
 // The scene's materials (set SET_MATERIAL, binding BINDING_MATERIALS), indexed by the

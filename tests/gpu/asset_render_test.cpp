@@ -100,6 +100,8 @@ INSTANTIATE_TEST_SUITE_P(
                       AssetCase{"asset-retro-ufo", "RetroUFO/glb/retroufo.glb"},
                       AssetCase{"asset-texture-transform",
                                 "TextureTransformTest/glTF/TextureTransformTest.gltf"},
+                      AssetCase{"asset-alpha-blend-mode",
+                                "AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf"},
                       // Skins, morph targets and node animation at fixed times; CesiumMan's
                       // three containers must give the same pose.
                       AssetCase{"asset-cesium-man-walk-1s", "CesiumMan/glTF/CesiumMan.gltf", "",

@@ -1,0 +1,114 @@
+// glTF alphaMode MASK in the six pipelines: a quad whose texture is transparent on its left
+// half and opaque on its right draws nothing of the left half (in colour and in the Sobel
+// outline's normal-depth input alike, so the outline runs along the cut), and what it draws
+// is opaque in the PNG.
+#include <gtest/gtest.h>
+
+#include "render/gpu_scene.h"
+#include "render/renderer.h"
+#include "scene/builtin_scene.h"
+#include "support/gpu_environment.h"
+
+namespace celvk::test {
+namespace {
+
+constexpr VkExtent2D kSize{128, 128};
+
+// A quad over x, y in -1..1 facing +z, its texture coordinates 0..1 left to right.
+Mesh texturedQuad() {
+  Mesh mesh;
+  mesh.name = "quad";
+  for (const glm::vec2 corner :
+       {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(1, 1), glm::vec2(0, 1)}) {
+    Vertex vertex = makeVertex({corner.x * 2.0f - 1.0f, corner.y * 2.0f - 1.0f, 0.0f}, {0, 0, 1});
+    vertex.texcoord = {corner.x, 1.0f - corner.y};
+    mesh.vertices.push_back(vertex);
+  }
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  return mesh;
+}
+
+Scene maskedScene(std::optional<float> cutoff) {
+  Material material{.diffuse = glm::vec3(1.0f), .baseColorTexture = 0};
+  material.alphaCutoff = cutoff;
+  // The quad uses material 1, so that a shader reading no material index (0) fails.
+  Mesh quad = texturedQuad();
+  for (Vertex& vertex : quad.vertices) vertex.material = 1;
+  Scene scene = makeSingleModelScene(quad, Material{}, Light{.position = {0, 0, 3}});
+  scene.materials.push_back(material);
+  scene.camera = Camera{.eye = {0.0f, 0.0f, 3.0f}, .target = {0.0f, 0.0f, 0.0f}};
+  scene.background = {0.0f, 0.0f, 1.0f};
+  // 2x1 texels: the left one white with alpha 0.2, the right one white and opaque.
+  Texture texture{.name = "half",
+                  .image = {2, 1, {255, 255, 255, 51, 255, 255, 255, 255}},
+                  .magFilter = TextureFilter::Nearest,
+                  .minFilter = TextureFilter::Nearest,
+                  .mipmap = TextureMipmap::None,
+                  .wrapU = TextureWrap::ClampToEdge,
+                  .wrapV = TextureWrap::ClampToEdge};
+  scene.textures.push_back(texture);
+  return scene;
+}
+
+struct Halves {
+  std::size_t leftDrawn = 0, rightDrawn = 0, notOpaque = 0;
+  // Left-half pixels drawn that are not black outline within 3 pixels of the cut.
+  std::size_t leftBeyondTheLine = 0;
+};
+
+Halves measure(const RgbaImage& image) {
+  Halves halves;
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      const bool background = p[0] == 0 && p[1] == 0 && p[2] == 255;
+      if (!background) (x < image.width / 2 ? halves.leftDrawn : halves.rightDrawn)++;
+      const bool line = p[0] == 0 && p[1] == 0 && p[2] == 0 && x + 3 >= image.width / 2;
+      if (!background && x < image.width / 2 && !line) halves.leftBeyondTheLine++;
+      if (!background && p[3] != 255) halves.notOpaque++;
+    }
+  return halves;
+}
+
+class AlphaMaskTest : public GpuTest, public ::testing::WithParamInterface<Shading> {};
+
+TEST_P(AlphaMaskTest, TheTransparentHalfIsCutOutAndTheRestIsOpaque) {
+  GpuEnvironment& environment = gpu();
+  for (const bool outline : {false, true}) {
+    const Scene scene = maskedScene(0.5f);
+    GpuScene gpuScene(environment.context, environment.pipelines, scene);
+    Renderer renderer(environment.context, environment.pipelines, kSize);
+    FrameSettings settings{.shading = GetParam(), .levels = 4};
+    settings.outline.enabled = outline;
+    const Halves masked = measure(renderer.renderToImage(gpuScene, scene, settings));
+    // The Sobel outline follows the cut-out: its line runs along the cut, on both sides.
+    if (outline)
+      EXPECT_GT(masked.leftDrawn, 50u);
+    else
+      EXPECT_EQ(masked.leftDrawn, 0u);
+    EXPECT_EQ(masked.leftBeyondTheLine, 0u) << "outline " << outline;
+    EXPECT_GT(masked.rightDrawn, 2000u) << "outline " << outline;
+    EXPECT_EQ(masked.notOpaque, 0u) << "outline " << outline;
+  }
+  // Break-check: without the cutoff (BLEND's alpha, drawn unsorted) the left half shows.
+  const Scene plain = maskedScene(std::nullopt);
+  GpuScene gpuScene(environment.context, environment.pipelines, plain);
+  Renderer renderer(environment.context, environment.pipelines, kSize);
+  EXPECT_GT(measure(renderer.renderToImage(gpuScene, plain, {.shading = GetParam(), .levels = 4}))
+                .leftDrawn,
+            2000u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Pipelines, AlphaMaskTest,
+                         ::testing::Values(Shading::Flat, Shading::Gouraud, Shading::Phong,
+                                           Shading::Cel, Shading::CelVertex, Shading::CelPixel),
+                         [](const ::testing::TestParamInfo<Shading>& info) {
+                           return std::string(shadingName(info.param)) == "cel-vertex"
+                                      ? std::string("CelVertex")
+                                  : std::string(shadingName(info.param)) == "cel-pixel"
+                                      ? std::string("CelPixel")
+                                      : std::string(shadingName(info.param));
+                         });
+
+}  // namespace
+}  // namespace celvk::test
