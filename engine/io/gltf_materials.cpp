@@ -165,6 +165,7 @@ std::uint32_t MaterialConverter::material(int index) {
     if (converted.name.empty()) converted.name = "material " + std::to_string(index);
     const bool opaqueMaterial = opaque(index);
     if (opaqueMaterial) converted.alpha = 1.0f;
+    converted.blend = source.alphaMode == "BLEND";
     if (source.alphaMode == "MASK") {
       if (!std::isfinite(source.alphaCutoff) || source.alphaCutoff < 0.0)
         throw Error("material " + std::to_string(index) + " has the alphaCutoff " +

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <span>
 #include <string>
+#include <tuple>
 
 #include "core/check.h"
 #include "core/context.h"
@@ -298,17 +299,19 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
     if (index >= mesh.vertices.size()) throw Error("mesh '" + mesh.name + "': index out of range");
   gpuMesh.clusters = clusterBounds(mesh, gpuMesh.bounds);
 
-  // Group triangles by (texture, sidedness), keeping their order within each group: one
-  // draw per group. The material of a triangle is that of its first vertex.
+  // Group triangles by (blending, texture, sidedness), keeping their order within each
+  // group: one draw per group, the blended ones last. The material of a triangle is that
+  // of its first vertex.
+  using Key = std::tuple<bool, uint32_t, bool>;
   auto keyOf = [&](std::size_t triangle) {
     const uint32_t material = mesh.vertices[mesh.indices[triangle * 3]].material;
     if (material >= scene.materials.size())
       throw Error("mesh '" + mesh.name + "' uses material " + std::to_string(material) + " of " +
                   std::to_string(scene.materials.size()));
     const Material& m = scene.materials[material];
-    return std::pair<uint32_t, bool>(uint32_t(m.baseColorTexture + 1), m.doubleSided);
+    return Key(m.blend, uint32_t(m.baseColorTexture + 1), m.doubleSided);
   };
-  std::vector<std::pair<uint32_t, bool>> keys(triangles);
+  std::vector<Key> keys(triangles);
   for (std::size_t t = 0; t < triangles; ++t) keys[t] = keyOf(t);
   std::vector<uint32_t> order(triangles);
   std::iota(order.begin(), order.end(), 0u);
@@ -320,11 +323,13 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
     const uint32_t t = order[i];
     if (i == 0 || keys[t] != keys[order[i - 1]])
       gpuMesh.ranges.push_back({.firstIndex = uint32_t(indices.size()),
-                                .materialSet = keys[t].first,
-                                .doubleSided = keys[t].second});
+                                .materialSet = std::get<1>(keys[t]),
+                                .doubleSided = std::get<2>(keys[t]),
+                                .blend = std::get<0>(keys[t])});
     indices.insert(indices.end(), mesh.indices.begin() + t * 3, mesh.indices.begin() + t * 3 + 3);
     gpuMesh.ranges.back().indexCount += 3;
   }
+  gpuMesh.hasBlend = gpuMesh.ranges.back().blend;
 
   // A deformable mesh is also what the skin and morph pre-pass reads.
   const VkBufferUsageFlags usage =
@@ -510,13 +515,37 @@ bool backFacesHidden(const glm::vec3& eye, float nearReach, const glm::mat4& tra
 
 }  // namespace
 
+bool GpuScene::hasBlendedSurfaces(ObjectRange objects) const {
+  const auto [first, end] = objectSpan(objects);
+  for (std::size_t i = first; i < end; ++i)
+    if (meshes_[objects_[i].mesh].hasBlend) return true;
+  return false;
+}
+
+std::vector<std::size_t> GpuScene::drawOrder(const FrameSlot& frame,
+                                             const DrawOptions& options) const {
+  const auto [first, end] = objectSpan(options.objects);
+  std::vector<std::size_t> order;
+  for (std::size_t i = first; i < end; ++i)
+    if (options.surfaces != DrawnSurfaces::Blended || meshes_[objects_[i].mesh].hasBlend)
+      order.push_back(i);
+  if (options.surfaces == DrawnSurfaces::Blended) {
+    // Eye-space z of each box centre: the most negative is the farthest, drawn first.
+    std::vector<float> depth(objects_.size(), 0.0f);
+    for (const std::size_t i : order)
+      depth[i] = (frame.view * frame.transforms[i] * glm::vec4(frame.bounds[i].center(), 1.0f)).z;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
+  }
+  return order;
+}
+
 void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout layout,
                     const DrawOptions& options) const {
   const FrameSlot& frame = frames_.at(slot);
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_FRAME, 1,
                           &frame.set, 0, nullptr);
-  const auto [first, end] = objectSpan(options.objects);
-  for (std::size_t i = first; i < end; ++i) {
+  for (const std::size_t i : drawOrder(frame, options)) {
     const GpuMesh& mesh = meshes_[objects_[i].mesh];
     if (mesh.ranges.empty()) continue;
     const glm::mat4& transform = frame.transforms[i];
@@ -540,6 +569,9 @@ void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout la
         options.cullBackFaces && !options.clockwiseFrontFaces && mesh.closed &&
         backFacesHidden(frame.eye, frame.nearReach, transform, frame.bounds[i]);
     for (const DrawRange& range : mesh.ranges) {
+      if ((options.surfaces == DrawnSurfaces::Opaque && range.blend) ||
+          (options.surfaces == DrawnSurfaces::Blended && !range.blend))
+        continue;
       vkCmdSetCullMode(commands, options.cullFrontFaces ? VK_CULL_MODE_FRONT_BIT
                                  : options.cullBackFaces && (!range.doubleSided || cullDoubleSided)
                                      ? VK_CULL_MODE_BACK_BIT

@@ -31,6 +31,9 @@ struct ObjectRange {
   uint32_t count = UINT32_MAX;
 };
 
+// Which surfaces a draw covers: glTF BLEND materials go after the opaque ones.
+enum class DrawnSurfaces { All, Opaque, Blended };
+
 // Per-frame rasterizer choices the paper's keyboard controller toggles.
 struct DrawOptions {
   // Double-sided materials are culled only where that cannot change the picture: on a
@@ -42,6 +45,9 @@ struct DrawOptions {
   // (LOCATION_SMOOTH_NORMAL), and cull front faces instead of back faces.
   bool weldedNormals = false;
   bool cullFrontFaces = false;
+  // Blended: only the BLEND materials' triangles, objects back to front (farthest box
+  // centre first) so each blends over what is behind it.
+  DrawnSurfaces surfaces = DrawnSurfaces::All;
 };
 
 class GpuScene {
@@ -90,6 +96,8 @@ class GpuScene {
   void markCoverage(uint32_t slot, ObjectRange objects, int32_t margin, TileCover& cover) const;
 
   std::size_t triangleCount() const { return triangleCount_; }
+  // Whether any of `objects` has triangles of a BLEND material.
+  bool hasBlendedSurfaces(ObjectRange objects) const;
   // The number of lights the last updateFrame() wrote for `slot` (0..MAX_LIGHTS): what the
   // frame's shaders see, so what picks the pipeline variant (ShadingPipelines::pipeline).
   uint32_t lightCount(uint32_t slot) const { return frames_.at(slot).lightCount; }
@@ -102,6 +110,7 @@ class GpuScene {
     uint32_t indexCount = 0;
     uint32_t materialSet = 0;  // index into materialSets_
     bool doubleSided = false;
+    bool blend = false;  // Material::blend: after every opaque range (they sort first)
   };
   struct GpuMesh {
     Buffer vertices;
@@ -111,6 +120,7 @@ class GpuScene {
     Bounds bounds;                 // object space
     std::vector<Bounds> clusters;  // object space, clusterBounds(): tighter screen coverage
     bool closed = false;           // isClosedSurface(): back faces hidden from outside
+    bool hasBlend = false;         // a range of a BLEND material
   };
   struct FrameSlot {
     Buffer uniforms;  // FrameUniforms, then LightsUniforms at an aligned offset
@@ -136,6 +146,8 @@ class GpuScene {
   void updatePoses(FrameSlot& frame, uint32_t slot, const Scene& scene);
   // The vertex buffers object `i` draws in `slot`: the mesh's, or its posed copy.
   std::array<VkBuffer, 2> vertexBuffers(uint32_t slot, std::size_t i) const;
+  // The objects `options` draws, in the order it draws them.
+  std::vector<std::size_t> drawOrder(const FrameSlot& frame, const DrawOptions& options) const;
 
   const Context& context_;
   DescriptorPoolHandle pool_;

@@ -111,6 +111,11 @@ std::vector<PipelineKey> Renderer::pipelineKeys(const GpuScene& scene, uint32_t 
       drawnShading(settings), sobelOutline(settings.outline), settings.wireframe,
       scene.lightCount(slot), toonFeatures(settings.toon), casting)};
   if (keys.front().shadows) keys.push_back({.shadowCaster = true});
+  if (scene.hasBlendedSurfaces(settings.objects)) {
+    PipelineKey blend = keys.front();
+    blend.blend = true;
+    keys.push_back(blend);
+  }
   return keys;
 }
 
@@ -179,10 +184,21 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const GpuScene& scene, 
   const VkRect2D scissor{{0, 0}, extent_};
   vkCmdSetViewport(commands, 0, 1, &viewport);
   vkCmdSetScissor(commands, 0, 1, &scissor);
-  scene.draw(commands, slot, pipelines_.layout(),
-             {.cullBackFaces = settings.cullBackFaces,
-              .clockwiseFrontFaces = settings.clockwiseFrontFaces,
-              .objects = settings.objects});
+  DrawOptions draw{.cullBackFaces = settings.cullBackFaces,
+                   .clockwiseFrontFaces = settings.clockwiseFrontFaces,
+                   .objects = settings.objects};
+  const bool blended = scene.hasBlendedSurfaces(settings.objects);
+  if (blended) draw.surfaces = DrawnSurfaces::Opaque;
+  scene.draw(commands, slot, pipelines_.layout(), draw);
+  if (blended) {
+    // glTF BLEND after every opaque surface, back to front, depth tested but not written.
+    PipelineKey blendPipeline = pipeline;
+    blendPipeline.blend = true;
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      pipelines_.pipeline(blendPipeline));
+    draw.surfaces = DrawnSurfaces::Blended;
+    scene.draw(commands, slot, pipelines_.layout(), draw);
+  }
   vkCmdEndRendering(commands);
 
   // The colour stays an attachment for the outline pass; recordFrame makes it a transfer

@@ -451,6 +451,19 @@ PipelineHandle ShadingPipelines::createShadingPipeline(VkShaderModule vertex,
                                             .pData = &data};
   // Attachment 0: the shaded colour; attachment 1 (outline variants only): normal and depth.
   const std::array<VkFormat, 2> colorFormats{formats_.color, formats_.normalDepth};
+  // BLEND: colour "over" what is behind (premultiplied by the fragment's alpha), alpha
+  // accumulated the same way, so over the opaque background the PNG stays opaque.
+  // Normal and depth are written as they are, so the Sobel outline draws its edges.
+  const VkPipelineColorBlendAttachmentState over{
+      .blendEnable = VK_TRUE,
+      .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
+      .dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+      .colorBlendOp = VK_BLEND_OP_ADD,
+      .srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
+      .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+      .alphaBlendOp = VK_BLEND_OP_ADD,
+      .colorWriteMask = kNoBlend.colorWriteMask};
+  const std::array<VkPipelineColorBlendAttachmentState, 2> blending{over, kNoBlend};
   // Cull mode and front face are dynamic so the paper's clockwise/counter-clockwise toggle
   // needs no extra pipelines.
   return createGraphicsPipeline(
@@ -463,9 +476,12 @@ PipelineHandle ShadingPipelines::createShadingPipeline(VkShaderModule vertex,
                 .cullMode = VK_CULL_MODE_BACK_BIT,
                 .dynamicCulling = true,
                 .depthTest = true,
-                .depthWrite = true,
+                .depthWrite = !key.blend,
                 .colorFormats = {colorFormats.data(), key.normalDepth ? 2u : 1u},
                 .depthFormat = formats_.depth,
+                .blend = key.blend ? std::span<const VkPipelineColorBlendAttachmentState>(
+                                         blending.data(), key.normalDepth ? 2u : 1u)
+                                   : std::span<const VkPipelineColorBlendAttachmentState>(),
                 .layout = layout_.get(),
                 .cache = cache_});
 }

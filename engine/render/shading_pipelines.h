@@ -58,6 +58,9 @@ struct PipelineKey {
   bool shadows = false;   // reads the shadow maps
   uint32_t toonFeatures = 0;
   bool shadowCaster = false;
+  // glTF alphaMode BLEND: "over" blending into the colour, no depth writes (drawn after the
+  // opaque surfaces, back to front). Made when first drawn in every mode.
+  bool blend = false;
   auto operator<=>(const PipelineKey&) const = default;
 };
 

@@ -49,6 +49,9 @@ struct Material {
   // glTF alphaMode MASK: fragments whose alpha (material x texture x vertex colour) is
   // below the cutoff are not drawn, the rest are opaque. Unset: alpha passes through.
   std::optional<float> alphaCutoff;
+  // glTF alphaMode BLEND: drawn after the opaque surfaces, back to front by object, blended
+  // "over" what is behind and writing no depth.
+  bool blend = false;
   // Index into Scene::textures multiplying diffuse (glTF baseColorTexture), -1 for none.
   std::int32_t baseColorTexture = -1;
   bool doubleSided = false;  // drawn without back-face culling

@@ -1,4 +1,4 @@
-// glTF alphaMode MASK in the six pipelines: a quad whose texture is transparent on its left
+// glTF alpha modes. MASK in the six pipelines: a quad whose texture is transparent on its left
 // half and opaque on its right draws nothing of the left half (in colour and in the Sobel
 // outline's normal-depth input alike, so the outline runs along the cut), and what it draws
 // is opaque in the PNG.
@@ -109,6 +109,51 @@ INSTANTIATE_TEST_SUITE_P(Pipelines, AlphaMaskTest,
                                       ? std::string("CelPixel")
                                       : std::string(shadingName(info.param));
                          });
+
+// A flat quad at depth z, in `colour` with `alpha`, BLEND or not.
+Mesh quadAt(float z, std::uint32_t material) {
+  Mesh mesh;
+  mesh.name = "quad";
+  for (const glm::vec2 corner :
+       {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+    Vertex vertex = makeVertex({corner.x, corner.y, z}, {0, 0, 1});
+    vertex.material = material;
+    mesh.vertices.push_back(vertex);
+  }
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  return mesh;
+}
+
+// BLEND: two half-transparent quads, red behind green, over the blue background, drawn
+// back to front whatever their order in the scene, "over" each other; the PNG is opaque.
+TEST_F(GpuTest, BlendedSurfacesMixOverWhatIsBehindThemBackToFront) {
+  GpuEnvironment& environment = gpu();
+  for (const bool nearFirst : {false, true}) {
+    Scene scene = makeSingleModelScene(quadAt(-0.5f, 0), Material{}, Light{});
+    scene.camera = Camera{.eye = {0.0f, 0.0f, 3.0f}, .target = {0.0f, 0.0f, 0.0f}};
+    scene.background = {0.0f, 0.0f, 1.0f};
+    scene.materials = {Material{.diffuse = {1, 0, 0}, .alpha = 0.5f},
+                       Material{.diffuse = {0, 1, 0}, .alpha = 0.5f}};
+    for (Material& material : scene.materials) material.blend = true;
+    scene.meshes.push_back(quadAt(0.5f, 1));  // the green one, nearer the eye
+    scene.objects.push_back({.mesh = 1});
+    scene.models[0].objectCount = 2;
+    if (nearFirst) std::swap(scene.objects[0], scene.objects[1]);
+    GpuScene gpuScene(environment.context, environment.pipelines, scene);
+    Renderer renderer(environment.context, environment.pipelines, kSize);
+    const RgbaImage image =
+        renderer.renderToImage(gpuScene, scene, {.shading = Shading::Flat, .levels = 4});
+    // Red over blue: (0.5, 0, 0.5); green over that: (0.25, 0.5, 0.25), alpha 1.
+    const std::uint8_t* centre = image.pixel(kSize.width / 2, kSize.height / 2);
+    EXPECT_NEAR(centre[0], 64, 2) << "near first " << nearFirst;
+    EXPECT_NEAR(centre[1], 128, 2) << "near first " << nearFirst;
+    EXPECT_NEAR(centre[2], 64, 2) << "near first " << nearFirst;
+    EXPECT_EQ(centre[3], 255) << "near first " << nearFirst;
+    // The corner pixel is background only.
+    const std::uint8_t* corner = image.pixel(0, 0);
+    EXPECT_EQ(corner[2], 255);
+  }
+}
 
 }  // namespace
 }  // namespace celvk::test
