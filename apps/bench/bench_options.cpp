@@ -129,7 +129,7 @@ const std::vector<Flag>& flags() {
            o.details.push_back(countValue(flag, item, 8, kMaxKnotDetail));
          }
        }},
-      {"--model", "FILE", "also sweep a model file: .gltf, .glb or .obj (repeatable)",
+      {"--model", "FILE", "also sweep a model file: .gltf, .glb, .vrm or .obj (repeatable)",
        [](auto&) { return std::string("none"); },
        [](BenchOptions& o, const std::string& flag, const std::string& value) {
          if (value.empty()) throw UsageError(flag + ": the file name is empty");

@@ -142,7 +142,7 @@ std::array<Shading, 2> parseShadingPair(const std::string& flag, const std::stri
 
 const std::vector<Flag>& renderFlags() {
   static const std::vector<Flag> table = {
-      {"--model", "builtin:NAME|FILE", "model: a built-in, or a .gltf, .glb or .obj file",
+      {"--model", "builtin:NAME|FILE", "model: a built-in, or a .gltf, .glb, .vrm or .obj file",
        [](auto& o) { return o.model; },
        [](RenderOptions& o, const std::string& flag, const std::string& value) {
          const std::string prefix = "builtin:";
@@ -152,14 +152,15 @@ const std::vector<Flag>& renderFlags() {
            for (const BuiltinMeshInfo& info : builtinMeshes()) known = known || info.name == name;
            if (!known)
              throw UsageError(flag + ": unknown model '" + value + "' (known: " + modelList() +
-                              ", or a .gltf, .glb or .obj file)");
+                              ", or a .gltf, .glb, .vrm or .obj file)");
          } else {
            std::string extension = std::filesystem::path(value).extension().string();
            for (char& c : extension)
              c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-           if (extension != ".gltf" && extension != ".glb" && extension != ".obj")
+           if (extension != ".gltf" && extension != ".glb" && extension != ".vrm" &&
+               extension != ".obj")
              throw UsageError(flag + ": unknown model '" + value + "' (known: " + modelList() +
-                              ", or a .gltf, .glb or .obj file)");
+                              ", or a .gltf, .glb, .vrm or .obj file)");
          }
          o.model = value;
        }},

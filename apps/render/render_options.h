@@ -30,7 +30,7 @@ inline constexpr float kMaxAnimationTime = 1.0e6f;  // seconds: 11 days of clip
 inline constexpr std::uint32_t kMaxSequenceFps = 240;
 
 struct RenderOptions {
-  std::string model = "builtin:knot";  // builtin:NAME or a .gltf, .glb or .obj file
+  std::string model = "builtin:knot";  // builtin:NAME or a .gltf, .glb, .vrm or .obj file
   std::string scene;                   // a JSON scene file; excludes --model and light flags
   std::uint32_t detail = 0;            // tessellation of built-in meshes; 0: the mesh's default
   Shading shading = Shading::Cel;

@@ -43,8 +43,10 @@ constexpr std::size_t kMaxMessageFragment = 300;              // tinygltf quotes
 // (emissive_strength scales an emission the paper's material does not have; MToon's
 // shading is read into the toon options, io/gltf_mtoon.h, and what is not drawn is listed.)
 const std::set<std::string> kSupportedExtensions = {
-    "KHR_materials_specular", "KHR_materials_ior",     "KHR_materials_emissive_strength",
-    "KHR_mesh_quantization",  "KHR_texture_transform", "VRMC_materials_mtoon"};
+    "KHR_materials_specular", "KHR_materials_ior", "KHR_materials_emissive_strength",
+    "KHR_mesh_quantization", "KHR_texture_transform", "VRMC_materials_mtoon",
+    // VRM 1.0's avatar data (humanoid bones, metadata): nothing in it changes the picture.
+    "VRMC_vrm"};
 
 // Lines joined with "; ", runs of spaces squeezed, cut at kMaxMessageFragment characters.
 std::string oneLine(const std::string& text) {
@@ -550,6 +552,10 @@ void addSummaryWarnings(const SceneBuilder& builder, std::vector<std::string>& w
 LoadedModel load(const std::filesystem::path& path) {
   const std::vector<unsigned char> bytes = readBytes(path.string());
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  std::string extension = path.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool vrm = extension == ".vrm";
+  if (vrm && !binary) throw Error("a .vrm file must be a binary glTF (GLB), and this is not one");
   if (binary) checkGlbLayout(bytes);
 
   tinygltf::TinyGLTF parser;
@@ -574,6 +580,12 @@ LoadedModel load(const std::filesystem::path& path) {
   // tinygltf fills the asset and the extension lists before anything can fail, so a file
   // it cannot read because of an extension (Draco's empty accessors) names the extension.
   checkRequiredExtensions(model);
+  if (vrm && parsed &&
+      std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(), "VRMC_vrm") ==
+          model.extensionsUsed.end())
+    throw Error(
+        "a .vrm file must use the VRMC_vrm extension (VRM 1.0; VRM 0.x files are not "
+        "read), and this one does not");
   if (parsed || !model.asset.version.empty()) checkVersion(model.asset);
   if (!parsed) throw Error(err.empty() ? "not a valid glTF file" : oneLine(err));
 

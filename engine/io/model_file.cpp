@@ -41,13 +41,14 @@ LoadedModel loadModelFile(const std::filesystem::path& path) {
   std::string lower = extension;
   std::transform(lower.begin(), lower.end(), lower.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (lower == ".gltf" || lower == ".glb") return loadGltf(path);
+  // A VRM 1.0 avatar is a binary glTF with the VRMC_vrm extension (loadGltf checks both).
+  if (lower == ".gltf" || lower == ".glb" || lower == ".vrm") return loadGltf(path);
   if (lower == ".obj") return loadObj(path);
   if (extension.empty())
     throw Error(path.string() +
-                ": unknown model format (no extension; expected .gltf, .glb or .obj)");
+                ": unknown model format (no extension; expected .gltf, .glb, .vrm or .obj)");
   throw Error(path.string() + ": unknown model format '" + extension +
-              "' (expected .gltf, .glb or .obj)");
+              "' (expected .gltf, .glb, .vrm or .obj)");
 }
 
 // The override material's baseColorTexture is used as is: an index into scene.textures

@@ -76,10 +76,49 @@ TEST(ModelFile, UnknownExtensionIsNamed) {
   ScratchDir dir;
   const std::filesystem::path file = dir.write("model.xyz", "v 0 0 0\n");
   EXPECT_EQ(errorOf([&] { loadModelFile(file); }),
-            file.string() + ": unknown model format '.xyz' (expected .gltf, .glb or .obj)");
+            file.string() + ": unknown model format '.xyz' (expected .gltf, .glb, .vrm or .obj)");
   const std::filesystem::path bare = dir.write("model", "v 0 0 0\n");
-  EXPECT_EQ(errorOf([&] { loadModelFile(bare); }),
-            bare.string() + ": unknown model format (no extension; expected .gltf, .glb or .obj)");
+  EXPECT_EQ(
+      errorOf([&] { loadModelFile(bare); }),
+      bare.string() + ": unknown model format (no extension; expected .gltf, .glb, .vrm or .obj)");
+}
+
+// A GLB of one triangle whose JSON uses `extensions` (a JSON list of names, maybe empty).
+std::string triangleGlb(const std::string& extensionsUsed) {
+  std::string json =
+      R"({"asset":{"version":"2.0"},"extensionsUsed":)" + extensionsUsed +
+      R"(,"buffers":[{"byteLength":36}],"bufferViews":[{"buffer":0,"byteLength":36}],)"
+      R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",)"
+      R"("min":[0,0,0],"max":[1,1,0]}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)"
+      R"("nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})";
+  while (json.size() % 4) json += ' ';
+  const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  auto word = [](std::uint32_t value) {
+    return std::string(reinterpret_cast<const char*>(&value), 4);
+  };
+  const std::string bin(reinterpret_cast<const char*>(positions), sizeof(positions));
+  const auto length = static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size());
+  return "glTF" + word(2) + word(length) + word(std::uint32_t(json.size())) + "JSON" + json +
+         word(std::uint32_t(bin.size())) + std::string("BIN\0", 4) + bin;
+}
+
+TEST(ModelFile, AVrmFileLoadsLikeAGlb) {
+  ScratchDir dir;
+  const std::filesystem::path avatar = dir.write("avatar.vrm", triangleGlb(R"(["VRMC_vrm"])"));
+  const LoadedModel model = loadModelFile(avatar);
+  ASSERT_EQ(model.meshes.size(), 1u);
+  EXPECT_EQ(model.meshes[0].triangleCount(), 1u);
+  for (const std::string& warning : model.warnings)
+    EXPECT_EQ(warning.find("VRMC_vrm"), std::string::npos) << warning;
+
+  const std::filesystem::path plain = dir.write("plain.vrm", triangleGlb("[]"));
+  EXPECT_EQ(errorOf([&] { loadModelFile(plain); }),
+            plain.string() +
+                ": a .vrm file must use the VRMC_vrm extension (VRM 1.0; VRM 0.x "
+                "files are not read), and this one does not");
+  const std::filesystem::path text = dir.write("text.vrm", R"({"asset":{"version":"2.0"}})");
+  EXPECT_EQ(errorOf([&] { loadModelFile(text); }),
+            text.string() + ": a .vrm file must be a binary glTF (GLB), and this is not one");
 }
 
 TEST(ModelFile, MissingFileIsNamed) {

@@ -299,7 +299,7 @@ TEST(RenderOptionsErrors, UnknownPipelineListsTheKnownOnes) {
 TEST(RenderOptionsErrors, UnknownModelListsTheKnownOnes) {
   const std::vector<std::string> known = {"builtin:sphere", "builtin:torus", "builtin:cube",
                                           "builtin:knot"};
-  // File models are .gltf, .glb or .obj; whether the file exists is the loader's business.
+  // File models are .gltf, .glb, .vrm or .obj; whether the file exists is the loader's business.
   for (const char* model : {"builtin:nope", "foo.fbx", "knot", "builtin:", ""}) {
     std::vector<std::string> fragments = known;
     fragments.push_back(model);
