@@ -75,9 +75,11 @@ add_executable(celvk_unit_tests
   unit/parse_test.cpp
   unit/pipeline_cache_file_test.cpp
   unit/render_options_test.cpp
+  unit/rig_test.cpp
   unit/scene_file_test.cpp
   unit/screen_rect_test.cpp
   unit/shadow_projection_test.cpp
+  unit/skin_loader_test.cpp
   unit/tile_cover_test.cpp
   unit/timing_stats_test.cpp
   unit/toonify_test.cpp
@@ -107,6 +109,7 @@ target_compile_definitions(celvk_test_support PUBLIC
   CELVK_TEST_OUTPUT_DIR="${CELVK_TEST_OUTPUT_DIR}")
 
 add_executable(celvk_gpu_tests
+  gpu/alpha_mask_test.cpp
   gpu/asset_render_test.cpp
   gpu/background_pipelines_test.cpp
   gpu/cel_colors_test.cpp

@@ -40,8 +40,8 @@ constexpr std::size_t kMaxNodeVisits = std::size_t(1) << 20;  // DAGs multiply p
 constexpr std::size_t kMaxMessageFragment = 300;              // tinygltf quotes whole data URIs
 
 // Extensions a file may require: the renderer uses or can safely ignore what they change.
-// (emissive_strength scales an emission the paper's material does not have; MToon's
-// shading is read into the toon options, io/gltf_mtoon.h, and what is not drawn is listed.)
+// (emissive_strength scales Material::emissive; MToon's shading is read into the toon
+// options, io/gltf_mtoon.h, and what is not drawn is listed.)
 const std::set<std::string> kSupportedExtensions = {
     "KHR_materials_specular", "KHR_materials_ior", "KHR_materials_emissive_strength",
     "KHR_mesh_quantization", "KHR_texture_transform", "VRMC_materials_mtoon",
@@ -290,6 +290,9 @@ std::vector<int> sceneRoots(const tinygltf::Model& model, const std::vector<char
 }
 
 constexpr std::size_t kMaxJoints = std::size_t(1) << 16;  // per skin
+// Joint matrices and morph weights over all objects: each object of a DAG's many paths
+// holds its own, so a small file could otherwise ask for gigabytes.
+constexpr std::size_t kMaxPosedValues = std::size_t(1) << 20;
 
 // The first parent of every node (-1 for roots), for joints the scene never visits.
 std::vector<int> firstParents(const std::vector<tinygltf::Node>& nodes) {
@@ -383,6 +386,8 @@ class SceneBuilder {
       const auto visit = static_cast<std::int32_t>(rig_.nodes.size());
       rig_.nodes.push_back(rest[index]);
       rig_.nodes.back().parent = step.parent;
+      posedValues_ += rest[index].weights.size();
+      checkPosedValues();
       if (firstVisit_[index] < 0) firstVisit_[index] = visit;
       const glm::mat4 transform = step.parentTransform * restTransform(rest[index]);
       if (!finite(transform))
@@ -426,6 +431,8 @@ class SceneBuilder {
       if (out_.objects.size() >= kMaxObjects)
         throw Error("places more than " + std::to_string(kMaxObjects) + " objects");
       if (visit >= 0) {
+        posedValues_ += out_.meshes[part].targets.size();
+        checkPosedValues();
         // A skin moves only a mesh with JOINTS_0 and WEIGHTS_0; without them the node's
         // transform places it as usual.
         const bool skinned = skin >= 0 && !out_.meshes[part].skin.empty();
@@ -435,6 +442,12 @@ class SceneBuilder {
       }
       out_.objects.push_back(SceneObject{part, transform});
     }
+  }
+
+  void checkPosedValues() const {
+    if (posedValues_ > kMaxPosedValues)
+      throw Error("its objects pose more than " + std::to_string(kMaxPosedValues) +
+                  " joint matrices and morph weights in all");
   }
 
   // The RigNode of file node `node`: its first visit, or, for a joint outside the drawn
@@ -480,6 +493,8 @@ class SceneBuilder {
         rig_.skins.push_back(std::move(skin));
         found = built.emplace(index, std::int32_t(rig_.skins.size() - 1)).first;
       }
+      posedValues_ += file.joints.size();
+      checkPosedValues();
       const Mesh& mesh = out_.meshes[out_.objects[bound.object].mesh];
       const std::uint32_t joint = largestJoint(mesh);
       if (joint >= file.joints.size())
@@ -497,6 +512,7 @@ class SceneBuilder {
   std::map<int, std::vector<std::uint32_t>> parts_;  // glTF mesh -> out.meshes indices
   Rig rig_;
   std::vector<std::int32_t> firstVisit_;  // file node -> its first RigNode, -1: none yet
+  std::size_t posedValues_ = 0;           // joint matrices and morph weights of all objects
 };
 
 std::string plural(std::size_t n, const char* one, const char* many) {
@@ -592,6 +608,12 @@ LoadedModel load(const std::filesystem::path& path) {
   LoadedModel out;
   out.name = path.stem().string();
   if (!warn.empty()) out.warnings.push_back(oneLine(warn));
+  // tinygltf 2.7 calls a skin's inverseBindMatrices required; glTF makes them optional
+  // (identity), so that complaint is no warning.
+  for (const std::string missing : {"'inverseBindMatrices' property is missing in Skin.\n",
+                                    "'inverseBindMatrices' property is missing in Skin."})
+    for (std::size_t at; (at = err.find(missing)) != std::string::npos;)
+      err.erase(at, missing.size());
   if (!err.empty()) out.warnings.push_back(oneLine(err));  // complaints tinygltf read past
   std::string ignored;
   for (const std::string& used : model.extensionsUsed)

@@ -142,6 +142,14 @@ Material mapMaterial(const tinygltf::Material& source) {
   const float a = std::max(roughness, kMinRoughness);
   material.shininess = std::clamp(2.0f / (a * a * a * a) - 2.0f, 1.0f, kMaxShininess);
   material.doubleSided = source.doubleSided;
+  if (source.emissiveFactor.size() == 3) {
+    const double strength = std::max(
+        number(extension(source, "KHR_materials_emissive_strength"), "emissiveStrength", 1.0), 0.0);
+    for (int i = 0; i < 3; ++i) {
+      const double value = source.emissiveFactor[static_cast<std::size_t>(i)] * strength;
+      material.emissive[i] = std::isfinite(value) ? static_cast<float>(std::max(value, 0.0)) : 0.0f;
+    }
+  }
   return material;
 }
 

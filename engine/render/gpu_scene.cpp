@@ -43,11 +43,12 @@ VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
 gpu::MaterialUniforms toGpu(const Material& material) {
   const uint32_t flags = (material.baseColorTexture >= 0 ? MATERIAL_FLAG_BASE_COLOR_TEXTURE : 0u) |
                          (material.alphaCutoff ? MATERIAL_FLAG_ALPHA_MASK : 0u);
-  return {.ambient = glm::vec4(material.ambient, 1.0f),
+  // The emissive colour fills the fourth components (materialEmissive(), common.glsl).
+  return {.ambient = glm::vec4(material.ambient, material.emissive.r),
           .diffuse = glm::vec4(material.diffuse, material.alpha),
-          .specular = glm::vec4(material.specular, 1.0f),
+          .specular = glm::vec4(material.specular, material.emissive.g),
           .params = glm::vec4(std::max(material.shininess, 1.0f), float(flags),
-                              material.alphaCutoff.value_or(0.0f), 0.0f)};
+                              material.alphaCutoff.value_or(0.0f), material.emissive.b)};
 }
 
 gpu::ToonMaterialUniforms toonToGpu(const Material& material) {

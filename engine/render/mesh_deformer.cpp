@@ -20,7 +20,7 @@ namespace {
 constexpr VkDeviceSize kMinRange = 64;  // a binding with nothing to read still needs bytes
 constexpr VkDeviceSize kJointBytes = 2 * sizeof(glm::mat4);
 
-VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
+VkDeviceSize roundUpTo(VkDeviceSize value, VkDeviceSize alignment) {
   return (value + alignment - 1) / alignment * alignment;
 }
 
@@ -72,7 +72,7 @@ uint32_t MeshDeformer::add(const Mesh& mesh, const SceneObject& object, const Bu
 
   const VkDeviceSize alignment = context_.properties().limits.minStorageBufferOffsetAlignment;
   const VkDeviceSize jointBytes = std::max(kMinRange, deformed.jointCount * kJointBytes);
-  deformed.weightsOffset = alignUp(jointBytes, alignment);
+  deformed.weightsOffset = roundUpTo(jointBytes, alignment);
   const VkDeviceSize poseBytes =
       deformed.weightsOffset + std::max(kMinRange, VkDeviceSize(deformed.targetCount) * 4);
   const VkDeviceSize vertexBytes = VkDeviceSize(deformed.vertexCount) * sizeof(Vertex);

@@ -30,15 +30,22 @@ glm::mat4 composeTransform(const LocalPose& pose) {
 // (all visits of that file node).
 void applyAnimation(const Rig& rig, const Animation& animation, float time,
                     std::vector<LocalPose>& poses, std::vector<char>& animated) {
+  // The visits of each file node the clip moves, found once rather than per channel.
+  std::vector<std::vector<std::uint32_t>> visits;
+  for (const AnimationChannel& channel : animation.channels)
+    if (channel.node >= visits.size()) visits.resize(std::size_t(channel.node) + 1);
+  for (std::size_t n = 0; n < rig.nodes.size(); ++n)
+    if (rig.nodes[n].source < visits.size())
+      visits[rig.nodes[n].source].push_back(std::uint32_t(n));
   std::vector<float> value;
   for (const AnimationChannel& channel : animation.channels) {
     const AnimationSampler& sampler = animation.samplers[channel.sampler];
     value.resize(sampler.components);
     sampleAnimation(sampler, time, channel.property == AnimatedProperty::Rotation, value.data());
-    for (std::size_t n = 0; n < rig.nodes.size(); ++n) {
-      if (rig.nodes[n].source != channel.node) continue;
+    for (const std::uint32_t n : visits[channel.node]) {
       LocalPose& pose = poses[n];
-      animated[n] = 1;
+      // Weights leave a matrix node's transform alone (only its TRS may be animated).
+      if (channel.property != AnimatedProperty::Weights) animated[n] = 1;
       switch (channel.property) {
         case AnimatedProperty::Translation:
           pose.translation = {value[0], value[1], value[2]};

@@ -49,6 +49,9 @@ struct Material {
   // glTF alphaMode MASK: fragments whose alpha (material x texture x vertex colour) is
   // below the cutoff are not drawn, the rest are opaque. Unset: alpha passes through.
   std::optional<float> alphaCutoff;
+  // Light the surface gives off, added to its colour after the bands in every pipeline (glTF
+  // emissiveFactor times KHR_materials_emissive_strength; the texture is not read).
+  glm::vec3 emissive{0.0f};
   // glTF alphaMode BLEND: drawn after the opaque surfaces, back to front by object, blended
   // "over" what is behind and writing no depth.
   bool blend = false;

@@ -2,9 +2,14 @@
 # Runs every libFuzzer target of a build for a bounded time on seed corpora; fails on any
 # crash, leak, sanitizer report or oracle finding (fuzz_support.h), leaving the input in
 # BUILD/fuzz/artifacts/. Usage: tests/fuzz/run.sh BUILD_DIR [SECONDS_PER_TARGET]
-# Seeds: tests/data, scenes/, the regression files in tests/fuzz/regressions, and the
+# Seeds: tests/data, scenes/, the regression files in tests/fuzz/regressions, the generated
+# files in tests/fuzz/seeds (skins, morph targets, animations; seeds/generate.py), and the
 # shared assets (CELVK_ASSETS_DIR from the environment, else the build's CMake cache;
-# skipped with a message when absent). Two targets run at a time (one per core).
+# skipped with a message when absent). A .gltf whose buffers are .bin files beside it is
+# seeded twice: as it is, and with those buffers embedded as data URIs (the fuzzer writes
+# its input alone into a scratch folder, where no .bin is), so that the animated assets
+# (Fox, BoxAnimated, AnimatedMorphCube, InterpolationTest) reach the rig code.
+# Two targets run at a time (one per core).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:?usage: tests/fuzz/run.sh BUILD_DIR [SECONDS_PER_TARGET]}
@@ -22,18 +27,43 @@ if [[ -z "$assets" || ! -d "$assets" ]]; then
   assets=""
 fi
 
+# embed_buffers GLTF OUT: writes GLTF to OUT with every buffer URI naming a .bin file beside
+# it replaced by a base64 data URI; OUT is removed again when there is none or it would be
+# longer than the fuzzers' -max_len (images are left as they are: a missing one only warns).
+embed_buffers() {
+  local gltf=$1 out=$2 dir uri embedded=0
+  grep -q '\.bin"' "$gltf" || return 0
+  dir=$(dirname "$gltf")
+  cp "$gltf" "$out"
+  while read -r uri; do
+    [[ -n "$uri" && -f "$dir/$uri" ]] || continue
+    base64 -w0 "$dir/$uri" >"$out.base64"
+    awk -v target="\"$uri\"" -v file="$out.base64" '
+      BEGIN { getline data < file; data = "\"data:application/octet-stream;base64," data "\"" }
+      { while ((i = index($0, target)) > 0)
+          $0 = substr($0, 1, i - 1) data substr($0, i + length(target))
+        print }' "$out" >"$out.tmp" && mv "$out.tmp" "$out"
+    embedded=1
+  done < <(grep -o '"uri"[[:space:]]*:[[:space:]]*"[^":]*\.bin"' "$gltf" | sed 's/.*"\([^"]*\)"$/\1/')
+  rm -f "$out.base64"
+  if [[ $embedded -eq 0 || $(stat -c %s "$out") -gt 262144 ]]; then rm -f "$out"; fi
+}
+
 # seed TARGET PATTERN...: copies matching files of at most 256 KiB into TARGET's corpus.
 seed() {
   local target=$1; shift
   mkdir -p "$work/corpus/$target"
   local roots=(tests/data scenes)
   [[ -d "tests/fuzz/regressions/$target" ]] && roots+=("tests/fuzz/regressions/$target")
+  [[ -d "tests/fuzz/seeds/$target" ]] && roots+=("tests/fuzz/seeds/$target")
   [[ -n "$assets" ]] && roots+=("$assets")
-  local pattern
+  local pattern name
   for pattern in "$@"; do
     find "${roots[@]}" -type f -name "$pattern" -size -257k 2>/dev/null |
       while read -r file; do
-        cp "$file" "$work/corpus/$target/$(printf '%s' "$file" | md5sum | cut -c1-16)-$(basename "$file")"
+        name="$work/corpus/$target/$(printf '%s' "$file" | md5sum | cut -c1-16)-$(basename "$file")"
+        cp "$file" "$name"
+        if [[ $file == *.gltf ]]; then embed_buffers "$file" "${name%.gltf}-embedded.gltf"; fi
       done || true
   done
 }
