@@ -45,7 +45,7 @@ void main() {
   // inIntensity.x is the vertex stage's intensity, without shadows in either build.
   outColor = vec4(toonColor(c.rgb, shade, intensity, inIntensity.x, frame.shading.x, eyePosition,
                             inOutlineNormal, material) +
-                      highlights,
+                      highlights + materialEmissive(material),
                   c.a);
   if (toonDebugView() != 0u)
     outColor =

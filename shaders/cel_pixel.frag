@@ -40,7 +40,7 @@ void main() {
 #endif
   outColor = vec4(toonColor(c.rgb, shade, intensity, unshadowed, frame.shading.x, inEyePosition,
                             inEyeNormal, inMaterial) +
-                      highlights,
+                      highlights + materialEmissive(inMaterial),
                   c.a);
   if (toonDebugView() != 0u)
     outColor = vec4(toonDebugColor(intensity, inEyePosition, inEyeNormal, frame.shading.x), 1.0);

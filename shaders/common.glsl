@@ -29,6 +29,12 @@ layout(set = SET_MATERIAL, binding = BINDING_BASE_COLOR_TEXTURE) uniform sampler
 // otherwise reads no material (gouraud, cel-vertex).
 #define LOCATION_FLAT_MATERIAL 7
 
+// Material::emissive, packed into the fourth components (interface.h).
+vec3 materialEmissive(uint material) {
+  const MaterialUniforms m = materials.items[material];
+  return vec3(m.ambient.a, m.specular.a, m.params.w);
+}
+
 layout(push_constant) uniform DrawBlock {
   DrawConstants draw;
 };

@@ -16,4 +16,5 @@ void main() {
   writeNormalDepth();
   outColor = materials.items[inMaterial].diffuse * inColor * texture(baseColorTexture, inTexcoord);
   outColor.a = cutOut(inMaterial, outColor.a);
+  outColor.rgb += materialEmissive(inMaterial);
 }

@@ -16,5 +16,6 @@ layout(location = 0) out vec4 outColor;
 void main() {
   writeNormalDepth();
   vec4 texel = texture(baseColorTexture, inTexcoord);
-  outColor = vec4(inRest + inDiffuse * texel.rgb, cutOut(inMaterial, inAlpha * texel.a));
+  outColor = vec4(inRest + inDiffuse * texel.rgb + materialEmissive(inMaterial),
+                  cutOut(inMaterial, inAlpha * texel.a));
 }

@@ -18,5 +18,6 @@ void main() {
   MaterialUniforms material = materials.items[inMaterial];
   vec4 diffuse = material.diffuse * inColor * texture(baseColorTexture, inTexcoord);
   PhongTerms terms = phongTerms(inEyePosition, normalize(inEyeNormal), material);
-  outColor = vec4(terms.rest + terms.diffuseLight * diffuse.rgb, cutOut(inMaterial, diffuse.a));
+  outColor = vec4(terms.rest + terms.diffuseLight * diffuse.rgb + materialEmissive(inMaterial),
+                  cutOut(inMaterial, diffuse.a));
 }

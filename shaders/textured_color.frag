@@ -13,5 +13,6 @@ layout(location = 0) out vec4 outColor;
 void main() {
   outColor = inColor * texture(baseColorTexture, inTexcoord);
   outColor.a = cutOut(inMaterial, outColor.a);
+  outColor.rgb += materialEmissive(inMaterial);
   writeNormalDepth();
 }

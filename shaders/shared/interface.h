@@ -172,7 +172,10 @@ struct MaterialUniforms {
   vec4 ambient;   // rgb, a unused
   vec4 diffuse;   // rgb; a is the alpha the cel shader passes through untouched
   vec4 specular;  // rgb, a unused
-  vec4 params;    // x: Phong shininess exponent, y: MATERIAL_FLAG_* bits as a float, z: alpha cutoff, w: 0
+  // x: Phong shininess exponent, y: MATERIAL_FLAG_* bits as a float, z: alpha cutoff,
+  // w: emissive blue (ambient.a and specular.a hold its red and green: the array's
+  // MAX_MATERIALS * 64 bytes must stay within the 16 KiB every device allows a UBO).
+  vec4 params;
 };
 
 // The scene's materials (set SET_MATERIAL, binding BINDING_MATERIALS), indexed by the

@@ -1,5 +1,5 @@
-// glTF alpha modes. MASK in the six pipelines: a quad whose texture is transparent on its left
-// half and opaque on its right draws nothing of the left half (in colour and in the Sobel
+// glTF alpha modes and emission. MASK in the six pipelines: a quad whose texture is transparent on
+// its left half and opaque on its right draws nothing of the left half (in colour and in the Sobel
 // outline's normal-depth input alike, so the outline runs along the cut), and what it draws
 // is opaque in the PNG.
 #include <gtest/gtest.h>
@@ -152,6 +152,29 @@ TEST_F(GpuTest, BlendedSurfacesMixOverWhatIsBehindThemBackToFront) {
     // The corner pixel is background only.
     const std::uint8_t* corner = image.pixel(0, 0);
     EXPECT_EQ(corner[2], 255);
+  }
+}
+
+// emissiveFactor is added after the bands in every pipeline: a black quad that glows red
+// is that red wherever it is drawn, whatever its lighting (band 0 of cel included).
+TEST_F(GpuTest, EmissionIsAddedAfterTheBandsInEveryPipeline) {
+  GpuEnvironment& environment = gpu();
+  for (const Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::Cel,
+                                Shading::CelVertex, Shading::CelPixel}) {
+    Scene scene = makeSingleModelScene(quadAt(0.0f, 0), Material{}, Light{});
+    scene.camera = Camera{.eye = {0.0f, 0.0f, 3.0f}, .target = {0.0f, 0.0f, 0.0f}};
+    scene.materials[0] = Material{.ambient = glm::vec3(0.0f),
+                                  .diffuse = glm::vec3(0.0f),
+                                  .specular = glm::vec3(0.0f),
+                                  .emissive = {0.5f, 0.0f, 0.0f}};
+    GpuScene gpuScene(environment.context, environment.pipelines, scene);
+    Renderer renderer(environment.context, environment.pipelines, kSize);
+    const RgbaImage image =
+        renderer.renderToImage(gpuScene, scene, {.shading = shading, .levels = 4});
+    const std::uint8_t* centre = image.pixel(kSize.width / 2, kSize.height / 2);
+    EXPECT_NEAR(centre[0], 128, 1) << shadingName(shading);
+    EXPECT_EQ(centre[1], 0) << shadingName(shading);
+    EXPECT_EQ(centre[2], 0) << shadingName(shading);
   }
 }
 

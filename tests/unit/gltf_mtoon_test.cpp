@@ -4,6 +4,7 @@
 // properties celvk does not draw are listed in one warning line.
 #include <gtest/gtest.h>
 
+#include "io/gltf_materials.h"
 #include "io/model_file.h"
 #include "loader_test_support.h"
 #include "render/render_scene.h"
@@ -151,6 +152,20 @@ TEST(GltfMToon, AModelWithMToonTurnsItsOptionsOn) {
   RenderOptions plain;
   plain.model = "builtin:knot";
   EXPECT_EQ(toonFeatures(buildRenderScene(plain, 1.0f).toon), 0u);
+}
+
+// glTF emission: emissiveFactor times KHR_materials_emissive_strength, negative parts and
+// non-finite products dropped; absent: none.
+TEST(GltfMaterials, EmissionIsTheFactorTimesItsStrength) {
+  tinygltf::Material plain;
+  EXPECT_EQ(gltf::mapMaterial(plain).emissive, glm::vec3(0.0f));
+  tinygltf::Material glowing;
+  glowing.emissiveFactor = {1.0, 0.5, -0.25};
+  EXPECT_EQ(gltf::mapMaterial(glowing).emissive, glm::vec3(1.0f, 0.5f, 0.0f));
+  tinygltf::Value::Object strength;
+  strength["emissiveStrength"] = tinygltf::Value(4.0);
+  glowing.extensions["KHR_materials_emissive_strength"] = tinygltf::Value(strength);
+  EXPECT_EQ(gltf::mapMaterial(glowing).emissive, glm::vec3(4.0f, 2.0f, 0.0f));
 }
 
 }  // namespace
