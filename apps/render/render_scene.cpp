@@ -95,6 +95,7 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
     std::optional<Mesh> mesh = makeBuiltinMesh(options.model.substr(prefix.size()), options.detail);
     if (!mesh) throw Error("unknown built-in model '" + options.model + "'");
     result.scene = makeSingleModelScene(std::move(*mesh), material, light, aspect);
+    chooseClips(result.scene, options);  // a built-in does not move: the flags are refused
   } else {
     LoadedModel model = loadModelFile(options.model);
     result.warnings = std::move(model.warnings);

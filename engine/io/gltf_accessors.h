@@ -12,6 +12,13 @@
 
 namespace celvk::gltf {
 
+// The component types the attribute rules name, shorter.
+inline constexpr int kByte = TINYGLTF_COMPONENT_TYPE_BYTE;
+inline constexpr int kUnsignedByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+inline constexpr int kShort = TINYGLTF_COMPONENT_TYPE_SHORT;
+inline constexpr int kUnsignedShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+inline constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
+
 // One accepted storage of an attribute: a component type and whether it is normalized.
 struct Encoding {
   int componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;

@@ -20,12 +20,6 @@
 namespace celvk::gltf {
 namespace {
 
-constexpr int kByte = TINYGLTF_COMPONENT_TYPE_BYTE;
-constexpr int kUnsignedByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-constexpr int kShort = TINYGLTF_COMPONENT_TYPE_SHORT;
-constexpr int kUnsignedShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
-
 // Section 3.11's table of output accessors; inputs are SCALAR float (the sampler schema).
 const AttributeRule kInputRule{"input", {TINYGLTF_TYPE_SCALAR}, {{kFloat, false}}};
 const std::vector<Encoding> kFloatOrNormalized{

@@ -16,12 +16,6 @@
 namespace celvk::gltf {
 namespace {
 
-constexpr int kByte = TINYGLTF_COMPONENT_TYPE_BYTE;
-constexpr int kUnsignedByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-constexpr int kShort = TINYGLTF_COMPONENT_TYPE_SHORT;
-constexpr int kUnsignedShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
-
 AttributeRule positionRule(const PrimitiveOptions& options) {
   AttributeRule rule{"POSITION", {TINYGLTF_TYPE_VEC3}, {{kFloat, false}}};
   if (options.quantized)

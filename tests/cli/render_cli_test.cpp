@@ -158,6 +158,60 @@ TEST_F(RenderCliTest, BadShadowSettings) {
   expectUsageError("--shadow-bias -1", "--shadow-bias");
 }
 
+// A triangle that slides from x = 0 to x = 1 over its one-second clip "slide".
+constexpr const char* kSlidingTriangle = R"({"asset":{"version":"2.0"},
+ "buffers":[{"byteLength":68,"uri":"data:application/octet-stream;base64,AAAAvwAAAL8AAAAAAAAAPwAAAL8AAAAAAAAAAAAAAD8AAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAA="}],
+ "bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":8},
+                {"buffer":0,"byteOffset":44,"byteLength":24}],
+ "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[-0.5,-0.5,0],"max":[0.5,0.5,0]},
+              {"bufferView":1,"componentType":5126,"count":2,"type":"SCALAR","min":[0],"max":[1]},
+              {"bufferView":2,"componentType":5126,"count":2,"type":"VEC3"}],
+ "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+ "nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],
+ "animations":[{"name":"slide","samplers":[{"input":1,"output":2}],
+                "channels":[{"sampler":0,"target":{"node":0,"path":"translation"}}]}]})";
+
+// --time poses the clip, --sequence writes every frame into a new
+// folder, and the animation flags' mistakes are one line each with nothing written.
+TEST_F(RenderCliTest, AnimationFlagsPoseAndWriteSequences) {
+  const std::filesystem::path model = testOutputDir() / "cli-sliding-triangle.gltf";
+  std::ofstream(model) << kSlidingTriangle;
+  const std::string base = "--validation --size 48x48 --model '" + model.string() + "' ";
+  const std::filesystem::path start = folder_ / "start.png", end = folder_ / "end.png";
+  ASSERT_EQ(runRender(base + "--animation slide --out '" + start.string() + "'").exitCode, 0);
+  const ProcessResult moved = runRender(base + "--time 1 --out '" + end.string() + "'");
+  ASSERT_EQ(moved.exitCode, 0) << moved.err;
+  EXPECT_EQ(moved.err.find("validation"), std::string::npos) << moved.err;
+
+  const std::filesystem::path frames = folder_ / "frames";
+  const ProcessResult sequence = runRender(base + "--sequence '" + frames.string() + "' --fps 4");
+  ASSERT_EQ(sequence.exitCode, 0) << sequence.err;
+  EXPECT_NE(sequence.out.find("(5 frames)"), std::string::npos) << sequence.out;
+  for (const char* name : {"frame_0000.png", "frame_0004.png"})
+    EXPECT_TRUE(std::filesystem::exists(frames / name)) << name;
+  EXPECT_FALSE(std::filesystem::exists(frames / "frame_0005.png"));
+  // A sequence frames its first pose once: the triangle slides across the frames.
+  EXPECT_EQ(readImage(frames / "frame_0000.png").pixels, readImage(start).pixels);
+  EXPECT_NE(readImage(frames / "frame_0004.png").pixels, readImage(start).pixels);
+
+  // Into a folder that has files: refused, the folder untouched, no hidden partial folder.
+  const ProcessResult again = runRender(base + "--sequence '" + frames.string() + "'");
+  EXPECT_EQ(again.exitCode, 2);
+  EXPECT_NE(again.err.find("--sequence: "), std::string::npos) << again.err;
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder_)) ++entries;
+  EXPECT_EQ(entries, 3u) << "start.png, end.png and frames/ only";
+
+  std::filesystem::remove_all(frames);
+  std::filesystem::remove(start);
+  std::filesystem::remove(end);
+  expectUsageError(base + "--animation jump",
+                   "--animation: 'jump' is not an animation of the scene (it has slide)");
+  expectUsageError(base + "--time -1", "--time");
+  expectUsageError(base + "--fps 30", "--fps: only with --sequence DIR");
+  expectUsageError("--time 1 --model builtin:sphere", "--time: the scene has no animation");
+}
+
 // The flags reach the renderer and a picture comes out; what the shadows look like is the
 // GPU tests' business.
 TEST_F(RenderCliTest, DirectionalLightAndShadowFlagsRender) {

@@ -459,17 +459,7 @@ TEST(AnimationAssets, ValidatorCasesFailInOneLine) {
 
 // --- readAnimations on files written here ------------------------------------------------
 
-std::string base64(const std::vector<unsigned char>& bytes) {
-  static const char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
-    std::uint32_t group = 0;
-    for (std::size_t j = 0; j < 3; ++j) group = (group << 8) | (j < n ? bytes[i + j] : 0u);
-    for (std::size_t j = 0; j < 4; ++j) out += j <= n ? kDigits[(group >> (18 - 6 * j)) & 63] : '=';
-  }
-  return out;
-}
+using test_support::base64;
 
 // A glTF file built in memory: each call appends data to the one buffer (a data URI) as a
 // buffer view and an accessor, whose index it returns; the test adds nodes, meshes and
@@ -559,7 +549,7 @@ nlohmann::json samplerJson(int input, int output, const char* interpolation = "L
 TestFile translationFile(const std::vector<float>& times, const std::vector<float>& values,
                          const char* interpolation = "LINEAR") {
   TestFile file;
-  file.json["nodes"] = {nlohmann::json::object()};
+  file.json["nodes"] = nlohmann::json::array({nlohmann::json::object()});
   const int input = file.times(times);
   const int output = file.floats(values, "VEC3", 3);
   file.json["animations"] = {{{"name", "bad"},
@@ -614,7 +604,7 @@ TEST(AnimationRead, ChannelsSamplersAndDuration) {
 
 TEST(AnimationRead, NormalizedRotationsBecomeUnitQuaternions) {
   TestFile file;
-  file.json["nodes"] = {nlohmann::json::object()};
+  file.json["nodes"] = nlohmann::json::array({nlohmann::json::object()});
   const int input = file.times({0.0f, 1.0f});
   // SNORM16: identity, then 90 degrees about z quantized as (0, 0, 23170, 23170) / 32767
   // = 0.7071139 each, 1.00001 long; normalized: 0.7071068 each. And a float quaternion
@@ -636,7 +626,7 @@ TEST(AnimationRead, NormalizedRotationsBecomeUnitQuaternions) {
 
 TEST(AnimationRead, CubicSplineRotationNormalizesValuesNotTangents) {
   TestFile file;
-  file.json["nodes"] = {nlohmann::json::object()};
+  file.json["nodes"] = nlohmann::json::array({nlohmann::json::object()});
   const int input = file.times({0.0f, 1.0f});
   // Per key: in-tangent, value (twice too long), out-tangent.
   const int output = file.floats({0, 0, 3, 0, 0, 0, 0, 2, 0, 0, 0, 5,  //
@@ -654,8 +644,8 @@ TEST(AnimationRead, CubicSplineRotationNormalizesValuesNotTangents) {
 TEST(AnimationRead, WeightsHaveOneComponentPerMorphTarget) {
   TestFile file;
   const int position = file.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", 3);
-  file.json["meshes"] = {triangleMesh(position, 2)};
-  file.json["nodes"] = {{{"mesh", 0}}};
+  file.json["meshes"] = nlohmann::json::array({triangleMesh(position, 2)});
+  file.json["nodes"] = nlohmann::json::array({{{"mesh", 0}}});
   const int input = file.times({0.0f, 2.0f});
   // CUBICSPLINE: per key the in-tangents of both targets, their values, their out-tangents.
   const int output = file.floats({0, 0, 0, 0, 0, 0, /*key 1*/ 0, 0, 1, 0.5f, 0, 0}, "SCALAR", 1);
@@ -700,7 +690,7 @@ TEST(AnimationRead, ByteStrideIsFollowed) {
 
 TEST(AnimationRead, NoAnimationsIsNoError) {
   TestFile file;
-  file.json["nodes"] = {nlohmann::json::object()};
+  file.json["nodes"] = nlohmann::json::array({nlohmann::json::object()});
   EXPECT_TRUE(gltf::readAnimations(file.parse()).empty());
 }
 
@@ -754,7 +744,7 @@ TEST(AnimationErrors, NodeOutOfRange) {
 TEST(AnimationErrors, WeightsOnAMeshWithoutTargets) {
   TestFile file;
   const int position = file.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", 3);
-  file.json["meshes"] = {triangleMesh(position, 0)};
+  file.json["meshes"] = nlohmann::json::array({triangleMesh(position, 0)});
   file.json["nodes"] = {{{"mesh", 0}}, nlohmann::json::object()};
   const int input = file.times({0.0f, 1.0f});
   const int output = file.floats({0, 1}, "SCALAR", 1);
@@ -802,7 +792,7 @@ TEST(AnimationErrors, UnknownInterpolationAndPath) {
 TEST(AnimationErrors, AccessorFormats) {
   // Input not SCALAR float: a VEC2.
   TestFile vecInput;
-  vecInput.json["nodes"] = {nlohmann::json::object()};
+  vecInput.json["nodes"] = nlohmann::json::array({nlohmann::json::object()});
   const int input = vecInput.floats({0, 0, 1, 1}, "VEC2", 2);
   vecInput.json["accessors"][input]["min"] = {0, 0};
   vecInput.json["accessors"][input]["max"] = {1, 1};
@@ -835,7 +825,7 @@ TEST(AnimationErrors, AccessorFormats) {
 
 TEST(AnimationErrors, ZeroQuaternion) {
   TestFile file;
-  file.json["nodes"] = {nlohmann::json::object()};
+  file.json["nodes"] = nlohmann::json::array({nlohmann::json::object()});
   const int input = file.times({0.0f, 1.0f});
   const int output = file.floats({0, 0, 0, 1, 0, 0, 0, 0}, "VEC4", 4);
   file.json["animations"] = {{{"name", "spin"},

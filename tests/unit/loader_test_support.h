@@ -5,13 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/check.h"
 #include "io/model_file.h"
@@ -23,6 +26,19 @@ inline std::filesystem::path testDataDir() {
 }
 inline std::filesystem::path scenesDir() {
   return CELVK_SCENES_DIR;
+}
+
+// `bytes` as base64, for the data URIs of glTF files the tests write.
+inline std::string base64(const std::vector<unsigned char>& bytes) {
+  static const char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t group = 0;
+    for (std::size_t j = 0; j < 3; ++j) group = (group << 8) | (j < n ? bytes[i + j] : 0u);
+    for (std::size_t j = 0; j < 4; ++j) out += j <= n ? kDigits[(group >> (18 - 6 * j)) & 63] : '=';
+  }
+  return out;
 }
 
 // CELVK_ASSETS_DIR from the environment, else from the build; nullopt when absent.

@@ -30,17 +30,7 @@ using test_support::ScratchDir;
 constexpr float kTolerance = 1e-5f;
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-std::string base64(const std::vector<unsigned char>& bytes) {
-  static const char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
-    std::uint32_t group = 0;
-    for (std::size_t j = 0; j < 3; ++j) group = (group << 8) | (j < n ? bytes[i + j] : 0u);
-    for (std::size_t j = 0; j < 4; ++j) out += j <= n ? kDigits[(group >> (18 - 6 * j)) & 63] : '=';
-  }
-  return out;
-}
+using test_support::base64;
 
 // A .gltf built in memory: each accessor call appends its data to the one buffer as a
 // buffer view and returns the accessor's index; the test fills in nodes, meshes and skins.
