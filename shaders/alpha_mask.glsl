@@ -1,4 +1,5 @@
-// glTF alphaMode MASK for the fragment stages of the six pipelines (common.glsl first).
+// glTF alphaMode MASK for the fragment stages of the six pipelines and the hull (after the
+// materials block: common.glsl, or hull_outline.frag's own).
 #ifndef CELVK_ALPHA_MASK_GLSL
 #define CELVK_ALPHA_MASK_GLSL
 

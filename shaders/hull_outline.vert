@@ -23,7 +23,13 @@ layout(push_constant) uniform HullBlock {
 layout(location = LOCATION_POSITION) in vec3 inPosition;
 layout(location = LOCATION_SMOOTH_NORMAL) in vec3 inSmoothNormal;
 layout(location = LOCATION_MATERIAL) in uint inMaterial;
+layout(location = LOCATION_TEXCOORD) in vec2 inTexcoord;
+layout(location = LOCATION_COLOR) in vec4 inColor;
 layout(location = 0) flat out vec4 outColor;
+// For alphaMode MASK (hull_outline.frag): where the surface is cut out, so is its hull.
+layout(location = 1) out vec2 outTexcoord;
+layout(location = 2) out float outAlpha;  // COLOR_0's alpha
+layout(location = 3) flat out uint outMaterial;
 
 // The outline's world width, pixel step and colour: the scene's (the push constants), or
 // an MToon material's own where the HULL_USE_MTOON_* bits allow: MTOON_OUTLINE_WORLD in
@@ -64,4 +70,7 @@ void main() {
 
   gl_Position = clip;
   outColor = color;
+  outTexcoord = inTexcoord;
+  outAlpha = inColor.a;
+  outMaterial = inMaterial;
 }

@@ -41,9 +41,12 @@ HullOutlinePipelines::HullOutlinePipelines(const Context& context,
   const std::array<VkVertexInputBindingDescription, 2> bindings{
       kMeshVertexBinding,
       {.binding = 1, .stride = sizeof(glm::vec3), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX}};
-  const std::array<VkVertexInputAttributeDescription, 3> attributes{
+  const std::array<VkVertexInputAttributeDescription, 5> attributes{
       meshVertexAttribute(LOCATION_MATERIAL),  // an MToon material's own outline
       meshVertexAttribute(LOCATION_POSITION),
+      // A MASK material's cut-out cuts its hull too: the alpha of the texture and COLOR_0.
+      meshVertexAttribute(LOCATION_TEXCOORD),
+      meshVertexAttribute(LOCATION_COLOR),
       {.location = LOCATION_SMOOTH_NORMAL,
        .binding = 1,
        .format = VK_FORMAT_R32G32B32_SFLOAT,

@@ -6,6 +6,7 @@
 
 #include "render/gpu_scene.h"
 #include "render/renderer.h"
+#include "scene/builtin_meshes.h"
 #include "scene/builtin_scene.h"
 #include "support/gpu_environment.h"
 
@@ -109,6 +110,30 @@ INSTANTIATE_TEST_SUITE_P(Pipelines, AlphaMaskTest,
                                       ? std::string("CelPixel")
                                       : std::string(shadingName(info.param));
                          });
+
+// The inverted hull cuts out with its surface: a sphere whose every texel is below the
+// cutoff draws nothing, hull included (without the cut, the hull's ring would show).
+TEST_F(GpuTest, TheInvertedHullOfACutOutSurfaceIsCutOutToo) {
+  GpuEnvironment& environment = gpu();
+  for (const std::optional<float> cutoff : {std::optional<float>(0.5f), std::optional<float>()}) {
+    Scene scene = maskedScene(cutoff);
+    scene.meshes[0] = *makeBuiltinMesh("sphere");
+    for (Vertex& vertex : scene.meshes[0].vertices) {
+      vertex.material = 1;
+      vertex.texcoord = glm::vec2(0.25f, 0.5f);  // the transparent texel
+    }
+    GpuScene gpuScene(environment.context, environment.pipelines, scene);
+    Renderer renderer(environment.context, environment.pipelines, kSize);
+    FrameSettings settings{.shading = Shading::Cel, .levels = 4};
+    settings.outline.enabled = true;
+    settings.outline.mode = OutlineMode::Hull;
+    const Halves drawn = measure(renderer.renderToImage(gpuScene, scene, settings));
+    if (cutoff)
+      EXPECT_EQ(drawn.leftDrawn + drawn.rightDrawn, 0u);
+    else
+      EXPECT_GT(drawn.leftDrawn + drawn.rightDrawn, 1000u);
+  }
+}
 
 // A flat quad at depth z, in `colour` with `alpha`, BLEND or not.
 Mesh quadAt(float z, std::uint32_t material) {
