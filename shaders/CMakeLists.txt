@@ -66,6 +66,9 @@ foreach(source IN ITEMS phong.frag cel.frag cel_pixel.frag)
 endforeach()
 celvk_compile_shader(cel.vert ".shadows" -DCELVK_SHADOW_TERMS)
 celvk_compile_shader(shadow.vert "")
+# Objects with alphaMode MASK materials cast through a fragment stage that cuts them out.
+celvk_compile_shader(shadow.vert ".cut-out" -DCELVK_SHADOW_CUT_OUT)
+celvk_compile_shader(shadow_cut_out.frag "")
 
 # Every variant with its source and definitions, for celvk-demo's shader hot reload,
 # which recompiles them the same way (apps/demo/shader_reload.h).

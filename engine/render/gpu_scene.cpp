@@ -331,6 +331,9 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
     gpuMesh.ranges.back().indexCount += 3;
   }
   gpuMesh.hasBlend = gpuMesh.ranges.back().blend;
+  gpuMesh.hasMask = std::any_of(mesh.indices.begin(), mesh.indices.end(), [&](uint32_t index) {
+    return scene.materials[mesh.vertices[index].material].alphaCutoff.has_value();
+  });
 
   // A deformable mesh is also what the skin and morph pre-pass reads.
   const VkBufferUsageFlags usage =
@@ -445,14 +448,27 @@ Bounds GpuScene::worldBounds(const FrameSlot& frame, ObjectRange objects) const 
   return bounds;
 }
 
+bool GpuScene::hasCutOutCasters(uint32_t slot) const {
+  const auto [first, end] = objectSpan(frames_.at(slot).shadowCasters);
+  for (std::size_t i = first; i < end; ++i)
+    if (meshes_[objects_[i].mesh].hasMask) return true;
+  return false;
+}
+
 void GpuScene::drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32_t layer,
-                                 VkPipelineLayout layout) const {
+                                 const ShadowCasterPipelines& pipelines) const {
   const FrameSlot& frame = frames_.at(slot);
   const glm::mat4& clipFromWorld = frame.shadowPlan.layers.at(layer);
   const auto [first, end] = objectSpan(frame.shadowCasters);
+  VkPipeline bound = VK_NULL_HANDLE;
   for (std::size_t i = first; i < end; ++i) {
     const GpuMesh& mesh = meshes_[objects_[i].mesh];
     if (mesh.ranges.empty()) continue;
+    const bool cutOut = mesh.hasMask && pipelines.cutOut != VK_NULL_HANDLE;
+    const VkPipeline pipeline = cutOut ? pipelines.cutOut : pipelines.opaque;
+    const VkPipelineLayout layout = cutOut ? pipelines.cutOutLayout : pipelines.opaqueLayout;
+    if (pipeline != bound) vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    bound = pipeline;
     const glm::mat4& transform = frame.transforms[i];
     const gpu::ShadowConstants constants{.clipFromObject = clipFromWorld * transform};
     vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(constants),
@@ -468,6 +484,15 @@ void GpuScene::drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32
     const VkBuffer vertices = vertexBuffers(slot, i)[0];
     vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(commands, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
+    if (cutOut) {
+      // Each range with its material set: the cut-out reads the texture's alpha.
+      for (const DrawRange& range : mesh.ranges) {
+        vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_MATERIAL, 1,
+                                &materialSets_[range.materialSet], 0, nullptr);
+        vkCmdDrawIndexed(commands, range.indexCount, 1, range.firstIndex, 0, 0);
+      }
+      continue;
+    }
     // The ranges split the index buffer by material; depth needs none of that: one draw.
     const DrawRange& last = mesh.ranges.back();
     vkCmdDrawIndexed(commands, last.firstIndex + last.indexCount, 1, 0, 0, 0);

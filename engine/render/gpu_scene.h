@@ -74,8 +74,18 @@ class GpuScene {
   // Draws the planned casters' depth into shadow map `layer` of `slot`'s plan: positions
   // only, one draw per object. The pipeline (ShadingPipelines::shadowCasterPipeline),
   // viewport, scissor and depth bias are the caller's.
+  // Objects with a MASK material draw with `cutOut` instead, per range with its material
+  // set, so that their shadow is cut out as they are.
+  struct ShadowCasterPipelines {
+    VkPipeline opaque = VK_NULL_HANDLE;
+    VkPipelineLayout opaqueLayout = VK_NULL_HANDLE;
+    VkPipeline cutOut = VK_NULL_HANDLE;  // may be null when hasCutOutCasters() is false
+    VkPipelineLayout cutOutLayout = VK_NULL_HANDLE;
+  };
   void drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32_t layer,
-                         VkPipelineLayout layout) const;
+                         const ShadowCasterPipelines& pipelines) const;
+  // Whether `slot`'s planned casters include an object with a MASK material.
+  bool hasCutOutCasters(uint32_t slot) const;
 
   // The skin and morph pre-pass of `slot` (MeshDeformer), before any pass that draws.
   void recordDeformation(VkCommandBuffer commands, uint32_t slot) const {
@@ -121,6 +131,7 @@ class GpuScene {
     std::vector<Bounds> clusters;  // object space, clusterBounds(): tighter screen coverage
     bool closed = false;           // isClosedSurface(): back faces hidden from outside
     bool hasBlend = false;         // a range of a BLEND material
+    bool hasMask = false;          // a triangle of a MASK material
   };
   struct FrameSlot {
     Buffer uniforms;  // FrameUniforms, then LightsUniforms at an aligned offset

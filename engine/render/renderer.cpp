@@ -111,6 +111,8 @@ std::vector<PipelineKey> Renderer::pipelineKeys(const GpuScene& scene, uint32_t 
       drawnShading(settings), sobelOutline(settings.outline), settings.wireframe,
       scene.lightCount(slot), toonFeatures(settings.toon), casting)};
   if (keys.front().shadows) keys.push_back({.shadowCaster = true});
+  if (keys.front().shadows && scene.hasCutOutCasters(slot))
+    keys.push_back({.shadowCaster = true, .cutOut = true});
   if (scene.hasBlendedSurfaces(settings.objects)) {
     PipelineKey blend = keys.front();
     blend.blend = true;

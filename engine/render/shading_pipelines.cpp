@@ -46,6 +46,8 @@ constexpr std::array<StageFiles, kShadings.size()> kStageFiles{{
 }};
 
 constexpr const char* kShadowCasterVertex = "shadow.vert.spv";
+constexpr const char* kShadowCutOutVertex = "shadow.vert.cut-out.spv";
+constexpr const char* kShadowCutOutFragment = "shadow_cut_out.frag.spv";
 
 // "x.spv" -> "x.SUFFIX.spv".
 std::string withSuffix(std::string file, const char* suffix) {
@@ -149,6 +151,10 @@ ShadingPipelines::ShadingPipelines(const Context& context,
   const VkPushConstantRange shadowPushRange{
       .stageFlags = VK_SHADER_STAGE_VERTEX_BIT, .offset = 0, .size = sizeof(gpu::ShadowConstants)};
   shadowCasterLayout_ = createPipelineLayout(device, {}, shadowPushRange);
+  // Set SET_FRAME is in the layout only so that SET_MATERIAL can follow it; nothing reads it.
+  const std::array<VkDescriptorSetLayout, 2> cutOutSets{frameSetLayout_.get(),
+                                                        materialSetLayout_.get()};
+  shadowCutOutLayout_ = createPipelineLayout(device, cutOutSets, shadowPushRange);
   hullOutline_ = HullOutlinePipelines(context, shaderDirectory, formats_.color, formats_.depth,
                                       frameSetLayout_.get(), materialSetLayout_.get());
 
@@ -190,7 +196,9 @@ void ShadingPipelines::loadModules(const std::filesystem::path& shaderDirectory,
     load(vertexFile(files, shadows));
     for (const bool normalDepth : {false, true}) load(fragmentFile(files, normalDepth, shadows));
   }
-  if (shadows) load(kShadowCasterVertex);
+  if (shadows)
+    for (const char* file : {kShadowCasterVertex, kShadowCutOutVertex, kShadowCutOutFragment})
+      load(file);
   const std::lock_guard lock(mutex_);
   modules.merge(modules_);  // files already loaded keep their modules
   modules_ = std::move(modules);
@@ -208,7 +216,9 @@ PipelineKey ShadingPipelines::key(Shading shading, bool normalDepth, bool wirefr
 }
 
 bool ShadingPipelines::usesAny(const PipelineKey& key, const std::set<std::string>& files) const {
-  if (key.shadowCaster) return files.contains(kShadowCasterVertex);
+  if (key.shadowCaster)
+    return key.cutOut ? files.contains(kShadowCutOutVertex) || files.contains(kShadowCutOutFragment)
+                      : files.contains(kShadowCasterVertex);
   const StageFiles& stages = kStageFiles[static_cast<std::size_t>(key.shading)];
   return files.contains(vertexFile(stages, key.shadows)) ||
          files.contains(fragmentFile(stages, key.normalDepth, key.shadows));
@@ -231,14 +241,16 @@ PipelineHandle ShadingPipelines::create(const PipelineKey& key) const {
   {
     const std::lock_guard lock(mutex_);
     if (key.shadowCaster) {
-      vertex = modules_.at(kShadowCasterVertex);
+      vertex = modules_.at(key.cutOut ? kShadowCutOutVertex : kShadowCasterVertex);
+      if (key.cutOut) fragment = modules_.at(kShadowCutOutFragment);
     } else {
       const StageFiles& files = kStageFiles[static_cast<std::size_t>(key.shading)];
       vertex = modules_.at(vertexFile(files, key.shadows));
       fragment = modules_.at(fragmentFile(files, key.normalDepth, key.shadows));
     }
   }
-  return key.shadowCaster ? createShadowCasterPipeline(vertex->get())
+  return key.shadowCaster ? createShadowCasterPipeline(vertex->get(),
+                                                       fragment ? fragment->get() : VK_NULL_HANDLE)
                           : createShadingPipeline(vertex->get(), fragment->get(), key);
 }
 
@@ -395,23 +407,29 @@ std::size_t ShadingPipelines::builtCount() const {
   return pipelines_.size();
 }
 
-PipelineHandle ShadingPipelines::createShadowCasterPipeline(VkShaderModule vertex) const {
-  const std::array<VkVertexInputAttributeDescription, 1> attributes{
-      meshVertexAttribute(LOCATION_POSITION)};
+PipelineHandle ShadingPipelines::createShadowCasterPipeline(VkShaderModule vertex,
+                                                            VkShaderModule cutOutFragment) const {
+  // The cut-out build also reads what the alpha comes from.
+  const std::array<VkVertexInputAttributeDescription, 4> attributes{
+      meshVertexAttribute(LOCATION_POSITION), meshVertexAttribute(LOCATION_TEXCOORD),
+      meshVertexAttribute(LOCATION_COLOR), meshVertexAttribute(LOCATION_MATERIAL)};
+  const bool cutOut = cutOutFragment != VK_NULL_HANDLE;
   // Culling per object (GpuScene::drawShadowCasters): closed meshes cast with their back
   // faces, open ones with both; the biases keep lit faces from shadowing themselves.
-  return createGraphicsPipeline(device_, {.vertexShader = vertex,
-                                          .vertexBindings = {&kMeshVertexBinding, 1},
-                                          .vertexAttributes = attributes,
-                                          .cullMode = VK_CULL_MODE_NONE,
-                                          .dynamicCulling = true,
-                                          .depthTest = true,
-                                          .depthWrite = true,
-                                          .depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL,
-                                          .dynamicDepthBias = true,
-                                          .depthFormat = formats_.shadowDepth,
-                                          .layout = shadowCasterLayout_.get(),
-                                          .cache = cache_});
+  return createGraphicsPipeline(
+      device_, {.vertexShader = vertex,
+                .fragmentShader = cutOutFragment,
+                .vertexBindings = {&kMeshVertexBinding, 1},
+                .vertexAttributes = {attributes.data(), cutOut ? 4u : 1u},
+                .cullMode = VK_CULL_MODE_NONE,
+                .dynamicCulling = true,
+                .depthTest = true,
+                .depthWrite = true,
+                .depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL,
+                .dynamicDepthBias = true,
+                .depthFormat = formats_.shadowDepth,
+                .layout = cutOut ? shadowCutOutLayout_.get() : shadowCasterLayout_.get(),
+                .cache = cache_});
 }
 
 bool ShadingPipelines::hasShadowVariants() const {

@@ -61,6 +61,8 @@ struct PipelineKey {
   // glTF alphaMode BLEND: "over" blending into the colour, no depth writes (drawn after the
   // opaque surfaces, back to front). Made when first drawn in every mode.
   bool blend = false;
+  // With shadowCaster: the caster of objects with MASK materials, which reads their alpha.
+  bool cutOut = false;
   auto operator<=>(const PipelineKey&) const = default;
 };
 
@@ -147,6 +149,11 @@ class ShadingPipelines {
   // The shadow pass's depth-only pipeline (shadow.vert) and its layout: push constants only.
   VkPipeline shadowCasterPipeline() const { return pipeline(PipelineKey{.shadowCaster = true}); }
   VkPipelineLayout shadowCasterLayout() const { return shadowCasterLayout_.get(); }
+  // The caster of objects with MASK materials: set SET_MATERIAL bound per draw range.
+  VkPipeline shadowCutOutPipeline() const {
+    return pipeline(PipelineKey{.shadowCaster = true, .cutOut = true});
+  }
+  VkPipelineLayout shadowCutOutLayout() const { return shadowCutOutLayout_.get(); }
   VkDescriptorSetLayout shadowSetLayout() const { return shadowSetLayout_.get(); }
   VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSetLayout frameSetLayout() const { return frameSetLayout_.get(); }
@@ -169,6 +176,7 @@ class ShadingPipelines {
   DescriptorSetLayoutHandle shadowSetLayout_;
   PipelineLayoutHandle layout_;
   PipelineLayoutHandle shadowCasterLayout_;
+  PipelineLayoutHandle shadowCutOutLayout_;
   VkPipelineCache cache_ = VK_NULL_HANDLE;  // the Context's, shared by every pipeline
   VkDevice device_ = VK_NULL_HANDLE;
   std::filesystem::path shaderDirectory_;
@@ -201,7 +209,9 @@ class ShadingPipelines {
   // Keeps `pipeline` for `key` unless one is there already; returns the one kept.
   VkPipeline store(const PipelineKey& key, PipelineHandle pipeline) const;
   void checkBuildable(const PipelineKey& key) const;
-  PipelineHandle createShadowCasterPipeline(VkShaderModule vertex) const;
+  // `cutOutFragment`: the MASK caster's fragment stage; none: depth only.
+  PipelineHandle createShadowCasterPipeline(VkShaderModule vertex,
+                                            VkShaderModule cutOutFragment) const;
   PipelineHandle createShadingPipeline(VkShaderModule vertex, VkShaderModule fragment,
                                        const PipelineKey& key) const;
   void buildRebuild(PendingRebuild& rebuild) const;      // the worker's (or the caller's) part

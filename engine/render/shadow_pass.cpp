@@ -123,6 +123,12 @@ void ShadowPass::record(VkCommandBuffer commands, const GpuScene& scene, uint32_
   const VkViewport viewport{
       .width = float(extent.width), .height = float(extent.height), .maxDepth = 1.0f};
   const VkRect2D scissor{{0, 0}, extent};
+  // Objects with MASK materials cast through the cut-out pipeline (GpuScene::drawShadowCasters).
+  const GpuScene::ShadowCasterPipelines casters{
+      .opaque = pipelines_.shadowCasterPipeline(),
+      .opaqueLayout = pipelines_.shadowCasterLayout(),
+      .cutOut = scene.hasCutOutCasters(slot) ? pipelines_.shadowCutOutPipeline() : VK_NULL_HANDLE,
+      .cutOutLayout = pipelines_.shadowCutOutLayout()};
   for (uint32_t layer = 0; layer < layers; ++layer) {
     const VkRenderingAttachmentInfo depthAttachment{
         .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
@@ -136,11 +142,10 @@ void ShadowPass::record(VkCommandBuffer commands, const GpuScene& scene, uint32_
                                         .layerCount = 1,
                                         .pDepthAttachment = &depthAttachment};
     vkCmdBeginRendering(commands, &renderingInfo);
-    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadowCasterPipeline());
     vkCmdSetViewport(commands, 0, 1, &viewport);
     vkCmdSetScissor(commands, 0, 1, &scissor);
     vkCmdSetDepthBias(commands, 0.0f, 0.0f, settings.slopeBias);
-    scene.drawShadowCasters(commands, slot, layer, pipelines_.shadowCasterLayout());
+    scene.drawShadowCasters(commands, slot, layer, casters);
     vkCmdEndRendering(commands);
   }
   transitionImage(commands, maps_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, image_state::kDepthAttachment,

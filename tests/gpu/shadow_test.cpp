@@ -198,6 +198,27 @@ TEST_F(GpuTest, DirectionalShadowFallsWhereRaysSayAndIsBandZero) {
   expectShadowWhereGeometrySaysIt(directionalLight(), Shading::Cel, "cel, directional");
 }
 
+// A MASK material cuts its shadow as it cuts itself: the sphere made of a texel below its
+// cutoff draws nothing and casts nothing; with the same alpha and no cutoff it shadows.
+TEST_F(GpuTest, ACutOutSurfaceCastsNoShadowWhereItIsCutOut) {
+  for (const bool masked : {true, false}) {
+    Scene scene = sphereAboveFloor(directionalLight());
+    Material sphere = scene.materials[0];
+    sphere.baseColorTexture = 0;
+    if (masked) sphere.alphaCutoff = 0.5f;
+    scene.materials.push_back(sphere);
+    for (Vertex& vertex : scene.meshes[0].vertices) vertex.material = 1;
+    scene.textures.push_back(Texture{.name = "faint", .image = {1, 1, {255, 255, 255, 51}}});
+    const FloorCount floor =
+        judgeFloor(scene, renderScene(scene, shadowSettings(true)), Shading::Cel);
+    ASSERT_GT(floor.shadowed, 300u);
+    if (masked)
+      EXPECT_EQ(floor.shadowed - floor.wrongShadowed, 0u) << "no band-0 floor: nothing casts";
+    else
+      EXPECT_LE(double(floor.wrongShadowed), 0.01 * double(floor.shadowed)) << "it casts";
+  }
+}
+
 TEST_F(GpuTest, CelPixelShadowFallsWhereRaysSay) {
   expectShadowWhereGeometrySaysIt(directionalLight(), Shading::CelPixel, "cel-pixel, directional");
 }
