@@ -47,6 +47,10 @@ void main() {
                             inOutlineNormal, material) +
                       highlights + materialEmissive(material),
                   c.a);
+  if (materialUnlit(material))
+    outColor.rgb = materials.items[material].diffuse.rgb * inIntensity.yzw *
+                       texture(baseColorTexture, inTexcoord).rgb +
+                   materialEmissive(material);
   if (toonDebugView() != 0u)
     outColor =
         vec4(toonDebugColor(intensity, eyePosition, inOutlineNormal, frame.shading.x), 1.0);

@@ -42,5 +42,5 @@ void main() {
   outLightTerms[1] = vec4(terms[4], terms[5], terms[6], terms[7]);
 #endif
   // Written only for the options that read them: the paper's cel passes nothing more.
-  if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON)) outIntensity.yzw = inColor.rgb;
+  outIntensity.yzw = inColor.rgb;  // for unlit materials and the shade options
 }

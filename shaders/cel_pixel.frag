@@ -42,6 +42,9 @@ void main() {
                             inEyeNormal, inMaterial) +
                       highlights + materialEmissive(inMaterial),
                   c.a);
+  if (materialUnlit(inMaterial))
+    outColor.rgb = diffuse.rgb * texture(baseColorTexture, inTexcoord).rgb +
+                   materialEmissive(inMaterial);
   if (toonDebugView() != 0u)
     outColor = vec4(toonDebugColor(intensity, inEyePosition, inEyeNormal, frame.shading.x), 1.0);
 }

@@ -11,6 +11,7 @@
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out vec2 outTexcoord;
 layout(location = LOCATION_FLAT_MATERIAL) flat out uint outMaterial;
+layout(location = LOCATION_VERTEX_COLOR) out vec3 outVertexColor;
 
 void main() {
   EyeVertex v = transformVertex();
@@ -22,4 +23,5 @@ void main() {
   outColor = vec4(baseColor * toonify(intensity, frame.shading.x), diffuse.a);
   outTexcoord = inTexcoord;
   outMaterial = inMaterial;
+  outVertexColor = inColor.rgb;
 }

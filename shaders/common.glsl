@@ -28,6 +28,14 @@ layout(set = SET_MATERIAL, binding = BINDING_BASE_COLOR_TEXTURE) uniform sampler
 // The material index passed flat from the vertex stage by the shaders whose fragment stage
 // otherwise reads no material (gouraud, cel-vertex).
 #define LOCATION_FLAT_MATERIAL 7
+// COLOR_0, passed by the same shaders for unlit materials (materialUnlit()).
+#define LOCATION_VERTEX_COLOR 6
+
+// KHR_materials_unlit: the pipelines draw the base colour (material x COLOR_0 x texture)
+// as it is, without light, bands or highlights.
+bool materialUnlit(uint material) {
+  return (uint(materials.items[material].params.y) & MATERIAL_FLAG_UNLIT) != 0u;
+}
 
 // Material::emissive, packed into the fourth components (interface.h).
 vec3 materialEmissive(uint material) {

@@ -12,6 +12,7 @@ layout(location = 1) out vec3 outRest;     // ambient + specular
 layout(location = 2) out vec2 outTexcoord;
 layout(location = 3) out float outAlpha;
 layout(location = LOCATION_FLAT_MATERIAL) flat out uint outMaterial;
+layout(location = LOCATION_VERTEX_COLOR) out vec3 outVertexColor;
 
 void main() {
   EyeVertex v = transformVertex();
@@ -24,4 +25,5 @@ void main() {
   outTexcoord = inTexcoord;
   outAlpha = diffuse.a;
   outMaterial = inMaterial;
+  outVertexColor = inColor.rgb;
 }

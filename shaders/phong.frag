@@ -18,6 +18,6 @@ void main() {
   MaterialUniforms material = materials.items[inMaterial];
   vec4 diffuse = material.diffuse * inColor * texture(baseColorTexture, inTexcoord);
   PhongTerms terms = phongTerms(inEyePosition, normalize(inEyeNormal), material);
-  outColor = vec4(terms.rest + terms.diffuseLight * diffuse.rgb + materialEmissive(inMaterial),
-                  cutOut(inMaterial, diffuse.a));
+  const vec3 lit = materialUnlit(inMaterial) ? diffuse.rgb : terms.rest + terms.diffuseLight * diffuse.rgb;
+  outColor = vec4(lit + materialEmissive(inMaterial), cutOut(inMaterial, diffuse.a));
 }

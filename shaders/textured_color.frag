@@ -8,10 +8,14 @@
 layout(location = 0) in vec4 inColor;
 layout(location = 1) in vec2 inTexcoord;
 layout(location = LOCATION_FLAT_MATERIAL) flat in uint inMaterial;
+layout(location = LOCATION_VERTEX_COLOR) in vec3 inVertexColor;
 layout(location = 0) out vec4 outColor;
 
 void main() {
   outColor = inColor * texture(baseColorTexture, inTexcoord);
+  if (materialUnlit(inMaterial))
+    outColor.rgb = materials.items[inMaterial].diffuse.rgb * inVertexColor *
+                   texture(baseColorTexture, inTexcoord).rgb;
   outColor.a = cutOut(inMaterial, outColor.a);
   outColor.rgb += materialEmissive(inMaterial);
   writeNormalDepth();

@@ -46,7 +46,7 @@ const std::set<std::string> kSupportedExtensions = {
     "KHR_materials_specular", "KHR_materials_ior", "KHR_materials_emissive_strength",
     "KHR_mesh_quantization", "KHR_texture_transform", "VRMC_materials_mtoon",
     // VRM 1.0's avatar data (humanoid bones, metadata): nothing in it changes the picture.
-    "VRMC_vrm"};
+    "VRMC_vrm", "KHR_materials_unlit"};
 
 // Lines joined with "; ", runs of spaces squeezed, cut at kMaxMessageFragment characters.
 std::string oneLine(const std::string& text) {

@@ -142,6 +142,7 @@ Material mapMaterial(const tinygltf::Material& source) {
   const float a = std::max(roughness, kMinRoughness);
   material.shininess = std::clamp(2.0f / (a * a * a * a) - 2.0f, 1.0f, kMaxShininess);
   material.doubleSided = source.doubleSided;
+  material.unlit = source.extensions.contains("KHR_materials_unlit");
   if (source.emissiveFactor.size() == 3) {
     const double strength = std::max(
         number(extension(source, "KHR_materials_emissive_strength"), "emissiveStrength", 1.0), 0.0);

@@ -42,7 +42,8 @@ VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
 
 gpu::MaterialUniforms toGpu(const Material& material) {
   const uint32_t flags = (material.baseColorTexture >= 0 ? MATERIAL_FLAG_BASE_COLOR_TEXTURE : 0u) |
-                         (material.alphaCutoff ? MATERIAL_FLAG_ALPHA_MASK : 0u);
+                         (material.alphaCutoff ? MATERIAL_FLAG_ALPHA_MASK : 0u) |
+                         (material.unlit ? MATERIAL_FLAG_UNLIT : 0u);
   // The emissive colour fills the fourth components (materialEmissive(), common.glsl).
   return {.ambient = glm::vec4(material.ambient, material.emissive.r),
           .diffuse = glm::vec4(material.diffuse, material.alpha),

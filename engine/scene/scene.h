@@ -52,6 +52,8 @@ struct Material {
   // Light the surface gives off, added to its colour after the bands in every pipeline (glTF
   // emissiveFactor times KHR_materials_emissive_strength; the texture is not read).
   glm::vec3 emissive{0.0f};
+  // KHR_materials_unlit: drawn in its base colour, without light or bands, in every pipeline.
+  bool unlit = false;
   // glTF alphaMode BLEND: drawn after the opaque surfaces, back to front by object, blended
   // "over" what is behind and writing no depth.
   bool blend = false;

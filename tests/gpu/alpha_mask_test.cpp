@@ -1,7 +1,7 @@
-// glTF alpha modes and emission. MASK in the six pipelines: a quad whose texture is transparent on
-// its left half and opaque on its right draws nothing of the left half (in colour and in the Sobel
-// outline's normal-depth input alike, so the outline runs along the cut), and what it draws
-// is opaque in the PNG.
+// glTF alpha modes, emission and unlit materials. MASK in the six pipelines: a quad whose texture
+// is transparent on its left half and opaque on its right draws nothing of the left half (in colour
+// and in the Sobel outline's normal-depth input alike, so the outline runs along the cut), and what
+// it draws is opaque in the PNG.
 #include <gtest/gtest.h>
 
 #include "render/gpu_scene.h"
@@ -200,6 +200,33 @@ TEST_F(GpuTest, EmissionIsAddedAfterTheBandsInEveryPipeline) {
     EXPECT_NEAR(centre[0], 128, 1) << shadingName(shading);
     EXPECT_EQ(centre[1], 0) << shadingName(shading);
     EXPECT_EQ(centre[2], 0) << shadingName(shading);
+  }
+}
+
+// KHR_materials_unlit: the base colour as it is in every pipeline, whatever the light.
+TEST_F(GpuTest, AnUnlitMaterialIsItsBaseColourInEveryPipeline) {
+  GpuEnvironment& environment = gpu();
+  for (const Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::Cel,
+                                Shading::CelVertex, Shading::CelPixel}) {
+    for (const bool unlit : {true, false}) {
+      Scene scene = makeSingleModelScene(quadAt(0.0f, 0), Material{}, Light{});
+      scene.camera = Camera{.eye = {0.0f, 0.0f, 3.0f}, .target = {0.0f, 0.0f, 0.0f}};
+      scene.lights[0].position = {3.0f, 0.0f, 0.5f};  // grazing: lit, it is far from its colour
+      scene.materials[0] = Material{.diffuse = {0.2f, 0.6f, 0.4f}};
+      scene.materials[0].unlit = unlit;
+      GpuScene gpuScene(environment.context, environment.pipelines, scene);
+      Renderer renderer(environment.context, environment.pipelines, kSize);
+      const RgbaImage image =
+          renderer.renderToImage(gpuScene, scene, {.shading = shading, .levels = 4});
+      const std::uint8_t* centre = image.pixel(kSize.width / 2, kSize.height / 2);
+      const bool base = std::abs(centre[0] - 51) <= 1 && std::abs(centre[1] - 153) <= 1 &&
+                        std::abs(centre[2] - 102) <= 1;
+      if (shading == Shading::Flat || unlit)
+        EXPECT_TRUE(base) << shadingName(shading) << " unlit " << unlit << ": " << int(centre[0])
+                          << "," << int(centre[1]) << "," << int(centre[2]);
+      else
+        EXPECT_FALSE(base) << shadingName(shading) << " is lit";
+    }
   }
 }
 

@@ -88,6 +88,7 @@ TEST(GltfEdgeCases, EveryFileLoadsOrFailsWithOneLineNamingIt) {
             << " refused, " << total << " s\n";
 }
 
+// Draco is refused by name; KHR_materials_unlit, which UnlitTest requires, is drawn.
 TEST(GltfEdgeCases, RequiredExtensionsAreNamed) {
   REQUIRE_ASSETS(assets);
   const std::filesystem::path draco = *assets / "EdgeCases/required-extensions/Box_Draco.glb";
@@ -95,8 +96,9 @@ TEST(GltfEdgeCases, RequiredExtensionsAreNamed) {
       *assets / "EdgeCases/required-extensions/UnlitTest/UnlitTest.gltf";
   EXPECT_EQ(errorOf([&] { loadGltf(draco); }),
             draco.string() + ": requires unsupported extension KHR_draco_mesh_compression");
-  EXPECT_EQ(errorOf([&] { loadGltf(unlit); }),
-            unlit.string() + ": requires unsupported extension KHR_materials_unlit");
+  const LoadedModel model = loadGltf(unlit);
+  ASSERT_FALSE(model.materials.empty());
+  for (const Material& material : model.materials) EXPECT_TRUE(material.unlit) << material.name;
 }
 
 TEST(GltfAssets, SampleModelsLoadDrawable) {

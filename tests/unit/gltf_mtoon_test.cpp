@@ -168,5 +168,13 @@ TEST(GltfMaterials, EmissionIsTheFactorTimesItsStrength) {
   EXPECT_EQ(gltf::mapMaterial(glowing).emissive, glm::vec3(4.0f, 2.0f, 0.0f));
 }
 
+TEST(GltfMaterials, KhrMaterialsUnlitMakesAnUnlitMaterial) {
+  tinygltf::Material lit;
+  EXPECT_FALSE(gltf::mapMaterial(lit).unlit);
+  tinygltf::Material unlit;
+  unlit.extensions["KHR_materials_unlit"] = tinygltf::Value(tinygltf::Value::Object());
+  EXPECT_TRUE(gltf::mapMaterial(unlit).unlit);
+}
+
 }  // namespace
 }  // namespace celvk
