@@ -23,7 +23,7 @@ if [[ -z "$assets" && -f "$build/CMakeCache.txt" ]]; then
   assets=$(sed -n 's/^CELVK_ASSETS_DIR:PATH=//p' "$build/CMakeCache.txt")
 fi
 if [[ -z "$assets" || ! -d "$assets" ]]; then
-  echo "celvk fuzz: no shared assets at '${assets:-(unset)}' (CELVK_ASSETS_DIR); seeding from tests/data only" >&2
+  echo "celvk fuzz: no shared assets at '${assets:-(unset)}' (CELVK_ASSETS_DIR); seeding from tests/data and tests/fuzz/seeds only" >&2
   assets=""
 fi
 
