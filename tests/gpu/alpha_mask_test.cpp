@@ -4,11 +4,17 @@
 // it draws is opaque in the PNG.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <filesystem>
+#include <fstream>
+
+#include "io/model_file.h"
 #include "render/gpu_scene.h"
 #include "render/renderer.h"
 #include "scene/builtin_meshes.h"
 #include "scene/builtin_scene.h"
 #include "support/gpu_environment.h"
+#include "support/test_output.h"
 
 namespace celvk::test {
 namespace {
@@ -132,6 +138,70 @@ TEST_F(GpuTest, TheInvertedHullOfACutOutSurfaceIsCutOutToo) {
       EXPECT_EQ(drawn.leftDrawn + drawn.rightDrawn, 0u);
     else
       EXPECT_GT(drawn.leftDrawn + drawn.rightDrawn, 1000u);
+  }
+}
+
+// A glTF quad over x, y in -1..1 whose 2x1 texture (nearest) is red with alpha 0.2 on the
+// left and opaque green on the right, with `material` (JSON members) as its material.
+Scene gltfQuad(const std::string& name, const std::string& material) {
+  const std::filesystem::path file = testOutputDir() / (name + ".gltf");
+  std::ofstream(file) << R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_texture_transform"],
+ "buffers":[{"byteLength":140,"uri":"data:application/octet-stream;base64,AACAvwAAgL8AAAAAAACAPwAAgL8AAAAAAACAPwAAgD8AAAAAAACAvwAAgD8AAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAgD8AAIA/AACAPwAAgD8AAAAAAAAAAAAAAAAAAAEAAgAAAAIAAwA="}],
+ "bufferViews":[{"buffer":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":48},
+                {"buffer":0,"byteOffset":96,"byteLength":32},{"buffer":0,"byteOffset":128,"byteLength":12}],
+ "accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]},
+              {"bufferView":1,"componentType":5126,"count":4,"type":"VEC3"},
+              {"bufferView":2,"componentType":5126,"count":4,"type":"VEC2"},
+              {"bufferView":3,"componentType":5123,"count":6,"type":"SCALAR"}],
+ "images":[{"uri":"data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAYAAAD0In+KAAAAEUlEQVR4nGP4z8BgzPCf4T8ADPwDMQPc6PAAAAAASUVORK5CYII="}],
+ "samplers":[{"magFilter":9728,"minFilter":9728}],
+ "textures":[{"source":0,"sampler":0}],
+ "materials":[{)" + material +
+                             R"(}],
+ "meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1,"TEXCOORD_0":2},"indices":3,"material":0}]}],
+ "nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})";
+  Scene scene;
+  addModel(scene, loadModelFile(file), glm::mat4(1.0f));
+  scene.lights.push_back(Light{});
+  scene.camera = Camera{.eye = {0.0f, 0.0f, 3.0f}, .target = {0.0f, 0.0f, 0.0f}};
+  scene.background = {0.0f, 0.0f, 1.0f};
+  return scene;
+}
+
+// glTF's alpha modes and a texture offset end to end, from the file to the PNG: OPAQUE
+// draws the faint texel opaque, MASK cuts it out, BLEND mixes it over the background, and
+// an offset of half the texture swaps the halves.
+TEST_F(GpuTest, GltfAlphaModesAndATextureOffsetReachThePng) {
+  GpuEnvironment& environment = gpu();
+  const std::string texture = R"("pbrMetallicRoughness":{"baseColorTexture":{"index":0)";
+  struct Case {
+    const char* name;
+    std::string material;
+    std::array<int, 4> left, right;  // RGBA at the left and right quarter; -1: background
+  };
+  const std::vector<Case> cases{
+      {"opaque", texture + "}}", {255, 0, 0, 255}, {0, 255, 0, 255}},
+      {"mask", texture + R"(}},"alphaMode":"MASK")", {-1, -1, -1, -1}, {0, 255, 0, 255}},
+      {"blend", texture + R"(}},"alphaMode":"BLEND")", {51, 0, 204, 255}, {0, 255, 0, 255}},
+      {"offset",
+       texture + R"(,"extensions":{"KHR_texture_transform":{"offset":[0.5,0]}}}})",
+       {0, 255, 0, 255},
+       {255, 0, 0, 255}},
+  };
+  for (const Case& test : cases) {
+    const Scene scene = gltfQuad(std::string("alpha-") + test.name, test.material);
+    GpuScene gpuScene(environment.context, environment.pipelines, scene);
+    Renderer renderer(environment.context, environment.pipelines, kSize);
+    const RgbaImage image =
+        renderer.renderToImage(gpuScene, scene, {.shading = Shading::Flat, .levels = 4});
+    for (const auto& [x, expected] :
+         {std::pair(kSize.width * 3 / 8, test.left), std::pair(kSize.width * 5 / 8, test.right)}) {
+      const std::uint8_t* p = image.pixel(x, kSize.height / 2);
+      const std::array<int, 4> background{0, 0, 255, 255};
+      const std::array<int, 4> want = expected[0] < 0 ? background : expected;
+      for (int c = 0; c < 4; ++c)
+        EXPECT_NEAR(p[c], want[c], 2) << test.name << " x " << x << " channel " << c;
+    }
   }
 }
 
