@@ -171,7 +171,10 @@ void MeshDeformer::finish() {
 
 void MeshDeformer::updatePose(uint32_t slot, uint32_t index, const SceneObject& object) {
   Deformed& deformed = objects_.at(index);
-  char* pose = static_cast<char*>(deformed.slots.at(slot).pose.mapped);
+  SlotBuffers& buffers = deformed.slots.at(slot);
+  // Written aside first: an unchanged pose (a paused clip, a still model) is not posed again.
+  poseBytes_.assign(buffers.pose.size, 0);
+  char* pose = poseBytes_.data();
   for (uint32_t j = 0; j < deformed.jointCount; ++j) {
     const glm::mat4 skin = j < object.joints.size() ? object.joints[j] : glm::mat4(1.0f);
     // Normals go through the inverse transpose, so that a joint that scales unevenly
@@ -182,16 +185,24 @@ void MeshDeformer::updatePose(uint32_t slot, uint32_t index, const SceneObject& 
   auto* weights = reinterpret_cast<float*>(pose + deformed.weightsOffset);
   for (uint32_t t = 0; t < deformed.targetCount; ++t)
     weights[t] = t < object.morphWeights.size() ? object.morphWeights[t] : 0.0f;
+  if (buffers.posed && std::memcmp(buffers.pose.mapped, pose, poseBytes_.size()) == 0) return;
+  std::memcpy(buffers.pose.mapped, pose, poseBytes_.size());
+  buffers.posed = false;
 }
 
 void MeshDeformer::record(VkCommandBuffer commands, uint32_t slot) const {
-  if (objects_.empty()) return;
+  const bool anyToPose = std::any_of(objects_.begin(), objects_.end(),
+                                     [&](const Deformed& d) { return !d.slots.at(slot).posed; });
+  if (!anyToPose) return;  // every output already holds this pose
   // The previous frame of this slot drew from the outputs: write after read.
   memoryDependency(commands, VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, 0,
                    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
   for (const Deformed& deformed : objects_) {
-    const VkDescriptorSet set = deformed.slots.at(slot).set;
+    const SlotBuffers& buffers = deformed.slots.at(slot);
+    if (buffers.posed) continue;
+    buffers.posed = true;  // once this command buffer runs, which every frame's does
+    const VkDescriptorSet set = buffers.set;
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &set, 0,
                             nullptr);
     const gpu::DeformConstants constants{

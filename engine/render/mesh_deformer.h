@@ -33,8 +33,9 @@ class MeshDeformer {
 
   // Writes `object`'s joint matrices and morph weights for `slot`.
   void updatePose(uint32_t slot, uint32_t deformed, const SceneObject& object);
-  // The dispatches of `slot`, between barriers that order them after the previous
-  // frame's vertex reads and before this frame's.
+  // The dispatches of `slot` for the objects whose pose changed since their last one,
+  // between barriers that order them after the previous frame's vertex reads and before
+  // this frame's; nothing at all when no pose changed.
   void record(VkCommandBuffer commands, uint32_t slot) const;
 
   bool empty() const { return objects_.empty(); }
@@ -51,6 +52,8 @@ class MeshDeformer {
     Buffer vertices;
     Buffer welded;
     VkDescriptorSet set = VK_NULL_HANDLE;  // owned by pool_
+    // Whether a recorded dispatch wrote the outputs from the pose buffer as it is now.
+    mutable bool posed = false;
   };
   struct Deformed {
     uint32_t vertexCount = 0;
@@ -72,6 +75,7 @@ class MeshDeformer {
   PipelineLayoutHandle layout_;
   PipelineHandle pipeline_;
   DescriptorPoolHandle pool_;
+  std::vector<char> poseBytes_;  // updatePose()'s scratch
 };
 
 }  // namespace celvk
