@@ -42,6 +42,10 @@ void applyAnimation(const Rig& rig, const Animation& animation, float time,
     const AnimationSampler& sampler = animation.samplers[channel.sampler];
     value.resize(sampler.components);
     sampleAnimation(sampler, time, channel.property == AnimatedProperty::Rotation, value.data());
+    // Finite keys can still interpolate past float's range (CUBICSPLINE's tangents, LINEAR
+    // between keys near its limits): such a value is not applied, the node keeps its rest.
+    if (!std::all_of(value.begin(), value.end(), [](float v) { return std::isfinite(v); }))
+      continue;
     for (const std::uint32_t n : visits[channel.node]) {
       LocalPose& pose = poses[n];
       // Weights leave a matrix node's transform alone (only its TRS may be animated).

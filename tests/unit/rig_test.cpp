@@ -329,6 +329,29 @@ TEST(RigPose, AWeightsChannelKeepsTheMatrixOfItsNode) {
   EXPECT_EQ(objects[0].transform, *rig.nodes[0].matrix);
 }
 
+// Finite keys whose curve leaves float's range: two CUBICSPLINE keys of 3e38 one second
+// apart, out-tangent 3e38 and in-tangent -3e38, give at s = 0.4
+// 0.648 * 3e38 + 0.144 * 3e38 + 0.352 * 3e38 + 0.096 * 3e38 = 3.72e38, past float's
+// 3.4e38: the overflowing value is not applied, the weight stays at rest. (The glb fuzzer
+// found this as a posed weight of inf.)
+TEST(RigPose, AValueThatOverflowsBetweenFiniteKeysIsNotApplied) {
+  Rig rig = matrixRig();
+  rig.nodes[0].weights = {0.25f};
+  Animation wild;
+  wild.name = "wild";
+  // Per key: in-tangent, value, out-tangent.
+  wild.samplers = {sampler(Interpolation::CubicSpline, {0.0f, 1.0f},
+                           {0.0f, 3e38f, 3e38f, -3e38f, 3e38f, 0.0f}, 1)};
+  wild.channels = {AnimationChannel{0, AnimatedProperty::Weights, 0}};
+  rig.animations = {wild};
+  std::vector<SceneObject> objects(2);
+  poseRig(rig, 0, 0.4f, glm::mat4(1.0f), objects);
+  ASSERT_EQ(objects[0].morphWeights.size(), 1u);
+  EXPECT_EQ(objects[0].morphWeights[0], 0.25f);
+  poseRig(rig, 0, 1.0f, glm::mat4(1.0f), objects);  // the key itself is finite: applied
+  EXPECT_EQ(objects[0].morphWeights[0], 3e38f);
+}
+
 TEST(RigFindAnimation, ByNameThenByIndex) {
   const Rig rig = quadRig();  // clips "turn" and "grow"
   EXPECT_EQ(findAnimation(rig, "turn"), std::optional<std::uint32_t>(0));
