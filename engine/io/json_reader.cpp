@@ -8,8 +8,28 @@
 
 namespace celvk {
 
+namespace {
+
+// `key` as a message shows it: control characters as \xNN, so that a key holding a
+// newline still gives a one-line error.
+std::string printableKey(std::string_view key) {
+  std::string out;
+  for (const char c : key) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7F) {
+      out += c;
+      continue;
+    }
+    static constexpr char kHex[] = "0123456789ABCDEF";
+    out += {'\\', 'x', kHex[byte >> 4], kHex[byte & 15]};
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string child(const std::string& path, std::string_view key) {
-  return path.empty() ? std::string(key) : path + "." + std::string(key);
+  return path.empty() ? printableKey(key) : path + "." + printableKey(key);
 }
 
 std::string element(const std::string& path, std::size_t index) {

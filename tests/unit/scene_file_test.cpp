@@ -288,6 +288,8 @@ TEST(SceneFile, ErrorsNameTheKeyPath) {
        "lights[0].type: unknown light type 'area' (expected point, spot or directional)"},
       {withModel(R"(, "outline": {"width": 20})"), "outline.width: "},
       {withModel(R"(, "outline": {"colour": [0, 0, 0]})"), "outline.colour: unknown key"},
+      // A key holding a newline (JSON's \n) is shown escaped: the message stays one line.
+      {withModel(R"(, "outline": {"col\nour": 1})"), "outline.col\\x0Aour: unknown key"},
       {withModel(R"(, "outline": {"mask": 1})"), "outline.mask: expected true or false"},
       {withModel(R"(, "toon": {"band_antialiasing": 1})"),
        "toon.band_antialiasing: expected true or false"},
