@@ -8,13 +8,9 @@
 
 namespace celvk {
 
-namespace {
-
-// `key` as a message shows it: control characters as \xNN, so that a key holding a
-// newline still gives a one-line error.
-std::string printableKey(std::string_view key) {
+std::string escapeControlCharacters(std::string_view text) {
   std::string out;
-  for (const char c : key) {
+  for (const char c : text) {
     const auto byte = static_cast<unsigned char>(c);
     if (byte >= 0x20 && byte != 0x7F) {
       out += c;
@@ -26,10 +22,8 @@ std::string printableKey(std::string_view key) {
   return out;
 }
 
-}  // namespace
-
 std::string child(const std::string& path, std::string_view key) {
-  return path.empty() ? printableKey(key) : path + "." + printableKey(key);
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
 }
 
 std::string element(const std::string& path, std::size_t index) {

@@ -15,7 +15,10 @@ namespace celvk {
 
 using Json = nlohmann::json;
 
-std::string child(const std::string& path, std::string_view key);   // "a.b"
+std::string child(const std::string& path, std::string_view key);  // "a.b"
+// `text` with control characters (a newline in a key or a quoted value) as \xNN, so that a
+// message quoting the file stays one line.
+std::string escapeControlCharacters(std::string_view text);
 std::string element(const std::string& path, std::size_t index);    // "a[3]"
 std::string listOf(std::initializer_list<std::string_view> names);  // "x, y, z"
 

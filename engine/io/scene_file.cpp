@@ -461,7 +461,15 @@ class SceneParser : private JsonReader {
 
 SceneDescription parseSceneJson(const std::string& text, const std::filesystem::path& baseFolder,
                                 const std::string& displayName) {
-  return SceneParser(baseFolder, displayName).parse(text);
+  try {
+    return SceneParser(baseFolder, displayName).parse(text);
+  } catch (const OutOfMemoryError&) {
+    throw;
+  } catch (const Error& error) {
+    // Messages quote the file's own strings (keys, light types, paths), which may hold
+    // newlines: escaped here, every error stays one line.
+    throw Error(escapeControlCharacters(error.what()));
+  }
 }
 
 SceneDescription loadSceneFile(const std::filesystem::path& path) {

@@ -286,6 +286,8 @@ TEST(SceneFile, ErrorsNameTheKeyPath) {
        "models[1].transform.scale: expected a number or an array of 3 numbers"},
       {withModel(R"(, "lights": [{"type": "area"}])"),
        "lights[0].type: unknown light type 'area' (expected point, spot or directional)"},
+      {withModel(R"(, "lights": [{"type": "ar\nea"}])"),
+       "lights[0].type: unknown light type 'ar\\x0Aea' (expected point, spot or directional)"},
       {withModel(R"(, "outline": {"width": 20})"), "outline.width: "},
       {withModel(R"(, "outline": {"colour": [0, 0, 0]})"), "outline.colour: unknown key"},
       // A key holding a newline (JSON's \n) is shown escaped: the message stays one line.
