@@ -39,6 +39,11 @@ struct Buffer {
 Buffer createBuffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage,
                     MemoryUse use);
 
+// `value` rounded up to a multiple of `alignment` (a device's offset alignment, > 0).
+constexpr VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
+  return (value + alignment - 1) / alignment * alignment;
+}
+
 // A GPU-only buffer filled with `bytes` through a staging buffer; waits for the copy.
 Buffer createBufferWithData(const Context& context, const void* bytes, VkDeviceSize size,
                             VkBufferUsageFlags usage);

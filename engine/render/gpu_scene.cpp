@@ -25,21 +25,6 @@
 namespace celvk {
 namespace {
 
-// The world box of an object-space box under `transform`: the box of its eight corners.
-Bounds worldBox(const glm::mat4& transform, const Bounds& box) {
-  Bounds world{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
-  for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec3 p = glm::vec3(transform * glm::vec4(box.corner(corner), 1.0f));
-    world.min = glm::min(world.min, p);
-    world.max = glm::max(world.max, p);
-  }
-  return world;
-}
-
-VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) {
-  return (value + alignment - 1) / alignment * alignment;
-}
-
 gpu::MaterialUniforms toGpu(const Material& material) {
   const uint32_t flags = (material.baseColorTexture >= 0 ? MATERIAL_FLAG_BASE_COLOR_TEXTURE : 0u) |
                          (material.alphaCutoff ? MATERIAL_FLAG_ALPHA_MASK : 0u) |
@@ -441,7 +426,7 @@ Bounds GpuScene::worldBounds(const FrameSlot& frame, ObjectRange objects) const 
   for (std::size_t i = first; i < end; ++i) {
     const GpuMesh& mesh = meshes_[objects_[i].mesh];
     if (mesh.ranges.empty()) continue;
-    const Bounds box = worldBox(frame.transforms[i], frame.bounds[i]);
+    const Bounds box = transformedBounds(frame.transforms[i], frame.bounds[i]);
     bounds.min = glm::min(bounds.min, box.min);
     bounds.max = glm::max(bounds.max, box.max);
   }
@@ -534,7 +519,7 @@ namespace {
 // closed double-sided mesh of 31K triangles: docs/performance.md).
 bool backFacesHidden(const glm::vec3& eye, float nearReach, const glm::mat4& transform,
                      const Bounds& bounds) {
-  const Bounds world = worldBox(transform, bounds);
+  const Bounds world = transformedBounds(transform, bounds);
   const glm::vec3 margin(nearReach * 1.01f + 1e-4f);
   return glm::any(glm::lessThan(eye, world.min - margin)) ||
          glm::any(glm::greaterThan(eye, world.max + margin));

@@ -20,10 +20,6 @@ namespace {
 constexpr VkDeviceSize kMinRange = 64;  // a binding with nothing to read still needs bytes
 constexpr VkDeviceSize kJointBytes = 2 * sizeof(glm::mat4);
 
-VkDeviceSize roundUpTo(VkDeviceSize value, VkDeviceSize alignment) {
-  return (value + alignment - 1) / alignment * alignment;
-}
-
 // A device buffer with `bytes` for the shader to read, or kMinRange zeros when empty.
 Buffer storageWithData(const Context& context, const void* bytes, VkDeviceSize size) {
   if (size == 0) {
@@ -72,7 +68,7 @@ uint32_t MeshDeformer::add(const Mesh& mesh, const SceneObject& object, const Bu
 
   const VkDeviceSize alignment = context_.properties().limits.minStorageBufferOffsetAlignment;
   const VkDeviceSize jointBytes = std::max(kMinRange, deformed.jointCount * kJointBytes);
-  deformed.weightsOffset = roundUpTo(jointBytes, alignment);
+  deformed.weightsOffset = alignUp(jointBytes, alignment);
   const VkDeviceSize poseBytes =
       deformed.weightsOffset + std::max(kMinRange, VkDeviceSize(deformed.targetCount) * 4);
   const VkDeviceSize vertexBytes = VkDeviceSize(deformed.vertexCount) * sizeof(Vertex);

@@ -2,6 +2,8 @@
 // builtin_meshes.cpp, file loaders in io/.
 #include "scene/mesh.h"
 
+#include <cmath>
+
 #include <glm/common.hpp>
 
 namespace celvk {
@@ -16,6 +18,16 @@ Bounds computeBounds(const Mesh& mesh) {
     bounds.max = glm::max(bounds.max, vertex.position);
   }
   return bounds;
+}
+
+Bounds transformedBounds(const glm::mat4& transform, const Bounds& box) {
+  Bounds result{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p = glm::vec3(transform * glm::vec4(box.corner(corner), 1.0f));
+    result.min = glm::min(result.min, p);
+    result.max = glm::max(result.max, p);
+  }
+  return result;
 }
 
 }  // namespace celvk

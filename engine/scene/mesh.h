@@ -64,4 +64,8 @@ struct Bounds {
 // Axis-aligned bounds of the vertex positions; a zero box at the origin when empty.
 Bounds computeBounds(const Mesh& mesh);
 
+// The box of `box`'s eight corners under the affine `transform`: holds every point of
+// `box` transformed.
+Bounds transformedBounds(const glm::mat4& transform, const Bounds& box);
+
 }  // namespace celvk

@@ -139,12 +139,11 @@ Bounds deformedBounds(const Mesh& mesh, const Bounds& rest, const SceneObject& o
   }
   if (mesh.skin.empty() || object.joints.empty()) return box;
   Bounds skinned{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
-  for (const glm::mat4& joint : object.joints)
-    for (int corner = 0; corner < 8; ++corner) {
-      const glm::vec3 p = glm::vec3(joint * glm::vec4(box.corner(corner), 1.0f));
-      skinned.min = glm::min(skinned.min, p);
-      skinned.max = glm::max(skinned.max, p);
-    }
+  for (const glm::mat4& joint : object.joints) {
+    const Bounds moved = transformedBounds(joint, box);
+    skinned.min = glm::min(skinned.min, moved.min);
+    skinned.max = glm::max(skinned.max, moved.max);
+  }
   return skinned;
 }
 

@@ -12,12 +12,15 @@
 
 #include <glm/glm.hpp>
 
+#include "animation_test_support.h"
 #include "scene/mesh.h"
 #include "scene/rig.h"
 #include "scene/scene.h"
 
 namespace celvk {
 namespace {
+
+using animation_test_support::makeSampler;
 
 constexpr float kTolerance = 1e-5f;
 
@@ -41,16 +44,6 @@ glm::mat4 columns(glm::vec4 c0, glm::vec4 c1, glm::vec4 c2, glm::vec4 c3) {
 
 glm::mat4 translation(float x, float y, float z) {
   return columns({1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {x, y, z, 1});
-}
-
-AnimationSampler sampler(Interpolation interpolation, std::vector<float> times,
-                         std::vector<float> values, std::uint32_t components) {
-  AnimationSampler out;
-  out.interpolation = interpolation;
-  out.times = std::move(times);
-  out.values = std::move(values);
-  out.components = components;
-  return out;
 }
 
 // The quad of the two-joint rig, in the joints' bind space (z = 0):
@@ -111,13 +104,13 @@ Rig quadRig() {
   Animation turn;
   turn.name = "turn";
   // Quaternions x, y, z, w: the identity, then 90 degrees about z (sin 45, cos 45).
-  turn.samplers = {sampler(Interpolation::Linear, {0.0f, 1.0f},
-                           {0, 0, 0, 1, 0, 0, 0.70710678f, 0.70710678f}, 4)};
+  turn.samplers = {makeSampler(Interpolation::Linear, {0.0f, 1.0f},
+                               {0, 0, 0, 1, 0, 0, 0.70710678f, 0.70710678f}, 4)};
   turn.channels = {AnimationChannel{1, AnimatedProperty::Rotation, 0}};
   turn.duration = 1.0f;
   Animation grow;
   grow.name = "grow";
-  grow.samplers = {sampler(Interpolation::Step, {0.0f}, {1.0f}, 1)};
+  grow.samplers = {makeSampler(Interpolation::Step, {0.0f}, {1.0f}, 1)};
   grow.channels = {AnimationChannel{2, AnimatedProperty::Weights, 0}};
   rig.animations = {turn, grow};
   return rig;
@@ -251,7 +244,7 @@ TEST(RigPose, ANodeReachedAlongTwoPathsMovesInBothByOneChannel) {
   rig.objects = {RigObject{.object = 0, .node = 2}, RigObject{.object = 1, .node = 3}};
   Animation lift;
   lift.name = "lift";
-  lift.samplers = {sampler(Interpolation::Linear, {0.0f, 1.0f}, {0, 0, 0, 0, 3, 0}, 3)};
+  lift.samplers = {makeSampler(Interpolation::Linear, {0.0f, 1.0f}, {0, 0, 0, 0, 3, 0}, 3)};
   lift.channels = {AnimationChannel{2, AnimatedProperty::Translation, 0}};
   lift.duration = 1.0f;
   rig.animations = {lift};
@@ -292,7 +285,7 @@ Rig matrixRig() {
   rig.objects = {RigObject{.object = 0, .node = 0}, RigObject{.object = 1, .node = 1}};
   Animation move;
   move.name = "move";
-  move.samplers = {sampler(Interpolation::Step, {0.0f}, {1, 1, 1}, 3)};
+  move.samplers = {makeSampler(Interpolation::Step, {0.0f}, {1, 1, 1}, 3)};
   move.channels = {AnimationChannel{2, AnimatedProperty::Translation, 0}};
   rig.animations = {move};
   return rig;
@@ -320,7 +313,7 @@ TEST(RigPose, AWeightsChannelKeepsTheMatrixOfItsNode) {
   Rig rig = matrixRig();
   Animation blend;
   blend.name = "blend";
-  blend.samplers = {sampler(Interpolation::Step, {0.0f}, {0.5f}, 1)};
+  blend.samplers = {makeSampler(Interpolation::Step, {0.0f}, {0.5f}, 1)};
   blend.channels = {AnimationChannel{0, AnimatedProperty::Weights, 0}};
   rig.animations = {blend};
   std::vector<SceneObject> objects(2);
@@ -340,8 +333,8 @@ TEST(RigPose, AValueThatOverflowsBetweenFiniteKeysIsNotApplied) {
   Animation wild;
   wild.name = "wild";
   // Per key: in-tangent, value, out-tangent.
-  wild.samplers = {sampler(Interpolation::CubicSpline, {0.0f, 1.0f},
-                           {0.0f, 3e38f, 3e38f, -3e38f, 3e38f, 0.0f}, 1)};
+  wild.samplers = {makeSampler(Interpolation::CubicSpline, {0.0f, 1.0f},
+                               {0.0f, 3e38f, 3e38f, -3e38f, 3e38f, 0.0f}, 1)};
   wild.channels = {AnimationChannel{0, AnimatedProperty::Weights, 0}};
   rig.animations = {wild};
   std::vector<SceneObject> objects(2);
