@@ -455,6 +455,18 @@ std::string DemoController::statusLine(const std::string& timings) const {
   return line.str();
 }
 
+namespace {
+
+// `time` wrapped into the clip's [0, duration): playing loops, and a step forward past the
+// end and back again lands where it started.
+float wrapClipTime(float time, float duration) {
+  if (!(duration > 0.0f)) return 0.0f;
+  const float wrapped = time - duration * std::floor(time / duration);
+  return wrapped < duration ? wrapped : 0.0f;
+}
+
+}  // namespace
+
 const Rig* DemoController::shownRig() const {
   const Model& model = scene_.models[state_.model];
   return model.rig && !model.rig->animations.empty() ? model.rig.get() : nullptr;
@@ -469,8 +481,7 @@ void DemoController::advance(float seconds) {
   const Rig* rig = shownRig();
   if (!rig || !state_.animation || state_.animationPaused) return;
   const float duration = rig->animations[*state_.animation].duration;
-  state_.animationTime += std::max(seconds, 0.0f);
-  state_.animationTime = duration > 0.0f ? std::fmod(state_.animationTime, duration) : 0.0f;
+  state_.animationTime = wrapClipTime(state_.animationTime + std::max(seconds, 0.0f), duration);
   poseShownModel();
 }
 
@@ -489,7 +500,7 @@ void DemoController::stepAnimation(float seconds) {
   if (!rig || !state_.animation) return;
   state_.animationPaused = true;
   const float duration = rig->animations[*state_.animation].duration;
-  state_.animationTime = std::clamp(state_.animationTime + seconds, 0.0f, duration);
+  state_.animationTime = wrapClipTime(state_.animationTime + seconds, duration);
   poseShownModel();
 }
 

@@ -404,5 +404,58 @@ TEST(DemoController, ASceneFileKeepsItsCameraAndLights) {
   EXPECT_EQ(controller.scene().lights[0].position, glm::vec3(-5.0f, 0.0f, 0.0f));
 }
 
+// A cube whose one-second clip "slide" moves it from x = 0 to x = 1.
+Scene slidingCubeScene() {
+  LoadedModel model;
+  model.name = "slider";
+  model.meshes.push_back(*makeBuiltinMesh("cube", 0));
+  model.materials.push_back(defaultMaterial());
+  model.objects.push_back({.mesh = 0, .transform = glm::mat4(1.0f)});
+  Rig rig;
+  rig.nodes.push_back(RigNode{});
+  rig.objects.push_back({.object = 0, .node = 0});
+  Animation slide;
+  slide.name = "slide";
+  AnimationSampler sampler;
+  sampler.times = {0.0f, 1.0f};
+  sampler.values = {0, 0, 0, 1, 0, 0};
+  sampler.components = 3;
+  slide.samplers.push_back(sampler);
+  slide.channels.push_back({.node = 0, .property = AnimatedProperty::Translation, .sampler = 0});
+  slide.duration = 1.0f;
+  rig.animations.push_back(slide);
+  model.rig = std::make_shared<const Rig>(std::move(rig));
+  Scene scene;
+  addModel(scene, std::move(model), glm::mat4(1.0f));
+  scene.lights.push_back(Light{});
+  return scene;
+}
+
+// The first clip plays and loops; Space pauses; the step keys pause and move one frame,
+// wrapping around the clip, so that forward then back returns to the same time even at
+// the clip's end.
+TEST(DemoController, TheClipPlaysPausesAndStepsAroundItsEnd) {
+  DemoController controller(slidingCubeScene(), {}, 1.0f, true);
+  ASSERT_EQ(controller.state().animation, std::optional<std::uint32_t>(0));
+  controller.advance(0.25f);
+  EXPECT_NEAR(controller.scene().objects[0].transform[3].x, 0.25f, 1e-6f);
+  controller.advance(1.0f);  // loops: 1.25 s is 0.25 s
+  EXPECT_NEAR(controller.state().animationTime, 0.25f, 1e-6f);
+  controller.onKey({Key::Space});
+  controller.advance(0.5f);
+  EXPECT_NEAR(controller.state().animationTime, 0.25f, 1e-6f) << "paused";
+  EXPECT_NE(controller.animationStatus().find("slide 0.25/1.00 s (paused)"), std::string::npos)
+      << controller.animationStatus();
+
+  controller.onKey({Key::Space});
+  controller.advance(0.74f);  // 0.99 s: within a step of the end
+  controller.onKey({Key::Period});
+  EXPECT_TRUE(controller.state().animationPaused);
+  EXPECT_NEAR(controller.state().animationTime, 0.99f + kAnimationStepSeconds - 1.0f, 1e-5f);
+  controller.onKey({Key::Comma});
+  EXPECT_NEAR(controller.state().animationTime, 0.99f, 1e-5f);
+  EXPECT_NEAR(controller.scene().objects[0].transform[3].x, 0.99f, 1e-5f);
+}
+
 }  // namespace
 }  // namespace celvk
