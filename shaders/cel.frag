@@ -11,7 +11,7 @@
 
 layout(location = 0) in vec4 inBaseColor;
 layout(location = 1) in vec4 inIntensity;  // x: intensity; yzw: vertex colour (cel.vert)
-layout(location = 2) in vec2 inTexcoord;
+layout(location = 2) in vec4 inTexcoord;
 layout(location = 3) in vec4 inEyePosition;  // xyz: for the toon options; w: material
 #ifdef CELVK_SHADOWS
 layout(location = 4) in vec4 inLightTerms[2];  // cel.vert's CELVK_SHADOW_TERMS build
@@ -20,7 +20,7 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
   writeNormalDepth();
-  vec4 c = inBaseColor * texture(baseColorTexture, inTexcoord);
+  vec4 c = inBaseColor * baseColorTexel(inTexcoord);
   float intensity = inIntensity.x;
   vec3 eyePosition = inEyePosition.xyz;
 #ifdef CELVK_SHADOWS
@@ -41,16 +41,16 @@ void main() {
   vec3 shade = vec3(0.0);
   if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON))
     shade = lightColorSum() * toonShadeColor(material) * inIntensity.yzw *
-            texture(baseColorTexture, inTexcoord).rgb;
+            toonShadeTexel(material, inTexcoord, baseColorTexel(inTexcoord).rgb);
   // inIntensity.x is the vertex stage's intensity, without shadows in either build.
   outColor = vec4(toonColor(c.rgb, shade, intensity, inIntensity.x, frame.shading.x, eyePosition,
-                            inOutlineNormal, material) +
-                      highlights + materialEmissive(material),
+                            inOutlineNormal, material, inTexcoord) +
+                      highlights + materialEmissive(material, inTexcoord),
                   c.a);
   if (materialUnlit(material))
     outColor.rgb = materials.items[material].diffuse.rgb * inIntensity.yzw *
-                       texture(baseColorTexture, inTexcoord).rgb +
-                   materialEmissive(material);
+                       baseColorTexel(inTexcoord).rgb +
+                   materialEmissive(material, inTexcoord);
   if (toonDebugView() != 0u)
     outColor =
         vec4(toonDebugColor(intensity, eyePosition, inOutlineNormal, frame.shading.x), 1.0);

@@ -14,7 +14,7 @@ layout(location = 0) out vec4 outBaseColor;
 // cel has anyway: three more varyings (shade, material, vertex colour) made it 7 % slower
 // on llvmpipe even unused (celvk-bench cel over flat 1.12x with them, 1.05x without).
 layout(location = 1) out vec4 outIntensity;
-layout(location = 2) out vec2 outTexcoord;
+layout(location = 2) out vec4 outTexcoord;
 // xyz: for the toon highlights only; w (TOON_SHADE, TOON_MTOON only): the material index.
 layout(location = 3) out vec4 outEyePosition;
 #ifdef CELVK_SHADOW_TERMS

@@ -12,7 +12,7 @@
 
 layout(location = 0) in vec3 inEyePosition;
 layout(location = 1) in vec3 inEyeNormal;
-layout(location = 2) in vec2 inTexcoord;
+layout(location = 2) in vec4 inTexcoord;
 layout(location = 3) in vec4 inColor;
 layout(location = 4) flat in uint inMaterial;
 layout(location = 0) out vec4 outColor;
@@ -23,13 +23,13 @@ void main() {
   vec3 baseColor;
   float intensity;
   celInputs(inEyePosition, inEyeNormal, diffuse.rgb, baseColor, intensity);
-  vec4 c = vec4(baseColor, diffuse.a) * texture(baseColorTexture, inTexcoord);
+  vec4 c = vec4(baseColor, diffuse.a) * baseColorTexel(inTexcoord);
   c.a = cutOut(inMaterial, c.a);
   vec3 highlights = toonHighlights(inEyePosition, inEyeNormal);
   vec3 shade = vec3(0.0);
   if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON))
     shade = lightColorSum() * toonShadeColor(inMaterial) * inColor.rgb *
-            texture(baseColorTexture, inTexcoord).rgb;
+            toonShadeTexel(inMaterial, inTexcoord, baseColorTexel(inTexcoord).rgb);
   float unshadowed = intensity;
 #ifdef CELVK_SHADOWS
   // celInputs weighed each light by its visibility; MToon wants the intensity before that.
@@ -39,12 +39,12 @@ void main() {
   for (uint i = 0u; i < LIGHT_SLOTS; ++i) unshadowed += terms[i];
 #endif
   outColor = vec4(toonColor(c.rgb, shade, intensity, unshadowed, frame.shading.x, inEyePosition,
-                            inEyeNormal, inMaterial) +
-                      highlights + materialEmissive(inMaterial),
+                            inEyeNormal, inMaterial, inTexcoord) +
+                      highlights + materialEmissive(inMaterial, inTexcoord),
                   c.a);
   if (materialUnlit(inMaterial))
-    outColor.rgb = diffuse.rgb * texture(baseColorTexture, inTexcoord).rgb +
-                   materialEmissive(inMaterial);
+    outColor.rgb = diffuse.rgb * baseColorTexel(inTexcoord).rgb +
+                   materialEmissive(inMaterial, inTexcoord);
   if (toonDebugView() != 0u)
     outColor = vec4(toonDebugColor(intensity, inEyePosition, inEyeNormal, frame.shading.x), 1.0);
 }

@@ -9,7 +9,7 @@
 #include "normal_depth.glsl"
 
 layout(location = 0) out vec4 outColor;
-layout(location = 1) out vec2 outTexcoord;
+layout(location = 1) out vec4 outTexcoord;
 layout(location = LOCATION_FLAT_MATERIAL) flat out uint outMaterial;
 layout(location = LOCATION_VERTEX_COLOR) out vec3 outVertexColor;
 

@@ -22,8 +22,7 @@ layout(std140, set = SET_MATERIAL, binding = BINDING_TOON_MATERIALS) uniform Too
   ToonMaterialsUniforms toonMaterials;
 };
 
-// White (1x1) for materials without a base colour texture, so every path samples.
-layout(set = SET_MATERIAL, binding = BINDING_BASE_COLOR_TEXTURE) uniform sampler2D baseColorTexture;
+#include "material_textures.glsl"
 
 // The material index passed flat from the vertex stage by the shaders whose fragment stage
 // otherwise reads no material (gouraud, cel-vertex).
@@ -37,14 +36,19 @@ bool materialUnlit(uint material) {
   return (uint(materials.items[material].params.y) & MATERIAL_FLAG_UNLIT) != 0u;
 }
 
-// Material::emissive, packed into the fourth components (interface.h).
-vec3 materialEmissive(uint material) {
+// Material::emissive, packed into the fourth components (interface.h), times the emissive
+// texture.
+vec3 materialEmissive(uint material, vec4 texcoords) {
   const MaterialUniforms m = materials.items[material];
-  return vec3(m.ambient.a, m.specular.a, m.params.w);
+  return vec3(m.ambient.a, m.specular.a, m.params.w) *
+         materialTexel(MATERIAL_TEXTURE_EMISSIVE, texcoords).rgb;
 }
 
+// The shaders with push constants of their own (the hull, the shadow pass) define this.
+#ifndef CELVK_OWN_PUSH_CONSTANTS
 layout(push_constant) uniform DrawBlock {
   DrawConstants draw;
 };
+#endif
 
 #endif

@@ -37,7 +37,7 @@ layout(std430, set = 0, binding = BINDING_DEFORM_OUT_WELDED) writeonly buffer Ou
   float outWelded[];
 };
 
-const uint kVertexWords = 10u;  // Vertex: position, normal, texcoord, colour, material
+const uint kVertexWords = 12u;  // Vertex: position, normal, two texcoords, colour, material
 
 vec3 readVec3(uint word) {
   return uintBitsToFloat(uvec3(baseVertices[word], baseVertices[word + 1u],

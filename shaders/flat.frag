@@ -7,14 +7,14 @@
 
 layout(location = 0) in vec3 inEyePosition;
 layout(location = 1) in vec3 inEyeNormal;
-layout(location = 2) in vec2 inTexcoord;
+layout(location = 2) in vec4 inTexcoord;
 layout(location = 3) in vec4 inColor;
 layout(location = 4) flat in uint inMaterial;
 layout(location = 0) out vec4 outColor;
 
 void main() {
   writeNormalDepth();
-  outColor = materials.items[inMaterial].diffuse * inColor * texture(baseColorTexture, inTexcoord);
+  outColor = materials.items[inMaterial].diffuse * inColor * baseColorTexel(inTexcoord);
   outColor.a = cutOut(inMaterial, outColor.a);
-  outColor.rgb += materialEmissive(inMaterial);
+  outColor.rgb += materialEmissive(inMaterial, inTexcoord);
 }

@@ -8,7 +8,7 @@
 
 layout(location = 0) in vec3 inDiffuse;
 layout(location = 1) in vec3 inRest;
-layout(location = 2) in vec2 inTexcoord;
+layout(location = 2) in vec4 inTexcoord;
 layout(location = 3) in float inAlpha;
 layout(location = LOCATION_FLAT_MATERIAL) flat in uint inMaterial;
 layout(location = LOCATION_VERTEX_COLOR) in vec3 inVertexColor;
@@ -16,9 +16,9 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
   writeNormalDepth();
-  vec4 texel = texture(baseColorTexture, inTexcoord);
+  vec4 texel = baseColorTexel(inTexcoord);
   const vec3 lit = materialUnlit(inMaterial)
                        ? materials.items[inMaterial].diffuse.rgb * inVertexColor * texel.rgb
                        : inRest + inDiffuse * texel.rgb;
-  outColor = vec4(lit + materialEmissive(inMaterial), cutOut(inMaterial, inAlpha * texel.a));
+  outColor = vec4(lit + materialEmissive(inMaterial, inTexcoord), cutOut(inMaterial, inAlpha * texel.a));
 }

@@ -9,7 +9,7 @@
 
 layout(location = 0) out vec3 outDiffuse;  // light diffuse * N.L * material diffuse
 layout(location = 1) out vec3 outRest;     // ambient + specular
-layout(location = 2) out vec2 outTexcoord;
+layout(location = 2) out vec4 outTexcoord;
 layout(location = 3) out float outAlpha;
 layout(location = LOCATION_FLAT_MATERIAL) flat out uint outMaterial;
 layout(location = LOCATION_VERTEX_COLOR) out vec3 outVertexColor;

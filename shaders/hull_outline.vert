@@ -6,15 +6,11 @@
 // so the rim is the same number of pixels wide at any distance.
 #version 460
 #extension GL_GOOGLE_include_directive : require
-#include "shared/interface.h"
+// MToon materials carry their own outline (ToonMaterialUniforms::mtoonOutline) and its
+// width texture (MATERIAL_TEXTURE_OUTLINE_WIDTH).
+#define CELVK_OWN_PUSH_CONSTANTS
+#include "common.glsl"
 
-layout(std140, set = SET_FRAME, binding = BINDING_FRAME_UNIFORMS) uniform FrameBlock {
-  FrameUniforms frame;
-};
-// MToon materials carry their own outline (ToonMaterialUniforms::mtoonOutline).
-layout(std140, set = SET_MATERIAL, binding = BINDING_TOON_MATERIALS) uniform ToonMaterialsBlock {
-  ToonMaterialsUniforms toonMaterials;
-};
 layout(push_constant) uniform HullBlock {
   DrawConstants draw;             // pushed by GpuScene::draw for each object
   HullOutlineConstants outline;  // at HULL_OUTLINE_CONSTANTS_OFFSET
@@ -23,11 +19,11 @@ layout(push_constant) uniform HullBlock {
 layout(location = LOCATION_POSITION) in vec3 inPosition;
 layout(location = LOCATION_SMOOTH_NORMAL) in vec3 inSmoothNormal;
 layout(location = LOCATION_MATERIAL) in uint inMaterial;
-layout(location = LOCATION_TEXCOORD) in vec2 inTexcoord;
+layout(location = LOCATION_TEXCOORD) in vec4 inTexcoord;
 layout(location = LOCATION_COLOR) in vec4 inColor;
 layout(location = 0) flat out vec4 outColor;
 // For alphaMode MASK (hull_outline.frag): where the surface is cut out, so is its hull.
-layout(location = 1) out vec2 outTexcoord;
+layout(location = 1) out vec4 outTexcoord;
 layout(location = 2) out float outAlpha;  // COLOR_0's alpha
 layout(location = 3) flat out uint outMaterial;
 
@@ -35,13 +31,15 @@ layout(location = 3) flat out uint outMaterial;
 // an MToon material's own where the HULL_USE_MTOON_* bits allow: MTOON_OUTLINE_WORLD in
 // world units, MTOON_OUTLINE_SCREEN a fraction of the target's height (2 * f * height /
 // width in the pixel step's units), MTOON_OUTLINE_NONE no outline (zero width: the hull
-// stays behind the surface). Selects on the material's values, no branch.
+// stays behind the surface); the width times the outline width texture's green. Selects on
+// the material's values, no branch.
 vec2 outlineWidths(out vec4 color) {
   uint bits = floatBitsToUint(outline.params.w);
   uint use = bits >> 24;
   ToonMaterialUniforms toon = toonMaterials.items[inMaterial];
   bool own = toon.mtoon.x != 0.0;
-  float mode = toon.mtoonOutline.y, width = toon.mtoonOutline.z;
+  float mode = toon.mtoonOutline.y;
+  float width = toon.mtoonOutline.z * materialTexelLod0(MATERIAL_TEXTURE_OUTLINE_WIDTH, inTexcoord).g;
   vec2 mtoon = vec2(mode == float(MTOON_OUTLINE_WORLD) ? width : 0.0,
                     mode == float(MTOON_OUTLINE_SCREEN) ? 2.0 * width / outline.params.z : 0.0);
   bool ownColor = own && (use & HULL_USE_MTOON_COLOR) != 0u;

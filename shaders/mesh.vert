@@ -8,7 +8,7 @@
 
 layout(location = 0) out vec3 outEyePosition;
 layout(location = 1) out vec3 outEyeNormal;
-layout(location = 2) out vec2 outTexcoord;
+layout(location = 2) out vec4 outTexcoord;
 layout(location = 3) out vec4 outColor;
 layout(location = 4) flat out uint outMaterial;
 

@@ -12,10 +12,10 @@ layout(push_constant) uniform ShadowBlock {
 #ifdef CELVK_SHADOW_CUT_OUT
 // The build for objects with alphaMode MASK materials: what shadow_cut_out.frag needs to
 // cut the shadow where the surface is cut out.
-layout(location = LOCATION_TEXCOORD) in vec2 inTexcoord;
+layout(location = LOCATION_TEXCOORD) in vec4 inTexcoord;
 layout(location = LOCATION_COLOR) in vec4 inColor;
 layout(location = LOCATION_MATERIAL) in uint inMaterial;
-layout(location = 0) out vec2 outTexcoord;
+layout(location = 0) out vec4 outTexcoord;
 layout(location = 1) out float outAlpha;  // COLOR_0's alpha
 layout(location = 2) flat out uint outMaterial;
 #endif

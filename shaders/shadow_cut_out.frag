@@ -3,19 +3,15 @@
 // what is drawn of it. Other materials of the same object pass (cutOut keeps them).
 #version 460
 #extension GL_GOOGLE_include_directive : require
-#include "shared/interface.h"
-
-layout(std140, set = SET_MATERIAL, binding = BINDING_MATERIALS) uniform MaterialsBlock {
-  MaterialsUniforms materials;
-};
-layout(set = SET_MATERIAL, binding = BINDING_BASE_COLOR_TEXTURE) uniform sampler2D baseColorTexture;
+#define CELVK_OWN_PUSH_CONSTANTS
+#include "common.glsl"
 #include "alpha_mask.glsl"
 
-layout(location = 0) in vec2 inTexcoord;
+layout(location = 0) in vec4 inTexcoord;
 layout(location = 1) in float inAlpha;
 layout(location = 2) flat in uint inMaterial;
 
 void main() {
   cutOut(inMaterial, materials.items[inMaterial].diffuse.a * inAlpha *
-                         texture(baseColorTexture, inTexcoord).a);
+                         baseColorTexel(inTexcoord).a);
 }

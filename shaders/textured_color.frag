@@ -6,17 +6,17 @@
 #include "normal_depth.glsl"
 
 layout(location = 0) in vec4 inColor;
-layout(location = 1) in vec2 inTexcoord;
+layout(location = 1) in vec4 inTexcoord;
 layout(location = LOCATION_FLAT_MATERIAL) flat in uint inMaterial;
 layout(location = LOCATION_VERTEX_COLOR) in vec3 inVertexColor;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  outColor = inColor * texture(baseColorTexture, inTexcoord);
+  outColor = inColor * baseColorTexel(inTexcoord);
   if (materialUnlit(inMaterial))
     outColor.rgb = materials.items[inMaterial].diffuse.rgb * inVertexColor *
-                   texture(baseColorTexture, inTexcoord).rgb;
+                   baseColorTexel(inTexcoord).rgb;
   outColor.a = cutOut(inMaterial, outColor.a);
-  outColor.rgb += materialEmissive(inMaterial);
+  outColor.rgb += materialEmissive(inMaterial, inTexcoord);
   writeNormalDepth();
 }

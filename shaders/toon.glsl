@@ -111,29 +111,60 @@ vec3 toonHighlights(vec3 eyePosition, vec3 eyeNormal) {
   return result;
 }
 
+// MToon's matcap coordinates for the eye-space normal seen from `toViewer` (unit): the
+// normal in a frame that faces the viewer and keeps the eye's up, v downwards as glTF's
+// textures are (VRMC_materials_mtoon-1.0, "MatCap").
+vec2 mtoonMatcapUv(vec3 normal, vec3 toViewer) {
+  vec3 side = vec3(toViewer.z, 0.0, -toViewer.x);
+  side = dot(side, side) > 1e-12 ? normalize(side) : vec3(1.0, 0.0, 0.0);
+  const vec3 up = cross(toViewer, side);
+  return vec2(dot(side, normal), -dot(up, normal)) * 0.495 + 0.5;
+}
+
+// The shade texel of a toon pipeline's shade term: an MToon material's shade multiply
+// texture (white without one: its shade colour alone, as MToon has it), else the base
+// colour texture's `baseTexel`, which the shade option multiplies.
+vec3 toonShadeTexel(uint material, vec4 texcoords, vec3 baseTexel) {
+  if (!toonFeature(TOON_MTOON)) return baseTexel;
+  return mix(baseTexel, materialTexel(MATERIAL_TEXTURE_SHADE_MULTIPLY, texcoords).rgb,
+             toonMaterials.items[material].mtoon.x);
+}
+
 // The colour of a cel pipeline before its highlights, for the lit colour c (lights x
 // diffuse x texture) and `shade`, the same with the shade colour for the diffuse. The paper:
 // c * band. TOON_SHADE: mix(shade, c, band). TOON_MTOON: an MToon material's band is
 // MToon's linearstep(-1 + toony, 1 - toony, N.L + shift) (toonEdge, so band AA widens a
-// hard step too), and its parametric rim, saturate(1 - N.V + lift)^power times the rim
-// colour and mix(1, the lights' colour, rimLightingMix), is added. M does not apply to them.
+// hard step too), the shift being its factor plus the shading shift texture's red times its
+// scale; its rim, the matcap (matcap factor x texture) plus the parametric rim
+// (saturate(1 - N.V + lift)^power x rim colour), times the rim multiply texture and
+// mix(1, the lights' colour, rimLightingMix), is added. M does not apply to them.
 // `unshadowedIntensity` is `intensity` before the shadows' visibility (the same without
 // shadows): MToon's band is of N.L + shift, then times the visibility, as MToon does.
 vec3 toonColor(vec3 lit, vec3 shade, float intensity, float unshadowedIntensity, uint levels,
-               vec3 eyePosition, vec3 eyeNormal, uint material) {
+               vec3 eyePosition, vec3 eyeNormal, uint material, vec4 texcoords) {
   vec3 band = toonBandColor(intensity, levels, eyePosition, eyeNormal);
   if (!toonFeature(TOON_SHADE) && !toonFeature(TOON_MTOON)) return lit * band;
   if (!toonFeature(TOON_MTOON)) return mix(shade, lit, band);
   ToonMaterialUniforms toon = toonMaterials.items[material];
   float isMToon = toon.mtoon.x;
   float toony = toon.mtoon.z;
+  float shift = toon.mtoon.y +
+                materialTexel(MATERIAL_TEXTURE_SHADING_SHIFT, texcoords).r * textureSet.mtoon.x;
   // In a shadow MToon's band is 0 whatever the shift (MToon multiplies it by the shadow).
-  float mtoonBand = toonEdge(unshadowedIntensity + toon.mtoon.y, -1.0 + toony, 1.0 - toony) *
-                    shadowFraction(eyePosition);
+  float mtoonBand =
+      toonEdge(unshadowedIntensity + shift, -1.0 + toony, 1.0 - toony) * shadowFraction(eyePosition);
   band = mix(band, vec3(mtoonBand), isMToon);
-  float nDotV = dot(normalize(eyeNormal), normalize(-eyePosition));
+  vec3 normal = normalize(eyeNormal);
+  vec3 toViewer = normalize(-eyePosition);
+  float nDotV = dot(normal, toViewer);
   float fresnel = pow(clamp(1.0 - nDotV + toon.mtoonOutline.x, 0.0, 1.0), toon.mtoonRim.a);
-  vec3 rim = toon.mtoonRim.rgb * fresnel * mix(vec3(1.0), lightColorSum(), toon.mtoon.w);
+  vec3 matcap = textureSet.matcap.rgb *
+                texture(materialTextures[MATERIAL_TEXTURE_MATCAP],
+                        slotTransform(MATERIAL_TEXTURE_MATCAP, mtoonMatcapUv(normal, toViewer)))
+                    .rgb;
+  vec3 rim = (matcap + toon.mtoonRim.rgb * fresnel) *
+             materialTexel(MATERIAL_TEXTURE_RIM_MULTIPLY, texcoords).rgb *
+             mix(vec3(1.0), lightColorSum(), toon.mtoon.w);
   return mix(shade, lit, band) + rim * isMToon;
 }
 

@@ -5,7 +5,7 @@
 
 layout(location = LOCATION_POSITION) in vec3 inPosition;
 layout(location = LOCATION_NORMAL) in vec3 inNormal;
-layout(location = LOCATION_TEXCOORD) in vec2 inTexcoord;
+layout(location = LOCATION_TEXCOORD) in vec4 inTexcoord;
 layout(location = LOCATION_COLOR) in vec4 inColor;
 layout(location = LOCATION_MATERIAL) in uint inMaterial;
 

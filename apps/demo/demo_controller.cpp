@@ -478,6 +478,8 @@ void DemoController::poseShownModel() {
 }
 
 void DemoController::advance(float seconds) {
+  // The scene's clock (MToon's UV animation) runs with the clip and pauses with it.
+  if (!state_.animationPaused) scene_.seconds += std::max(seconds, 0.0f);
   const Rig* rig = shownRig();
   if (!rig || !state_.animation || state_.animationPaused) return;
   const float duration = rig->animations[*state_.animation].duration;
@@ -496,9 +498,10 @@ void DemoController::chooseAnimation(int step) {
 }
 
 void DemoController::stepAnimation(float seconds) {
+  state_.animationPaused = true;
+  scene_.seconds = std::max(scene_.seconds + seconds, 0.0f);
   const Rig* rig = shownRig();
   if (!rig || !state_.animation) return;
-  state_.animationPaused = true;
   const float duration = rig->animations[*state_.animation].duration;
   state_.animationTime = wrapClipTime(state_.animationTime + seconds, duration);
   poseShownModel();

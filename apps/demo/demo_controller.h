@@ -131,7 +131,8 @@ class DemoController {
   void onScroll(double steps);
   // The view's aspect changed (resize, compare mode): the projection follows it.
   void setAspect(float aspect) { aspect_ = aspect; }
-  // Plays the shown model's clip on by `seconds` (looping) unless paused, and poses it.
+  // Plays the shown model's clip on by `seconds` (looping) unless paused, and poses it; the
+  // scene's clock (Scene::seconds) runs on with it.
   void advance(float seconds);
   // The clip playing, e.g. "Walk 1.25/2.00 s (paused)"; empty when the model has none.
   std::string animationStatus() const;

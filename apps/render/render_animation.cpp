@@ -44,6 +44,14 @@ ClipChoice chooseClips(const Scene& scene, const RenderOptions& options) {
                                          : findAnimation(*model.rig, options.animation);
     any = any || clips[m].has_value();
   }
+  // MToon's UV animation moves by the clock alone: --time and --sequence need no clip.
+  if (!any && options.animation.empty() && hasUvAnimation(scene)) {
+    if (!options.sequence.empty() && !options.duration)
+      throw UsageError(
+          "--sequence: the scene has no clip to take the length of (only UV "
+          "animation): give --duration");
+    return clips;
+  }
   if (!any)
     throw UsageError(animationFlag(options) + ": " +
                      (options.animation.empty()
@@ -54,6 +62,7 @@ ClipChoice chooseClips(const Scene& scene, const RenderOptions& options) {
 }
 
 void poseClips(Scene& scene, const ClipChoice& clips, float time) {
+  scene.seconds = time;
   for (std::size_t m = 0; m < scene.models.size() && m < clips.size(); ++m)
     if (scene.models[m].rig) poseModel(scene, std::uint32_t(m), clips[m], time);
 }

@@ -1,5 +1,5 @@
 // Running out of memory as a user-facing error like any other: the message says what was
-// being built and how much it needed ("building builtin:knot at detail 1024 needs 320 MiB of
+// being built and how much it needed ("building builtin:knot at detail 1024 needs 384 MiB of
 // vertices and 192 MiB of indices: out of memory"). The places that allocate in proportion
 // to the input (meshes, models, images, device memory) turn std::bad_alloc and Vulkan's
 // out-of-memory results into an OutOfMemoryError; each app's main still catches a stray

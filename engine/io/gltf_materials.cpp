@@ -1,6 +1,6 @@
-// glTF metallic-roughness materials mapped onto the paper's Phong material, and base colour
-// textures with their samplers. Textures are shared: one Texture per (image, sampler) pair
-// however many glTF textures and materials name it.
+// glTF metallic-roughness materials mapped onto the paper's Phong material, and their
+// textures (base colour, emissive, MToon's) with their samplers and transforms. Textures are
+// shared: one Texture per (image, sampler) pair however many glTF textures and materials name it.
 #include "io/gltf_materials.h"
 
 #include <algorithm>
@@ -117,6 +117,93 @@ TextureWrap wrap(int glWrap, const char* which, int sampler) {
 
 }  // namespace
 
+namespace {
+
+constexpr const char* kTextureTransform = "KHR_texture_transform";
+
+// `key` of a transform as `size` finite numbers, or `fallback` when absent.
+glm::vec2 transformNumbers(const tinygltf::Value& transform, const char* key, int size,
+                           glm::vec2 fallback, const std::string& where) {
+  if (!transform.Has(key)) return fallback;
+  const tinygltf::Value& value = transform.Get(key);
+  auto finite = [](const tinygltf::Value& v) {
+    return v.IsNumber() && std::isfinite(v.GetNumberAsDouble());
+  };
+  if (size == 1) {
+    if (!finite(value)) throw Error(where + "." + key + ": expected a finite number");
+    return glm::vec2(static_cast<float>(value.GetNumberAsDouble()), 0.0f);
+  }
+  if (!value.IsArray() || value.ArrayLen() != std::size_t(size))
+    throw Error(where + "." + key + ": expected an array of " + std::to_string(size) + " numbers");
+  glm::vec2 result(0.0f);
+  for (int i = 0; i < size; ++i) {
+    if (!finite(value.Get(i)))
+      throw Error(where + "." + key + ": expected an array of " + std::to_string(size) +
+                  " finite numbers");
+    result[i] = static_cast<float>(value.Get(i).GetNumberAsDouble());
+  }
+  return result;
+}
+
+// A KHR_texture_transform object: the matrix the specification composes, translation *
+// rotation * scale of (u, v, 1), and its texCoord (-1 when it has none). `where` names the
+// extension in errors.
+std::pair<glm::mat3, int> textureTransform(const tinygltf::Value& transform,
+                                           const std::string& where) {
+  if (!transform.IsObject()) throw Error(where + ": expected an object");
+  const glm::vec2 offset = transformNumbers(transform, "offset", 2, glm::vec2(0.0f), where);
+  const float rotation = transformNumbers(transform, "rotation", 1, glm::vec2(0.0f), where).x;
+  const glm::vec2 scale = transformNumbers(transform, "scale", 2, glm::vec2(1.0f), where);
+  int texCoord = -1;
+  if (transform.Has("texCoord")) {
+    const tinygltf::Value& set = transform.Get("texCoord");
+    if (!set.IsInt() || set.GetNumberAsInt() < 0)
+      throw Error(where + ".texCoord: expected a non-negative integer");
+    texCoord = set.GetNumberAsInt();
+  }
+  // The rotation is u' = cos u + sin v, v' = -sin u + cos v: what the extension's example
+  // ("offset [0, 1], rotation pi/2, scale 0.5: the lower left quadrant") and
+  // TextureTransformTest's markers need. Its GLSL snippet, read column-major as GLSL does,
+  // would turn the other way.
+  const float c = std::cos(rotation), s = std::sin(rotation);
+  const glm::mat3 translation(1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, offset.x, offset.y, 1.0f);
+  const glm::mat3 turn(c, -s, 0.0f, s, c, 0.0f, 0.0f, 0.0f, 1.0f);
+  const glm::mat3 scaling(scale.x, 0.0f, 0.0f, 0.0f, scale.y, 0.0f, 0.0f, 0.0f, 1.0f);
+  return {translation * turn * scaling, texCoord};
+}
+
+const tinygltf::Value* transformOf(const tinygltf::ExtensionMap& extensions) {
+  const auto found = extensions.find(kTextureTransform);
+  return found == extensions.end() ? nullptr : &found->second;
+}
+
+// An MToon textureInfo (a JSON object: index, texCoord, extensions), checked as tinygltf
+// checks the core ones.
+TextureReference mtoonReference(const tinygltf::Value& mtoon, const char* key,
+                                const std::string& material) {
+  TextureReference reference;
+  reference.where = material + " " + kMToonExtension + "." + key;
+  if (!mtoon.IsObject() || !mtoon.Has(key)) return reference;
+  const tinygltf::Value& info = mtoon.Get(key);
+  if (!info.IsObject()) throw Error(reference.where + ": expected an object");
+  const tinygltf::Value& index = info.Get("index");
+  if (!index.IsInt() || index.GetNumberAsInt() < 0)
+    throw Error(reference.where + ".index: expected a non-negative integer");
+  reference.index = index.GetNumberAsInt();
+  if (info.Has("texCoord")) {
+    const tinygltf::Value& set = info.Get("texCoord");
+    if (!set.IsInt() || set.GetNumberAsInt() < 0)
+      throw Error(reference.where + ".texCoord: expected a non-negative integer");
+    reference.texCoord = set.GetNumberAsInt();
+  }
+  const tinygltf::Value& extensions = info.Get("extensions");
+  if (extensions.IsObject() && extensions.Has(kTextureTransform))
+    reference.transform = &extensions.Get(kTextureTransform);
+  return reference;
+}
+
+}  // namespace
+
 Material mapMaterial(const tinygltf::Material& source) {
   const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
   glm::vec4 base(1.0f);
@@ -181,9 +268,28 @@ std::uint32_t MaterialConverter::material(int index) {
                     std::to_string(source.alphaCutoff) + " (must be a number >= 0)");
       converted.alphaCutoff = static_cast<float>(source.alphaCutoff);
     }
-    const int textureIndex = source.pbrMetallicRoughness.baseColorTexture.index;
-    if (textureIndex >= 0) converted.baseColorTexture = texture(textureIndex, opaqueMaterial);
-    if (source.extensions.contains(kMToonExtension)) readMToonOf(index, source, converted);
+    const std::string name = "material " + std::to_string(index);
+    std::array<int, 2> sets{-1, -1};
+    const auto core = [&](const tinygltf::TextureInfo& info, const char* key) {
+      return TextureReference{.index = info.index,
+                              .texCoord = std::max(info.texCoord, 0),
+                              .transform = transformOf(info.extensions),
+                              .where = name + " " + key};
+    };
+    bindTexture(core(source.pbrMetallicRoughness.baseColorTexture, "baseColorTexture"),
+                MaterialTexture::BaseColor, opaqueMaterial, true, converted, sets);
+    bindTexture(core(source.emissiveTexture, "emissiveTexture"), MaterialTexture::Emissive,
+                opaqueMaterial, true, converted, sets);
+    if (source.extensions.contains(kMToonExtension)) {
+      readMToonOf(index, source, converted);
+      const tinygltf::Value& mtoon = source.extensions.at(kMToonExtension);
+      for (const MToonTexture& texture : kMToonTextures)
+        bindTexture(mtoonReference(mtoon, texture.key, name), texture.slot,
+                    texture.srgb && opaqueMaterial, texture.srgb, converted, sets);
+    }
+    // Without a texture on it, TEXCOORD_0 is still read: a scene file may texture it later.
+    if (sets[0] < 0) sets[0] = 0;
+    texcoordSets_[index] = sets;
   }
   const std::uint32_t slot = append(std::move(converted));
   materials_[index] = slot;
@@ -211,81 +317,38 @@ void MaterialConverter::readMToonOf(int index, const tinygltf::Material& source,
   }
 }
 
-namespace {
-
-constexpr const char* kTextureTransform = "KHR_texture_transform";
-
-// The base colour texture's KHR_texture_transform object of glTF material `index`, or a
-// null value (none, or no such material or texture).
-const tinygltf::Value& baseColorTransform(const tinygltf::Model& model, int index) {
-  static const tinygltf::Value kNone;
-  if (index < 0 || static_cast<std::size_t>(index) >= model.materials.size()) return kNone;
-  const tinygltf::TextureInfo& info =
-      model.materials[static_cast<std::size_t>(index)].pbrMetallicRoughness.baseColorTexture;
-  if (info.index < 0) return kNone;
-  const auto found = info.extensions.find(kTextureTransform);
-  return found == info.extensions.end() ? kNone : found->second;
+std::array<int, 2> MaterialConverter::texcoordSets(int index) const {
+  const auto found = texcoordSets_.find(index);
+  return found == texcoordSets_.end() ? std::array<int, 2>{0, -1} : found->second;
 }
 
-// `key` of a transform as `size` finite numbers, or `fallback` when absent.
-glm::vec2 transformNumbers(const tinygltf::Value& transform, const char* key, int size,
-                           glm::vec2 fallback, const std::string& where) {
-  if (!transform.Has(key)) return fallback;
-  const tinygltf::Value& value = transform.Get(key);
-  auto finite = [](const tinygltf::Value& v) {
-    return v.IsNumber() && std::isfinite(v.GetNumberAsDouble());
-  };
-  if (size == 1) {
-    if (!finite(value)) throw Error(where + "." + key + ": expected a finite number");
-    return glm::vec2(static_cast<float>(value.GetNumberAsDouble()), 0.0f);
+void MaterialConverter::bindTexture(const TextureReference& reference, MaterialTexture slot,
+                                    bool opaque, bool srgb, Material& converted,
+                                    std::array<int, 2>& sets) {
+  if (reference.index < 0) return;
+  TextureBinding binding;
+  int set = reference.texCoord;
+  if (reference.transform) {
+    const auto [transform, texCoord] =
+        textureTransform(*reference.transform, reference.where + " " + kTextureTransform);
+    binding.transform = transform;
+    if (texCoord >= 0) set = texCoord;
   }
-  if (!value.IsArray() || value.ArrayLen() != std::size_t(size))
-    throw Error(where + "." + key + ": expected an array of " + std::to_string(size) + " numbers");
-  glm::vec2 result(0.0f);
-  for (int i = 0; i < size; ++i) {
-    if (!finite(value.Get(i)))
-      throw Error(where + "." + key + ": expected an array of " + std::to_string(size) +
-                  " finite numbers");
-    result[i] = static_cast<float>(value.Get(i).GetNumberAsDouble());
+  binding.texture = texture(reference.index, opaque, srgb);
+  if (binding.texture < 0) return;
+  if (sets[0] < 0 || sets[0] == set) {
+    sets[0] = set;
+    binding.texcoord = 0;
+  } else if (sets[1] < 0 || sets[1] == set) {
+    sets[1] = set;
+    binding.texcoord = 1;
+  } else {
+    out_.warnings.push_back(reference.where + " reads TEXCOORD_" + std::to_string(set) +
+                            ", a third set (a vertex holds two); drawn with TEXCOORD_" +
+                            std::to_string(sets[0]));
+    binding.texcoord = 0;
   }
-  return result;
-}
-
-}  // namespace
-
-int MaterialConverter::texcoordSet(int index) const {
-  if (index < 0 || static_cast<std::size_t>(index) >= model_.materials.size()) return 0;
-  const tinygltf::TextureInfo& info =
-      model_.materials[static_cast<std::size_t>(index)].pbrMetallicRoughness.baseColorTexture;
-  const tinygltf::Value& transform = baseColorTransform(model_, index);
-  if (transform.IsObject() && transform.Has("texCoord")) {
-    const tinygltf::Value& set = transform.Get("texCoord");
-    if (!set.IsInt() || set.GetNumberAsInt() < 0)
-      throw Error("material " + std::to_string(index) + " baseColorTexture " + kTextureTransform +
-                  ".texCoord: expected a non-negative integer");
-    return set.GetNumberAsInt();
-  }
-  return info.index >= 0 && info.texCoord >= 0 ? info.texCoord : 0;
-}
-
-glm::mat3 MaterialConverter::texcoordTransform(int index) const {
-  const tinygltf::Value& transform = baseColorTransform(model_, index);
-  if (transform.Type() == tinygltf::NULL_TYPE) return glm::mat3(1.0f);
-  const std::string where =
-      "material " + std::to_string(index) + " baseColorTexture " + kTextureTransform;
-  if (!transform.IsObject()) throw Error(where + ": expected an object");
-  const glm::vec2 offset = transformNumbers(transform, "offset", 2, glm::vec2(0.0f), where);
-  const float rotation = transformNumbers(transform, "rotation", 1, glm::vec2(0.0f), where).x;
-  const glm::vec2 scale = transformNumbers(transform, "scale", 2, glm::vec2(1.0f), where);
-  // T * R * S of (u, v, 1), glm's constructors column by column. The rotation is
-  // u' = cos u + sin v, v' = -sin u + cos v: what the extension's example ("offset [0, 1],
-  // rotation pi/2, scale 0.5: the lower left quadrant") and TextureTransformTest's markers
-  // need. Its GLSL snippet, read column-major as GLSL does, would turn the other way.
-  const float c = std::cos(rotation), s = std::sin(rotation);
-  const glm::mat3 translation(1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, offset.x, offset.y, 1.0f);
-  const glm::mat3 turn(c, -s, 0.0f, s, c, 0.0f, 0.0f, 0.0f, 1.0f);
-  const glm::mat3 scaling(scale.x, 0.0f, 0.0f, 0.0f, scale.y, 0.0f, 0.0f, 0.0f, 1.0f);
-  return translation * turn * scaling;
+  converted.texture(slot) = binding;
 }
 
 bool MaterialConverter::opaque(int index) const {
@@ -294,7 +357,7 @@ bool MaterialConverter::opaque(int index) const {
   return mode.empty() || mode == "OPAQUE";
 }
 
-std::int32_t MaterialConverter::texture(int index, bool opaque) {
+std::int32_t MaterialConverter::texture(int index, bool opaque, bool srgb) {
   if (static_cast<std::size_t>(index) >= model_.textures.size())
     throw Error("texture " + std::to_string(index) + " does not exist (" +
                 std::to_string(model_.textures.size()) + " textures)");
@@ -310,7 +373,7 @@ std::int32_t MaterialConverter::texture(int index, bool opaque) {
   if (source.sampler < -1 || source.sampler >= static_cast<int>(model_.samplers.size()))
     throw Error(name + " uses sampler " + std::to_string(source.sampler) +
                 ", which does not exist (" + std::to_string(model_.samplers.size()) + " samplers)");
-  const auto key = std::make_tuple(source.source, source.sampler, opaque);
+  const auto key = std::make_tuple(source.source, source.sampler, opaque, srgb);
   if (const auto found = textures_.find(key); found != textures_.end()) return found->second;
 
   const tinygltf::Image& image = model_.images[static_cast<std::size_t>(source.source)];
@@ -329,6 +392,7 @@ std::int32_t MaterialConverter::texture(int index, bool opaque) {
                    : !image.uri.empty()  ? image.uri
                                          : name;
     texture.image = toRgba8(image, source.source);
+    texture.srgb = srgb;
     if (opaque)
       for (std::size_t i = 3; i < texture.image.pixels.size(); i += 4)
         texture.image.pixels[i] = 255;

@@ -57,16 +57,6 @@ MToonOutlineWidth outlineMode(const tinygltf::Value& object) {
   fail(kKey, expected + ", got \"" + mode + "\"");
 }
 
-// Properties read but not drawn: textures and the effects celvk has no pass for. A factor
-// counts as used when it differs from the value that leaves the picture unchanged.
-constexpr std::array<std::string_view, 7> kUnsupportedTextures{
-    "shadeMultiplyTexture",       "shadingShiftTexture",         "matcapTexture",
-    "rimMultiplyTexture",         "outlineWidthMultiplyTexture", "uvAnimationMaskTexture",
-    "shadingToonyMultiplyTexture"};
-constexpr std::array<std::string_view, 3> kUnsupportedSpeeds{"uvAnimationScrollXSpeedFactor",
-                                                             "uvAnimationScrollYSpeedFactor",
-                                                             "uvAnimationRotationSpeedFactor"};
-
 }  // namespace
 
 void readMToon(const tinygltf::Value& extension, Material& material,
@@ -84,14 +74,17 @@ void readMToon(const tinygltf::Value& extension, Material& material,
   mtoon.outlineWidthMode = outlineMode(extension);
   mtoon.outlineWidth = number(extension, "outlineWidthFactor", 0.0f, 0.0f, kUnbounded);
   mtoon.outlineColor = checkedColour(extension, "outlineColorFactor", glm::vec3(0.0f));
-  for (std::string_view key : kUnsupportedTextures)
-    if (extension.Has(std::string(key))) unsupported.insert(std::string(key));
-  for (std::string_view key : kUnsupportedSpeeds)
-    if (number(extension, std::string(key).c_str(), 0.0f, -kUnbounded, kUnbounded) != 0.0f)
-      unsupported.insert("uvAnimation");
-  if (checkedColour(extension, "matcapFactor", glm::vec3(0.0f)) != glm::vec3(0.0f) &&
-      extension.Has("matcapTexture"))
-    unsupported.insert("matcapTexture");
+  mtoon.matcapFactor = checkedColour(extension, "matcapFactor", glm::vec3(1.0f));
+  mtoon.uvScrollSpeed =
+      glm::vec2(number(extension, "uvAnimationScrollXSpeedFactor", 0.0f, -kUnbounded, kUnbounded),
+                number(extension, "uvAnimationScrollYSpeedFactor", 0.0f, -kUnbounded, kUnbounded));
+  mtoon.uvRotationSpeed =
+      number(extension, "uvAnimationRotationSpeedFactor", 0.0f, -kUnbounded, kUnbounded);
+  if (extension.Has("shadingShiftTexture")) {
+    const tinygltf::Value& info = extension.Get("shadingShiftTexture");
+    if (info.IsObject())
+      mtoon.shadingShiftTextureScale = number(info, "scale", 1.0f, -kUnbounded, kUnbounded);
+  }
   if (number(extension, "outlineLightingMixFactor", 1.0f, 0.0f, 1.0f) != 0.0f &&
       mtoon.outlineWidthMode != MToonOutlineWidth::None)
     unsupported.insert("outlineLightingMixFactor");

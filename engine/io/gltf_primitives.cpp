@@ -4,6 +4,7 @@
 #include "io/gltf_primitives.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -179,9 +180,7 @@ Mesh readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim
   }
 
   const std::uint32_t material = materials.material(primitive.material);
-  const std::string texcoordName =
-      "TEXCOORD_" + std::to_string(materials.texcoordSet(primitive.material));
-  const glm::mat3 texcoordTransform = materials.texcoordTransform(primitive.material);
+  const std::array<int, 2> texcoordSets = materials.texcoordSets(primitive.material);
   const bool opaque = materials.opaque(primitive.material);
   auto attribute = [&](const std::string& name) {
     const auto found = primitive.attributes.find(name);
@@ -189,12 +188,16 @@ Mesh readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim
   };
 
   const FloatArray positions = readFloats(model, positionIndex, positionRule(options));
-  FloatArray normals, texcoords, colors;
+  FloatArray normals, colors;
+  std::array<FloatArray, 2> texcoords;
   hasNormals = attribute("NORMAL") >= 0;
   if (hasNormals) normals = readFloats(model, attribute("NORMAL"), normalRule(options));
-  if (attribute(texcoordName) >= 0)
-    texcoords =
-        readFloats(model, attribute(texcoordName), texcoordRule(options, texcoordName.c_str()));
+  for (std::size_t set = 0; set < texcoords.size(); ++set) {
+    if (texcoordSets[set] < 0) continue;
+    const std::string name = "TEXCOORD_" + std::to_string(texcoordSets[set]);
+    if (attribute(name) >= 0)
+      texcoords[set] = readFloats(model, attribute(name), texcoordRule(options, name.c_str()));
+  }
   if (attribute("COLOR_0") >= 0) colors = readFloats(model, attribute("COLOR_0"), kColorRule);
 
   Mesh mesh;
@@ -204,10 +207,11 @@ Mesh readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim
     vertex.position = {positions.at(i, 0), positions.at(i, 1), positions.at(i, 2)};
     vertex.normal = hasNormals ? glm::vec3(normals.at(i, 0), normals.at(i, 1), normals.at(i, 2))
                                : glm::vec3(0.0f);
-    vertex.texcoord =
-        texcoords.count
-            ? glm::vec2(texcoordTransform * glm::vec3(texcoords.at(i, 0), texcoords.at(i, 1), 1.0f))
-            : glm::vec2(0.0f);
+    // As they are in the file: each texture's KHR_texture_transform is applied on the GPU.
+    vertex.texcoord = texcoords[0].count ? glm::vec2(texcoords[0].at(i, 0), texcoords[0].at(i, 1))
+                                         : glm::vec2(0.0f);
+    vertex.texcoord1 = texcoords[1].count ? glm::vec2(texcoords[1].at(i, 0), texcoords[1].at(i, 1))
+                                          : glm::vec2(0.0f);
     vertex.color = colors.count ? packColor(colors, i) : kWhite;
     if (opaque) vertex.color |= 0xFF000000u;  // alpha in the high byte, ignored when OPAQUE
     vertex.material = material;

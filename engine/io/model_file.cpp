@@ -51,7 +51,7 @@ LoadedModel loadModelFile(const std::filesystem::path& path) {
               "' (expected .gltf, .glb, .vrm or .obj)");
 }
 
-// The override material's baseColorTexture is used as is: an index into scene.textures
+// The override material's textures are used as they are: indices into scene.textures
 // (normally -1); the model's own textures are dropped with its materials.
 void addModel(Scene& scene, LoadedModel model, const glm::mat4& transform,
               const std::optional<Material>& materialOverride) {
@@ -84,10 +84,12 @@ void addModel(Scene& scene, LoadedModel model, const glm::mat4& transform,
     scene.meshes.push_back(std::move(mesh));
   }
   for (Material& material : model.materials) {
-    if (!materialOverride && material.baseColorTexture >= 0) {
-      assert(static_cast<std::size_t>(material.baseColorTexture) < model.textures.size());
-      material.baseColorTexture += textureOffset;
-    }
+    if (!materialOverride)
+      for (TextureBinding& binding : material.textures)
+        if (binding.texture >= 0) {
+          assert(static_cast<std::size_t>(binding.texture) < model.textures.size());
+          binding.texture += textureOffset;
+        }
     scene.materials.push_back(std::move(material));
   }
   for (Texture& texture : model.textures) scene.textures.push_back(std::move(texture));

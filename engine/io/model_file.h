@@ -17,7 +17,7 @@ struct LoadedModel {
   std::string name;                   // the file's stem
   std::vector<Mesh> meshes;           // vertex material indices refer to `materials`
   std::vector<Material> materials;    // never empty: the default material when none
-  std::vector<Texture> textures;      // Material::baseColorTexture refers to these
+  std::vector<Texture> textures;      // Material::textures refer to these
   std::vector<SceneObject> objects;   // SceneObject::mesh refers to `meshes`, posed at rest
   std::shared_ptr<const Rig> rig;     // nodes, skins, animations; null when nothing moves
   std::vector<std::string> warnings;  // one line each, naming the file; the caller prints

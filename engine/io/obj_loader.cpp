@@ -259,7 +259,7 @@ void loadTextures(const std::filesystem::path& path,
       }
       found = textureOf.emplace(name, index).first;
     }
-    model.materials[i].baseColorTexture = found->second;
+    model.materials[i].texture(MaterialTexture::BaseColor).texture = found->second;
   }
 }
 

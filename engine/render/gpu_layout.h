@@ -17,7 +17,8 @@ static_assert(offsetof(FrameUniforms, toonSpecularShape) == 160);
 static_assert(offsetof(FrameUniforms, rim) == 176);
 static_assert(offsetof(FrameUniforms, toonShade) == 192);
 static_assert(offsetof(FrameUniforms, xtoon) == 208);
-static_assert(sizeof(FrameUniforms) == 224);
+static_assert(offsetof(FrameUniforms, clock) == 224);
+static_assert(sizeof(FrameUniforms) == 240);
 
 static_assert(offsetof(Light, eyePosition) == 0);
 static_assert(offsetof(Light, eyeDirection) == 16);
@@ -73,8 +74,14 @@ static_assert(HULL_OUTLINE_CONSTANTS_OFFSET + sizeof(HullOutlineConstants) <= 12
 static_assert(offsetof(Vertex, position) == 0);
 static_assert(offsetof(Vertex, normal) == 12);
 static_assert(offsetof(Vertex, texcoord) == 24);
-static_assert(offsetof(Vertex, color) == 32);
-static_assert(offsetof(Vertex, material) == 36);
-static_assert(sizeof(Vertex) == 40);
+static_assert(offsetof(Vertex, texcoord1) == 32);
+static_assert(offsetof(Vertex, color) == 40);
+static_assert(offsetof(Vertex, material) == 44);
+static_assert(sizeof(Vertex) == 48);
+
+static_assert(sizeof(TextureSlotUniforms) == 32);
+static_assert(offsetof(TextureSetUniforms, uvAnimation) == 32 * MATERIAL_TEXTURE_COUNT);
+static_assert(offsetof(TextureSetUniforms, mtoon) == 32 * MATERIAL_TEXTURE_COUNT + 16);
+static_assert(sizeof(TextureSetUniforms) == 32 * MATERIAL_TEXTURE_COUNT + 48);
 
 }  // namespace celvk::gpu

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <optional>
 #include <span>
 #include <string>
 #include <tuple>
@@ -26,9 +27,11 @@ namespace celvk {
 namespace {
 
 gpu::MaterialUniforms toGpu(const Material& material) {
-  const uint32_t flags = (material.baseColorTexture >= 0 ? MATERIAL_FLAG_BASE_COLOR_TEXTURE : 0u) |
-                         (material.alphaCutoff ? MATERIAL_FLAG_ALPHA_MASK : 0u) |
-                         (material.unlit ? MATERIAL_FLAG_UNLIT : 0u);
+  const uint32_t flags =
+      (material.texture(MaterialTexture::BaseColor).texture >= 0 ? MATERIAL_FLAG_BASE_COLOR_TEXTURE
+                                                                 : 0u) |
+      (material.alphaCutoff ? MATERIAL_FLAG_ALPHA_MASK : 0u) |
+      (material.unlit ? MATERIAL_FLAG_UNLIT : 0u);
   // The emissive colour fills the fourth components (materialEmissive(), common.glsl).
   return {.ambient = glm::vec4(material.ambient, material.emissive.r),
           .diffuse = glm::vec4(material.diffuse, material.alpha),
@@ -53,6 +56,36 @@ gpu::ToonMaterialUniforms toonToGpu(const Material& material) {
                                   mtoon->outlineWidth, packedAsFloat);
   }
   return toon;
+}
+
+// The textures MToon's UV animation moves: all but the matcap (mapped by the normal) and
+// the mask itself (VRMC_materials_mtoon-1.0, "UV Animation").
+constexpr bool uvAnimated(MaterialTexture slot) {
+  return slot != MaterialTexture::Matcap && slot != MaterialTexture::UvAnimationMask;
+}
+
+// How `material` reads its textures (null: the untextured materials' set, identity).
+gpu::TextureSetUniforms textureSetToGpu(const Material* material) {
+  gpu::TextureSetUniforms set{};
+  const std::optional<MToonMaterial> mtoon = material ? material->mtoon : std::nullopt;
+  const bool animated =
+      mtoon && (mtoon->uvScrollSpeed != glm::vec2(0.0f) || mtoon->uvRotationSpeed != 0.0f);
+  for (std::size_t i = 0; i < kMaterialTextureCount; ++i) {
+    const TextureBinding binding = material ? material->textures[i] : TextureBinding{};
+    const glm::mat3& t = binding.transform;  // column-major: t[column][row]
+    const bool moves = animated && binding.texture >= 0 && uvAnimated(MaterialTexture(i));
+    set.slots[i].u = glm::vec4(t[0][0], t[1][0], t[2][0], float(binding.texcoord));
+    set.slots[i].v = glm::vec4(t[0][1], t[1][1], t[2][1], moves ? 1.0f : 0.0f);
+  }
+  if (mtoon) {
+    set.uvAnimation = glm::vec4(mtoon->uvScrollSpeed, mtoon->uvRotationSpeed, 0.0f);
+    if (material->texture(MaterialTexture::ShadingShift).texture >= 0)
+      set.mtoon.x = mtoon->shadingShiftTextureScale;
+    // Without its texture the matcap is black (the specification): no term at all.
+    if (material->texture(MaterialTexture::Matcap).texture >= 0)
+      set.matcap = glm::vec4(mtoon->matcapFactor, 0.0f);
+  }
+  return set;
 }
 
 gpu::Light toGpu(const Light& light, const glm::mat4& view) {
@@ -109,8 +142,13 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
       throw Error("a scene object refers to mesh " + std::to_string(object.mesh) + " of " +
                   std::to_string(scene.meshes.size()));
   for (const Material& material : scene.materials)
-    if (material.baseColorTexture >= int32_t(scene.textures.size()))
-      throw Error("material '" + material.name + "' refers to a texture that does not exist");
+    for (const TextureBinding& binding : material.textures) {
+      if (binding.texture >= int32_t(scene.textures.size()))
+        throw Error("material '" + material.name + "' refers to a texture that does not exist");
+      if (binding.texcoord > 1)
+        throw Error("material '" + material.name + "' reads texture coordinate set " +
+                    std::to_string(binding.texcoord) + "; a vertex has sets 0 and 1");
+    }
 
   // Textures first: the material sets point at them.
   textures_.reserve(scene.textures.size() + 1);
@@ -120,10 +158,20 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
 
   toonTextures_ = uploadToonTextures(context, scene);
 
-  const uint32_t setCount = static_cast<uint32_t>(textures_.size());
+  // Material sets: [0] for every untextured material, then one per textured material (its
+  // own textures and their transforms, TextureSetUniforms).
+  materialSetOf_.assign(scene.materials.size(), 0);
+  std::vector<const Material*> setMaterials{nullptr};
+  for (std::size_t i = 0; i < scene.materials.size(); ++i)
+    if (scene.materials[i].textured()) {
+      materialSetOf_[i] = static_cast<uint32_t>(setMaterials.size());
+      setMaterials.push_back(&scene.materials[i]);
+    }
+  const uint32_t setCount = static_cast<uint32_t>(setMaterials.size());
   const std::array<VkDescriptorPoolSize, 2> poolSizes{{
-      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * setCount + 3 * frameSlots},
-      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, setCount + 2 * frameSlots},
+      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 3 * setCount + 3 * frameSlots},
+      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+       MATERIAL_TEXTURE_COUNT * setCount + 2 * frameSlots},
   }};
   const VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                             .maxSets = setCount + frameSlots,
@@ -145,6 +193,14 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
   auto* toonItems = static_cast<gpu::ToonMaterialsUniforms*>(toonMaterials_.mapped)->items;
   for (std::size_t i = 0; i < scene.materials.size(); ++i)
     toonItems[i] = toonToGpu(scene.materials[i]);
+  const VkDeviceSize setStride = alignUp(
+      sizeof(gpu::TextureSetUniforms), context.properties().limits.minUniformBufferOffsetAlignment);
+  textureSets_ = createBuffer(context, setStride * setCount, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                              MemoryUse::Upload);
+  for (uint32_t i = 0; i < setCount; ++i) {
+    const gpu::TextureSetUniforms set = textureSetToGpu(setMaterials[i]);
+    std::memcpy(static_cast<char*>(textureSets_.mapped) + i * setStride, &set, sizeof(set));
+  }
 
   std::vector<VkDescriptorSetLayout> materialLayouts(setCount, pipelines.materialSetLayout());
   materialSets_.resize(setCount);
@@ -159,10 +215,18 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
         .buffer = materials_.get(), .offset = 0, .range = sizeof(gpu::MaterialsUniforms)};
     const VkDescriptorBufferInfo toonInfo{
         .buffer = toonMaterials_.get(), .offset = 0, .range = sizeof(gpu::ToonMaterialsUniforms)};
-    const VkDescriptorImageInfo imageInfo{.sampler = textures_[i].sampler.get(),
-                                          .imageView = textures_[i].image.view.get(),
-                                          .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    const std::array<VkWriteDescriptorSet, 3> writes{{
+    const VkDescriptorBufferInfo setInfo{.buffer = textureSets_.get(),
+                                         .offset = i * setStride,
+                                         .range = sizeof(gpu::TextureSetUniforms)};
+    std::array<VkDescriptorImageInfo, MATERIAL_TEXTURE_COUNT> imageInfos{};
+    for (std::size_t slot = 0; slot < imageInfos.size(); ++slot) {
+      const int32_t texture = setMaterials[i] ? setMaterials[i]->textures[slot].texture : -1;
+      const GpuTexture& gpuTexture = textures_[std::size_t(texture + 1)];  // [0]: white
+      imageInfos[slot] = {.sampler = gpuTexture.sampler.get(),
+                          .imageView = gpuTexture.image.view.get(),
+                          .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    }
+    const std::array<VkWriteDescriptorSet, 4> writes{{
         {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
          .dstSet = materialSets_[i],
          .dstBinding = BINDING_MATERIALS,
@@ -171,16 +235,22 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
          .pBufferInfo = &bufferInfo},
         {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
          .dstSet = materialSets_[i],
-         .dstBinding = BINDING_BASE_COLOR_TEXTURE,
-         .descriptorCount = 1,
+         .dstBinding = BINDING_MATERIAL_TEXTURES,
+         .descriptorCount = MATERIAL_TEXTURE_COUNT,
          .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-         .pImageInfo = &imageInfo},
+         .pImageInfo = imageInfos.data()},
         {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
          .dstSet = materialSets_[i],
          .dstBinding = BINDING_TOON_MATERIALS,
          .descriptorCount = 1,
          .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
          .pBufferInfo = &toonInfo},
+        {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+         .dstSet = materialSets_[i],
+         .dstBinding = BINDING_TEXTURE_SET,
+         .descriptorCount = 1,
+         .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+         .pBufferInfo = &setInfo},
     }};
     vkUpdateDescriptorSets(device, writes.size(), writes.data(), 0, nullptr);
   }
@@ -286,7 +356,7 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
     if (index >= mesh.vertices.size()) throw Error("mesh '" + mesh.name + "': index out of range");
   gpuMesh.clusters = clusterBounds(mesh, gpuMesh.bounds);
 
-  // Group triangles by (blending, texture, sidedness), keeping their order within each
+  // Group triangles by (blending, material set, sidedness), keeping their order within each
   // group: one draw per group, the blended ones last. The material of a triangle is that
   // of its first vertex.
   using Key = std::tuple<bool, uint32_t, bool>;
@@ -296,7 +366,7 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
       throw Error("mesh '" + mesh.name + "' uses material " + std::to_string(material) + " of " +
                   std::to_string(scene.materials.size()));
     const Material& m = scene.materials[material];
-    return Key(m.blend, uint32_t(m.baseColorTexture + 1), m.doubleSided);
+    return Key(m.blend, materialSetOf_[material], m.doubleSided);
   };
   std::vector<Key> keys(triangles);
   for (std::size_t t = 0; t < triangles; ++t) keys[t] = keyOf(t);
@@ -358,7 +428,8 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
       .toonSpecularShape = glm::vec4(std::cos(size), std::cos(end), 0.0f, 0.0f),
       .rim = glm::vec4(toon.rim.color, toon.rim.width),
       .toonShade = glm::vec4(toon.shade.color, toon.shade.override ? 1.0f : 0.0f),
-      .xtoon = xtoonUniforms(toon.xtoon, scene.camera)};
+      .xtoon = xtoonUniforms(toon.xtoon, scene.camera),
+      .clock = glm::vec4(std::isfinite(scene.seconds) ? scene.seconds : 0.0f, 0.0f, 0.0f, 0.0f)};
   gpu::LightsUniforms lights{};
   const std::size_t count = std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS);
   frame.lightCount = static_cast<uint32_t>(count);
@@ -471,7 +542,10 @@ void GpuScene::drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32
     vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(commands, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
     if (cutOut) {
-      // Each range with its material set: the cut-out reads the texture's alpha.
+      // Each range with its material set: the cut-out reads the texture's alpha (at the
+      // frame's clock, should MToon's UV animation move it).
+      vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_FRAME, 1,
+                              &frame.set, 0, nullptr);
       for (const DrawRange& range : mesh.ranges) {
         vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_MATERIAL, 1,
                                 &materialSets_[range.materialSet], 0, nullptr);

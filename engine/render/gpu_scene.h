@@ -114,7 +114,8 @@ class GpuScene {
   uint32_t frameSlots() const { return static_cast<uint32_t>(frames_.size()); }
 
  private:
-  // Triangles of one mesh that share a material set (texture) and sidedness.
+  // Triangles of one mesh that share a material set (a textured material, or all the
+  // untextured ones) and sidedness.
   struct DrawRange {
     uint32_t firstIndex = 0;
     uint32_t indexCount = 0;
@@ -162,11 +163,14 @@ class GpuScene {
 
   const Context& context_;
   DescriptorPoolHandle pool_;
-  std::vector<GpuTexture> textures_;           // [0]: white; [i + 1]: scene.textures[i]
-  ToonTextures toonTextures_;                  // the scene's toon lookups (set 0)
-  Buffer materials_;                           // one MaterialsUniforms
-  Buffer toonMaterials_;                       // one ToonMaterialsUniforms
-  std::vector<VkDescriptorSet> materialSets_;  // one per textures_ entry, owned by pool_
+  std::vector<GpuTexture> textures_;  // [0]: white; [i + 1]: scene.textures[i]
+  ToonTextures toonTextures_;         // the scene's toon lookups (set 0)
+  Buffer materials_;                  // one MaterialsUniforms
+  Buffer toonMaterials_;              // one ToonMaterialsUniforms
+  // [0]: the untextured materials'; then one per textured material. Owned by pool_.
+  std::vector<VkDescriptorSet> materialSets_;
+  std::vector<uint32_t> materialSetOf_;  // per scene material: its index in materialSets_
+  Buffer textureSets_;                   // a TextureSetUniforms per material set, aligned
   std::vector<GpuMesh> meshes_;
   std::vector<FrameSlot> frames_;
   std::vector<SceneObject> objects_;

@@ -141,7 +141,7 @@ GpuTexture uploadTexture(const Context& context, const Texture& texture) {
   if (texture.mipmap != TextureMipmap::None) {
     mips = explainOutOfMemory("making the mip levels of texture '" + texture.name + "'",
                               formatBytes(image.pixels.size() / 3) + " for its smaller levels",
-                              [&] { return mipChain(image); });
+                              [&] { return mipChain(image, texture.srgb); });
     for (const RgbaImage& level : mips) {
       levels.push_back(&level);
       bytes += level.pixels.size();
@@ -151,8 +151,11 @@ GpuTexture uploadTexture(const Context& context, const Texture& texture) {
   result.image = explainOutOfMemory(
       "uploading texture '" + texture.name + "' (" + std::to_string(image.width) + "x" +
           std::to_string(image.height) + ")",
-      formatBytes(2 * bytes) + " for its staging and device copies",
-      [&] { return uploadImage(context, VK_FORMAT_R8G8B8A8_SRGB, levels, texture.name); });
+      formatBytes(2 * bytes) + " for its staging and device copies", [&] {
+        return uploadImage(context,
+                           texture.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM,
+                           levels, texture.name);
+      });
   result.sampler = createSampler(context, texture.magFilter, texture.minFilter, texture.wrapU,
                                  texture.wrapV, texture.mipmap);
   return result;

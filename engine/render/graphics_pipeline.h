@@ -51,8 +51,8 @@ constexpr VkVertexInputAttributeDescription meshVertexAttribute(uint32_t locatio
   switch (location) {
     case LOCATION_NORMAL:
       return {location, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(gpu::Vertex, normal)};
-    case LOCATION_TEXCOORD:
-      return {location, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(gpu::Vertex, texcoord)};
+    case LOCATION_TEXCOORD:  // both sets, texcoord and texcoord1, as one vec4
+      return {location, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::Vertex, texcoord)};
     case LOCATION_COLOR:  // packed RGBA8, red in the low byte: R8G8B8A8_UNORM's memory order
       return {location, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(gpu::Vertex, color)};
     case LOCATION_MATERIAL:

@@ -132,11 +132,16 @@ ShadingPipelines::ShadingPipelines(const Context& context,
                                 .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                                 .descriptorCount = 1,
                                 .stageFlags = kBothStages},
-                               {.binding = BINDING_BASE_COLOR_TEXTURE,
+                               // Both stages: the hull reads the outline width texture.
+                               {.binding = BINDING_MATERIAL_TEXTURES,
                                 .descriptorType = kSampler,
-                                .descriptorCount = 1,
-                                .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT},
+                                .descriptorCount = MATERIAL_TEXTURE_COUNT,
+                                .stageFlags = kBothStages},
                                {.binding = BINDING_TOON_MATERIALS,
+                                .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                .descriptorCount = 1,
+                                .stageFlags = kBothStages},
+                               {.binding = BINDING_TEXTURE_SET,
                                 .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                                 .descriptorCount = 1,
                                 .stageFlags = kBothStages}});
@@ -151,7 +156,7 @@ ShadingPipelines::ShadingPipelines(const Context& context,
   const VkPushConstantRange shadowPushRange{
       .stageFlags = VK_SHADER_STAGE_VERTEX_BIT, .offset = 0, .size = sizeof(gpu::ShadowConstants)};
   shadowCasterLayout_ = createPipelineLayout(device, {}, shadowPushRange);
-  // Set SET_FRAME is in the layout only so that SET_MATERIAL can follow it; nothing reads it.
+  // Set SET_FRAME for the clock of MToon's UV animation, which moves the cut-out too.
   const std::array<VkDescriptorSetLayout, 2> cutOutSets{frameSetLayout_.get(),
                                                         materialSetLayout_.get()};
   shadowCutOutLayout_ = createPipelineLayout(device, cutOutSets, shadowPushRange);

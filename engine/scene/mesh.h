@@ -18,7 +18,7 @@ inline constexpr std::uint32_t kWhite = 0xFFFFFFFFu;  // Vertex::color when a mo
 
 // A vertex at `position` with `normal`, no texture coordinates, white, material 0.
 inline Vertex makeVertex(const glm::vec3& position, const glm::vec3& normal) {
-  return Vertex{position, normal, glm::vec2(0.0f), kWhite, 0u};
+  return Vertex{position, normal, glm::vec2(0.0f), glm::vec2(0.0f), kWhite, 0u};
 }
 
 // A vertex's skin: up to four joints (indices into its object's SceneObject::joints) and

@@ -27,7 +27,8 @@ const std::array<float, 256>& linearOfByte() {
   return table;
 }
 
-RgbaImage halve(const RgbaImage& above) {
+// `srgb`: the colour is averaged in linear light; else every channel as it is (data).
+RgbaImage halve(const RgbaImage& above, bool srgb) {
   const std::array<float, 256>& linear = linearOfByte();
   RgbaImage level;
   level.width = std::max(above.width / 2, 1u);
@@ -44,11 +45,13 @@ RgbaImage halve(const RgbaImage& above) {
         for (std::uint32_t dx = 0; dx < columns; ++dx) {
           const std::uint8_t* texel =
               &above.pixels[(std::size_t(2 * y + dy) * above.width + 2 * x + dx) * 4];
-          for (std::size_t c = 0; c < 3; ++c) sum[c] += linear[texel[c]];
+          for (std::size_t c = 0; c < 3; ++c) sum[c] += srgb ? linear[texel[c]] : float(texel[c]);
           sum[3] += float(texel[3]);
         }
       std::uint8_t* out = &level.pixels[(std::size_t(y) * level.width + x) * 4];
-      for (std::size_t c = 0; c < 3; ++c) out[c] = encodeSrgb(sum[c] / taken);
+      for (std::size_t c = 0; c < 3; ++c)
+        out[c] = srgb ? encodeSrgb(sum[c] / taken)
+                      : static_cast<std::uint8_t>(std::lround(sum[c] / taken));
       out[3] = static_cast<std::uint8_t>(std::lround(sum[3] / taken));
     }
   return level;
@@ -62,13 +65,13 @@ std::uint32_t mipLevelCount(std::uint32_t width, std::uint32_t height) {
   return levels;
 }
 
-std::vector<RgbaImage> mipChain(const RgbaImage& image) {
+std::vector<RgbaImage> mipChain(const RgbaImage& image, bool srgb) {
   std::vector<RgbaImage> levels;
   const std::uint32_t count = mipLevelCount(image.width, image.height);
   if (count > 1) levels.reserve(count - 1);
   const RgbaImage* above = &image;
   for (std::uint32_t level = 1; level < count; ++level) {
-    levels.push_back(halve(*above));
+    levels.push_back(halve(*above, srgb));
     above = &levels.back();
   }
   return levels;

@@ -20,6 +20,8 @@ namespace celvk {
 std::uint32_t mipLevelCount(std::uint32_t width, std::uint32_t height);
 
 // Levels 1 .. mipLevelCount - 1 of `image` (level 0 is `image` itself), largest first.
-std::vector<RgbaImage> mipChain(const RgbaImage& image);
+// `srgb`: colour texels, averaged in linear light; false: data (Texture::srgb), averaged as
+// the bytes are.
+std::vector<RgbaImage> mipChain(const RgbaImage& image, bool srgb = true);
 
 }  // namespace celvk

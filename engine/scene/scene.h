@@ -3,6 +3,8 @@
 // Colours are linear RGB in 0..1; positions in world units; angles in degrees.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -35,7 +37,36 @@ struct MToonMaterial {
   MToonOutlineWidth outlineWidthMode = MToonOutlineWidth::None;
   float outlineWidth = 0.0f;  // world units, or a fraction of the target's height
   glm::vec3 outlineColor{0.0f};
+  float shadingShiftTextureScale = 1.0f;  // the shading shift texture's r is times this
+  glm::vec3 matcapFactor{1.0f};           // multiplies the matcap texture
+  // UV animation, by the scene's clock (Scene::seconds): scroll in UV units per second and
+  // rotation in radians per second, each scaled by the mask texture's b.
+  glm::vec2 uvScrollSpeed{0.0f};
+  float uvRotationSpeed = 0.0f;
   bool operator==(const MToonMaterial&) const = default;
+};
+
+// The textures a material may read, one slot each (shared/interface.h's MATERIAL_TEXTURE_*).
+enum class MaterialTexture : std::uint32_t {
+  BaseColor = MATERIAL_TEXTURE_BASE_COLOR,
+  Emissive = MATERIAL_TEXTURE_EMISSIVE,
+  ShadeMultiply = MATERIAL_TEXTURE_SHADE_MULTIPLY,
+  ShadingShift = MATERIAL_TEXTURE_SHADING_SHIFT,
+  Matcap = MATERIAL_TEXTURE_MATCAP,
+  RimMultiply = MATERIAL_TEXTURE_RIM_MULTIPLY,
+  OutlineWidthMultiply = MATERIAL_TEXTURE_OUTLINE_WIDTH,
+  UvAnimationMask = MATERIAL_TEXTURE_UV_ANIMATION_MASK,
+};
+inline constexpr std::size_t kMaterialTextureCount = MATERIAL_TEXTURE_COUNT;
+
+// How a material reads one texture: which one, through which of the vertex's two texture
+// coordinate sets, and KHR_texture_transform's matrix (translation * rotation * scale of
+// (u, v, 1)) applied to those coordinates on the GPU.
+struct TextureBinding {
+  std::int32_t texture = -1;   // index into Scene::textures, -1 for none (reads as white)
+  std::uint32_t texcoord = 0;  // 0: Vertex::texcoord, 1: Vertex::texcoord1
+  glm::mat3 transform{1.0f};
+  bool operator==(const TextureBinding&) const = default;
 };
 
 // The paper's material: ambient, diffuse, specular and shininess.
@@ -50,15 +81,23 @@ struct Material {
   // below the cutoff are not drawn, the rest are opaque. Unset: alpha passes through.
   std::optional<float> alphaCutoff;
   // Light the surface gives off, added to its colour after the bands in every pipeline (glTF
-  // emissiveFactor times KHR_materials_emissive_strength; the texture is not read).
+  // emissiveFactor times KHR_materials_emissive_strength, times the emissive texture).
   glm::vec3 emissive{0.0f};
   // KHR_materials_unlit: drawn in its base colour, without light or bands, in every pipeline.
   bool unlit = false;
   // glTF alphaMode BLEND: drawn after the opaque surfaces, back to front by object, blended
   // "over" what is behind and writing no depth.
   bool blend = false;
-  // Index into Scene::textures multiplying diffuse (glTF baseColorTexture), -1 for none.
-  std::int32_t baseColorTexture = -1;
+  // The textures it reads, by MaterialTexture slot; the base colour one multiplies diffuse
+  // and alpha (glTF baseColorTexture).
+  std::array<TextureBinding, kMaterialTextureCount> textures{};
+  TextureBinding& texture(MaterialTexture slot) { return textures[std::size_t(slot)]; }
+  const TextureBinding& texture(MaterialTexture slot) const { return textures[std::size_t(slot)]; }
+  bool textured() const {
+    for (const TextureBinding& binding : textures)
+      if (binding.texture >= 0) return true;
+    return false;
+  }
   bool doubleSided = false;  // drawn without back-face culling
   // Beyond the paper (scene/toon.h): the colour the unlit bands tend to with the shade
   // option (ToonShade), and MToon's parameters; absent, the scene's defaults.
@@ -73,10 +112,12 @@ enum class TextureWrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
 // the two nearest.
 enum class TextureMipmap : std::uint8_t { None, Nearest, Linear };
 
-// A colour texture: 8-bit RGBA, sRGB-encoded as glTF base colour textures are.
+// A texture: 8-bit RGBA, sRGB-encoded colour (glTF's base colour, emissive and MToon's
+// colour textures) or linear data (MToon's shading shift, outline width and mask textures).
 struct Texture {
   std::string name;
   RgbaImage image;
+  bool srgb = true;  // false: the bytes are data, read and mipmapped as they are
   TextureFilter magFilter = TextureFilter::Linear;
   TextureFilter minFilter = TextureFilter::Linear;
   TextureMipmap mipmap = TextureMipmap::Linear;  // undefined in glTF: trilinear
@@ -150,6 +191,9 @@ struct Scene {
   std::vector<Light> lights;  // at most MAX_LIGHTS
   Camera camera;
   glm::vec3 background{0.05f, 0.05f, 0.08f};
+  // The scene's clock in seconds, which MToon's UV animation reads (the demo's clock,
+  // celvk-render's --time); it does not pose the rigs, which poseModel() does.
+  float seconds = 0.0f;
   // The toon lookups of the cel pipelines (ToonSettings::ramp, ::xtoon); empty: the
   // built-in defaults (toon_lookup.h).
   ToonLookup toonRamp;
@@ -161,6 +205,8 @@ struct Scene {
 bool hasShadeColors(const Scene& scene);
 bool hasMToonMaterials(const Scene& scene);
 bool hasMToonOutlines(const Scene& scene);  // an MToon material with an outline width mode
+// Whether an MToon material's textures move with the clock (its UV animation speeds).
+bool hasUvAnimation(const Scene& scene);
 
 // World-space bounds of the objects [firstObject, firstObject + count) of `scene`.
 Bounds objectBounds(const Scene& scene, std::uint32_t firstObject, std::uint32_t count);

@@ -35,14 +35,31 @@ using uint = std::uint32_t;
 #define BINDING_TOON_RAMP 2   // RGBA32F, N x 1: the 1D ramp, read with texelFetch
 #define BINDING_TOON_XTOON 3  // RGBA8 UNORM: the X-Toon map, sampled bilinear, clamped
 #define BINDING_SHADOWS 4     // ShadowUniforms: the shadow maps' matrices
-#define BINDING_MATERIALS 0           // the scene's material array
-#define BINDING_BASE_COLOR_TEXTURE 1  // one texture per set (lavapipe: no descriptor indexing)
+#define BINDING_MATERIALS 0   // the scene's material array
+// The textures of one material, MATERIAL_TEXTURE_COUNT of them, read at constant indices
+// (lavapipe has no descriptor indexing): a set per textured material, all white for the
+// untextured ones. White is what each slot reads as when the material has no such texture.
+#define BINDING_MATERIAL_TEXTURES 1
 // The per-material toon data (shade colour, MToon) as a second array beside the paper's
 // materials rather than a larger MaterialUniforms: 256 materials of 64 bytes already fill
 // the 16 KiB UBO range every device guarantees, the glTF assets use up to ~100 materials
 // (so fewer, larger materials would shrink a limit that loaders hit first), and only the
 // pipelines with TOON_SHADE or TOON_MTOON read it, so the paper's cel pays nothing.
 #define BINDING_TOON_MATERIALS 2
+// TextureSetUniforms: how the set's material reads each of its textures.
+#define BINDING_TEXTURE_SET 3
+
+// The material texture slots (Material::textures, BINDING_MATERIAL_TEXTURES).
+#define MATERIAL_TEXTURE_BASE_COLOR 0  // glTF baseColorTexture: multiplies diffuse and alpha
+#define MATERIAL_TEXTURE_EMISSIVE 1    // glTF emissiveTexture: multiplies the emissive colour
+// VRMC_materials_mtoon's textures (docs/rendering.md "MToon"), read by TOON_MTOON pipelines.
+#define MATERIAL_TEXTURE_SHADE_MULTIPLY 2     // multiplies the shade colour
+#define MATERIAL_TEXTURE_SHADING_SHIFT 3      // r, times its scale, added to the shading shift
+#define MATERIAL_TEXTURE_MATCAP 4             // sampled by the eye-space normal, added as rim
+#define MATERIAL_TEXTURE_RIM_MULTIPLY 5       // multiplies the rim (parametric and matcap)
+#define MATERIAL_TEXTURE_OUTLINE_WIDTH 6      // g multiplies the hull's width (vertex stage)
+#define MATERIAL_TEXTURE_UV_ANIMATION_MASK 7  // b scales the UV animation
+#define MATERIAL_TEXTURE_COUNT 8
 
 // Vertex input locations.
 #define LOCATION_POSITION 0
@@ -107,6 +124,9 @@ struct FrameUniforms {
   // TOON_XTOON: x: XTOON_AXIS_*, y, z: the near and far eye distances of the depth axis
   // (> 0, near < far), w: the exponent r of the N.V axis (detail = |N.V|^r).
   vec4 xtoon;
+  // x: the scene's clock in seconds (Scene::seconds), which MToon's UV animation reads;
+  // y, z, w: unused, zero.
+  vec4 clock;
 };
 
 #define XTOON_AXIS_DEPTH 0u
@@ -115,15 +135,15 @@ struct FrameUniforms {
 // One light, already transformed into eye coordinates on the CPU once per frame
 // (the paper: positions are in eye coordinates before any lighting is computed).
 struct Light {
-  vec4 eyePosition;   // xyz: position in eye space, w: 1
+  vec4 eyePosition;  // xyz: position in eye space, w: 1
   // Spot and directional lights: xyz the unit direction the light travels, in eye space;
   // w: cos(cutoff angle) (spot only).
   vec4 eyeDirection;
-  vec4 ambient;       // rgb, a unused
-  vec4 diffuse;       // rgb, a unused
-  vec4 specular;      // rgb, a unused
-  vec4 spot;          // x: spot exponent (falloff towards the cutoff), y, z, w: unused
-  uvec4 type;         // x: LIGHT_TYPE_*, y, z, w: unused
+  vec4 ambient;   // rgb, a unused
+  vec4 diffuse;   // rgb, a unused
+  vec4 specular;  // rgb, a unused
+  vec4 spot;      // x: spot exponent (falloff towards the cutoff), y, z, w: unused
+  uvec4 type;     // x: LIGHT_TYPE_*, y, z, w: unused
   // The light's shadow maps (shadows.glsl): x: its first layer in the shadow map array,
   // y: its layer count (0: no shadow, 1: one map, 6: a cube of maps, faces in
   // SHADOW_FACE_* order), z: the constant bias in eye units (orthographic maps; perspective
@@ -201,6 +221,27 @@ struct ToonMaterialUniforms {
   vec4 mtoonOutline;
 };
 
+// How a material reads one of its textures: uv = (dot(u.xyz, (t, 1)), dot(v.xyz, (t, 1)))
+// of the vertex's texture coordinates t, set u.w (0: Vertex::texcoord, 1: ::texcoord1);
+// the rows of KHR_texture_transform's matrix. v.w: 1 when MToon's UV animation moves it.
+struct TextureSlotUniforms {
+  vec4 u;
+  vec4 v;
+};
+
+// One material set's texture data (set SET_MATERIAL, binding BINDING_TEXTURE_SET): the
+// textured material it belongs to, or identity for the untextured materials' set.
+struct TextureSetUniforms {
+  TextureSlotUniforms slots[MATERIAL_TEXTURE_COUNT];
+  // MToon's UV animation: x, y: scroll in UV units per second, z: rotation in radians per
+  // second (counter-clockwise about (0.5, 0.5)), w: unused.
+  vec4 uvAnimation;
+  // x: the shading shift texture's scale (0 without the texture); y, z, w: unused.
+  vec4 mtoon;
+  // rgb: MToon's matcap factor (0 without a matcap texture), a: unused.
+  vec4 matcap;
+};
+
 // The scene's toon material data (set SET_MATERIAL, binding BINDING_TOON_MATERIALS),
 // indexed like MaterialsUniforms.
 struct ToonMaterialsUniforms {
@@ -243,7 +284,11 @@ struct HullOutlineConstants {
 struct Vertex {
   vec3 position;
   vec3 normal;
-  vec2 texcoord;  // glTF TEXCOORD_0 / OBJ vt; 0 when the model has none
+  // The two texture coordinate sets a material's textures read (glTF: the first and second
+  // TEXCOORD_n its textures name, as they are in the file; OBJ: vt twice), read as one vec4
+  // at LOCATION_TEXCOORD; 0 when the model has none.
+  vec2 texcoord;
+  vec2 texcoord1;
   uint color;     // RGBA8, red in the low byte; 0xFFFFFFFF (white) when the model has none
   uint material;  // index into the material array
 };
@@ -252,14 +297,14 @@ struct Vertex {
 // object and frame slot, storage buffers only. It writes the posed Vertex array and the
 // posed welded normals that every pass then draws as if they were the mesh's own.
 #define DEFORM_GROUP_SIZE 64
-#define BINDING_DEFORM_BASE_VERTICES 0   // Vertex[], read as uint words
-#define BINDING_DEFORM_BASE_WELDED 1     // vec3[] tightly packed, read as floats
-#define BINDING_DEFORM_INFLUENCES 2      // SkinInfluence[] per vertex
-#define BINDING_DEFORM_TARGETS 3         // vec4 pairs (position, normal) [target][vertex]
-#define BINDING_DEFORM_JOINTS 4          // mat4 pairs (skin, normal) per joint, this frame
-#define BINDING_DEFORM_WEIGHTS 5         // float per morph target, this frame
-#define BINDING_DEFORM_OUT_VERTICES 6    // Vertex[] as uint words
-#define BINDING_DEFORM_OUT_WELDED 7      // vec3[] as floats
+#define BINDING_DEFORM_BASE_VERTICES 0  // Vertex[], read as uint words
+#define BINDING_DEFORM_BASE_WELDED 1    // vec3[] tightly packed, read as floats
+#define BINDING_DEFORM_INFLUENCES 2     // SkinInfluence[] per vertex
+#define BINDING_DEFORM_TARGETS 3        // vec4 pairs (position, normal) [target][vertex]
+#define BINDING_DEFORM_JOINTS 4         // mat4 pairs (skin, normal) per joint, this frame
+#define BINDING_DEFORM_WEIGHTS 5        // float per morph target, this frame
+#define BINDING_DEFORM_OUT_VERTICES 6   // Vertex[] as uint words
+#define BINDING_DEFORM_OUT_WELDED 7     // vec3[] as floats
 #define DEFORM_BINDING_COUNT 8
 
 struct DeformConstants {

@@ -63,9 +63,10 @@ inline void checkModel(const LoadedModel& model) {
   if (model.materials.empty()) finding("a model without materials");
   if (model.materials.size() > MAX_MATERIALS) finding("more materials than MAX_MATERIALS");
   for (const Material& material : model.materials)
-    if (material.baseColorTexture >= 0 &&
-        static_cast<std::size_t>(material.baseColorTexture) >= model.textures.size())
-      finding("a material's texture index is out of range");
+    for (const TextureBinding& binding : material.textures)
+      if (binding.texture >= 0 &&
+          static_cast<std::size_t>(binding.texture) >= model.textures.size())
+        finding("a material's texture index is out of range");
   for (const Texture& texture : model.textures) {
     const RgbaImage& image = texture.image;
     if (image.width == 0 || image.height == 0 ||

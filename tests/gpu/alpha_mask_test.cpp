@@ -15,28 +15,16 @@
 #include "scene/builtin_scene.h"
 #include "support/gpu_environment.h"
 #include "support/test_output.h"
+#include "support/textured_quad.h"
 
 namespace celvk::test {
 namespace {
 
 constexpr VkExtent2D kSize{128, 128};
 
-// A quad over x, y in -1..1 facing +z, its texture coordinates 0..1 left to right.
-Mesh texturedQuad() {
-  Mesh mesh;
-  mesh.name = "quad";
-  for (const glm::vec2 corner :
-       {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(1, 1), glm::vec2(0, 1)}) {
-    Vertex vertex = makeVertex({corner.x * 2.0f - 1.0f, corner.y * 2.0f - 1.0f, 0.0f}, {0, 0, 1});
-    vertex.texcoord = {corner.x, 1.0f - corner.y};
-    mesh.vertices.push_back(vertex);
-  }
-  mesh.indices = {0, 1, 2, 0, 2, 3};
-  return mesh;
-}
-
 Scene maskedScene(std::optional<float> cutoff) {
-  Material material{.diffuse = glm::vec3(1.0f), .baseColorTexture = 0};
+  Material material{.diffuse = glm::vec3(1.0f)};
+  material.texture(MaterialTexture::BaseColor).texture = 0;
   material.alphaCutoff = cutoff;
   // The quad uses material 1, so that a shader reading no material index (0) fails.
   Mesh quad = texturedQuad();

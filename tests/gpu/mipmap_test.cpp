@@ -63,7 +63,7 @@ RgbaImage renderChecker(TextureMipmap mipmap) {
     }
   checker.mipmap = mipmap;
   scene.textures.push_back(checker);
-  scene.materials[0].baseColorTexture = 0;
+  scene.materials[0].texture(MaterialTexture::BaseColor).texture = 0;
   GpuScene gpuScene(environment.context, environment.pipelines, scene);
   Renderer renderer(environment.context, environment.pipelines, {96, 96});
   return renderer.renderToImage(gpuScene, scene, {.shading = Shading::Flat});

@@ -204,7 +204,7 @@ TEST_F(GpuTest, ACutOutSurfaceCastsNoShadowWhereItIsCutOut) {
   for (const bool masked : {true, false}) {
     Scene scene = sphereAboveFloor(directionalLight());
     Material sphere = scene.materials[0];
-    sphere.baseColorTexture = 0;
+    sphere.texture(MaterialTexture::BaseColor).texture = 0;
     if (masked) sphere.alphaCutoff = 0.5f;
     scene.materials.push_back(sphere);
     for (Vertex& vertex : scene.meshes[0].vertices) vertex.material = 1;

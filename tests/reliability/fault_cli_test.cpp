@@ -299,11 +299,11 @@ TEST_F(FaultCliTest, OutOfMemoryBuildingAMesh) {
       render("--model builtin:knot --detail 1024 --no-pipeline-cache", addressSpaceLimit(1000000));
   expectFault(result, 1,
               {"celvk-render: building builtin:knot at detail 1024: ", "8,388,608 vertices",
-               "320 MiB of vertices and 192 MiB of indices: out of memory"});
+               "384 MiB of vertices and 192 MiB of indices: out of memory"});
   EXPECT_FALSE(contains(result.err, "bad_alloc")) << result.err;
 }
 
-// Under a 2 GB limit the knot at --detail 1024 (512 MiB) is built, and the driver builds the
+// Under a 2 GB limit the knot at --detail 1024 (576 MiB) is built, and the driver builds the
 // outline's pipelines beside it with room to spare; preparing and uploading it (about 1.2 GiB
 // more) does not fit: a std::bad_alloc or a failed vkAllocateMemory, named either way.
 TEST_F(FaultCliTest, OutOfMemoryUploadingAMesh) {

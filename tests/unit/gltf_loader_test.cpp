@@ -212,9 +212,10 @@ TEST(GltfLoader, OpaqueMaterialsIgnoreAlphaAndBlendKeepsIt) {
   }
 }
 
-// The specification's T * R * S on every texture coordinate: scale (2, 3), a quarter turn
-// (u' = v, v' = -u) and offset (0.5, 0.25); a file that requires the extension loads.
-TEST(GltfLoader, TextureTransformMovesTheTextureCoordinates) {
+// The specification's T * R * S, kept with the material for the GPU to apply: scale (2, 3), a
+// quarter turn (u' = v, v' = -u) and offset (0.5, 0.25); the vertices keep the file's
+// coordinates, and a file that requires the extension loads.
+TEST(GltfLoader, TextureTransformIsTheSpecificationsMatrix) {
   ScratchDir scratch;
   const std::filesystem::path file = scratch.write(
       "transformed.gltf",
@@ -224,13 +225,18 @@ TEST(GltfLoader, TextureTransformMovesTheTextureCoordinates) {
   EXPECT_EQ(countContaining(model.warnings, "KHR_texture_transform"), 0u);
   const std::vector<Vertex>& vertices = model.meshes.at(0).vertices;
   ASSERT_EQ(vertices.size(), 3u);
-  // (0, 0), (1, 0) and (0, 32768 / 65535) before.
-  EXPECT_NEAR(vertices[0].texcoord.x, 0.5f, 1e-6f);
-  EXPECT_NEAR(vertices[0].texcoord.y, 0.25f, 1e-6f);
-  EXPECT_NEAR(vertices[1].texcoord.x, 0.5f, 1e-6f);
-  EXPECT_NEAR(vertices[1].texcoord.y, 0.25f - 2.0f, 1e-6f);
-  EXPECT_NEAR(vertices[2].texcoord.x, 0.5f + 3.0f * 32768.0f / 65535.0f, 1e-5f);
-  EXPECT_NEAR(vertices[2].texcoord.y, 0.25f, 1e-6f);
+  EXPECT_EQ(vertices[1].texcoord, glm::vec2(1.0f, 0.0f));
+  const TextureBinding& binding = model.materials.at(0).texture(MaterialTexture::BaseColor);
+  EXPECT_EQ(binding.texcoord, 0u);
+  const auto moved = [&](glm::vec2 uv) { return glm::vec2(binding.transform * glm::vec3(uv, 1)); };
+  // (0, 0), (1, 0) and (0, 32768 / 65535) in the file.
+  EXPECT_NEAR(moved({0, 0}).x, 0.5f, 1e-6f);
+  EXPECT_NEAR(moved({0, 0}).y, 0.25f, 1e-6f);
+  EXPECT_NEAR(moved({1, 0}).x, 0.5f, 1e-6f);
+  EXPECT_NEAR(moved({1, 0}).y, 0.25f - 2.0f, 1e-6f);
+  const float v = 32768.0f / 65535.0f;
+  EXPECT_NEAR(moved({0, v}).x, 0.5f + 3.0f * v, 1e-5f);
+  EXPECT_NEAR(moved({0, v}).y, 0.25f, 1e-6f);
 }
 
 TEST(GltfLoader, MalformedTextureTransformsAreOneLineNamingTheMaterial) {
@@ -251,6 +257,86 @@ TEST(GltfLoader, MalformedTextureTransformsAreOneLineNamingTheMaterial) {
     EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
     EXPECT_NE(message.find("material 0 baseColorTexture"), std::string::npos) << message;
     EXPECT_NE(message.find(c.error), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
+// Every texture a material names goes to its slot with its own transform and coordinate
+// set: emission and MToon's six (colour ones sRGB, data ones linear: two copies of the one
+// image), TEXCOORD_1 read into the vertex's second set for the texture that names it, and
+// the MToon texture scale and animation speeds read.
+TEST(GltfLoader, EveryMaterialTextureIsReadIntoItsSlot) {
+  ScratchDir scratch;
+  std::string json = withMaterial(R"({"emissiveFactor":[1,1,1],
+      "emissiveTexture":{"index":0,"texCoord":1},
+      "pbrMetallicRoughness":{"baseColorTexture":{"index":0}},
+      "extensions":{"VRMC_materials_mtoon":{"specVersion":"1.0",
+        "shadeMultiplyTexture":{"index":0},
+        "shadingShiftTexture":{"index":0,"scale":0.5},
+        "matcapTexture":{"index":0}, "rimMultiplyTexture":{"index":0},
+        "outlineWidthMultiplyTexture":{"index":0},
+        "uvAnimationMaskTexture":{"index":0,
+          "extensions":{"KHR_texture_transform":{"offset":[0.25,0]}}},
+        "uvAnimationScrollXSpeedFactor":0.5, "uvAnimationRotationSpeedFactor":-2}}})");
+  const std::string attributes = R"("TEXCOORD_0":3})";
+  json.replace(json.find(attributes), attributes.size(), R"("TEXCOORD_0":3,"TEXCOORD_1":3})");
+  const LoadedModel model = loadGltf(scratch.write("textures.gltf", json));
+  ASSERT_EQ(model.materials.size(), 1u);
+  const Material& material = model.materials[0];
+  ASSERT_EQ(model.textures.size(), 2u);
+  EXPECT_TRUE(model.textures[0].srgb);
+  EXPECT_FALSE(model.textures[1].srgb);
+  const std::pair<MaterialTexture, int> expected[] = {{MaterialTexture::BaseColor, 0},
+                                                      {MaterialTexture::Emissive, 0},
+                                                      {MaterialTexture::ShadeMultiply, 0},
+                                                      {MaterialTexture::ShadingShift, 1},
+                                                      {MaterialTexture::Matcap, 0},
+                                                      {MaterialTexture::RimMultiply, 0},
+                                                      {MaterialTexture::OutlineWidthMultiply, 1},
+                                                      {MaterialTexture::UvAnimationMask, 1}};
+  for (const auto& [slot, texture] : expected) {
+    SCOPED_TRACE(int(slot));
+    EXPECT_EQ(material.texture(slot).texture, texture);
+    EXPECT_EQ(material.texture(slot).texcoord, slot == MaterialTexture::Emissive ? 1u : 0u);
+  }
+  EXPECT_EQ(material.texture(MaterialTexture::UvAnimationMask).transform[2],
+            glm::vec3(0.25f, 0.0f, 1.0f));
+  EXPECT_EQ(material.texture(MaterialTexture::Matcap).transform, glm::mat3(1.0f));
+  ASSERT_TRUE(material.mtoon);
+  EXPECT_FLOAT_EQ(material.mtoon->shadingShiftTextureScale, 0.5f);
+  EXPECT_EQ(material.mtoon->uvScrollSpeed, glm::vec2(0.5f, 0.0f));
+  EXPECT_FLOAT_EQ(material.mtoon->uvRotationSpeed, -2.0f);
+  EXPECT_EQ(model.meshes.at(0).vertices[1].texcoord1, glm::vec2(1.0f, 0.0f));
+  EXPECT_EQ(countContaining(model.warnings, "not implemented"), 0u);
+}
+
+// A third coordinate set has no place in the vertex: one warning, drawn with the first.
+TEST(GltfLoader, AThirdTextureCoordinateSetIsDrawnWithTheFirst) {
+  ScratchDir scratch;
+  const LoadedModel model = loadGltf(scratch.write("sets.gltf", withMaterial(R"({
+      "pbrMetallicRoughness":{"baseColorTexture":{"index":0}},
+      "emissiveTexture":{"index":0,"texCoord":1},
+      "extensions":{"VRMC_materials_mtoon":{"specVersion":"1.0",
+        "rimMultiplyTexture":{"index":0,"texCoord":2}}}})")));
+  EXPECT_EQ(model.materials.at(0).texture(MaterialTexture::RimMultiply).texcoord, 0u);
+  EXPECT_EQ(countContaining(model.warnings,
+                            "material 0 VRMC_materials_mtoon.rimMultiplyTexture reads TEXCOORD_2"),
+            1u);
+}
+
+TEST(GltfLoader, MalformedMToonTexturesAreOneLineNamingTheProperty) {
+  ScratchDir scratch;
+  for (const char* info :
+       {R"("x")", R"({"index":"0"})", R"({"index":-1})", R"({"index":0,"texCoord":1.5})"}) {
+    SCOPED_TRACE(info);
+    const std::filesystem::path file = scratch.write(
+        "bad.gltf", withMaterial(std::string(R"({"extensions":{"VRMC_materials_mtoon":{)"
+                                             R"("specVersion":"1.0","matcapTexture":)") +
+                                 info + "}}}"));
+    const std::string message = errorOf([&] { loadGltf(file); });
+    EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find("material 0 VRMC_materials_mtoon.matcapTexture"), std::string::npos)
+        << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }
 }
@@ -341,8 +427,9 @@ TEST(GltfLoader, TextureIsDecodedOnceWithItsSampler) {
   const LoadedModel model = load("materials.gltf");
   // Three materials, two glTF textures with the same image and sampler: one Texture.
   ASSERT_EQ(model.textures.size(), 1u);
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(model.materials[i].baseColorTexture, 0) << i;
-  EXPECT_EQ(model.materials[3].baseColorTexture, -1);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(model.materials[i].texture(MaterialTexture::BaseColor).texture, 0) << i;
+  EXPECT_EQ(model.materials[3].texture(MaterialTexture::BaseColor).texture, -1);
   const Texture& texture = model.textures[0];
   EXPECT_EQ(texture.magFilter, TextureFilter::Nearest);
   EXPECT_EQ(texture.minFilter, TextureFilter::Linear);

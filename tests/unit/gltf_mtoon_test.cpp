@@ -126,11 +126,10 @@ TEST(GltfMToon, WrongTypesFailInOneLineNamingTheProperty) {
 TEST(GltfMToon, UnimplementedPropertiesAreListedInOneLine) {
   ScratchDir scratch;
   const LoadedModel model = loadModelFile(scratch.write("t.gltf", triangleWithMToon(R"({
-      "shadeMultiplyTexture": {"index": 0}, "matcapFactor": [1, 1, 1],
-      "matcapTexture": {"index": 0}, "uvAnimationScrollXSpeedFactor": 0.5})")));
+      "outlineWidthMode": "worldCoordinates", "outlineWidthFactor": 0.01,
+      "outlineLightingMixFactor": 0.5})")));
   ASSERT_EQ(model.warnings.size(), 1u);
-  EXPECT_NE(model.warnings[0].find("not implemented, ignored: matcapTexture shadeMultiplyTexture "
-                                   "uvAnimation"),
+  EXPECT_NE(model.warnings[0].find("not implemented, ignored: outlineLightingMixFactor"),
             std::string::npos)
       << model.warnings[0];
   EXPECT_TRUE(byName(model, "skin").mtoon) << "the rest is still read";

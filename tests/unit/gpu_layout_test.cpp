@@ -36,10 +36,11 @@ TEST(GpuLayout, MembersAreVec4Sized) {
   EXPECT_EQ(sizeof(gpu::mat4), 64u);
   EXPECT_EQ(sizeof(gpu::mat3x4), 48u);  // three vec4 columns: std140's mat3
   EXPECT_EQ(sizeof(gpu::FrameUniforms),
-            2 * sizeof(gpu::mat4) + sizeof(gpu::uvec4) + 5 * sizeof(gpu::vec4));
+            2 * sizeof(gpu::mat4) + sizeof(gpu::uvec4) + 6 * sizeof(gpu::vec4));
   EXPECT_EQ(sizeof(gpu::Light), 9 * sizeof(gpu::vec4));
   EXPECT_EQ(sizeof(gpu::MaterialUniforms), 4 * sizeof(gpu::vec4));
   EXPECT_EQ(sizeof(gpu::ToonMaterialUniforms), 4 * sizeof(gpu::vec4));
+  EXPECT_EQ(sizeof(gpu::TextureSetUniforms), (2 * MATERIAL_TEXTURE_COUNT + 3) * sizeof(gpu::vec4));
 }
 
 TEST(GpuLayout, LightArrayMatchesMaxLights) {
@@ -59,14 +60,14 @@ TEST(GpuLayout, SetsAndBindingsAreDistinct) {
   EXPECT_NE(SET_FRAME, SET_MATERIAL);
   EXPECT_NE(SET_SHADOW, SET_FRAME);
   EXPECT_NE(SET_SHADOW, SET_MATERIAL);
-  for (const int binding : {BINDING_FRAME_UNIFORMS, BINDING_LIGHTS, BINDING_TOON_RAMP,
-                            BINDING_TOON_XTOON})
+  for (const int binding :
+       {BINDING_FRAME_UNIFORMS, BINDING_LIGHTS, BINDING_TOON_RAMP, BINDING_TOON_XTOON})
     EXPECT_NE(binding, BINDING_SHADOWS);
   // Two bindings in the same set must differ.
   EXPECT_NE(BINDING_FRAME_UNIFORMS, BINDING_LIGHTS);
-  EXPECT_NE(BINDING_MATERIALS, BINDING_BASE_COLOR_TEXTURE);
-  EXPECT_NE(BINDING_TOON_MATERIALS, BINDING_MATERIALS);
-  EXPECT_NE(BINDING_TOON_MATERIALS, BINDING_BASE_COLOR_TEXTURE);
+  const std::set<int> materialBindings{BINDING_MATERIALS, BINDING_MATERIAL_TEXTURES,
+                                       BINDING_TOON_MATERIALS, BINDING_TEXTURE_SET};
+  EXPECT_EQ(materialBindings.size(), 4u);
   for (const int binding : {BINDING_FRAME_UNIFORMS, BINDING_LIGHTS})
     for (const int lookup : {BINDING_TOON_RAMP, BINDING_TOON_XTOON}) EXPECT_NE(binding, lookup);
   EXPECT_NE(BINDING_TOON_RAMP, BINDING_TOON_XTOON);
@@ -92,8 +93,9 @@ TEST(GpuLayout, DrawConstantsFitGuaranteedPushConstants) {
 TEST(GpuLayout, VertexIsTightlyPackedAndTheMeshVertex) {
   // gpu_scene uploads Mesh::vertices byte for byte with the pipeline's stride sizeof(gpu::Vertex).
   EXPECT_TRUE((std::is_same_v<Vertex, gpu::Vertex>));
-  // position 3 + normal 3 + texcoord 2 floats, packed colour and material index: 10 words.
-  EXPECT_EQ(sizeof(gpu::Vertex), 10 * sizeof(std::uint32_t));
+  // position 3 + normal 3 + two texcoords of 2 floats, packed colour and material index: 12
+  // words (deform.comp's kVertexWords).
+  EXPECT_EQ(sizeof(gpu::Vertex), 12 * sizeof(std::uint32_t));
   EXPECT_TRUE(std::is_trivially_copyable_v<gpu::Vertex>);
 }
 

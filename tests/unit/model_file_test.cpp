@@ -33,7 +33,7 @@ Mesh triangleMesh(const std::string& name, std::uint32_t material) {
 Material namedMaterial(const std::string& name, std::int32_t texture = -1) {
   Material material;
   material.name = name;
-  material.baseColorTexture = texture;
+  material.texture(MaterialTexture::BaseColor).texture = texture;
   return material;
 }
 
@@ -69,7 +69,7 @@ TEST(ModelFile, DefaultMaterialIsANeutralLightGrey) {
   EXPECT_EQ(material.specular, glm::vec3(0.5f));
   EXPECT_EQ(material.shininess, 32.0f);
   EXPECT_EQ(material.alpha, 1.0f);
-  EXPECT_EQ(material.baseColorTexture, -1);
+  EXPECT_EQ(material.texture(MaterialTexture::BaseColor).texture, -1);
 }
 
 TEST(ModelFile, UnknownExtensionIsNamed) {
@@ -157,8 +157,9 @@ TEST(ModelFile, AddModelOffsetsEveryIndexAndPlacesTheObjects) {
   for (const Vertex& vertex : scene.meshes[1].vertices) EXPECT_EQ(vertex.material, 1u);
   for (const Vertex& vertex : scene.meshes[2].vertices) EXPECT_EQ(vertex.material, 2u);
   EXPECT_EQ(scene.materials[1].name, "plain");
-  EXPECT_EQ(scene.materials[1].baseColorTexture, -1);
-  EXPECT_EQ(scene.materials[2].baseColorTexture, 1);  // the model's texture 0 after "existing"
+  EXPECT_EQ(scene.materials[1].texture(MaterialTexture::BaseColor).texture, -1);
+  EXPECT_EQ(scene.materials[2].texture(MaterialTexture::BaseColor).texture,
+            1);  // the model's texture 0 after "existing"
   EXPECT_EQ(scene.textures[1].name, "texture");
   EXPECT_EQ(scene.objects[1].mesh, 1u);
   EXPECT_EQ(scene.objects[2].mesh, 2u);
