@@ -20,7 +20,9 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
   writeNormalDepth();
-  vec4 c = inBaseColor * baseColorTexel(inTexcoord);
+  // The texels once, outside the branches below (texcoordsOf() says why).
+  const vec4 baseTexel = baseColorTexel(inTexcoord);
+  vec4 c = inBaseColor * baseTexel;
   float intensity = inIntensity.x;
   vec3 eyePosition = inEyePosition.xyz;
 #ifdef CELVK_SHADOWS
@@ -41,16 +43,16 @@ void main() {
   vec3 shade = vec3(0.0);
   if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON))
     shade = lightColorSum() * toonShadeColor(material) * inIntensity.yzw *
-            toonShadeTexel(material, inTexcoord, baseColorTexel(inTexcoord).rgb);
+            toonShadeTexel(material, inTexcoord, baseTexel.rgb);
+  const vec3 emission = materialEmissive(material, inTexcoord);
   // inIntensity.x is the vertex stage's intensity, without shadows in either build.
   outColor = vec4(toonColor(c.rgb, shade, intensity, inIntensity.x, frame.shading.x, eyePosition,
                             inOutlineNormal, material, inTexcoord) +
-                      highlights + materialEmissive(material, inTexcoord),
+                      highlights + emission,
                   c.a);
   if (materialUnlit(material))
-    outColor.rgb = materials.items[material].diffuse.rgb * inIntensity.yzw *
-                       baseColorTexel(inTexcoord).rgb +
-                   materialEmissive(material, inTexcoord);
+    outColor.rgb =
+        materials.items[material].diffuse.rgb * inIntensity.yzw * baseTexel.rgb + emission;
   if (toonDebugView() != 0u)
     outColor =
         vec4(toonDebugColor(intensity, eyePosition, inOutlineNormal, frame.shading.x), 1.0);

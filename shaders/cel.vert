@@ -1,11 +1,11 @@
 // cel, vertex stage: the paper's colour c and raw intensity, interpolated unquantized.
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#define CELVK_VERTEX_STAGE  // before every include: they declare per stage
 #include "common.glsl"
 #include "lighting.glsl"
 #include "transform.glsl"
 #include "toon_features.glsl"
-#define CELVK_VERTEX_STAGE
 #include "normal_depth.glsl"
 
 layout(location = 0) out vec4 outBaseColor;

@@ -23,13 +23,16 @@ void main() {
   vec3 baseColor;
   float intensity;
   celInputs(inEyePosition, inEyeNormal, diffuse.rgb, baseColor, intensity);
-  vec4 c = vec4(baseColor, diffuse.a) * baseColorTexel(inTexcoord);
+  // The texels once, outside the branches below (texcoordsOf() says why).
+  const vec4 baseTexel = baseColorTexel(inTexcoord);
+  const vec3 emission = materialEmissive(inMaterial, inTexcoord);
+  vec4 c = vec4(baseColor, diffuse.a) * baseTexel;
   c.a = cutOut(inMaterial, c.a);
   vec3 highlights = toonHighlights(inEyePosition, inEyeNormal);
   vec3 shade = vec3(0.0);
   if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON))
     shade = lightColorSum() * toonShadeColor(inMaterial) * inColor.rgb *
-            toonShadeTexel(inMaterial, inTexcoord, baseColorTexel(inTexcoord).rgb);
+            toonShadeTexel(inMaterial, inTexcoord, baseTexel.rgb);
   float unshadowed = intensity;
 #ifdef CELVK_SHADOWS
   // celInputs weighed each light by its visibility; MToon wants the intensity before that.
@@ -40,11 +43,10 @@ void main() {
 #endif
   outColor = vec4(toonColor(c.rgb, shade, intensity, unshadowed, frame.shading.x, inEyePosition,
                             inEyeNormal, inMaterial, inTexcoord) +
-                      highlights + materialEmissive(inMaterial, inTexcoord),
+                      highlights + emission,
                   c.a);
   if (materialUnlit(inMaterial))
-    outColor.rgb = diffuse.rgb * baseColorTexel(inTexcoord).rgb +
-                   materialEmissive(inMaterial, inTexcoord);
+    outColor.rgb = diffuse.rgb * baseTexel.rgb + emission;
   if (toonDebugView() != 0u)
     outColor = vec4(toonDebugColor(intensity, inEyePosition, inEyeNormal, frame.shading.x), 1.0);
 }

@@ -2,10 +2,10 @@
 // interpolating smears the bands across each triangle; kept to show why.
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#define CELVK_VERTEX_STAGE  // before every include: they declare per stage
 #include "common.glsl"
 #include "lighting.glsl"
 #include "transform.glsl"
-#define CELVK_VERTEX_STAGE
 #include "normal_depth.glsl"
 
 layout(location = 0) out vec4 outColor;

@@ -15,6 +15,7 @@ layout(location = 0) out vec4 outColor;
 void main() {
   writeNormalDepth();
   outColor = materials.items[inMaterial].diffuse * inColor * baseColorTexel(inTexcoord);
-  outColor.a = cutOut(inMaterial, outColor.a);
+  // Before the cut-out's discard: a texel's derivatives need the whole quad.
   outColor.rgb += materialEmissive(inMaterial, inTexcoord);
+  outColor.a = cutOut(inMaterial, outColor.a);
 }

@@ -1,10 +1,10 @@
 // gouraud: the paper's Phong illumination computed per vertex and interpolated.
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#define CELVK_VERTEX_STAGE  // before every include: they declare per stage
 #include "common.glsl"
 #include "lighting.glsl"
 #include "transform.glsl"
-#define CELVK_VERTEX_STAGE
 #include "normal_depth.glsl"
 
 layout(location = 0) out vec3 outDiffuse;  // light diffuse * N.L * material diffuse

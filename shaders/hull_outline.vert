@@ -9,6 +9,7 @@
 // MToon materials carry their own outline (ToonMaterialUniforms::mtoonOutline) and its
 // width texture (MATERIAL_TEXTURE_OUTLINE_WIDTH).
 #define CELVK_OWN_PUSH_CONSTANTS
+#define CELVK_VERTEX_STAGE
 #include "common.glsl"
 
 layout(push_constant) uniform HullBlock {
@@ -39,7 +40,7 @@ vec2 outlineWidths(out vec4 color) {
   ToonMaterialUniforms toon = toonMaterials.items[inMaterial];
   bool own = toon.mtoon.x != 0.0;
   float mode = toon.mtoonOutline.y;
-  float width = toon.mtoonOutline.z * materialTexelLod0(MATERIAL_TEXTURE_OUTLINE_WIDTH, inTexcoord).g;
+  float width = toon.mtoonOutline.z * materialTexel(MATERIAL_TEXTURE_OUTLINE_WIDTH, inTexcoord).g;
   vec2 mtoon = vec2(mode == float(MTOON_OUTLINE_WORLD) ? width : 0.0,
                     mode == float(MTOON_OUTLINE_SCREEN) ? 2.0 * width / outline.params.z : 0.0);
   bool ownColor = own && (use & HULL_USE_MTOON_COLOR) != 0u;

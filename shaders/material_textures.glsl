@@ -20,52 +20,89 @@ layout(std140, set = SET_MATERIAL, binding = BINDING_TEXTURE_SET) uniform Textur
   TextureSetUniforms textureSet;
 };
 
-// The vertex's coordinates `slot` reads: texcoords.xy is Vertex::texcoord, .zw ::texcoord1.
-vec2 slotCoordinates(uint slot, vec4 texcoords) {
-  return textureSet.slots[slot].u.w != 0.0 ? texcoords.zw : texcoords.xy;
+// The vertex's two coordinate sets (xy: Vertex::texcoord, zw: ::texcoord1) with their screen
+// derivatives, taken from the varyings alone, where every lane has them: under GPU-assisted
+// validation every UBO read sits in a bounds-check branch that llvmpipe's helper lanes skip,
+// so a derivative of anything computed from a UBO (a transform) is garbage along triangle
+// edges (wrong mip levels). The samples below get these gradients, transformed. The vertex
+// stages (CELVK_VERTEX_STAGE, defined before the includes) have none: level 0.
+struct Texcoords {
+  vec4 at;
+  vec4 dx;
+  vec4 dy;
+};
+
+Texcoords texcoordsOf(vec4 texcoords) {
+#ifdef CELVK_VERTEX_STAGE
+  return Texcoords(texcoords, vec4(0.0), vec4(0.0));
+#else
+  return Texcoords(texcoords, dFdx(texcoords), dFdy(texcoords));
+#endif
 }
 
-// KHR_texture_transform of `slot`: its matrix's two rows on (uv, 1).
+// The set `slot` reads of a pair of sets.
+vec2 slotSet(uint slot, vec4 sets) {
+  return textureSet.slots[slot].u.w != 0.0 ? sets.zw : sets.xy;
+}
+
+// KHR_texture_transform of `slot`: its matrix's two rows on (uv, 1), and its linear part,
+// which maps derivatives.
 vec2 slotTransform(uint slot, vec2 uv) {
   const TextureSlotUniforms s = textureSet.slots[slot];
   return vec2(dot(s.u.xyz, vec3(uv, 1.0)), dot(s.v.xyz, vec3(uv, 1.0)));
+}
+
+mat2 slotLinear(uint slot) {
+  const TextureSlotUniforms s = textureSet.slots[slot];
+  return mat2(s.u.x, s.v.x, s.u.y, s.v.y);
 }
 
 bool slotAnimated(uint slot) {
   return textureSet.slots[slot].v.w != 0.0;
 }
 
-// MToon's UV animation of `uv` at the scene's clock: a turn about (0.5, 0.5), counter-clockwise
-// in u-right, v-down space as KHR_texture_transform turns, then the scroll; both times the
-// mask texture's blue, which is itself neither animated nor scaled. `lod0`: the vertex stage,
-// which has no derivatives.
-vec2 uvAnimation(vec2 uv, vec4 texcoords, bool lod0) {
-  const uint mask = MATERIAL_TEXTURE_UV_ANIMATION_MASK;
-  const vec2 maskUv = slotTransform(mask, slotCoordinates(mask, texcoords));
-  const float strength = lod0 ? textureLod(materialTextures[mask], maskUv, 0.0).b
-                              : texture(materialTextures[mask], maskUv).b;
-  const float t = frame.clock.x * strength;
-  const float turn = textureSet.uvAnimation.z * t;
-  const float c = cos(turn), s = sin(turn);
-  const vec2 d = uv - 0.5;
-  return vec2(c * d.x + s * d.y, -s * d.x + c * d.y) + 0.5 + textureSet.uvAnimation.xy * t;
+// `image`, the texture of `slot`, at `uv` before the slot's transform, `dx` and `dy` being
+// uv's screen derivatives.
+vec4 sampleSlot(sampler2D image, uint slot, vec2 uv, vec2 dx, vec2 dy) {
+#ifdef CELVK_VERTEX_STAGE
+  return textureLod(image, slotTransform(slot, uv), 0.0);
+#else
+  const mat2 linear = slotLinear(slot);
+  return textureGrad(image, slotTransform(slot, uv), linear * dx, linear * dy);
+#endif
 }
 
-// Where `slot` samples for the vertex's coordinates `texcoords`.
-vec2 slotUv(uint slot, vec4 texcoords, bool lod0) {
-  vec2 uv = slotCoordinates(slot, texcoords);
-  if (toonFeature(TOON_MTOON) && slotAnimated(slot)) uv = uvAnimation(uv, texcoords, lod0);
-  return slotTransform(slot, uv);
+// The texel of `image`, the texture of `slot`, for the vertex's coordinates. With TOON_MTOON
+// the slots MToon's UV animation moves are first turned about (0.5, 0.5), counter-clockwise
+// in u-right, v-down space as KHR_texture_transform turns, then scrolled, both by the
+// scene's clock times the mask texture's blue (the mask itself is not animated).
+vec4 slotTexel(sampler2D image, uint slot, Texcoords texcoords) {
+  vec2 uv = slotSet(slot, texcoords.at);
+  vec2 dx = slotSet(slot, texcoords.dx), dy = slotSet(slot, texcoords.dy);
+  if (toonFeature(TOON_MTOON) && slotAnimated(slot)) {
+    const uint mask = MATERIAL_TEXTURE_UV_ANIMATION_MASK;
+    const float strength =
+        sampleSlot(materialTextures[mask], mask, slotSet(mask, texcoords.at),
+                   slotSet(mask, texcoords.dx), slotSet(mask, texcoords.dy))
+            .b;
+    const float t = frame.clock.x * strength;
+    const float angle = textureSet.uvAnimation.z * t;
+    const float c = cos(angle), s = sin(angle);
+    const mat2 turn = mat2(c, -s, s, c);  // (c u + s v, -s u + c v)
+    uv = turn * (uv - 0.5) + 0.5 + textureSet.uvAnimation.xy * t;
+    dx = turn * dx;
+    dy = turn * dy;
+  }
+  return sampleSlot(image, slot, uv, dx, dy);
 }
 
 // The texel of material texture `slot` (white without a texture) for the vertex's
-// coordinates `texcoords`, in the fragment stage; _LOD0 at the largest mip level, for the
-// vertex stage. Macros, so that the sampler array is indexed by a constant: lavapipe has no
-// dynamic indexing of sampled image arrays (shaderSampledImageArrayDynamicIndexing).
+// coordinates `texcoords`. A macro, so that the sampler array is indexed by a constant:
+// lavapipe has no dynamic indexing of sampled image arrays
+// (shaderSampledImageArrayDynamicIndexing). Not inside a branch on a UBO value (see
+// texcoordsOf()).
 #define materialTexel(slot, texcoords) \
-  texture(materialTextures[slot], slotUv(slot, texcoords, false))
-#define materialTexelLod0(slot, texcoords) \
-  textureLod(materialTextures[slot], slotUv(slot, texcoords, true), 0.0)
+  slotTexel(materialTextures[slot], slot, texcoordsOf(texcoords))
 
 vec4 baseColorTexel(vec4 texcoords) {
   return materialTexel(MATERIAL_TEXTURE_BASE_COLOR, texcoords);

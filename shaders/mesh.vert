@@ -1,9 +1,9 @@
 // Passes eye-space position and normal on for per-fragment shading (phong, flat).
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#define CELVK_VERTEX_STAGE  // before every include: they declare per stage
 #include "common.glsl"
 #include "transform.glsl"
-#define CELVK_VERTEX_STAGE
 #include "normal_depth.glsl"
 
 layout(location = 0) out vec3 outEyePosition;

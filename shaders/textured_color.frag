@@ -12,11 +12,13 @@ layout(location = LOCATION_VERTEX_COLOR) in vec3 inVertexColor;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  outColor = inColor * baseColorTexel(inTexcoord);
+  // The texels once, outside the branch below (texcoordsOf() says why).
+  const vec4 baseTexel = baseColorTexel(inTexcoord);
+  const vec3 emission = materialEmissive(inMaterial, inTexcoord);
+  outColor = inColor * baseTexel;
   if (materialUnlit(inMaterial))
-    outColor.rgb = materials.items[inMaterial].diffuse.rgb * inVertexColor *
-                   baseColorTexel(inTexcoord).rgb;
+    outColor.rgb = materials.items[inMaterial].diffuse.rgb * inVertexColor * baseTexel.rgb;
   outColor.a = cutOut(inMaterial, outColor.a);
-  outColor.rgb += materialEmissive(inMaterial, inTexcoord);
+  outColor.rgb += emission;
   writeNormalDepth();
 }

@@ -158,10 +158,12 @@ vec3 toonColor(vec3 lit, vec3 shade, float intensity, float unshadowedIntensity,
   vec3 toViewer = normalize(-eyePosition);
   float nDotV = dot(normal, toViewer);
   float fresnel = pow(clamp(1.0 - nDotV + toon.mtoonOutline.x, 0.0, 1.0), toon.mtoonRim.a);
-  vec3 matcap = textureSet.matcap.rgb *
-                texture(materialTextures[MATERIAL_TEXTURE_MATCAP],
-                        slotTransform(MATERIAL_TEXTURE_MATCAP, mtoonMatcapUv(normal, toViewer)))
-                    .rgb;
+  // Derivatives of the coordinates before the transform, from varyings (texcoordsOf()).
+  const vec2 matcapUv = mtoonMatcapUv(normal, toViewer);
+  vec3 matcap = textureSet.matcap.rgb * sampleSlot(materialTextures[MATERIAL_TEXTURE_MATCAP],
+                                                   MATERIAL_TEXTURE_MATCAP, matcapUv,
+                                                   dFdx(matcapUv), dFdy(matcapUv))
+                                            .rgb;
   vec3 rim = (matcap + toon.mtoonRim.rgb * fresnel) *
              materialTexel(MATERIAL_TEXTURE_RIM_MULTIPLY, texcoords).rgb *
              mix(vec3(1.0), lightColorSum(), toon.mtoon.w);

@@ -111,6 +111,7 @@ target_compile_definitions(celvk_test_support PUBLIC
 
 add_executable(celvk_gpu_tests
   gpu/alpha_mask_test.cpp
+  gpu/material_textures_test.cpp
   gpu/asset_render_test.cpp
   gpu/background_pipelines_test.cpp
   gpu/cel_colors_test.cpp

@@ -212,6 +212,37 @@ TEST_F(RenderCliTest, AnimationFlagsPoseAndWriteSequences) {
   expectUsageError("--time 1 --model builtin:sphere", "--time: the scene has no animation");
 }
 
+// A model whose only motion is MToon's UV animation (a texture scrolling half its width a
+// second): --time moves it, --sequence takes --duration, as it has no clip to measure.
+TEST_F(RenderCliTest, TimeAndSequenceDriveMToonsUvAnimation) {
+  const std::string base = "--validation --size 48x48 --model '" +
+                           std::string(CELVK_TEST_DATA_DIR) + "/gltf/mtoon_uv_animation.gltf' ";
+  const std::filesystem::path start = folder_ / "start.png", later = folder_ / "later.png",
+                              round = folder_ / "round.png";
+  ASSERT_EQ(runRender(base + "--out '" + start.string() + "'").exitCode, 0);
+  const ProcessResult moved = runRender(base + "--time 1 --out '" + later.string() + "'");
+  ASSERT_EQ(moved.exitCode, 0) << moved.err;
+  EXPECT_EQ(moved.err, "") << "no warning, no validation message";
+  ASSERT_EQ(runRender(base + "--time 2 --out '" + round.string() + "'").exitCode, 0);
+  EXPECT_NE(readImage(later).pixels, readImage(start).pixels);
+  EXPECT_EQ(readImage(round).pixels, readImage(start).pixels) << "a whole texture width on";
+
+  const std::filesystem::path frames = folder_ / "frames";
+  const ProcessResult unbounded = runRender(base + "--sequence '" + frames.string() + "'");
+  EXPECT_EQ(unbounded.exitCode, 2);
+  EXPECT_EQ(unbounded.err,
+            "celvk-render: --sequence: the scene has no clip to take the length of (only UV "
+            "animation): give --duration\n");
+  EXPECT_FALSE(std::filesystem::exists(frames));
+  const ProcessResult sequence =
+      runRender(base + "--sequence '" + frames.string() + "' --fps 2 --duration 1");
+  ASSERT_EQ(sequence.exitCode, 0) << sequence.err;
+  EXPECT_EQ(readImage(frames / "frame_0002.png").pixels, readImage(later).pixels);
+  EXPECT_FALSE(std::filesystem::exists(frames / "frame_0003.png"));
+  std::filesystem::remove_all(frames);
+  for (const auto& file : {start, later, round}) std::filesystem::remove(file);
+}
+
 // The flags reach the renderer and a picture comes out; what the shadows look like is the
 // GPU tests' business.
 TEST_F(RenderCliTest, DirectionalLightAndShadowFlagsRender) {

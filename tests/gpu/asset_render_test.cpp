@@ -102,6 +102,9 @@ INSTANTIATE_TEST_SUITE_P(
                                 "TextureTransformTest/glTF/TextureTransformTest.gltf"},
                       AssetCase{"asset-alpha-blend-mode",
                                 "AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf"},
+                      // The emissive texture reads TEXCOORD_1: the glTF logo, not the
+                      // "Multiple UVs not supported" text that TEXCOORD_0 would show.
+                      AssetCase{"asset-multi-uv", "MultiUVTest/glTF/MultiUVTest.gltf"},
                       // Skins, morph targets and node animation at fixed times; CesiumMan's
                       // three containers must give the same pose.
                       AssetCase{"asset-cesium-man-walk-1s", "CesiumMan/glTF/CesiumMan.gltf", "",

@@ -457,5 +457,29 @@ TEST(DemoController, TheClipPlaysPausesAndStepsAroundItsEnd) {
   EXPECT_NEAR(controller.scene().objects[0].transform[3].x, 0.99f, 1e-5f);
 }
 
+// The scene's clock (MToon's UV animation) runs while playing, without wrapping, also for a
+// model with no clip; Space holds it and the step keys move it.
+TEST(DemoController, TheScenesClockRunsAndPausesWithTheClip) {
+  for (const bool clip : {true, false}) {
+    SCOPED_TRACE(clip ? "sliding cube" : "sphere");
+    Scene scene = clip ? slidingCubeScene() : Scene{};
+    if (!clip) {
+      addModel(scene, LoadedModel{.name = "sphere", .meshes = {*makeBuiltinMesh("sphere", 0)},
+                                  .objects = {{.mesh = 0}}},
+               glm::mat4(1.0f));
+      scene.lights.push_back(Light{});
+    }
+    DemoController controller(std::move(scene), {}, 1.0f, true);
+    controller.advance(0.75f);
+    controller.advance(0.75f);
+    EXPECT_NEAR(controller.scene().seconds, 1.5f, 1e-6f);
+    controller.onKey({Key::Space});
+    controller.advance(1.0f);
+    EXPECT_NEAR(controller.scene().seconds, 1.5f, 1e-6f) << "paused";
+    controller.onKey({Key::Period});
+    EXPECT_NEAR(controller.scene().seconds, 1.5f + kAnimationStepSeconds, 1e-6f);
+  }
+}
+
 }  // namespace
 }  // namespace celvk
