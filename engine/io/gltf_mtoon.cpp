@@ -4,10 +4,8 @@
 #include "io/gltf_mtoon.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
-#include <string_view>
 
 #include "core/check.h"
 

@@ -285,7 +285,7 @@ struct Vertex {
   vec3 position;
   vec3 normal;
   // The two texture coordinate sets a material's textures read (glTF: the first and second
-  // TEXCOORD_n its textures name, as they are in the file; OBJ: vt twice), read as one vec4
+  // TEXCOORD_n its textures name, as they are in the file; OBJ: vt, and 0), read as one vec4
   // at LOCATION_TEXCOORD; 0 when the model has none.
   vec2 texcoord;
   vec2 texcoord1;
