@@ -36,12 +36,16 @@ bool materialUnlit(uint material) {
   return (uint(materials.items[material].params.y) & MATERIAL_FLAG_UNLIT) != 0u;
 }
 
+layout(constant_id = SPEC_TEXTURE_SAMPLES) const uint TEXTURE_SAMPLES = 0u;
+
 // Material::emissive, packed into the fourth components (interface.h), times the emissive
-// texture.
+// texture in the pipelines built for a scene that has one (TEXTURE_SAMPLE_EMISSIVE: the
+// sample costs about 9 % of a scene pass on lavapipe, docs/performance.md).
 vec3 materialEmissive(uint material, vec4 texcoords) {
   const MaterialUniforms m = materials.items[material];
-  return vec3(m.ambient.a, m.specular.a, m.params.w) *
-         materialTexel(MATERIAL_TEXTURE_EMISSIVE, texcoords).rgb;
+  const vec3 emissive = vec3(m.ambient.a, m.specular.a, m.params.w);
+  if ((TEXTURE_SAMPLES & TEXTURE_SAMPLE_EMISSIVE) == 0u) return emissive;
+  return emissive * materialTexel(MATERIAL_TEXTURE_EMISSIVE, texcoords).rgb;
 }
 
 // The shaders with push constants of their own (the hull, the shadow pass) define this.

@@ -320,7 +320,8 @@ void DemoApp::prefetchLikelyPipelines() {
     for (const std::uint32_t lightCount : {lights, std::uint32_t(MAX_LIGHTS)})
       for (const ShadingInfo& info : kShadings)
         keys.push_back(ShadingPipelines::key(info.shading, normalDepth, now.wireframe, lightCount,
-                                             toonFeatures(now.toon), shadows));
+                                             toonFeatures(now.toon), shadows,
+                                             gpuScene_.textureSamples()));
   pipelines_.prefetch(keys);
 }
 

@@ -161,6 +161,9 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
   // Material sets: [0] for every untextured material, then one per textured material (its
   // own textures and their transforms, TextureSetUniforms).
   materialSetOf_.assign(scene.materials.size(), 0);
+  for (const Material& material : scene.materials)
+    if (material.texture(MaterialTexture::Emissive).texture >= 0)
+      textureSamples_ |= TEXTURE_SAMPLE_EMISSIVE;
   std::vector<const Material*> setMaterials{nullptr};
   for (std::size_t i = 0; i < scene.materials.size(); ++i)
     if (scene.materials[i].textured()) {

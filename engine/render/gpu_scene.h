@@ -112,6 +112,8 @@ class GpuScene {
   // frame's shaders see, so what picks the pipeline variant (ShadingPipelines::pipeline).
   uint32_t lightCount(uint32_t slot) const { return frames_.at(slot).lightCount; }
   uint32_t frameSlots() const { return static_cast<uint32_t>(frames_.size()); }
+  // The TEXTURE_SAMPLE_* samples the scene's materials need: its pipelines' key.
+  uint32_t textureSamples() const { return textureSamples_; }
 
  private:
   // Triangles of one mesh that share a material set (a textured material, or all the
@@ -171,6 +173,7 @@ class GpuScene {
   std::vector<VkDescriptorSet> materialSets_;
   std::vector<uint32_t> materialSetOf_;  // per scene material: its index in materialSets_
   Buffer textureSets_;                   // a TextureSetUniforms per material set, aligned
+  uint32_t textureSamples_ = 0;          // TEXTURE_SAMPLE_* bits
   std::vector<GpuMesh> meshes_;
   std::vector<FrameSlot> frames_;
   std::vector<SceneObject> objects_;

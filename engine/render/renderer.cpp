@@ -109,7 +109,7 @@ std::vector<PipelineKey> Renderer::pipelineKeys(const GpuScene& scene, uint32_t 
   const bool casting = settings.shadows.enabled && !scene.shadowPlan(slot).layers.empty();
   std::vector<PipelineKey> keys{ShadingPipelines::key(
       drawnShading(settings), sobelOutline(settings.outline), settings.wireframe,
-      scene.lightCount(slot), toonFeatures(settings.toon), casting)};
+      scene.lightCount(slot), toonFeatures(settings.toon), casting, scene.textureSamples())};
   if (keys.front().shadows) keys.push_back({.shadowCaster = true});
   if (keys.front().shadows && scene.hasCutOutCasters(slot))
     keys.push_back({.shadowCaster = true, .cutOut = true});

@@ -210,14 +210,16 @@ void ShadingPipelines::loadModules(const std::filesystem::path& shaderDirectory,
 }
 
 PipelineKey ShadingPipelines::key(Shading shading, bool normalDepth, bool wireframe,
-                                  uint32_t lightCount, uint32_t toonFeatures, bool shadows) {
+                                  uint32_t lightCount, uint32_t toonFeatures, bool shadows,
+                                  uint32_t textureSamples) {
   const bool lit = kStageFiles[static_cast<std::size_t>(shading)].lit;
   return {.shading = shading,
           .normalDepth = normalDepth,
           .wireframe = wireframe,
           .oneLight = lit && lightCount <= 1,
           .shadows = lit && shadows,  // flat reads no light, so it draws no shadow either
-          .toonFeatures = takesToonOptions(shading) ? toonFeatures : 0};
+          .toonFeatures = takesToonOptions(shading) ? toonFeatures : 0,
+          .textureSamples = textureSamples};
 }
 
 bool ShadingPipelines::usesAny(const PipelineKey& key, const std::set<std::string>& files) const {
@@ -452,22 +454,28 @@ void ShadingPipelines::addShadowVariants(const std::filesystem::path& shaderDire
 PipelineHandle ShadingPipelines::createShadingPipeline(VkShaderModule vertex,
                                                        VkShaderModule fragment,
                                                        const PipelineKey& key) const {
-  // LIGHT_SLOTS (lighting.glsl: 1 in the one-light variants) and TOON_FEATURES (toon.glsl);
-  // both stages get both, and a stage that does not declare one ignores it.
+  // LIGHT_SLOTS (lighting.glsl: 1 in the one-light variants), TOON_FEATURES (toon.glsl) and
+  // TEXTURE_SAMPLES (common.glsl); both stages get all, and a stage that does not declare
+  // one ignores it.
   struct SpecializationData {
     uint32_t lightSlots;
     uint32_t toonFeatures;
+    uint32_t textureSamples;
   };
-  const std::array<VkSpecializationMapEntry, 2> specializationEntries{{
+  const std::array<VkSpecializationMapEntry, 3> specializationEntries{{
       {.constantID = SPEC_LIGHT_SLOTS,
        .offset = offsetof(SpecializationData, lightSlots),
        .size = sizeof(uint32_t)},
       {.constantID = SPEC_TOON_FEATURES,
        .offset = offsetof(SpecializationData, toonFeatures),
        .size = sizeof(uint32_t)},
+      {.constantID = SPEC_TEXTURE_SAMPLES,
+       .offset = offsetof(SpecializationData, textureSamples),
+       .size = sizeof(uint32_t)},
   }};
   const SpecializationData data{.lightSlots = key.oneLight ? 1u : uint32_t(MAX_LIGHTS),
-                                .toonFeatures = key.toonFeatures};
+                                .toonFeatures = key.toonFeatures,
+                                .textureSamples = key.textureSamples};
   const VkSpecializationInfo specialization{.mapEntryCount = specializationEntries.size(),
                                             .pMapEntries = specializationEntries.data(),
                                             .dataSize = sizeof(data),

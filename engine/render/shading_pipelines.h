@@ -57,6 +57,10 @@ struct PipelineKey {
   bool oneLight = false;  // LIGHT_SLOTS = 1: the same pixels as the any-count one, cheaper
   bool shadows = false;   // reads the shadow maps
   uint32_t toonFeatures = 0;
+  // TEXTURE_SAMPLE_* bits (SPEC_TEXTURE_SAMPLES): the optional texture samples, for a
+  // scene whose materials have such textures (GpuScene::textureSamples). Made when first
+  // drawn in every mode.
+  uint32_t textureSamples = 0;
   bool shadowCaster = false;
   // glTF alphaMode BLEND: "over" blending into the colour, no depth writes (drawn after the
   // opaque surfaces, back to front). Made when first drawn in every mode.
@@ -109,10 +113,10 @@ class ShadingPipelines {
   // frame's UBO (GpuScene::lightCount): with at most one, lit shadings get their one-light
   // variant (LIGHT_SLOTS = 1 in lighting.glsl). The default, any count, gets the variant
   // that loops over every slot. `toonFeatures` matter to the cel pipelines only, and
-  // `shadows` to the lit ones (flat reads no light).
+  // `shadows` to the lit ones (flat reads no light); `textureSamples` to all.
   static PipelineKey key(Shading shading, bool normalDepth = false, bool wireframe = false,
                          uint32_t lightCount = UINT32_MAX, uint32_t toonFeatures = 0,
-                         bool shadows = false);
+                         bool shadows = false, uint32_t textureSamples = 0);
   // The pipeline for `key`, created now when it does not exist yet (OnFirstUse,
   // Background); for a one-light key the any-count pipeline when that one exists and the
   // one-light one not yet. Throws celvk::Error when the wireframe was not asked for, when

@@ -94,6 +94,11 @@ using uint = std::uint32_t;
 #define TOON_DEBUG_BAND 3u     // toonify(intensity): band k of M as grey k / M
 #define TOON_DEBUG_DEPTH 4u    // eye depth, white at the near plane, black at the far
 #define TOON_DEBUG_SHADOW 5u   // the lights' shadow visibility, weighted like the intensity
+// Specialization constant id of TEXTURE_SAMPLES (common.glsl): the optional material
+// texture samples a pipeline compiles, TEXTURE_SAMPLE_* bits; 0 by default. llvmpipe runs
+// both sides of a branch on a UBO value, so a sample skipped at run time would still cost.
+#define SPEC_TEXTURE_SAMPLES 2
+#define TEXTURE_SAMPLE_EMISSIVE 1u  // the emissive texture (a scene with one uses it)
 // 256 materials of 64 bytes fill the 16 KiB every Vulkan device allows in one UBO range.
 #define MAX_MATERIALS 256
 
