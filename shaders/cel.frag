@@ -3,6 +3,7 @@
 // red, blue, green: a typo), alpha untouched. A base colour texture multiplies c.
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#define CELVK_BASE_UV  // the vertex stage transforms the base colour texture's coordinates
 #include "common.glsl"
 #include "alpha_mask.glsl"
 #include "normal_depth.glsl"

@@ -4,6 +4,7 @@
 // on coarse meshes they are smooth curves instead of the polygonal steps of cel.
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#define CELVK_BASE_UV  // the vertex stage transforms the base colour texture's coordinates
 #include "common.glsl"
 #include "alpha_mask.glsl"
 #include "normal_depth.glsl"

@@ -1,6 +1,7 @@
 // flat: unlit material diffuse, the baseline every performance ratio divides by.
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#define CELVK_BASE_UV  // the vertex stage transforms the base colour texture's coordinates
 #include "common.glsl"
 #include "alpha_mask.glsl"
 #include "normal_depth.glsl"

@@ -2,6 +2,7 @@
 // multiplies the diffuse part only, as it multiplies the material's diffuse colour.
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#define CELVK_BASE_UV  // the vertex stage transforms the base colour texture's coordinates
 #include "common.glsl"
 #include "alpha_mask.glsl"
 #include "normal_depth.glsl"

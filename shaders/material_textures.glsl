@@ -104,8 +104,39 @@ vec4 slotTexel(sampler2D image, uint slot, Texcoords texcoords) {
 #define materialTexel(slot, texcoords) \
   slotTexel(materialTextures[slot], slot, texcoordsOf(texcoords))
 
+// The six pipelines (their shaders define CELVK_BASE_UV before the includes) transform the
+// base colour texture's coordinates in the vertex stage: an affine map of the coordinates
+// interpolates exactly, and the fragment stage then samples a varying with implicit
+// derivatives, which saved 3-8 % of a scene pass on lavapipe against gradients and the
+// transform per fragment (docs/performance.md "Material textures"). MToon's UV animation is
+// not affine across the mask, so an animated slot keeps the per-fragment path. The hull
+// and the shadow cut-out, whose vertex stages write no such varying, keep it too.
+#define LOCATION_BASE_UV 10
+#ifdef CELVK_BASE_UV
+#ifdef CELVK_VERTEX_STAGE
+layout(location = LOCATION_BASE_UV) out vec2 outBaseUv;
+#else
+layout(location = LOCATION_BASE_UV) in vec2 inBaseUv;
+#endif
+#endif
+
+// Where the base colour texture is sampled for the vertex's coordinates `texcoords`, without
+// the UV animation: for outBaseUv.
+vec2 stillBaseUv(vec4 texcoords) {
+  const uint slot = MATERIAL_TEXTURE_BASE_COLOR;
+  return slotTransform(slot, slotSet(slot, texcoords));
+}
+
 vec4 baseColorTexel(vec4 texcoords) {
+#if defined(CELVK_BASE_UV) && !defined(CELVK_VERTEX_STAGE)
+  // Both in uniform control flow, so that the implicit derivatives are defined.
+  const vec4 still = texture(materialTextures[MATERIAL_TEXTURE_BASE_COLOR], inBaseUv);
+  if (!toonFeature(TOON_MTOON)) return still;
+  const vec4 moving = materialTexel(MATERIAL_TEXTURE_BASE_COLOR, texcoords);
+  return slotAnimated(MATERIAL_TEXTURE_BASE_COLOR) ? moving : still;
+#else
   return materialTexel(MATERIAL_TEXTURE_BASE_COLOR, texcoords);
+#endif
 }
 
 #endif

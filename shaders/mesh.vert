@@ -2,6 +2,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #define CELVK_VERTEX_STAGE  // before every include: they declare per stage
+#define CELVK_BASE_UV       // material_textures.glsl
 #include "common.glsl"
 #include "transform.glsl"
 #include "normal_depth.glsl"

@@ -17,6 +17,9 @@ struct EyeVertex {
 EyeVertex transformVertex() {
   vec4 eyePosition = frame.view * draw.model * vec4(inPosition, 1.0);
   gl_Position = frame.projection * eyePosition;
+#ifdef CELVK_BASE_UV
+  outBaseUv = stillBaseUv(inTexcoord);
+#endif
   return EyeVertex(eyePosition.xyz, mat3(draw.normalMatrix) * inNormal);
 }
 
