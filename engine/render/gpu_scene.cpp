@@ -31,7 +31,7 @@ gpu::MaterialUniforms toGpu(const Material& material) {
       (material.texture(MaterialTexture::BaseColor).texture >= 0 ? MATERIAL_FLAG_BASE_COLOR_TEXTURE
                                                                  : 0u) |
       (material.alphaCutoff ? MATERIAL_FLAG_ALPHA_MASK : 0u) |
-      (material.unlit ? MATERIAL_FLAG_UNLIT : 0u);
+      (material.unlit ? MATERIAL_FLAG_UNLIT : 0u) | (material.blend ? MATERIAL_FLAG_BLEND : 0u);
   // The emissive colour fills the fourth components (materialEmissive(), common.glsl).
   return {.ambient = glm::vec4(material.ambient, material.emissive.r),
           .diffuse = glm::vec4(material.diffuse, material.alpha),
@@ -390,9 +390,11 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
     gpuMesh.ranges.back().indexCount += 3;
   }
   gpuMesh.hasBlend = gpuMesh.ranges.back().blend;
-  gpuMesh.hasMask = std::any_of(mesh.indices.begin(), mesh.indices.end(), [&](uint32_t index) {
-    return scene.materials[mesh.vertices[index].material].alphaCutoff.has_value();
-  });
+  gpuMesh.cutsItsShadow =
+      std::any_of(mesh.indices.begin(), mesh.indices.end(), [&](uint32_t index) {
+        const Material& material = scene.materials[mesh.vertices[index].material];
+        return material.alphaCutoff.has_value() || material.blend;
+      });
 
   // A deformable mesh is also what the skin and morph pre-pass reads.
   const VkBufferUsageFlags usage =
@@ -511,7 +513,7 @@ Bounds GpuScene::worldBounds(const FrameSlot& frame, ObjectRange objects) const 
 bool GpuScene::hasCutOutCasters(uint32_t slot) const {
   const auto [first, end] = objectSpan(frames_.at(slot).shadowCasters);
   for (std::size_t i = first; i < end; ++i)
-    if (meshes_[objects_[i].mesh].hasMask) return true;
+    if (meshes_[objects_[i].mesh].cutsItsShadow) return true;
   return false;
 }
 
@@ -524,7 +526,7 @@ void GpuScene::drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32
   for (std::size_t i = first; i < end; ++i) {
     const GpuMesh& mesh = meshes_[objects_[i].mesh];
     if (mesh.ranges.empty()) continue;
-    const bool cutOut = mesh.hasMask && pipelines.cutOut != VK_NULL_HANDLE;
+    const bool cutOut = mesh.cutsItsShadow && pipelines.cutOut != VK_NULL_HANDLE;
     const VkPipeline pipeline = cutOut ? pipelines.cutOut : pipelines.opaque;
     const VkPipelineLayout layout = cutOut ? pipelines.cutOutLayout : pipelines.opaqueLayout;
     if (pipeline != bound) vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);

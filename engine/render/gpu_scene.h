@@ -74,8 +74,9 @@ class GpuScene {
   // Draws the planned casters' depth into shadow map `layer` of `slot`'s plan: positions
   // only, one draw per object. The pipeline (ShadingPipelines::shadowCasterPipeline),
   // viewport, scissor and depth bias are the caller's.
-  // Objects with a MASK material draw with `cutOut` instead, per range with its material
-  // set, so that their shadow is cut out as they are.
+  // Objects with a MASK or BLEND material draw with `cutOut` instead, per range with its
+  // material set, so that their shadow is cut out as they are (BLEND: where the alpha is
+  // below 0.5).
   struct ShadowCasterPipelines {
     VkPipeline opaque = VK_NULL_HANDLE;
     VkPipelineLayout opaqueLayout = VK_NULL_HANDLE;
@@ -84,7 +85,7 @@ class GpuScene {
   };
   void drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32_t layer,
                          const ShadowCasterPipelines& pipelines) const;
-  // Whether `slot`'s planned casters include an object with a MASK material.
+  // Whether `slot`'s planned casters include an object with a MASK or BLEND material.
   bool hasCutOutCasters(uint32_t slot) const;
 
   // The skin and morph pre-pass of `slot` (MeshDeformer), before any pass that draws.
@@ -134,7 +135,7 @@ class GpuScene {
     std::vector<Bounds> clusters;  // object space, clusterBounds(): tighter screen coverage
     bool closed = false;           // isClosedSurface(): back faces hidden from outside
     bool hasBlend = false;         // a range of a BLEND material
-    bool hasMask = false;          // a triangle of a MASK material
+    bool cutsItsShadow = false;    // a triangle of a MASK or BLEND material
   };
   struct FrameSlot {
     Buffer uniforms;  // FrameUniforms, then LightsUniforms at an aligned offset

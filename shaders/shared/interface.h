@@ -109,6 +109,9 @@ using uint = std::uint32_t;
 #define MATERIAL_FLAG_BASE_COLOR_TEXTURE 1u
 #define MATERIAL_FLAG_ALPHA_MASK 2u  // glTF alphaMode MASK: cut out below params.z (cutOut())
 #define MATERIAL_FLAG_UNLIT 4u       // KHR_materials_unlit: the base colour, no light or bands
+// glTF alphaMode BLEND: it casts a shadow where its alpha is at least 0.5 (a shadow map holds
+// no partial shadow; shadow_cut_out.frag), so a faint glass casts none.
+#define MATERIAL_FLAG_BLEND 8u
 
 // Per-frame camera and shading settings (set SET_FRAME, binding BINDING_FRAME_UNIFORMS).
 struct FrameUniforms {

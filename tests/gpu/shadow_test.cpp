@@ -200,19 +200,26 @@ TEST_F(GpuTest, DirectionalShadowFallsWhereRaysSayAndIsBandZero) {
 
 // A MASK material cuts its shadow as it cuts itself: the sphere made of a texel below its
 // cutoff draws nothing and casts nothing; with the same alpha and no cutoff it shadows.
+// A sphere whose texture is faint (alpha 0.2): MASK at 0.5 cuts it out of its shadow, BLEND
+// casts where it is at least half opaque (here nowhere; at alpha 0.8 everywhere), and the
+// same alpha without either (OPAQUE's ignored alpha) casts.
 TEST_F(GpuTest, ACutOutSurfaceCastsNoShadowWhereItIsCutOut) {
-  for (const bool masked : {true, false}) {
+  enum class Mode { Mask, FaintBlend, DenseBlend, Opaque };
+  for (const Mode mode : {Mode::Mask, Mode::FaintBlend, Mode::DenseBlend, Mode::Opaque}) {
+    SCOPED_TRACE(int(mode));
     Scene scene = sphereAboveFloor(directionalLight());
     Material sphere = scene.materials[0];
     sphere.texture(MaterialTexture::BaseColor).texture = 0;
-    if (masked) sphere.alphaCutoff = 0.5f;
+    if (mode == Mode::Mask) sphere.alphaCutoff = 0.5f;
+    sphere.blend = mode == Mode::FaintBlend || mode == Mode::DenseBlend;
     scene.materials.push_back(sphere);
     for (Vertex& vertex : scene.meshes[0].vertices) vertex.material = 1;
-    scene.textures.push_back(Texture{.name = "faint", .image = {1, 1, {255, 255, 255, 51}}});
+    const std::uint8_t alpha = mode == Mode::DenseBlend ? 204 : 51;
+    scene.textures.push_back(Texture{.name = "faint", .image = {1, 1, {255, 255, 255, alpha}}});
     const FloorCount floor =
         judgeFloor(scene, renderScene(scene, shadowSettings(true)), Shading::Cel);
     ASSERT_GT(floor.shadowed, 300u);
-    if (masked)
+    if (mode == Mode::Mask || mode == Mode::FaintBlend)
       EXPECT_EQ(floor.shadowed - floor.wrongShadowed, 0u) << "no band-0 floor: nothing casts";
     else
       EXPECT_LE(double(floor.wrongShadowed), 0.01 * double(floor.shadowed)) << "it casts";
