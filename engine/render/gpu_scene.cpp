@@ -476,10 +476,21 @@ void GpuScene::updatePoses(FrameSlot& frame, uint32_t slot, const Scene& scene) 
                 std::to_string(objects_.size()) + " were uploaded");
   frame.transforms.resize(objects_.size());
   frame.bounds.resize(objects_.size());
+  frame.mirrored.resize(objects_.size());
   for (std::size_t i = 0; i < objects_.size(); ++i) {
     const SceneObject& object = scene.objects[i];
     frame.transforms[i] = object.transform;
     const uint32_t mesh = objects_[i].mesh;
+    // A skinned vertex's winding turns with its joints' matrices: a skeleton scaled by -1
+    // mirrors the whole character. One front face per draw, so the joints vote.
+    bool mirrored = glm::determinant(glm::mat3(object.transform)) < 0.0f;
+    if (!scene.meshes[mesh].skin.empty() && !object.joints.empty()) {
+      const auto flipping = std::count_if(
+          object.joints.begin(), object.joints.end(),
+          [](const glm::mat4& joint) { return glm::determinant(glm::mat3(joint)) < 0.0f; });
+      if (2 * std::size_t(flipping) > object.joints.size()) mirrored = !mirrored;
+    }
+    frame.mirrored[i] = mirrored;
     if (deformed_[i] == kNotDeformed) {
       frame.bounds[i] = meshes_[mesh].bounds;
       continue;
@@ -538,9 +549,8 @@ void GpuScene::drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32
     // A closed mesh's far side from the light makes the same shadow as its near side, with
     // half the fragments of both and no lit face comparing against itself: front faces
     // culled. An open one (a floor, a leaf) casts with both.
-    const bool mirrored = glm::determinant(glm::mat3(transform)) < 0.0f;
-    vkCmdSetFrontFace(commands,
-                      mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    vkCmdSetFrontFace(
+        commands, frame.mirrored[i] ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
     vkCmdSetCullMode(commands, mesh.closed ? VK_CULL_MODE_FRONT_BIT : VK_CULL_MODE_NONE);
     const VkDeviceSize offset = 0;
     const VkBuffer vertices = vertexBuffers(slot, i)[0];
@@ -644,8 +654,8 @@ void GpuScene::draw(VkCommandBuffer commands, uint32_t slot, VkPipelineLayout la
         .model = transform, .normalMatrix = glm::mat3x4(eyeNormalMatrix(frame.view, transform))};
     vkCmdPushConstants(commands, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(constants),
                        &constants);
-    // A mirroring transform turns counter-clockwise triangles clockwise on screen.
-    const bool mirrored = glm::determinant(glm::mat3(transform)) < 0.0f;
+    // A mirroring transform (or skin) turns counter-clockwise triangles clockwise on screen.
+    const bool mirrored = frame.mirrored[i];
     vkCmdSetFrontFace(commands, options.clockwiseFrontFaces != mirrored
                                     ? VK_FRONT_FACE_CLOCKWISE
                                     : VK_FRONT_FACE_COUNTER_CLOCKWISE);

@@ -150,6 +150,9 @@ class GpuScene {
     // Per object as last posed: object -> world, and the object-space box of its vertices.
     std::vector<glm::mat4> transforms;
     std::vector<Bounds> bounds;
+    // Whether the object is drawn mirrored, its front faces clockwise on screen: its
+    // transform's determinant is negative, or (skinned) most of its joint matrices mirror.
+    std::vector<char> mirrored;
   };
   static constexpr uint32_t kNotDeformed = UINT32_MAX;
 

@@ -122,6 +122,22 @@ TEST_F(GpuTest, ASkinnedStripCoversThePixelsOfItsCpuPose) {
   EXPECT_GT(compare(drawn, expectedPixels(bind)).differing, 1000u);
 }
 
+// A skeleton scaled by -1 in x mirrors the strip: its triangles wind clockwise on screen, so
+// a one-sided material is drawn only if the front face flips with the skin.
+TEST_F(GpuTest, AMirroringSkinFlipsTheWinding) {
+  Mesh mesh = strip();
+  mesh.skin.resize(mesh.vertices.size());
+  Scene scene = makeSingleModelScene(mesh, Material{}, Light{}, 1.0f);
+  scene.camera = Camera{.eye = {0.0f, 1.0f, 5.0f}, .target = {0.0f, 1.0f, 0.0f}};
+  scene.background = {0.0f, 0.0f, 0.0f};
+  const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f)) *
+                           glm::translate(glm::mat4(1.0f), glm::vec3(0.25f, 0.0f, 0.0f));
+  scene.objects[0].joints = {mirror};
+  const Comparison mirrored = compare(drawnPixels(scene), expectedPixels(scene));
+  EXPECT_GT(mirrored.expected, 1000u);
+  EXPECT_LE(mirrored.differing, kEdgeAllowance) << "of " << mirrored.expected << " pixels";
+}
+
 TEST_F(GpuTest, AMorphTargetMovesTheStripAsItsWeightSays) {
   Mesh mesh = strip();
   MorphTarget slide;
