@@ -8,7 +8,8 @@
 // alone compile MToon's other parts. That also keeps the other pipelines' shaders small:
 // llvmpipe specializes a fragment shader for the state of every sampler it reads (up to the
 // highest slot used), and with the mask slot sampled in every pipeline celvk-soak held
-// 1.8 GiB instead of 0.22 and kept recompiling (its resident memory grew by 430 MiB).
+// 1.8 GiB instead of 0.22 and its resident memory grew by 430 MiB (most likely variants
+// evicted from llvmpipe's cache and compiled again).
 #ifndef CELVK_MATERIAL_TEXTURES_GLSL
 #define CELVK_MATERIAL_TEXTURES_GLSL
 
