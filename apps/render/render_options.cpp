@@ -525,7 +525,8 @@ const std::vector<Flag>& renderFlags() {
          if (value.empty()) throw UsageError(flag + ": the animation's name or index is empty");
          o.animation = value;
        }},
-      {"--time", "SECONDS", "the time in the animation (and MToon's UV animation) to render (with --animation: 0)",
+      {"--time", "SECONDS",
+       "the time in the animation (and MToon's UV animation) to render (with --animation: 0)",
        [](auto& o) { return o.time ? formatNumber(*o.time) : std::string("the rest pose"); },
        [](RenderOptions& o, const std::string& flag, const std::string& value) {
          const std::optional<float> time = parseFloat(value);

@@ -21,13 +21,13 @@ constexpr VkExtent2D kSize{128, 128};
 // 2x1 texels, nearest and repeating: `left` for u in 0..0.5, `right` for 0.5..1.
 Texture halves(std::array<std::uint8_t, 4> left, std::array<std::uint8_t, 4> right,
                bool srgb = true) {
-  Texture texture{.name = "halves",
-                  .image = {2, 1, {left[0], left[1], left[2], left[3], right[0], right[1],
-                                   right[2], right[3]}},
-                  .srgb = srgb,
-                  .magFilter = TextureFilter::Nearest,
-                  .minFilter = TextureFilter::Nearest,
-                  .mipmap = TextureMipmap::None};
+  Texture texture{
+      .name = "halves",
+      .image = {2, 1, {left[0], left[1], left[2], left[3], right[0], right[1], right[2], right[3]}},
+      .srgb = srgb,
+      .magFilter = TextureFilter::Nearest,
+      .minFilter = TextureFilter::Nearest,
+      .mipmap = TextureMipmap::None};
   return texture;
 }
 
@@ -188,8 +188,8 @@ TEST_P(MToonTexturesTest, TheUvAnimationScrollsAndTurnsByTheClockUnderItsMask) {
   scene.materials[0].mtoon->uvRotationSpeed = std::numbers::pi_v<float>;
   EXPECT_TRUE(swapped(draw(scene, settings()))) << "half a turn";
   scene.materials[0].texture(MaterialTexture::UvAnimationMask).texture = 1;
-  scene.textures.push_back(Texture{.name = "still", .image = {1, 1, {255, 255, 0, 255}},
-                                   .srgb = false});
+  scene.textures.push_back(
+      Texture{.name = "still", .image = {1, 1, {255, 255, 0, 255}}, .srgb = false});
   EXPECT_TRUE(kept(draw(scene, settings()))) << "masked";
   // Without the MToon option the material is drawn still, as its other MToon parts are not.
   scene.materials[0].texture(MaterialTexture::UvAnimationMask).texture = -1;

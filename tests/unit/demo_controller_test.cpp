@@ -464,8 +464,10 @@ TEST(DemoController, TheScenesClockRunsAndPausesWithTheClip) {
     SCOPED_TRACE(clip ? "sliding cube" : "sphere");
     Scene scene = clip ? slidingCubeScene() : Scene{};
     if (!clip) {
-      addModel(scene, LoadedModel{.name = "sphere", .meshes = {*makeBuiltinMesh("sphere", 0)},
-                                  .objects = {{.mesh = 0}}},
+      addModel(scene,
+               LoadedModel{.name = "sphere",
+                           .meshes = {*makeBuiltinMesh("sphere", 0)},
+                           .objects = {{.mesh = 0}}},
                glm::mat4(1.0f));
       scene.lights.push_back(Light{});
     }
