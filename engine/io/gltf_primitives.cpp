@@ -208,10 +208,11 @@ Mesh readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim
     vertex.normal = hasNormals ? glm::vec3(normals.at(i, 0), normals.at(i, 1), normals.at(i, 2))
                                : glm::vec3(0.0f);
     // As they are in the file: each texture's KHR_texture_transform is applied on the GPU.
-    vertex.texcoord = texcoords[0].count ? glm::vec2(texcoords[0].at(i, 0), texcoords[0].at(i, 1))
-                                         : glm::vec2(0.0f);
-    vertex.texcoord1 = texcoords[1].count ? glm::vec2(texcoords[1].at(i, 0), texcoords[1].at(i, 1))
-                                          : glm::vec2(0.0f);
+    const auto texcoord = [&](const FloatArray& set) {
+      return set.count ? glm::vec2(set.at(i, 0), set.at(i, 1)) : glm::vec2(0.0f);
+    };
+    vertex.texcoord = texcoord(texcoords[0]);
+    vertex.texcoord1 = texcoord(texcoords[1]);
     vertex.color = colors.count ? packColor(colors, i) : kWhite;
     if (opaque) vertex.color |= 0xFF000000u;  // alpha in the high byte, ignored when OPAQUE
     vertex.material = material;

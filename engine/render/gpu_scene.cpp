@@ -67,9 +67,8 @@ constexpr bool uvAnimated(MaterialTexture slot) {
 // How `material` reads its textures (null: the untextured materials' set, identity).
 gpu::TextureSetUniforms textureSetToGpu(const Material* material) {
   gpu::TextureSetUniforms set{};
-  const std::optional<MToonMaterial> mtoon = material ? material->mtoon : std::nullopt;
-  const bool animated =
-      mtoon && (mtoon->uvScrollSpeed != glm::vec2(0.0f) || mtoon->uvRotationSpeed != 0.0f);
+  const MToonMaterial* mtoon = material && material->mtoon ? &*material->mtoon : nullptr;
+  const bool animated = mtoon && mtoon->animatesUv();
   for (std::size_t i = 0; i < kMaterialTextureCount; ++i) {
     const TextureBinding binding = material ? material->textures[i] : TextureBinding{};
     const glm::mat3& t = binding.transform;  // column-major: t[column][row]
@@ -161,15 +160,15 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
   // Material sets: [0] for every untextured material, then one per textured material (its
   // own textures and their transforms, TextureSetUniforms).
   materialSetOf_.assign(scene.materials.size(), 0);
-  for (const Material& material : scene.materials)
+  std::vector<const Material*> setMaterials{nullptr};
+  for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+    const Material& material = scene.materials[i];
+    if (!material.textured()) continue;
+    materialSetOf_[i] = static_cast<uint32_t>(setMaterials.size());
+    setMaterials.push_back(&material);
     if (material.texture(MaterialTexture::Emissive).texture >= 0)
       textureSamples_ |= TEXTURE_SAMPLE_EMISSIVE;
-  std::vector<const Material*> setMaterials{nullptr};
-  for (std::size_t i = 0; i < scene.materials.size(); ++i)
-    if (scene.materials[i].textured()) {
-      materialSetOf_[i] = static_cast<uint32_t>(setMaterials.size());
-      setMaterials.push_back(&scene.materials[i]);
-    }
+  }
   const uint32_t setCount = static_cast<uint32_t>(setMaterials.size());
   const std::array<VkDescriptorPoolSize, 2> poolSizes{{
       {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 3 * setCount + 3 * frameSlots},
@@ -534,13 +533,21 @@ void GpuScene::drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32
   const glm::mat4& clipFromWorld = frame.shadowPlan.layers.at(layer);
   const auto [first, end] = objectSpan(frame.shadowCasters);
   VkPipeline bound = VK_NULL_HANDLE;
+  bool frameBound = false;
   for (std::size_t i = first; i < end; ++i) {
     const GpuMesh& mesh = meshes_[objects_[i].mesh];
     if (mesh.ranges.empty()) continue;
     const bool cutOut = mesh.cutsItsShadow && pipelines.cutOut != VK_NULL_HANDLE;
     const VkPipeline pipeline = cutOut ? pipelines.cutOut : pipelines.opaque;
     const VkPipelineLayout layout = cutOut ? pipelines.cutOutLayout : pipelines.opaqueLayout;
-    if (pipeline != bound) vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    if (pipeline != bound) {
+      vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+      // The cut-out reads the frame's clock, should MToon's UV animation move its alpha.
+      if (cutOut && !frameBound)
+        vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_FRAME, 1,
+                                &frame.set, 0, nullptr);
+      frameBound = frameBound || cutOut;
+    }
     bound = pipeline;
     const glm::mat4& transform = frame.transforms[i];
     const gpu::ShadowConstants constants{.clipFromObject = clipFromWorld * transform};
@@ -557,10 +564,7 @@ void GpuScene::drawShadowCasters(VkCommandBuffer commands, uint32_t slot, uint32
     vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(commands, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
     if (cutOut) {
-      // Each range with its material set: the cut-out reads the texture's alpha (at the
-      // frame's clock, should MToon's UV animation move it).
-      vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_FRAME, 1,
-                              &frame.set, 0, nullptr);
+      // Each range with its material set: the cut-out reads the texture's alpha.
       for (const DrawRange& range : mesh.ranges) {
         vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SET_MATERIAL, 1,
                                 &materialSets_[range.materialSet], 0, nullptr);

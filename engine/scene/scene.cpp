@@ -80,9 +80,7 @@ bool hasMToonOutlines(const Scene& scene) {
 
 bool hasUvAnimation(const Scene& scene) {
   return std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& material) {
-    return material.mtoon && material.textured() &&
-           (material.mtoon->uvScrollSpeed != glm::vec2(0.0f) ||
-            material.mtoon->uvRotationSpeed != 0.0f);
+    return material.mtoon && material.textured() && material.mtoon->animatesUv();
   });
 }
 

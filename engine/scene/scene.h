@@ -43,6 +43,7 @@ struct MToonMaterial {
   // rotation in radians per second, each scaled by the mask texture's b.
   glm::vec2 uvScrollSpeed{0.0f};
   float uvRotationSpeed = 0.0f;
+  bool animatesUv() const { return uvScrollSpeed != glm::vec2(0.0f) || uvRotationSpeed != 0.0f; }
   bool operator==(const MToonMaterial&) const = default;
 };
 
