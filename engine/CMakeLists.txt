@@ -26,6 +26,7 @@ add_library(celvk_engine STATIC
   io/obj_loader.cpp
   io/profile_report.cpp
   io/scene_file.cpp
+  io/scene_writer.cpp
   render/frame_loop.cpp
   render/gpu_profiler.cpp
   render/gpu_scene.cpp

@@ -78,6 +78,7 @@ add_executable(celvk_unit_tests
   unit/render_options_test.cpp
   unit/rig_test.cpp
   unit/scene_file_test.cpp
+  unit/scene_writer_test.cpp
   unit/screen_rect_test.cpp
   unit/shadow_projection_test.cpp
   unit/skin_loader_test.cpp

@@ -102,6 +102,8 @@ void addModel(Scene& scene, LoadedModel model, const glm::mat4& transform,
   scene.models.push_back(Model{.name = model.name,
                                .firstObject = objectOffset,
                                .objectCount = static_cast<std::uint32_t>(model.objects.size()),
+                               .firstMaterial = materialOffset,
+                               .materialCount = static_cast<std::uint32_t>(model.materials.size()),
                                .placement = transform,
                                .rig = std::move(model.rig)});
 }

@@ -44,8 +44,10 @@ class SceneParser : private JsonReader {
     checkKeys(root, "",
               {"description", "models", "lights", "camera", "background", "pipeline", "levels",
                "outline", "toon", "shadows"});
-    if (root.contains("description") && !root["description"].is_string())
-      fail("description", "expected a string");
+    if (root.contains("description")) {
+      if (!root["description"].is_string()) fail("description", "expected a string");
+      result_.description = root["description"].get<std::string>();
+    }
 
     if (!root.contains("models")) fail("models", "missing; a scene needs at least one model");
     const Json& models = root["models"];
@@ -81,7 +83,8 @@ class SceneParser : private JsonReader {
     if (root.contains("levels")) result_.levels = readWhole(root["levels"], "levels", 1, 255);
     if (root.contains("outline")) result_.outline = readOutline(root["outline"], "outline");
     if (root.contains("toon"))
-      result_.toon = readToonSettings(*this, root["toon"], "toon", baseFolder_, result_.scene);
+      result_.toon = readToonSettings(*this, root["toon"], "toon", baseFolder_, result_.scene,
+                                      result_.ramp, result_.xtoon);
     if (root.contains("shadows")) result_.shadows = readShadows(root["shadows"], "shadows");
     return std::move(result_);
   }
@@ -179,7 +182,10 @@ class SceneParser : private JsonReader {
   }
 
   void readModel(const Json& model, const std::string& path) {
-    checkKeys(model, path, {"source", "detail", "transform", "material"});
+    checkKeys(model, path, {"source", "detail", "transform", "material", "materials"});
+    if (model.contains("material") && model.contains("materials"))
+      fail(child(path, "materials"),
+           "not with \"material\" (which replaces all the model's materials by one)");
     if (!model.contains("source"))
       fail(child(path, "source"), "missing (a model file path or builtin:NAME)");
     const Json& sourceValue = model["source"];
@@ -190,11 +196,13 @@ class SceneParser : private JsonReader {
       fail(child(path, "detail"), "only built-in meshes have a detail");
 
     LoadedModel loaded;
+    SavedModel saved{.source = source};
     if (builtin) {
       const std::uint32_t detail =
           model.contains("detail")
               ? readWhole(model["detail"], child(path, "detail"), 0, kMaxDetail)
               : 0;
+      saved.detail = detail;
       const std::string name = source.substr(kBuiltinPrefix.size());
       std::optional<Mesh> mesh = makeBuiltinMesh(name, detail);
       if (!mesh) {
@@ -212,6 +220,10 @@ class SceneParser : private JsonReader {
       if (source.empty()) fail(child(path, "source"), "expected a file path or builtin:NAME");
       std::filesystem::path file(source);
       if (file.is_relative()) file = baseFolder_ / file;
+      // Absolute, so a writer can make it relative to wherever the scene is saved again.
+      std::error_code noCurrentFolder;
+      const std::filesystem::path absolute = std::filesystem::absolute(file, noCurrentFolder);
+      saved.source = (noCurrentFolder ? file : absolute.lexically_normal()).string();
       try {
         loaded = loadModelFile(file);
       } catch (const Error& error) {
@@ -224,14 +236,40 @@ class SceneParser : private JsonReader {
     const glm::mat4 transform = model.contains("transform")
                                     ? readTransform(model["transform"], child(path, "transform"))
                                     : glm::mat4(1.0f);
+    saved.transform = transform;
     std::optional<Material> material;
-    if (model.contains("material"))
-      material = readMaterial(model["material"], child(path, "material"));
+    if (model.contains("material")) {
+      Material replacement = defaultMaterial();
+      replacement.name = child(path, "material");
+      material = readMaterial(model["material"], child(path, "material"), replacement);
+      saved.materials = {*material};
+      saved.replacesMaterials = true;
+    }
+    if (model.contains("materials")) {
+      readMaterials(model["materials"], child(path, "materials"), loaded.materials);
+      saved.materials = loaded.materials;
+    }
     try {
       addModel(result_.scene, std::move(loaded), transform, material);
     } catch (const Error& error) {
       fail(path, error.what());
     }
+    result_.models.push_back(std::move(saved));
+  }
+
+  // "materials": the values given replace those of the model's own materials, one entry
+  // each, so its textures, emission, alpha mode and MToon data stay.
+  void readMaterials(const Json& value, const std::string& path,
+                     std::vector<Material>& materials) const {
+    // What addModel gives a model without materials, counted as the model's one.
+    if (materials.empty()) materials.push_back(defaultMaterial());
+    const std::string count = std::to_string(materials.size());
+    if (!value.is_array() || value.size() != materials.size())
+      fail(path, "expected an array of " + count + " material" +
+                     (materials.size() == 1 ? "" : "s") + ", one per material of the model" +
+                     (value.is_array() ? ", got " + std::to_string(value.size()) : ""));
+    for (std::size_t i = 0; i < materials.size(); ++i)
+      materials[i] = readMaterial(value[i], element(path, i), std::move(materials[i]));
   }
 
   glm::mat4 readTransform(const Json& transform, const std::string& path) const {
@@ -299,10 +337,9 @@ class SceneParser : private JsonReader {
     return matrix;
   }
 
-  Material readMaterial(const Json& value, const std::string& path) const {
+  // `material` with the values `value` gives replaced.
+  Material readMaterial(const Json& value, const std::string& path, Material material) const {
     checkKeys(value, path, {"ambient", "diffuse", "specular", "shininess", "alpha", "shade"});
-    Material material = defaultMaterial();
-    material.name = path;
     if (value.contains("ambient"))
       material.ambient = readColor(value["ambient"], child(path, "ambient"), 1.0f);
     if (value.contains("diffuse"))

@@ -6,7 +6,7 @@
 //
 // The format (every key optional unless marked; units: world units, degrees, linear RGB):
 //   {
-//     "description": "free text, ignored",
+//     "description": "free text",                   kept in SceneDescription::description
 //     "models": [                                    required, at least one
 //       { "source": "builtin:knot",                  required: builtin:NAME, or a .obj /
 //                                                    .gltf / .glb path relative to the
@@ -22,6 +22,11 @@
 //                                                    (and drops its textures); missing
 //                                                    fields take defaultMaterial()'s values;
 //                                                    colours and alpha 0..1, shininess >= 1
+//         "materials": [ { same keys }, ... ]        not with "material": one per material
+//                                                    of the model, in the loader's order
+//                                                    (Model::firstMaterial..); the keys given
+//                                                    replace those values, the rest (textures,
+//                                                    emission, alpha mode, MToon, name) stay
 //       } ],
 //     "lights": [                                    1..MAX_LIGHTS; absent: one default
 //                                                    point light (scene.h's Light{})
@@ -43,7 +48,9 @@
 //     "outline": { ... },                            docs/scene-files.md
 //     "toon": { "band_antialiasing": false, ... }    scene/toon.h's ToonSettings; its keys,
 //                                                    "ramp" and "xtoon" images (relative to
-//                                                    this file) too: io/scene_toon.h
+//                                                    this file) too: io/scene_toon.h;
+//                                                    "ramp": true is the built-in ramp,
+//                                                    "mtoon": true MToon shading
 //     "shadows": { "enabled": true,                  scene/shadows.h's ShadowSettings; the
 //                  "resolution": 2048,               object turns shadows on unless "enabled":
 //                  "bias": 1.0, "slope_bias": 1.5,   false; resolution 16..8192, biases 0..64
@@ -68,11 +75,35 @@
 #include "scene/shading.h"
 #include "scene/shadows.h"
 #include "scene/toon.h"
+#include "scene/toon_lookup.h"
 
 namespace celvk {
 
+// One entry of "models" as a file gives it (parsed) or is to give it (io/scene_writer.h).
+struct SavedModel {
+  std::string source;         // "builtin:NAME", or a model file path (.obj/.gltf/.glb/.vrm)
+  std::uint32_t detail = 0;   // built-ins only, 0 = default
+  glm::mat4 transform{1.0f};  // model -> world
+  // Empty: the file's own materials. Otherwise one per material the model has, in the
+  // loader's order (the model's range of Scene::materials, Model::firstMaterial..): the
+  // "materials" key, whose six values (ambient, diffuse, specular, shininess, alpha, shade)
+  // replace the file's. With `replacesMaterials`, materials[0] alone replaces them all and
+  // the textures are dropped: the "material" key.
+  std::vector<Material> materials;
+  bool replacesMaterials = false;
+};
+
 struct SceneDescription {
   Scene scene;
+  // Where each of scene.models came from, in the same order, so that a program that loaded
+  // a scene file can save it again: sources made absolute (or builtin:NAME), the detail,
+  // the transform, and the materials when the file gave "materials" or "material".
+  std::vector<SavedModel> models;
+  // Where the toon ramp and X-Toon map came from ("toon"'s "ramp" and "xtoon.image"), image
+  // paths made absolute; empty: the built-in ones.
+  ToonLookupSource ramp;
+  ToonLookupSource xtoon;
+  std::string description;                 // "description", when given
   std::optional<Shading> shading;          // "pipeline", when given
   std::optional<std::uint32_t> levels;     // "levels" (M), when given
   std::optional<OutlineSettings> outline;  // "outline", when given

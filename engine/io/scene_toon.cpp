@@ -14,27 +14,43 @@ std::filesystem::path resolved(const std::filesystem::path& baseFolder, const st
   return path.is_relative() ? baseFolder / path : path;
 }
 
-// A lookup image file; its own one-line error becomes the key's problem.
+// The file as a ToonLookupSource keeps it: absolute, so that a writer can make it relative
+// to wherever the scene is saved. Without a current folder it stays as given.
+std::filesystem::path absoluteSource(const std::filesystem::path& file) {
+  std::error_code error;
+  const std::filesystem::path path = std::filesystem::absolute(file, error);
+  return error ? file : path.lexically_normal();
+}
+
+// A lookup image file; its own one-line error becomes the key's problem. Its absolute path
+// goes to `source`.
 ToonLookup readLookupImage(const JsonReader& reader, const Json& value, const std::string& path,
-                           const std::filesystem::path& baseFolder, bool ramp) {
+                           const std::filesystem::path& baseFolder, bool ramp,
+                           ToonLookupSource& source) {
   if (!value.is_string() || value.get<std::string>().empty())
     reader.fail(path, "expected an image file name");
   try {
     const std::filesystem::path file = resolved(baseFolder, value.get<std::string>());
-    return ramp ? readRampFile(file) : readXToonFile(file);
+    ToonLookup lookup = ramp ? readRampFile(file) : readXToonFile(file);
+    source = ToonLookupSource{.image = absoluteSource(file)};
+    return lookup;
   } catch (const Error& error) {
     reader.fail(path, error.what());
   }
 }
 
-// "ramp": an image file, or colour stops [{"at": 0.0, "color": [r, g, b]}, ...].
+// "ramp": an image file, colour stops [{"at": 0.0, "color": [r, g, b]}, ...], or true for
+// the built-in ramp (an empty lookup), which a saved scene needs to say "on" without a
+// source; false leaves the ramp off.
 ToonLookup readRamp(const JsonReader& reader, const Json& value, const std::string& path,
-                    const std::filesystem::path& baseFolder) {
-  if (value.is_string()) return readLookupImage(reader, value, path, baseFolder, true);
+                    const std::filesystem::path& baseFolder, ToonLookupSource& source) {
+  source = ToonLookupSource{};
+  if (value.is_boolean()) return ToonLookup{};
+  if (value.is_string()) return readLookupImage(reader, value, path, baseFolder, true, source);
   if (!value.is_array() || value.empty())
     reader.fail(path,
                 "expected an image file name or an array of colour stops "
-                "[{\"at\": 0..1, \"color\": [r, g, b]}, ...]");
+                "[{\"at\": 0..1, \"color\": [r, g, b]}, ...], or true (the built-in ramp)");
   std::vector<ColorStop> stops;
   for (std::size_t i = 0; i < value.size(); ++i) {
     const std::string at = element(path, i);
@@ -50,6 +66,7 @@ ToonLookup readRamp(const JsonReader& reader, const Json& value, const std::stri
     stops.push_back(
         {position, reader.readColor(value[i]["color"], child(at, "color"), kAnyFactor)});
   }
+  source.stops = stops;
   return rampFromStops(stops);
 }
 
@@ -69,14 +86,15 @@ void readShade(const JsonReader& reader, const Json& value, const std::string& p
 // "xtoon": {"image": FILE, "axis": "depth" | "n-dot-v", "near": N, "far": F, "power": R,
 // "enabled": true}; the object turns it on; without "image", the built-in map.
 void readXToon(const JsonReader& reader, const Json& value, const std::string& path,
-               const std::filesystem::path& baseFolder, XToon& xtoon, Scene& scene) {
+               const std::filesystem::path& baseFolder, XToon& xtoon, Scene& scene,
+               ToonLookupSource& source) {
   reader.checkKeys(value, path, {"enabled", "image", "axis", "near", "far", "power"});
   xtoon.enabled = true;
   if (value.contains("enabled"))
     xtoon.enabled = reader.readBool(value["enabled"], child(path, "enabled"));
   if (value.contains("image"))
     scene.xtoonMap =
-        readLookupImage(reader, value["image"], child(path, "image"), baseFolder, false);
+        readLookupImage(reader, value["image"], child(path, "image"), baseFolder, false, source);
   if (value.contains("axis")) {
     const Json& axis = value["axis"];
     const std::optional<XToonAxis> known =
@@ -101,10 +119,11 @@ void readXToon(const JsonReader& reader, const Json& value, const std::string& p
 }  // namespace
 
 ToonSettings readToonSettings(const JsonReader& reader, const Json& value, const std::string& path,
-                              const std::filesystem::path& baseFolder, Scene& scene) {
+                              const std::filesystem::path& baseFolder, Scene& scene,
+                              ToonLookupSource& rampSource, ToonLookupSource& xtoonSource) {
   reader.checkKeys(
       value, path,
-      {"band_antialiasing", "specular", "rim", "debug_view", "shade", "ramp", "xtoon"});
+      {"band_antialiasing", "specular", "rim", "debug_view", "shade", "ramp", "xtoon", "mtoon"});
   ToonSettings toon;
   if (value.contains("debug_view")) {
     const Json& view = value["debug_view"];
@@ -150,11 +169,14 @@ ToonSettings readToonSettings(const JsonReader& reader, const Json& value, const
   }
   if (value.contains("shade")) readShade(reader, value["shade"], child(path, "shade"), toon.shade);
   if (value.contains("ramp")) {
-    scene.toonRamp = readRamp(reader, value["ramp"], child(path, "ramp"), baseFolder);
-    toon.ramp = true;
+    scene.toonRamp = readRamp(reader, value["ramp"], child(path, "ramp"), baseFolder, rampSource);
+    toon.ramp = !value["ramp"].is_boolean() || value["ramp"].get<bool>();
   }
   if (value.contains("xtoon"))
-    readXToon(reader, value["xtoon"], child(path, "xtoon"), baseFolder, toon.xtoon, scene);
+    readXToon(reader, value["xtoon"], child(path, "xtoon"), baseFolder, toon.xtoon, scene,
+              xtoonSource);
+  // ToonSettings::mtoon: the MToon shading of the materials that carry MToon data.
+  if (value.contains("mtoon")) toon.mtoon = reader.readBool(value["mtoon"], child(path, "mtoon"));
   return toon;
 }
 

@@ -9,12 +9,16 @@
 #include "io/json_reader.h"
 #include "scene/scene.h"
 #include "scene/toon.h"
+#include "scene/toon_lookup.h"
 
 namespace celvk {
 
-// Reads `value` at key path `path`; image paths are relative to `baseFolder`. Throws
+// Reads `value` at key path `path`; image paths are relative to `baseFolder`. Where the
+// ramp and the X-Toon map came from goes to `rampSource` and `xtoonSource` (image paths
+// made absolute), so that the scene can be written again (io/scene_writer.h). Throws
 // celvk::Error with one line through `reader`.
 ToonSettings readToonSettings(const JsonReader& reader, const Json& value, const std::string& path,
-                              const std::filesystem::path& baseFolder, Scene& scene);
+                              const std::filesystem::path& baseFolder, Scene& scene,
+                              ToonLookupSource& rampSource, ToonLookupSource& xtoonSource);
 
 }  // namespace celvk

@@ -38,7 +38,11 @@ Scene makeSingleModelScene(Mesh mesh, const Material& material, const Light& lig
   scene.materials.push_back(material);
   scene.lights.push_back(light);
   scene.objects.push_back({.mesh = 0, .transform = glm::mat4(1.0f)});
-  scene.models.push_back({.name = scene.meshes.front().name, .firstObject = 0, .objectCount = 1});
+  scene.models.push_back({.name = scene.meshes.front().name,
+                          .firstObject = 0,
+                          .objectCount = 1,
+                          .firstMaterial = 0,
+                          .materialCount = 1});
   // Slightly from above, so flat models lying in the XZ plane (the torus, the knot) show
   // their shape instead of their edge.
   scene.camera.eye = glm::vec3(0.0f, 1.5f, 4.0f);

@@ -177,6 +177,10 @@ struct Model {
   std::string name;
   std::uint32_t firstObject = 0;
   std::uint32_t objectCount = 0;
+  // Its materials, [firstMaterial, firstMaterial + materialCount) of Scene::materials: what
+  // addModel appended for it, so a program can tune them and save them as the model's own.
+  std::uint32_t firstMaterial = 0;
+  std::uint32_t materialCount = 0;
   glm::mat4 placement{1.0f};  // model -> world, as added (addModel)
   // The file's node hierarchy, skins and animations; null for a model that cannot move.
   // Shared: immutable once loaded, so copies of a Scene share it.

@@ -29,6 +29,16 @@ struct ToonLookup {
 struct ColorStop {
   float at = 0.0f;        // 0..1
   glm::vec3 color{0.0f};  // linear factors, >= 0
+  bool operator==(const ColorStop&) const = default;
+};
+
+// Where a toon lookup came from, as a scene file says it (io/scene_file.h, scene_writer.h):
+// an image file, colour stops (a ramp only), or neither: the built-in default.
+struct ToonLookupSource {
+  std::filesystem::path image;
+  std::vector<ColorStop> stops;
+  bool builtin() const { return image.empty() && stops.empty(); }
+  bool operator==(const ToonLookupSource&) const = default;
 };
 
 // Texels of a ramp made from colour stops: enough that stops 1/256 apart stay apart.
