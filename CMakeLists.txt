@@ -49,6 +49,13 @@ celvk_require_package(libx11-dev X11)
 celvk_require_header(libx11-dev X11/Xlib.h)
 celvk_require_header(libxext-dev X11/extensions/XShm.h X11/Xlib.h)
 celvk_require_header(libxrandr-dev X11/extensions/Xrandr.h X11/Xlib.h)
+# celvk-demo's tuning overlay: Dear ImGui's core (libimgui.a; its backends are not used).
+if(PkgConfig_FOUND)
+  pkg_check_modules(imgui QUIET IMPORTED_TARGET imgui)
+endif()
+if(NOT imgui_FOUND)
+  celvk_missing("pkg-config module imgui" libimgui-dev)
+endif()
 if(CELVK_BUILD_TESTS)
   celvk_require_package(libgtest-dev GTest)
   # What the tests run: Xvfb and xdotool for the window tests, lavapipe and the

@@ -44,10 +44,13 @@ add_executable(celvk-demo
   demo/present_target.cpp
   demo/x11_present.cpp
   demo/shader_reload.cpp
-  demo/view_looks.cpp)
+  demo/view_looks.cpp
+  demo/overlay_pass.cpp
+  demo/tuning_overlay.cpp)
 # Xlib and its MIT-SHM extension: the software device's present path (demo/x11_present.h);
 # GLFW, X11 and the headers are checked with the other system dependencies (cmake/).
-target_link_libraries(celvk-demo PRIVATE celvk_apps glfw X11::X11 X11::Xext)
+# Dear ImGui's core from libimgui-dev (the overlay draws its lists itself: overlay_pass.h).
+target_link_libraries(celvk-demo PRIVATE celvk_apps glfw X11::X11 X11::Xext PkgConfig::imgui)
 # The default --shader-source: this source tree's GLSL, as the SPIR-V path comes from the build.
 target_compile_definitions(celvk-demo PRIVATE
   CELVK_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")

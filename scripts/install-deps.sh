@@ -19,6 +19,8 @@ packages=(
   # XRandR, which GLFW/glfw3native.h includes (only a Recommends of libglfw3-dev)
   libx11-dev libxext-dev libxrandr-dev
   nlohmann-json3-dev
+  # Dear ImGui, celvk-demo's tuning overlay (its Depends brings libstb-dev, which imgui.pc requires)
+  libimgui-dev
   # tests (the celvk-demo tests run the window under Xvfb and drive it with xdotool)
   libgtest-dev xvfb xauth xdotool
   # reliability tests: clang with the ASan/UBSan/libFuzzer runtimes, llvm-symbolizer for

@@ -16,7 +16,9 @@ set(CELVK_SHADER_SOURCES
     outline.frag
     hull_outline.vert
     hull_outline.frag
-    deform.comp)
+    deform.comp
+    overlay.vert
+    overlay.frag)
 
 set(CELVK_SHADER_OUTPUT_DIR "${CMAKE_BINARY_DIR}/shaders" CACHE INTERNAL "")
 set(spirv_outputs)

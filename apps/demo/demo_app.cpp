@@ -23,12 +23,17 @@
 #include "core/shader_module.h"
 #include "demo/demo_script.h"
 #include "demo/demo_window.h"
+#include "demo/overlay_pass.h"
 #include "demo/present_target.h"
 #include "demo/shader_reload.h"
 #include "demo/swapchain.h"
+#include "demo/tuning_overlay.h"
 #include "demo/view_looks.h"
 #include "demo/x11_present.h"
+#include "core/atomic_file.h"
 #include "io/profile_report.h"
+#include "io/scene_writer.h"
+#include "scene/toon_lookup.h"
 #include "render/frame_loop.h"
 #include "render/gpu_profiler.h"
 #include "render/gpu_scene.h"
@@ -132,6 +137,11 @@ class DemoApp {
   std::filesystem::path currentShaderFolder() const;  // where pipelines built now come from
   void updateTitle();
   void printBenchmark(double seconds) const;
+  // The overlay's frame (its controls change the state before the frame reads it), and what
+  // its buttons ask for.
+  void buildOverlay();
+  void loadToonLookup(const std::string& path, bool ramp);
+  void saveScene(const std::string& path);
 
   const DemoOptions& options_;
   DemoWindow& window_;
@@ -139,6 +149,7 @@ class DemoApp {
   WindowSurface surface_;
   ShadingPipelines pipelines_;
   DemoController controller_;
+  DemoSources sources_;  // where the models and toon lookups came from, for saving
   GpuScene gpuScene_;
   std::vector<ScriptEvent> script_;
   std::size_t nextScriptEvent_ = 0;
@@ -162,6 +173,13 @@ class DemoApp {
   std::optional<Clock::time_point> lastFrameStart_;
   std::vector<FrameTimes> measured_;  // benchmark: the frames after the warm-up
   std::deque<FrameTimes> recent_;     // the title's window of recent frames
+  std::deque<FrameTimes> history_;    // the overlay's plots: the last kHistoryFrames
+
+  TuningOverlay overlay_;
+  OverlayPass overlayPass_;
+  OverlayInfo overlayInfo_;
+  std::optional<Clock::time_point> lastOverlayBuild_;
+  bool materialsEdited_ = false;  // the overlay changed a material: copied in the next frame
   Clock::time_point lastTitle_ = Clock::now();
   std::unique_ptr<ShaderReloader> shaderReloader_;  // null: no hot reload
   std::string shaderError_;  // the last reload's first error, shown in the title until fixed
@@ -185,8 +203,12 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
       controller_(std::move(built.scene), built.state,
                   float(options.render.size.width) / float(options.render.size.height),
                   built.modelsFromFlags),
+      sources_(std::move(built.sources)),
       gpuScene_(context_, pipelines_, controller_.scene(), kFramesInFlight),
-      profiler_(context_, kFramesInFlight) {
+      profiler_(context_, kFramesInFlight),
+      overlay_(options.overlayShown()),
+      overlayPass_(context_, resolveShaderDirectory(options.render.shaderDir),
+                   pipelines_.formats().color, kFramesInFlight, overlay_.fontAtlas()) {
   if (wantsShm(options, context_)) {
     try {
       if (pipelines_.formats().color != VK_FORMAT_B8G8R8A8_UNORM)
@@ -235,6 +257,17 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
     VK_CHECK(vkCreateSemaphore(device, &semaphoreInfo, nullptr, &semaphore));
     slot.imageAvailable = SemaphoreHandle(device, semaphore);
   }
+  VkPhysicalDeviceDriverProperties driver{.sType =
+                                              VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  VkPhysicalDeviceProperties2 properties{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2,
+                                         .pNext = &driver};
+  vkGetPhysicalDeviceProperties2(context_.physicalDevice(), &properties);
+  const std::uint32_t api = properties.properties.apiVersion;
+  overlayInfo_.device = properties.properties.deviceName;
+  overlayInfo_.driver = std::string(driver.driverName) + " " + driver.driverInfo + ", Vulkan " +
+                        std::to_string(VK_API_VERSION_MAJOR(api)) + "." +
+                        std::to_string(VK_API_VERSION_MINOR(api)) + "." +
+                        std::to_string(VK_API_VERSION_PATCH(api));
   if (!profiler_.enabled()) std::cerr << "celvk-demo: " << profiler_.disabledReason() << "\n";
   if (!pipelines_.hasWireframe())
     std::cerr << "celvk-demo: the device cannot draw wireframes; the wireframe key is ignored\n";
@@ -352,6 +385,7 @@ DemoApp::~DemoApp() {
 
 void DemoApp::handleInput() {
   for (const InputEvent& event : window_.takeEvents()) {
+    if (overlay_.take(event)) continue;  // a click on the panel, a key for its text field
     switch (event.kind) {
       case InputEvent::Kind::Key:
         onAction(controller_.onKey(event.chord));
@@ -361,6 +395,8 @@ void DemoApp::handleInput() {
         break;
       case InputEvent::Kind::Scroll:
         controller_.onScroll(event.dy);
+        break;
+      default:  // the raw pointer, buttons and characters are the overlay's alone
         break;
     }
   }
@@ -390,6 +426,12 @@ void DemoApp::applyScript() {
       case ScriptEvent::Kind::Capture:
         captures_.push_back(event.path);
         break;
+      case ScriptEvent::Kind::SaveScene:
+        saveScene(event.path);
+        break;
+      case ScriptEvent::Kind::OverlayLayout:
+        writeFileAtomically(event.path, overlay_.layoutJson());
+        break;
       case ScriptEvent::Kind::Quit:
         quit_ = true;
         break;
@@ -406,6 +448,12 @@ void DemoApp::onAction(DemoAction action) {
       break;
     case DemoAction::Quit:
       quit_ = true;
+      break;
+    case DemoAction::ToggleOverlay:
+      overlay_.setShown(!overlay_.shown());
+      break;
+    case DemoAction::SaveScene:
+      saveScene(overlay_.savePath());
       break;
     case DemoAction::Screenshot: {
       char name[64];
@@ -519,6 +567,8 @@ void DemoApp::collect(Slot& slot) {
   if (measuring && slot.frame >= options_.render.warmup) measured_.push_back(times);
   recent_.push_back(times);
   if (recent_.size() > 30) recent_.pop_front();
+  history_.push_back(times);
+  if (history_.size() > TuningOverlay::kHistoryFrames) history_.pop_front();
 }
 
 // In submission order, so that the X11 path shows frames in order.
@@ -553,6 +603,7 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   VK_CHECK(vkBeginCommandBuffer(commands, &kOneTimeSubmit));
   const PassClock clock = profiler_.beginFrame(commands, slotIndex);
   clock.begin(commands, Pass::Frame);
+  if (std::exchange(materialsEdited_, false)) gpuScene_.recordMaterialUpdate(commands, scene);
   looks_.beginFrame();
   for (std::size_t i = 0; i < views_.size(); ++i) {
     FrameSettings wanted = controller_.frameSettings(views_[i].shading);
@@ -568,6 +619,16 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   // applyScript) for the frame that draws it.
   screenshotFrame_ = !looks_.behind() && (!screenshots_.empty() || !captures_.empty());
   if (looks_.takeChanged()) lastTitle_ = Clock::time_point{};  // shown in the title at once
+  // Screenshots are the picture without the overlay: read back before it is drawn.
+  if (screenshotFrame_)
+    for (const View& view : views_) view.renderer->recordReadback(commands);
+  if (const ImDrawData* lists = overlay_.drawData()) {
+    overlayPass_.upload(slotIndex, *lists);
+    clock.time(commands, Pass::Overlay, [&] {
+      for (const View& view : views_)
+        overlayPass_.record(commands, slotIndex, view.renderer->colorTarget(), view.x, *lists);
+    });
+  }
   if (shm_)
     submitToShm(slot, slotIndex, clock);
   else
@@ -598,8 +659,6 @@ void DemoApp::submitToShm(Slot& slot, std::uint32_t slotIndex, const PassClock& 
   clock.time(commands, Pass::Present, [&] {
     recordIntoHostBuffer(commands, viewImages(), shm_->buffer(slotIndex), shm_->extent().width);
   });
-  if (screenshotFrame_)
-    for (const View& view : views_) view.renderer->recordReadback(commands);
   clock.end(commands, Pass::Frame);
   VK_CHECK(vkEndCommandBuffer(commands));
   const VkCommandBufferSubmitInfo commandsInfo{
@@ -653,8 +712,6 @@ void DemoApp::submitToSwapchain(Slot& slot, const PassClock& clock) {
                           swapchain_->format());
     });
   }
-  if (screenshotFrame_)
-    for (const View& view : views_) view.renderer->recordReadback(presentCommands);
   clock.end(presentCommands, Pass::Frame);
   VK_CHECK(vkEndCommandBuffer(presentCommands));
 
@@ -725,6 +782,66 @@ void DemoApp::writeScreenshot(const std::string& path) {
   writePng(path, image);
   std::cout << "celvk-demo: screenshot " << std::filesystem::absolute(path).string() << "\n"
             << std::flush;
+}
+
+void DemoApp::buildOverlay() {
+  const Clock::time_point now = Clock::now();
+  const double seconds =
+      lastOverlayBuild_ ? millisecondsBetween(*lastOverlayBuild_, now) / 1000.0 : 1.0 / 60.0;
+  lastOverlayBuild_ = now;
+  overlayInfo_.presentPath = presentDescription();
+  overlayInfo_.history = &history_;
+  overlayInfo_.animation = controller_.animationStatus();
+  const OverlayRequests requests =
+      overlay_.build(controller_, overlayInfo_, presentExtent(), seconds);
+  materialsEdited_ = materialsEdited_ || requests.materialsChanged;
+  if (!requests.rampFile.empty()) loadToonLookup(requests.rampFile, true);
+  if (!requests.xtoonFile.empty()) loadToonLookup(requests.xtoonFile, false);
+  if (requests.action) onAction(*requests.action);
+}
+
+// A ramp or X-Toon image from the overlay's file field, used at once (the band factor
+// switches to it). The images are replaced between frames, with none in flight: a wait
+// of at most two frames, once per file loaded.
+void DemoApp::loadToonLookup(const std::string& path, bool ramp) {
+  const char* what = ramp ? "ramp" : "X-Toon map";
+  try {
+    const std::string trimmed = path == " " ? std::string() : path;
+    if (trimmed.empty()) throw Error(std::string("no file given for the ") + what);
+    Scene& scene = controller_.editScene();
+    ToonLookup lookup = ramp ? readRampFile(trimmed) : readXToonFile(trimmed);
+    collectAll();
+    (ramp ? scene.toonRamp : scene.xtoonMap) = std::move(lookup);
+    gpuScene_.replaceToonLookups(scene);
+    ToonSettings& toon = controller_.editState().toon;
+    if (ramp) {
+      sources_.ramp = {std::filesystem::absolute(trimmed), {}};
+      toon.ramp = true;
+      toon.xtoon.enabled = false;
+    } else {
+      sources_.xtoon = {std::filesystem::absolute(trimmed), {}};
+      toon.xtoon.enabled = true;
+    }
+    overlay_.setToonMessage(std::string("loaded the ") + what + " " + trimmed);
+  } catch (const Error& error) {
+    std::cerr << "celvk-demo: " << error.what() << "\n" << std::flush;
+    overlay_.setToonMessage(error.what());
+  }
+}
+
+// Ctrl+S, the overlay's button and the script's save-scene: the file is written whole or
+// not at all, its path printed and shown; a failure is one line on stderr and the panel.
+void DemoApp::saveScene(const std::string& path) {
+  try {
+    if (path.empty()) throw Error("save scene: the file name is empty");
+    writeSceneFile(path, demoSceneContents(controller_, sources_));
+    const std::string saved = std::filesystem::absolute(path).string();
+    std::cout << "celvk-demo: scene saved " << saved << "\n" << std::flush;
+    overlay_.setSaveMessage("saved " + saved);
+  } catch (const Error& error) {
+    std::cerr << "celvk-demo: " << error.what() << "\n" << std::flush;
+    overlay_.setSaveMessage(error.what());
+  }
 }
 
 void DemoApp::updateTitle() {
@@ -806,6 +923,7 @@ int DemoApp::run() {
     Slot& slot = slots_[slotIndex];
     collect(slot);
     destroyRetired();
+    buildOverlay();
     prepareViews(presentExtent());
     if (options_.benchmark && frame_ == options_.render.warmup) measureStart = Clock::now();
     // The clip plays in real time; a long stall (a pipeline build) jumps at most 0.1 s.

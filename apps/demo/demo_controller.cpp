@@ -19,7 +19,7 @@ struct NamedKey {
   Key key;
   std::string_view name;
 };
-constexpr std::array<NamedKey, 21> kNamedKeys{{
+constexpr std::array<NamedKey, 22> kNamedKeys{{
     {Key::Space, "Space"},
     {Key::Comma, ","},
     {Key::Period, "."},
@@ -37,6 +37,7 @@ constexpr std::array<NamedKey, 21> kNamedKeys{{
     {Key::PageDown, "PageDown"},
     {Key::Home, "Home"},
     {Key::F1, "F1"},
+    {Key::F2, "F2"},
     {Key::F12, "F12"},
     {Key::KeypadSubtract, "KeypadSubtract"},
     {Key::KeypadAdd, "KeypadAdd"},
@@ -76,7 +77,8 @@ std::string formatColor(const glm::vec3& c) {
 }  // namespace
 
 std::string keyChordName(const KeyChord& chord) {
-  std::string name = chord.shift ? "Shift+" : "";
+  std::string name = chord.ctrl ? "Ctrl+" : "";
+  if (chord.shift) name += "Shift+";
   const int code = static_cast<int>(chord.key);
   if (isLetterOrDigit(code)) return name + static_cast<char>(code);
   for (const NamedKey& named : kNamedKeys)
@@ -86,6 +88,11 @@ std::string keyChordName(const KeyChord& chord) {
 
 std::optional<KeyChord> parseKeyChord(std::string_view name) {
   KeyChord chord;
+  constexpr std::string_view kCtrl = "Ctrl+";
+  if (name.size() > kCtrl.size() && name.substr(0, kCtrl.size()) == kCtrl) {
+    chord.ctrl = true;
+    name.remove_prefix(kCtrl.size());
+  }
   constexpr std::string_view kShift = "Shift+";
   if (name.size() > kShift.size() && name.substr(0, kShift.size()) == kShift) {
     chord.shift = true;
@@ -310,7 +317,13 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
                    })});
     }
     // The app.
-    t.push_back({{Key::F12}, "screenshot to PNG", [](C&) { return DemoAction::Screenshot; }});
+    t.push_back({{Key::F12}, "screenshot to PNG (the frame without the overlay)",
+                 [](C&) { return DemoAction::Screenshot; }});
+    t.push_back({{Key::F2}, "tuning overlay: hide / show",
+                 [](C&) { return DemoAction::ToggleOverlay; }});
+    t.push_back({{letterKey('S'), false, true},
+                 "save the scene as a JSON scene file (the overlay's \"Save scene\")",
+                 [](C&) { return DemoAction::SaveScene; }});
     // Animation.
     t.push_back({{Key::Space}, "animation: pause / play", changed([](C& c) {
                    c.state_.animationPaused = !c.state_.animationPaused;
@@ -487,6 +500,22 @@ void DemoController::advance(float seconds) {
   poseShownModel();
 }
 
+void DemoController::chooseAnimationIndex(std::optional<std::uint32_t> clip) {
+  const Rig* rig = shownRig();
+  if (!rig) return;
+  if (clip && *clip >= rig->animations.size()) return;
+  state_.animation = clip;
+  state_.animationTime = 0.0f;
+  poseShownModel();
+}
+
+std::vector<std::string> DemoController::animationNames() const {
+  std::vector<std::string> names;
+  if (const Rig* rig = shownRig())
+    for (const Animation& clip : rig->animations) names.push_back(clip.name);
+  return names;
+}
+
 void DemoController::chooseAnimation(int step) {
   const Rig* rig = shownRig();
   if (!rig) return;
@@ -563,6 +592,35 @@ void DemoController::aimAtModel(Light& light) const {
 
 Light& DemoController::selectedLight() {
   return scene_.lights[state_.selectedLight];
+}
+
+void DemoController::selectLight(std::uint32_t light) {
+  if (light < scene_.lights.size()) state_.selectedLight = light;
+}
+
+bool DemoController::addLight() {
+  if (scene_.lights.size() >= MAX_LIGHTS) return false;
+  Light light = selectedLight();
+  // Mirrored across the model's centre in x, so the new light shows where the other does not.
+  light.position.x = 2.0f * modelCenter().x - light.position.x;
+  if (light.type != LightType::Point) aimAtModel(light);
+  scene_.lights.push_back(light);
+  state_.selectedLight = static_cast<std::uint32_t>(scene_.lights.size() - 1);
+  return true;
+}
+
+bool DemoController::removeSelectedLight() {
+  if (scene_.lights.size() <= 1) return false;
+  scene_.lights.erase(scene_.lights.begin() + state_.selectedLight);
+  state_.selectedLight = std::min(state_.selectedLight,
+                                  static_cast<std::uint32_t>(scene_.lights.size() - 1));
+  return true;
+}
+
+void DemoController::setLightType(LightType type) {
+  Light& light = selectedLight();
+  light.type = type;
+  if (type != LightType::Point) aimAtModel(light);
 }
 
 void DemoController::orbit(float yawDegrees, float pitchDegrees) {

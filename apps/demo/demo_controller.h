@@ -42,6 +42,7 @@ enum class Key : int {
   PageDown = 267,
   Home = 268,
   F1 = 290,
+  F2 = 291,
   F12 = 301,
   KeypadSubtract = 333,
   KeypadAdd = 334,
@@ -54,17 +55,20 @@ constexpr Key letterKey(char upper) {
 struct KeyChord {
   Key key = Key::Space;
   bool shift = false;
+  bool ctrl = false;
   bool operator==(const KeyChord&) const = default;
 };
 
-// "Shift+N", "F12", "PageUp", "=", "3": the names --help prints and scripts use.
+// "Shift+N", "Ctrl+S", "F12", "PageUp", "=", "3": the names --help prints and scripts use.
 std::string keyChordName(const KeyChord& chord);
 std::optional<KeyChord> parseKeyChord(std::string_view name);
 
 enum class MouseButton { Left, Right, Middle };
 
 // What the app must do after an event beyond re-reading the state.
-enum class DemoAction { None, Screenshot, Help, Quit };
+// ToggleOverlay and SaveScene are the app's (demo_app.cpp): the tuning overlay and the
+// scene file are not the controller's state.
+enum class DemoAction { None, Screenshot, Help, Quit, ToggleOverlay, SaveScene };
 
 // A light colour the colour key cycles through.
 struct LightPreset {
@@ -139,6 +143,26 @@ class DemoController {
 
   const Scene& scene() const { return scene_; }
   const DemoState& state() const { return state_; }
+
+  // The tuning overlay's controls (tuning_overlay.h) change the same state the keys do.
+  // What they may not break (a model, light or selection index out of range) they change
+  // through the calls below; the rest they edit in place.
+  DemoState& editState() { return state_; }
+  Scene& editScene() { return scene_; }
+  void showModel(std::uint32_t model);
+  void selectLight(std::uint32_t light);
+  // A copy of the selected light beside it, up to MAX_LIGHTS; false when full.
+  bool addLight();
+  // Removes the selected light unless it is the last; false then.
+  bool removeSelectedLight();
+  // Sets the selected light's type, aimed at the model as the type key does.
+  void setLightType(LightType type);
+  void resetCamera();
+  void centreOnModel();
+  // The shown model's clip by index (nullopt: none), from its start.
+  void chooseAnimationIndex(std::optional<std::uint32_t> clip);
+  // The names of the shown model's clips, in order.
+  std::vector<std::string> animationNames() const;
   // The pipelines shown, left to right: one, or two in compare mode.
   std::vector<Shading> views() const;
   // What the renderer draws for the view in `shading`.
@@ -152,13 +176,10 @@ class DemoController {
 
  private:
   friend struct DemoKeyMap;  // the key table's handlers (demo_controller.cpp)
-  void showModel(std::uint32_t model);
   const Rig* shownRig() const;
   void chooseAnimation(int step);  // +1 / -1 through the clips
   void stepAnimation(float seconds);
   void poseShownModel();
-  void centreOnModel();
-  void resetCamera();
   void orbit(float yawDegrees, float pitchDegrees);
   void pan(float right, float up);  // in units of the model's radius
   void zoom(float factor);          // < 1 moves closer

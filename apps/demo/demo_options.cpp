@@ -167,6 +167,14 @@ const std::vector<DemoFlag>& demoFlags() {
          "vsync off, fixed frames: print frames per second, CPU and GPU frame times",
          [](const DemoOptions&) { return std::string("off"); },
          [](DemoOptions& o, const std::string&, const std::string&) { o.benchmark = true; }});
+    t.push_back({"--overlay", "on|off",
+                 "the tuning overlay: every setting as a control, timings as plots (key F2)",
+                 [](const DemoOptions&) { return std::string("on; off with --benchmark"); },
+                 [](DemoOptions& o, const std::string& flag, const std::string& value) {
+                   if (value != "on" && value != "off")
+                     throw UsageError(flag + ": expected on or off, not '" + value + "'");
+                   o.overlay = value == "on";
+                 }});
     t.push_back({"--paused", "", "start with the model's animation paused (Space plays it)",
                  [](const DemoOptions&) { return std::string("playing"); },
                  [](DemoOptions& o, const std::string&, const std::string&) { o.paused = true; }});

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,10 @@ struct DemoOptions {
   std::uint32_t exitAfter = 0;  // --frames N without --benchmark: quit after N frames
   bool benchmark = false;
   bool paused = false;  // --paused: the animation starts paused (Space plays it)
+  // --overlay on|off: the tuning overlay (tuning_overlay.h); unset: on, except with
+  // --benchmark (which measures the picture alone unless asked).
+  std::optional<bool> overlay;
+  bool overlayShown() const { return overlay.value_or(!benchmark); }
   bool headless = false;               // render the compare figure to --out without a window
   std::string out = "celvk-demo.png";  // the headless figure
   bool help = false;

@@ -27,6 +27,14 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
   if (!render.scene.empty()) {
     SceneDescription description = loadSceneFile(render.scene);
     reframe(description, aspect);
+    std::vector<DemoModelPart> parts;
+    for (std::size_t i = 0; i < description.models.size(); ++i) {
+      const Model& model = description.scene.models[i];
+      parts.push_back({description.models[i], model.firstMaterial, model.materialCount});
+    }
+    result.sources.models.push_back(std::move(parts));
+    result.sources.ramp = description.ramp;
+    result.sources.xtoon = description.xtoon;
     result.scene = std::move(description.scene);
     result.warnings = std::move(description.warnings);
     applySceneFileChoices(description, options.given,
@@ -36,12 +44,23 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
     const auto objects = static_cast<std::uint32_t>(result.scene.objects.size());
     result.scene.models = {{.name = std::filesystem::path(render.scene).stem().string(),
                             .firstObject = 0,
-                            .objectCount = objects}};
+                            .objectCount = objects,
+                            .firstMaterial = 0,
+                            .materialCount =
+                                static_cast<std::uint32_t>(result.scene.materials.size())}};
   } else {
     Material material;
     material.diffuse = render.materialDiffuse;
     for (const std::string& source : options.models) {
       const std::string prefix = "builtin:";
+      const auto firstMaterial = static_cast<std::uint32_t>(result.scene.materials.size());
+      SavedModel saved;
+      if (source.rfind(prefix, 0) == 0) {
+        saved.source = source;
+        saved.detail = render.detail;
+      } else {
+        saved.source = std::filesystem::absolute(source).lexically_normal().string();
+      }
       if (source.rfind(prefix, 0) == 0) {
         std::optional<Mesh> mesh = makeBuiltinMesh(source.substr(prefix.size()), render.detail);
         if (!mesh) throw Error("unknown built-in model '" + source + "'");
@@ -57,8 +76,12 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
         model.warnings.clear();
         std::optional<Material> override;
         if (given("--material-diffuse")) override = material;
+        saved.replacesMaterials = override.has_value();  // one material, textures dropped
         addModel(result.scene, std::move(model), glm::mat4(1.0f), override);
       }
+      result.sources.models.push_back(
+          {{saved, firstMaterial,
+            static_cast<std::uint32_t>(result.scene.materials.size()) - firstMaterial}});
     }
     Light light;
     light.position = render.lightPosition;
@@ -74,10 +97,43 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
   }
   if (given("--background") || render.scene.empty()) result.scene.background = render.background;
   applyToonFiles(render, result.scene, result.state.toon, result.state.outline);
+  if (!render.rampFile.empty()) result.sources.ramp = {std::filesystem::absolute(render.rampFile), {}};
+  if (!render.xtoonFile.empty())
+    result.sources.xtoon = {std::filesystem::absolute(render.xtoonFile), {}};
   // The shade key needs a colour that shows: a cool violet unless one was given.
   if (!given("--shade-color") && result.state.toon.shade.color == glm::vec3(0.0f))
     result.state.toon.shade.color = kDemoShadeColor;
   return result;
+}
+
+SceneFileContents demoSceneContents(const DemoController& controller, const DemoSources& sources) {
+  const Scene& scene = controller.scene();
+  const DemoState& state = controller.state();
+  SceneFileContents contents;
+  for (const DemoModelPart& part : sources.models.at(state.model)) {
+    SavedModel saved = part.saved;
+    // The materials as tuned: each keeping its textures (the "materials" key), or, where
+    // one material replaced the file's (--material-diffuse, a scene's "material"), that one.
+    const auto first = scene.materials.begin() + part.firstMaterial;
+    if (saved.replacesMaterials)
+      saved.materials.assign(first, first + std::min<std::uint32_t>(part.materialCount, 1));
+    else
+      saved.materials.assign(first, first + part.materialCount);
+    contents.models.push_back(std::move(saved));
+  }
+  contents.lights = scene.lights;
+  contents.camera = scene.camera;
+  contents.background = scene.background;
+  const FrameSettings frame = controller.frameSettings(state.shading);
+  contents.shading = frame.shading;
+  contents.levels = state.levels;
+  contents.outline = state.outline;
+  contents.toon = state.toon;
+  contents.shadows = state.shadows;
+  contents.ramp = sources.ramp;
+  contents.xtoon = sources.xtoon;
+  contents.description = "saved by celvk-demo: " + scene.models[state.model].name;
+  return contents;
 }
 
 }  // namespace celvk

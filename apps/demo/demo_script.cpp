@@ -45,6 +45,14 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
       expectWords(3, "FRAME capture FILE.png");
       event.kind = ScriptEvent::Kind::Capture;
       event.path = w[2];
+    } else if (kind == "save-scene") {
+      expectWords(3, "FRAME save-scene FILE.json");
+      event.kind = ScriptEvent::Kind::SaveScene;
+      event.path = w[2];
+    } else if (kind == "overlay-layout") {
+      expectWords(3, "FRAME overlay-layout FILE.json");
+      event.kind = ScriptEvent::Kind::OverlayLayout;
+      event.path = w[2];
     } else if (kind == "drag") {
       expectWords(5, "FRAME drag left|right|middle DX DY");
       event.kind = ScriptEvent::Kind::Drag;
@@ -77,7 +85,8 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
       expectWords(2, "FRAME quit");
       event.kind = ScriptEvent::Kind::Quit;
     } else {
-      fail("unknown event '" + kind + "' (key, screenshot, capture, drag, scroll, resize, quit)");
+      fail("unknown event '" + kind + "' (key, screenshot, capture, save-scene, overlay-layout, drag, scroll, "
+           "resize, quit)");
     }
     events.push_back(event);
   }

@@ -2,8 +2,12 @@
 // drive the window exactly as a user would and take screenshots between the steps.
 //   # a comment; blank lines are ignored
 //   10 key P                  a key chord as --help names it (Shift+N, F12, PageUp, =)
-//   20 screenshot out/p.png   the frame as shown, written after it is presented
-//   21 capture out/w.png      the window's pixels as the X server has them (X11 only)
+//   20 screenshot out/p.png   the frame as drawn, without the overlay, written after it is presented
+//   21 capture out/w.png      the window's pixels as the X server has them (X11 only):
+//                             the frame with the tuning overlay over it, where shown
+//   22 save-scene out/s.json  the state as a scene file, as Ctrl+S writes it
+//   23 overlay-layout out/l.json  the overlay's controls and their rectangles in window
+//                             pixels, as last drawn (for tests that click them)
 //   30 drag left 40 -10       mouse drag by (dx, dy) pixels: left, right or middle
 //   31 scroll 2               mouse wheel steps, + zooms in
 //   40 resize 640x360         the window's new size
@@ -23,11 +27,21 @@
 namespace celvk {
 
 struct ScriptEvent {
-  enum class Kind { Key, Screenshot, Capture, Drag, Scroll, Resize, Quit };
+  enum class Kind {
+    Key,
+    Screenshot,
+    Capture,
+    SaveScene,
+    OverlayLayout,
+    Drag,
+    Scroll,
+    Resize,
+    Quit
+  };
   std::uint32_t frame = 0;
   Kind kind = Kind::Key;
   KeyChord chord;                          // Key
-  std::string path;                        // Screenshot, Capture
+  std::string path;                        // Screenshot, Capture, SaveScene, OverlayLayout
   MouseButton button = MouseButton::Left;  // Drag
   double dx = 0.0, dy = 0.0;               // Drag; Scroll uses dy
   VkExtent2D size{};                       // Resize

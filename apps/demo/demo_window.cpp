@@ -50,6 +50,7 @@ DemoWindow::DemoWindow(VkExtent2D size, const std::string& title) {
   glfwSetMouseButtonCallback(window_, onMouseButton);
   glfwSetCursorPosCallback(window_, onCursor);
   glfwSetScrollCallback(window_, onScroll);
+  glfwSetCharCallback(window_, onCharacter);
   glfwSetFramebufferSizeCallback(window_, onFramebufferSize);
   glfwSetWindowIconifyCallback(window_, onIconify);
   glfwGetFramebufferSize(window_, &width_, &height_);
@@ -123,31 +124,52 @@ void DemoWindow::syncWithServer() const {
 }
 
 void DemoWindow::onKey(GLFWwindow* window, int key, int, int action, int mods) {
-  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
   if (key == GLFW_KEY_UNKNOWN) return;
   InputEvent event;
-  event.kind = InputEvent::Kind::Key;
-  event.chord = {static_cast<Key>(key), (mods & GLFW_MOD_SHIFT) != 0};
+  event.kind = action == GLFW_RELEASE ? InputEvent::Kind::KeyUp : InputEvent::Kind::Key;
+  event.chord = {static_cast<Key>(key), (mods & GLFW_MOD_SHIFT) != 0,
+                 (mods & GLFW_MOD_CONTROL) != 0};
+  owner(window).events_.push_back(event);
+}
+
+void DemoWindow::onCharacter(GLFWwindow* window, unsigned codepoint) {
+  InputEvent event;
+  event.kind = InputEvent::Kind::Character;
+  event.codepoint = codepoint;
   owner(window).events_.push_back(event);
 }
 
 void DemoWindow::onMouseButton(GLFWwindow* window, int button, int action, int) {
   DemoWindow& self = owner(window);
-  if (action == GLFW_RELEASE) {
-    self.dragging_.reset();
-    return;
-  }
+  std::optional<MouseButton> which;
   if (button == GLFW_MOUSE_BUTTON_LEFT)
-    self.dragging_ = MouseButton::Left;
+    which = MouseButton::Left;
   else if (button == GLFW_MOUSE_BUTTON_RIGHT)
-    self.dragging_ = MouseButton::Right;
+    which = MouseButton::Right;
   else if (button == GLFW_MOUSE_BUTTON_MIDDLE)
-    self.dragging_ = MouseButton::Middle;
+    which = MouseButton::Middle;
+  if (!which) return;
   glfwGetCursorPos(window, &self.cursorX_, &self.cursorY_);
+  InputEvent event;
+  event.kind = InputEvent::Kind::Button;
+  event.button = *which;
+  event.pressed = action != GLFW_RELEASE;
+  event.dx = self.cursorX_;
+  event.dy = self.cursorY_;
+  self.events_.push_back(event);
+  if (action == GLFW_RELEASE)
+    self.dragging_.reset();
+  else
+    self.dragging_ = which;
 }
 
 void DemoWindow::onCursor(GLFWwindow* window, double x, double y) {
   DemoWindow& self = owner(window);
+  InputEvent pointer;
+  pointer.kind = InputEvent::Kind::Pointer;
+  pointer.dx = x;
+  pointer.dy = y;
+  self.events_.push_back(pointer);
   if (self.dragging_) {
     InputEvent event;
     event.kind = InputEvent::Kind::Drag;

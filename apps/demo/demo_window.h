@@ -15,12 +15,16 @@ struct GLFWwindow;
 
 namespace celvk {
 
+// Key, Drag and Scroll are the controller's; the tuning overlay (tuning_overlay.h) also
+// reads the raw pointer, buttons, key releases and typed characters.
 struct InputEvent {
-  enum class Kind { Key, Drag, Scroll };
+  enum class Kind { Key, KeyUp, Drag, Scroll, Pointer, Button, Character };
   Kind kind = Kind::Key;
-  KeyChord chord;
-  MouseButton button = MouseButton::Left;
-  double dx = 0.0, dy = 0.0;
+  KeyChord chord;                          // Key, KeyUp
+  MouseButton button = MouseButton::Left;  // Drag, Button
+  bool pressed = false;                    // Button
+  double dx = 0.0, dy = 0.0;               // Drag; Scroll's dy; Pointer's position
+  unsigned codepoint = 0;                  // Character
 };
 
 class DemoWindow {
@@ -66,6 +70,7 @@ class DemoWindow {
   static void onMouseButton(GLFWwindow* window, int button, int action, int mods);
   static void onCursor(GLFWwindow* window, double x, double y);
   static void onScroll(GLFWwindow* window, double dx, double dy);
+  static void onCharacter(GLFWwindow* window, unsigned codepoint);
   static void onFramebufferSize(GLFWwindow* window, int width, int height);
   static void onIconify(GLFWwindow* window, int iconified);
 

@@ -65,6 +65,7 @@ static_assert(offsetof(OutlineConstants, color) == 0);
 static_assert(offsetof(OutlineConstants, params) == 16);
 static_assert(offsetof(OutlineConstants, mode) == 32);
 static_assert(sizeof(OutlineConstants) == 48);
+static_assert(sizeof(OverlayConstants) == 16);
 
 static_assert(sizeof(HullOutlineConstants) == 16);
 static_assert(HULL_OUTLINE_CONSTANTS_OFFSET == sizeof(DrawConstants));

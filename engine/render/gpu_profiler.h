@@ -19,7 +19,7 @@ class Context;
 
 // The timed passes. To time a new one (outline, composite, blit to the swapchain): add it
 // here and to kPasses, then record it inside `clock.time(commands, Pass::X, [&] { ... })`.
-enum class Pass : std::uint32_t { Frame, Skin, Shadow, Scene, Outline, Readback, Present };
+enum class Pass : std::uint32_t { Frame, Skin, Shadow, Scene, Outline, Readback, Overlay, Present };
 
 struct PassInfo {
   Pass pass;
@@ -27,7 +27,7 @@ struct PassInfo {
   std::string_view description;
 };
 
-inline constexpr std::array<PassInfo, 7> kPasses{{
+inline constexpr std::array<PassInfo, 8> kPasses{{
     {Pass::Frame, "frame", "the whole command buffer of the frame"},
     {Pass::Skin, "skin",
      "skins and morph targets: the compute pre-pass that poses the deformed objects"},
@@ -36,6 +36,8 @@ inline constexpr std::array<PassInfo, 7> kPasses{{
     {Pass::Outline, "outline",
      "the outline: Sobel edges blended over the colour, or the inverted hulls"},
     {Pass::Readback, "readback", "copy of the colour target into host memory"},
+    {Pass::Overlay, "overlay",
+     "celvk-demo's tuning overlay (Dear ImGui's draw lists) over the colour target"},
     {Pass::Present, "present",
      "copy (or blit, when formats differ) of the colour target into the swapchain image "
      "(celvk-demo)"},

@@ -11,6 +11,7 @@
 #include <string>
 #include <tuple>
 
+#include "core/barriers.h"
 #include "core/check.h"
 #include "core/context.h"
 #include "core/out_of_memory.h"
@@ -184,13 +185,16 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
   pool_ = DescriptorPoolHandle(device, pool);
 
   // The material array: one UBO shared by every material set.
+  // TRANSFER_DST: recordMaterialUpdate() rewrites them between frames in flight.
   materials_ = createBuffer(context, sizeof(gpu::MaterialsUniforms),
-                            VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
+                            VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            MemoryUse::Upload);
   std::memset(materials_.mapped, 0, sizeof(gpu::MaterialsUniforms));
   auto* items = static_cast<gpu::MaterialsUniforms*>(materials_.mapped)->items;
   for (std::size_t i = 0; i < scene.materials.size(); ++i) items[i] = toGpu(scene.materials[i]);
-  toonMaterials_ = createBuffer(context, sizeof(gpu::ToonMaterialsUniforms),
-                                VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::Upload);
+  toonMaterials_ = createBuffer(
+      context, sizeof(gpu::ToonMaterialsUniforms),
+      VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Upload);
   std::memset(toonMaterials_.mapped, 0, sizeof(gpu::ToonMaterialsUniforms));
   auto* toonItems = static_cast<gpu::ToonMaterialsUniforms*>(toonMaterials_.mapped)->items;
   for (std::size_t i = 0; i < scene.materials.size(); ++i)
@@ -408,6 +412,60 @@ GpuScene::GpuMesh GpuScene::uploadMesh(const Mesh& mesh, const Scene& scene) con
       createBufferWithData(context_, indices.data(), indices.size() * sizeof(uint32_t),
                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   return gpuMesh;
+}
+
+void GpuScene::recordMaterialUpdate(VkCommandBuffer commands, const Scene& scene) const {
+  const std::size_t count = std::min<std::size_t>(scene.materials.size(), MAX_MATERIALS);
+  if (count == 0) return;
+  std::vector<gpu::MaterialUniforms> items(count);
+  std::vector<gpu::ToonMaterialUniforms> toonItems(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    items[i] = toGpu(scene.materials[i]);
+    toonItems[i] = toonToGpu(scene.materials[i]);
+  }
+  // The frames before this one read the buffers in their shaders: the copy waits for them
+  // (write after read), and this frame's shaders wait for the copy.
+  constexpr VkPipelineStageFlags2 kReaders =
+      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+  memoryDependency(commands, kReaders, VK_ACCESS_2_UNIFORM_READ_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                   VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  // Both fit vkCmdUpdateBuffer's 64 KiB (MAX_MATERIALS items of 64 bytes or fewer).
+  vkCmdUpdateBuffer(commands, materials_.get(), 0, count * sizeof(gpu::MaterialUniforms),
+                    items.data());
+  vkCmdUpdateBuffer(commands, toonMaterials_.get(), 0, count * sizeof(gpu::ToonMaterialUniforms),
+                    toonItems.data());
+  memoryDependency(commands, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                   kReaders, VK_ACCESS_2_UNIFORM_READ_BIT);
+}
+
+void GpuScene::replaceToonLookups(const Scene& scene) {
+  ToonTextures replaced = uploadToonTextures(context_, scene);
+  for (FrameSlot& frame : frames_) {
+    const auto lookupInfo = [](const GpuTexture& texture) {
+      return VkDescriptorImageInfo{.sampler = texture.sampler.get(),
+                                   .imageView = texture.image.view.get(),
+                                   .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    };
+    const VkDescriptorImageInfo rampInfo = lookupInfo(replaced.ramp);
+    const VkDescriptorImageInfo xtoonInfo = lookupInfo(replaced.xtoon);
+    const std::array<VkWriteDescriptorSet, 2> writes{{
+        {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+         .dstSet = frame.set,
+         .dstBinding = BINDING_TOON_RAMP,
+         .descriptorCount = 1,
+         .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+         .pImageInfo = &rampInfo},
+        {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+         .dstSet = frame.set,
+         .dstBinding = BINDING_TOON_XTOON,
+         .descriptorCount = 1,
+         .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+         .pImageInfo = &xtoonInfo},
+    }};
+    vkUpdateDescriptorSets(context_.device(), static_cast<uint32_t>(writes.size()), writes.data(),
+                           0, nullptr);
+  }
+  toonTextures_ = std::move(replaced);
 }
 
 void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint32_t levels,

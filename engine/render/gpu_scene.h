@@ -69,6 +69,16 @@ class GpuScene {
                    const ToonSettings& toon = {}, const ShadowSettings& shadows = {},
                    ObjectRange shadowCasters = {});
 
+  // Records a copy of `scene`'s material colours (the paper's material, the shade colours)
+  // into the material buffers every frame slot reads: after the reads of the frames before,
+  // before this frame's passes, outside a rendering scope. For an app that edits materials
+  // while frames are in flight (celvk-demo's overlay); `scene` has the materials it was
+  // built from, their textures unchanged.
+  void recordMaterialUpdate(VkCommandBuffer commands, const Scene& scene) const;
+  // Uploads `scene`'s toon lookups (Scene::toonRamp, ::xtoonMap) in place of the ones
+  // drawn so far. No frame may be in flight: the old images are destroyed.
+  void replaceToonLookups(const Scene& scene);
+
   // The shadow maps the last updateFrame() planned for `slot`; no layers: no shadows.
   const ShadowPlan& shadowPlan(uint32_t slot) const { return frames_.at(slot).shadowPlan; }
   // Draws the planned casters' depth into shadow map `layer` of `slot`'s plan: positions

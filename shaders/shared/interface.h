@@ -273,6 +273,17 @@ struct OutlineConstants {
   uvec4 mode;   // x: OUTLINE_MODE_*
 };
 
+// Push constants of celvk-demo's tuning overlay (apps/demo/overlay_pass.h), which draws
+// Dear ImGui's vertex lists: positions in window pixels, clip = position * xy + zw (the
+// view's offset in the window folded into zw). Its vertices are ImGui's ImDrawVert.
+struct OverlayConstants {
+  vec4 transform;
+};
+#define LOCATION_OVERLAY_POSITION 0  // vec2, window pixels
+#define LOCATION_OVERLAY_TEXCOORD 1  // vec2, into the font atlas
+#define LOCATION_OVERLAY_COLOR 2     // RGBA8 UNORM, red in the low byte
+#define BINDING_OVERLAY_FONT 0       // set 0: the font atlas, RGBA8, sampled bilinear
+
 // Push constants of the inverted-hull outline, after the DrawConstants that GpuScene::draw
 // pushes for every object (16 of the 128 bytes every Vulkan device guarantees).
 #define HULL_OUTLINE_CONSTANTS_OFFSET 112

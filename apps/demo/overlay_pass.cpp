@@ -1,0 +1,179 @@
+// Pipeline, font atlas, buffers and recording of the tuning overlay (shaders/overlay.*).
+#include "demo/overlay_pass.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+
+#include <imgui.h>
+
+#include "core/barriers.h"
+#include "core/check.h"
+#include "core/context.h"
+#include "core/descriptors.h"
+#include "core/shader_module.h"
+#include "render/gpu_layout.h"
+#include "render/gpu_texture.h"
+#include "render/graphics_pipeline.h"
+
+namespace celvk {
+namespace {
+
+static_assert(sizeof(ImDrawIdx) == 2, "the overlay binds ImGui's indices as 16-bit");
+constexpr std::array<VkVertexInputAttributeDescription, 3> kOverlayAttributes{{
+    {LOCATION_OVERLAY_POSITION, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, pos)},
+    {LOCATION_OVERLAY_TEXCOORD, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, uv)},
+    // ImU32 colours are IM_COL32: red in the low byte, R8G8B8A8_UNORM's memory order.
+    {LOCATION_OVERLAY_COLOR, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(ImDrawVert, col)},
+}};
+constexpr VkVertexInputBindingDescription kOverlayBinding{
+    .binding = 0, .stride = sizeof(ImDrawVert), .inputRate = VK_VERTEX_INPUT_RATE_VERTEX};
+
+// Room for `bytes` in `buffer`, replaced by one twice as large as needed when it is short:
+// the lists grow as headers open, and a few doublings cover any panel.
+void reserve(const Context& context, Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage) {
+  if (buffer.size >= bytes && buffer.get() != VK_NULL_HANDLE) return;
+  buffer = createBuffer(context, std::max<VkDeviceSize>(bytes * 2, 64 * 1024), usage,
+                        MemoryUse::Upload);
+}
+
+}  // namespace
+
+OverlayPass::OverlayPass(const Context& context, const std::filesystem::path& shaderDirectory,
+                         VkFormat colorFormat, std::uint32_t slots, const RgbaImage& font)
+    : context_(context), slots_(slots) {
+  VkDevice device = context.device();
+  const VkDescriptorSetLayoutBinding binding{
+      .binding = BINDING_OVERLAY_FONT,
+      .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+      .descriptorCount = 1,
+      .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT};
+  const VkDescriptorSetLayoutCreateInfo setLayoutInfo{
+      .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+      .bindingCount = 1,
+      .pBindings = &binding};
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorSetLayout(device, &setLayoutInfo, nullptr, &setLayout));
+  setLayout_ = DescriptorSetLayoutHandle(device, setLayout);
+  const VkPushConstantRange pushRange{.stageFlags = VK_SHADER_STAGE_VERTEX_BIT,
+                                      .offset = 0,
+                                      .size = sizeof(gpu::OverlayConstants)};
+  layout_ = createPipelineLayout(device, {&setLayout, 1}, pushRange);
+
+  const ShaderModuleHandle vertexModule =
+      createShaderModule(device, shaderDirectory / "overlay.vert.spv");
+  const ShaderModuleHandle fragmentModule =
+      createShaderModule(device, shaderDirectory / "overlay.frag.spv");
+  // "Over" blending of premultiplied-by-alpha-free colours, as ImGui's backends draw; the
+  // target's alpha is kept (the window ignores it, and the scene's is 1).
+  const VkPipelineColorBlendAttachmentState over{
+      .blendEnable = VK_TRUE,
+      .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
+      .dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+      .colorBlendOp = VK_BLEND_OP_ADD,
+      .srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO,
+      .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
+      .alphaBlendOp = VK_BLEND_OP_ADD,
+      .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                        VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
+  GraphicsPipelineDescription description{.vertexShader = vertexModule.get(),
+                                          .fragmentShader = fragmentModule.get(),
+                                          .vertexBindings = {&kOverlayBinding, 1},
+                                          .vertexAttributes = kOverlayAttributes,
+                                          .colorFormats = {&colorFormat, 1},
+                                          .layout = layout_.get(),
+                                          .cache = context.pipelineCache()};
+  description.blend = {&over, 1};
+  pipeline_ = createGraphicsPipeline(device, description);
+
+  font_ = uploadImage(context, {font.width, font.height}, VK_FORMAT_R8G8B8A8_UNORM,
+                      font.pixels.data(), font.pixels.size(), "the overlay's font atlas");
+  sampler_ = createSampler(context, TextureFilter::Linear, TextureFilter::Linear,
+                           TextureWrap::ClampToEdge, TextureWrap::ClampToEdge);
+  SamplerSet samplerSet = createSamplerSet(device, setLayout);
+  pool_ = std::move(samplerSet.pool);
+  set_ = samplerSet.set;
+  writeSamplerSet(device, set_, BINDING_OVERLAY_FONT, sampler_.get(), font_.view.get());
+}
+
+void OverlayPass::upload(std::uint32_t slot, const ImDrawData& lists) {
+  SlotBuffers& buffers = slots_.at(slot);
+  const auto vertexBytes = VkDeviceSize(lists.TotalVtxCount) * sizeof(ImDrawVert);
+  const auto indexBytes = VkDeviceSize(lists.TotalIdxCount) * sizeof(ImDrawIdx);
+  if (vertexBytes == 0 || indexBytes == 0) return;
+  reserve(context_, buffers.vertices, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  reserve(context_, buffers.indices, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  auto* vertices = static_cast<ImDrawVert*>(buffers.vertices.mapped);
+  auto* indices = static_cast<ImDrawIdx*>(buffers.indices.mapped);
+  for (int i = 0; i < lists.CmdListsCount; ++i) {
+    const ImDrawList& list = *lists.CmdLists[i];
+    std::memcpy(vertices, list.VtxBuffer.Data, std::size_t(list.VtxBuffer.Size) * sizeof(*vertices));
+    std::memcpy(indices, list.IdxBuffer.Data, std::size_t(list.IdxBuffer.Size) * sizeof(*indices));
+    vertices += list.VtxBuffer.Size;
+    indices += list.IdxBuffer.Size;
+  }
+}
+
+void OverlayPass::record(VkCommandBuffer commands, std::uint32_t slot, const Image& target,
+                         std::int32_t x, const ImDrawData& lists) const {
+  const SlotBuffers& buffers = slots_.at(slot);
+  if (lists.TotalIdxCount == 0 || buffers.vertices.get() == VK_NULL_HANDLE) return;
+  const VkExtent2D extent = target.extent;
+  transitionImage(commands, target.get(), VK_IMAGE_ASPECT_COLOR_BIT, image_state::kTransferSource,
+                  image_state::kColorAttachment);
+  const VkRenderingAttachmentInfo colorAttachment{
+      .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+      .imageView = target.view.get(),
+      .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+      .loadOp = VK_ATTACHMENT_LOAD_OP_LOAD,
+      .storeOp = VK_ATTACHMENT_STORE_OP_STORE};
+  const VkRenderingInfo renderingInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                                      .renderArea = {{0, 0}, extent},
+                                      .layerCount = 1,
+                                      .colorAttachmentCount = 1,
+                                      .pColorAttachments = &colorAttachment};
+  vkCmdBeginRendering(commands, &renderingInfo);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+  const VkViewport viewport{
+      .width = float(extent.width), .height = float(extent.height), .maxDepth = 1.0f};
+  vkCmdSetViewport(commands, 0, 1, &viewport);
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set_, 0,
+                          nullptr);
+  const VkBuffer vertexBuffer = buffers.vertices.get();
+  const VkDeviceSize zero = 0;
+  vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &zero);
+  vkCmdBindIndexBuffer(commands, buffers.indices.get(), 0, VK_INDEX_TYPE_UINT16);
+  // Window pixels -> this view's clip space: the view starts at column x of the window.
+  const float width = float(extent.width), height = float(extent.height);
+  const gpu::OverlayConstants constants{
+      .transform = glm::vec4(2.0f / width, 2.0f / height, -1.0f - 2.0f * float(x) / width, -1.0f)};
+  vkCmdPushConstants(commands, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(constants),
+                     &constants);
+  std::uint32_t firstIndex = 0;
+  std::int32_t firstVertex = 0;
+  for (int i = 0; i < lists.CmdListsCount; ++i) {
+    const ImDrawList& list = *lists.CmdLists[i];
+    for (const ImDrawCmd& command : list.CmdBuffer) {
+      // The clip rectangle in window pixels, moved into the view and cut to it.
+      const float x0 = std::max(command.ClipRect.x - float(x), 0.0f);
+      const float y0 = std::max(command.ClipRect.y, 0.0f);
+      const float x1 = std::min(command.ClipRect.z - float(x), width);
+      const float y1 = std::min(command.ClipRect.w, height);
+      if (x1 > x0 && y1 > y0 && command.ElemCount > 0) {
+        const VkRect2D scissor{{std::int32_t(x0), std::int32_t(y0)},
+                               {std::uint32_t(x1 - std::int32_t(x0) + 0.5f),
+                                std::uint32_t(y1 - std::int32_t(y0) + 0.5f)}};
+        vkCmdSetScissor(commands, 0, 1, &scissor);
+        vkCmdDrawIndexed(commands, command.ElemCount, 1, firstIndex + command.IdxOffset,
+                         firstVertex + std::int32_t(command.VtxOffset), 0);
+      }
+    }
+    firstIndex += std::uint32_t(list.IdxBuffer.Size);
+    firstVertex += list.VtxBuffer.Size;
+  }
+  vkCmdEndRendering(commands);
+  transitionImage(commands, target.get(), VK_IMAGE_ASPECT_COLOR_BIT, image_state::kColorAttachment,
+                  image_state::kTransferSource);
+}
+
+}  // namespace celvk

@@ -1,0 +1,110 @@
+// celvk-demo's tuning overlay: a Dear ImGui panel over the window with a control for every
+// state the keys reach (and the colours, thresholds and sizes no key does), the per-pass
+// GPU times and the CPU's as scrolling plots, and "Save scene". One state: the controls
+// read and change the DemoController's state each frame, so a key press shows in its
+// control at once and a control does what its key would. Drawn by OverlayPass.
+//
+// Dear ImGui 1.86 (Debian's libimgui-dev) keeps input as state, not as a queue: a press and
+// a release in one frame would be lost. The window's events are queued here and applied
+// at most one button or key change a frame, as later ImGui versions do themselves.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "demo/demo_window.h"
+#include "render/frame_loop.h"
+#include "scene/rgba_image.h"
+
+struct ImDrawData;
+struct ImGuiContext;
+
+namespace celvk {
+
+// What the panel shows beyond the controller's state.
+struct OverlayInfo {
+  std::string device;       // "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string driver;       // "Mesa 22.3.6, Vulkan 1.3.230"
+  std::string presentPath;  // "x11-shm (no swapchain)"
+  const std::deque<FrameTimes>* history = nullptr;  // the last frames, oldest first
+  std::string animation;                            // the clip playing, or empty
+};
+
+// What the panel asks the app to do this frame.
+struct OverlayRequests {
+  std::optional<DemoAction> action;  // Screenshot, SaveScene, Help...
+  bool materialsChanged = false;     // the shown model's material colours were edited
+  std::string rampFile;              // "Load" pressed by the ramp's file field
+  std::string xtoonFile;             // and by X-Toon's
+};
+
+class TuningOverlay {
+ public:
+  // The frames of history the plots show.
+  static constexpr std::size_t kHistoryFrames = 240;
+
+  explicit TuningOverlay(bool shown);
+  ~TuningOverlay();
+  TuningOverlay(const TuningOverlay&) = delete;
+  TuningOverlay& operator=(const TuningOverlay&) = delete;
+
+  // ImGui's font atlas (its default font), for OverlayPass.
+  RgbaImage fontAtlas() const;
+
+  bool shown() const { return shown_; }
+  void setShown(bool shown) { shown_ = shown; }
+
+  // Takes a window event: queued for the panel when it is meant for it. Returns true when
+  // the controller must not see it (a press or drag on the panel, a key while a text field
+  // has the keyboard, the wheel over the panel).
+  bool take(const InputEvent& event);
+
+  // One ImGui frame over the controller's state for a window of `size`; `seconds` since
+  // the last. Hidden, it builds nothing and drawData() is null.
+  OverlayRequests build(DemoController& controller, const OverlayInfo& info, VkExtent2D size,
+                        double seconds);
+  const ImDrawData* drawData() const;
+
+  // The path the save button writes to (a text field of the panel) and the line shown
+  // under it: the saved file's path or why it could not be written.
+  std::string savePath() const { return savePath_; }
+  void setSaveMessage(const std::string& message) { saveMessage_ = message; }
+  // The line under the toon lookups' file fields: what loading one did.
+  void setToonMessage(const std::string& message) { toonMessage_ = message; }
+
+  // Every control drawn in the last frame: its label, its rectangle in window pixels and
+  // the value it shows, as JSON ({"controls": {LABEL: {"rect": [x0, y0, x1, y1], "value":
+  // "4"}}}), for tests that click through the X server (the script's overlay-layout).
+  std::string layoutJson() const;
+
+ private:
+  struct ControlRect {
+    std::string label;
+    std::string value;
+    float x0, y0, x1, y1;
+  };
+  void applyQueuedInput();
+  // Notes the last item's rectangle under `label`, with the value it shows.
+  void mark(const std::string& label, const std::string& value = {});
+
+  ImGuiContext* context_ = nullptr;
+  bool shown_ = true;
+  std::deque<InputEvent> queued_;
+  bool pressOnPanel_ = false;  // the button held down went down on the panel
+  float panelX0_ = 0, panelY0_ = 0, panelX1_ = 0, panelY1_ = 0;  // last frame's panel
+  bool wantsMouse_ = false, wantsText_ = false;                  // ImGui's, last frame
+  double pointerX_ = -1.0, pointerY_ = -1.0;
+  std::vector<ControlRect> controls_;
+  std::string savePath_ = "celvk-scene.json";
+  std::string saveMessage_;
+  std::string rampPath_, xtoonPath_;
+  std::string toonMessage_;
+  bool built_ = false;  // a frame was rendered (drawData valid)
+};
+
+}  // namespace celvk

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Run inside an X server (xvfb-run): starts celvk-demo with the tuning overlay, and for each
+# X,Y given clicks there through XTEST (as a user's mouse would), then presses F12; one F12
+# before the first click. Then Escape. The screenshots go to OUTPUT_FOLDER as the demo names
+# them (celvk-screenshot-0000.png is the one before any click). Exits with the demo's code.
+# Usage: click_overlay.sh CELVK_DEMO OUTPUT_FOLDER "DEMO FLAGS" X,Y...
+set -euo pipefail
+demo=$1
+folder=$2
+flags=$3
+shift 3
+# shellcheck disable=SC2086  # the flags are words
+"$demo" $flags --screenshot-dir "$folder" &
+pid=$!
+trap 'kill $pid 2>/dev/null || true' EXIT
+window=$(timeout 60 xdotool search --sync --name celvk-demo | head -1)
+# The title shows the status line (" M=") once frames are drawn.
+timeout 60 bash -c "until xdotool getwindowname '$window' | grep -q ' M='; do sleep 0.2; done"
+sleep 1
+xdotool mousemove --window "$window" 700 500 key F12
+sleep 1
+for point in "$@"; do
+  echo "click test: click at $point"
+  xdotool mousemove --window "$window" "${point%,*}" "${point#*,}" click 1
+  sleep 1
+  # F12 with the pointer off the panel, where it goes to the controller.
+  xdotool mousemove --window "$window" 700 500 key F12
+  sleep 1
+done
+xdotool key Escape
+status=0
+wait $pid || status=$?
+trap - EXIT
+exit $status

@@ -1,0 +1,170 @@
+// celvk-demo's tuning overlay end to end under Xvfb: shown by default and hidden by F2, left
+// out of screenshots and in the window's capture on both present paths (split view, resized
+// to 1x1 and back); clicks through the X server on its controls do what the keys do, and
+// keys move its controls; the saved scene renders in celvk-render as the demo's screenshot.
+// Validation (with synchronization validation) is on in every run: exit code 0 means zero
+// messages.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "demo/demo_test_fixture.h"
+#include "support/image_compare.h"
+
+namespace celvk::test {
+namespace {
+
+class OverlayTest : public DemoWindowTest {
+ protected:
+  // The overlay's controls as the script's overlay-layout wrote them.
+  nlohmann::json layout(const std::string& name) const {
+    return nlohmann::json::parse(slurp(file(name)))["controls"];
+  }
+  // "X,Y": the middle of a control, where a click lands on it.
+  static std::string centreOf(const nlohmann::json& controls, const std::string& label) {
+    const nlohmann::json& rect = controls.at(label).at("rect");
+    const int x = int((rect[0].get<double>() + rect[2].get<double>()) / 2.0);
+    const int y = int((rect[1].get<double>() + rect[3].get<double>()) / 2.0);
+    return std::to_string(x) + "," + std::to_string(y);
+  }
+};
+
+TEST_F(OverlayTest, ShownByDefaultHiddenByF2AndLeftOutOfScreenshots) {
+  for (const std::string path : {"x11-shm", "swapchain --present-mode immediate"}) {
+    SCOPED_TRACE(path);
+    const std::string name = path.substr(0, path.find(' '));
+    const auto png = [&](const std::string& what) { return file(name + "-" + what + ".png"); };
+    writeText("script.txt", "2 key Tab\n3 resize 1x1\n5 resize 400x300\n8 screenshot " +
+                                png("shown-frame").string() + "\n8 capture " +
+                                png("shown-window").string() + "\n9 key F2\n11 screenshot " +
+                                png("hidden-frame").string() + "\n11 capture " +
+                                png("hidden-window").string() + "\n12 quit\n");
+    const ProcessResult result = runDemo("--size 400x300 --present-path " + path + " --script '" +
+                                         file("script.txt").string() + "'");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const RgbaImage shownFrame = screenshot(name + "-shown-frame.png");
+    const RgbaImage shownWindow = screenshot(name + "-shown-window.png");
+    const RgbaImage hiddenFrame = screenshot(name + "-hidden-frame.png");
+    const RgbaImage hiddenWindow = screenshot(name + "-hidden-window.png");
+    ASSERT_EQ(shownWindow.width, 400u);
+    ASSERT_EQ(shownWindow.height, 300u);
+    // The panel covers much of a 400x300 window, across both halves of the split view.
+    EXPECT_GT(differingPixels(shownFrame, shownWindow), 20000u) << "the overlay is not shown";
+    RgbaImage rightFrame = shownFrame, rightWindow = shownWindow;
+    for (std::uint32_t y = 0; y < 300; ++y)
+      for (std::uint32_t x = 0; x < 200; ++x)
+        for (int c = 0; c < 4; ++c)
+          rightFrame.pixels[(y * 400 + x) * 4 + c] = rightWindow.pixels[(y * 400 + x) * 4 + c] = 0;
+    EXPECT_GT(differingPixels(rightFrame, rightWindow), 2000u) << "not drawn over the right view";
+    EXPECT_EQ(differingPixels(hiddenFrame, hiddenWindow), 0u) << "F2 does not hide the overlay";
+    EXPECT_EQ(differingPixels(shownFrame, hiddenFrame), 0u) << "a screenshot has the overlay";
+    EXPECT_GT(statsOf(shownFrame, 0, 200).objectPixels, 1000u);
+    EXPECT_GT(statsOf(shownFrame, 200, 400).objectPixels, 1000u);
+  }
+}
+
+TEST_F(OverlayTest, ClicksOnControlsDoWhatTheKeysDoAndKeysMoveTheControls) {
+  const std::string flags = "--size 800x700 --model builtin:knot";
+  // Where the controls are (the panel's layout is the same on every run of one size), and
+  // the M slider following the = key.
+  writeText("layout.txt", "3 overlay-layout " + file("layout.json").string() +
+                              "\n4 key =\n6 overlay-layout " + file("after-key.json").string() +
+                              "\n7 quit\n");
+  ProcessResult result = runDemo(flags + " --script '" + file("layout.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const nlohmann::json before = layout("layout.json"), after = layout("after-key.json");
+  EXPECT_EQ(before.at("M (bands)").at("value"), "4");
+  EXPECT_EQ(after.at("M (bands)").at("value"), "5") << "the = key does not move the M slider";
+  EXPECT_EQ(before.at("Lighting").at("value"), "on");
+  EXPECT_EQ(before.at("Outline").at("value"), "off");
+
+  // The lighting and outline check boxes clicked through the X server...
+  result = runProgram(CELVK_XVFB_RUN,
+                      xvfbRunFlags() + "bash '" + std::string(CELVK_CLICK_SCRIPT) + "' '" +
+                          std::string(CELVK_DEMO_EXE) + "' '" + folder_.string() + "' '" + flags +
+                          "' " + centreOf(before, "Lighting") + " " + centreOf(before, "Outline"),
+                      "CELVK_VALIDATION=1", folder_ / "run");
+  ASSERT_EQ(result.exitCode, 0) << result.out << result.err;
+  // ...and their keys, L and O, pressed instead.
+  writeText("keys.txt", "2 key L\n3 screenshot " + file("key-l.png").string() +
+                            "\n4 key O\n5 screenshot " + file("key-l-o.png").string() +
+                            "\n6 quit\n");
+  result = runDemo(flags + " --script '" + file("keys.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+
+  const RgbaImage start = screenshot("celvk-screenshot-0000.png");
+  const RgbaImage clickedLighting = screenshot("celvk-screenshot-0001.png");
+  const RgbaImage clickedOutline = screenshot("celvk-screenshot-0002.png");
+  EXPECT_GT(differingPixels(start, clickedLighting), 1000u) << "the click changed nothing";
+  EXPECT_EQ(differingPixels(clickedLighting, screenshot("key-l.png")), 0u)
+      << "clicking Lighting is not what L does";
+  EXPECT_GT(differingPixels(clickedLighting, clickedOutline), 100u) << "the click changed nothing";
+  EXPECT_EQ(differingPixels(clickedOutline, screenshot("key-l-o.png")), 0u)
+      << "clicking Outline is not what O does";
+}
+
+// Keys and drags change M, the outline, toon options and the camera; the saved scene file,
+// rendered by celvk-render at the window's size, is the demo's screenshot, and the demo
+// opens it again with the same picture.
+TEST_F(OverlayTest, ASavedSceneRendersAsTheScreenshot) {
+  const std::string size = "480x360";
+  writeText("script.txt", "2 key =\n2 key =\n3 key O\n3 key Shift+O\n3 key Z\n4 key U\n4 key I\n"
+                          "5 drag left 40 -15\n5 scroll 1\n6 key Y\n8 screenshot " +
+                              file("demo.png").string() + "\n8 save-scene " +
+                              file("saved.json").string() + "\n9 quit\n");
+  ProcessResult result = runDemo("--size " + size + " --model builtin:knot --script '" +
+                                 file("script.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.out.find("scene saved " + file("saved.json").string()), std::string::npos)
+      << result.out;
+
+  result = runProgram(CELVK_RENDER_EXE,
+                      "--scene '" + file("saved.json").string() + "' --size " + size + " --out '" +
+                          file("render.png").string() + "'",
+                      "CELVK_VALIDATION=1", folder_ / "run");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const RgbaImage demo = screenshot("demo.png");
+  const ImageDifference rendered = compareImages(readImage(file("render.png")), demo);
+  EXPECT_TRUE(rendered.sizesMatch);
+  EXPECT_LE(rendered.differingFraction, kMaxDifferingFraction)
+      << rendered.differingPixels << " pixels differ";
+
+  writeText("reopen.txt", "3 screenshot " + file("reopened.png").string() + "\n4 quit\n");
+  result = runDemo("--size " + size + " --scene '" + file("saved.json").string() + "' --script '" +
+                   file("reopen.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const ImageDifference reopened = compareImages(screenshot("reopened.png"), demo);
+  EXPECT_LE(reopened.differingFraction, kMaxDifferingFraction)
+      << reopened.differingPixels << " pixels differ";
+}
+
+TEST_F(OverlayTest, ASceneThatCannotBeWrittenIsOneLineAndNoFile) {
+  const std::filesystem::path target = file("missing-folder") / "saved.json";
+  writeText("script.txt", "2 save-scene " + target.string() + "\n3 quit\n");
+  const ProcessResult result =
+      runDemo("--size 160x120 --script '" + file("script.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;  // the demo goes on; the panel says it too
+  EXPECT_NE(result.err.find(target.string()), std::string::npos) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(file("missing-folder")));
+}
+
+TEST_F(OverlayTest, TheBenchmarkTimesTheOverlayOnlyWhenAskedFor) {
+  for (const bool on : {true, false}) {
+    SCOPED_TRACE(on ? "--overlay on" : "default");
+    const ProcessResult result = runDemo(std::string("--benchmark --frames 10 --warmup 2 ") +
+                                         "--size 320x180" + (on ? " --overlay on" : ""));
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_EQ(result.out.find("\n  overlay ") != std::string::npos, on) << result.out;
+  }
+  const ProcessResult bad = runDemo("--overlay maybe");
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("--overlay: expected on or off, not 'maybe'"), std::string::npos)
+      << bad.err;
+}
+
+}  // namespace
+}  // namespace celvk::test
