@@ -65,6 +65,7 @@ add_executable(celvk_unit_tests
   unit/camera_test.cpp
   unit/demo_controller_test.cpp
   unit/demo_options_test.cpp
+  unit/demo_scene_test.cpp
   unit/gltf_edge_cases_test.cpp
   unit/gltf_loader_test.cpp
   unit/gpu_layout_test.cpp

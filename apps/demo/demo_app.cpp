@@ -178,7 +178,6 @@ class DemoApp {
   TuningOverlay overlay_;
   OverlayPass overlayPass_;
   OverlayInfo overlayInfo_;
-  std::optional<Clock::time_point> lastOverlayBuild_;
   bool materialsEdited_ = false;  // the overlay changed a material: copied in the next frame
   Clock::time_point lastTitle_ = Clock::now();
   std::unique_ptr<ShaderReloader> shaderReloader_;  // null: no hot reload
@@ -386,6 +385,9 @@ DemoApp::~DemoApp() {
 void DemoApp::handleInput() {
   for (const InputEvent& event : window_.takeEvents()) {
     if (overlay_.take(event)) continue;  // a click on the panel, a key for its text field
+    if (event.kind == InputEvent::Kind::Key || event.kind == InputEvent::Kind::Drag ||
+        event.kind == InputEvent::Kind::Scroll)
+      overlay_.refresh();  // the state changes: its controls show it in this frame
     switch (event.kind) {
       case InputEvent::Kind::Key:
         onAction(controller_.onKey(event.chord));
@@ -407,6 +409,7 @@ void DemoApp::applyScript() {
   while (nextScriptEvent_ < script_.size() && script_[nextScriptEvent_].frame <= frame_ &&
          screenshots_.empty() && captures_.empty()) {
     const ScriptEvent& event = script_[nextScriptEvent_++];
+    overlay_.refresh();
     switch (event.kind) {
       case ScriptEvent::Kind::Key:
         onAction(controller_.onKey(event.chord));
@@ -622,11 +625,11 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   // Screenshots are the picture without the overlay: read back before it is drawn.
   if (screenshotFrame_)
     for (const View& view : views_) view.renderer->recordReadback(commands);
-  if (const ImDrawData* lists = overlay_.drawData()) {
-    overlayPass_.upload(slotIndex, *lists);
+  if (const OverlayPass::Frame overlay = overlay_.drawFrame(); overlay.lists) {
     clock.time(commands, Pass::Overlay, [&] {
+      overlayPass_.prepare(commands, slotIndex, overlay);
       for (const View& view : views_)
-        overlayPass_.record(commands, slotIndex, view.renderer->colorTarget(), view.x, *lists);
+        overlayPass_.record(commands, slotIndex, view.renderer->colorTarget(), view.x, overlay);
     });
   }
   if (shm_)
@@ -785,15 +788,11 @@ void DemoApp::writeScreenshot(const std::string& path) {
 }
 
 void DemoApp::buildOverlay() {
-  const Clock::time_point now = Clock::now();
-  const double seconds =
-      lastOverlayBuild_ ? millisecondsBetween(*lastOverlayBuild_, now) / 1000.0 : 1.0 / 60.0;
-  lastOverlayBuild_ = now;
   overlayInfo_.presentPath = presentDescription();
   overlayInfo_.history = &history_;
   overlayInfo_.animation = controller_.animationStatus();
   const OverlayRequests requests =
-      overlay_.build(controller_, overlayInfo_, presentExtent(), seconds);
+      overlay_.build(controller_, overlayInfo_, presentExtent());
   materialsEdited_ = materialsEdited_ || requests.materialsChanged;
   if (!requests.rampFile.empty()) loadToonLookup(requests.rampFile, true);
   if (!requests.xtoonFile.empty()) loadToonLookup(requests.xtoonFile, false);

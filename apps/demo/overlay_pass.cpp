@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 
 #include <imgui.h>
@@ -41,7 +42,7 @@ void reserve(const Context& context, Buffer& buffer, VkDeviceSize bytes, VkBuffe
 
 OverlayPass::OverlayPass(const Context& context, const std::filesystem::path& shaderDirectory,
                          VkFormat colorFormat, std::uint32_t slots, const RgbaImage& font)
-    : context_(context), slots_(slots) {
+    : context_(context), colorFormat_(colorFormat), slots_(slots) {
   VkDevice device = context.device();
   const VkDescriptorSetLayoutBinding binding{
       .binding = BINDING_OVERLAY_FONT,
@@ -96,8 +97,10 @@ OverlayPass::OverlayPass(const Context& context, const std::filesystem::path& sh
   writeSamplerSet(device, set_, BINDING_OVERLAY_FONT, sampler_.get(), font_.view.get());
 }
 
-void OverlayPass::upload(std::uint32_t slot, const ImDrawData& lists) {
+void OverlayPass::prepare(VkCommandBuffer commands, std::uint32_t slot, const Frame& frame) {
   SlotBuffers& buffers = slots_.at(slot);
+  if (!frame.lists || buffers.version == frame.version) return;
+  const ImDrawData& lists = *frame.lists;
   const auto vertexBytes = VkDeviceSize(lists.TotalVtxCount) * sizeof(ImDrawVert);
   const auto indexBytes = VkDeviceSize(lists.TotalIdxCount) * sizeof(ImDrawIdx);
   if (vertexBytes == 0 || indexBytes == 0) return;
@@ -112,27 +115,40 @@ void OverlayPass::upload(std::uint32_t slot, const ImDrawData& lists) {
     vertices += list.VtxBuffer.Size;
     indices += list.IdxBuffer.Size;
   }
-}
+  buffers.version = frame.version;
 
-void OverlayPass::record(VkCommandBuffer commands, std::uint32_t slot, const Image& target,
-                         std::int32_t x, const ImDrawData& lists) const {
-  const SlotBuffers& buffers = slots_.at(slot);
-  if (lists.TotalIdxCount == 0 || buffers.vertices.get() == VK_NULL_HANDLE) return;
-  const VkExtent2D extent = target.extent;
-  transitionImage(commands, target.get(), VK_IMAGE_ASPECT_COLOR_BIT, image_state::kTransferSource,
-                  image_state::kColorAttachment);
+  const VkExtent2D extent = frame.panelRect.extent;
+  if (extent.width == 0 || extent.height == 0) return;
+  if (buffers.panel.extent.width != extent.width || buffers.panel.extent.height != extent.height)
+    buffers.panel = createImage(context_, extent, colorFormat_,
+                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                VK_IMAGE_ASPECT_COLOR_BIT);
+  // Its last copy was in this slot's last frame, which is complete: the old picture is
+  // discarded (UNDEFINED) and the panel drawn afresh over black.
+  transitionImage(commands, buffers.panel.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                  image_state::kUndefined, image_state::kColorAttachment);
   const VkRenderingAttachmentInfo colorAttachment{
       .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-      .imageView = target.view.get(),
+      .imageView = buffers.panel.view.get(),
       .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-      .loadOp = VK_ATTACHMENT_LOAD_OP_LOAD,
-      .storeOp = VK_ATTACHMENT_STORE_OP_STORE};
+      .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+      .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+      .clearValue = {.color = {{0.0f, 0.0f, 0.0f, 1.0f}}}};
   const VkRenderingInfo renderingInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                                       .renderArea = {{0, 0}, extent},
                                       .layerCount = 1,
                                       .colorAttachmentCount = 1,
                                       .pColorAttachments = &colorAttachment};
   vkCmdBeginRendering(commands, &renderingInfo);
+  drawLists(commands, buffers, frame, true, extent, frame.panelRect.offset);
+  vkCmdEndRendering(commands);
+  transitionImage(commands, buffers.panel.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                  image_state::kColorAttachment, image_state::kTransferSource);
+}
+
+void OverlayPass::drawLists(VkCommandBuffer commands, const SlotBuffers& buffers,
+                            const Frame& frame, bool panel, VkExtent2D extent,
+                            VkOffset2D origin) const {
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
   const VkViewport viewport{
       .width = float(extent.width), .height = float(extent.height), .maxDepth = 1.0f};
@@ -143,26 +159,27 @@ void OverlayPass::record(VkCommandBuffer commands, std::uint32_t slot, const Ima
   const VkDeviceSize zero = 0;
   vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &zero);
   vkCmdBindIndexBuffer(commands, buffers.indices.get(), 0, VK_INDEX_TYPE_UINT16);
-  // Window pixels -> this view's clip space: the view starts at column x of the window.
+  // Window pixels -> this target's clip space: its pixel (0, 0) is the window's `origin`.
   const float width = float(extent.width), height = float(extent.height);
   const gpu::OverlayConstants constants{
-      .transform = glm::vec4(2.0f / width, 2.0f / height, -1.0f - 2.0f * float(x) / width, -1.0f)};
+      .transform = glm::vec4(2.0f / width, 2.0f / height, -1.0f - 2.0f * float(origin.x) / width,
+                             -1.0f - 2.0f * float(origin.y) / height)};
   vkCmdPushConstants(commands, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(constants),
                      &constants);
+  const ImDrawData& lists = *frame.lists;
   std::uint32_t firstIndex = 0;
   std::int32_t firstVertex = 0;
   for (int i = 0; i < lists.CmdListsCount; ++i) {
     const ImDrawList& list = *lists.CmdLists[i];
-    for (const ImDrawCmd& command : list.CmdBuffer) {
-      // The clip rectangle in window pixels, moved into the view and cut to it.
-      const float x0 = std::max(command.ClipRect.x - float(x), 0.0f);
-      const float y0 = std::max(command.ClipRect.y, 0.0f);
-      const float x1 = std::min(command.ClipRect.z - float(x), width);
-      const float y1 = std::min(command.ClipRect.w, height);
-      if (x1 > x0 && y1 > y0 && command.ElemCount > 0) {
-        const VkRect2D scissor{{std::int32_t(x0), std::int32_t(y0)},
-                               {std::uint32_t(x1 - std::int32_t(x0) + 0.5f),
-                                std::uint32_t(y1 - std::int32_t(y0) + 0.5f)}};
+    if ((&list == frame.panel) == panel) {
+      for (const ImDrawCmd& command : list.CmdBuffer) {
+        // The clip rectangle in window pixels, moved into the target and cut to it.
+        const auto x0 = std::int32_t(std::max(std::floor(command.ClipRect.x) - float(origin.x), 0.0f));
+        const auto y0 = std::int32_t(std::max(std::floor(command.ClipRect.y) - float(origin.y), 0.0f));
+        const auto x1 = std::int32_t(std::min(std::ceil(command.ClipRect.z) - float(origin.x), width));
+        const auto y1 = std::int32_t(std::min(std::ceil(command.ClipRect.w) - float(origin.y), height));
+        if (x1 <= x0 || y1 <= y0 || command.ElemCount == 0) continue;
+        const VkRect2D scissor{{x0, y0}, {std::uint32_t(x1 - x0), std::uint32_t(y1 - y0)}};
         vkCmdSetScissor(commands, 0, 1, &scissor);
         vkCmdDrawIndexed(commands, command.ElemCount, 1, firstIndex + command.IdxOffset,
                          firstVertex + std::int32_t(command.VtxOffset), 0);
@@ -171,8 +188,58 @@ void OverlayPass::record(VkCommandBuffer commands, std::uint32_t slot, const Ima
     firstIndex += std::uint32_t(list.IdxBuffer.Size);
     firstVertex += list.VtxBuffer.Size;
   }
-  vkCmdEndRendering(commands);
-  transitionImage(commands, target.get(), VK_IMAGE_ASPECT_COLOR_BIT, image_state::kColorAttachment,
+}
+
+void OverlayPass::record(VkCommandBuffer commands, std::uint32_t slot, const Image& target,
+                         std::int32_t x, const Frame& frame) const {
+  const SlotBuffers& buffers = slots_.at(slot);
+  if (!frame.lists || buffers.version != frame.version) return;  // nothing prepared
+  const VkExtent2D extent = target.extent;
+  // The panel's part in this view's columns [x, x + width).
+  const VkRect2D& panel = frame.panelRect;
+  const std::int32_t x0 = std::max(panel.offset.x, x);
+  const std::int32_t x1 = std::min(panel.offset.x + std::int32_t(panel.extent.width),
+                                   x + std::int32_t(extent.width));
+  const std::int32_t y0 = std::max(panel.offset.y, 0);
+  const std::int32_t y1 =
+      std::min(panel.offset.y + std::int32_t(panel.extent.height), std::int32_t(extent.height));
+  const bool copies = buffers.panel.get() != VK_NULL_HANDLE && x1 > x0 && y1 > y0;
+  const bool popups = frame.lists->CmdListsCount > (frame.panel ? 1 : 0);
+  if (!copies && !popups) return;
+  ImageState state = image_state::kTransferSource;
+  if (copies) {
+    transitionImage(commands, target.get(), VK_IMAGE_ASPECT_COLOR_BIT, state,
+                    image_state::kTransferDestination);
+    state = image_state::kTransferDestination;
+    const VkImageCopy region{
+        .srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+        .srcOffset = {x0 - panel.offset.x, y0 - panel.offset.y, 0},
+        .dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+        .dstOffset = {x0 - x, y0, 0},
+        .extent = {std::uint32_t(x1 - x0), std::uint32_t(y1 - y0), 1}};
+    vkCmdCopyImage(commands, buffers.panel.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                   target.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  }
+  if (popups) {
+    transitionImage(commands, target.get(), VK_IMAGE_ASPECT_COLOR_BIT, state,
+                    image_state::kColorAttachment);
+    state = image_state::kColorAttachment;
+    const VkRenderingAttachmentInfo colorAttachment{
+        .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+        .imageView = target.view.get(),
+        .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+        .loadOp = VK_ATTACHMENT_LOAD_OP_LOAD,
+        .storeOp = VK_ATTACHMENT_STORE_OP_STORE};
+    const VkRenderingInfo renderingInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                                        .renderArea = {{0, 0}, extent},
+                                        .layerCount = 1,
+                                        .colorAttachmentCount = 1,
+                                        .pColorAttachments = &colorAttachment};
+    vkCmdBeginRendering(commands, &renderingInfo);
+    drawLists(commands, buffers, frame, false, extent, {x, 0});
+    vkCmdEndRendering(commands);
+  }
+  transitionImage(commands, target.get(), VK_IMAGE_ASPECT_COLOR_BIT, state,
                   image_state::kTransferSource);
 }
 

@@ -4,10 +4,16 @@
 // One font atlas; per frame slot, host-visible vertex and index buffers that grow as the lists
 // do. It draws after the views' passes and before the copy to the window, so both present
 // paths show it, and a screenshot read back before it does not.
+//
+// The panel is opaque and changes a few times a second (tuning_overlay.h), so it is drawn
+// once per change into an image of each slot and copied over the views in the frames
+// between: on lavapipe, blending its 250 000 pixels each frame cost 2 ms of a 8 ms frame,
+// a copy a tenth of that. Popups (a combo's list, a colour picker) are blended each frame.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "core/handle.h"
@@ -15,6 +21,7 @@
 #include "scene/rgba_image.h"
 
 struct ImDrawData;
+struct ImDrawList;
 
 namespace celvk {
 
@@ -26,23 +33,41 @@ class OverlayPass {
   OverlayPass(const Context& context, const std::filesystem::path& shaderDirectory,
               VkFormat colorFormat, std::uint32_t slots, const RgbaImage& font);
 
-  // Copies this frame's lists into `slot`'s buffers. The slot's last frame must be complete
-  // (its fence waited for): a buffer that grows is replaced.
-  void upload(std::uint32_t slot, const ImDrawData& lists);
+  // What one frame draws: ImGui's lists, which of them is the panel, where the panel is (its
+  // rectangle in window pixels, which it covers opaquely), and the version of the lists, which
+  // changes whenever ImGui built them again.
+  struct Frame {
+    const ImDrawData* lists = nullptr;
+    const ImDrawList* panel = nullptr;
+    VkRect2D panelRect{};
+    std::uint64_t version = 0;
+  };
 
-  // Draws `lists` (as uploaded for `slot`) over `target`, a colour target in
-  // TRANSFER_SRC_OPTIMAL, which it is left in. The target shows the window's columns
-  // [x, x + extent.width): in the split view each view draws its part of the overlay.
+  // Brings `slot`'s buffers and panel image up to `frame`'s version: copies the lists and
+  // draws the panel into the image when the slot has an older one. The slot's last frame
+  // must be complete (its fence waited for): what grows is replaced.
+  void prepare(VkCommandBuffer commands, std::uint32_t slot, const Frame& frame);
+
+  // Copies the panel over `target`, a colour target in TRANSFER_SRC_OPTIMAL, which it is left
+  // in, and draws the other lists over it. The target shows the window's columns
+  // [x, x + extent.width): in the split view each view shows its part of the overlay.
   void record(VkCommandBuffer commands, std::uint32_t slot, const Image& target, std::int32_t x,
-              const ImDrawData& lists) const;
+              const Frame& frame) const;
 
  private:
   struct SlotBuffers {
     Buffer vertices;
     Buffer indices;
+    Image panel;  // the panel as last drawn for this slot, in TRANSFER_SRC_OPTIMAL
+    std::optional<std::uint64_t> version;  // of the lists in the buffers and the panel image
   };
+  // Draws the lists of `frame` that are (`panel`) or are not the panel into `view` of
+  // `extent`, whose pixel (0, 0) is the window's `origin`. Inside a rendering scope.
+  void drawLists(VkCommandBuffer commands, const SlotBuffers& buffers, const Frame& frame,
+                 bool panel, VkExtent2D extent, VkOffset2D origin) const;
 
   const Context& context_;
+  VkFormat colorFormat_;
   DescriptorSetLayoutHandle setLayout_;
   PipelineLayoutHandle layout_;
   PipelineHandle pipeline_;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -98,8 +99,9 @@ TuningOverlay::TuningOverlay(bool shown) : shown_(shown) {
   for (const auto& [imguiKey, code] : kKeyMap) io.KeyMap[imguiKey] = code;
   ImGui::StyleColorsDark();
   ImGuiStyle& style = ImGui::GetStyle();
+  // Square and opaque: OverlayPass copies the panel's rectangle over the picture.
   style.WindowRounding = 0.0f;
-  style.Colors[ImGuiCol_WindowBg].w = 0.85f;
+  style.Colors[ImGuiCol_WindowBg].w = 1.0f;
   unsigned char* pixels = nullptr;
   int width = 0, height = 0;
   io.Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
@@ -134,7 +136,13 @@ bool TuningOverlay::take(const InputEvent& event) {
     case InputEvent::Kind::Pointer:
       pointerX_ = event.dx;
       pointerY_ = event.dy;
-      queued_.push_back(event);
+      // Moves over the picture (orbiting it, say) build nothing: ImGui learns where the
+      // pointer went with its next frame.
+      if (overPanel || pressOnPanel_ || hoveredLastFrame_)
+        queued_.push_back(event);
+      else
+        latePointer_ = event;
+      hoveredLastFrame_ = overPanel;
       return false;
     case InputEvent::Kind::Button: {
       pointerX_ = event.dx;
@@ -212,10 +220,18 @@ void TuningOverlay::mark(const std::string& label, const std::string& value) {
   controls_.push_back({label, value, min.x, min.y, max.x, max.y});
 }
 
-const ImDrawData* TuningOverlay::drawData() const {
-  if (!shown_ || !built_) return nullptr;
+OverlayPass::Frame TuningOverlay::drawFrame() const {
+  if (!shown_ || !built_) return {};
   ImGui::SetCurrentContext(context_);
-  return ImGui::GetDrawData();
+  // The panel's rectangle in whole pixels, inside the window: what OverlayPass copies.
+  const auto x0 = std::int32_t(std::max(std::floor(panelX0_), 0.0f));
+  const auto y0 = std::int32_t(std::max(std::floor(panelY0_), 0.0f));
+  const auto x1 = std::int32_t(std::min(std::ceil(panelX1_), float(builtSize_.width)));
+  const auto y1 = std::int32_t(std::min(std::ceil(panelY1_), float(builtSize_.height)));
+  const VkRect2D rect{{x0, y0},
+                      {std::uint32_t(std::max(x1 - x0, 0)), std::uint32_t(std::max(y1 - y0, 0))}};
+  return {.lists = ImGui::GetDrawData(), .panel = panelList_, .panelRect = rect,
+          .version = version_};
 }
 
 std::string TuningOverlay::layoutJson() const {
@@ -230,7 +246,7 @@ std::string TuningOverlay::layoutJson() const {
 }
 
 OverlayRequests TuningOverlay::build(DemoController& controller, const OverlayInfo& info,
-                                     VkExtent2D size, double seconds) {
+                                     VkExtent2D size) {
   OverlayRequests requests;
   ImGui::SetCurrentContext(context_);
   ImGuiIO& io = ImGui::GetIO();
@@ -238,9 +254,24 @@ OverlayRequests TuningOverlay::build(DemoController& controller, const OverlayIn
     queued_.clear();
     built_ = false;
     wantsMouse_ = wantsText_ = false;
+    refresh_ = true;
     return requests;
   }
+  const auto now = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(now - lastBuild_).count();
+  const bool resized = size.width != builtSize_.width || size.height != builtSize_.height;
+  if (built_ && queued_.empty() && !refresh_ && !resized && seconds < 0.25) return requests;
+  refresh_ = false;
+  lastBuild_ = now;
+  builtSize_ = size;
+  ++version_;
+  if (latePointer_) {
+    io.MousePos = ImVec2(float(latePointer_->dx), float(latePointer_->dy));
+    latePointer_.reset();
+  }
   applyQueuedInput();
+  // More input waiting (one button or key change a frame): the next frame goes on with it.
+  if (!queued_.empty()) refresh_ = true;
   io.DisplaySize = ImVec2(float(size.width), float(size.height));
   io.DeltaTime = float(std::clamp(seconds, 1e-4, 0.5));
   ImGui::NewFrame();
@@ -252,6 +283,7 @@ OverlayRequests TuningOverlay::build(DemoController& controller, const OverlayIn
   ImGui::SetNextWindowPos(ImVec2(8.0f, 8.0f), ImGuiCond_Once);
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, std::min(panelHeight, 900.0f)), ImGuiCond_Once);
   ImGui::Begin("celvk  (F2 hides)", nullptr, ImGuiWindowFlags_NoSavedSettings);
+  panelList_ = ImGui::GetWindowDrawList();
   ImGui::PushItemWidth(-150.0f);
 
   // Shading: the pipelines and M.

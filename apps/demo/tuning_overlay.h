@@ -9,6 +9,7 @@
 // at most one button or key change a frame, as later ImGui versions do themselves.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -18,6 +19,7 @@
 #include <vulkan/vulkan.h>
 
 #include "demo/demo_window.h"
+#include "demo/overlay_pass.h"
 #include "render/frame_loop.h"
 #include "scene/rgba_image.h"
 
@@ -64,11 +66,15 @@ class TuningOverlay {
   // has the keyboard, the wheel over the panel).
   bool take(const InputEvent& event);
 
-  // One ImGui frame over the controller's state for a window of `size`; `seconds` since
-  // the last. Hidden, it builds nothing and drawData() is null.
-  OverlayRequests build(DemoController& controller, const OverlayInfo& info, VkExtent2D size,
-                        double seconds);
-  const ImDrawData* drawData() const;
+  // One ImGui frame over the controller's state for a window of `size`, when there is
+  // something new to show: input for the panel, refresh() called, a new size, or a quarter
+  // of a second gone (the plots and the clip's time move on at that rate). Otherwise the
+  // last frame's lists stand (the same version). Hidden, it builds nothing.
+  OverlayRequests build(DemoController& controller, const OverlayInfo& info, VkExtent2D size);
+  // The state changed outside the panel (a key, a drag, the script): build it again next.
+  void refresh() { refresh_ = true; }
+  // What OverlayPass draws this frame; no lists while hidden.
+  OverlayPass::Frame drawFrame() const;
 
   // The path the save button writes to (a text field of the panel) and the line shown
   // under it: the saved file's path or why it could not be written.
@@ -99,12 +105,19 @@ class TuningOverlay {
   float panelX0_ = 0, panelY0_ = 0, panelX1_ = 0, panelY1_ = 0;  // last frame's panel
   bool wantsMouse_ = false, wantsText_ = false;                  // ImGui's, last frame
   double pointerX_ = -1.0, pointerY_ = -1.0;
+  std::optional<InputEvent> latePointer_;  // the last move off the panel, not yet applied
+  bool hoveredLastFrame_ = false;          // the last move was over the panel
   std::vector<ControlRect> controls_;
   std::string savePath_ = "celvk-scene.json";
   std::string saveMessage_;
   std::string rampPath_, xtoonPath_;
   std::string toonMessage_;
-  bool built_ = false;  // a frame was rendered (drawData valid)
+  bool built_ = false;  // a frame was rendered (ImGui's draw data is valid)
+  bool refresh_ = true;
+  std::uint64_t version_ = 0;  // counts the frames built
+  VkExtent2D builtSize_{};
+  std::chrono::steady_clock::time_point lastBuild_{};
+  const ImDrawList* panelList_ = nullptr;
 };
 
 }  // namespace celvk

@@ -44,8 +44,11 @@ Renderer::Renderer(const Context& context, const ShadingPipelines& pipelines, Vk
     : context_(context),
       pipelines_(pipelines),
       extent_(checkedExtent(context, extent)),
+      // TRANSFER_DST: an app may copy over the picture before presenting it (celvk-demo's
+      // overlay panel, apps/demo/overlay_pass.h).
       color_(createImage(context, extent, pipelines.formats().color,
-                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                             VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                          VK_IMAGE_ASPECT_COLOR_BIT)),
       depth_(createImage(context, extent, pipelines.formats().depth,
                          VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT)),

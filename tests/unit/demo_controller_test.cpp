@@ -70,12 +70,31 @@ TEST(DemoController, KeyChordNamesRoundTrip) {
   EXPECT_EQ(parseKeyChord("n"), (KeyChord{letterKey('N'), false}));
 }
 
+TEST(DemoController, CtrlChordsParseAndRoundTrip) {
+  EXPECT_EQ(parseKeyChord("Ctrl+S"), (KeyChord{letterKey('S'), false, true}));
+  EXPECT_EQ(parseKeyChord("Ctrl+Shift+S"), (KeyChord{letterKey('S'), true, true}));
+  for (const char* name : {"Ctrl+S", "F2", "Ctrl+Shift+S"}) {
+    const std::optional<KeyChord> parsed = parseKeyChord(name);
+    ASSERT_TRUE(parsed) << name;
+    EXPECT_EQ(keyChordName(*parsed), name);
+  }
+  EXPECT_FALSE(parseKeyChord("Ctrl+"));
+}
+
 TEST(DemoController, HelpListsEveryBinding) {
   const std::string help = DemoController::helpText();
   for (const KeyBinding& binding : DemoController::bindings())
     EXPECT_NE(help.find(std::string(binding.description)), std::string::npos)
         << binding.description;
   EXPECT_NE(help.find("drag"), std::string::npos);
+}
+
+// The overlay's and the save's keys are in the help the H key prints, by the names a
+// script uses.
+TEST(DemoController, HelpListsTheOverlayAndSaveKeys) {
+  const std::string help = DemoController::helpText();
+  EXPECT_NE(help.find("\n  F2 "), std::string::npos) << help;
+  EXPECT_NE(help.find("\n  Ctrl+S "), std::string::npos) << help;
 }
 
 TEST(DemoController, DigitsChooseEachPipelineAndPCycles) {
@@ -346,6 +365,132 @@ TEST(DemoController, SelectingLightsCyclesThroughTheScene) {
   EXPECT_EQ(controller.state().selectedLight, 0u);
 }
 
+// A sphere away from the origin, so that "aimed at the model" is not "aimed at the origin".
+DemoController offsetSphereController() {
+  Scene scene;
+  LoadedModel model;
+  model.name = "sphere";
+  model.meshes.push_back(*makeBuiltinMesh("sphere", 0));
+  model.materials.push_back(defaultMaterial());
+  model.objects.push_back({.mesh = 0, .transform = glm::mat4(1.0f)});
+  addModel(scene, std::move(model), glm::translate(glm::mat4(1.0f), glm::vec3(3.0f, -1.0f, 2.0f)));
+  scene.lights.push_back(Light{});
+  return DemoController(std::move(scene), {}, 16.0f / 9.0f, true);
+}
+
+glm::vec3 shownModelCentre(const DemoController& controller) {
+  const Scene& scene = controller.scene();
+  const Model& model = scene.models[controller.state().model];
+  return objectBounds(scene, model.firstObject, model.objectCount).center();
+}
+
+// The light points from where it is to the shown model's centre.
+void expectAimedAtTheModel(const DemoController& controller, const Light& light) {
+  const glm::vec3 toModel = glm::normalize(shownModelCentre(controller) - light.position);
+  EXPECT_GT(glm::dot(glm::normalize(light.direction), toModel), 0.9999f)
+      << light.direction.x << "," << light.direction.y << "," << light.direction.z;
+}
+
+// The overlay's "Add light": a copy of the selected light mirrored across the model in x,
+// selected, until the shaders' MAX_LIGHTS; then nothing changes.
+TEST(DemoController, AddLightCopiesTheSelectedOneUpToMaxLights) {
+  DemoController controller = offsetSphereController();
+  const Light first = controller.scene().lights[0];
+  const glm::vec3 centre = shownModelCentre(controller);
+  ASSERT_TRUE(controller.addLight());
+  ASSERT_EQ(controller.scene().lights.size(), 2u);
+  EXPECT_EQ(controller.state().selectedLight, 1u) << "the new light is selected";
+  const Light& added = controller.scene().lights[1];
+  EXPECT_NEAR(added.position.x - centre.x, centre.x - first.position.x, 1e-5f);
+  EXPECT_EQ(added.position.y, first.position.y);
+  EXPECT_EQ(added.position.z, first.position.z);
+  EXPECT_EQ(added.diffuse, first.diffuse);
+  EXPECT_EQ(added.type, first.type);
+  for (std::size_t count = 3; count <= MAX_LIGHTS; ++count) {
+    EXPECT_TRUE(controller.addLight()) << count;
+    EXPECT_EQ(controller.state().selectedLight, count - 1);
+  }
+  EXPECT_EQ(controller.scene().lights.size(), std::size_t(MAX_LIGHTS));
+  EXPECT_FALSE(controller.addLight()) << "full";
+  EXPECT_EQ(controller.scene().lights.size(), std::size_t(MAX_LIGHTS));
+  EXPECT_EQ(controller.state().selectedLight, MAX_LIGHTS - 1u);
+  EXPECT_NE(controller.statusLine("").find("light 8/8"), std::string::npos)
+      << controller.statusLine("");
+}
+
+// A copy of a spot light is aimed at the model from its own, mirrored, place.
+TEST(DemoController, AnAddedSpotLightIsAimedAtTheModel) {
+  DemoController controller = offsetSphereController();
+  controller.setLightType(LightType::Spot);
+  ASSERT_TRUE(controller.addLight());
+  const Light& added = controller.scene().lights[1];
+  EXPECT_EQ(added.type, LightType::Spot);
+  expectAimedAtTheModel(controller, added);
+}
+
+TEST(DemoController, RemoveSelectedLightNeverRemovesTheLast) {
+  DemoController controller = offsetSphereController();
+  EXPECT_FALSE(controller.removeSelectedLight());
+  EXPECT_EQ(controller.scene().lights.size(), 1u);
+  // Three lights told apart by colour; the middle one goes and the selection stays in range.
+  controller.editScene().lights[0].diffuse = glm::vec3(1.0f, 0.0f, 0.0f);
+  controller.addLight();
+  controller.editScene().lights[1].diffuse = glm::vec3(0.0f, 1.0f, 0.0f);
+  controller.addLight();
+  controller.editScene().lights[2].diffuse = glm::vec3(0.0f, 0.0f, 1.0f);
+  controller.selectLight(1);
+  ASSERT_TRUE(controller.removeSelectedLight());
+  ASSERT_EQ(controller.scene().lights.size(), 2u);
+  EXPECT_EQ(controller.scene().lights[0].diffuse, glm::vec3(1.0f, 0.0f, 0.0f));
+  EXPECT_EQ(controller.scene().lights[1].diffuse, glm::vec3(0.0f, 0.0f, 1.0f));
+  EXPECT_EQ(controller.state().selectedLight, 1u);
+  // Removing the last of the list selects the one before it.
+  ASSERT_TRUE(controller.removeSelectedLight());
+  EXPECT_EQ(controller.state().selectedLight, 0u);
+  EXPECT_EQ(controller.scene().lights[0].diffuse, glm::vec3(1.0f, 0.0f, 0.0f));
+  EXPECT_FALSE(controller.removeSelectedLight());
+  EXPECT_EQ(controller.scene().lights.size(), 1u);
+}
+
+TEST(DemoController, SelectLightOutOfRangeIsIgnored) {
+  DemoController controller = offsetSphereController();
+  controller.addLight();
+  controller.selectLight(0);
+  EXPECT_EQ(controller.state().selectedLight, 0u);
+  controller.selectLight(2);
+  EXPECT_EQ(controller.state().selectedLight, 0u);
+  controller.selectLight(MAX_LIGHTS);
+  EXPECT_EQ(controller.state().selectedLight, 0u);
+  controller.selectLight(1);
+  EXPECT_EQ(controller.state().selectedLight, 1u);
+}
+
+// The overlay's type choice aims a spot or directional light at the model, as T does, from
+// wherever the light is now.
+TEST(DemoController, SetLightTypeAimsAtTheModelAsTheTKeyDoes) {
+  for (const LightType type : {LightType::Spot, LightType::Directional}) {
+    SCOPED_TRACE(lightTypeName(type));
+    DemoController chosen = offsetSphereController();
+    DemoController keyed = offsetSphereController();
+    chosen.editScene().lights[0].position = {-4.0f, 5.0f, 1.0f};
+    keyed.editScene().lights[0].position = {-4.0f, 5.0f, 1.0f};
+    chosen.setLightType(type);
+    keyed.onKey(key('T'));
+    if (type == LightType::Directional) keyed.onKey(key('T'));
+    const Light& light = chosen.scene().lights[0];
+    EXPECT_EQ(light.type, type);
+    expectAimedAtTheModel(chosen, light);
+    EXPECT_EQ(keyed.scene().lights[0].type, type);
+    EXPECT_NEAR(glm::distance(light.direction, keyed.scene().lights[0].direction), 0.0f, 1e-6f);
+  }
+  // Back to a point light: the position is what it uses, and it stays where it was.
+  DemoController controller = offsetSphereController();
+  const glm::vec3 position = controller.scene().lights[0].position;
+  controller.setLightType(LightType::Point);
+  EXPECT_EQ(controller.scene().lights[0].type, LightType::Point);
+  EXPECT_EQ(controller.scene().lights[0].position, position);
+}
+
 TEST(DemoController, CameraMovesKeepTheModelInView) {
   DemoController controller = makeController();
   const Camera start = controller.scene().camera;
@@ -395,6 +540,24 @@ TEST(DemoController, AppKeysReturnTheirActions) {
   EXPECT_EQ(controller.onKey(key('X')), DemoAction::None);  // unbound: nothing changes
 }
 
+// Ctrl+S saves and leaves the camera alone; S without Ctrl is still the camera's "back".
+TEST(DemoController, CtrlSSavesAndPlainSStillMovesTheCameraBack) {
+  DemoController controller = makeController();
+  EXPECT_EQ(controller.onKey({Key::F2}), DemoAction::ToggleOverlay);
+  const Camera start = controller.scene().camera;
+  EXPECT_EQ(controller.onKey({letterKey('S'), false, true}), DemoAction::SaveScene);
+  EXPECT_EQ(controller.scene().camera.eye, start.eye) << "saving does not move the camera";
+  EXPECT_EQ(controller.scene().camera.target, start.target);
+  EXPECT_EQ(controller.onKey(key('S')), DemoAction::None);
+  const glm::vec3 forward = glm::normalize(start.target - start.eye);
+  EXPECT_LT(glm::dot(controller.scene().camera.eye - start.eye, forward), 0.0f);
+  EXPECT_LT(glm::dot(controller.scene().camera.target - start.target, forward), 0.0f);
+  // Ctrl with another key is no binding: nothing happens.
+  const Camera moved = controller.scene().camera;
+  EXPECT_EQ(controller.onKey({letterKey('W'), false, true}), DemoAction::None);
+  EXPECT_EQ(controller.scene().camera.eye, moved.eye);
+}
+
 TEST(DemoController, ASceneFileKeepsItsCameraAndLights) {
   Scene scene = twoModelScene();
   scene.camera.eye = {7.0f, 8.0f, 9.0f};
@@ -404,8 +567,9 @@ TEST(DemoController, ASceneFileKeepsItsCameraAndLights) {
   EXPECT_EQ(controller.scene().lights[0].position, glm::vec3(-5.0f, 0.0f, 0.0f));
 }
 
-// A cube whose one-second clip "slide" moves it from x = 0 to x = 1.
-Scene slidingCubeScene() {
+// A cube whose one-second clip "slide" moves it from x = 0 to x = 1; with `rise`, a second
+// two-second clip "rise" moves it from y = 0 to y = 2.
+Scene slidingCubeScene(bool rise = false) {
   LoadedModel model;
   model.name = "slider";
   model.meshes.push_back(*makeBuiltinMesh("cube", 0));
@@ -424,6 +588,16 @@ Scene slidingCubeScene() {
   slide.channels.push_back({.node = 0, .property = AnimatedProperty::Translation, .sampler = 0});
   slide.duration = 1.0f;
   rig.animations.push_back(slide);
+  if (rise) {
+    Animation up;
+    up.name = "rise";
+    sampler.times = {0.0f, 2.0f};
+    sampler.values = {0, 0, 0, 0, 2, 0};
+    up.samplers.push_back(sampler);
+    up.channels.push_back({.node = 0, .property = AnimatedProperty::Translation, .sampler = 0});
+    up.duration = 2.0f;
+    rig.animations.push_back(up);
+  }
   model.rig = std::make_shared<const Rig>(std::move(rig));
   Scene scene;
   addModel(scene, std::move(model), glm::mat4(1.0f));
@@ -455,6 +629,33 @@ TEST(DemoController, TheClipPlaysPausesAndStepsAroundItsEnd) {
   controller.onKey({Key::Comma});
   EXPECT_NEAR(controller.state().animationTime, 0.99f, 1e-5f);
   EXPECT_NEAR(controller.scene().objects[0].transform[3].x, 0.99f, 1e-5f);
+}
+
+// The overlay's clip choice: by index from the clip's start, by the names listed; an index
+// past the clips changes nothing, and nullopt stops the clip.
+TEST(DemoController, ChooseAnimationIndexPicksAClipByTheNamesListed) {
+  DemoController controller(slidingCubeScene(true), {}, 1.0f, true);
+  EXPECT_EQ(controller.animationNames(), (std::vector<std::string>{"slide", "rise"}));
+  controller.advance(0.5f);
+  controller.chooseAnimationIndex(1);
+  EXPECT_EQ(controller.state().animation, std::optional<std::uint32_t>(1));
+  EXPECT_EQ(controller.state().animationTime, 0.0f) << "from its start";
+  controller.advance(1.0f);
+  EXPECT_NEAR(controller.scene().objects[0].transform[3].y, 1.0f, 1e-6f);
+  EXPECT_NEAR(controller.scene().objects[0].transform[3].x, 0.0f, 1e-6f);
+  EXPECT_NE(controller.animationStatus().find("rise 1.00/2.00 s"), std::string::npos)
+      << controller.animationStatus();
+  controller.chooseAnimationIndex(2);
+  EXPECT_EQ(controller.state().animation, std::optional<std::uint32_t>(1)) << "out of range";
+  EXPECT_NEAR(controller.state().animationTime, 1.0f, 1e-6f);
+  controller.chooseAnimationIndex(std::nullopt);
+  EXPECT_FALSE(controller.state().animation);
+  EXPECT_EQ(controller.animationStatus(), "");
+  // A model without clips lists none and ignores the choice.
+  DemoController still = makeController();
+  EXPECT_TRUE(still.animationNames().empty());
+  still.chooseAnimationIndex(0);
+  EXPECT_FALSE(still.state().animation);
 }
 
 // The scene's clock (MToon's UV animation) runs while playing, without wrapping, also for a

@@ -108,6 +108,25 @@ TEST(DemoOptions, BenchmarkDefaultsTurnVsyncOff) {
   EXPECT_NE(usageError({"--headless", "--benchmark"}).find("--benchmark"), std::string::npos);
 }
 
+// The tuning overlay shows unless asked otherwise; a benchmark measures the picture alone
+// unless --overlay on asks for the overlay too.
+TEST(DemoOptions, OverlayIsShownUnlessOffOrBenchmarking) {
+  EXPECT_FALSE(parseDemoOptions({}).overlay.has_value());
+  EXPECT_TRUE(parseDemoOptions({}).overlayShown());
+  EXPECT_EQ(parseDemoOptions({"--overlay", "on"}).overlay, std::optional<bool>(true));
+  EXPECT_EQ(parseDemoOptions({"--overlay=off"}).overlay, std::optional<bool>(false));
+  EXPECT_FALSE(parseDemoOptions({"--overlay", "off"}).overlayShown());
+  EXPECT_FALSE(parseDemoOptions({"--benchmark"}).overlayShown());
+  EXPECT_TRUE(parseDemoOptions({"--benchmark", "--overlay", "on"}).overlayShown());
+  EXPECT_TRUE(parseDemoOptions({"--overlay", "on", "--benchmark"}).overlayShown())
+      << "the order of the flags does not matter";
+  const std::string maybe = usageError({"--overlay", "maybe"});
+  EXPECT_NE(maybe.find("--overlay"), std::string::npos) << maybe;
+  EXPECT_NE(maybe.find("'maybe'"), std::string::npos) << maybe;
+  EXPECT_EQ(maybe.find('\n'), std::string::npos) << maybe;
+  EXPECT_NE(usageError({"--overlay", "On"}).find("--overlay"), std::string::npos);
+}
+
 TEST(DemoOptions, FramesWithoutBenchmarkQuitsAfterThem) {
   EXPECT_EQ(parseDemoOptions({"--frames", "12"}).exitAfter, 12u);
 }
@@ -172,7 +191,7 @@ TEST(DemoOptions, HelpHasFlagsAndKeys) {
   for (const char* text :
        {"--model", "--compare", "--benchmark", "--script", "--present-mode", "Keys:", "Shift+N",
         "F12", "wireframe", "--light-dir", "--shadows", "--shadow-resolution", "--shadow-pcf",
-        "--shadow-bias", "Shift+S", "point / spot / directional"})
+        "--shadow-bias", "Shift+S", "point / spot / directional", "--overlay", "F2", "Ctrl+S"})
     EXPECT_NE(usage.find(text), std::string::npos) << text;
 }
 
@@ -205,6 +224,44 @@ TEST(DemoScript, ParsesEveryEventSortedByFrame) {
   EXPECT_EQ(events[5].kind, ScriptEvent::Kind::Capture);
   EXPECT_EQ(events[5].path, "out/w.png");
   EXPECT_EQ(events[6].kind, ScriptEvent::Kind::Quit);
+}
+
+// The overlay's events: the scene saved as Ctrl+S saves it, and the controls' rectangles for
+// tests that click them; Ctrl chords as keys.
+TEST(DemoScript, ParsesSaveSceneOverlayLayoutAndCtrlKeys) {
+  const std::vector<ScriptEvent> events = parseScript(
+      "5 save-scene out/s.json\n"
+      "6 overlay-layout out/l.json  # after a frame was drawn\n"
+      "7 key Ctrl+S\n"
+      "8 key F2\n",
+      "s.txt");
+  ASSERT_EQ(events.size(), 4u);
+  EXPECT_EQ(events[0].kind, ScriptEvent::Kind::SaveScene);
+  EXPECT_EQ(events[0].frame, 5u);
+  EXPECT_EQ(events[0].path, "out/s.json");
+  EXPECT_EQ(events[1].kind, ScriptEvent::Kind::OverlayLayout);
+  EXPECT_EQ(events[1].path, "out/l.json");
+  EXPECT_EQ(events[2].kind, ScriptEvent::Kind::Key);
+  EXPECT_EQ(events[2].chord, (KeyChord{letterKey('S'), false, true}));
+  EXPECT_EQ(events[3].chord, (KeyChord{Key::F2}));
+}
+
+TEST(DemoScript, SaveSceneAndOverlayLayoutNeedOnePath) {
+  for (const char* kind : {"save-scene", "overlay-layout"}) {
+    SCOPED_TRACE(kind);
+    const std::string usage = std::string("FRAME ") + kind + " FILE.json";
+    for (const std::string& text : {"1 key P\n3 " + std::string(kind),
+                                    "1 key P\n3 " + std::string(kind) + " a.json b.json"}) {
+      const std::string error = scriptError(text);
+      EXPECT_EQ(error.rfind("s.txt:2: ", 0), 0u) << error;
+      EXPECT_NE(error.find(usage), std::string::npos) << error;
+      EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+    }
+  }
+  // A misspelt event names the ones there are, the new ones among them.
+  const std::string unknown = scriptError("1 save-sceen a.json");
+  for (const char* kind : {"save-scene", "overlay-layout", "capture", "quit"})
+    EXPECT_NE(unknown.find(kind), std::string::npos) << unknown;
 }
 
 TEST(DemoScript, ErrorsNameFileAndLine) {
