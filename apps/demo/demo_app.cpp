@@ -837,7 +837,7 @@ void DemoApp::saveScene(const std::string& path) {
     const std::string saved = std::filesystem::absolute(path).string();
     std::cout << "celvk-demo: scene saved " << saved << "\n" << std::flush;
     overlay_.setSaveMessage("saved " + saved);
-  } catch (const Error& error) {
+  } catch (const std::exception& error) {
     std::cerr << "celvk-demo: " << error.what() << "\n" << std::flush;
     overlay_.setSaveMessage(error.what());
   }

@@ -208,7 +208,8 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
                  })});
     // The paper's Scene state.
     t.push_back({{letterKey('N')}, "next model", changed([](C& c) {
-                   c.showModel((c.state_.model + 1) % c.scene_.models.size());
+                   const auto count = static_cast<std::uint32_t>(c.scene_.models.size());
+                   c.showModel((c.state_.model + 1) % count);
                  })});
     t.push_back({{letterKey('N'), true}, "previous model", changed([](C& c) {
                    const auto count = static_cast<std::uint32_t>(c.scene_.models.size());
@@ -382,6 +383,8 @@ DemoController::DemoController(Scene scene, DemoState initial, float aspect, boo
 DemoAction DemoController::onKey(const KeyChord& chord) {
   for (const DemoKeyMap::Entry& entry : DemoKeyMap::entries())
     if (entry.chord == chord) return entry.apply(*this);
+  // Ctrl with a key that has no Ctrl binding (all but Ctrl+S) does what the key does alone.
+  if (chord.ctrl) return onKey({chord.key, chord.shift, false});
   return DemoAction::None;
 }
 
@@ -547,6 +550,7 @@ std::string DemoController::animationStatus() const {
 }
 
 void DemoController::showModel(std::uint32_t model) {
+  if (model >= scene_.models.size()) return;
   state_.model = model;
   // Its first clip plays from the start, and the camera frames that first pose once.
   state_.animation = shownRig() ? std::optional<std::uint32_t>(0) : std::nullopt;

@@ -31,6 +31,12 @@ constexpr std::array<std::pair<ImGuiKey_, int>, 21> kKeyMap{{
 
 constexpr float kPanelWidth = 360.0f;
 
+std::string colorText(const glm::vec3& color) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.3f,%.3f,%.3f", color.r, color.g, color.b);
+  return text;
+}
+
 std::string onOff(bool on) {
   return on ? "on" : "off";
 }
@@ -328,6 +334,41 @@ OverlayRequests TuningOverlay::build(DemoController& controller, const OverlayIn
     mark("Background");
   }
 
+  // The shown model's materials, the first one open: what a user tunes after the bands.
+  if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const Model& model = scene.models[state.model];
+    const std::uint32_t end =
+        std::min<std::uint32_t>(model.firstMaterial + model.materialCount,
+                                static_cast<std::uint32_t>(scene.materials.size()));
+    for (std::uint32_t i = model.firstMaterial; i < end; ++i) {
+      Material& material = scene.materials[i];
+      ImGui::PushID(int(i));
+      const std::string title = material.name.empty() ? "material " + std::to_string(i - model.firstMaterial + 1)
+                                                      : material.name;
+      if (ImGui::TreeNodeEx(title.c_str(), i == model.firstMaterial ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+        bool changed = false;
+        changed |= ImGui::ColorEdit3("Ambient", &material.ambient.x, ImGuiColorEditFlags_Float);
+        if (i == model.firstMaterial) mark("Material ambient");
+        changed |= ImGui::ColorEdit3("Diffuse", &material.diffuse.x, ImGuiColorEditFlags_Float);
+        if (i == model.firstMaterial) mark("Material diffuse", colorText(material.diffuse));
+        changed |= ImGui::ColorEdit3("Specular", &material.specular.x, ImGuiColorEditFlags_Float);
+        if (i == model.firstMaterial) mark("Material specular");
+        changed |= ImGui::SliderFloat("Shininess", &material.shininess, 1.0f, 256.0f, "%.0f",
+                                      ImGuiSliderFlags_Logarithmic);
+        if (i == model.firstMaterial) mark("Material shininess");
+        glm::vec3 shade = material.shadeColor.value_or(state.toon.shade.color);
+        if (ImGui::ColorEdit3("Shade", &shade.x, ImGuiColorEditFlags_Float)) {
+          material.shadeColor = shade;
+          changed = true;
+        }
+        if (i == model.firstMaterial) mark("Material shade");
+        requests.materialsChanged |= changed;
+        ImGui::TreePop();
+      }
+      ImGui::PopID();
+    }
+  }
+
   if (ImGui::CollapsingHeader("Outline", ImGuiTreeNodeFlags_DefaultOpen)) {
     OutlineSettings& outline = state.outline;
     ImGui::Checkbox("Outline on", &outline.enabled);
@@ -463,40 +504,6 @@ OverlayRequests TuningOverlay::build(DemoController& controller, const OverlayIn
     mark("Remove light");
     ImGui::SameLine();
     ImGui::TextDisabled("%zu of %d", scene.lights.size(), MAX_LIGHTS);
-  }
-
-  if (ImGui::CollapsingHeader("Material")) {
-    const Model& model = scene.models[state.model];
-    const std::uint32_t end =
-        std::min<std::uint32_t>(model.firstMaterial + model.materialCount,
-                                static_cast<std::uint32_t>(scene.materials.size()));
-    for (std::uint32_t i = model.firstMaterial; i < end; ++i) {
-      Material& material = scene.materials[i];
-      ImGui::PushID(int(i));
-      const std::string title = material.name.empty() ? "material " + std::to_string(i - model.firstMaterial + 1)
-                                                      : material.name;
-      if (ImGui::TreeNodeEx(title.c_str(), i == model.firstMaterial ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
-        bool changed = false;
-        changed |= ImGui::ColorEdit3("Ambient", &material.ambient.x, ImGuiColorEditFlags_Float);
-        if (i == model.firstMaterial) mark("Material ambient");
-        changed |= ImGui::ColorEdit3("Diffuse", &material.diffuse.x, ImGuiColorEditFlags_Float);
-        if (i == model.firstMaterial) mark("Material diffuse");
-        changed |= ImGui::ColorEdit3("Specular", &material.specular.x, ImGuiColorEditFlags_Float);
-        if (i == model.firstMaterial) mark("Material specular");
-        changed |= ImGui::SliderFloat("Shininess", &material.shininess, 1.0f, 256.0f, "%.0f",
-                                      ImGuiSliderFlags_Logarithmic);
-        if (i == model.firstMaterial) mark("Material shininess");
-        glm::vec3 shade = material.shadeColor.value_or(state.toon.shade.color);
-        if (ImGui::ColorEdit3("Shade", &shade.x, ImGuiColorEditFlags_Float)) {
-          material.shadeColor = shade;
-          changed = true;
-        }
-        if (i == model.firstMaterial) mark("Material shade");
-        requests.materialsChanged |= changed;
-        ImGui::TreePop();
-      }
-      ImGui::PopID();
-    }
   }
 
   if (ImGui::CollapsingHeader("Camera")) {

@@ -80,12 +80,18 @@ TEST_F(OverlayTest, ClicksOnControlsDoWhatTheKeysDoAndKeysMoveTheControls) {
   EXPECT_EQ(after.at("M (bands)").at("value"), "5") << "the = key does not move the M slider";
   EXPECT_EQ(before.at("Lighting").at("value"), "on");
   EXPECT_EQ(before.at("Outline").at("value"), "off");
+  // The diffuse colour's red field: the first of three beside the label.
+  const nlohmann::json& diffuse = before.at("Material diffuse").at("rect");
+  const std::string redField = std::to_string(int(diffuse[0].get<double>()) + 15) + "," +
+                               std::to_string(int((diffuse[1].get<double>() + diffuse[3].get<double>()) / 2));
 
-  // The lighting and outline check boxes clicked through the X server...
+  // The lighting and outline check boxes clicked through the X server, and the material's
+  // red dragged up (no key does that)...
   result = runProgram(CELVK_XVFB_RUN,
                       xvfbRunFlags() + "bash '" + std::string(CELVK_CLICK_SCRIPT) + "' '" +
                           std::string(CELVK_DEMO_EXE) + "' '" + folder_.string() + "' '" + flags +
-                          "' " + centreOf(before, "Lighting") + " " + centreOf(before, "Outline"),
+                          "' " + centreOf(before, "Lighting") + " " + centreOf(before, "Outline") +
+                          " " + redField + "+120",
                       "CELVK_VALIDATION=1", folder_ / "run");
   ASSERT_EQ(result.exitCode, 0) << result.out << result.err;
   // ...and their keys, L and O, pressed instead.
@@ -104,6 +110,10 @@ TEST_F(OverlayTest, ClicksOnControlsDoWhatTheKeysDoAndKeysMoveTheControls) {
   EXPECT_GT(differingPixels(clickedLighting, clickedOutline), 100u) << "the click changed nothing";
   EXPECT_EQ(differingPixels(clickedOutline, screenshot("key-l-o.png")), 0u)
       << "clicking Outline is not what O does";
+  // Lighting off, the knot is drawn in its diffuse colour: the drag made it redder.
+  const RgbaImage dragged = screenshot("celvk-screenshot-0003.png");
+  EXPECT_GT(statsOf(dragged).meanObjectColour.r, statsOf(clickedOutline).meanObjectColour.r + 20.0)
+      << "dragging the material's red did not change the picture";
 }
 
 // Keys and drags change M, the outline, toon options and the camera; the saved scene file,

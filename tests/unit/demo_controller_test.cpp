@@ -552,10 +552,11 @@ TEST(DemoController, CtrlSSavesAndPlainSStillMovesTheCameraBack) {
   const glm::vec3 forward = glm::normalize(start.target - start.eye);
   EXPECT_LT(glm::dot(controller.scene().camera.eye - start.eye, forward), 0.0f);
   EXPECT_LT(glm::dot(controller.scene().camera.target - start.target, forward), 0.0f);
-  // Ctrl with another key is no binding: nothing happens.
+  // Ctrl with a key that has no Ctrl binding does what the key does alone: W moves forward,
+  // as it did before Ctrl+S existed.
   const Camera moved = controller.scene().camera;
   EXPECT_EQ(controller.onKey({letterKey('W'), false, true}), DemoAction::None);
-  EXPECT_EQ(controller.scene().camera.eye, moved.eye);
+  EXPECT_GT(glm::dot(controller.scene().camera.eye - moved.eye, forward), 0.0f);
 }
 
 TEST(DemoController, ASceneFileKeepsItsCameraAndLights) {
