@@ -18,6 +18,7 @@
 #include "common/process_memory.h"
 #include "common/process_time.h"
 #include "common/validation_status.h"
+#include "core/atomic_file.h"
 #include "core/check.h"
 #include "core/context.h"
 #include "core/shader_module.h"
@@ -30,10 +31,8 @@
 #include "demo/tuning_overlay.h"
 #include "demo/view_looks.h"
 #include "demo/x11_present.h"
-#include "core/atomic_file.h"
 #include "io/profile_report.h"
 #include "io/scene_writer.h"
-#include "scene/toon_lookup.h"
 #include "render/frame_loop.h"
 #include "render/gpu_profiler.h"
 #include "render/gpu_scene.h"
@@ -42,6 +41,7 @@
 #include "render/shading_pipelines.h"
 #include "render/shadow_pass.h"
 #include "render/side_by_side.h"
+#include "scene/toon_lookup.h"
 
 namespace celvk {
 namespace {
@@ -791,8 +791,7 @@ void DemoApp::buildOverlay() {
   overlayInfo_.presentPath = presentDescription();
   overlayInfo_.history = &history_;
   overlayInfo_.animation = controller_.animationStatus();
-  const OverlayRequests requests =
-      overlay_.build(controller_, overlayInfo_, presentExtent());
+  const OverlayRequests requests = overlay_.build(controller_, overlayInfo_, presentExtent());
   materialsEdited_ = materialsEdited_ || requests.materialsChanged;
   if (!requests.rampFile.empty()) loadToonLookup(requests.rampFile, true);
   if (!requests.xtoonFile.empty()) loadToonLookup(requests.xtoonFile, false);

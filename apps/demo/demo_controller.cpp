@@ -318,10 +318,11 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
                    })});
     }
     // The app.
-    t.push_back({{Key::F12}, "screenshot to PNG (the frame without the overlay)",
-                 [](C&) { return DemoAction::Screenshot; }});
-    t.push_back({{Key::F2}, "tuning overlay: hide / show",
-                 [](C&) { return DemoAction::ToggleOverlay; }});
+    t.push_back({{Key::F12}, "screenshot to PNG (the frame without the overlay)", [](C&) {
+                   return DemoAction::Screenshot;
+                 }});
+    t.push_back(
+        {{Key::F2}, "tuning overlay: hide / show", [](C&) { return DemoAction::ToggleOverlay; }});
     t.push_back({{letterKey('S'), false, true},
                  "save the scene as a JSON scene file (the overlay's \"Save scene\")",
                  [](C&) { return DemoAction::SaveScene; }});
@@ -616,8 +617,8 @@ bool DemoController::addLight() {
 bool DemoController::removeSelectedLight() {
   if (scene_.lights.size() <= 1) return false;
   scene_.lights.erase(scene_.lights.begin() + state_.selectedLight);
-  state_.selectedLight = std::min(state_.selectedLight,
-                                  static_cast<std::uint32_t>(scene_.lights.size() - 1));
+  state_.selectedLight =
+      std::min(state_.selectedLight, static_cast<std::uint32_t>(scene_.lights.size() - 1));
   return true;
 }
 

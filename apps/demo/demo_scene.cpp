@@ -42,12 +42,12 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
                            result.state.toon, result.state.shadows});
     result.modelsFromFlags = false;
     const auto objects = static_cast<std::uint32_t>(result.scene.objects.size());
-    result.scene.models = {{.name = std::filesystem::path(render.scene).stem().string(),
-                            .firstObject = 0,
-                            .objectCount = objects,
-                            .firstMaterial = 0,
-                            .materialCount =
-                                static_cast<std::uint32_t>(result.scene.materials.size())}};
+    result.scene.models = {
+        {.name = std::filesystem::path(render.scene).stem().string(),
+         .firstObject = 0,
+         .objectCount = objects,
+         .firstMaterial = 0,
+         .materialCount = static_cast<std::uint32_t>(result.scene.materials.size())}};
   } else {
     Material material;
     material.diffuse = render.materialDiffuse;
@@ -97,7 +97,8 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
   }
   if (given("--background") || render.scene.empty()) result.scene.background = render.background;
   applyToonFiles(render, result.scene, result.state.toon, result.state.outline);
-  if (!render.rampFile.empty()) result.sources.ramp = {std::filesystem::absolute(render.rampFile), {}};
+  if (!render.rampFile.empty())
+    result.sources.ramp = {std::filesystem::absolute(render.rampFile), {}};
   if (!render.xtoonFile.empty())
     result.sources.xtoon = {std::filesystem::absolute(render.xtoonFile), {}};
   // The shade key needs a colour that shows: a cool violet unless one was given.

@@ -85,7 +85,8 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
       expectWords(2, "FRAME quit");
       event.kind = ScriptEvent::Kind::Quit;
     } else {
-      fail("unknown event '" + kind + "' (key, screenshot, capture, save-scene, overlay-layout, drag, scroll, "
+      fail("unknown event '" + kind +
+           "' (key, screenshot, capture, save-scene, overlay-layout, drag, scroll, "
            "resize, quit)");
     }
     events.push_back(event);

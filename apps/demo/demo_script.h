@@ -2,8 +2,8 @@
 // drive the window exactly as a user would and take screenshots between the steps.
 //   # a comment; blank lines are ignored
 //   10 key P                  a key chord as --help names it (Shift+N, F12, PageUp, =)
-//   20 screenshot out/p.png   the frame as drawn, without the overlay, written after it is presented
-//   21 capture out/w.png      the window's pixels as the X server has them (X11 only):
+//   20 screenshot out/p.png   the frame as drawn, without the overlay, written after it is
+//   presented 21 capture out/w.png      the window's pixels as the X server has them (X11 only):
 //                             the frame with the tuning overlay over it, where shown
 //   22 save-scene out/s.json  the state as a scene file, as Ctrl+S writes it
 //   23 overlay-layout out/l.json  the overlay's controls and their rectangles in window

@@ -34,8 +34,26 @@ constexpr VkVertexInputBindingDescription kOverlayBinding{
 // the lists grow as headers open, and a few doublings cover any panel.
 void reserve(const Context& context, Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage) {
   if (buffer.size >= bytes && buffer.get() != VK_NULL_HANDLE) return;
-  buffer = createBuffer(context, std::max<VkDeviceSize>(bytes * 2, 64 * 1024), usage,
-                        MemoryUse::Upload);
+  buffer =
+      createBuffer(context, std::max<VkDeviceSize>(bytes * 2, 64 * 1024), usage, MemoryUse::Upload);
+}
+
+// One colour attachment over the whole of `view`: cleared to opaque black, or loaded.
+void beginRendering(VkCommandBuffer commands, VkImageView view, VkExtent2D extent,
+                    VkAttachmentLoadOp load) {
+  const VkRenderingAttachmentInfo colorAttachment{
+      .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+      .imageView = view,
+      .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+      .loadOp = load,
+      .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+      .clearValue = {.color = {{0.0f, 0.0f, 0.0f, 1.0f}}}};
+  const VkRenderingInfo renderingInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                                      .renderArea = {{0, 0}, extent},
+                                      .layerCount = 1,
+                                      .colorAttachmentCount = 1,
+                                      .pColorAttachments = &colorAttachment};
+  vkCmdBeginRendering(commands, &renderingInfo);
 }
 
 }  // namespace
@@ -44,21 +62,10 @@ OverlayPass::OverlayPass(const Context& context, const std::filesystem::path& sh
                          VkFormat colorFormat, std::uint32_t slots, const RgbaImage& font)
     : context_(context), colorFormat_(colorFormat), slots_(slots) {
   VkDevice device = context.device();
-  const VkDescriptorSetLayoutBinding binding{
-      .binding = BINDING_OVERLAY_FONT,
-      .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-      .descriptorCount = 1,
-      .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT};
-  const VkDescriptorSetLayoutCreateInfo setLayoutInfo{
-      .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-      .bindingCount = 1,
-      .pBindings = &binding};
-  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &setLayoutInfo, nullptr, &setLayout));
-  setLayout_ = DescriptorSetLayoutHandle(device, setLayout);
-  const VkPushConstantRange pushRange{.stageFlags = VK_SHADER_STAGE_VERTEX_BIT,
-                                      .offset = 0,
-                                      .size = sizeof(gpu::OverlayConstants)};
+  setLayout_ = createSamplerSetLayout(device, BINDING_OVERLAY_FONT, VK_SHADER_STAGE_FRAGMENT_BIT);
+  const VkDescriptorSetLayout setLayout = setLayout_.get();
+  const VkPushConstantRange pushRange{
+      .stageFlags = VK_SHADER_STAGE_VERTEX_BIT, .offset = 0, .size = sizeof(gpu::OverlayConstants)};
   layout_ = createPipelineLayout(device, {&setLayout, 1}, pushRange);
 
   const ShaderModuleHandle vertexModule =
@@ -110,7 +117,8 @@ void OverlayPass::prepare(VkCommandBuffer commands, std::uint32_t slot, const Fr
   auto* indices = static_cast<ImDrawIdx*>(buffers.indices.mapped);
   for (int i = 0; i < lists.CmdListsCount; ++i) {
     const ImDrawList& list = *lists.CmdLists[i];
-    std::memcpy(vertices, list.VtxBuffer.Data, std::size_t(list.VtxBuffer.Size) * sizeof(*vertices));
+    std::memcpy(vertices, list.VtxBuffer.Data,
+                std::size_t(list.VtxBuffer.Size) * sizeof(*vertices));
     std::memcpy(indices, list.IdxBuffer.Data, std::size_t(list.IdxBuffer.Size) * sizeof(*indices));
     vertices += list.VtxBuffer.Size;
     indices += list.IdxBuffer.Size;
@@ -120,26 +128,15 @@ void OverlayPass::prepare(VkCommandBuffer commands, std::uint32_t slot, const Fr
   const VkExtent2D extent = frame.panelRect.extent;
   if (extent.width == 0 || extent.height == 0) return;
   if (buffers.panel.extent.width != extent.width || buffers.panel.extent.height != extent.height)
-    buffers.panel = createImage(context_, extent, colorFormat_,
-                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                VK_IMAGE_ASPECT_COLOR_BIT);
+    buffers.panel =
+        createImage(context_, extent, colorFormat_,
+                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                    VK_IMAGE_ASPECT_COLOR_BIT);
   // Its last copy was in this slot's last frame, which is complete: the old picture is
   // discarded (UNDEFINED) and the panel drawn afresh over black.
-  transitionImage(commands, buffers.panel.get(), VK_IMAGE_ASPECT_COLOR_BIT,
-                  image_state::kUndefined, image_state::kColorAttachment);
-  const VkRenderingAttachmentInfo colorAttachment{
-      .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-      .imageView = buffers.panel.view.get(),
-      .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-      .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-      .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
-      .clearValue = {.color = {{0.0f, 0.0f, 0.0f, 1.0f}}}};
-  const VkRenderingInfo renderingInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
-                                      .renderArea = {{0, 0}, extent},
-                                      .layerCount = 1,
-                                      .colorAttachmentCount = 1,
-                                      .pColorAttachments = &colorAttachment};
-  vkCmdBeginRendering(commands, &renderingInfo);
+  transitionImage(commands, buffers.panel.get(), VK_IMAGE_ASPECT_COLOR_BIT, image_state::kUndefined,
+                  image_state::kColorAttachment);
+  beginRendering(commands, buffers.panel.view.get(), extent, VK_ATTACHMENT_LOAD_OP_CLEAR);
   drawLists(commands, buffers, frame, true, extent, frame.panelRect.offset);
   vkCmdEndRendering(commands);
   transitionImage(commands, buffers.panel.get(), VK_IMAGE_ASPECT_COLOR_BIT,
@@ -174,10 +171,14 @@ void OverlayPass::drawLists(VkCommandBuffer commands, const SlotBuffers& buffers
     if ((&list == frame.panel) == panel) {
       for (const ImDrawCmd& command : list.CmdBuffer) {
         // The clip rectangle in window pixels, moved into the target and cut to it.
-        const auto x0 = std::int32_t(std::max(std::floor(command.ClipRect.x) - float(origin.x), 0.0f));
-        const auto y0 = std::int32_t(std::max(std::floor(command.ClipRect.y) - float(origin.y), 0.0f));
-        const auto x1 = std::int32_t(std::min(std::ceil(command.ClipRect.z) - float(origin.x), width));
-        const auto y1 = std::int32_t(std::min(std::ceil(command.ClipRect.w) - float(origin.y), height));
+        const auto x0 =
+            std::int32_t(std::max(std::floor(command.ClipRect.x) - float(origin.x), 0.0f));
+        const auto y0 =
+            std::int32_t(std::max(std::floor(command.ClipRect.y) - float(origin.y), 0.0f));
+        const auto x1 =
+            std::int32_t(std::min(std::ceil(command.ClipRect.z) - float(origin.x), width));
+        const auto y1 =
+            std::int32_t(std::min(std::ceil(command.ClipRect.w) - float(origin.y), height));
         if (x1 <= x0 || y1 <= y0 || command.ElemCount == 0) continue;
         const VkRect2D scissor{{x0, y0}, {std::uint32_t(x1 - x0), std::uint32_t(y1 - y0)}};
         vkCmdSetScissor(commands, 0, 1, &scissor);
@@ -198,8 +199,8 @@ void OverlayPass::record(VkCommandBuffer commands, std::uint32_t slot, const Ima
   // The panel's part in this view's columns [x, x + width).
   const VkRect2D& panel = frame.panelRect;
   const std::int32_t x0 = std::max(panel.offset.x, x);
-  const std::int32_t x1 = std::min(panel.offset.x + std::int32_t(panel.extent.width),
-                                   x + std::int32_t(extent.width));
+  const std::int32_t x1 =
+      std::min(panel.offset.x + std::int32_t(panel.extent.width), x + std::int32_t(extent.width));
   const std::int32_t y0 = std::max(panel.offset.y, 0);
   const std::int32_t y1 =
       std::min(panel.offset.y + std::int32_t(panel.extent.height), std::int32_t(extent.height));
@@ -211,12 +212,11 @@ void OverlayPass::record(VkCommandBuffer commands, std::uint32_t slot, const Ima
     transitionImage(commands, target.get(), VK_IMAGE_ASPECT_COLOR_BIT, state,
                     image_state::kTransferDestination);
     state = image_state::kTransferDestination;
-    const VkImageCopy region{
-        .srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
-        .srcOffset = {x0 - panel.offset.x, y0 - panel.offset.y, 0},
-        .dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
-        .dstOffset = {x0 - x, y0, 0},
-        .extent = {std::uint32_t(x1 - x0), std::uint32_t(y1 - y0), 1}};
+    const VkImageCopy region{.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                             .srcOffset = {x0 - panel.offset.x, y0 - panel.offset.y, 0},
+                             .dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                             .dstOffset = {x0 - x, y0, 0},
+                             .extent = {std::uint32_t(x1 - x0), std::uint32_t(y1 - y0), 1}};
     vkCmdCopyImage(commands, buffers.panel.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                    target.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
   }
@@ -224,18 +224,7 @@ void OverlayPass::record(VkCommandBuffer commands, std::uint32_t slot, const Ima
     transitionImage(commands, target.get(), VK_IMAGE_ASPECT_COLOR_BIT, state,
                     image_state::kColorAttachment);
     state = image_state::kColorAttachment;
-    const VkRenderingAttachmentInfo colorAttachment{
-        .sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-        .imageView = target.view.get(),
-        .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-        .loadOp = VK_ATTACHMENT_LOAD_OP_LOAD,
-        .storeOp = VK_ATTACHMENT_STORE_OP_STORE};
-    const VkRenderingInfo renderingInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
-                                        .renderArea = {{0, 0}, extent},
-                                        .layerCount = 1,
-                                        .colorAttachmentCount = 1,
-                                        .pColorAttachments = &colorAttachment};
-    vkCmdBeginRendering(commands, &renderingInfo);
+    beginRendering(commands, target.view.get(), extent, VK_ATTACHMENT_LOAD_OP_LOAD);
     drawLists(commands, buffers, frame, false, extent, {x, 0});
     vkCmdEndRendering(commands);
   }

@@ -20,13 +20,17 @@ namespace {
 
 // ImGui's navigation keys by GLFW's codes, which celvk::Key uses (demo_controller.h).
 constexpr std::array<std::pair<ImGuiKey_, int>, 21> kKeyMap{{
-    {ImGuiKey_Tab, 258},       {ImGuiKey_LeftArrow, 263}, {ImGuiKey_RightArrow, 262},
-    {ImGuiKey_UpArrow, 265},   {ImGuiKey_DownArrow, 264}, {ImGuiKey_PageUp, 266},
-    {ImGuiKey_PageDown, 267},  {ImGuiKey_Home, 268},      {ImGuiKey_End, 269},
-    {ImGuiKey_Insert, 260},    {ImGuiKey_Delete, 261},    {ImGuiKey_Backspace, 259},
-    {ImGuiKey_Space, 32},      {ImGuiKey_Enter, 257},     {ImGuiKey_Escape, 256},
-    {ImGuiKey_KeyPadEnter, 335}, {ImGuiKey_A, 65},        {ImGuiKey_C, 67},
-    {ImGuiKey_V, 86},          {ImGuiKey_X, 88},          {ImGuiKey_Z, 90},
+    {ImGuiKey_Tab, 258},        {ImGuiKey_LeftArrow, 263},
+    {ImGuiKey_RightArrow, 262}, {ImGuiKey_UpArrow, 265},
+    {ImGuiKey_DownArrow, 264},  {ImGuiKey_PageUp, 266},
+    {ImGuiKey_PageDown, 267},   {ImGuiKey_Home, 268},
+    {ImGuiKey_End, 269},        {ImGuiKey_Insert, 260},
+    {ImGuiKey_Delete, 261},     {ImGuiKey_Backspace, 259},
+    {ImGuiKey_Space, 32},       {ImGuiKey_Enter, 257},
+    {ImGuiKey_Escape, 256},     {ImGuiKey_KeyPadEnter, 335},
+    {ImGuiKey_A, 65},           {ImGuiKey_C, 67},
+    {ImGuiKey_V, 86},           {ImGuiKey_X, 88},
+    {ImGuiKey_Z, 90},
 }};
 
 constexpr float kPanelWidth = 360.0f;
@@ -171,9 +175,13 @@ bool TuningOverlay::take(const InputEvent& event) {
       queued_.push_back(event);
       return wantsText_;
     case InputEvent::Kind::Key:
-    case InputEvent::Kind::KeyUp:
+    case InputEvent::Kind::KeyUp: {
       queued_.push_back(event);
-      return wantsText_;
+      // The function keys (F2, the F12 screenshot) are never text: they go on to the keys.
+      const int code = static_cast<int>(event.chord.key);
+      const bool functionKey = code >= static_cast<int>(Key::F1) && code <= 314;  // F1..F25
+      return wantsText_ && !functionKey;
+    }
   }
   return false;
 }
@@ -236,8 +244,8 @@ OverlayPass::Frame TuningOverlay::drawFrame() const {
   const auto y1 = std::int32_t(std::min(std::ceil(panelY1_), float(builtSize_.height)));
   const VkRect2D rect{{x0, y0},
                       {std::uint32_t(std::max(x1 - x0, 0)), std::uint32_t(std::max(y1 - y0, 0))}};
-  return {.lists = ImGui::GetDrawData(), .panel = panelList_, .panelRect = rect,
-          .version = version_};
+  return {
+      .lists = ImGui::GetDrawData(), .panel = panelList_, .panelRect = rect, .version = version_};
 }
 
 std::string TuningOverlay::layoutJson() const {
@@ -343,9 +351,11 @@ OverlayRequests TuningOverlay::build(DemoController& controller, const OverlayIn
     for (std::uint32_t i = model.firstMaterial; i < end; ++i) {
       Material& material = scene.materials[i];
       ImGui::PushID(int(i));
-      const std::string title = material.name.empty() ? "material " + std::to_string(i - model.firstMaterial + 1)
-                                                      : material.name;
-      if (ImGui::TreeNodeEx(title.c_str(), i == model.firstMaterial ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+      const std::string title = material.name.empty()
+                                    ? "material " + std::to_string(i - model.firstMaterial + 1)
+                                    : material.name;
+      if (ImGui::TreeNodeEx(title.c_str(),
+                            i == model.firstMaterial ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
         bool changed = false;
         changed |= ImGui::ColorEdit3("Ambient", &material.ambient.x, ImGuiColorEditFlags_Float);
         if (i == model.firstMaterial) mark("Material ambient");
@@ -512,8 +522,7 @@ OverlayRequests TuningOverlay::build(DemoController& controller, const OverlayIn
     ImGui::SameLine();
     if (ImGui::Button("Centre (C)")) controller.centreOnModel();
     mark("Centre camera");
-    ImGui::SliderFloat("Field of view", &scene.camera.verticalFovDegrees, 5.0f, 120.0f,
-                       "%.0f deg");
+    ImGui::SliderFloat("Field of view", &scene.camera.verticalFovDegrees, 5.0f, 120.0f, "%.0f deg");
     mark("Field of view");
     const glm::vec3& eye = scene.camera.eye;
     ImGui::Text("eye %.2f %.2f %.2f", eye.x, eye.y, eye.z);

@@ -30,9 +30,9 @@ namespace celvk {
 
 // What the panel shows beyond the controller's state.
 struct OverlayInfo {
-  std::string device;       // "llvmpipe (LLVM 15.0.6, 256 bits)"
-  std::string driver;       // "Mesa 22.3.6, Vulkan 1.3.230"
-  std::string presentPath;  // "x11-shm (no swapchain)"
+  std::string device;                               // "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string driver;                               // "Mesa 22.3.6, Vulkan 1.3.230"
+  std::string presentPath;                          // "x11-shm (no swapchain)"
   const std::deque<FrameTimes>* history = nullptr;  // the last frames, oldest first
   std::string animation;                            // the clip playing, or empty
 };

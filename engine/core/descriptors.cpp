@@ -5,6 +5,22 @@
 
 namespace celvk {
 
+DescriptorSetLayoutHandle createSamplerSetLayout(VkDevice device, uint32_t binding,
+                                                 VkShaderStageFlags stages) {
+  const VkDescriptorSetLayoutBinding sampler{
+      .binding = binding,
+      .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+      .descriptorCount = 1,
+      .stageFlags = stages};
+  const VkDescriptorSetLayoutCreateInfo info{
+      .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+      .bindingCount = 1,
+      .pBindings = &sampler};
+  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
+  return DescriptorSetLayoutHandle(device, layout);
+}
+
 SamplerSet createSamplerSet(VkDevice device, VkDescriptorSetLayout layout) {
   SamplerSet result;
   const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};

@@ -13,6 +13,10 @@ struct SamplerSet {
   VkDescriptorSet set = VK_NULL_HANDLE;  // owned by pool
 };
 
+// A set layout of one combined image sampler at `binding`, read by `stages`.
+DescriptorSetLayoutHandle createSamplerSetLayout(VkDevice device, uint32_t binding,
+                                                 VkShaderStageFlags stages);
+
 // A pool with room for one set of `layout` holding one combined image sampler, and the set.
 SamplerSet createSamplerSet(VkDevice device, VkDescriptorSetLayout layout);
 

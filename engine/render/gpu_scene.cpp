@@ -27,6 +27,13 @@
 namespace celvk {
 namespace {
 
+// A toon lookup as the frame set's BINDING_TOON_RAMP / BINDING_TOON_XTOON reads it.
+VkDescriptorImageInfo toonLookupInfo(const GpuTexture& texture) {
+  return VkDescriptorImageInfo{.sampler = texture.sampler.get(),
+                               .imageView = texture.image.view.get(),
+                               .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+}
+
 gpu::MaterialUniforms toGpu(const Material& material) {
   const uint32_t flags =
       (material.texture(MaterialTexture::BaseColor).texture >= 0 ? MATERIAL_FLAG_BASE_COLOR_TEXTURE
@@ -306,13 +313,8 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
     const VkDescriptorBufferInfo lightsInfo{.buffer = slot.uniforms.get(),
                                             .offset = lightsOffset_,
                                             .range = sizeof(gpu::LightsUniforms)};
-    const auto lookupInfo = [](const GpuTexture& texture) {
-      return VkDescriptorImageInfo{.sampler = texture.sampler.get(),
-                                   .imageView = texture.image.view.get(),
-                                   .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    };
-    const VkDescriptorImageInfo rampInfo = lookupInfo(toonTextures_.ramp);
-    const VkDescriptorImageInfo xtoonInfo = lookupInfo(toonTextures_.xtoon);
+    const VkDescriptorImageInfo rampInfo = toonLookupInfo(toonTextures_.ramp);
+    const VkDescriptorImageInfo xtoonInfo = toonLookupInfo(toonTextures_.xtoon);
     const VkDescriptorBufferInfo shadowsInfo{.buffer = slot.uniforms.get(),
                                              .offset = shadowsOffset_,
                                              .range = sizeof(gpu::ShadowUniforms)};
@@ -434,20 +436,15 @@ void GpuScene::recordMaterialUpdate(VkCommandBuffer commands, const Scene& scene
                     items.data());
   vkCmdUpdateBuffer(commands, toonMaterials_.get(), 0, count * sizeof(gpu::ToonMaterialUniforms),
                     toonItems.data());
-  memoryDependency(commands, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                   kReaders, VK_ACCESS_2_UNIFORM_READ_BIT);
+  memoryDependency(commands, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kReaders,
+                   VK_ACCESS_2_UNIFORM_READ_BIT);
 }
 
 void GpuScene::replaceToonLookups(const Scene& scene) {
   ToonTextures replaced = uploadToonTextures(context_, scene);
   for (FrameSlot& frame : frames_) {
-    const auto lookupInfo = [](const GpuTexture& texture) {
-      return VkDescriptorImageInfo{.sampler = texture.sampler.get(),
-                                   .imageView = texture.image.view.get(),
-                                   .imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    };
-    const VkDescriptorImageInfo rampInfo = lookupInfo(replaced.ramp);
-    const VkDescriptorImageInfo xtoonInfo = lookupInfo(replaced.xtoon);
+    const VkDescriptorImageInfo rampInfo = toonLookupInfo(replaced.ramp);
+    const VkDescriptorImageInfo xtoonInfo = toonLookupInfo(replaced.xtoon);
     const std::array<VkWriteDescriptorSet, 2> writes{{
         {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
          .dstSet = frame.set,

@@ -18,18 +18,8 @@ OutlinePipelines::OutlinePipelines(const Context& context,
                                    const std::filesystem::path& shaderDirectory,
                                    VkFormat colorFormat) {
   VkDevice device = context.device();
-  const VkDescriptorSetLayoutBinding binding{
-      .binding = 0,
-      .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-      .descriptorCount = 1,
-      .stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT};
-  const VkDescriptorSetLayoutCreateInfo setLayoutInfo{
-      .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-      .bindingCount = 1,
-      .pBindings = &binding};
-  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &setLayoutInfo, nullptr, &setLayout));
-  setLayout_ = DescriptorSetLayoutHandle(device, setLayout);
+  setLayout_ = createSamplerSetLayout(device, 0, VK_SHADER_STAGE_FRAGMENT_BIT);
+  const VkDescriptorSetLayout setLayout = setLayout_.get();
 
   const VkPushConstantRange pushRange{.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT,
                                       .offset = 0,

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Run inside an X server (xvfb-run): starts celvk-demo with the tuning overlay, and for each
 # X,Y given clicks there through XTEST (as a user's mouse would), or for X,Y+DX drags from
-# there DX pixels to the right, then presses F12; one F12 before the first. Then Escape. The screenshots go to OUTPUT_FOLDER as the demo names
+# there DX pixels to the right, or for type:TEXT types TEXT, then presses F12; one F12
+# before the first. Then Escape. The screenshots go to OUTPUT_FOLDER as the demo names
 # them (celvk-screenshot-0000.png is the one before any click). Exits with the demo's code.
-# Usage: click_overlay.sh CELVK_DEMO OUTPUT_FOLDER "DEMO FLAGS" X,Y|X,Y+DX...
+# Usage: click_overlay.sh CELVK_DEMO OUTPUT_FOLDER "DEMO FLAGS" X,Y|X,Y+DX|type:TEXT...
 set -euo pipefail
 demo=$1
 folder=$2
@@ -23,7 +24,12 @@ for point in "$@"; do
   at=${point%+*}
   x=${at%,*}
   y=${at#*,}
-  if [[ "$point" == *+* ]]; then
+  if [[ "$point" == type:* ]]; then
+    echo "click test: type ${point#type:}"
+    # Slowly: the demo takes one key change a frame (tuning_overlay.h).
+    xdotool type --delay 40 "${point#type:}"
+    sleep 2
+  elif [[ "$point" == *+* ]]; then
     echo "click test: drag from $at by ${point#*+}"
     xdotool mousemove --window "$window" "$x" "$y" mousedown 1
     # In steps with pauses: the demo sees the button held over several frames.

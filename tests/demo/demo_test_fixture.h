@@ -35,7 +35,8 @@ struct PictureStats {
   glm::dvec3 meanObjectColour{0.0};
 };
 
-inline PictureStats statsOf(const RgbaImage& image, std::uint32_t x0 = 0, std::uint32_t x1 = UINT32_MAX) {
+inline PictureStats statsOf(const RgbaImage& image, std::uint32_t x0 = 0,
+                            std::uint32_t x1 = UINT32_MAX) {
   PictureStats stats;
   std::set<std::uint32_t> colours;
   x1 = std::min(x1, image.width);

@@ -187,15 +187,13 @@ TEST_F(DemoWindowTest, AnimationPlaysPausesAndSteps) {
   // Frames 2 and 40 lie a few hundred milliseconds of the walk apart.
   writeText("script.txt", "2 screenshot " + file("playing-a.png").string() + "\n" +
                               "40 screenshot " + file("playing-b.png").string() + "\n" +
-                              "41 key Space\n" + "43 screenshot " +
-                              file("paused-a.png").string() + "\n" + "60 screenshot " +
-                              file("paused-b.png").string() + "\n" + "61 key .\n" +
-                              "63 screenshot " + file("stepped.png").string() + "\n" +
-                              "64 key ,\n" + "66 screenshot " +
+                              "41 key Space\n" + "43 screenshot " + file("paused-a.png").string() +
+                              "\n" + "60 screenshot " + file("paused-b.png").string() + "\n" +
+                              "61 key .\n" + "63 screenshot " + file("stepped.png").string() +
+                              "\n" + "64 key ,\n" + "66 screenshot " +
                               file("stepped-back.png").string() + "\n" + "68 quit\n");
-  const ProcessResult result =
-      runDemo("--size 320x240 --model '" + model.string() + "' --script '" +
-              file("script.txt").string() + "'");
+  const ProcessResult result = runDemo("--size 320x240 --model '" + model.string() +
+                                       "' --script '" + file("script.txt").string() + "'");
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_EQ(result.err.find("ignored"), std::string::npos) << result.err;
   const RgbaImage pausedA = screenshot("paused-a.png");

@@ -82,8 +82,9 @@ TEST_F(OverlayTest, ClicksOnControlsDoWhatTheKeysDoAndKeysMoveTheControls) {
   EXPECT_EQ(before.at("Outline").at("value"), "off");
   // The diffuse colour's red field: the first of three beside the label.
   const nlohmann::json& diffuse = before.at("Material diffuse").at("rect");
-  const std::string redField = std::to_string(int(diffuse[0].get<double>()) + 15) + "," +
-                               std::to_string(int((diffuse[1].get<double>() + diffuse[3].get<double>()) / 2));
+  const std::string redField =
+      std::to_string(int(diffuse[0].get<double>()) + 15) + "," +
+      std::to_string(int((diffuse[1].get<double>() + diffuse[3].get<double>()) / 2));
 
   // The lighting and outline check boxes clicked through the X server, and the material's
   // red dragged up (no key does that)...
@@ -116,15 +117,53 @@ TEST_F(OverlayTest, ClicksOnControlsDoWhatTheKeysDoAndKeysMoveTheControls) {
       << "dragging the material's red did not change the picture";
 }
 
+// A path typed into the ramp's field goes to the field, not to the keys (its letters are
+// keys: o is the outline, m the band factor, p the pipeline), and Load draws with the ramp as
+// --ramp FILE does.
+TEST_F(OverlayTest, TypedKeysGoToTheRampFieldAndLoadUsesTheRamp) {
+  RgbaImage ramp;
+  ramp.width = 4;
+  ramp.height = 1;
+  ramp.pixels = {40, 40, 40, 255, 110, 110, 110, 255, 180, 180, 180, 255, 255, 255, 255, 255};
+  const std::filesystem::path rampFile = file("my-ramp.png");
+  writePng(rampFile, ramp);
+  const std::string flags = "--size 800x700 --model builtin:knot";
+  writeText("layout.txt", "3 overlay-layout " + file("layout.json").string() + "\n4 quit\n");
+  ProcessResult result = runDemo(flags + " --script '" + file("layout.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const nlohmann::json controls = layout("layout.json");
+  result = runProgram(CELVK_XVFB_RUN,
+                      xvfbRunFlags() + "bash '" + std::string(CELVK_CLICK_SCRIPT) + "' '" +
+                          std::string(CELVK_DEMO_EXE) + "' '" + folder_.string() + "' '" + flags +
+                          "' " + centreOf(controls, "Ramp image") + " 'type:" + rampFile.string() +
+                          "' " + centreOf(controls, "Load ramp"),
+                      "CELVK_VALIDATION=1", folder_ / "run");
+  ASSERT_EQ(result.exitCode, 0) << result.out << result.err;
+  EXPECT_NE(result.out.find("celvk-demo: screenshot"), std::string::npos) << result.out;
+  writeText("keys.txt", "3 screenshot " + file("ramp-flag.png").string() + "\n4 quit\n");
+  result = runDemo(flags + " --ramp '" + rampFile.string() + "' --script '" +
+                   file("keys.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+
+  const RgbaImage start = screenshot("celvk-screenshot-0000.png");
+  EXPECT_EQ(differingPixels(start, screenshot("celvk-screenshot-0002.png")), 0u)
+      << "a key typed into the field changed the picture";
+  const RgbaImage loaded = screenshot("celvk-screenshot-0003.png");
+  EXPECT_GT(differingPixels(start, loaded), 1000u) << "Load changed nothing";
+  EXPECT_EQ(differingPixels(loaded, screenshot("ramp-flag.png")), 0u)
+      << "the loaded ramp is not --ramp's";
+}
+
 // Keys and drags change M, the outline, toon options and the camera; the saved scene file,
 // rendered by celvk-render at the window's size, is the demo's screenshot, and the demo
 // opens it again with the same picture.
 TEST_F(OverlayTest, ASavedSceneRendersAsTheScreenshot) {
   const std::string size = "480x360";
-  writeText("script.txt", "2 key =\n2 key =\n3 key O\n3 key Shift+O\n3 key Z\n4 key U\n4 key I\n"
-                          "5 drag left 40 -15\n5 scroll 1\n6 key Y\n8 screenshot " +
-                              file("demo.png").string() + "\n8 save-scene " +
-                              file("saved.json").string() + "\n9 quit\n");
+  writeText("script.txt",
+            "2 key =\n2 key =\n3 key O\n3 key Shift+O\n3 key Z\n4 key U\n4 key I\n"
+            "5 drag left 40 -15\n5 scroll 1\n6 key Y\n8 screenshot " +
+                file("demo.png").string() + "\n8 save-scene " + file("saved.json").string() +
+                "\n9 quit\n");
   ProcessResult result = runDemo("--size " + size + " --model builtin:knot --script '" +
                                  file("script.txt").string() + "'");
   ASSERT_EQ(result.exitCode, 0) << result.err;
