@@ -627,7 +627,8 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
     for (const View& view : views_) view.renderer->recordReadback(commands);
   if (const OverlayPass::Frame overlay = overlay_.drawFrame(); overlay.lists) {
     clock.time(commands, Pass::Overlay, [&] {
-      overlayPass_.prepare(commands, slotIndex, overlay);
+      if (std::shared_ptr<void> replaced = overlayPass_.prepare(commands, slotIndex, overlay))
+        retire(std::move(replaced));
       for (const View& view : views_)
         overlayPass_.record(commands, slotIndex, view.renderer->colorTarget(), view.x, overlay);
     });

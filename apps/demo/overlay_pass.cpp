@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 #include <imgui.h>
 
@@ -104,13 +105,15 @@ OverlayPass::OverlayPass(const Context& context, const std::filesystem::path& sh
   writeSamplerSet(device, set_, BINDING_OVERLAY_FONT, sampler_.get(), font_.view.get());
 }
 
-void OverlayPass::prepare(VkCommandBuffer commands, std::uint32_t slot, const Frame& frame) {
+std::shared_ptr<void> OverlayPass::prepare(VkCommandBuffer commands, std::uint32_t slot,
+                                           const Frame& frame) {
   SlotBuffers& buffers = slots_.at(slot);
-  if (!frame.lists || buffers.version == frame.version) return;
+  std::shared_ptr<void> replaced;
+  if (!frame.lists || buffers.version == frame.version) return replaced;
   const ImDrawData& lists = *frame.lists;
   const auto vertexBytes = VkDeviceSize(lists.TotalVtxCount) * sizeof(ImDrawVert);
   const auto indexBytes = VkDeviceSize(lists.TotalIdxCount) * sizeof(ImDrawIdx);
-  if (vertexBytes == 0 || indexBytes == 0) return;
+  if (vertexBytes == 0 || indexBytes == 0) return replaced;
   reserve(context_, buffers.vertices, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   reserve(context_, buffers.indices, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   auto* vertices = static_cast<ImDrawVert*>(buffers.vertices.mapped);
@@ -125,22 +128,30 @@ void OverlayPass::prepare(VkCommandBuffer commands, std::uint32_t slot, const Fr
   }
   buffers.version = frame.version;
 
+  // The panel image is shared by the slots: drawn once per version, by the first frame that
+  // has it.
   const VkExtent2D extent = frame.panelRect.extent;
-  if (extent.width == 0 || extent.height == 0) return;
-  if (buffers.panel.extent.width != extent.width || buffers.panel.extent.height != extent.height)
-    buffers.panel =
-        createImage(context_, extent, colorFormat_,
-                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                    VK_IMAGE_ASPECT_COLOR_BIT);
-  // Its last copy was in this slot's last frame, which is complete: the old picture is
-  // discarded (UNDEFINED) and the panel drawn afresh over black.
-  transitionImage(commands, buffers.panel.get(), VK_IMAGE_ASPECT_COLOR_BIT, image_state::kUndefined,
+  if (panelVersion_ == frame.version || extent.width == 0 || extent.height == 0) return replaced;
+  ImageState before{VK_PIPELINE_STAGE_2_COPY_BIT, 0, VK_IMAGE_LAYOUT_UNDEFINED};
+  if (panel_.extent.width != extent.width || panel_.extent.height != extent.height) {
+    // The frame before may still copy from the old one: the caller keeps it until then.
+    if (panel_.get() != VK_NULL_HANDLE) replaced = std::make_shared<Image>(std::move(panel_));
+    panel_ = createImage(context_, extent, colorFormat_,
+                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                         VK_IMAGE_ASPECT_COLOR_BIT);
+    before = image_state::kUndefined;
+  }
+  // The old picture is discarded (UNDEFINED), after the earlier frames' copies from it (in
+  // submission order: the barrier's first scope), and the panel drawn afresh over black.
+  transitionImage(commands, panel_.get(), VK_IMAGE_ASPECT_COLOR_BIT, before,
                   image_state::kColorAttachment);
-  beginRendering(commands, buffers.panel.view.get(), extent, VK_ATTACHMENT_LOAD_OP_CLEAR);
+  beginRendering(commands, panel_.view.get(), extent, VK_ATTACHMENT_LOAD_OP_CLEAR);
   drawLists(commands, buffers, frame, true, extent, frame.panelRect.offset);
   vkCmdEndRendering(commands);
-  transitionImage(commands, buffers.panel.get(), VK_IMAGE_ASPECT_COLOR_BIT,
-                  image_state::kColorAttachment, image_state::kTransferSource);
+  transitionImage(commands, panel_.get(), VK_IMAGE_ASPECT_COLOR_BIT, image_state::kColorAttachment,
+                  image_state::kTransferSource);
+  panelVersion_ = frame.version;
+  return replaced;
 }
 
 void OverlayPass::drawLists(VkCommandBuffer commands, const SlotBuffers& buffers,
@@ -195,6 +206,7 @@ void OverlayPass::record(VkCommandBuffer commands, std::uint32_t slot, const Ima
                          std::int32_t x, const Frame& frame) const {
   const SlotBuffers& buffers = slots_.at(slot);
   if (!frame.lists || buffers.version != frame.version) return;  // nothing prepared
+  const bool panelDrawn = panelVersion_ == frame.version;
   const VkExtent2D extent = target.extent;
   // The panel's part in this view's columns [x, x + width).
   const VkRect2D& panel = frame.panelRect;
@@ -204,7 +216,7 @@ void OverlayPass::record(VkCommandBuffer commands, std::uint32_t slot, const Ima
   const std::int32_t y0 = std::max(panel.offset.y, 0);
   const std::int32_t y1 =
       std::min(panel.offset.y + std::int32_t(panel.extent.height), std::int32_t(extent.height));
-  const bool copies = buffers.panel.get() != VK_NULL_HANDLE && x1 > x0 && y1 > y0;
+  const bool copies = panelDrawn && x1 > x0 && y1 > y0;
   const bool popups = frame.lists->CmdListsCount > (frame.panel ? 1 : 0);
   if (!copies && !popups) return;
   ImageState state = image_state::kTransferSource;
@@ -217,7 +229,7 @@ void OverlayPass::record(VkCommandBuffer commands, std::uint32_t slot, const Ima
                              .dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
                              .dstOffset = {x0 - x, y0, 0},
                              .extent = {std::uint32_t(x1 - x0), std::uint32_t(y1 - y0), 1}};
-    vkCmdCopyImage(commands, buffers.panel.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+    vkCmdCopyImage(commands, panel_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                    target.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
   }
   if (popups) {

@@ -6,13 +6,14 @@
 // paths show it, and a screenshot read back before it does not.
 //
 // The panel is opaque and changes a few times a second (tuning_overlay.h), so it is drawn
-// once per change into an image of each slot and copied over the views in the frames
-// between: on lavapipe, blending its 250 000 pixels each frame cost 2 ms of a 8 ms frame,
-// a copy a tenth of that. Popups (a combo's list, a colour picker) are blended each frame.
+// once per change into an image and copied over the views in the frames between: on
+// lavapipe, blending its 250 000 pixels each frame cost 2 ms of a 8 ms frame, a copy a tenth
+// of that. Popups (a combo's list, a colour picker) are blended each frame.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -43,10 +44,12 @@ class OverlayPass {
     std::uint64_t version = 0;
   };
 
-  // Brings `slot`'s buffers and panel image up to `frame`'s version: copies the lists and
-  // draws the panel into the image when the slot has an older one. The slot's last frame
-  // must be complete (its fence waited for): what grows is replaced.
-  void prepare(VkCommandBuffer commands, std::uint32_t slot, const Frame& frame);
+  // Brings `slot`'s buffers up to `frame`'s version (copies the lists), and the panel image:
+  // draws the panel when it has an older one. The slot's last frame must be complete (its
+  // fence waited for): buffers that grow are replaced. A panel image replaced (the panel's
+  // size changed) is returned, for the caller to keep until the frames in flight are done.
+  [[nodiscard]] std::shared_ptr<void> prepare(VkCommandBuffer commands, std::uint32_t slot,
+                                              const Frame& frame);
 
   // Copies the panel over `target`, a colour target in TRANSFER_SRC_OPTIMAL, which it is left
   // in, and draws the other lists over it. The target shows the window's columns
@@ -58,8 +61,7 @@ class OverlayPass {
   struct SlotBuffers {
     Buffer vertices;
     Buffer indices;
-    Image panel;  // the panel as last drawn for this slot, in TRANSFER_SRC_OPTIMAL
-    std::optional<std::uint64_t> version;  // of the lists in the buffers and the panel image
+    std::optional<std::uint64_t> version;  // of the lists in the buffers
   };
   // Draws the lists of `frame` that are (`panel`) or are not the panel into `view` of
   // `extent`, whose pixel (0, 0) is the window's `origin`. Inside a rendering scope.
@@ -76,6 +78,8 @@ class OverlayPass {
   DescriptorPoolHandle pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;  // owned by pool_
   std::vector<SlotBuffers> slots_;
+  Image panel_;  // the panel as last drawn, in TRANSFER_SRC_OPTIMAL
+  std::optional<std::uint64_t> panelVersion_;
 };
 
 }  // namespace celvk
