@@ -172,14 +172,23 @@ bool TuningOverlay::take(const InputEvent& event) {
       queued_.push_back(event);
       return true;
     case InputEvent::Kind::Character:
-      queued_.push_back(event);
+      if (wantsText_) queued_.push_back(event);
       return wantsText_;
     case InputEvent::Kind::Key:
     case InputEvent::Kind::KeyUp: {
-      queued_.push_back(event);
+      // Keys reach the panel only while a text field has the keyboard (and their releases
+      // after), so that keys for the picture build nothing here.
+      const auto code = static_cast<std::size_t>(event.chord.key);
+      const bool known = code < keysSentDown_.size();
+      if (event.kind == InputEvent::Kind::Key && wantsText_ && known) {
+        keysSentDown_.set(code);
+        queued_.push_back(event);
+      } else if (event.kind == InputEvent::Kind::KeyUp && known && keysSentDown_.test(code)) {
+        keysSentDown_.reset(code);
+        queued_.push_back(event);
+      }
       // The function keys (F2, the F12 screenshot) are never text: they go on to the keys.
-      const int code = static_cast<int>(event.chord.key);
-      const bool functionKey = code >= static_cast<int>(Key::F1) && code <= 314;  // F1..F25
+      const bool functionKey = code >= std::size_t(Key::F1) && code <= 314;  // F1..F25
       return wantsText_ && !functionKey;
     }
   }
@@ -214,8 +223,13 @@ void TuningOverlay::applyQueuedInput() {
         const int code = static_cast<int>(event.chord.key);
         const bool down = event.kind == InputEvent::Kind::Key;
         if (code >= 0 && code < int(IM_ARRAYSIZE(io.KeysDown))) {
-          if (changedOne && io.KeysDown[code] != down) return;
-          changedOne = changedOne || io.KeysDown[code] != down;
+          // ImGui reads its editing keys (Backspace, the arrows, Enter...) as state: one
+          // change of those a frame. Typed text comes as characters, which it queues itself.
+          const bool editing = std::any_of(kKeyMap.begin(), kKeyMap.end(),
+                                           [&](const auto& entry) { return entry.second == code; });
+          const bool changes = io.KeysDown[code] != down;
+          if (editing && changes && changedOne) return;
+          changedOne = changedOne || (editing && changes);
           io.KeysDown[code] = down;
         }
         io.KeyShift = event.chord.shift;

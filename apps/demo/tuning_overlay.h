@@ -9,6 +9,7 @@
 // at most one button or key change a frame, as later ImGui versions do themselves.
 #pragma once
 
+#include <bitset>
 #include <chrono>
 #include <cstdint>
 #include <deque>
@@ -107,6 +108,7 @@ class TuningOverlay {
   double pointerX_ = -1.0, pointerY_ = -1.0;
   std::optional<InputEvent> latePointer_;  // the last move off the panel, not yet applied
   bool hoveredLastFrame_ = false;          // the last move was over the panel
+  std::bitset<512> keysSentDown_;          // ImGuiIO::KeysDown's keys the panel was sent
   std::vector<ControlRect> controls_;
   std::string savePath_ = "celvk-scene.json";
   std::string saveMessage_;
