@@ -24,9 +24,11 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
   result.state.animationPaused = options.paused;
   result.state.compareShadings = options.compareShadings;
 
+  ChosenToonOptions chosen;  // what a scene file chose, which its models' materials keep
   if (!render.scene.empty()) {
     SceneDescription description = loadSceneFile(render.scene);
     reframe(description, aspect);
+    chosen = chosenToonOptions(description, options.given);
     std::vector<DemoModelPart> parts;
     for (std::size_t i = 0; i < description.models.size(); ++i) {
       const Model& model = description.scene.models[i];
@@ -96,7 +98,7 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
     result.state.lightFollowsModel = !given("--light-pos") && !given("--light-dir");
   }
   if (given("--background") || render.scene.empty()) result.scene.background = render.background;
-  applyToonFiles(render, result.scene, result.state.toon, result.state.outline);
+  applyToonFiles(render, result.scene, result.state.toon, result.state.outline, chosen);
   if (!render.rampFile.empty())
     result.sources.ramp = {std::filesystem::absolute(render.rampFile), {}};
   if (!render.xtoonFile.empty())

@@ -29,8 +29,19 @@ void applySceneFileChoices(const SceneDescription& description, const std::set<s
   if (description.shadows && !shadowFlag) choices.shadows = *description.shadows;
 }
 
+ChosenToonOptions chosenToonOptions(const SceneDescription& description,
+                                    const std::set<std::string>& given) {
+  const bool toonFlag = std::any_of(given.begin(), given.end(), isToonFlag);
+  const bool outlineFlag = std::any_of(given.begin(), given.end(), [](const std::string& flag) {
+    return flag.rfind("--outline", 0) == 0;
+  });
+  return {.mtoon = description.toon && description.toonSaysMToon && !toonFlag,
+          .shade = description.toon && description.toonSaysShade && !toonFlag,
+          .outline = description.outline && !outlineFlag};
+}
+
 void applyToonFiles(const RenderOptions& options, Scene& scene, ToonSettings& toon,
-                    OutlineSettings& outline) {
+                    OutlineSettings& outline, const ChosenToonOptions& chosen) {
   try {
     if (!options.rampFile.empty()) scene.toonRamp = readRampFile(options.rampFile);
   } catch (const Error& error) {
@@ -41,17 +52,15 @@ void applyToonFiles(const RenderOptions& options, Scene& scene, ToonSettings& to
   } catch (const Error& error) {
     throw UsageError(std::string("--xtoon: ") + error.what());
   }
-  if (hasShadeColors(scene)) toon.shade.enabled = true;
-  if (hasMToonMaterials(scene)) {
-    toon.mtoon = true;
+  if (!chosen.shade && (hasShadeColors(scene) || hasMToonMaterials(scene)))
     toon.shade.enabled = true;
-  }
+  if (!chosen.mtoon && hasMToonMaterials(scene)) toon.mtoon = true;
   // MToon outlines are the inverted hull's: on for a model that asks for one, unless the
-  // command line set the outline.
+  // command line (or the scene file) set the outline.
   const bool outlineFlag =
       std::any_of(options.given.begin(), options.given.end(),
                   [](const std::string& flag) { return flag.rfind("--outline", 0) == 0; });
-  if (hasMToonOutlines(scene) && !outlineFlag && !outline.enabled) {
+  if (hasMToonOutlines(scene) && !outlineFlag && !chosen.outline && !outline.enabled) {
     outline.enabled = true;
     outline.mode = OutlineMode::Hull;
   }
@@ -76,7 +85,8 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
         description, options.given,
         {result.shading, result.levels, result.outline, result.toon, result.shadows});
     if (options.given.contains("--background")) result.scene.background = options.background;
-    applyToonFiles(options, result.scene, result.toon, result.outline);
+    applyToonFiles(options, result.scene, result.toon, result.outline,
+                   chosenToonOptions(description, options.given));
     return result;
   }
 

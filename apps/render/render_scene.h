@@ -38,12 +38,24 @@ struct SceneFileChoices {
 void applySceneFileChoices(const SceneDescription& description, const std::set<std::string>& given,
                            const SceneFileChoices& choices);
 
+// What a scene file chose itself, which a model's toon materials then leave alone: the
+// MToon and shade options ("toon" saying "mtoon" / "shade", as a saved file does) and the
+// outline (an "outline" object). Flags that replace the file's choices undo them.
+struct ChosenToonOptions {
+  bool mtoon = false;
+  bool shade = false;
+  bool outline = false;
+};
+ChosenToonOptions chosenToonOptions(const SceneDescription& description,
+                                    const std::set<std::string>& given);
+
 // Reads --ramp and --xtoon into `scene` (UsageError naming the flag and the file), and turns
 // the shade and MToon options on when the scene's materials carry their own, and the
 // inverted-hull outline when an MToon material asks for an outline and no --outline flag
-// was given (a model's toon materials show without a flag). celvk-demo shares it.
+// was given (a model's toon materials show without a flag), each unless `chosen` says the
+// scene file chose it. celvk-demo shares it.
 void applyToonFiles(const RenderOptions& options, Scene& scene, ToonSettings& toon,
-                    OutlineSettings& outline);
+                    OutlineSettings& outline, const ChosenToonOptions& chosen = {});
 
 // `aspect` is the output's width / height, for framing.
 RenderScene buildRenderScene(const RenderOptions& options, float aspect);

@@ -82,9 +82,12 @@ class SceneParser : private JsonReader {
     }
     if (root.contains("levels")) result_.levels = readWhole(root["levels"], "levels", 1, 255);
     if (root.contains("outline")) result_.outline = readOutline(root["outline"], "outline");
-    if (root.contains("toon"))
+    if (root.contains("toon")) {
       result_.toon = readToonSettings(*this, root["toon"], "toon", baseFolder_, result_.scene,
                                       result_.ramp, result_.xtoon);
+      result_.toonSaysMToon = root["toon"].contains("mtoon");
+      result_.toonSaysShade = root["toon"].contains("shade");
+    }
     if (root.contains("shadows")) result_.shadows = readShadows(root["shadows"], "shadows");
     return std::move(result_);
   }

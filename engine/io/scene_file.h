@@ -108,8 +108,12 @@ struct SceneDescription {
   std::optional<std::uint32_t> levels;     // "levels" (M), when given
   std::optional<OutlineSettings> outline;  // "outline", when given
   std::optional<ToonSettings> toon;        // "toon", when given
-  std::optional<ShadowSettings> shadows;   // "shadows", when given
-  std::vector<std::string> warnings;       // one line each (e.g. a loader's), the caller prints
+  // Whether "toon" said "mtoon" / "shade" itself (a saved file says both): then a model's
+  // MToon or shade materials do not turn those options on (apps' applyToonFiles).
+  bool toonSaysMToon = false;
+  bool toonSaysShade = false;
+  std::optional<ShadowSettings> shadows;  // "shadows", when given
+  std::vector<std::string> warnings;      // one line each (e.g. a loader's), the caller prints
   bool framed = false;  // the camera was auto-framed (for aspect 1); reframe() adapts it
 };
 

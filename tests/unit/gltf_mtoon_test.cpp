@@ -2,6 +2,12 @@
 // material as written (or as the specification's defaults), out-of-range numbers are
 // clamped, wrong types fail in one line naming the file and the property, and the
 // properties celvk does not draw are listed in one warning line.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "io/gltf_materials.h"
@@ -151,6 +157,36 @@ TEST(GltfMToon, AModelWithMToonTurnsItsOptionsOn) {
   RenderOptions plain;
   plain.model = "builtin:knot";
   EXPECT_EQ(toonFeatures(buildRenderScene(plain, 1.0f).toon), 0u);
+}
+
+// A scene file that says "mtoon" and "shade" itself (as a saved one does) keeps them off for
+// an MToon model, and its "outline" keeps the hull off; one that does not say them gets the
+// model's options, as a model given alone does.
+TEST(GltfMToon, ASceneFileThatChoosesTheToonOptionsKeepsThem) {
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("celvk-mtoon-choices-" + std::to_string(getpid()));
+  std::filesystem::create_directories(folder);
+  const std::string model = (test_support::testDataDir() / "gltf" / "mtoon_outline.gltf").string();
+  const auto build = [&](const std::string& name, const std::string& extra) {
+    const std::filesystem::path path = folder / name;
+    std::ofstream(path) << R"({"models": [{"source": ")" + model + "\"}]" + extra + "}";
+    RenderOptions options;
+    options.scene = path.string();
+    return buildRenderScene(options, 1.0f);
+  };
+  const RenderScene chosen =
+      build("chosen.json", R"(, "toon": {"mtoon": false, "shade": {"enabled": false}},
+                              "outline": {"enabled": false})");
+  EXPECT_FALSE(chosen.toon.mtoon);
+  EXPECT_FALSE(chosen.toon.shade.enabled);
+  EXPECT_FALSE(chosen.outline.enabled);
+  const RenderScene unsaid = build("unsaid.json", R"(, "toon": {"band_antialiasing": true})");
+  EXPECT_TRUE(unsaid.toon.mtoon);
+  EXPECT_TRUE(unsaid.toon.shade.enabled);
+  EXPECT_TRUE(unsaid.toon.bandAntialiasing);
+  EXPECT_TRUE(unsaid.outline.enabled);
+  EXPECT_EQ(unsaid.outline.mode, OutlineMode::Hull);
+  std::filesystem::remove_all(folder);
 }
 
 // glTF emission: emissiveFactor times KHR_materials_emissive_strength, negative parts and
