@@ -4,7 +4,9 @@
 // keys move its controls; the saved scene renders in celvk-render as the demo's screenshot.
 // Validation (with synchronization validation) is on in every run: exit code 0 means zero
 // messages.
+#include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -158,36 +160,52 @@ TEST_F(OverlayTest, TypedKeysGoToTheRampFieldAndLoadUsesTheRamp) {
 // rendered by celvk-render at the window's size, is the demo's screenshot, and the demo
 // opens it again with the same picture.
 TEST_F(OverlayTest, ASavedSceneRendersAsTheScreenshot) {
+  // The knot, and where the shared assets are, the textured Duck (its materials are saved
+  // through "materials", which keeps the textures) with its light made a spot.
+  std::vector<std::pair<std::string, std::string>> models{{"knot", "builtin:knot"}};
+  const char* fromEnvironment = std::getenv("CELVK_ASSETS_DIR");
+  const std::filesystem::path assets =
+      fromEnvironment && *fromEnvironment ? fromEnvironment : CELVK_ASSETS_DIR;
+  const std::filesystem::path duck = assets / "Duck/glTF-Binary/Duck.glb";
+  if (std::filesystem::exists(duck))
+    models.push_back({"duck", duck.string()});
+  else
+    std::cout << "[ SKIPPED  ] the Duck: " << duck << " is absent (set CELVK_ASSETS_DIR)\n";
   const std::string size = "480x360";
-  writeText("script.txt",
-            "2 key =\n2 key =\n3 key O\n3 key Shift+O\n3 key Z\n4 key U\n4 key I\n"
-            "5 drag left 40 -15\n5 scroll 1\n6 key Y\n8 screenshot " +
-                file("demo.png").string() + "\n8 save-scene " + file("saved.json").string() +
-                "\n9 quit\n");
-  ProcessResult result = runDemo("--size " + size + " --model builtin:knot --script '" +
-                                 file("script.txt").string() + "'");
-  ASSERT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_NE(result.out.find("scene saved " + file("saved.json").string()), std::string::npos)
-      << result.out;
+  for (const auto& [name, model] : models) {
+    SCOPED_TRACE(name);
+    const auto path = [&](const std::string& what) { return file(name + "-" + what).string(); };
+    writeText(name + ".txt",
+              "2 key =\n2 key =\n3 key O\n3 key Shift+O\n3 key Z\n4 key U\n4 key I\n" +
+                  std::string(name == "duck" ? "4 key T\n" : "") +
+                  "5 drag left 40 -15\n5 scroll 1\n6 key Y\n8 screenshot " + path("demo.png") +
+                  "\n8 save-scene " + path("saved.json") + "\n9 quit\n");
+    ProcessResult result = runDemo("--size " + size + " --model '" + model + "' --script '" +
+                                   file(name + ".txt").string() + "'");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_NE(result.out.find("scene saved " + path("saved.json")), std::string::npos)
+        << result.out;
 
-  result = runProgram(CELVK_RENDER_EXE,
-                      "--scene '" + file("saved.json").string() + "' --size " + size + " --out '" +
-                          file("render.png").string() + "'",
-                      "CELVK_VALIDATION=1", folder_ / "run");
-  ASSERT_EQ(result.exitCode, 0) << result.err;
-  const RgbaImage demo = screenshot("demo.png");
-  const ImageDifference rendered = compareImages(readImage(file("render.png")), demo);
-  EXPECT_TRUE(rendered.sizesMatch);
-  EXPECT_LE(rendered.differingFraction, kMaxDifferingFraction)
-      << rendered.differingPixels << " pixels differ";
+    result = runProgram(CELVK_RENDER_EXE,
+                        "--scene '" + path("saved.json") + "' --size " + size + " --out '" +
+                            path("render.png") + "'",
+                        "CELVK_VALIDATION=1", folder_ / "run");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const RgbaImage demo = screenshot(name + "-demo.png");
+    EXPECT_GT(statsOf(demo).objectPixels, 5000u);
+    const ImageDifference rendered = compareImages(readImage(path("render.png")), demo);
+    EXPECT_TRUE(rendered.sizesMatch);
+    EXPECT_LE(rendered.differingFraction, kMaxDifferingFraction)
+        << rendered.differingPixels << " pixels differ";
 
-  writeText("reopen.txt", "3 screenshot " + file("reopened.png").string() + "\n4 quit\n");
-  result = runDemo("--size " + size + " --scene '" + file("saved.json").string() + "' --script '" +
-                   file("reopen.txt").string() + "'");
-  ASSERT_EQ(result.exitCode, 0) << result.err;
-  const ImageDifference reopened = compareImages(screenshot("reopened.png"), demo);
-  EXPECT_LE(reopened.differingFraction, kMaxDifferingFraction)
-      << reopened.differingPixels << " pixels differ";
+    writeText(name + "-reopen.txt", "3 screenshot " + path("reopened.png") + "\n4 quit\n");
+    result = runDemo("--size " + size + " --scene '" + path("saved.json") + "' --script '" +
+                     file(name + "-reopen.txt").string() + "'");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const ImageDifference reopened = compareImages(screenshot(name + "-reopened.png"), demo);
+    EXPECT_LE(reopened.differingFraction, kMaxDifferingFraction)
+        << reopened.differingPixels << " pixels differ";
+  }
 }
 
 TEST_F(OverlayTest, ASceneThatCannotBeWrittenIsOneLineAndNoFile) {
