@@ -39,6 +39,7 @@ target_link_libraries(celvk-load-bench PRIVATE celvk_apps)
 add_executable(celvk-demo
   demo/main.cpp
   demo/demo_app.cpp
+  demo/demo_app_output.cpp
   demo/demo_window.cpp
   demo/swapchain.cpp
   demo/present_target.cpp

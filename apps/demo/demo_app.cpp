@@ -1,47 +1,21 @@
 // The presenting frame loop: input, script, swapchain upkeep, record, submit, present.
-#include "demo/demo_app.h"
-
 #include <signal.h>
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <csignal>
-#include <cstdio>
-#include <deque>
-#include <filesystem>
 #include <iostream>
-#include <memory>
-#include <set>
-#include <sstream>
 
-#include "common/process_memory.h"
 #include "common/process_time.h"
 #include "common/validation_status.h"
 #include "core/atomic_file.h"
 #include "core/check.h"
-#include "core/context.h"
 #include "core/shader_module.h"
-#include "demo/demo_script.h"
-#include "demo/demo_window.h"
-#include "demo/overlay_pass.h"
-#include "demo/present_target.h"
-#include "demo/shader_reload.h"
-#include "demo/swapchain.h"
-#include "demo/tuning_overlay.h"
-#include "demo/view_looks.h"
-#include "demo/x11_present.h"
+#include "demo/demo_app_private.h"
 #include "io/profile_report.h"
-#include "io/scene_writer.h"
-#include "render/frame_loop.h"
-#include "render/gpu_profiler.h"
-#include "render/gpu_scene.h"
 #include "render/render_profile.h"
-#include "render/renderer.h"
-#include "render/shading_pipelines.h"
 #include "render/shadow_pass.h"
 #include "render/side_by_side.h"
-#include "scene/toon_lookup.h"
 
 namespace celvk {
 namespace {
@@ -63,133 +37,6 @@ void installDemoStopHandlers() {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }
-
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double millisecondsBetween(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-constexpr VkCommandBufferBeginInfo kOneTimeSubmit{
-    .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
-    .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
-
-// One view of the window: a pipeline drawn into its own renderer, copied in at x.
-struct View {
-  Shading shading;
-  std::unique_ptr<Renderer> renderer;
-  int32_t x = 0;
-};
-
-class DemoApp {
- public:
-  DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built);
-  ~DemoApp();
-  int run();
-
- private:
-  struct Slot {
-    // Owned by pool_. The frame is two submissions: the passes into the renderers' own
-    // images, then (after the swapchain image is acquired) the copy into it.
-    VkCommandBuffer commands = VK_NULL_HANDLE;
-    VkCommandBuffer presentCommands = VK_NULL_HANDLE;
-    FenceHandle fence;
-    SemaphoreHandle imageAvailable;
-    bool pending = false;          // submitted; results not yet collected
-    bool awaitingPresent = false;  // X11 path: shown when collected (ShmPresenter)
-    std::uint64_t frame = 0;
-    double cpuMilliseconds = 0.0;
-    std::optional<double> intervalMilliseconds;
-    double acquireMilliseconds = 0.0;
-    double presentMilliseconds = 0.0;
-  };
-  struct Retired {
-    std::uint64_t frame;  // the first frame that no longer uses it
-    std::shared_ptr<void> object;
-  };
-
-  void handleInput();
-  void applyScript();
-  void onAction(DemoAction action);
-  bool prepareViews(VkExtent2D size);
-  void recreateSwapchain(VkExtent2D size);
-  void resizeShmImages(VkExtent2D size);
-  VkExtent2D presentExtent() const;
-  std::string presentDescription() const;
-  // A swapchain error, with why the default X11 path was not taken when it was not.
-  std::string withShmReason(const std::string& error) const;
-  void retire(std::shared_ptr<void> object);
-  void destroyRetired();
-  void collect(Slot& slot);
-  void collectAll();
-  void renderFrame(Slot& slot, std::uint32_t slotIndex);
-  void submitToSwapchain(Slot& slot, const PassClock& clock);
-  void submitToShm(Slot& slot, std::uint32_t slotIndex, const PassClock& clock);
-  ViewImages viewImages() const;
-  void writeScreenshot(const std::string& path);
-  void writeCapture(const std::string& path);
-  void reloadShaders();
-  void finishShaderReload();
-  void prefetchLikelyPipelines();
-  void loadShadowShadersWhenShadowsAreOn();
-  std::filesystem::path currentShaderFolder() const;  // where pipelines built now come from
-  void updateTitle();
-  void printBenchmark(double seconds) const;
-  // The overlay's frame (its controls change the state before the frame reads it), and what
-  // its buttons ask for.
-  void buildOverlay();
-  void loadToonLookup(const std::string& path, bool ramp);
-  void saveScene(const std::string& path);
-
-  const DemoOptions& options_;
-  DemoWindow& window_;
-  Context context_;
-  WindowSurface surface_;
-  ShadingPipelines pipelines_;
-  DemoController controller_;
-  DemoSources sources_;  // where the models and toon lookups came from, for saving
-  GpuScene gpuScene_;
-  std::vector<ScriptEvent> script_;
-  std::size_t nextScriptEvent_ = 0;
-
-  CommandPoolHandle pool_;
-  std::vector<Slot> slots_;
-  GpuProfiler profiler_;
-  std::unique_ptr<ShmPresenter> shm_;  // null: the swapchain presents
-  std::string shmUnavailable_;         // why the default X11 path was not taken, if it was not
-  std::unique_ptr<Swapchain> swapchain_;
-  std::vector<View> views_;
-  std::deque<Retired> retired_;
-  bool swapchainStale_ = false;
-  bool quit_ = false;
-  std::vector<std::string> screenshots_;  // to write from the next frame presented
-  std::uint32_t screenshotCount_ = 0;
-  std::vector<std::string> captures_;  // the script's window captures, after the next frame
-
-  std::uint64_t frame_ = 0;            // frames submitted
-  std::uint64_t completedFrames_ = 0;  // every frame before this one has finished
-  std::optional<Clock::time_point> lastFrameStart_;
-  std::vector<FrameTimes> measured_;  // benchmark: the frames after the warm-up
-  std::deque<FrameTimes> recent_;     // the title's window of recent frames
-  std::deque<FrameTimes> history_;    // the overlay's plots: the last kHistoryFrames
-
-  TuningOverlay overlay_;
-  OverlayPass overlayPass_;
-  OverlayInfo overlayInfo_;
-  bool materialsEdited_ = false;  // the overlay changed a material: copied in the next frame
-  Clock::time_point lastTitle_ = Clock::now();
-  std::unique_ptr<ShaderReloader> shaderReloader_;  // null: no hot reload
-  std::string shaderError_;  // the last reload's first error, shown in the title until fixed
-  std::set<std::string> reloadingSources_;  // the edited sources a rebuild is building
-  bool reloadHadErrors_ = false;
-
-  ViewLooks looks_;               // what each view draws while its pipelines build
-  bool screenshotFrame_ = false;  // this frame is read back for the screenshots asked for
-  std::optional<double> firstFrameSeconds_;         // from the process's start to the first frame
-  std::optional<ShadowSettings> validatedShadows_;  // checked against the device, or none
-};
 
 DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built)
     : options_(options),
@@ -763,137 +610,6 @@ void DemoApp::submitToSwapchain(Slot& slot, const PassClock& clock) {
   slot.presentMilliseconds = millisecondsBetween(presentStart, presentEnd);
 }
 
-// What the X server shows once this frame is presented: on the X11 path its own
-// connection's read follows its put; the swapchain sends on GLFW's connection, so that one
-// is synchronised first.
-void DemoApp::writeCapture(const std::string& path) {
-  const VkExtent2D extent = presentExtent();
-  RgbaImage image;
-  if (shm_) {
-    image = shm_->capture(extent);
-  } else {
-    window_.syncWithServer();
-    image = captureX11Window(window_.x11Target(), extent);
-  }
-  writePng(path, image);
-  std::cout << "celvk-demo: capture " << std::filesystem::absolute(path).string() << "\n"
-            << std::flush;
-}
-
-void DemoApp::writeScreenshot(const std::string& path) {
-  RgbaImage image = views_.front().renderer->readbackImage();
-  if (views_.size() == 2) image = joinSideBySide(image, views_[1].renderer->readbackImage());
-  writePng(path, image);
-  std::cout << "celvk-demo: screenshot " << std::filesystem::absolute(path).string() << "\n"
-            << std::flush;
-}
-
-void DemoApp::buildOverlay() {
-  overlayInfo_.presentPath = presentDescription();
-  overlayInfo_.history = &history_;
-  overlayInfo_.animation = controller_.animationStatus();
-  const OverlayRequests requests = overlay_.build(controller_, overlayInfo_, presentExtent());
-  materialsEdited_ = materialsEdited_ || requests.materialsChanged;
-  if (!requests.rampFile.empty()) loadToonLookup(requests.rampFile, true);
-  if (!requests.xtoonFile.empty()) loadToonLookup(requests.xtoonFile, false);
-  if (requests.action) onAction(*requests.action);
-}
-
-// A ramp or X-Toon image from the overlay's file field, used at once (the band factor
-// switches to it). The images are replaced between frames, with none in flight: a wait
-// of at most two frames, once per file loaded.
-void DemoApp::loadToonLookup(const std::string& path, bool ramp) {
-  const char* what = ramp ? "ramp" : "X-Toon map";
-  try {
-    const std::string trimmed = path == " " ? std::string() : path;
-    if (trimmed.empty()) throw Error(std::string("no file given for the ") + what);
-    Scene& scene = controller_.editScene();
-    ToonLookup lookup = ramp ? readRampFile(trimmed) : readXToonFile(trimmed);
-    collectAll();
-    (ramp ? scene.toonRamp : scene.xtoonMap) = std::move(lookup);
-    gpuScene_.replaceToonLookups(scene);
-    ToonSettings& toon = controller_.editState().toon;
-    if (ramp) {
-      sources_.ramp = {std::filesystem::absolute(trimmed), {}};
-      toon.ramp = true;
-      toon.xtoon.enabled = false;
-    } else {
-      sources_.xtoon = {std::filesystem::absolute(trimmed), {}};
-      toon.xtoon.enabled = true;
-    }
-    overlay_.setToonMessage(std::string("loaded the ") + what + " " + trimmed);
-  } catch (const Error& error) {
-    std::cerr << "celvk-demo: " << error.what() << "\n" << std::flush;
-    overlay_.setToonMessage(error.what());
-  }
-}
-
-// Ctrl+S, the overlay's button and the script's save-scene: the file is written whole or
-// not at all, its path printed and shown; a failure is one line on stderr and the panel.
-void DemoApp::saveScene(const std::string& path) {
-  try {
-    if (path.empty()) throw Error("save scene: the file name is empty");
-    writeSceneFile(path, demoSceneContents(controller_, sources_));
-    const std::string saved = std::filesystem::absolute(path).string();
-    std::cout << "celvk-demo: scene saved " << saved << "\n" << std::flush;
-    overlay_.setSaveMessage("saved " + saved);
-  } catch (const std::exception& error) {
-    std::cerr << "celvk-demo: " << error.what() << "\n" << std::flush;
-    overlay_.setSaveMessage(error.what());
-  }
-}
-
-void DemoApp::updateTitle() {
-  const Clock::time_point now = Clock::now();
-  if (millisecondsBetween(lastTitle_, now) < 250.0) return;
-  lastTitle_ = now;
-  std::vector<FrameTimes> frames(recent_.begin(), recent_.end());
-  std::ostringstream timings;
-  for (const TimingSeries& series : timingSeries(frames)) {
-    if (series.name == "interval") {
-      timings << " " << std::fixed;
-      timings.precision(1);
-      timings << series.summary.median << " ms/frame";
-    } else if (series.name == "scene" || series.name == "outline") {
-      timings << " " << series.name << " ";
-      timings.precision(1);
-      timings << std::fixed << series.summary.median << " ms";
-    }
-  }
-  window_.setTitle(
-      "celvk-demo  " + controller_.statusLine(timings.str()) +
-      (looks_.behind() ? "  (building its pipelines: showing the previous look)" : "") +
-      (shaderError_.empty() ? "" : "  shader error: " + shaderError_));
-}
-
-void DemoApp::printBenchmark(double seconds) const {
-  const std::vector<TimingSeries> series = timingSeries(measured_);
-  const FrameSettings settings = controller_.frameSettings(controller_.state().shading);
-  const VkExtent2D extent = shm_ || swapchain_ ? presentExtent() : VkExtent2D{};
-  const std::string threads = lavapipeThreads();
-  std::printf(
-      "celvk-demo benchmark: %zu frames after %u warm-up, %ux%u, %s M=%u, outline %s, "
-      "present %s, device %s, LP_NUM_THREADS=%s%s\n",
-      measured_.size(), options_.render.warmup, extent.width, extent.height,
-      std::string(shadingName(settings.shading)).c_str(), settings.levels,
-      settings.outline.enabled ? "on" : "off", presentDescription().c_str(),
-      context_.properties().deviceName, threads.empty() ? "unset" : threads.c_str(),
-      context_.freedMemoryKept() ? ", malloc keeps freed memory" : "");
-  std::printf(
-      "  first frame %.2f s after the process started; peak resident memory %.0f MiB; %zu "
-      "pipelines built, %zu queued\n",
-      firstFrameSeconds_.value_or(0.0), peakResidentMiB(), pipelines_.builtCount(),
-      pipelines_.queuedCount());
-  std::printf("  %.1f frames per second (%zu frames in %.2f s)\n",
-              seconds > 0.0 ? double(measured_.size()) / seconds : 0.0, measured_.size(), seconds);
-  std::printf("  %-10s %-5s %10s %10s %10s %10s\n", "series", "clock", "median ms", "p95 ms",
-              "mean ms", "max ms");
-  for (const TimingSeries& s : series)
-    std::printf("  %-10s %-5s %10.3f %10.3f %10.3f %10.3f\n", s.name.c_str(), s.clock.c_str(),
-                s.summary.median, s.summary.p95, s.summary.mean, s.summary.max);
-  std::fflush(stdout);
-}
-
 int DemoApp::run() {
   const std::uint64_t benchmarkFrames =
       std::uint64_t(options_.render.warmup) + options_.render.frames;
@@ -981,8 +697,6 @@ int DemoApp::run() {
   }
   return 0;
 }
-
-}  // namespace
 
 int runWindowedDemo(const DemoOptions& options, DemoWindow& window, DemoScene scene) {
   DemoApp app(options, window, std::move(scene));
