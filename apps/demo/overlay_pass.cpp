@@ -73,18 +73,6 @@ OverlayPass::OverlayPass(const Context& context, const std::filesystem::path& sh
       createShaderModule(device, shaderDirectory / "overlay.vert.spv");
   const ShaderModuleHandle fragmentModule =
       createShaderModule(device, shaderDirectory / "overlay.frag.spv");
-  // "Over" blending of premultiplied-by-alpha-free colours, as ImGui's backends draw; the
-  // target's alpha is kept (the window ignores it, and the scene's is 1).
-  const VkPipelineColorBlendAttachmentState over{
-      .blendEnable = VK_TRUE,
-      .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
-      .dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
-      .colorBlendOp = VK_BLEND_OP_ADD,
-      .srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO,
-      .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
-      .alphaBlendOp = VK_BLEND_OP_ADD,
-      .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                        VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
   GraphicsPipelineDescription description{.vertexShader = vertexModule.get(),
                                           .fragmentShader = fragmentModule.get(),
                                           .vertexBindings = {&kOverlayBinding, 1},
@@ -92,7 +80,8 @@ OverlayPass::OverlayPass(const Context& context, const std::filesystem::path& sh
                                           .colorFormats = {&colorFormat, 1},
                                           .layout = layout_.get(),
                                           .cache = context.pipelineCache()};
-  description.blend = {&over, 1};
+  // "Over", as ImGui's own backends draw (its colours are not premultiplied).
+  description.blend = {&kOverKeepingAlpha, 1};
   pipeline_ = createGraphicsPipeline(device, description);
 
   font_ = uploadImage(context, {font.width, font.height}, VK_FORMAT_R8G8B8A8_UNORM,
@@ -229,8 +218,8 @@ void OverlayPass::record(VkCommandBuffer commands, std::uint32_t slot, const Ima
                              .dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
                              .dstOffset = {x0 - x, y0, 0},
                              .extent = {std::uint32_t(x1 - x0), std::uint32_t(y1 - y0), 1}};
-    vkCmdCopyImage(commands, panel_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                   target.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    vkCmdCopyImage(commands, panel_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target.get(),
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
   }
   if (popups) {
     transitionImage(commands, target.get(), VK_IMAGE_ASPECT_COLOR_BIT, state,

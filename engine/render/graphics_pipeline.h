@@ -43,6 +43,19 @@ inline constexpr VkPipelineColorBlendAttachmentState kNoBlend{
     .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                       VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
 
+// "Over": the colour drawn over the target by its alpha, the target's alpha kept (the
+// Sobel outline's lines, celvk-demo's overlay).
+inline constexpr VkPipelineColorBlendAttachmentState kOverKeepingAlpha{
+    .blendEnable = VK_TRUE,
+    .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
+    .dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+    .colorBlendOp = VK_BLEND_OP_ADD,
+    .srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO,
+    .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
+    .alphaBlendOp = VK_BLEND_OP_ADD,
+    .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                      VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT};
+
 // The mesh vertex stream (gpu::Vertex in binding 0), one attribute per shader location:
 // written once for every pass that reads meshes.
 constexpr VkVertexInputBindingDescription kMeshVertexBinding{

@@ -30,25 +30,14 @@ OutlinePipelines::OutlinePipelines(const Context& context,
       createShaderModule(device, shaderDirectory / "fullscreen.vert.spv");
   const ShaderModuleHandle fragmentModule =
       createShaderModule(device, shaderDirectory / "outline.frag.spv");
-  constexpr VkColorComponentFlags kRgba = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                          VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  // Overlay: line colour over the image by the edge's alpha; the image's alpha is kept.
-  const VkPipelineColorBlendAttachmentState overlayBlend{
-      .blendEnable = VK_TRUE,
-      .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
-      .dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
-      .colorBlendOp = VK_BLEND_OP_ADD,
-      .srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO,
-      .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
-      .alphaBlendOp = VK_BLEND_OP_ADD,
-      .colorWriteMask = kRgba};
   // A full-screen triangle over the colour target: no vertex streams, no depth, no culling.
   GraphicsPipelineDescription description{.vertexShader = vertexModule.get(),
                                           .fragmentShader = fragmentModule.get(),
                                           .colorFormats = {&colorFormat, 1},
                                           .layout = layout_.get(),
                                           .cache = context.pipelineCache()};
-  description.blend = {&overlayBlend, 1};
+  // Overlay: the line colour over the image by the edge's alpha.
+  description.blend = {&kOverKeepingAlpha, 1};
   overlay_ = createGraphicsPipeline(device, description);
   description.blend = {};
   mask_ = createGraphicsPipeline(device, description);
