@@ -103,17 +103,11 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
     VK_CHECK(vkCreateSemaphore(device, &semaphoreInfo, nullptr, &semaphore));
     slot.imageAvailable = SemaphoreHandle(device, semaphore);
   }
-  VkPhysicalDeviceDriverProperties driver{.sType =
-                                              VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
-  VkPhysicalDeviceProperties2 properties{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2,
-                                         .pNext = &driver};
-  vkGetPhysicalDeviceProperties2(context_.physicalDevice(), &properties);
-  const std::uint32_t api = properties.properties.apiVersion;
-  overlayInfo_.device = properties.properties.deviceName;
-  overlayInfo_.driver = std::string(driver.driverName) + " " + driver.driverInfo + ", Vulkan " +
-                        std::to_string(VK_API_VERSION_MAJOR(api)) + "." +
-                        std::to_string(VK_API_VERSION_MINOR(api)) + "." +
-                        std::to_string(VK_API_VERSION_PATCH(api));
+  const DeviceDescription described = describeDevice(context_);
+  overlayInfo_.device = described.name;
+  overlayInfo_.driver =
+      described.driverName + " " + described.driverInfo + ", Vulkan " + described.apiVersion;
+  overlayInfo_.history = &history_;
   if (!profiler_.enabled()) std::cerr << "celvk-demo: " << profiler_.disabledReason() << "\n";
   if (!pipelines_.hasWireframe())
     std::cerr << "celvk-demo: the device cannot draw wireframes; the wireframe key is ignored\n";
@@ -415,8 +409,6 @@ void DemoApp::collect(Slot& slot) {
   if (profiler_.enabled()) times.gpu = profiler_.collect(index);
   const bool measuring = options_.benchmark || !options_.render.profile.empty();
   if (measuring && slot.frame >= options_.render.warmup) measured_.push_back(times);
-  recent_.push_back(times);
-  if (recent_.size() > 30) recent_.pop_front();
   history_.push_back(times);
   if (history_.size() > TuningOverlay::kHistoryFrames) history_.pop_front();
 }

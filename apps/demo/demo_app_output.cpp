@@ -42,12 +42,11 @@ void DemoApp::writeScreenshot(const std::string& path) {
 
 void DemoApp::buildOverlay() {
   overlayInfo_.presentPath = presentDescription();
-  overlayInfo_.history = &history_;
   overlayInfo_.animation = controller_.animationStatus();
   const OverlayRequests requests = overlay_.build(controller_, overlayInfo_, presentExtent());
   materialsEdited_ = materialsEdited_ || requests.materialsChanged;
-  if (!requests.rampFile.empty()) loadToonLookup(requests.rampFile, true);
-  if (!requests.xtoonFile.empty()) loadToonLookup(requests.xtoonFile, false);
+  if (requests.rampFile) loadToonLookup(*requests.rampFile, true);
+  if (requests.xtoonFile) loadToonLookup(*requests.xtoonFile, false);
   if (requests.action) onAction(*requests.action);
 }
 
@@ -57,23 +56,22 @@ void DemoApp::buildOverlay() {
 void DemoApp::loadToonLookup(const std::string& path, bool ramp) {
   const char* what = ramp ? "ramp" : "X-Toon map";
   try {
-    const std::string trimmed = path == " " ? std::string() : path;
-    if (trimmed.empty()) throw Error(std::string("no file given for the ") + what);
+    if (path.empty()) throw Error(std::string("no file given for the ") + what);
     Scene& scene = controller_.editScene();
-    ToonLookup lookup = ramp ? readRampFile(trimmed) : readXToonFile(trimmed);
+    ToonLookup lookup = ramp ? readRampFile(path) : readXToonFile(path);
     collectAll();
     (ramp ? scene.toonRamp : scene.xtoonMap) = std::move(lookup);
     gpuScene_.replaceToonLookups(scene);
     ToonSettings& toon = controller_.editState().toon;
     if (ramp) {
-      sources_.ramp = {std::filesystem::absolute(trimmed), {}};
+      sources_.ramp = {std::filesystem::absolute(path), {}};
       toon.ramp = true;
       toon.xtoon.enabled = false;
     } else {
-      sources_.xtoon = {std::filesystem::absolute(trimmed), {}};
+      sources_.xtoon = {std::filesystem::absolute(path), {}};
       toon.xtoon.enabled = true;
     }
-    overlay_.setToonMessage(std::string("loaded the ") + what + " " + trimmed);
+    overlay_.setToonMessage(std::string("loaded the ") + what + " " + path);
   } catch (const Error& error) {
     std::cerr << "celvk-demo: " << error.what() << "\n" << std::flush;
     overlay_.setToonMessage(error.what());
@@ -99,7 +97,9 @@ void DemoApp::updateTitle() {
   const Clock::time_point now = Clock::now();
   if (millisecondsBetween(lastTitle_, now) < 250.0) return;
   lastTitle_ = now;
-  std::vector<FrameTimes> frames(recent_.begin(), recent_.end());
+  // The last 30 frames of the overlay's history.
+  const std::size_t recent = std::min<std::size_t>(history_.size(), 30);
+  std::vector<FrameTimes> frames(history_.end() - std::ptrdiff_t(recent), history_.end());
   std::ostringstream timings;
   for (const TimingSeries& series : timingSeries(frames)) {
     if (series.name == "interval") {

@@ -142,8 +142,8 @@ class DemoApp {
   std::uint64_t completedFrames_ = 0;  // every frame before this one has finished
   std::optional<Clock::time_point> lastFrameStart_;
   std::vector<FrameTimes> measured_;  // benchmark: the frames after the warm-up
-  std::deque<FrameTimes> recent_;     // the title's window of recent frames
-  std::deque<FrameTimes> history_;    // the overlay's plots: the last kHistoryFrames
+  // The last TuningOverlay::kHistoryFrames frames: the overlay's plots, the title's last 30.
+  std::deque<FrameTimes> history_;
 
   TuningOverlay overlay_;
   OverlayPass overlayPass_;

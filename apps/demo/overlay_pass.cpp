@@ -84,14 +84,17 @@ OverlayPass::OverlayPass(const Context& context, const std::filesystem::path& sh
   description.blend = {&kOverKeepingAlpha, 1};
   pipeline_ = createGraphicsPipeline(device, description);
 
-  font_ = uploadImage(context, {font.width, font.height}, VK_FORMAT_R8G8B8A8_UNORM,
-                      font.pixels.data(), font.pixels.size(), "the overlay's font atlas");
-  sampler_ = createSampler(context, TextureFilter::Linear, TextureFilter::Linear,
-                           TextureWrap::ClampToEdge, TextureWrap::ClampToEdge);
+  // Coverage in alpha, not a colour: linear (UNORM), bilinear, one level, clamped.
+  font_ = uploadTexture(context, Texture{.name = "the overlay's font atlas",
+                                         .image = font,
+                                         .srgb = false,
+                                         .mipmap = TextureMipmap::None,
+                                         .wrapU = TextureWrap::ClampToEdge,
+                                         .wrapV = TextureWrap::ClampToEdge});
   SamplerSet samplerSet = createSamplerSet(device, setLayout);
   pool_ = std::move(samplerSet.pool);
   set_ = samplerSet.set;
-  writeSamplerSet(device, set_, BINDING_OVERLAY_FONT, sampler_.get(), font_.view.get());
+  writeSamplerSet(device, set_, BINDING_OVERLAY_FONT, font_.sampler.get(), font_.image.view.get());
 }
 
 std::shared_ptr<void> OverlayPass::prepare(VkCommandBuffer commands, std::uint32_t slot,

@@ -19,6 +19,7 @@
 
 #include "core/handle.h"
 #include "core/memory.h"
+#include "render/gpu_texture.h"
 #include "scene/rgba_image.h"
 
 struct ImDrawData;
@@ -73,8 +74,7 @@ class OverlayPass {
   DescriptorSetLayoutHandle setLayout_;
   PipelineLayoutHandle layout_;
   PipelineHandle pipeline_;
-  Image font_;
-  SamplerHandle sampler_;
+  GpuTexture font_;
   DescriptorPoolHandle pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;  // owned by pool_
   std::vector<SlotBuffers> slots_;

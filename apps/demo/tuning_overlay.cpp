@@ -112,10 +112,7 @@ TuningOverlay::TuningOverlay(bool shown) : shown_(shown) {
   // Square and opaque: OverlayPass copies the panel's rectangle over the picture.
   style.WindowRounding = 0.0f;
   style.Colors[ImGuiCol_WindowBg].w = 1.0f;
-  unsigned char* pixels = nullptr;
-  int width = 0, height = 0;
-  io.Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
-  // One texture: OverlayPass binds the atlas for every draw and ignores the id.
+  // One texture: OverlayPass binds the atlas (fontAtlas()) for every draw and ignores the id.
   io.Fonts->SetTexID(reinterpret_cast<ImTextureID>(std::intptr_t(1)));
 }
 
@@ -140,26 +137,29 @@ bool TuningOverlay::take(const InputEvent& event) {
     pressOnPanel_ = false;
     return false;
   }
-  const bool overPanel = wantsMouse_ || (pointerX_ >= panelX0_ && pointerX_ < panelX1_ &&
-                                         pointerY_ >= panelY0_ && pointerY_ < panelY1_);
+  // The pointer is on the panel, or on a popup of it (ImGui wants the mouse).
+  const auto onPanel = [&] {
+    return wantsMouse_ || (pointerX_ >= panelX0_ && pointerX_ < panelX1_ && pointerY_ >= panelY0_ &&
+                           pointerY_ < panelY1_);
+  };
   switch (event.kind) {
-    case InputEvent::Kind::Pointer:
+    case InputEvent::Kind::Pointer: {
       pointerX_ = event.dx;
       pointerY_ = event.dy;
       // Moves over the picture (orbiting it, say) build nothing: ImGui learns where the
       // pointer went with its next frame.
-      if (overPanel || pressOnPanel_ || hoveredLastFrame_)
+      const bool over = onPanel();
+      if (over || pressOnPanel_ || hoveredLastFrame_)
         queued_.push_back(event);
       else
         latePointer_ = event;
-      hoveredLastFrame_ = overPanel;
+      hoveredLastFrame_ = over;
       return false;
+    }
     case InputEvent::Kind::Button: {
       pointerX_ = event.dx;
       pointerY_ = event.dy;
-      const bool onPanel = wantsMouse_ || (pointerX_ >= panelX0_ && pointerX_ < panelX1_ &&
-                                           pointerY_ >= panelY0_ && pointerY_ < panelY1_);
-      if (event.pressed) pressOnPanel_ = onPanel;
+      if (event.pressed) pressOnPanel_ = onPanel();
       queued_.push_back(event);
       const bool taken = pressOnPanel_;
       if (!event.pressed) pressOnPanel_ = false;
@@ -168,7 +168,7 @@ bool TuningOverlay::take(const InputEvent& event) {
     case InputEvent::Kind::Drag:
       return pressOnPanel_;
     case InputEvent::Kind::Scroll:
-      if (!overPanel) return false;
+      if (!onPanel()) return false;
       queued_.push_back(event);
       return true;
     case InputEvent::Kind::Character:
@@ -446,12 +446,12 @@ OverlayRequests TuningOverlay::build(DemoController& controller, const OverlayIn
     ImGui::InputText("Ramp image", &rampPath_);
     mark("Ramp image");
     ImGui::SameLine();
-    if (ImGui::Button("Load##ramp")) requests.rampFile = rampPath_.empty() ? " " : rampPath_;
+    if (ImGui::Button("Load##ramp")) requests.rampFile = rampPath_;
     mark("Load ramp");
     ImGui::InputText("X-Toon image", &xtoonPath_);
     mark("X-Toon image");
     ImGui::SameLine();
-    if (ImGui::Button("Load##xtoon")) requests.xtoonFile = xtoonPath_.empty() ? " " : xtoonPath_;
+    if (ImGui::Button("Load##xtoon")) requests.xtoonFile = xtoonPath_;
     mark("Load X-Toon");
     if (!toonMessage_.empty()) ImGui::TextWrapped("%s", toonMessage_.c_str());
     ImGui::Checkbox("Specular", &toon.specular.enabled);

@@ -40,10 +40,10 @@ struct OverlayInfo {
 
 // What the panel asks the app to do this frame.
 struct OverlayRequests {
-  std::optional<DemoAction> action;  // Screenshot, SaveScene, Help...
-  bool materialsChanged = false;     // the shown model's material colours were edited
-  std::string rampFile;              // "Load" pressed by the ramp's file field
-  std::string xtoonFile;             // and by X-Toon's
+  std::optional<DemoAction> action;      // Screenshot, SaveScene, Help...
+  bool materialsChanged = false;         // the shown model's material colours were edited
+  std::optional<std::string> rampFile;   // "Load" pressed by the ramp's file field
+  std::optional<std::string> xtoonFile;  // and by X-Toon's
 };
 
 class TuningOverlay {
