@@ -4,19 +4,17 @@ add_library(celvk_apps STATIC
   common/parse.cpp
   common/process_memory.cpp
   common/process_time.cpp
-  render/render_animation.cpp
-  render/render_options.cpp
-  render/render_scene.cpp
-  render/render_profile.cpp
-  render/side_by_side.cpp
+  common/clip_choice.cpp
+  common/render_options.cpp
+  common/render_profile.cpp
+  common/render_scene.cpp
   demo/demo_controller.cpp
   demo/demo_options.cpp
   demo/demo_scene.cpp
   demo/demo_script.cpp)
-target_include_directories(celvk_apps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(celvk_apps PUBLIC celvk_engine)
 
-add_executable(celvk-render render/main.cpp)
+add_executable(celvk-render render/main.cpp render/sequence.cpp)
 target_link_libraries(celvk-render PRIVATE celvk_apps)
 
 # celvk-bench: the sweep, its analysis and its reports are a library so the tests reach them.

@@ -56,11 +56,14 @@ add_library(celvk_engine STATIC
   scene/toon_lookup.cpp
   render/toon_textures.cpp
   io/json_reader.cpp
-  io/scene_toon.cpp)
+  io/scene_toon.cpp
+  io/toon_lookup_file.cpp
+  render/side_by_side.cpp)
 
-target_include_directories(celvk_engine PUBLIC
-  "${CMAKE_CURRENT_SOURCE_DIR}"
-  "${PROJECT_SOURCE_DIR}/shaders")
+# One include root, the project's: every #include names its file from there
+# ("engine/render/renderer.h", "shaders/shared/interface.h"), so no two folders answer to
+# one prefix (engine/README.md, "Includes and layers").
+target_include_directories(celvk_engine PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(celvk_engine PUBLIC Vulkan::Vulkan glm::glm PRIVATE PNG::PNG ${CMAKE_DL_LIBS}
   nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
@@ -76,7 +79,7 @@ add_dependencies(celvk_engine celvk_shaders)
 # every app, its 260 libraries cost each process 0.6 s and 130 MiB before main(); as a
 # module, only a run that reads such an image loads it, from where the build put it.
 add_library(celvk_oiio MODULE io/oiio_module.cpp)
-target_include_directories(celvk_oiio PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(celvk_oiio PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(celvk_oiio PRIVATE PkgConfig::OpenImageIO)
 set_target_properties(celvk_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden)
 add_dependencies(celvk_engine celvk_oiio)

@@ -9,9 +9,18 @@ set(CMAKE_UNITY_BUILD OFF)
 # files need only the sanitizers (the fuzz targets below add -fsanitize=fuzzer themselves).
 string(REPLACE "-fsanitize=fuzzer-no-link" "" CMAKE_CXX_FLAGS "${CMAKE_CXX_FLAGS}")
 
-# The headers nearly every test file includes, compiled once per test binary: GoogleTest's
-# alone took a third of each test file's compile time under the asan preset.
-function(celvk_precompile_test_headers target)
+# Extra compile options of the test files themselves. The asan preset sets -O0: it halves
+# their compile time against -O1 (16 s to 8 s for the largest), and a test file's own code
+# only calls the engine and compares what comes back. The engine, the apps, tests/support and
+# the soak, where a test's time goes, keep the preset's -O1.
+set(CELVK_TEST_COMPILE_OPTIONS "" CACHE STRING
+    "Extra compile options for the test files (the asan preset: -O0)")
+
+# What every test binary shares: CELVK_TEST_COMPILE_OPTIONS, and the headers nearly every
+# test file includes, compiled once per binary (GoogleTest's alone took a third of each test
+# file's compile time under the asan preset).
+function(celvk_test_binary target)
+  target_compile_options(${target} PRIVATE ${CELVK_TEST_COMPILE_OPTIONS})
   target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <algorithm> <cmath> <filesystem>
                             <fstream> <iostream> <set> <string> <vector> <glm/glm.hpp>
                             <vulkan/vulkan.h>)
@@ -28,7 +37,7 @@ endfunction()
 #   running one test by name, `ctest --test-dir build/release -R single.NAME`.
 function(celvk_add_gtest_suite target label)
   cmake_parse_arguments(suite "" "SHARDS;COST" "" ${ARGN})
-  celvk_precompile_test_headers(${target})
+  celvk_test_binary(${target})
   if(NOT suite_SHARDS)
     set(suite_SHARDS 1)
   endif()
@@ -69,6 +78,7 @@ add_executable(celvk_unit_tests
   unit/gltf_edge_cases_test.cpp
   unit/gltf_loader_test.cpp
   unit/gpu_layout_test.cpp
+  unit/house_rules_test.cpp
   unit/mesh_clusters_test.cpp
   unit/mesh_topology_test.cpp
   unit/model_file_test.cpp
@@ -96,6 +106,7 @@ target_link_libraries(celvk_unit_tests PRIVATE celvk_bench nlohmann_json::nlohma
 # Model and scene file tests: small files in tests/data, the example scenes, and the shared
 # third-party assets (CELVK_ASSETS_DIR, overridable by the environment variable).
 target_compile_definitions(celvk_unit_tests PRIVATE
+  CELVK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CELVK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   CELVK_ASSETS_DIR="${CELVK_ASSETS_DIR}")
@@ -105,7 +116,6 @@ add_library(celvk_test_support STATIC
   support/gpu_environment.cpp
   support/image_compare.cpp
   support/run_program.cpp)
-target_include_directories(celvk_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(celvk_test_support PUBLIC celvk_engine GTest::gtest)
 target_compile_definitions(celvk_test_support PUBLIC
   CELVK_GOLDEN_DIR="${CELVK_GOLDEN_DIR}"

@@ -3,7 +3,7 @@
 // ratio (or a fit) is taken within each round, where every configuration ran seconds apart,
 // and the median over the rounds is reported. Measurements without rounds use their
 // overall medians.
-#include "bench/bench_analysis.h"
+#include "apps/bench/bench_analysis.h"
 
 #include <algorithm>
 #include <cmath>

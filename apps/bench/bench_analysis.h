@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "bench/bench_sweep.h"
+#include "apps/bench/bench_sweep.h"
 
 namespace celvk {
 

@@ -1,16 +1,16 @@
 // Flag table and checks for celvk-bench; values are comma-separated lists where a sweep
 // takes several.
-#include "bench/bench_options.h"
+#include "apps/bench/bench_options.h"
 
 #include <algorithm>
 #include <functional>
 #include <sstream>
 #include <string_view>
 
-#include "common/parse.h"
-#include "render/hull_outline_pass.h"
-#include "render/render_options.h"
-#include "scene/toon.h"
+#include "apps/common/parse.h"
+#include "apps/common/render_options.h"
+#include "engine/render/hull_outline_pass.h"
+#include "engine/scene/toon.h"
 
 namespace celvk {
 namespace {

@@ -9,10 +9,10 @@
 
 #include <vulkan/vulkan.h>
 
-#include "render/outline_pass.h"
-#include "scene/scene.h"
-#include "scene/shading.h"
-#include "scene/shadows.h"
+#include "engine/render/outline_pass.h"
+#include "engine/scene/scene.h"
+#include "engine/scene/shading.h"
+#include "engine/scene/shadows.h"
 
 namespace celvk {
 
@@ -69,7 +69,7 @@ struct BenchOptions {
 // small sizes, two small knots, with and without the outline, 3 frames, one round.
 BenchOptions defaultBenchOptions(bool quick);
 
-// Throws UsageError (render/render_options.h) naming the flag. --quick applies first
+// Throws UsageError (apps/common/usage_error.h) naming the flag. --quick applies first
 // wherever it stands, so other flags refine it.
 BenchOptions parseBenchOptions(const std::vector<std::string>& arguments);
 

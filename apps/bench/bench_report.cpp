@@ -1,15 +1,15 @@
 // Text with fixed-width columns, CSV through io/csv, SVG written by hand: one panel per
 // mesh and size (its own scale, so a 16K-triangle knot is as readable as a 1M one), one
 // row per pipeline, one bar per pass.
-#include "bench/bench_report.h"
+#include "apps/bench/bench_report.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "bench/bench_analysis.h"
-#include "io/csv.h"
+#include "apps/bench/bench_analysis.h"
+#include "engine/io/csv.h"
 
 namespace celvk {
 namespace {

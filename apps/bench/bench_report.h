@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "bench/bench_sweep.h"
+#include "apps/bench/bench_sweep.h"
 
 namespace celvk {
 

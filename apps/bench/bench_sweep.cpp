@@ -1,7 +1,7 @@
 // One context, pipeline set and frame loop for the whole sweep; every mesh (a GpuScene each)
 // and every size (a Renderer each) stay resident so that each round visits every
 // configuration, the pipelines innermost: neighbours are measured seconds apart.
-#include "bench/bench_sweep.h"
+#include "apps/bench/bench_sweep.h"
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -15,22 +15,22 @@
 #include <sstream>
 #include <thread>
 
-#include "bench/bench_report.h"
-#include "common/process_memory.h"
-#include "core/check.h"
-#include "core/context.h"
-#include "core/pipeline_cache.h"
-#include "core/shader_module.h"
-#include "io/csv.h"
-#include "render/frame_loop.h"
-#include "render/gpu_scene.h"
-#include "render/render_scene.h"
-#include "render/renderer.h"
-#include "render/shading_pipelines.h"
-#include "render/shadow_pass.h"
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
-#include "scene/toon.h"
+#include "apps/bench/bench_report.h"
+#include "apps/common/process_memory.h"
+#include "apps/common/render_scene.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/core/pipeline_cache.h"
+#include "engine/core/shader_module.h"
+#include "engine/io/csv.h"
+#include "engine/render/frame_loop.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/render/shading_pipelines.h"
+#include "engine/render/shadow_pass.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
+#include "engine/scene/toon.h"
 
 namespace celvk {
 namespace {

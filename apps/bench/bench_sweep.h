@@ -11,11 +11,11 @@
 
 #include <vulkan/vulkan.h>
 
-#include "bench/bench_options.h"
-#include "core/timing_stats.h"
-#include "render/gpu_profiler.h"
-#include "render/outline_pass.h"
-#include "scene/shading.h"
+#include "apps/bench/bench_options.h"
+#include "engine/core/timing_stats.h"
+#include "engine/render/gpu_profiler.h"
+#include "engine/render/outline_pass.h"
+#include "engine/scene/shading.h"
 
 namespace celvk {
 

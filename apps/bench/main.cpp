@@ -4,12 +4,12 @@
 #include <iostream>
 #include <new>
 
-#include "bench/bench_options.h"
-#include "bench/bench_report.h"
-#include "bench/bench_sweep.h"
-#include "common/output_path.h"
-#include "core/atomic_file.h"
-#include "render/render_options.h"
+#include "apps/bench/bench_options.h"
+#include "apps/bench/bench_report.h"
+#include "apps/bench/bench_sweep.h"
+#include "apps/common/output_path.h"
+#include "apps/common/render_options.h"
+#include "engine/core/atomic_file.h"
 
 int main(int argc, char** argv) {
   try {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "common/usage_error.h"
+#include "apps/common/usage_error.h"
 
 namespace celvk {
 

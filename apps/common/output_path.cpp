@@ -1,9 +1,9 @@
 // Folder existence and access(2) for write permission.
-#include "common/output_path.h"
+#include "apps/common/output_path.h"
 
 #include <unistd.h>
 
-#include "render/render_options.h"
+#include "apps/common/render_options.h"
 
 namespace celvk {
 

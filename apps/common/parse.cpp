@@ -1,5 +1,5 @@
 // Strict number parsing: the whole text must be consumed, values must be finite.
-#include "common/parse.h"
+#include "apps/common/parse.h"
 
 #include <charconv>
 #include <cmath>

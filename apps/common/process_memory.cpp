@@ -1,6 +1,6 @@
 // VmHWM is the kernel's own high-water mark of the resident set; ru_maxrss is the same
 // figure through another door (both in KiB), kept for a /proc-less sandbox.
-#include "common/process_memory.h"
+#include "apps/common/process_memory.h"
 
 #include <sys/resource.h>
 

@@ -1,4 +1,4 @@
-#include "common/process_time.h"
+#include "apps/common/process_time.h"
 
 #include <time.h>
 #include <unistd.h>

@@ -4,7 +4,7 @@
 #include <iostream>
 #include <string>
 
-#include "core/context.h"
+#include "engine/core/context.h"
 
 namespace celvk {
 

@@ -6,16 +6,16 @@
 #include <csignal>
 #include <iostream>
 
-#include "common/process_time.h"
-#include "common/validation_status.h"
-#include "core/atomic_file.h"
-#include "core/check.h"
-#include "core/shader_module.h"
-#include "demo/demo_app_private.h"
-#include "io/profile_report.h"
-#include "render/render_profile.h"
-#include "render/shadow_pass.h"
-#include "render/side_by_side.h"
+#include "apps/common/process_time.h"
+#include "apps/common/render_profile.h"
+#include "apps/common/validation_status.h"
+#include "apps/demo/demo_app_private.h"
+#include "engine/core/atomic_file.h"
+#include "engine/core/check.h"
+#include "engine/core/shader_module.h"
+#include "engine/io/profile_report.h"
+#include "engine/render/shadow_pass.h"
+#include "engine/render/side_by_side.h"
 
 namespace celvk {
 namespace {

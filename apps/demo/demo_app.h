@@ -6,8 +6,8 @@
 // use them (never a vkDeviceWaitIdle in the loop).
 #pragma once
 
-#include "demo/demo_options.h"
-#include "demo/demo_scene.h"
+#include "apps/demo/demo_options.h"
+#include "apps/demo/demo_scene.h"
 
 namespace celvk {
 

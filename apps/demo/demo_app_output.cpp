@@ -5,13 +5,13 @@
 #include <iostream>
 #include <sstream>
 
-#include "common/process_memory.h"
-#include "core/check.h"
-#include "demo/demo_app_private.h"
-#include "io/image_file.h"
-#include "io/scene_writer.h"
-#include "render/side_by_side.h"
-#include "scene/toon_lookup.h"
+#include "apps/common/process_memory.h"
+#include "apps/demo/demo_app_private.h"
+#include "engine/core/check.h"
+#include "engine/io/image_file.h"
+#include "engine/io/scene_writer.h"
+#include "engine/io/toon_lookup_file.h"
+#include "engine/render/side_by_side.h"
 
 namespace celvk {
 

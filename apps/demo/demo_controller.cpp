@@ -1,5 +1,5 @@
 // The key map and what each key does to the Scene and the frame settings.
-#include "demo/demo_controller.h"
+#include "apps/demo/demo_controller.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <functional>
 #include <sstream>
 
-#include "core/check.h"
-#include "render/gpu_layout.h"
-#include "render/hull_outline_pass.h"
-#include "scene/builtin_scene.h"
+#include "engine/core/check.h"
+#include "engine/render/gpu_layout.h"
+#include "engine/render/hull_outline_pass.h"
+#include "engine/scene/builtin_scene.h"
 
 namespace celvk {
 namespace {

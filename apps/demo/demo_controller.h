@@ -12,9 +12,9 @@
 #include <string_view>
 #include <vector>
 
-#include "render/renderer.h"
-#include "scene/scene.h"
-#include "scene/shadows.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/scene.h"
+#include "engine/scene/shadows.h"
 
 namespace celvk {
 

@@ -1,13 +1,13 @@
 // celvk-demo's flag table: celvk-render's entries where the meaning is the same, the
 // window's own after them.
-#include "demo/demo_options.h"
+#include "apps/demo/demo_options.h"
 
 #include <algorithm>
 #include <sstream>
 
-#include "common/parse.h"
-#include "demo/demo_controller.h"
-#include "scene/builtin_meshes.h"
+#include "apps/common/parse.h"
+#include "apps/demo/demo_controller.h"
+#include "engine/scene/builtin_meshes.h"
 
 namespace celvk {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "render/render_options.h"
+#include "apps/common/render_options.h"
 
 namespace celvk {
 

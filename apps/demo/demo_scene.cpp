@@ -1,13 +1,13 @@
 // Models from --model (built-ins or files) or --scene, and the initial state.
-#include "demo/demo_scene.h"
+#include "apps/demo/demo_scene.h"
 
 #include <filesystem>
 
-#include "core/check.h"
-#include "io/model_file.h"
-#include "io/scene_file.h"
-#include "render/render_scene.h"
-#include "scene/builtin_meshes.h"
+#include "apps/common/render_scene.h"
+#include "engine/core/check.h"
+#include "engine/io/model_file.h"
+#include "engine/io/scene_file.h"
+#include "engine/scene/builtin_meshes.h"
 
 namespace celvk {
 

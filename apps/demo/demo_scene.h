@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "demo/demo_controller.h"
-#include "demo/demo_options.h"
-#include "io/scene_writer.h"
+#include "apps/demo/demo_controller.h"
+#include "apps/demo/demo_options.h"
+#include "engine/io/scene_writer.h"
 
 namespace celvk {
 

@@ -1,12 +1,12 @@
 // The script format's parser: one event per line, every error naming the file and line.
-#include "demo/demo_script.h"
+#include "apps/demo/demo_script.h"
 
 #include <algorithm>
 #include <fstream>
 #include <sstream>
 
-#include "common/parse.h"
-#include "core/check.h"
+#include "apps/common/parse.h"
+#include "engine/core/check.h"
 
 namespace celvk {
 

@@ -22,7 +22,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "demo/demo_controller.h"
+#include "apps/demo/demo_controller.h"
 
 namespace celvk {
 

@@ -1,12 +1,12 @@
 // GLFW callbacks -> InputEvents. Key codes pass through unchanged: celvk::Key uses GLFW's.
-#include "demo/demo_window.h"
+#include "apps/demo/demo_window.h"
 
 #include <cstdlib>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
-#include "core/check.h"
+#include "engine/core/check.h"
 
 // Last: Xlib's macros (None, Bool, Status) would rename words in the headers above.
 #define GLFW_EXPOSE_NATIVE_X11

@@ -8,8 +8,8 @@
 
 #include <vulkan/vulkan.h>
 
-#include "demo/demo_controller.h"
-#include "demo/x11_present.h"
+#include "apps/demo/demo_controller.h"
+#include "apps/demo/x11_present.h"
 
 struct GLFWwindow;
 

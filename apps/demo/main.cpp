@@ -5,20 +5,20 @@
 #include <iostream>
 #include <new>
 
-#include "common/output_path.h"
-#include "common/validation_status.h"
-#include "core/check.h"
-#include "core/context.h"
-#include "core/pipeline_cache.h"
-#include "core/shader_module.h"
-#include "demo/demo_app.h"
-#include "demo/demo_options.h"
-#include "demo/demo_scene.h"
-#include "demo/demo_window.h"
-#include "io/image_file.h"
-#include "render/gpu_scene.h"
-#include "render/shading_pipelines.h"
-#include "render/side_by_side.h"
+#include "apps/common/output_path.h"
+#include "apps/common/validation_status.h"
+#include "apps/demo/demo_app.h"
+#include "apps/demo/demo_options.h"
+#include "apps/demo/demo_scene.h"
+#include "apps/demo/demo_window.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/core/pipeline_cache.h"
+#include "engine/core/shader_module.h"
+#include "engine/io/image_file.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/shading_pipelines.h"
+#include "engine/render/side_by_side.h"
 
 namespace {
 

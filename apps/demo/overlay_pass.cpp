@@ -1,5 +1,5 @@
 // Pipeline, font atlas, buffers and recording of the tuning overlay (shaders/overlay.*).
-#include "demo/overlay_pass.h"
+#include "apps/demo/overlay_pass.h"
 
 #include <algorithm>
 #include <array>
@@ -9,14 +9,14 @@
 
 #include <imgui.h>
 
-#include "core/barriers.h"
-#include "core/check.h"
-#include "core/context.h"
-#include "core/descriptors.h"
-#include "core/shader_module.h"
-#include "render/gpu_layout.h"
-#include "render/gpu_texture.h"
-#include "render/graphics_pipeline.h"
+#include "engine/core/barriers.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/core/descriptors.h"
+#include "engine/core/shader_module.h"
+#include "engine/render/gpu_layout.h"
+#include "engine/render/gpu_texture.h"
+#include "engine/render/graphics_pipeline.h"
 
 namespace celvk {
 namespace {

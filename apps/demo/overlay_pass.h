@@ -17,10 +17,10 @@
 #include <optional>
 #include <vector>
 
-#include "core/handle.h"
-#include "core/memory.h"
-#include "render/gpu_texture.h"
-#include "scene/rgba_image.h"
+#include "engine/core/handle.h"
+#include "engine/core/memory.h"
+#include "engine/render/gpu_texture.h"
+#include "engine/scene/rgba_image.h"
 
 struct ImDrawData;
 struct ImDrawList;

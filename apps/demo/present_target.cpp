@@ -1,11 +1,11 @@
 // Present targets: the format choice and the copies of the views into them.
-#include "demo/present_target.h"
+#include "apps/demo/present_target.h"
 
-#include "core/barriers.h"
-#include "core/context.h"
-#include "core/pipeline_cache.h"
-#include "demo/demo_window.h"
-#include "demo/swapchain.h"
+#include "apps/demo/demo_window.h"
+#include "apps/demo/swapchain.h"
+#include "engine/core/barriers.h"
+#include "engine/core/context.h"
+#include "engine/core/pipeline_cache.h"
 
 namespace celvk {
 namespace {

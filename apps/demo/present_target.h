@@ -10,9 +10,9 @@
 
 #include <vulkan/vulkan.h>
 
-#include "core/context.h"
-#include "demo/demo_options.h"
-#include "render/shading_pipelines.h"
+#include "apps/demo/demo_options.h"
+#include "engine/core/context.h"
+#include "engine/render/shading_pipelines.h"
 
 namespace celvk {
 

@@ -1,5 +1,5 @@
 // Polling, dependency tracking and recompilation of the watched shader sources.
-#include "demo/shader_reload.h"
+#include "apps/demo/shader_reload.h"
 
 #include <unistd.h>
 
@@ -8,8 +8,8 @@
 #include <regex>
 #include <sstream>
 
-#include "core/check.h"
-#include "core/glsl_compiler.h"
+#include "engine/core/check.h"
+#include "engine/core/glsl_compiler.h"
 
 namespace celvk {
 namespace {

@@ -1,10 +1,10 @@
 // Surface queries, the present-mode choice and the per-image semaphores.
-#include "demo/swapchain.h"
+#include "apps/demo/swapchain.h"
 
 #include <algorithm>
 
-#include "core/check.h"
-#include "core/context.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
 
 namespace celvk {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/handle.h"
-#include "demo/demo_options.h"
+#include "apps/demo/demo_options.h"
+#include "engine/core/handle.h"
 
 namespace celvk {
 

@@ -1,5 +1,5 @@
 // The overlay's ImGui frame: input, the panel's controls over the DemoController, the plots.
-#include "demo/tuning_overlay.h"
+#include "apps/demo/tuning_overlay.h"
 
 #include <algorithm>
 #include <array>
@@ -11,9 +11,9 @@
 #include <imgui_stdlib.h>
 #include <nlohmann/json.hpp>
 
-#include "core/timing_stats.h"
-#include "render/gpu_layout.h"
-#include "scene/toon.h"
+#include "engine/core/timing_stats.h"
+#include "engine/render/gpu_layout.h"
+#include "engine/scene/toon.h"
 
 namespace celvk {
 namespace {

@@ -19,10 +19,10 @@
 
 #include <vulkan/vulkan.h>
 
-#include "demo/demo_window.h"
-#include "demo/overlay_pass.h"
-#include "render/frame_loop.h"
-#include "scene/rgba_image.h"
+#include "apps/demo/demo_window.h"
+#include "apps/demo/overlay_pass.h"
+#include "engine/render/frame_loop.h"
+#include "engine/scene/rgba_image.h"
 
 struct ImDrawData;
 struct ImGuiContext;

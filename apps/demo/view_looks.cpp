@@ -1,12 +1,12 @@
-#include "demo/view_looks.h"
+#include "apps/demo/view_looks.h"
 
 #include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "scene/shading.h"
-#include "scene/toon.h"
+#include "engine/scene/shading.h"
+#include "engine/scene/toon.h"
 
 namespace celvk {
 namespace {

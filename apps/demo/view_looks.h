@@ -10,8 +10,8 @@
 #include <cstdint>
 #include <optional>
 
-#include "render/renderer.h"
-#include "render/shading_pipelines.h"
+#include "engine/render/renderer.h"
+#include "engine/render/shading_pipelines.h"
 
 namespace celvk {
 

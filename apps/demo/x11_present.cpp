@@ -1,6 +1,6 @@
 // MIT-SHM images, their completion events, and XGetImage captures. Each ShmPresenter has
 // its own connection: GLFW's event loop would swallow the completion events on its one.
-#include "demo/x11_present.h"
+#include "apps/demo/x11_present.h"
 
 #include <poll.h>
 #include <sys/ipc.h>
@@ -13,9 +13,9 @@
 #include <chrono>
 #include <cstring>
 
-#include "core/check.h"
-#include "core/context.h"
-#include "core/memory.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/core/memory.h"
 
 namespace celvk {
 namespace {

@@ -16,7 +16,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "io/image_file.h"
+#include "engine/io/image_file.h"
 
 namespace celvk {
 

@@ -16,12 +16,12 @@
 #include <string>
 #include <vector>
 
-#include "core/context.h"
-#include "core/shader_module.h"
-#include "io/model_file.h"
-#include "render/gpu_scene.h"
-#include "render/shading_pipelines.h"
-#include "scene/builtin_meshes.h"
+#include "engine/core/context.h"
+#include "engine/core/shader_module.h"
+#include "engine/io/model_file.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/shading_pipelines.h"
+#include "engine/scene/builtin_meshes.h"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // Temporary file, flush, close, rename; on any failure the temporary file is removed.
-#include "core/atomic_file.h"
+#include "engine/core/atomic_file.h"
 
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 #include <string>
 #include <system_error>
 
-#include "core/check.h"
+#include "engine/core/check.h"
 
 namespace celvk {
 

@@ -1,5 +1,5 @@
 // Fills VkDependencyInfo for the transitions celvk's passes need.
-#include "core/barriers.h"
+#include "engine/core/barriers.h"
 
 namespace celvk {
 

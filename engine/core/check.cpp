@@ -1,5 +1,5 @@
 // Names for VkResult codes and the VulkanError message format.
-#include "core/check.h"
+#include "engine/core/check.h"
 
 namespace celvk {
 

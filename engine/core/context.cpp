@@ -2,7 +2,7 @@
 // Device choice: a selector (index or name) wins; otherwise the first discrete GPU, then
 // integrated, virtual and CPU (lavapipe) devices. A device qualifies only with Vulkan 1.3,
 // dynamic rendering, synchronization2 and a graphics queue.
-#include "core/context.h"
+#include "engine/core/context.h"
 
 #include <algorithm>
 #include <cctype>
@@ -12,10 +12,10 @@
 #include <cstring>
 #include <optional>
 
-#include "core/check.h"
-#include "core/cpu_driver_memory.h"
-#include "core/handle.h"
-#include "core/pipeline_cache.h"
+#include "engine/core/check.h"
+#include "engine/core/cpu_driver_memory.h"
+#include "engine/core/handle.h"
+#include "engine/core/pipeline_cache.h"
 
 #ifndef CELVK_VALIDATION_DEFAULT
 #define CELVK_VALIDATION_DEFAULT 0

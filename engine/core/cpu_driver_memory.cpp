@@ -1,4 +1,4 @@
-#include "core/cpu_driver_memory.h"
+#include "engine/core/cpu_driver_memory.h"
 
 #include <cstdlib>  // defines __GLIBC__ where the C library is glibc
 
@@ -11,7 +11,8 @@ namespace celvk {
 bool keepFreedMemoryInProcess() {
 #if defined(__GLIBC__)
   // Large enough for llvmpipe's per-frame allocations at 4K with several attachments;
-  // figures in docs/performance.md "What limits lavapipe" (the same values through GLIBC_TUNABLES gave the same).
+  // figures in docs/performance.md "What limits lavapipe" (the same values through GLIBC_TUNABLES
+  // gave the same).
   constexpr int kTrimThreshold = 1 << 30;   // never return the heap top to the kernel by itself
   constexpr int kTopPad = 64 << 20;         // grow the heap in 64 MiB steps, not 128 KiB
   constexpr int kMmapThreshold = 32 << 20;  // blocks below 32 MiB come from the heap, reused

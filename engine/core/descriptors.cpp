@@ -1,7 +1,7 @@
 // The pool, allocation and write of a one-sampler descriptor set.
-#include "core/descriptors.h"
+#include "engine/core/descriptors.h"
 
-#include "core/check.h"
+#include "engine/core/check.h"
 
 namespace celvk {
 

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "core/handle.h"
+#include "engine/core/handle.h"
 
 namespace celvk {
 

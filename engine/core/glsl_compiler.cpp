@@ -1,5 +1,5 @@
 // glslang's C++ API: one TShader and TProgram per compile, an includer that reads files.
-#include "core/glsl_compiler.h"
+#include "engine/core/glsl_compiler.h"
 
 #include <fstream>
 #include <memory>

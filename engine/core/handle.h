@@ -9,7 +9,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "core/live_objects.h"
+#include "engine/core/live_objects.h"
 
 namespace celvk {
 

@@ -1,12 +1,12 @@
 // Memory-type choice and dedicated allocations for buffers and images.
-#include "core/memory.h"
+#include "engine/core/memory.h"
 
 #include <cstring>
 #include <string>
 
-#include "core/check.h"
-#include "core/context.h"
-#include "core/out_of_memory.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/core/out_of_memory.h"
 
 namespace celvk {
 namespace {

@@ -9,7 +9,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "core/handle.h"
+#include "engine/core/handle.h"
 
 namespace celvk {
 

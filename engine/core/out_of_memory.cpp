@@ -1,5 +1,5 @@
 // Byte sizes and counts as the out-of-memory messages print them.
-#include "core/out_of_memory.h"
+#include "engine/core/out_of_memory.h"
 
 #include <cstdio>
 

@@ -10,7 +10,7 @@
 #include <new>
 #include <string>
 
-#include "core/check.h"
+#include "engine/core/check.h"
 
 namespace celvk {
 

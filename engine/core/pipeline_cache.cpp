@@ -2,7 +2,7 @@
 // and driver and carries the data's size and an FNV-1a checksum, because a driver handed a
 // truncated or corrupt cache is allowed to crash: every check runs before the data is used.
 // Fields are in the machine's byte order; the file never leaves the machine that wrote it.
-#include "core/pipeline_cache.h"
+#include "engine/core/pipeline_cache.h"
 
 #include <array>
 #include <cerrno>
@@ -12,8 +12,8 @@
 #include <fstream>
 #include <system_error>
 
-#include "core/atomic_file.h"
-#include "core/check.h"
+#include "engine/core/atomic_file.h"
+#include "engine/core/check.h"
 
 namespace celvk {
 namespace {

@@ -1,10 +1,10 @@
 // SPIR-V loading with checks a user can act on.
-#include "core/shader_module.h"
+#include "engine/core/shader_module.h"
 
 #include <cstdlib>
 #include <fstream>
 
-#include "core/check.h"
+#include "engine/core/check.h"
 
 #ifndef CELVK_BUILD_SHADER_DIR
 #error "CELVK_BUILD_SHADER_DIR must be defined by the build"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/handle.h"
+#include "engine/core/handle.h"
 
 namespace celvk {
 

@@ -1,6 +1,6 @@
 // Order statistics by sorting a copy (windows are hundreds of samples, not millions), and
 // the power-law fit as ordinary least squares in log-log space.
-#include "core/timing_stats.h"
+#include "engine/core/timing_stats.h"
 
 #include <algorithm>
 #include <cassert>

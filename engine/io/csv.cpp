@@ -1,9 +1,9 @@
 // Quoting on write, a small state machine on read.
-#include "io/csv.h"
+#include "engine/io/csv.h"
 
 #include <cstdio>
 
-#include "core/check.h"
+#include "engine/core/check.h"
 
 namespace celvk {
 

@@ -1,14 +1,14 @@
 // Accessor reading for the glTF loader. Every read is preceded by a check that the bytes
 // lie inside the buffer view and the view inside its buffer; sizes are bounded before any
 // multiplication, so a hostile count or offset can neither overflow nor read out of bounds.
-#include "io/gltf_accessors.h"
+#include "engine/io/gltf_accessors.h"
 
 #include <algorithm>
 #include <cstring>
 #include <string>
 
-#include "core/check.h"
-#include "scene/mesh_processing.h"
+#include "engine/core/check.h"
+#include "engine/scene/mesh_processing.h"
 
 namespace celvk::gltf {
 namespace {

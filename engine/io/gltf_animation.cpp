@@ -2,7 +2,7 @@
 // 3.11 ("Animations"), Appendix C and the animation.sampler schema, as the glTF-Validator
 // applies them: a file that breaks one fails to load with a one-line message naming the
 // animation, the sampler or channel and the accessor, instead of playing something else.
-#include "io/gltf_animation.h"
+#include "engine/io/gltf_animation.h"
 
 #include <algorithm>
 #include <charconv>
@@ -14,8 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/check.h"
-#include "io/gltf_accessors.h"
+#include "engine/core/check.h"
+#include "engine/io/gltf_accessors.h"
 
 namespace celvk::gltf {
 namespace {

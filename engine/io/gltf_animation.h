@@ -7,7 +7,7 @@
 
 #include <tiny_gltf.h>
 
-#include "scene/animation.h"
+#include "engine/scene/animation.h"
 
 namespace celvk::gltf {
 

@@ -2,14 +2,14 @@
 // does not: that an image's buffer view lies inside its buffer (tinygltf hands us a pointer
 // into the buffer without checking), and that a PNG or JPEG is not too large before its
 // pixels are allocated (stb_image would allocate up to 4 bytes x 2^24 x 2^24).
-#include "io/gltf_images.h"
+#include "engine/io/gltf_images.h"
 
 #include <climits>
 #include <cstring>
 #include <optional>
 #include <utility>
 
-#include "core/check.h"
+#include "engine/core/check.h"
 
 namespace celvk::gltf {
 namespace {

@@ -11,7 +11,7 @@
 
 #include <tiny_gltf.h>
 
-#include "io/image_file.h"
+#include "engine/io/image_file.h"
 
 namespace celvk::gltf {
 

@@ -22,13 +22,13 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "core/check.h"
-#include "io/gltf_accessors.h"
-#include "io/gltf_animation.h"
-#include "io/gltf_images.h"
-#include "io/gltf_materials.h"
-#include "io/gltf_primitives.h"
-#include "io/model_file.h"
+#include "engine/core/check.h"
+#include "engine/io/gltf_accessors.h"
+#include "engine/io/gltf_animation.h"
+#include "engine/io/gltf_images.h"
+#include "engine/io/gltf_materials.h"
+#include "engine/io/gltf_primitives.h"
+#include "engine/io/model_file.h"
 
 namespace celvk {
 namespace {

@@ -1,15 +1,15 @@
 // glTF metallic-roughness materials mapped onto the paper's Phong material, and their
 // textures (base colour, emissive, MToon's) with their samplers and transforms. Textures are
 // shared: one Texture per (image, sampler) pair however many glTF textures and materials name it.
-#include "io/gltf_materials.h"
+#include "engine/io/gltf_materials.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/glm.hpp>
 
-#include "core/check.h"
-#include "io/gltf_mtoon.h"
+#include "engine/core/check.h"
+#include "engine/io/gltf_mtoon.h"
 
 namespace celvk::gltf {
 namespace {

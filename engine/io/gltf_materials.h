@@ -16,8 +16,8 @@
 
 #include <tiny_gltf.h>
 
-#include "io/gltf_images.h"
-#include "io/model_file.h"
+#include "engine/io/gltf_images.h"
+#include "engine/io/model_file.h"
 
 namespace celvk::gltf {
 

@@ -1,13 +1,13 @@
 // VRMC_materials_mtoon: each property checked for its type, clamped to the specification's
 // range (specification/VRMC_materials_mtoon-1.0 of vrm-c/vrm-specification), defaults as the
 // specification gives them.
-#include "io/gltf_mtoon.h"
+#include "engine/io/gltf_mtoon.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "core/check.h"
+#include "engine/core/check.h"
 
 namespace celvk::gltf {
 namespace {

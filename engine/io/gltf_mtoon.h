@@ -9,7 +9,7 @@
 
 #include <tiny_gltf.h>
 
-#include "scene/scene.h"
+#include "engine/scene/scene.h"
 
 namespace celvk::gltf {
 

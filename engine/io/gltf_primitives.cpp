@@ -1,7 +1,7 @@
 // Primitive to Mesh for the glTF loader: attribute encodings from the spec's table, every
 // attribute's count matched against POSITION, strips and fans unrolled with the winding the
 // spec defines, and the mesh validated and given unit normals before anyone draws it.
-#include "io/gltf_primitives.h"
+#include "engine/io/gltf_primitives.h"
 
 #include <algorithm>
 #include <array>
@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "core/check.h"
-#include "io/gltf_accessors.h"
-#include "scene/mesh_processing.h"
+#include "engine/core/check.h"
+#include "engine/io/gltf_accessors.h"
+#include "engine/scene/mesh_processing.h"
 
 namespace celvk::gltf {
 namespace {

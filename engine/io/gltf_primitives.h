@@ -8,8 +8,8 @@
 
 #include <tiny_gltf.h>
 
-#include "io/gltf_materials.h"
-#include "scene/mesh.h"
+#include "engine/io/gltf_materials.h"
+#include "engine/scene/mesh.h"
 
 namespace celvk::gltf {
 

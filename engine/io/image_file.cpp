@@ -3,7 +3,7 @@
 // textures): PNG, JPEG, BMP, TGA, GIF, PSD, HDR and PNM. Any other format goes to
 // OpenImageIO, which is a module loaded the first time one is read (io/oiio_module.cpp):
 // linked into the process, its 260 libraries cost every run 0.6 s and 130 MiB before main.
-#include "io/image_file.h"
+#include "engine/io/image_file.h"
 
 #include <dlfcn.h>
 #include <png.h>
@@ -16,10 +16,10 @@
 #include <mutex>
 #include <string_view>
 
-#include "core/atomic_file.h"
-#include "core/check.h"
-#include "io/gltf_images.h"
-#include "io/oiio_module.h"
+#include "engine/core/atomic_file.h"
+#include "engine/core/check.h"
+#include "engine/io/gltf_images.h"
+#include "engine/io/oiio_module.h"
 
 namespace celvk {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "scene/rgba_image.h"
+#include "engine/scene/rgba_image.h"
 
 namespace celvk {
 

@@ -1,10 +1,10 @@
 // The checks of JsonReader: every failure is one line naming the key path.
-#include "io/json_reader.h"
+#include "engine/io/json_reader.h"
 
 #include <cmath>
 #include <sstream>
 
-#include "core/check.h"
+#include "engine/core/check.h"
 
 namespace celvk {
 

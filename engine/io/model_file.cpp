@@ -1,14 +1,14 @@
 // The default material, loading a model file by its extension, and appending a loaded model
 // to a Scene with every index offset. The format loaders live in obj_loader.cpp and
 // gltf_loader.cpp; this file never parses a file itself.
-#include "io/model_file.h"
+#include "engine/io/model_file.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cctype>
 #include <string>
 
-#include "core/check.h"
+#include "engine/core/check.h"
 
 namespace celvk {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/out_of_memory.h"
-#include "scene/scene.h"
+#include "engine/core/out_of_memory.h"
+#include "engine/scene/scene.h"
 
 namespace celvk {
 

@@ -16,10 +16,10 @@
 
 #include <tiny_obj_loader.h>
 
-#include "core/check.h"
-#include "io/image_file.h"
-#include "io/model_file.h"
-#include "scene/mesh_processing.h"
+#include "engine/core/check.h"
+#include "engine/io/image_file.h"
+#include "engine/io/model_file.h"
+#include "engine/scene/mesh_processing.h"
 
 namespace celvk {
 namespace {

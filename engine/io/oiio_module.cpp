@@ -1,6 +1,6 @@
 // OpenImageIO behind io/oiio_module.h's C interface: built as a module of its own
 // (engine/CMakeLists.txt), loaded by io/image_file.cpp the first time it needs it.
-#include "io/oiio_module.h"
+#include "engine/io/oiio_module.h"
 
 #include <OpenImageIO/imageio.h>
 

@@ -1,14 +1,14 @@
 // JSON through nlohmann::ordered_json (keys in the order written), CSV through io/csv.
-#include "io/profile_report.h"
+#include "engine/io/profile_report.h"
 
 #include <algorithm>
 #include <cctype>
 
 #include <nlohmann/json.hpp>
 
-#include "core/atomic_file.h"
-#include "core/check.h"
-#include "io/csv.h"
+#include "engine/core/atomic_file.h"
+#include "engine/core/check.h"
+#include "engine/io/csv.h"
 
 namespace celvk {
 namespace {

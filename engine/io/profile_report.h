@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/timing_stats.h"
+#include "engine/core/timing_stats.h"
 
 namespace celvk {
 

@@ -1,7 +1,7 @@
 // Scene files (format in scene_file.h): nlohmann-json parses, this file checks every key and
 // value with its key path and builds the Scene through loadModelFile / makeBuiltinMesh and
 // addModel. The order is models, lights, then the camera, which may be framed on the models.
-#include "io/scene_file.h"
+#include "engine/io/scene_file.h"
 
 #include <algorithm>
 #include <cassert>
@@ -17,13 +17,13 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/check.h"
-#include "io/json_reader.h"
-#include "io/model_file.h"
-#include "io/scene_toon.h"
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
-#include "scene/outline.h"
+#include "engine/core/check.h"
+#include "engine/io/json_reader.h"
+#include "engine/io/model_file.h"
+#include "engine/io/scene_toon.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
+#include "engine/scene/outline.h"
 
 namespace celvk {
 namespace {

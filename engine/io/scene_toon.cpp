@@ -1,10 +1,10 @@
 // The scene file's "toon" object: each key checked with its path, as the rest of the file.
-#include "io/scene_toon.h"
+#include "engine/io/scene_toon.h"
 
 #include <vector>
 
-#include "core/check.h"
-#include "scene/toon_lookup.h"
+#include "engine/core/check.h"
+#include "engine/io/toon_lookup_file.h"
 
 namespace celvk {
 namespace {

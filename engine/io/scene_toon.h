@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <string>
 
-#include "io/json_reader.h"
-#include "scene/scene.h"
-#include "scene/toon.h"
-#include "scene/toon_lookup.h"
+#include "engine/io/json_reader.h"
+#include "engine/scene/scene.h"
+#include "engine/scene/toon.h"
+#include "engine/scene/toon_lookup.h"
 
 namespace celvk {
 

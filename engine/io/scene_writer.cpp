@@ -1,7 +1,7 @@
 // Scene files written through nlohmann::ordered_json (keys in the reader's order, so the
 // file reads as scene_file.h documents it), then laid out here: nlohmann's indented dump
 // would put every number of a colour or matrix on a line of its own.
-#include "io/scene_writer.h"
+#include "engine/io/scene_writer.h"
 
 #include <algorithm>
 #include <charconv>
@@ -11,10 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/atomic_file.h"
-#include "core/check.h"
-#include "core/out_of_memory.h"
-#include "io/json_reader.h"
+#include "engine/core/atomic_file.h"
+#include "engine/core/check.h"
+#include "engine/core/out_of_memory.h"
+#include "engine/io/json_reader.h"
 
 namespace celvk {
 namespace {

@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "io/scene_file.h"
-#include "scene/outline.h"
-#include "scene/scene.h"
-#include "scene/shading.h"
-#include "scene/shadows.h"
-#include "scene/toon.h"
-#include "scene/toon_lookup.h"
+#include "engine/io/scene_file.h"
+#include "engine/scene/outline.h"
+#include "engine/scene/scene.h"
+#include "engine/scene/shading.h"
+#include "engine/scene/shadows.h"
+#include "engine/scene/toon.h"
+#include "engine/scene/toon_lookup.h"
 
 namespace celvk {
 

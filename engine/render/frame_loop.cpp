@@ -1,14 +1,14 @@
 // The frames-in-flight loop: wait for the slot's fence, collect its timestamps, update its
 // UBOs, record the passes, submit. The only waits are on fences of frames already submitted.
-#include "render/frame_loop.h"
+#include "engine/render/frame_loop.h"
 
 #include <chrono>
 
-#include "core/check.h"
-#include "core/context.h"
-#include "render/gpu_scene.h"
-#include "render/renderer.h"
-#include "scene/scene.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/scene.h"
 
 namespace celvk {
 namespace {

@@ -10,10 +10,10 @@
 #include <optional>
 #include <vector>
 
-#include "core/handle.h"
-#include "core/timing_stats.h"
-#include "render/gpu_profiler.h"
-#include "scene/rgba_image.h"
+#include "engine/core/handle.h"
+#include "engine/core/timing_stats.h"
+#include "engine/render/gpu_profiler.h"
+#include "engine/scene/rgba_image.h"
 
 namespace celvk {
 

@@ -5,7 +5,7 @@
 
 #include <cstddef>
 
-#include "shared/interface.h"
+#include "shaders/shared/interface.h"
 
 namespace celvk::gpu {
 

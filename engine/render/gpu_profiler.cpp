@@ -1,11 +1,11 @@
 // Query pools per frame slot, timestamps at pass boundaries and their non-blocking readout.
-#include "render/gpu_profiler.h"
+#include "engine/render/gpu_profiler.h"
 
 #include <cassert>
 #include <cstdlib>
 
-#include "core/check.h"
-#include "core/context.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
 
 namespace celvk {
 namespace {

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/handle.h"
+#include "engine/core/handle.h"
 
 namespace celvk {
 

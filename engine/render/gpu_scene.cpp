@@ -1,6 +1,6 @@
 // Upload of a Scene and the per-frame UBO writes. Every struct written here is one of
 // shared/interface.h, checked by render/gpu_layout.h.
-#include "render/gpu_scene.h"
+#include "engine/render/gpu_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,18 +11,18 @@
 #include <string>
 #include <tuple>
 
-#include "core/barriers.h"
-#include "core/check.h"
-#include "core/context.h"
-#include "core/out_of_memory.h"
-#include "render/gpu_layout.h"
-#include "render/shading_pipelines.h"
-#include "render/toon_textures.h"
-#include "scene/mesh_clusters.h"
-#include "scene/mesh_processing.h"
-#include "scene/mesh_topology.h"
-#include "scene/rig.h"
-#include "scene/shadow_projection.h"
+#include "engine/core/barriers.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/core/out_of_memory.h"
+#include "engine/render/gpu_layout.h"
+#include "engine/render/shading_pipelines.h"
+#include "engine/render/toon_textures.h"
+#include "engine/scene/mesh_clusters.h"
+#include "engine/scene/mesh_processing.h"
+#include "engine/scene/mesh_topology.h"
+#include "engine/scene/rig.h"
+#include "engine/scene/shadow_projection.h"
 
 namespace celvk {
 namespace {

@@ -8,17 +8,17 @@
 #include <utility>
 #include <vector>
 
-#include "core/handle.h"
-#include "core/memory.h"
-#include "render/gpu_texture.h"
-#include "render/mesh_deformer.h"
-#include "render/toon_textures.h"
-#include "scene/scene.h"
-#include "scene/screen_rect.h"
-#include "scene/shadow_projection.h"
-#include "scene/shadows.h"
-#include "scene/tile_cover.h"
-#include "scene/toon.h"
+#include "engine/core/handle.h"
+#include "engine/core/memory.h"
+#include "engine/render/gpu_texture.h"
+#include "engine/render/mesh_deformer.h"
+#include "engine/render/toon_textures.h"
+#include "engine/scene/scene.h"
+#include "engine/scene/screen_rect.h"
+#include "engine/scene/shadow_projection.h"
+#include "engine/scene/shadows.h"
+#include "engine/scene/tile_cover.h"
+#include "engine/scene/toon.h"
 
 namespace celvk {
 

@@ -1,16 +1,16 @@
 // Texture upload through a staging buffer, and sampler creation.
-#include "render/gpu_texture.h"
+#include "engine/render/gpu_texture.h"
 
 #include <array>
 #include <cstring>
 #include <string>
 #include <vector>
 
-#include "core/barriers.h"
-#include "core/check.h"
-#include "core/context.h"
-#include "core/out_of_memory.h"
-#include "scene/mipmaps.h"
+#include "engine/core/barriers.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/core/out_of_memory.h"
+#include "engine/scene/mipmaps.h"
 
 namespace celvk {
 namespace {

@@ -7,9 +7,9 @@
 #include <span>
 #include <string>
 
-#include "core/handle.h"
-#include "core/memory.h"
-#include "scene/scene.h"
+#include "engine/core/handle.h"
+#include "engine/core/memory.h"
+#include "engine/scene/scene.h"
 
 namespace celvk {
 

@@ -1,11 +1,11 @@
 // The Vulkan create-info chain of a GraphicsPipelineDescription.
-#include "render/graphics_pipeline.h"
+#include "engine/render/graphics_pipeline.h"
 
 #include <array>
 #include <cassert>
 #include <vector>
 
-#include "core/check.h"
+#include "engine/core/check.h"
 
 namespace celvk {
 

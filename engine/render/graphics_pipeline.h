@@ -6,8 +6,8 @@
 
 #include <span>
 
-#include "core/handle.h"
-#include "render/gpu_layout.h"
+#include "engine/core/handle.h"
+#include "engine/render/gpu_layout.h"
 
 namespace celvk {
 

@@ -1,5 +1,5 @@
 // Pipeline and recording of the inverted-hull outline (shaders/hull_outline.vert).
-#include "render/hull_outline_pass.h"
+#include "engine/render/hull_outline_pass.h"
 
 #include <algorithm>
 #include <array>
@@ -8,12 +8,12 @@
 
 #include <glm/gtc/packing.hpp>
 
-#include "core/barriers.h"
-#include "core/check.h"
-#include "core/context.h"
-#include "core/shader_module.h"
-#include "render/gpu_layout.h"
-#include "render/graphics_pipeline.h"
+#include "engine/core/barriers.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/core/shader_module.h"
+#include "engine/render/gpu_layout.h"
+#include "engine/render/graphics_pipeline.h"
 
 namespace celvk {
 

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <filesystem>
 
-#include "core/handle.h"
-#include "render/gpu_scene.h"
-#include "render/outline_pass.h"
+#include "engine/core/handle.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/outline_pass.h"
 
 namespace celvk {
 

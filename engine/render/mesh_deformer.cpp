@@ -1,5 +1,5 @@
 // Buffers, descriptor sets and the compute pipeline of the skin and morph pre-pass.
-#include "render/mesh_deformer.h"
+#include "engine/render/mesh_deformer.h"
 
 #include <algorithm>
 #include <array>
@@ -7,12 +7,12 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
-#include "core/barriers.h"
-#include "core/check.h"
-#include "core/context.h"
-#include "core/shader_module.h"
-#include "render/graphics_pipeline.h"
-#include "shared/interface.h"
+#include "engine/core/barriers.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/core/shader_module.h"
+#include "engine/render/graphics_pipeline.h"
+#include "shaders/shared/interface.h"
 
 namespace celvk {
 namespace {

@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <vector>
 
-#include "core/handle.h"
-#include "core/memory.h"
-#include "scene/scene.h"
+#include "engine/core/handle.h"
+#include "engine/core/memory.h"
+#include "engine/scene/scene.h"
 
 namespace celvk {
 

@@ -1,16 +1,16 @@
 // Pipelines, descriptor set and recording of the outline pass (shaders/outline.frag).
-#include "render/outline_pass.h"
+#include "engine/render/outline_pass.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-#include "core/check.h"
-#include "core/context.h"
-#include "core/descriptors.h"
-#include "core/shader_module.h"
-#include "render/gpu_layout.h"
-#include "render/graphics_pipeline.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/core/descriptors.h"
+#include "engine/core/shader_module.h"
+#include "engine/render/gpu_layout.h"
+#include "engine/render/graphics_pipeline.h"
 
 namespace celvk {
 

@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <span>
 
-#include "core/handle.h"
-#include "scene/outline.h"
-#include "scene/screen_rect.h"
+#include "engine/core/handle.h"
+#include "engine/scene/outline.h"
+#include "engine/scene/screen_rect.h"
 
 namespace celvk {
 

@@ -1,15 +1,15 @@
 // The scene pass (dynamic rendering, clear, draw every object) and the readback copy.
-#include "render/renderer.h"
+#include "engine/render/renderer.h"
 
 #include <cstring>
 #include <string>
 
-#include "core/barriers.h"
-#include "core/check.h"
-#include "core/context.h"
-#include "render/gpu_scene.h"
-#include "render/shading_pipelines.h"
-#include "scene/scene.h"
+#include "engine/core/barriers.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/shading_pipelines.h"
+#include "engine/scene/scene.h"
 
 namespace celvk {
 

@@ -9,17 +9,17 @@
 
 #include <glm/glm.hpp>
 
-#include "core/handle.h"
-#include "core/memory.h"
-#include "render/gpu_profiler.h"
-#include "render/gpu_scene.h"
-#include "render/outline_pass.h"
-#include "render/shading_pipelines.h"
-#include "render/shadow_pass.h"
-#include "scene/rgba_image.h"
-#include "scene/shading.h"
-#include "scene/shadows.h"
-#include "scene/toon.h"
+#include "engine/core/handle.h"
+#include "engine/core/memory.h"
+#include "engine/render/gpu_profiler.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/outline_pass.h"
+#include "engine/render/shading_pipelines.h"
+#include "engine/render/shadow_pass.h"
+#include "engine/scene/rgba_image.h"
+#include "engine/scene/shading.h"
+#include "engine/scene/shadows.h"
+#include "engine/scene/toon.h"
 
 namespace celvk {
 

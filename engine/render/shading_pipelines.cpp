@@ -1,6 +1,6 @@
 // Descriptor-set layouts (set 0 per frame, set 1 per material), the push-constant range,
 // and one graphics pipeline per Shading for dynamic rendering into the scene targets.
-#include "render/shading_pipelines.h"
+#include "engine/render/shading_pipelines.h"
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -15,12 +15,12 @@
 #include <thread>
 #include <utility>
 
-#include "core/check.h"
-#include "core/context.h"
-#include "core/shader_module.h"
-#include "render/gpu_layout.h"
-#include "render/graphics_pipeline.h"
-#include "scene/toon.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/core/shader_module.h"
+#include "engine/render/gpu_layout.h"
+#include "engine/render/graphics_pipeline.h"
+#include "engine/scene/toon.h"
 
 namespace celvk {
 namespace {

@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "core/handle.h"
-#include "render/hull_outline_pass.h"
-#include "render/outline_pass.h"
-#include "scene/shading.h"
+#include "engine/core/handle.h"
+#include "engine/render/hull_outline_pass.h"
+#include "engine/render/outline_pass.h"
+#include "engine/scene/shading.h"
 
 namespace celvk {
 

@@ -1,17 +1,17 @@
 // The shadow maps' image, views and set, and the recording of the depth-only layers.
-#include "render/shadow_pass.h"
+#include "engine/render/shadow_pass.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "core/barriers.h"
-#include "core/check.h"
-#include "core/context.h"
-#include "core/descriptors.h"
-#include "render/gpu_scene.h"
-#include "render/gpu_texture.h"
-#include "render/shading_pipelines.h"
+#include "engine/core/barriers.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/core/descriptors.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/gpu_texture.h"
+#include "engine/render/shading_pipelines.h"
 
 namespace celvk {
 

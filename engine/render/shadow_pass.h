@@ -9,9 +9,9 @@
 #include <optional>
 #include <vector>
 
-#include "core/handle.h"
-#include "core/memory.h"
-#include "scene/shadows.h"
+#include "engine/core/handle.h"
+#include "engine/core/memory.h"
+#include "engine/scene/shadows.h"
 
 namespace celvk {
 

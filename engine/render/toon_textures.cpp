@@ -1,5 +1,5 @@
 // Upload of the ramp (float texels as they are) and the X-Toon map (rounded to bytes).
-#include "render/toon_textures.h"
+#include "engine/render/toon_textures.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -5,8 +5,8 @@
 // clamped to 0..1), since an X-Toon map is a smooth image that bilinear filtering keeps smooth.
 #pragma once
 
-#include "render/gpu_texture.h"
-#include "scene/scene.h"
+#include "engine/render/gpu_texture.h"
+#include "engine/scene/scene.h"
 
 namespace celvk {
 

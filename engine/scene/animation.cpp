@@ -2,7 +2,7 @@
 // per channel per frame: a binary search for the key, then arithmetic straight into the
 // caller's array; nothing is allocated, whatever the component count (morph weights can be
 // dozens of floats).
-#include "scene/animation.h"
+#include "engine/scene/animation.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // Generators for the built-in meshes and the name -> mesh table. Everything is computed from
 // closed-form parametric surfaces; no vertex is duplicated except the cube's (hard edges), so
 // seams close by index wrap-around and positions match exactly.
-#include "scene/builtin_meshes.h"
+#include "engine/scene/builtin_meshes.h"
 
 #include <algorithm>
 #include <array>
@@ -13,7 +13,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "core/out_of_memory.h"
+#include "engine/core/out_of_memory.h"
 
 namespace celvk {
 namespace {

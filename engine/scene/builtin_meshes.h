@@ -8,7 +8,7 @@
 #include <span>
 #include <string_view>
 
-#include "scene/mesh.h"
+#include "engine/scene/mesh.h"
 
 namespace celvk {
 

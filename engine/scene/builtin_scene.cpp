@@ -1,5 +1,5 @@
 // Camera framing from bounds and the one-model scene.
-#include "scene/builtin_scene.h"
+#include "engine/scene/builtin_scene.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // Used by celvk-render when no scene file is given and by the golden-image tests.
 #pragma once
 
-#include "scene/scene.h"
+#include "engine/scene/scene.h"
 
 namespace celvk {
 

@@ -1,5 +1,5 @@
 // View and projection matrices for Vulkan's clip space.
-#include "scene/camera.h"
+#include "engine/scene/camera.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

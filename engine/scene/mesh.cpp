@@ -1,6 +1,6 @@
 // Mesh helpers that only read a Mesh: its axis-aligned bounds. Generators live in
 // builtin_meshes.cpp, file loaders in io/.
-#include "scene/mesh.h"
+#include "engine/scene/mesh.h"
 
 #include <cmath>
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "shared/interface.h"
+#include "shaders/shared/interface.h"
 
 namespace celvk {
 

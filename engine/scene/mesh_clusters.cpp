@@ -1,4 +1,4 @@
-#include "scene/mesh_clusters.h"
+#include "engine/scene/mesh_clusters.h"
 
 #include <algorithm>
 #include <cmath>

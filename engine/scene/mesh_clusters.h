@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "scene/mesh.h"
+#include "engine/scene/mesh.h"
 
 namespace celvk {
 

@@ -1,5 +1,5 @@
 // Validation, degenerate-triangle removal and normal generation for loaded meshes.
-#include "scene/mesh_processing.h"
+#include "engine/scene/mesh_processing.h"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "core/check.h"
+#include "engine/core/check.h"
 
 namespace celvk {
 namespace {

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "scene/mesh.h"
+#include "engine/scene/mesh.h"
 
 namespace celvk {
 

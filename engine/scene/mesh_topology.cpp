@@ -1,4 +1,4 @@
-#include "scene/mesh_topology.h"
+#include "engine/scene/mesh_topology.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -2,7 +2,7 @@
 // double-sided mesh that no camera outside it can see.
 #pragma once
 
-#include "scene/mesh.h"
+#include "engine/scene/mesh.h"
 
 namespace celvk {
 

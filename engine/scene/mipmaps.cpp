@@ -1,4 +1,4 @@
-#include "scene/mipmaps.h"
+#include "engine/scene/mipmaps.h"
 
 #include <algorithm>
 #include <array>

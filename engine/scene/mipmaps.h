@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "scene/rgba_image.h"
+#include "engine/scene/rgba_image.h"
 
 namespace celvk {
 

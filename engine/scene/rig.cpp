@@ -1,7 +1,7 @@
 // Posing a rig: local transforms from the rest pose with the animation's channels applied,
 // world transforms parents first, then per object its transform, joint matrices (joint
 // world * inverse bind, glTF 3.7.3) and morph weights.
-#include "scene/rig.h"
+#include "engine/scene/rig.h"
 
 #include <algorithm>
 #include <charconv>
@@ -9,7 +9,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "scene/scene.h"
+#include "engine/scene/scene.h"
 
 namespace celvk {
 namespace {

@@ -14,7 +14,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "scene/animation.h"
+#include "engine/scene/animation.h"
 
 namespace celvk {
 

@@ -1,6 +1,6 @@
 // Queries over a whole Scene: the world-space bounds of a range of its objects (camera
 // framing, scene files). The Scene types themselves are plain data in scene.h.
-#include "scene/scene.h"
+#include "engine/scene/scene.h"
 
 #include <algorithm>
 #include <array>

@@ -14,11 +14,11 @@
 
 #include <glm/glm.hpp>
 
-#include "scene/camera.h"
-#include "scene/mesh.h"
-#include "scene/rgba_image.h"
-#include "scene/rig.h"
-#include "scene/toon_lookup.h"
+#include "engine/scene/camera.h"
+#include "engine/scene/mesh.h"
+#include "engine/scene/rgba_image.h"
+#include "engine/scene/rig.h"
+#include "engine/scene/toon_lookup.h"
 
 namespace celvk {
 

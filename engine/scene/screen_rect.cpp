@@ -1,4 +1,4 @@
-#include "scene/screen_rect.h"
+#include "engine/scene/screen_rect.h"
 
 #include <algorithm>
 #include <array>

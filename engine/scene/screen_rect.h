@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-#include "scene/mesh.h"
+#include "engine/scene/mesh.h"
 
 namespace celvk {
 

@@ -1,7 +1,7 @@
 // The shadow maps' projections. Every matrix takes world space to Vulkan clip space with
 // depth 0..1; rows are written out where glm has no ready-made form, so the orthographic
 // fit's snapping is explicit.
-#include "scene/shadow_projection.h"
+#include "engine/scene/shadow_projection.h"
 
 #include <algorithm>
 #include <cmath>

@@ -14,10 +14,10 @@
 
 #include <glm/glm.hpp>
 
-#include "scene/camera.h"
-#include "scene/mesh.h"
-#include "scene/scene.h"
-#include "scene/shadows.h"
+#include "engine/scene/camera.h"
+#include "engine/scene/mesh.h"
+#include "engine/scene/scene.h"
+#include "engine/scene/shadows.h"
 
 namespace celvk {
 

@@ -1,4 +1,4 @@
-#include "scene/tile_cover.h"
+#include "engine/scene/tile_cover.h"
 
 #include <algorithm>
 #include <cassert>

@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "scene/screen_rect.h"
+#include "engine/scene/screen_rect.h"
 
 namespace celvk {
 

@@ -1,10 +1,10 @@
 // The toon options' feature bits and their names.
-#include "scene/toon.h"
+#include "engine/scene/toon.h"
 
 #include <array>
 #include <string_view>
 
-#include "shared/interface.h"
+#include "shaders/shared/interface.h"
 
 namespace celvk {
 namespace {

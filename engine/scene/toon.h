@@ -14,7 +14,7 @@
 
 #include <glm/glm.hpp>
 
-#include "scene/shading.h"
+#include "engine/scene/shading.h"
 
 namespace celvk {
 

@@ -1,12 +1,11 @@
-// Ramp and X-Toon texels from colour stops and image files.
-#include "scene/toon_lookup.h"
+// Ramp and X-Toon texels from colour stops and decoded images (files: io/toon_lookup_file.h).
+#include "engine/scene/toon_lookup.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "core/check.h"
-#include "io/image_file.h"
+#include "engine/core/check.h"
 
 namespace celvk {
 namespace {
@@ -26,22 +25,6 @@ ToonLookup fromRows(const RgbaImage& image, std::uint32_t rows) {
       lookup.texels.push_back(glm::vec4(p[0], p[1], p[2], p[3]) / 255.0f);
     }
   return lookup;
-}
-
-ToonLookup readLookupFile(const std::filesystem::path& path, bool firstRow) {
-  std::error_code ignored;
-  if (!std::filesystem::exists(path, ignored)) throw Error(path.string() + ": no such file");
-  if (std::filesystem::is_directory(path, ignored))
-    throw Error(path.string() + ": is a folder, not an image");
-  if (std::filesystem::file_size(path, ignored) == 0)
-    throw Error(path.string() + ": empty file, not an image");
-  RgbaImage image;
-  try {
-    image = readImage(path);
-  } catch (const Error&) {
-    throw Error(path.string() + ": not an image stb_image or OpenImageIO can read");
-  }
-  return firstRow ? rampFromImage(image) : lookupFromImage(image);
 }
 
 }  // namespace
@@ -82,14 +65,6 @@ ToonLookup rampFromImage(const RgbaImage& image) {
 
 ToonLookup lookupFromImage(const RgbaImage& image) {
   return fromRows(image, image.height);
-}
-
-ToonLookup readRampFile(const std::filesystem::path& path) {
-  return readLookupFile(path, true);
-}
-
-ToonLookup readXToonFile(const std::filesystem::path& path) {
-  return readLookupFile(path, false);
 }
 
 ToonLookup defaultRamp() {

@@ -3,7 +3,8 @@
 // NPAR 2006). Texels are factors that multiply the lit colour, as toonify()'s band does; an
 // image file's bytes map to v / 255 unchanged (no sRGB decoding: celvk writes colours
 // unencoded into a UNORM target, so a ramp byte of 128 gives what a band of 128/255 gives).
-// The GPU copies are made by GpuScene (render/toon_textures.h).
+// Image files are read by io/toon_lookup_file.h; the GPU copies are made by GpuScene
+// (render/toon_textures.h).
 #pragma once
 
 #include <cstdint>
@@ -13,7 +14,7 @@
 
 #include <glm/glm.hpp>
 
-#include "scene/rgba_image.h"
+#include "engine/scene/rgba_image.h"
 
 namespace celvk {
 
@@ -56,11 +57,6 @@ ToonLookup rampFromStops(const std::vector<ColorStop>& stops);
 // The first row of `image` (a 1-pixel-high ramp, or any 2D image) / the whole image.
 ToonLookup rampFromImage(const RgbaImage& image);
 ToonLookup lookupFromImage(const RgbaImage& image);
-
-// Reads a ramp (first row) / an X-Toon map from an image file; throws celvk::Error with one
-// line naming the file: missing, unreadable, or empty.
-ToonLookup readRampFile(const std::filesystem::path& path);
-ToonLookup readXToonFile(const std::filesystem::path& path);
 
 // What the options use when the scene gives none: a three-tone grey ramp (0.3 below 0.35,
 // 0.65 below 0.75, then 1), and an X-Toon map whose top row (detail 1) is that ramp and

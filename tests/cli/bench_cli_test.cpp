@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/csv.h"
-#include "support/run_program.h"
-#include "support/test_output.h"
+#include "engine/io/csv.h"
+#include "tests/support/run_program.h"
+#include "tests/support/test_output.h"
 
 namespace celvk::test {
 namespace {

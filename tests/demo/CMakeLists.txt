@@ -17,7 +17,7 @@ target_compile_definitions(celvk_demo_tests PRIVATE
   CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   CELVK_ASSETS_DIR="${CELVK_ASSETS_DIR}")
 add_dependencies(celvk_demo_tests celvk-demo celvk-render)
-celvk_precompile_test_headers(celvk_demo_tests)
+celvk_test_binary(celvk_demo_tests)
 # One entry per test (each runs the demo under its own X server for seconds, so the
 # process start-up is small beside it); each server's display number is its own, so the
 # tests run side by side.

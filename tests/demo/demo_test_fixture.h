@@ -17,9 +17,9 @@
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
 
-#include "io/image_file.h"
-#include "support/run_program.h"
-#include "support/test_output.h"
+#include "engine/io/image_file.h"
+#include "tests/support/run_program.h"
+#include "tests/support/test_output.h"
 
 namespace celvk::test {
 

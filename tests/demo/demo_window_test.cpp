@@ -17,7 +17,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
-#include "demo/demo_test_fixture.h"
+#include "tests/demo/demo_test_fixture.h"
 
 namespace celvk::test {
 namespace {

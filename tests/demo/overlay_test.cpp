@@ -13,8 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "demo/demo_test_fixture.h"
-#include "support/image_compare.h"
+#include "tests/demo/demo_test_fixture.h"
+#include "tests/support/image_compare.h"
 
 namespace celvk::test {
 namespace {

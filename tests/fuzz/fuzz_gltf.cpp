@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "fuzz_support.h"
-#include "scene/rig.h"
+#include "engine/scene/rig.h"
+#include "tests/fuzz/fuzz_support.h"
 
 #ifndef CELVK_FUZZ_EXTENSION
 #error "CELVK_FUZZ_EXTENSION must be defined by the build"

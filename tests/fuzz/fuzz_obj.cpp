@@ -1,7 +1,7 @@
 // libFuzzer target: Wavefront OBJ and its MTL through loadObj. An input is the OBJ text,
 // optionally followed by a line "#celvk-fuzz-mtl" and the MTL text, which is written to
 // fuzz.mtl beside it (seed files say `mtllib fuzz.mtl` to reach it).
-#include "fuzz_support.h"
+#include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace celvk;

@@ -4,8 +4,8 @@
 // (detail goes to 1024, the knot then has 16 M triangles) and would only be slow.
 #include <nlohmann/json.hpp>
 
-#include "fuzz_support.h"
-#include "io/scene_file.h"
+#include "engine/io/scene_file.h"
+#include "tests/fuzz/fuzz_support.h"
 
 #ifndef CELVK_FUZZ_SCENES_DIR
 #error "CELVK_FUZZ_SCENES_DIR must be defined by the build"

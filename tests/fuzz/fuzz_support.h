@@ -17,9 +17,9 @@
 #include <string>
 #include <string_view>
 
-#include "core/check.h"
-#include "io/model_file.h"
-#include "scene/mesh_processing.h"
+#include "engine/core/check.h"
+#include "engine/io/model_file.h"
+#include "engine/scene/mesh_processing.h"
 
 namespace celvk::fuzz {
 

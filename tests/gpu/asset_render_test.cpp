@@ -7,12 +7,12 @@
 #include <filesystem>
 #include <iostream>
 
-#include "core/check.h"
-#include "render/gpu_scene.h"
-#include "render/render_scene.h"
-#include "render/renderer.h"
-#include "support/gpu_environment.h"
-#include "support/image_compare.h"
+#include "apps/common/render_scene.h"
+#include "engine/core/check.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "tests/support/gpu_environment.h"
+#include "tests/support/image_compare.h"
 
 namespace celvk::test {
 namespace {
@@ -82,43 +82,37 @@ TEST_P(AssetGoldenTest, MatchesGolden) {
 // Box's three containers share one golden: they must give the same picture.
 INSTANTIATE_TEST_SUITE_P(
     Assets, AssetGoldenTest,
-    ::testing::Values(AssetCase{"asset-box", "Box/glTF/Box.gltf"},
-                      AssetCase{"asset-box", "Box/glTF-Binary/Box.glb"},
-                      AssetCase{"asset-box", "Box/glTF-Embedded/Box.gltf"},
-                      AssetCase{"asset-duck", "Duck/glTF-Binary/Duck.glb"},
-                      AssetCase{"asset-node-transforms",
-                                "NodeTransforms/CubeScaledInstances/cube_att.gltf"},
-                      AssetCase{"asset-spheres-scaled-instances",
-                                "NodeTransforms/SpheresScaledInstances/"
-                                "spheres_scaled_instances.gltf"},
-                      AssetCase{"asset-multiple-materials",
-                                "MultipleMaterials/three_meshes_two_materials_one_no_material/"
-                                "three_meshes_two_materials_one_no_material.gltf"},
-                      AssetCase{"asset-fox", "Fox/glTF/Fox.gltf"},
-                      AssetCase{"asset-suzanne-obj", "Suzanne/obj/suzanne.obj"},
-                      AssetCase{"asset-teapot", "Teapot/obj/teapot.obj"},
-                      AssetCase{"asset-retro-ufo", "RetroUFO/glb/retroufo.glb"},
-                      AssetCase{"asset-texture-transform",
-                                "TextureTransformTest/glTF/TextureTransformTest.gltf"},
-                      AssetCase{"asset-alpha-blend-mode",
-                                "AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf"},
-                      // The emissive texture reads TEXCOORD_1: the glTF logo, not the
-                      // "Multiple UVs not supported" text that TEXCOORD_0 would show.
-                      AssetCase{"asset-multi-uv", "MultiUVTest/glTF/MultiUVTest.gltf"},
-                      // Skins, morph targets and node animation at fixed times; CesiumMan's
-                      // three containers must give the same pose.
-                      AssetCase{"asset-cesium-man-walk-1s", "CesiumMan/glTF/CesiumMan.gltf", "",
-                                1.0f},
-                      AssetCase{"asset-cesium-man-walk-1s", "CesiumMan/glTF-Binary/CesiumMan.glb",
-                                "", 1.0f},
-                      AssetCase{"asset-cesium-man-walk-1s",
-                                "CesiumMan/glTF-Embedded/CesiumMan.gltf", "", 1.0f},
-                      AssetCase{"asset-fox-run", "Fox/glTF/Fox.gltf", "Run", 0.4f},
-                      AssetCase{"asset-fox-survey", "Fox/glTF/Fox.gltf", "0", 2.0f},
-                      AssetCase{"asset-box-animated", "BoxAnimated/glTF/BoxAnimated.gltf", "",
-                                1.5f},
-                      AssetCase{"asset-animated-morph-cube",
-                                "AnimatedMorphCube/glTF/AnimatedMorphCube.gltf", "", 1.0f}),
+    ::testing::Values(
+        AssetCase{"asset-box", "Box/glTF/Box.gltf"},
+        AssetCase{"asset-box", "Box/glTF-Binary/Box.glb"},
+        AssetCase{"asset-box", "Box/glTF-Embedded/Box.gltf"},
+        AssetCase{"asset-duck", "Duck/glTF-Binary/Duck.glb"},
+        AssetCase{"asset-node-transforms", "NodeTransforms/CubeScaledInstances/cube_att.gltf"},
+        AssetCase{"asset-spheres-scaled-instances",
+                  "NodeTransforms/SpheresScaledInstances/"
+                  "spheres_scaled_instances.gltf"},
+        AssetCase{"asset-multiple-materials",
+                  "MultipleMaterials/three_meshes_two_materials_one_no_material/"
+                  "three_meshes_two_materials_one_no_material.gltf"},
+        AssetCase{"asset-fox", "Fox/glTF/Fox.gltf"},
+        AssetCase{"asset-suzanne-obj", "Suzanne/obj/suzanne.obj"},
+        AssetCase{"asset-teapot", "Teapot/obj/teapot.obj"},
+        AssetCase{"asset-retro-ufo", "RetroUFO/glb/retroufo.glb"},
+        AssetCase{"asset-texture-transform", "TextureTransformTest/glTF/TextureTransformTest.gltf"},
+        AssetCase{"asset-alpha-blend-mode", "AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf"},
+        // The emissive texture reads TEXCOORD_1: the glTF logo, not the
+        // "Multiple UVs not supported" text that TEXCOORD_0 would show.
+        AssetCase{"asset-multi-uv", "MultiUVTest/glTF/MultiUVTest.gltf"},
+        // Skins, morph targets and node animation at fixed times; CesiumMan's
+        // three containers must give the same pose.
+        AssetCase{"asset-cesium-man-walk-1s", "CesiumMan/glTF/CesiumMan.gltf", "", 1.0f},
+        AssetCase{"asset-cesium-man-walk-1s", "CesiumMan/glTF-Binary/CesiumMan.glb", "", 1.0f},
+        AssetCase{"asset-cesium-man-walk-1s", "CesiumMan/glTF-Embedded/CesiumMan.gltf", "", 1.0f},
+        AssetCase{"asset-fox-run", "Fox/glTF/Fox.gltf", "Run", 0.4f},
+        AssetCase{"asset-fox-survey", "Fox/glTF/Fox.gltf", "0", 2.0f},
+        AssetCase{"asset-box-animated", "BoxAnimated/glTF/BoxAnimated.gltf", "", 1.5f},
+        AssetCase{"asset-animated-morph-cube", "AnimatedMorphCube/glTF/AnimatedMorphCube.gltf", "",
+                  1.0f}),
     [](const ::testing::TestParamInfo<AssetCase>& param) {
       std::string name = std::filesystem::path(param.param.path).filename().string();
       for (char& c : name)

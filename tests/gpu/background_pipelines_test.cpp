@@ -5,13 +5,13 @@
 #include <chrono>
 #include <thread>
 
-#include "core/shader_module.h"
-#include "render/gpu_scene.h"
-#include "render/renderer.h"
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
-#include "support/gpu_environment.h"
-#include "support/image_compare.h"
+#include "engine/core/shader_module.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
+#include "tests/support/gpu_environment.h"
+#include "tests/support/image_compare.h"
 
 namespace celvk::test {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <iostream>
 
-#include "support/gpu_environment.h"
-#include "support/image_compare.h"
+#include "tests/support/gpu_environment.h"
+#include "tests/support/image_compare.h"
 
 namespace celvk::test {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/check.h"
-#include "support/gpu_environment.h"
+#include "engine/core/check.h"
+#include "tests/support/gpu_environment.h"
 
 namespace celvk::test {
 namespace {

@@ -3,12 +3,12 @@
 // mesh every face is a back face, and a double-sided mesh still has to be seen.
 #include <cstring>
 
-#include "render/gpu_scene.h"
-#include "render/renderer.h"
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
-#include "scene/mesh_topology.h"
-#include "support/gpu_environment.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
+#include "engine/scene/mesh_topology.h"
+#include "tests/support/gpu_environment.h"
 
 namespace celvk::test {
 namespace {

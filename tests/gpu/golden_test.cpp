@@ -1,8 +1,8 @@
 // Every shading pipeline on the built-in sphere and knot at 256x256 against golden PNGs.
 #include <iostream>
 
-#include "support/gpu_environment.h"
-#include "support/image_compare.h"
+#include "tests/support/gpu_environment.h"
+#include "tests/support/image_compare.h"
 
 namespace celvk::test {
 namespace {

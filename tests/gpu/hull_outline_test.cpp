@@ -7,12 +7,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "render/gpu_scene.h"
-#include "render/renderer.h"
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
-#include "support/gpu_environment.h"
-#include "support/image_compare.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
+#include "tests/support/gpu_environment.h"
+#include "tests/support/image_compare.h"
 
 namespace celvk::test {
 namespace {

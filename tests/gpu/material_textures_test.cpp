@@ -6,12 +6,12 @@
 
 #include <numbers>
 
-#include "render/gpu_scene.h"
-#include "render/renderer.h"
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
-#include "support/gpu_environment.h"
-#include "support/textured_quad.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
+#include "tests/support/gpu_environment.h"
+#include "tests/support/textured_quad.h"
 
 namespace celvk::test {
 namespace {

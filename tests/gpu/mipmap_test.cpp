@@ -3,10 +3,10 @@
 // into black and white specks without them (a glTF sampler's plain LINEAR minification).
 #include <cmath>
 
-#include "render/gpu_scene.h"
-#include "render/renderer.h"
-#include "scene/builtin_scene.h"
-#include "support/gpu_environment.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/builtin_scene.h"
+#include "tests/support/gpu_environment.h"
 
 namespace celvk::test {
 namespace {

@@ -5,11 +5,11 @@
 // over the whole target, in the overlay and in the mask view.
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "render/gpu_scene.h"
-#include "render/renderer.h"
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
-#include "support/gpu_environment.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
+#include "tests/support/gpu_environment.h"
 
 namespace celvk::test {
 namespace {

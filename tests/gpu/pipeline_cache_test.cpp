@@ -10,11 +10,11 @@
 
 #include <gtest/gtest.h>
 
-#include "core/pipeline_cache.h"
-#include "core/shader_module.h"
-#include "render/outline_pass.h"
-#include "support/gpu_environment.h"
-#include "support/test_output.h"
+#include "engine/core/pipeline_cache.h"
+#include "engine/core/shader_module.h"
+#include "engine/render/outline_pass.h"
+#include "tests/support/gpu_environment.h"
+#include "tests/support/test_output.h"
 
 namespace celvk::test {
 namespace {

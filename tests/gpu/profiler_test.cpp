@@ -4,14 +4,14 @@
 // up to no more than the frame. No test asserts a duration.
 #include <gtest/gtest.h>
 
-#include "core/check.h"
-#include "render/frame_loop.h"
-#include "render/gpu_scene.h"
-#include "render/renderer.h"
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
-#include "support/gpu_environment.h"
-#include "support/image_compare.h"
+#include "engine/core/check.h"
+#include "engine/render/frame_loop.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
+#include "tests/support/gpu_environment.h"
+#include "tests/support/image_compare.h"
 
 namespace celvk::test {
 namespace {

@@ -2,10 +2,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/check.h"
-#include "core/shader_module.h"
-#include "support/gpu_environment.h"
-#include "support/test_output.h"
+#include "engine/core/check.h"
+#include "engine/core/shader_module.h"
+#include "tests/support/gpu_environment.h"
+#include "tests/support/test_output.h"
 
 namespace celvk::test {
 namespace {

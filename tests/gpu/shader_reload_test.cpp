@@ -5,16 +5,16 @@
 #include <fstream>
 #include <set>
 
-#include "core/check.h"
-#include "core/glsl_compiler.h"
-#include "core/shader_module.h"
-#include "render/gpu_scene.h"
-#include "render/renderer.h"
-#include "render/shading_pipelines.h"
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
-#include "support/gpu_environment.h"
-#include "support/test_output.h"
+#include "engine/core/check.h"
+#include "engine/core/glsl_compiler.h"
+#include "engine/core/shader_module.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/render/shading_pipelines.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
+#include "tests/support/gpu_environment.h"
+#include "tests/support/test_output.h"
 
 namespace celvk::test {
 namespace {

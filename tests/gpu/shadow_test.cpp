@@ -10,14 +10,14 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/check.h"
-#include "render/gpu_scene.h"
-#include "render/renderer.h"
-#include "render/shadow_pass.h"
-#include "scene/builtin_meshes.h"
-#include "scene/toon.h"
-#include "support/gpu_environment.h"
-#include "support/image_compare.h"
+#include "engine/core/check.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/render/shadow_pass.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/toon.h"
+#include "tests/support/gpu_environment.h"
+#include "tests/support/image_compare.h"
 
 namespace celvk::test {
 namespace {

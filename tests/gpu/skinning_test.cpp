@@ -9,11 +9,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "render/gpu_scene.h"
-#include "render/renderer.h"
-#include "scene/builtin_scene.h"
-#include "scene/rig.h"
-#include "support/gpu_environment.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/builtin_scene.h"
+#include "engine/scene/rig.h"
+#include "tests/support/gpu_environment.h"
 
 namespace celvk::test {
 namespace {

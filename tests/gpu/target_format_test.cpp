@@ -1,12 +1,12 @@
 // The colour target may be in the window's BGRA order (the demo renders in it so that
 // presenting is a copy, not a converting blit): every pipeline and both outline modes then
 // draw the same picture, and it reads back as RGBA like the default target's.
-#include "core/shader_module.h"
-#include "render/gpu_scene.h"
-#include "render/renderer.h"
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
-#include "support/gpu_environment.h"
+#include "engine/core/shader_module.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
+#include "tests/support/gpu_environment.h"
 
 namespace celvk::test {
 namespace {

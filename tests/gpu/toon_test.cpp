@@ -7,9 +7,9 @@
 #include <set>
 #include <vector>
 
-#include "support/gpu_environment.h"
-#include "support/image_compare.h"
-#include "support/toon_pictures.h"
+#include "tests/support/gpu_environment.h"
+#include "tests/support/image_compare.h"
+#include "tests/support/toon_pictures.h"
 
 namespace celvk::test {
 namespace {

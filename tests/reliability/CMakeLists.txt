@@ -23,7 +23,9 @@ target_link_libraries(celvk-soak PRIVATE celvk_apps)
 target_compile_definitions(celvk-soak PRIVATE
   CELVK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 add_test(NAME soak.short COMMAND celvk-soak --frames 3000 --quiet)
-set_tests_properties(soak.short PROPERTIES LABELS soak TIMEOUT 600
+# COST: the longest entry of the asan preset (26 s), so it starts first beside a GPU shard
+# instead of running alone at the end.
+set_tests_properties(soak.short PROPERTIES LABELS soak TIMEOUT 600 COST 40
                      ENVIRONMENT "${CELVK_TEST_ENVIRONMENT}")
 
 # GPU-assisted validation on top of synchronization validation: what it adds is the

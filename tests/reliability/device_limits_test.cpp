@@ -6,15 +6,15 @@
 
 #include <gtest/gtest.h>
 
-#include "core/check.h"
-#include "core/live_objects.h"
-#include "render/frame_loop.h"
-#include "render/gpu_scene.h"
-#include "render/gpu_texture.h"
-#include "render/renderer.h"
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
-#include "support/gpu_environment.h"
+#include "engine/core/check.h"
+#include "engine/core/live_objects.h"
+#include "engine/render/frame_loop.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/gpu_texture.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
+#include "tests/support/gpu_environment.h"
 
 namespace celvk::test {
 namespace {

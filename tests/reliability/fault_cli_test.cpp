@@ -19,9 +19,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/shader_module.h"
-#include "support/run_program.h"
-#include "support/test_output.h"
+#include "engine/core/shader_module.h"
+#include "tests/support/run_program.h"
+#include "tests/support/test_output.h"
 
 extern char** environ;
 

@@ -31,16 +31,16 @@
 #include <string>
 #include <vector>
 
-#include "core/check.h"
-#include "core/context.h"
-#include "core/live_objects.h"
-#include "core/shader_module.h"
-#include "render/frame_loop.h"
-#include "render/gpu_scene.h"
-#include "render/render_options.h"
-#include "render/render_scene.h"
-#include "render/renderer.h"
-#include "render/shading_pipelines.h"
+#include "apps/common/render_options.h"
+#include "apps/common/render_scene.h"
+#include "engine/core/check.h"
+#include "engine/core/context.h"
+#include "engine/core/live_objects.h"
+#include "engine/core/shader_module.h"
+#include "engine/render/frame_loop.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/render/shading_pipelines.h"
 
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)

@@ -1,16 +1,16 @@
 // The shared test context and the validation-message fixture.
-#include "support/gpu_environment.h"
+#include "tests/support/gpu_environment.h"
 
 #include <cstdlib>
 #include <memory>
 
-#include "core/check.h"
-#include "core/shader_module.h"
-#include "render/gpu_layout.h"
-#include "render/gpu_scene.h"
-#include "render/renderer.h"
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
+#include "engine/core/check.h"
+#include "engine/core/shader_module.h"
+#include "engine/render/gpu_layout.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
 
 namespace celvk::test {
 

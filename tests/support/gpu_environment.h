@@ -7,11 +7,11 @@
 
 #include <string>
 
-#include "core/context.h"
-#include "io/image_file.h"
-#include "render/shading_pipelines.h"
-#include "scene/scene.h"
-#include "scene/toon.h"
+#include "engine/core/context.h"
+#include "engine/io/image_file.h"
+#include "engine/render/shading_pipelines.h"
+#include "engine/scene/scene.h"
+#include "engine/scene/toon.h"
 
 namespace celvk::test {
 

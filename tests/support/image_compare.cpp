@@ -1,13 +1,13 @@
 // Pixel statistics, diff images and the golden-file workflow.
-#include "support/image_compare.h"
+#include "tests/support/image_compare.h"
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
-#include "core/check.h"
-#include "support/test_output.h"
+#include "engine/core/check.h"
+#include "tests/support/test_output.h"
 
 namespace celvk::test {
 namespace {

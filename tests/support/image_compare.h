@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/image_file.h"
+#include "engine/io/image_file.h"
 
 namespace celvk::test {
 

@@ -1,5 +1,5 @@
 // std::system with redirected output; the shell gives the tests quoting and environment.
-#include "support/run_program.h"
+#include "tests/support/run_program.h"
 
 #include <sys/wait.h>
 

@@ -2,7 +2,7 @@
 // run 0..1 left to right (v down the image, top to bottom), its second set mirrors u.
 #pragma once
 
-#include "scene/mesh.h"
+#include "engine/scene/mesh.h"
 
 namespace celvk::test {
 

@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <set>
 
-#include "io/image_file.h"
-#include "support/gpu_environment.h"
+#include "engine/io/image_file.h"
+#include "tests/support/gpu_environment.h"
 
 namespace celvk::test {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "animation_test_support.h"
-#include "scene/animation.h"
+#include "engine/scene/animation.h"
+#include "tests/unit/animation_test_support.h"
 
 namespace celvk {
 namespace {

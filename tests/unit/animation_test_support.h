@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "scene/animation.h"
+#include "engine/scene/animation.h"
 
 namespace celvk::animation_test_support {
 

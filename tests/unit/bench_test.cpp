@@ -5,13 +5,13 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/bench_analysis.h"
-#include "bench/bench_options.h"
-#include "bench/bench_report.h"
-#include "common/process_memory.h"
-#include "io/csv.h"
-#include "render/gpu_layout.h"
-#include "render/render_options.h"
+#include "apps/bench/bench_analysis.h"
+#include "apps/bench/bench_options.h"
+#include "apps/bench/bench_report.h"
+#include "apps/common/process_memory.h"
+#include "apps/common/render_options.h"
+#include "engine/io/csv.h"
+#include "engine/render/gpu_layout.h"
 
 namespace celvk {
 namespace {

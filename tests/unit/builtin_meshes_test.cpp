@@ -1,7 +1,7 @@
 // Unit tests for the built-in mesh generators and computeBounds: topology (closed, consistently
 // wound), geometry (unit normals that agree with the winding, exact surfaces) and the documented
 // tessellation formulas. Pure CPU, no Vulkan.
-#include "scene/builtin_meshes.h"
+#include "engine/scene/builtin_meshes.h"
 
 #include <gtest/gtest.h>
 

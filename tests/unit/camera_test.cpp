@@ -1,7 +1,7 @@
 // Unit tests for the camera's eye-space transforms against hand-computed values, the Vulkan
 // conventions of its projection (depth 0..1, y down), and the framing of a model by
 // frameSphere / makeSingleModelScene. Pure CPU, no Vulkan.
-#include "scene/camera.h"
+#include "engine/scene/camera.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
 
 namespace celvk {
 namespace {

@@ -1,7 +1,7 @@
 // The demo's keyboard controller without a window: each key changes the state variable it
 // names and nothing else, the key map has no duplicates, and camera moves keep the model in
 // front of the camera and inside the clip planes.
-#include "demo/demo_controller.h"
+#include "apps/demo/demo_controller.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "io/model_file.h"
-#include "scene/builtin_meshes.h"
+#include "engine/io/model_file.h"
+#include "engine/scene/builtin_meshes.h"
 
 namespace celvk {
 namespace {

@@ -2,10 +2,10 @@
 // celvk-render, the window's own flags, and one-line errors naming the flag or file:line.
 #include <gtest/gtest.h>
 
-#include "demo/demo_options.h"
-#include "demo/demo_scene.h"
-#include "demo/demo_script.h"
-#include "loader_test_support.h"
+#include "apps/demo/demo_options.h"
+#include "apps/demo/demo_scene.h"
+#include "apps/demo/demo_script.h"
+#include "tests/unit/loader_test_support.h"
 
 namespace celvk {
 namespace {

@@ -1,19 +1,19 @@
 // celvk-demo's "Save scene" (Ctrl+S, the overlay's button) without a window: what
 // demoSceneContents takes from the controller after the user tuned it, and that the file
 // written from it reads back as the scene tuned. Pure CPU.
-#include "demo/demo_scene.h"
+#include "apps/demo/demo_scene.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "demo/demo_controller.h"
-#include "demo/demo_options.h"
-#include "io/model_file.h"
-#include "io/scene_file.h"
-#include "io/scene_writer.h"
-#include "loader_test_support.h"
+#include "apps/demo/demo_controller.h"
+#include "apps/demo/demo_options.h"
+#include "engine/io/model_file.h"
+#include "engine/io/scene_file.h"
+#include "engine/io/scene_writer.h"
+#include "tests/unit/loader_test_support.h"
 
 namespace celvk {
 namespace {

@@ -17,10 +17,10 @@
 #include <tiny_gltf.h>
 #include <nlohmann/json.hpp>
 
-#include "animation_test_support.h"
-#include "io/gltf_animation.h"
-#include "loader_test_support.h"
-#include "scene/animation.h"
+#include "engine/io/gltf_animation.h"
+#include "engine/scene/animation.h"
+#include "tests/unit/animation_test_support.h"
+#include "tests/unit/loader_test_support.h"
 
 namespace celvk {
 namespace {

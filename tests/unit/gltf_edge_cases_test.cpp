@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "loader_test_support.h"
+#include "tests/unit/loader_test_support.h"
 
 namespace celvk {
 namespace {

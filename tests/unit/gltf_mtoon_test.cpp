@@ -10,10 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "io/gltf_materials.h"
-#include "io/model_file.h"
-#include "loader_test_support.h"
-#include "render/render_scene.h"
+#include "apps/common/render_scene.h"
+#include "engine/io/gltf_materials.h"
+#include "engine/io/model_file.h"
+#include "tests/unit/loader_test_support.h"
 
 namespace celvk {
 namespace {

@@ -1,7 +1,7 @@
 // Runtime checks of the CPU/GPU interface beyond the offsets gpu_layout.h static_asserts:
 // std140 size rules, the limits and set numbers, and the mat3 -> mat3x4 packing the shader
 // reads back with mat3(draw.normalMatrix). Including gpu_layout.h compiles its static_asserts.
-#include "render/gpu_layout.h"
+#include "engine/render/gpu_layout.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 
 #include <glm/glm.hpp>
 
-#include "scene/camera.h"
-#include "scene/mesh.h"
+#include "engine/scene/camera.h"
+#include "engine/scene/mesh.h"
 
 namespace celvk {
 namespace {

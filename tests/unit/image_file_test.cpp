@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/check.h"
-#include "io/image_file.h"
-#include "loader_test_support.h"
+#include "engine/core/check.h"
+#include "engine/io/image_file.h"
+#include "tests/unit/loader_test_support.h"
 
 namespace celvk::test {
 namespace {

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "core/check.h"
-#include "io/model_file.h"
+#include "engine/core/check.h"
+#include "engine/io/model_file.h"
 
 namespace celvk::test_support {
 

@@ -1,11 +1,11 @@
 // Unit tests for clusterBounds(): every triangle must lie inside a cluster box (or the
 // outline would lose the lines around it), the boxes must be much tighter than the mesh's
 // box, and their number must stay bounded however many triangles there are. Pure CPU.
-#include "scene/mesh_clusters.h"
+#include "engine/scene/mesh_clusters.h"
 
 #include <gtest/gtest.h>
 
-#include "scene/builtin_meshes.h"
+#include "engine/scene/builtin_meshes.h"
 
 namespace celvk {
 namespace {

@@ -1,12 +1,12 @@
 // Unit tests for isClosedSurface(): it decides whether the back faces of a double-sided
 // mesh may be culled, so an open or inconsistently wound mesh must never pass.
-#include "scene/mesh_topology.h"
+#include "engine/scene/mesh_topology.h"
 
 #include <gtest/gtest.h>
 
 #include <utility>
 
-#include "scene/builtin_meshes.h"
+#include "engine/scene/builtin_meshes.h"
 
 namespace celvk {
 namespace {

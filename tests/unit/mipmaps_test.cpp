@@ -1,7 +1,7 @@
 // The CPU mip chain: level sizes down to 1x1, texels the mean of the 2x2 above in linear
 // light (so a black and white checker becomes sRGB 188, not the encoded mean 128), alpha
 // averaged as it is.
-#include "scene/mipmaps.h"
+#include "engine/scene/mipmaps.h"
 
 #include <gtest/gtest.h>
 

@@ -7,9 +7,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "io/model_file.h"
-#include "loader_test_support.h"
-#include "scene/builtin_meshes.h"
+#include "engine/io/model_file.h"
+#include "engine/scene/builtin_meshes.h"
+#include "tests/unit/loader_test_support.h"
 
 namespace celvk {
 namespace {

@@ -7,8 +7,8 @@
 #include <iostream>
 #include <string>
 
-#include "io/model_file.h"
-#include "loader_test_support.h"
+#include "engine/io/model_file.h"
+#include "tests/unit/loader_test_support.h"
 
 namespace celvk {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/out_of_memory.h"
+#include "engine/core/out_of_memory.h"
 
 namespace celvk {
 namespace {

@@ -1,6 +1,6 @@
 // Unit tests for the strict command-line value parsers: the whole text must be consumed,
 // numbers must be finite, extents positive. Each rejection is a std::nullopt, never a throw.
-#include "common/parse.h"
+#include "apps/common/parse.h"
 
 #include <gtest/gtest.h>
 

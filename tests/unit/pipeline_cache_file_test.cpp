@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/pipeline_cache.h"
+#include "engine/core/pipeline_cache.h"
 
 namespace celvk {
 namespace {

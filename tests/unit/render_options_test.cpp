@@ -1,7 +1,7 @@
 // Unit tests for celvk-render's flag parsing: the defaults, every flag in both the "--flag value"
 // and "--flag=value" forms, one-line UsageError messages that name the flag, and the --help text.
 // Pure CPU: parseRenderOptions never touches Vulkan.
-#include "render/render_options.h"
+#include "apps/common/render_options.h"
 
 #include <gtest/gtest.h>
 

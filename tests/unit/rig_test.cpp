@@ -12,10 +12,10 @@
 
 #include <glm/glm.hpp>
 
-#include "animation_test_support.h"
-#include "scene/mesh.h"
-#include "scene/rig.h"
-#include "scene/scene.h"
+#include "engine/scene/mesh.h"
+#include "engine/scene/rig.h"
+#include "engine/scene/scene.h"
+#include "tests/unit/animation_test_support.h"
 
 namespace celvk {
 namespace {

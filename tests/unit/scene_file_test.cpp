@@ -1,7 +1,7 @@
 // Scene files: every error kind with its exact key path, the defaults, transforms, the
 // material override, relative model paths, auto framing, and the example scenes in scenes/.
 // Pure CPU: the scenes are parsed into a Scene, never rendered here.
-#include "io/scene_file.h"
+#include "engine/io/scene_file.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "io/model_file.h"
-#include "loader_test_support.h"
+#include "engine/io/model_file.h"
+#include "tests/unit/loader_test_support.h"
 
 namespace celvk {
 namespace {
@@ -429,8 +429,7 @@ TEST(SceneFile, ErrorsNameTheKeyPath) {
        "shadows.resolution: expected a whole number from 16 to 8192"},
       {withModel(R"(, "shadows": {"resolution": "2048"})"),
        "shadows.resolution: expected a whole number from 16 to 8192"},
-      {withModel(R"(, "shadows": {"bias": -0.5})"),
-       "shadows.bias: expected a number from 0 to 64"},
+      {withModel(R"(, "shadows": {"bias": -0.5})"), "shadows.bias: expected a number from 0 to 64"},
       {withModel(R"(, "shadows": {"bias": 65})"), "shadows.bias: expected a number from 0 to 64"},
       {withModel(R"(, "lights": [{"type": "directional", "direction": [1e30, 1e30, 0]}])"),
        "lights[0].direction: is too large to normalize"},

@@ -2,9 +2,9 @@
 // "shade": the values read, the lookups put into the Scene, and one-line errors with key paths.
 #include <gtest/gtest.h>
 
-#include "io/image_file.h"
-#include "io/scene_file.h"
-#include "loader_test_support.h"
+#include "engine/io/image_file.h"
+#include "engine/io/scene_file.h"
+#include "tests/unit/loader_test_support.h"
 
 namespace celvk {
 namespace {

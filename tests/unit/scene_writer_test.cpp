@@ -1,7 +1,7 @@
 // Scene files written (io/scene_writer.h) and read back: every field of every group
 // survives, exactly; a model's "materials" replace values and keep its textures; writes are
 // whole or absent; paths under the scene's folder are written relative. Pure CPU.
-#include "io/scene_writer.h"
+#include "engine/io/scene_writer.h"
 
 #include <gtest/gtest.h>
 
@@ -12,11 +12,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "io/image_file.h"
-#include "io/model_file.h"
-#include "io/scene_file.h"
-#include "loader_test_support.h"
-#include "scene/toon_lookup.h"
+#include "engine/io/image_file.h"
+#include "engine/io/model_file.h"
+#include "engine/io/scene_file.h"
+#include "engine/scene/toon_lookup.h"
+#include "tests/unit/loader_test_support.h"
 
 namespace celvk {
 namespace {

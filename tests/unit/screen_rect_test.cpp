@@ -1,13 +1,13 @@
 // Unit tests for projectedRect(): the screen rectangle the outline pass is limited to must
 // hold every pixel the box's contents can cover (or the outline would lose lines), and be
 // tight enough to save work. Pure CPU.
-#include "scene/screen_rect.h"
+#include "engine/scene/screen_rect.h"
 
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "scene/camera.h"
+#include "engine/scene/camera.h"
 
 namespace celvk {
 namespace {

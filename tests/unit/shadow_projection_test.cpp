@@ -9,7 +9,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "scene/shadow_projection.h"
+#include "engine/scene/shadow_projection.h"
 
 namespace celvk {
 namespace {

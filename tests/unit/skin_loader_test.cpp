@@ -17,8 +17,8 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
-#include "loader_test_support.h"
-#include "scene/rig.h"
+#include "engine/scene/rig.h"
+#include "tests/unit/loader_test_support.h"
 
 namespace celvk {
 namespace {

@@ -2,7 +2,7 @@
 // must hold every pixel within the margin of what an object can cover (or lines would be
 // lost), and the scissor rectangles read back must be disjoint (no pixel shaded twice) and
 // cover exactly the marked tiles, at any target size. Pure CPU.
-#include "scene/tile_cover.h"
+#include "engine/scene/tile_cover.h"
 
 #include <gtest/gtest.h>
 
@@ -13,9 +13,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "scene/builtin_meshes.h"
-#include "scene/camera.h"
-#include "scene/mesh_clusters.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/camera.h"
+#include "engine/scene/mesh_clusters.h"
 
 namespace celvk {
 namespace {

@@ -10,12 +10,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core/atomic_file.h"
-#include "core/check.h"
-#include "core/timing_stats.h"
-#include "io/csv.h"
-#include "io/profile_report.h"
-#include "render/gpu_profiler.h"
+#include "engine/core/atomic_file.h"
+#include "engine/core/check.h"
+#include "engine/core/timing_stats.h"
+#include "engine/io/csv.h"
+#include "engine/io/profile_report.h"
+#include "engine/render/gpu_profiler.h"
 
 namespace celvk {
 namespace {

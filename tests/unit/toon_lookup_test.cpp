@@ -1,12 +1,13 @@
 // The toon lookups on the CPU: colour stops checked and turned into ramp texels, image
 // files read (first row for a ramp, every row for X-Toon) with one-line errors, the texel an
 // intensity picks, and the built-in defaults.
-#include "scene/toon_lookup.h"
+#include "engine/scene/toon_lookup.h"
 
 #include <gtest/gtest.h>
 
-#include "io/image_file.h"
-#include "loader_test_support.h"
+#include "engine/io/image_file.h"
+#include "engine/io/toon_lookup_file.h"
+#include "tests/unit/loader_test_support.h"
 
 namespace celvk {
 namespace {

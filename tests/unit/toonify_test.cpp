@@ -1,7 +1,7 @@
 // Unit tests for the paper's toonify() on the CPU (ceil(intensity * M) / M, intensity clamped to
 // 0..1 first) and for the shading pipeline names the apps look up. The GPU twin in
 // shaders/lighting.glsl is checked against this reference by the GPU tests, not here.
-#include "scene/shading.h"
+#include "engine/scene/shading.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Flag table and checks for celvk-render.
-#include "render/render_options.h"
+#include "apps/common/render_options.h"
 
 #include <cctype>
 #include <cmath>
@@ -8,10 +8,10 @@
 #include <functional>
 #include <sstream>
 
-#include "common/parse.h"
-#include "io/profile_report.h"
-#include "render/hull_outline_pass.h"
-#include "scene/builtin_meshes.h"
+#include "apps/common/parse.h"
+#include "engine/io/profile_report.h"
+#include "engine/render/hull_outline_pass.h"
+#include "engine/scene/builtin_meshes.h"
 
 namespace celvk {
 namespace {

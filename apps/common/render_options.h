@@ -1,5 +1,7 @@
-// celvk-render's command line: every flag, its default and its checks. Parsing is a pure
-// function so the unit tests can check each error message without a GPU.
+// The render flags: the look (pipeline, M, outline, toon, lights, shadows), the model or scene,
+// the size and the output, each with its default and its checks. celvk-render's command line;
+// celvk-demo and celvk-bench take the same look flags through it. Parsing is a pure function so
+// the unit tests can check each error message without a GPU.
 #pragma once
 
 #include <array>
@@ -12,12 +14,12 @@
 #include <vulkan/vulkan.h>
 #include <glm/glm.hpp>
 
-#include "common/flag_table.h"
-#include "common/usage_error.h"
-#include "render/outline_pass.h"
-#include "scene/shading.h"
-#include "scene/shadows.h"
-#include "scene/toon.h"
+#include "apps/common/flag_table.h"
+#include "apps/common/usage_error.h"
+#include "engine/render/outline_pass.h"
+#include "engine/scene/shading.h"
+#include "engine/scene/shadows.h"
+#include "engine/scene/toon.h"
 
 namespace celvk {
 

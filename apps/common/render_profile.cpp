@@ -1,9 +1,9 @@
 // Fills ProfileSettings from what the run used; the statistics come from the frame loop.
-#include "render/render_profile.h"
+#include "apps/common/render_profile.h"
 
-#include "core/context.h"
-#include "render/hull_outline_pass.h"
-#include "scene/toon.h"
+#include "engine/core/context.h"
+#include "engine/render/hull_outline_pass.h"
+#include "engine/scene/toon.h"
 
 namespace celvk {
 namespace {

@@ -1,13 +1,14 @@
-// celvk-render's --profile: the report of one run, from the options, the device and the
-// measured frames. The writing (JSON or CSV by extension) is io/profile_report's.
+// The --profile report of one run (celvk-render's --profile, celvk-demo's --benchmark), from
+// the options, the device and the measured frames. The writing (JSON or CSV by extension) is
+// engine/io/profile_report's.
 #pragma once
 
 #include <cstdint>
 
-#include "io/profile_report.h"
-#include "render/frame_loop.h"
-#include "render/render_options.h"
-#include "render/renderer.h"
+#include "apps/common/render_options.h"
+#include "engine/io/profile_report.h"
+#include "engine/render/frame_loop.h"
+#include "engine/render/renderer.h"
 
 namespace celvk {
 

@@ -1,14 +1,15 @@
-// Builds the Scene celvk-render draws from its flags: a built-in mesh or a model file with
-// one light and an auto-framed camera, or a JSON scene file. Loader warnings come back to
-// the caller to print; errors are celvk::Error naming the file.
+// Builds the Scene the render flags describe (render_options.h): a built-in mesh or a model
+// file with one light and an auto-framed camera, or a JSON scene file. celvk-render,
+// celvk-demo and celvk-bench build their scenes with it. Loader warnings come back to the
+// caller to print; errors are celvk::Error naming the file.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "io/scene_file.h"
-#include "render/render_options.h"
-#include "scene/scene.h"
+#include "apps/common/render_options.h"
+#include "engine/io/scene_file.h"
+#include "engine/scene/scene.h"
 
 namespace celvk {
 

@@ -5,8 +5,8 @@
 
 #include <array>
 
-#include "io/image_file.h"
-#include "render/renderer.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/rgba_image.h"
 
 namespace celvk {
 

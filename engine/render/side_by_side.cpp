@@ -1,13 +1,13 @@
 // Two renders, one per half, joined on the CPU.
-#include "render/side_by_side.h"
+#include "engine/render/side_by_side.h"
 
 #include <algorithm>
 #include <cstring>
 
-#include "core/check.h"
-#include "render/gpu_scene.h"
-#include "render/shading_pipelines.h"
-#include "scene/scene.h"
+#include "engine/core/check.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/shading_pipelines.h"
+#include "engine/scene/scene.h"
 
 namespace celvk {
 

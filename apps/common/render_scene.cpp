@@ -1,17 +1,18 @@
 // Scene assembly for celvk-render. Flags given explicitly win over a scene file's
 // pipeline and levels; light and material flags do not apply to scene files (the parser
 // refuses them together).
-#include "render/render_scene.h"
+#include "apps/common/render_scene.h"
 
 #include <algorithm>
 
-#include "common/usage_error.h"
-#include "core/check.h"
-#include "io/model_file.h"
-#include "io/scene_file.h"
-#include "render/render_animation.h"
-#include "scene/builtin_meshes.h"
-#include "scene/builtin_scene.h"
+#include "apps/common/clip_choice.h"
+#include "apps/common/usage_error.h"
+#include "engine/core/check.h"
+#include "engine/io/model_file.h"
+#include "engine/io/scene_file.h"
+#include "engine/io/toon_lookup_file.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
 
 namespace celvk {
 

@@ -1,0 +1,32 @@
+// celvk-render's --sequence: the chosen clips (apps/common/clip_choice.h) rendered as
+// numbered PNGs into a new folder, written whole or not at all.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "apps/common/clip_choice.h"
+#include "apps/common/render_options.h"
+#include "engine/scene/scene.h"
+
+namespace celvk {
+
+class Context;
+class GpuScene;
+class ShadingPipelines;
+struct FrameSettings;
+
+// Throws UsageError unless --sequence names a folder that can be made: absent or empty,
+// in a writable folder.
+void checkSequenceFolder(const RenderOptions& options);
+
+// Renders --fps frames a second from --time over --duration (else to the end of the
+// longest clip) into options.sequence as frame_0000.png ...; returns the frame count.
+// `stop` is called between frames and may throw; the folder appears only when every frame
+// is written.
+std::uint32_t renderSequence(const Context& context, const ShadingPipelines& pipelines,
+                             GpuScene& gpuScene, Scene& scene, const ClipChoice& clips,
+                             const FrameSettings& settings, const RenderOptions& options,
+                             const std::function<void(std::uint32_t)>& stop);
+
+}  // namespace celvk
