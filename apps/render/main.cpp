@@ -23,6 +23,7 @@
 #include "engine/core/out_of_memory.h"
 #include "engine/core/pipeline_cache.h"
 #include "engine/core/shader_module.h"
+#include "engine/io/image_file.h"
 #include "engine/render/frame_loop.h"
 #include "engine/render/gpu_scene.h"
 #include "engine/render/renderer.h"
