@@ -10,24 +10,29 @@ set(CMAKE_UNITY_BUILD OFF)
 string(REPLACE "-fsanitize=fuzzer-no-link" "" CMAKE_CXX_FLAGS "${CMAKE_CXX_FLAGS}")
 
 # Extra compile options of the test files themselves. The asan preset sets -O0: it halves
-# their compile time against -O1 (16 s to 8 s for the largest), and a test file's own code
-# only calls the engine and compares what comes back. The engine, the apps, tests/support and
-# the soak, where a test's time goes, keep the preset's -O1.
+# their compile time against -O1 (16 s to 8 s for the largest), where the test's own code only
+# calls the engine and compares what comes back. The GPU binaries keep -O1 (OPTIMIZED): their
+# files cast a ray per pixel or count colours in loops that -O0 and ASan made slower by more
+# than the compile saved (the GPU shards 47 s against 111 s). The engine, the apps,
+# tests/support and the soak keep the preset's -O1.
 set(CELVK_TEST_COMPILE_OPTIONS "" CACHE STRING
     "Extra compile options for the test files (the asan preset: -O0)")
 
-# What every test binary shares: CELVK_TEST_COMPILE_OPTIONS, and the headers nearly every
-# test file includes, compiled once per binary (GoogleTest's alone took a third of each test
-# file's compile time under the asan preset).
+# What every test binary shares: CELVK_TEST_COMPILE_OPTIONS unless OPTIMIZED, and the headers
+# nearly every test file includes, compiled once per binary (GoogleTest's alone took a third
+# of each test file's compile time under the asan preset).
 function(celvk_test_binary target)
-  target_compile_options(${target} PRIVATE ${CELVK_TEST_COMPILE_OPTIONS})
+  cmake_parse_arguments(binary "OPTIMIZED" "" "" ${ARGN})
+  if(NOT binary_OPTIMIZED)
+    target_compile_options(${target} PRIVATE ${CELVK_TEST_COMPILE_OPTIONS})
+  endif()
   target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <algorithm> <cmath> <filesystem>
                             <fstream> <iostream> <set> <string> <vector> <glm/glm.hpp>
                             <vulkan/vulkan.h>)
 endfunction()
 
-# celvk_add_gtest_suite(TARGET LABEL [SHARDS N] [COST C]): a GoogleTest binary as CTest
-# entries, twice over:
+# celvk_add_gtest_suite(TARGET LABEL [OPTIMIZED] [SHARDS N] [COST C]): a GoogleTest binary
+# (celvk_test_binary) as CTest entries, twice over:
 # - TARGET.shard-K-of-N (labels LABEL and whole), what the test presets run: the binary in
 #   N processes that GoogleTest splits round-robin (GTEST_TOTAL_SHARDS), so each pays
 #   process start-up, the Vulkan instance and the shared pipelines (~3 s for the GPU binary)
@@ -36,8 +41,12 @@ endfunction()
 # - single.TEST (label LABEL), one entry per test, which the presets skip (by name): for
 #   running one test by name, `ctest --test-dir build/release -R single.NAME`.
 function(celvk_add_gtest_suite target label)
-  cmake_parse_arguments(suite "" "SHARDS;COST" "" ${ARGN})
-  celvk_test_binary(${target})
+  cmake_parse_arguments(suite "OPTIMIZED" "SHARDS;COST" "" ${ARGN})
+  if(suite_OPTIMIZED)
+    celvk_test_binary(${target} OPTIMIZED)
+  else()
+    celvk_test_binary(${target})
+  endif()
   if(NOT suite_SHARDS)
     set(suite_SHARDS 1)
   endif()
@@ -150,7 +159,7 @@ target_compile_definitions(celvk_gpu_tests PRIVATE
   CELVK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
   CELVK_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
   CELVK_ASSETS_DIR="${CELVK_ASSETS_DIR}")
-celvk_add_gtest_suite(celvk_gpu_tests gpu SHARDS 2 COST 20)
+celvk_add_gtest_suite(celvk_gpu_tests gpu OPTIMIZED SHARDS 2 COST 20)
 
 add_executable(celvk_cli_tests cli/render_cli_test.cpp)
 target_link_libraries(celvk_cli_tests PRIVATE celvk_test_support GTest::gtest_main)

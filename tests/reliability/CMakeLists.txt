@@ -14,7 +14,7 @@ celvk_add_gtest_suite(celvk_reliability_cli_tests cli COST 8)
 
 add_executable(celvk_reliability_gpu_tests device_limits_test.cpp)
 target_link_libraries(celvk_reliability_gpu_tests PRIVATE celvk_test_support GTest::gtest_main)
-celvk_add_gtest_suite(celvk_reliability_gpu_tests gpu COST 3)
+celvk_add_gtest_suite(celvk_reliability_gpu_tests gpu OPTIMIZED COST 3)
 
 # The soak run: `celvk-soak --frames 10000` is the documented long run (docs/reliability.md, "Soak");
 # CI runs a shorter one with the same checks.

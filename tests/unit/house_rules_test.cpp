@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -70,6 +69,26 @@ bool isSource(const fs::path& path) {
          kExtensions.end();
 }
 
+// An #include line's target and its delimiter ('"' or '<'), or an empty target. A plain
+// scan rather than std::regex: the asan suite runs this over every line of the tree.
+struct Include {
+  std::string target;
+  char delimiter = 0;
+};
+
+Include parseInclude(const std::string& line) {
+  std::size_t at = line.find_first_not_of(" \t");
+  if (at == std::string::npos || line[at] != '#') return {};
+  at = line.find_first_not_of(" \t", at + 1);
+  if (at == std::string::npos || line.compare(at, 7, "include") != 0) return {};
+  at = line.find_first_not_of(" \t", at + 7);
+  if (at == std::string::npos || (line[at] != '"' && line[at] != '<')) return {};
+  const char close = line[at] == '"' ? '"' : '>';
+  const std::size_t end = line.find(close, at + 1);
+  if (end == std::string::npos) return {};
+  return {line.substr(at + 1, end - at - 1), line[at]};
+}
+
 // One line per broken rule, "FILE:LINE: problem", over engine/, apps/, tests/ and shaders/
 // below `root`, in path order.
 std::vector<std::string> houseProblems(const fs::path& root) {
@@ -81,8 +100,6 @@ std::vector<std::string> houseProblems(const fs::path& root) {
   }
   std::sort(files.begin(), files.end());
 
-  static const std::regex kQuoted(R"(^\s*#\s*include\s+"([^"]+)\")");
-  static const std::regex kAngled(R"(^\s*#\s*include\s+<([^>]+)>)");
   std::vector<std::string> problems;
   for (const fs::path& file : files) {
     const std::string name = fs::relative(file, root).generic_string();
@@ -96,18 +113,18 @@ std::vector<std::string> houseProblems(const fs::path& root) {
     while (std::getline(in, line)) {
       ++number;
       if (!isCppSource(file)) continue;  // GLSL includes beside the stage; scripts have none
+      const Include include = parseInclude(line);
+      const std::string& target = include.target;
+      if (target.empty()) continue;
       const std::string where = name + ":" + std::to_string(number) + ": ";
-      std::smatch match;
-      if (std::regex_search(line, match, kQuoted)) {
-        const std::string target = match[1];
+      if (include.delimiter == '"') {
         if (!fs::is_regular_file(root / target)) {
           problems.push_back(where + "#include \"" + target +
                              "\" does not name a file from the project root");
         } else if (layer && !startsWithAny(target, layer->allowed)) {
           problems.push_back(where + layer->folder + " may not include " + target);
         }
-      } else if (std::regex_search(line, match, kAngled)) {
-        const std::string target = match[1];
+      } else {
         if (!windowed && startsWithAny(target, kWindowHeaders))
           problems.push_back(where + "only apps/demo/ includes the window system (<" + target +
                              ">)");
