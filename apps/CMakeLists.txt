@@ -1,4 +1,12 @@
 # Thin executables over the engine. celvk_apps holds their testable parts (flag parsing).
+
+# Extra compile options of everything in apps/. The asan preset sets -O0: the apps parse
+# flags, build scenes and drive the engine, whose -O1 code is where their time goes, and -O0
+# halves their compile time (celvk_bench's unity file 17 s to 8 s).
+set(CELVK_APPS_COMPILE_OPTIONS "" CACHE STRING
+    "Extra compile options for the apps (the asan preset: -O0)")
+add_compile_options(${CELVK_APPS_COMPILE_OPTIONS})
+
 add_library(celvk_apps STATIC
   common/output_path.cpp
   common/parse.cpp

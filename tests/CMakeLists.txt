@@ -2,8 +2,11 @@
 # Labels: unit, gpu, cli. Golden images live in tests/golden; failures write
 # <name>-actual.png and <name>-diff.png into the build's tests/output folder.
 include(GoogleTest)
-# The asan preset compiles the engine and apps as unity builds (a third less time); the
-# test files keep their own translation units, whose helpers may share names.
+# Each test binary compiles its files in unity batches of 8, in every preset (asan: 30 % less
+# time for the test files, which parse the same engine headers over and over). So a test
+# file's helpers, in its anonymous namespace, share that namespace with the other files of
+# its batch: give them names of their own (kShadowSize, not a second kSize). Every build
+# finds a clash at once. The engine and apps are unity builds only under the asan preset.
 set(CMAKE_UNITY_BUILD OFF)
 # Coverage instrumentation is for the fuzzers' view of the engine and loaders; the test
 # files need only the sanitizers (the fuzz targets below add -fsanitize=fuzzer themselves).
@@ -18,11 +21,12 @@ string(REPLACE "-fsanitize=fuzzer-no-link" "" CMAKE_CXX_FLAGS "${CMAKE_CXX_FLAGS
 set(CELVK_TEST_COMPILE_OPTIONS "" CACHE STRING
     "Extra compile options for the test files (the asan preset: -O0)")
 
-# What every test binary shares: CELVK_TEST_COMPILE_OPTIONS unless OPTIMIZED, and the headers
-# nearly every test file includes, compiled once per binary (GoogleTest's alone took a third
-# of each test file's compile time under the asan preset).
+# What every test binary shares: unity batches (above), CELVK_TEST_COMPILE_OPTIONS unless
+# OPTIMIZED, and the headers nearly every test file includes, compiled once per binary
+# (GoogleTest's alone took a third of each test file's compile time under the asan preset).
 function(celvk_test_binary target)
   cmake_parse_arguments(binary "OPTIMIZED" "" "" ${ARGN})
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   if(NOT binary_OPTIMIZED)
     target_compile_options(${target} PRIVATE ${CELVK_TEST_COMPILE_OPTIONS})
   endif()

@@ -13,16 +13,16 @@
 namespace celvk::test {
 namespace {
 
-constexpr VkExtent2D kSize{192, 192};
+constexpr VkExtent2D kCullingSize{192, 192};
 
 RgbaImage drawMesh(const Mesh& mesh, bool doubleSided, const Camera* camera = nullptr) {
   GpuEnvironment& environment = gpu();
   Scene scene = makeSingleModelScene(mesh, Material{.doubleSided = doubleSided}, Light{},
-                                     float(kSize.width) / float(kSize.height));
+                                     float(kCullingSize.width) / float(kCullingSize.height));
   if (camera) scene.camera = *camera;
   scene.background = {0.0f, 0.0f, 1.0f};
   GpuScene gpuScene(environment.context, environment.pipelines, scene);
-  Renderer renderer(environment.context, environment.pipelines, kSize);
+  Renderer renderer(environment.context, environment.pipelines, kCullingSize);
   return renderer.renderToImage(gpuScene, scene, {.shading = Shading::Gouraud, .levels = 4});
 }
 
@@ -60,7 +60,7 @@ TEST_F(GpuTest, ADoubleSidedMeshSeenFromInsideShowsItsInside) {
                       .farPlane = 10.0f};
   const Mesh cube = makeCube(1.0f);
   // One-sided, every face seen from inside is a back face: all culled, background only.
-  EXPECT_EQ(backgroundPixels(drawMesh(cube, false, &inside)), kSize.width * kSize.height);
+  EXPECT_EQ(backgroundPixels(drawMesh(cube, false, &inside)), kCullingSize.width * kCullingSize.height);
   // Double-sided, the inner faces must fill the view although the cube is closed.
   EXPECT_EQ(backgroundPixels(drawMesh(cube, true, &inside)), 0u);
   // Just outside the face at z = 1, closer than the near plane reaches sideways: the near

@@ -16,7 +16,7 @@
 namespace celvk::test {
 namespace {
 
-constexpr VkExtent2D kSize{128, 128};
+constexpr VkExtent2D kTexturedSize{128, 128};
 
 // 2x1 texels, nearest and repeating: `left` for u in 0..0.5, `right` for 0.5..1.
 Texture halves(std::array<std::uint8_t, 4> left, std::array<std::uint8_t, 4> right,
@@ -56,7 +56,7 @@ struct Picture {
 Picture draw(const Scene& scene, FrameSettings settings) {
   GpuEnvironment& environment = gpu();
   GpuScene gpuScene(environment.context, environment.pipelines, scene);
-  Renderer renderer(environment.context, environment.pipelines, kSize);
+  Renderer renderer(environment.context, environment.pipelines, kTexturedSize);
   return {renderer.renderToImage(gpuScene, scene, settings)};
 }
 

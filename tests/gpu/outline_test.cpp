@@ -21,7 +21,7 @@ struct Masks {
   uint32_t width = 0, height = 0;
 };
 
-RgbaImage draw(const std::string& mesh, VkExtent2D size, const OutlineSettings& outline) {
+RgbaImage drawOutlined(const std::string& mesh, VkExtent2D size, const OutlineSettings& outline) {
   GpuEnvironment& environment = gpu();
   Light light;
   Scene scene = makeSingleModelScene(*makeBuiltinMesh(mesh), Material{}, light,
@@ -35,8 +35,8 @@ RgbaImage draw(const std::string& mesh, VkExtent2D size, const OutlineSettings& 
 
 Masks masksOf(const std::string& mesh, VkExtent2D size, float width) {
   OutlineSettings outline{.enabled = true, .widthPixels = width, .maskOnly = true};
-  const RgbaImage mask = draw(mesh, size, outline);
-  const RgbaImage shaded = draw(mesh, size, {});
+  const RgbaImage mask = drawOutlined(mesh, size, outline);
+  const RgbaImage shaded = drawOutlined(mesh, size, {});
   Masks masks;
   masks.width = size.width;
   masks.height = size.height;
@@ -132,8 +132,8 @@ TEST_F(GpuTest, OutlineOffChangesNothing) {
   OutlineSettings off;
   off.enabled = false;
   off.widthPixels = 4.0f;  // settings without `enabled` must not matter
-  const RgbaImage a = draw("knot", {128, 128}, off);
-  const RgbaImage b = draw("knot", {128, 128}, {});
+  const RgbaImage a = drawOutlined("knot", {128, 128}, off);
+  const RgbaImage b = drawOutlined("knot", {128, 128}, {});
   EXPECT_EQ(a.pixels, b.pixels);
 }
 

@@ -25,7 +25,7 @@ namespace {
 constexpr glm::vec3 kSphereCenter{0.0f, 1.5f, 0.0f};
 constexpr float kSphereRadius = 1.0f;
 constexpr float kFloorHalf = 4.0f;  // the floor's top is y = 0, |x|, |z| <= 4
-constexpr VkExtent2D kSize{256, 256};
+constexpr VkExtent2D kShadowSize{256, 256};
 
 // A square of 2 x 2 in the y = 0 plane facing +y, in n x n quads: lit per vertex (cel,
 // gouraud), a floor of two triangles would take a spot light's falloff from its corners.
@@ -79,7 +79,7 @@ FrameSettings shadowSettings(bool on, Shading shading = Shading::Cel) {
 RgbaImage renderScene(const Scene& scene, const FrameSettings& settings) {
   GpuEnvironment& environment = gpu();
   GpuScene gpuScene(environment.context, environment.pipelines, scene);
-  Renderer renderer(environment.context, environment.pipelines, kSize);
+  Renderer renderer(environment.context, environment.pipelines, kShadowSize);
   return renderer.renderToImage(gpuScene, scene, settings);
 }
 
@@ -91,9 +91,9 @@ struct Ray {
 // The camera ray through the centre of pixel (x, y): Vulkan's y runs down, as does NDC y.
 Ray pixelRay(const Camera& camera, uint32_t x, uint32_t y) {
   const glm::mat4 inverse =
-      glm::inverse(camera.projection(float(kSize.width) / float(kSize.height)) * camera.view());
-  const glm::vec2 ndc((float(x) + 0.5f) / float(kSize.width) * 2.0f - 1.0f,
-                      (float(y) + 0.5f) / float(kSize.height) * 2.0f - 1.0f);
+      glm::inverse(camera.projection(float(kShadowSize.width) / float(kShadowSize.height)) * camera.view());
+  const glm::vec2 ndc((float(x) + 0.5f) / float(kShadowSize.width) * 2.0f - 1.0f,
+                      (float(y) + 0.5f) / float(kShadowSize.height) * 2.0f - 1.0f);
   const glm::vec4 near = inverse * glm::vec4(ndc, 0.0f, 1.0f);
   const glm::vec4 far = inverse * glm::vec4(ndc, 1.0f, 1.0f);
   const glm::vec3 a = glm::vec3(near) / near.w, b = glm::vec3(far) / far.w;
@@ -151,9 +151,9 @@ struct FloorCount {
 
 FloorCount judgeFloor(const Scene& scene, const RgbaImage& image, Shading shading) {
   FloorCount count;
-  for (uint32_t y = 0; y < kSize.height; ++y)
-    for (uint32_t x = 0; x < kSize.width; ++x) {
-      const std::size_t i = std::size_t(y) * kSize.width + x;
+  for (uint32_t y = 0; y < kShadowSize.height; ++y)
+    for (uint32_t x = 0; x < kShadowSize.width; ++x) {
+      const std::size_t i = std::size_t(y) * kShadowSize.width + x;
       switch (expectedFloorPixel(scene.camera, scene.lights[0], x, y)) {
         case Expect::Shadowed:
           ++count.shadowed;
@@ -304,10 +304,10 @@ TEST_F(GpuTest, SeveralLightsShadowEachByItsOwnMap) {
   scene.lights[1].castShadows = false;
   const RgbaImage one = renderScene(scene, shadowSettings(true));
   std::size_t darker = 0, judged = 0;
-  for (uint32_t y = 0; y < kSize.height; ++y)
-    for (uint32_t x = 0; x < kSize.width; ++x) {
+  for (uint32_t y = 0; y < kShadowSize.height; ++y)
+    for (uint32_t x = 0; x < kShadowSize.width; ++x) {
       if (expectedFloorPixel(scene.camera, scene.lights[0], x, y) != Expect::Shadowed) continue;
-      const std::size_t i = (std::size_t(y) * kSize.width + x) * 4;
+      const std::size_t i = (std::size_t(y) * kShadowSize.width + x) * 4;
       ++judged;
       // c is the sum of the lights' colours, 1.6 x 0.8: lit by both, the intensity 0.91 is
       // band 4 of 4 (255, clamped); by one of them half of it, band 2 (0.8: 204).
@@ -368,8 +368,8 @@ TEST_F(GpuTest, LitPlaneHasNoShadowAcneAtAnyAngle) {
       const glm::vec3 normal = rotation * glm::vec3(0, 1, 0);
       if (glm::dot(normal, -light.direction) <= 0.05f) continue;  // not facing the light
       std::size_t plane = 0, shadowed = 0;
-      for (uint32_t y = 0; y < kSize.height; ++y)
-        for (uint32_t x = 0; x < kSize.width; ++x) {
+      for (uint32_t y = 0; y < kShadowSize.height; ++y)
+        for (uint32_t x = 0; x < kShadowSize.width; ++x) {
           const Ray ray = pixelRay(scene.camera, x, y);
           const float denominator = glm::dot(ray.direction, normal);
           if (denominator >= -1e-3f) continue;
@@ -379,7 +379,7 @@ TEST_F(GpuTest, LitPlaneHasNoShadowAcneAtAnyAngle) {
           if (std::abs(local.x) > kFloorHalf * 0.97f || std::abs(local.z) > kFloorHalf * 0.97f)
             continue;
           ++plane;
-          if (image.pixels[(std::size_t(y) * kSize.width + x) * 4] != 255) ++shadowed;
+          if (image.pixels[(std::size_t(y) * kShadowSize.width + x) * 4] != 255) ++shadowed;
         }
       EXPECT_GT(plane, 1000u);
       EXPECT_EQ(shadowed, 0u) << "acne: plane tilted " << tilt << " degrees, light " << lightAngle

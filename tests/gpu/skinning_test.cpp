@@ -18,7 +18,7 @@
 namespace celvk::test {
 namespace {
 
-constexpr VkExtent2D kSize{160, 160};
+constexpr VkExtent2D kSkinnedSize{160, 160};
 
 // Rows y = 0, 1, 2 of two vertices (x = -0.5, 0.5), facing +z; two quads.
 Mesh strip() {
@@ -42,10 +42,10 @@ Scene sceneOf(const Mesh& mesh) {
 std::vector<char> drawnPixels(const Scene& scene) {
   GpuEnvironment& environment = gpu();
   GpuScene gpuScene(environment.context, environment.pipelines, scene);
-  Renderer renderer(environment.context, environment.pipelines, kSize);
+  Renderer renderer(environment.context, environment.pipelines, kSkinnedSize);
   const RgbaImage image =
       renderer.renderToImage(gpuScene, scene, {.shading = Shading::Flat, .levels = 4});
-  std::vector<char> drawn(std::size_t(kSize.width) * kSize.height);
+  std::vector<char> drawn(std::size_t(kSkinnedSize.width) * kSkinnedSize.height);
   for (std::size_t i = 0; i < drawn.size(); ++i)
     drawn[i] = image.pixels[i * 4] | image.pixels[i * 4 + 1] | image.pixels[i * 4 + 2];
   return drawn;
@@ -55,39 +55,39 @@ std::vector<char> drawnPixels(const Scene& scene) {
 std::vector<char> expectedPixels(const Scene& scene) {
   const SceneObject& object = scene.objects[0];
   const Mesh& mesh = scene.meshes[object.mesh];
-  const glm::mat4 clip = scene.camera.projection(float(kSize.width) / float(kSize.height)) *
+  const glm::mat4 clip = scene.camera.projection(float(kSkinnedSize.width) / float(kSkinnedSize.height)) *
                          scene.camera.view() * object.transform;
   std::vector<glm::vec2> screen;
   for (std::uint32_t v = 0; v < mesh.vertices.size(); ++v) {
     const glm::vec4 p = clip * glm::vec4(deformedPosition(mesh, object, v), 1.0f);
-    screen.push_back({(p.x / p.w + 1.0f) * 0.5f * float(kSize.width),
-                      (p.y / p.w + 1.0f) * 0.5f * float(kSize.height)});
+    screen.push_back({(p.x / p.w + 1.0f) * 0.5f * float(kSkinnedSize.width),
+                      (p.y / p.w + 1.0f) * 0.5f * float(kSkinnedSize.height)});
   }
   auto edge = [](glm::vec2 a, glm::vec2 b, glm::vec2 p) {
     return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
   };
-  std::vector<char> inside(std::size_t(kSize.width) * kSize.height, 0);
-  for (std::uint32_t y = 0; y < kSize.height; ++y)
-    for (std::uint32_t x = 0; x < kSize.width; ++x) {
+  std::vector<char> inside(std::size_t(kSkinnedSize.width) * kSkinnedSize.height, 0);
+  for (std::uint32_t y = 0; y < kSkinnedSize.height; ++y)
+    for (std::uint32_t x = 0; x < kSkinnedSize.width; ++x) {
       const glm::vec2 centre(float(x) + 0.5f, float(y) + 0.5f);
       for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const glm::vec2 a = screen[mesh.indices[t]], b = screen[mesh.indices[t + 1]],
                         c = screen[mesh.indices[t + 2]];
         const float e0 = edge(a, b, centre), e1 = edge(b, c, centre), e2 = edge(c, a, centre);
         if ((e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0))
-          inside[std::size_t(y) * kSize.width + x] = 1;
+          inside[std::size_t(y) * kSkinnedSize.width + x] = 1;
       }
     }
   return inside;
 }
 
-struct Comparison {
+struct CoverageComparison {
   std::size_t expected = 0;  // pixels the CPU covers
   std::size_t differing = 0;
 };
 
-Comparison compare(const std::vector<char>& drawn, const std::vector<char>& expected) {
-  Comparison result;
+CoverageComparison compare(const std::vector<char>& drawn, const std::vector<char>& expected) {
+  CoverageComparison result;
   for (std::size_t i = 0; i < drawn.size(); ++i) {
     result.expected += expected[i] != 0;
     result.differing += (drawn[i] != 0) != (expected[i] != 0);
@@ -112,7 +112,7 @@ TEST_F(GpuTest, ASkinnedStripCoversThePixelsOfItsCpuPose) {
   scene.objects[0].joints = {glm::mat4(1.0f), turn};
 
   const std::vector<char> drawn = drawnPixels(scene);
-  const Comparison posed = compare(drawn, expectedPixels(scene));
+  const CoverageComparison posed = compare(drawn, expectedPixels(scene));
   EXPECT_GT(posed.expected, 1000u);
   EXPECT_LE(posed.differing, kEdgeAllowance) << "of " << posed.expected << " covered pixels";
 
@@ -133,7 +133,7 @@ TEST_F(GpuTest, AMirroringSkinFlipsTheWinding) {
   const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f)) *
                            glm::translate(glm::mat4(1.0f), glm::vec3(0.25f, 0.0f, 0.0f));
   scene.objects[0].joints = {mirror};
-  const Comparison mirrored = compare(drawnPixels(scene), expectedPixels(scene));
+  const CoverageComparison mirrored = compare(drawnPixels(scene), expectedPixels(scene));
   EXPECT_GT(mirrored.expected, 1000u);
   EXPECT_LE(mirrored.differing, kEdgeAllowance) << "of " << mirrored.expected << " pixels";
 }
@@ -147,7 +147,7 @@ TEST_F(GpuTest, AMorphTargetMovesTheStripAsItsWeightSays) {
   for (const float weight : {0.0f, 0.5f, 1.0f}) {
     Scene scene = sceneOf(mesh);
     scene.objects[0].morphWeights = {weight};
-    const Comparison result = compare(drawnPixels(scene), expectedPixels(scene));
+    const CoverageComparison result = compare(drawnPixels(scene), expectedPixels(scene));
     EXPECT_GT(result.expected, 1000u);
     EXPECT_LE(result.differing, kEdgeAllowance) << "weight " << weight;
   }
@@ -163,7 +163,7 @@ TEST_F(GpuTest, PosingARigMovesTheGpuPictureFrameByFrame) {
   scene.objects[0].joints = {glm::mat4(1.0f), glm::mat4(1.0f)};
   GpuEnvironment& environment = gpu();
   GpuScene gpuScene(environment.context, environment.pipelines, scene);
-  Renderer renderer(environment.context, environment.pipelines, kSize);
+  Renderer renderer(environment.context, environment.pipelines, kSkinnedSize);
   const FrameSettings settings{.shading = Shading::Flat, .levels = 4};
   const RgbaImage rest = renderer.renderToImage(gpuScene, scene, settings);
   scene.objects[0].joints[1] =

@@ -43,6 +43,11 @@ foreach(suite celvk_gpu_tests celvk_reliability_gpu_tests celvk_demo_tests)
       LABELS gpu-av ENVIRONMENT "${CELVK_TEST_ENVIRONMENT};CELVK_GPU_AV=1" TIMEOUT 900 COST 30)
   endif()
 endforeach()
+# The release suite's longest entry (70 s in a fresh Debian 12, where every instrumented
+# shader is compiled cold): it starts first, beside the rest.
+if(TARGET celvk_gpu_tests)
+  set_tests_properties(gpu-av.celvk_gpu_tests PROPERTIES COST 50)
+endif()
 
 # The shard entries (label whole, celvk_add_gtest_suite in tests/CMakeLists.txt) are what
 # every test preset runs. The asan preset runs them and the soak, not the Xvfb demo tests

@@ -16,7 +16,7 @@
 namespace celvk {
 namespace {
 
-std::string usageError(const std::vector<std::string>& arguments) {
+std::string benchUsageError(const std::vector<std::string>& arguments) {
   try {
     parseBenchOptions(arguments);
   } catch (const UsageError& error) {
@@ -106,7 +106,7 @@ TEST(BenchOptions, ErrorsNameTheFlagOnOneLine) {
       {{"--quick=1"}, "--quick"},
   };
   for (const auto& [arguments, flag] : cases) {
-    const std::string message = usageError(arguments);
+    const std::string message = benchUsageError(arguments);
     EXPECT_NE(message.find(flag), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }

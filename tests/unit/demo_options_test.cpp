@@ -10,7 +10,7 @@
 namespace celvk {
 namespace {
 
-std::string usageError(const std::vector<std::string>& arguments) {
+std::string demoUsageError(const std::vector<std::string>& arguments) {
   try {
     parseDemoOptions(arguments);
   } catch (const UsageError& error) {
@@ -48,7 +48,7 @@ TEST(DemoOptions, ModelsAccumulateInOrder) {
       parseDemoOptions({"--model", "builtin:knot", "--model=builtin:cube", "--levels", "3"});
   EXPECT_EQ(options.models, (std::vector<std::string>{"builtin:knot", "builtin:cube"}));
   EXPECT_EQ(options.render.levels, 3u);
-  EXPECT_NE(usageError({"--model", "builtin:nothing"}).find("--model"), std::string::npos);
+  EXPECT_NE(demoUsageError({"--model", "builtin:nothing"}).find("--model"), std::string::npos);
 }
 
 TEST(DemoOptions, SharedFlagsMeanWhatTheyMeanInCelvkRender) {
@@ -60,7 +60,7 @@ TEST(DemoOptions, SharedFlagsMeanWhatTheyMeanInCelvkRender) {
   EXPECT_FLOAT_EQ(options.render.outline.widthPixels, 3.0f);
   EXPECT_TRUE(options.render.pipelineCache);
   EXPECT_FALSE(parseDemoOptions({"--no-pipeline-cache"}).render.pipelineCache);
-  EXPECT_NE(usageError({"--levels", "0"}).find("--levels"), std::string::npos);
+  EXPECT_NE(demoUsageError({"--levels", "0"}).find("--levels"), std::string::npos);
 }
 
 TEST(DemoOptions, CompareAndPresentMode) {
@@ -70,9 +70,9 @@ TEST(DemoOptions, CompareAndPresentMode) {
   EXPECT_EQ(options.compareShadings[0], Shading::Flat);
   EXPECT_EQ(options.compareShadings[1], Shading::Phong);
   EXPECT_EQ(options.presentMode, PresentMode::Mailbox);
-  EXPECT_NE(usageError({"--compare", "flat"}).find("--compare"), std::string::npos);
-  EXPECT_NE(usageError({"--compare", "flat,nope"}).find("--compare"), std::string::npos);
-  EXPECT_NE(usageError({"--present-mode", "vsync"}).find("--present-mode"), std::string::npos);
+  EXPECT_NE(demoUsageError({"--compare", "flat"}).find("--compare"), std::string::npos);
+  EXPECT_NE(demoUsageError({"--compare", "flat,nope"}).find("--compare"), std::string::npos);
+  EXPECT_NE(demoUsageError({"--present-mode", "vsync"}).find("--present-mode"), std::string::npos);
 }
 
 TEST(DemoOptions, PresentPath) {
@@ -81,12 +81,12 @@ TEST(DemoOptions, PresentPath) {
   const DemoOptions shm =
       parseDemoOptions({"--present-path", "x11-shm", "--present-mode", "immediate"});
   EXPECT_EQ(shm.presentPath, PresentPath::X11Shm);
-  const std::string unknown = usageError({"--present-path", "wayland"});
+  const std::string unknown = demoUsageError({"--present-path", "wayland"});
   EXPECT_NE(unknown.find("--present-path: unknown present path 'wayland'"), std::string::npos)
       << unknown;
   // Shared memory shows each frame at once: the swapchain's waiting modes do not apply.
   for (const char* mode : {"fifo", "mailbox"})
-    EXPECT_NE(usageError({"--present-path", "x11-shm", "--present-mode", mode})
+    EXPECT_NE(demoUsageError({"--present-path", "x11-shm", "--present-mode", mode})
                   .find("--present-mode: fifo and mailbox are swapchain modes"),
               std::string::npos)
         << mode;
@@ -103,9 +103,9 @@ TEST(DemoOptions, BenchmarkDefaultsTurnVsyncOff) {
   EXPECT_EQ(chosen.render.frames, 10u);
   EXPECT_EQ(chosen.render.warmup, 2u);
   EXPECT_EQ(chosen.presentMode, PresentMode::Fifo);
-  EXPECT_NE(usageError({"--warmup", "5"}).find("--benchmark"), std::string::npos);
+  EXPECT_NE(demoUsageError({"--warmup", "5"}).find("--benchmark"), std::string::npos);
   EXPECT_EQ(parseDemoOptions({"--profile", "p.json", "--warmup", "3"}).render.warmup, 3u);
-  EXPECT_NE(usageError({"--headless", "--benchmark"}).find("--benchmark"), std::string::npos);
+  EXPECT_NE(demoUsageError({"--headless", "--benchmark"}).find("--benchmark"), std::string::npos);
 }
 
 // The tuning overlay shows unless asked otherwise; a benchmark measures the picture alone
@@ -120,11 +120,11 @@ TEST(DemoOptions, OverlayIsShownUnlessOffOrBenchmarking) {
   EXPECT_TRUE(parseDemoOptions({"--benchmark", "--overlay", "on"}).overlayShown());
   EXPECT_TRUE(parseDemoOptions({"--overlay", "on", "--benchmark"}).overlayShown())
       << "the order of the flags does not matter";
-  const std::string maybe = usageError({"--overlay", "maybe"});
+  const std::string maybe = demoUsageError({"--overlay", "maybe"});
   EXPECT_NE(maybe.find("--overlay"), std::string::npos) << maybe;
   EXPECT_NE(maybe.find("'maybe'"), std::string::npos) << maybe;
   EXPECT_EQ(maybe.find('\n'), std::string::npos) << maybe;
-  EXPECT_NE(usageError({"--overlay", "On"}).find("--overlay"), std::string::npos);
+  EXPECT_NE(demoUsageError({"--overlay", "On"}).find("--overlay"), std::string::npos);
 }
 
 TEST(DemoOptions, FramesWithoutBenchmarkQuitsAfterThem) {
@@ -132,7 +132,7 @@ TEST(DemoOptions, FramesWithoutBenchmarkQuitsAfterThem) {
 }
 
 TEST(DemoOptions, SceneExcludesModelFlags) {
-  EXPECT_NE(usageError({"--scene", "a.json", "--model", "builtin:knot"}).find("--model"),
+  EXPECT_NE(demoUsageError({"--scene", "a.json", "--model", "builtin:knot"}).find("--model"),
             std::string::npos);
   EXPECT_TRUE(parseDemoOptions({"--scene", "a.json"}).models.empty());
 }
@@ -140,12 +140,12 @@ TEST(DemoOptions, SceneExcludesModelFlags) {
 TEST(DemoOptions, ShaderSourceAndOutlineMode) {
   EXPECT_TRUE(parseDemoOptions({}).shaderSource.empty()) << "empty: the source tree's shaders/";
   EXPECT_EQ(parseDemoOptions({"--shader-source", "/tmp/glsl"}).shaderSource, "/tmp/glsl");
-  EXPECT_NE(usageError({"--shader-source", ""}).find("--shader-source"), std::string::npos);
+  EXPECT_NE(demoUsageError({"--shader-source", ""}).find("--shader-source"), std::string::npos);
   const DemoOptions hull = parseDemoOptions(
       {"--outline-mode", "hull", "--outline-width", "0.1", "--outline-width-units", "world"});
   EXPECT_EQ(hull.render.outline.mode, OutlineMode::Hull);
   EXPECT_FLOAT_EQ(hull.render.outline.widthWorld, 0.1f);
-  EXPECT_NE(usageError({"--outline-width", "0.1"}).find("--outline-width"), std::string::npos);
+  EXPECT_NE(demoUsageError({"--outline-width", "0.1"}).find("--outline-width"), std::string::npos);
   EXPECT_NE(demoUsage().find("--shader-source"), std::string::npos);
 }
 
@@ -163,11 +163,11 @@ TEST(DemoOptions, DirectionalLightAndShadowFlags) {
   EXPECT_EQ(buildDemoScene(filtered, 1.0f).state.shadows,
             (ShadowSettings{.enabled = true, .resolution = 512, .pcf = 5}));
   EXPECT_FALSE(buildDemoScene(parseDemoOptions({}), 1.0f).state.shadows.enabled);
-  EXPECT_NE(usageError({"--light-dir", "0,0,0"}).find("--light-dir"), std::string::npos);
-  EXPECT_NE(usageError({"--shadow-pcf", "4"}).find("--shadow-pcf"), std::string::npos);
-  const std::string both = usageError({"--light-pos", "1,2,3", "--light-dir", "0,-1,0"});
+  EXPECT_NE(demoUsageError({"--light-dir", "0,0,0"}).find("--light-dir"), std::string::npos);
+  EXPECT_NE(demoUsageError({"--shadow-pcf", "4"}).find("--shadow-pcf"), std::string::npos);
+  const std::string both = demoUsageError({"--light-pos", "1,2,3", "--light-dir", "0,-1,0"});
   EXPECT_NE(both.find("--light-dir: not used with --light-pos"), std::string::npos) << both;
-  EXPECT_NE(usageError({"--scene", "a.json", "--light-dir", "0,-1,0"}).find("--scene"),
+  EXPECT_NE(demoUsageError({"--scene", "a.json", "--light-dir", "0,-1,0"}).find("--scene"),
             std::string::npos);
 }
 

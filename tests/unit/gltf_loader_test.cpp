@@ -19,6 +19,7 @@ namespace {
 
 using test_support::errorOf;
 using test_support::expectDrawable;
+using test_support::readText;
 using test_support::ScratchDir;
 using test_support::testDataDir;
 
@@ -49,11 +50,6 @@ void expectVec3(const glm::vec3& actual, const glm::vec3& expected, float tolera
   EXPECT_NEAR(actual.x, expected.x, tolerance);
   EXPECT_NEAR(actual.y, expected.y, tolerance);
   EXPECT_NEAR(actual.z, expected.z, tolerance);
-}
-
-std::string readText(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 void appendU32(std::string& out, std::uint32_t value) {

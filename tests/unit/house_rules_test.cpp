@@ -138,7 +138,7 @@ std::vector<std::string> houseProblems(const fs::path& root) {
   return problems;
 }
 
-std::string joined(const std::vector<std::string>& lines) {
+std::string oneLinePerProblem(const std::vector<std::string>& lines) {
   std::ostringstream out;
   for (const std::string& line : lines) out << line << "\n";
   return out.str();
@@ -148,7 +148,7 @@ TEST(HouseRules, TheSourceTreeKeepsItsIncludePrefixesLayersAndFileSizes) {
   const fs::path root = CELVK_SOURCE_DIR;
   ASSERT_TRUE(fs::is_directory(root / "engine")) << root;
   const std::vector<std::string> problems = houseProblems(root);
-  EXPECT_TRUE(problems.empty()) << joined(problems);
+  EXPECT_TRUE(problems.empty()) << oneLinePerProblem(problems);
 }
 
 // A scratch tree with one file per rule broken, and one that keeps them all.

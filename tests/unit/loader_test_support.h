@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,12 @@ inline std::filesystem::path testDataDir() {
 }
 inline std::filesystem::path scenesDir() {
   return CELVK_SCENES_DIR;
+}
+
+// A file's bytes as a string (empty when it cannot be read).
+inline std::string readText(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 // `bytes` as base64, for the data URIs of glTF files the tests write.

@@ -22,18 +22,18 @@ namespace {
 
 using animation_test_support::makeSampler;
 
-constexpr float kTolerance = 1e-5f;
+constexpr float kRigTolerance = 1e-5f;
 
 void expectVec3(const glm::vec3& actual, const glm::vec3& expected, const std::string& what) {
-  EXPECT_NEAR(actual.x, expected.x, kTolerance) << what;
-  EXPECT_NEAR(actual.y, expected.y, kTolerance) << what;
-  EXPECT_NEAR(actual.z, expected.z, kTolerance) << what;
+  EXPECT_NEAR(actual.x, expected.x, kRigTolerance) << what;
+  EXPECT_NEAR(actual.y, expected.y, kRigTolerance) << what;
+  EXPECT_NEAR(actual.z, expected.z, kRigTolerance) << what;
 }
 
-void expectMat4(const glm::mat4& actual, const glm::mat4& expected, const std::string& what) {
+void expectMatrixNear(const glm::mat4& actual, const glm::mat4& expected, const std::string& what) {
   for (int column = 0; column < 4; ++column)
     for (int row = 0; row < 4; ++row)
-      EXPECT_NEAR(actual[column][row], expected[column][row], kTolerance)
+      EXPECT_NEAR(actual[column][row], expected[column][row], kRigTolerance)
           << what << ", column " << column << " row " << row;
 }
 
@@ -134,30 +134,30 @@ TEST(RigPose, JointMatricesAreJointWorldTimesInverseBind) {
   // At rest W * IB is the identity for both joints (the inverse binds invert the rest).
   const std::vector<SceneObject> rest = pose(rig, std::nullopt, 0.0f);
   ASSERT_EQ(rest[0].joints.size(), 2u);
-  expectMat4(rest[0].joints[0], glm::mat4(1.0f), "rest joint 0");
-  expectMat4(rest[0].joints[1], glm::mat4(1.0f), "rest joint 1");
+  expectMatrixNear(rest[0].joints[0], glm::mat4(1.0f), "rest joint 0");
+  expectMatrixNear(rest[0].joints[1], glm::mat4(1.0f), "rest joint 1");
   // t = 0 of "turn" is its first key, the identity rotation: the rest pose again.
-  expectMat4(pose(rig, 0, 0.0f)[0].joints[1], glm::mat4(1.0f), "turn t = 0");
+  expectMatrixNear(pose(rig, 0, 0.0f)[0].joints[1], glm::mat4(1.0f), "turn t = 0");
 
   const std::vector<SceneObject> turned = pose(rig, 0, 1.0f);
   ASSERT_EQ(turned[0].joints.size(), 2u);
-  expectMat4(turned[0].joints[0], glm::mat4(1.0f), "turn t = 1 joint 0 (not animated)");
-  expectMat4(turned[0].joints[1], kTurnedJoint1, "turn t = 1 joint 1");
+  expectMatrixNear(turned[0].joints[0], glm::mat4(1.0f), "turn t = 1 joint 0 (not animated)");
+  expectMatrixNear(turned[0].joints[1], kTurnedJoint1, "turn t = 1 joint 1");
   // After the clip's end it holds the last key.
-  expectMat4(pose(rig, 0, 50.0f)[0].joints[1], kTurnedJoint1, "turn t = 50");
+  expectMatrixNear(pose(rig, 0, 50.0f)[0].joints[1], kTurnedJoint1, "turn t = 50");
 
   // Halfway, 45 degrees about (1,2,0): c = s = 0.7071068; translation
   // (1,2,0) - R(1,2,0) = (1 - (c - 2s), 2 - (s + 2c), 0) = (1.7071068, -0.1213203, 0).
   const float c = 0.70710678f;
-  expectMat4(pose(rig, 0, 0.5f)[0].joints[1],
+  expectMatrixNear(pose(rig, 0, 0.5f)[0].joints[1],
              columns({c, c, 0, 0}, {-c, c, 0, 0}, {0, 0, 1, 0}, {1.7071068f, -0.1213203f, 0, 1}),
              "turn t = 0.5 joint 1");
 
   // The placement goes into the skinned object's transform, never into its joints (its
   // node's own transform is ignored, glTF 3.7.3).
   const std::vector<SceneObject> placed = pose(rig, 0, 1.0f, translation(0, 0, 5));
-  expectMat4(placed[0].transform, translation(0, 0, 5), "placed transform");
-  expectMat4(placed[0].joints[1], kTurnedJoint1, "placed joint 1");
+  expectMatrixNear(placed[0].transform, translation(0, 0, 5), "placed transform");
+  expectMatrixNear(placed[0].joints[1], kTurnedJoint1, "placed joint 1");
 }
 
 TEST(RigPose, DeformedPositionMixesTheJointsByTheirWeights) {
@@ -221,8 +221,8 @@ TEST(RigPose, DeformedBoundsHoldEveryDeformedVertex) {
     for (std::uint32_t v = 0; v < mesh.vertices.size(); ++v) {
       const glm::vec3 position = deformedPosition(mesh, poses[p], v);
       for (int axis = 0; axis < 3; ++axis) {
-        EXPECT_GE(position[axis], box.min[axis] - kTolerance) << "pose " << p << " vertex " << v;
-        EXPECT_LE(position[axis], box.max[axis] + kTolerance) << "pose " << p << " vertex " << v;
+        EXPECT_GE(position[axis], box.min[axis] - kRigTolerance) << "pose " << p << " vertex " << v;
+        EXPECT_LE(position[axis], box.max[axis] + kRigTolerance) << "pose " << p << " vertex " << v;
       }
     }
   }
@@ -251,17 +251,17 @@ TEST(RigPose, ANodeReachedAlongTwoPathsMovesInBothByOneChannel) {
 
   std::vector<SceneObject> objects(2);
   poseRig(rig, std::nullopt, 0.0f, glm::mat4(1.0f), objects);
-  expectMat4(objects[0].transform, translation(-5, 0, 0), "left path at rest");
-  expectMat4(objects[1].transform, translation(5, 0, 0), "right path at rest");
+  expectMatrixNear(objects[0].transform, translation(-5, 0, 0), "left path at rest");
+  expectMatrixNear(objects[1].transform, translation(5, 0, 0), "right path at rest");
   // t = 1: the child moved by (0,3,0) under each parent; the placement (0,0,10) on top.
   poseRig(rig, 0, 1.0f, translation(0, 0, 10), objects);
-  expectMat4(objects[0].transform, translation(-5, 3, 10), "left path lifted");
-  expectMat4(objects[1].transform, translation(5, 3, 10), "right path lifted");
+  expectMatrixNear(objects[0].transform, translation(-5, 3, 10), "left path lifted");
+  expectMatrixNear(objects[1].transform, translation(5, 3, 10), "right path lifted");
   EXPECT_TRUE(objects[0].joints.empty());
   // t = 0.5: halfway, (0,1.5,0), in both.
   poseRig(rig, 0, 0.5f, glm::mat4(1.0f), objects);
-  expectMat4(objects[0].transform, translation(-5, 1.5f, 0), "left path halfway");
-  expectMat4(objects[1].transform, translation(5, 1.5f, 0), "right path halfway");
+  expectMatrixNear(objects[0].transform, translation(-5, 1.5f, 0), "left path halfway");
+  expectMatrixNear(objects[1].transform, translation(5, 1.5f, 0), "right path halfway");
 }
 
 // Node 0 given by a matrix (a shear of x by y, then a move to (7,8,9)) whose TRS fields
@@ -301,7 +301,7 @@ TEST(RigPose, ANodeGivenByAMatrixKeepsItsMatrix) {
     std::vector<SceneObject> objects(2);
     poseRig(rig, clip, 0.5f, glm::mat4(1.0f), objects);
     EXPECT_EQ(objects[0].transform, matrix) << (clip ? "another node animated" : "at rest");
-    expectMat4(objects[1].transform, childWorld, clip ? "child, animated" : "child, at rest");
+    expectMatrixNear(objects[1].transform, childWorld, clip ? "child, animated" : "child, at rest");
   }
 }
 

@@ -37,7 +37,7 @@ glm::vec3 apply(const glm::mat4& matrix, const glm::vec3& point) {
   return glm::vec3(matrix * glm::vec4(point, 1.0f));
 }
 
-void expectNear(const glm::vec3& actual, const glm::vec3& expected) {
+void expectVec3Near(const glm::vec3& actual, const glm::vec3& expected) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(actual[i], expected[i], 1e-5f) << "component " << i;
 }
 
@@ -132,11 +132,11 @@ TEST(SceneFile, TransformsScaleThenRotateXYZThenTranslate) {
     {"source": "builtin:cube", "transform": {"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 4,5,6,1]}}]})");
   const std::vector<SceneObject>& objects = description.scene.objects;
   ASSERT_EQ(objects.size(), 4u);
-  expectNear(apply(objects[0].transform, {1, 0, 0}), {1, 4, 3});
+  expectVec3Near(apply(objects[0].transform, {1, 0, 0}), {1, 4, 3});
   // About X first: (0, 1, 0) -> (0, 0, 1) -> about Y -> (1, 0, 0). Y first would give (0, 0, 1).
-  expectNear(apply(objects[1].transform, {0, 1, 0}), {1, 0, 0});
-  expectNear(apply(objects[2].transform, {1, 1, 1}), {1, 2, 3});
-  expectNear(apply(objects[3].transform, {0, 0, 0}), {4, 5, 6});  // column-major
+  expectVec3Near(apply(objects[1].transform, {0, 1, 0}), {1, 0, 0});
+  expectVec3Near(apply(objects[2].transform, {1, 1, 1}), {1, 2, 3});
+  expectVec3Near(apply(objects[3].transform, {0, 0, 0}), {4, 5, 6});  // column-major
 }
 
 TEST(SceneFile, MaterialOverrideReplacesTheModelsMaterialsMissingFieldsFromTheDefault) {
@@ -188,7 +188,7 @@ TEST(SceneFile, AutoFramingPutsAllModelsInsideTheViewKeepingTheDirection) {
     {"source": "builtin:sphere", "transform": {"translate": [10, 3, -4], "scale": 2}}],
     "camera": {"eye": [0, 0, 1], "target": [0, 0, 0], "fov": 30, "frame": true}})");
   const Camera& camera = description.scene.camera;
-  expectNear(glm::normalize(camera.eye - camera.target), {0, 0, 1});
+  expectVec3Near(glm::normalize(camera.eye - camera.target), {0, 0, 1});
   EXPECT_GT(glm::length(camera.eye - camera.target), 20.0f);
   expectEverythingInView(description.scene);
 

@@ -17,7 +17,7 @@ SceneDescription parseIn(const std::filesystem::path& folder, const std::string&
                         "test.json");
 }
 
-std::string errorIn(const std::string& rest) {
+std::string toonErrorIn(const std::string& rest) {
   return errorOf([&] { parseIn(std::filesystem::temp_directory_path(), rest); });
 }
 
@@ -92,11 +92,11 @@ TEST(SceneToon, ErrorsNameTheKeyPath) {
        "test.json: toon.xtoon.image: expected an image file name"},
   };
   for (const auto& [rest, expected] : cases) {
-    const std::string message = errorIn(rest);
+    const std::string message = toonErrorIn(rest);
     EXPECT_EQ(message.rfind(expected, 0), 0u) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }
-  const std::string missing = errorIn(R"(, "toon": {"ramp": "nowhere/ramp.png"})");
+  const std::string missing = toonErrorIn(R"(, "toon": {"ramp": "nowhere/ramp.png"})");
   EXPECT_NE(missing.find("nowhere/ramp.png: no such file"), std::string::npos) << missing;
   const std::string material = errorOf([] {
     parseSceneJson(R"({"models": [{"source": "builtin:cube", "material": {"shade": 1}}]})",

@@ -22,17 +22,11 @@ namespace celvk {
 namespace {
 
 using test_support::errorOf;
+using test_support::readText;
 using test_support::ScratchDir;
 using test_support::testDataDir;
 
 const std::filesystem::path kTexturedGltf = testDataDir() / "gltf" / "materials.gltf";
-
-std::string readText(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 // The file's materials with every value a scene file sets changed, one shade colour added.
 std::vector<Material> tunedMaterials(const std::filesystem::path& file) {

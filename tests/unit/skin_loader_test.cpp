@@ -27,7 +27,7 @@ using nlohmann::json;
 using test_support::errorOf;
 using test_support::ScratchDir;
 
-constexpr float kTolerance = 1e-5f;
+constexpr float kSkinTolerance = 1e-5f;
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 using test_support::base64;
@@ -162,7 +162,7 @@ std::string errorFor(const ScratchDir& dir, const GltfFile& file) {
 }
 
 void expectVec4(const glm::vec4& actual, const glm::vec4& expected, const std::string& what,
-                float tolerance = kTolerance) {
+                float tolerance = kSkinTolerance) {
   for (int i = 0; i < 4; ++i)
     EXPECT_NEAR(actual[i], expected[i], tolerance) << what << "[" << i << "]";
 }
