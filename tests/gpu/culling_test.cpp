@@ -60,7 +60,8 @@ TEST_F(GpuTest, ADoubleSidedMeshSeenFromInsideShowsItsInside) {
                       .farPlane = 10.0f};
   const Mesh cube = makeCube(1.0f);
   // One-sided, every face seen from inside is a back face: all culled, background only.
-  EXPECT_EQ(backgroundPixels(drawMesh(cube, false, &inside)), kCullingSize.width * kCullingSize.height);
+  EXPECT_EQ(backgroundPixels(drawMesh(cube, false, &inside)),
+            kCullingSize.width * kCullingSize.height);
   // Double-sided, the inner faces must fill the view although the cube is closed.
   EXPECT_EQ(backgroundPixels(drawMesh(cube, true, &inside)), 0u);
   // Just outside the face at z = 1, closer than the near plane reaches sideways: the near

@@ -90,8 +90,8 @@ struct Ray {
 
 // The camera ray through the centre of pixel (x, y): Vulkan's y runs down, as does NDC y.
 Ray pixelRay(const Camera& camera, uint32_t x, uint32_t y) {
-  const glm::mat4 inverse =
-      glm::inverse(camera.projection(float(kShadowSize.width) / float(kShadowSize.height)) * camera.view());
+  const glm::mat4 inverse = glm::inverse(
+      camera.projection(float(kShadowSize.width) / float(kShadowSize.height)) * camera.view());
   const glm::vec2 ndc((float(x) + 0.5f) / float(kShadowSize.width) * 2.0f - 1.0f,
                       (float(y) + 0.5f) / float(kShadowSize.height) * 2.0f - 1.0f);
   const glm::vec4 near = inverse * glm::vec4(ndc, 0.0f, 1.0f);

@@ -55,8 +55,9 @@ std::vector<char> drawnPixels(const Scene& scene) {
 std::vector<char> expectedPixels(const Scene& scene) {
   const SceneObject& object = scene.objects[0];
   const Mesh& mesh = scene.meshes[object.mesh];
-  const glm::mat4 clip = scene.camera.projection(float(kSkinnedSize.width) / float(kSkinnedSize.height)) *
-                         scene.camera.view() * object.transform;
+  const glm::mat4 clip =
+      scene.camera.projection(float(kSkinnedSize.width) / float(kSkinnedSize.height)) *
+      scene.camera.view() * object.transform;
   std::vector<glm::vec2> screen;
   for (std::uint32_t v = 0; v < mesh.vertices.size(); ++v) {
     const glm::vec4 p = clip * glm::vec4(deformedPosition(mesh, object, v), 1.0f);

@@ -149,9 +149,10 @@ TEST(RigPose, JointMatricesAreJointWorldTimesInverseBind) {
   // Halfway, 45 degrees about (1,2,0): c = s = 0.7071068; translation
   // (1,2,0) - R(1,2,0) = (1 - (c - 2s), 2 - (s + 2c), 0) = (1.7071068, -0.1213203, 0).
   const float c = 0.70710678f;
-  expectMatrixNear(pose(rig, 0, 0.5f)[0].joints[1],
-             columns({c, c, 0, 0}, {-c, c, 0, 0}, {0, 0, 1, 0}, {1.7071068f, -0.1213203f, 0, 1}),
-             "turn t = 0.5 joint 1");
+  expectMatrixNear(
+      pose(rig, 0, 0.5f)[0].joints[1],
+      columns({c, c, 0, 0}, {-c, c, 0, 0}, {0, 0, 1, 0}, {1.7071068f, -0.1213203f, 0, 1}),
+      "turn t = 0.5 joint 1");
 
   // The placement goes into the skinned object's transform, never into its joints (its
   // node's own transform is ignored, glTF 3.7.3).
