@@ -97,12 +97,12 @@ TEST_P(AlphaMaskTest, TheTransparentHalfIsCutOutAndTheRestIsOpaque) {
 INSTANTIATE_TEST_SUITE_P(Pipelines, AlphaMaskTest,
                          ::testing::Values(Shading::Flat, Shading::Gouraud, Shading::Phong,
                                            Shading::Cel, Shading::CelVertex, Shading::CelPixel),
-                         [](const ::testing::TestParamInfo<Shading>& info) {
-                           return std::string(shadingName(info.param)) == "cel-vertex"
+                         [](const ::testing::TestParamInfo<Shading>& parameter) {
+                           return std::string(shadingName(parameter.param)) == "cel-vertex"
                                       ? std::string("CelVertex")
-                                  : std::string(shadingName(info.param)) == "cel-pixel"
+                                  : std::string(shadingName(parameter.param)) == "cel-pixel"
                                       ? std::string("CelPixel")
-                                      : std::string(shadingName(info.param));
+                                      : std::string(shadingName(parameter.param));
                          });
 
 // The inverted hull cuts out with its surface: a sphere whose every texel is below the

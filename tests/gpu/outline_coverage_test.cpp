@@ -35,15 +35,15 @@ Scene sceneOf(const std::vector<std::pair<std::string, glm::mat4>>& objects) {
   return scene;
 }
 
-struct Case {
+struct CoverageCase {
   const char* name;
   Scene scene;
   VkExtent2D size;
   bool mostlyBackground;  // the tiles must then skip a good part of the target
 };
 
-std::vector<Case> cases() {
-  std::vector<Case> all;
+std::vector<CoverageCase> cases() {
+  std::vector<CoverageCase> all;
   {  // several objects, overlapping on screen, one partly off its left edge
     Scene scene = sceneOf({{"sphere", place({0.0f, 0.0f, 0.0f}, glm::vec3(0.6f))},
                            {"torus", place({0.7f, 0.3f, -0.8f}, glm::vec3(0.8f), 1.0f)},
@@ -78,7 +78,7 @@ std::vector<Case> cases() {
 
 TEST_F(GpuTest, TiledOutlineEqualsTheOutlineOverTheWholeTarget) {
   GpuEnvironment& environment = gpu();
-  for (const Case& c : cases()) {
+  for (const CoverageCase& c : cases()) {
     GpuScene gpuScene(environment.context, environment.pipelines, c.scene);
     Renderer renderer(environment.context, environment.pipelines, c.size);
     for (const float width : {1.0f, 2.0f, 3.0f, 4.0f}) {
@@ -113,8 +113,9 @@ TEST_F(GpuTest, TiledOutlineEqualsTheOutlineOverTheWholeTarget) {
         EXPECT_GT(lines, 100u) << "the scene should have outlines";
         const std::size_t tiles = std::size_t(cover.columns()) * cover.rows();
         EXPECT_GT(cover.markedTiles(), 0u);
-        if (c.mostlyBackground)
+        if (c.mostlyBackground) {
           EXPECT_LT(double(cover.markedTiles()), 0.8 * double(tiles)) << "the tiles skip nothing";
+        }
       }
     }
   }

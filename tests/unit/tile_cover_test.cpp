@@ -176,7 +176,9 @@ TEST(TileCover, MarkProjectedHoldsEveryTriangleInViewAndSkipsWhatIsOutside) {
           missed += !cover.marked(x / 16, y / 16);
     }
     EXPECT_EQ(missed, 0u) << "camera " << c;
-    if (c == 2) EXPECT_GT(cut, 0u) << "the near plane should cut the knot";
+    if (c == 2) {
+      EXPECT_GT(cut, 0u) << "the near plane should cut the knot";
+    }
     if (c == 3) {
       EXPECT_EQ(drawn, 0u);
       EXPECT_EQ(cover.markedTiles(), 0u) << "the knot is behind the eye";

@@ -188,12 +188,12 @@ TEST(ProfileReport, FormatComesFromTheExtension) {
 }
 
 TEST(ProfileReport, JsonIsValidAndComplete) {
-  const nlohmann::json json = nlohmann::json::parse(profileJson(sampleReport()));
-  EXPECT_EQ(json["device"]["name"], "llvmpipe (LLVM 15.0.6, 256 bits)");
-  EXPECT_EQ(json["device"]["driver_info"], "Mesa 22.3.6 (LLVM 15.0.6)");
-  EXPECT_TRUE(json["device"].contains("driver_version"));
-  EXPECT_EQ(json["environment"]["LP_NUM_THREADS"], "2");
-  const nlohmann::json& settings = json["settings"];
+  const nlohmann::json parsed = nlohmann::json::parse(profileJson(sampleReport()));
+  EXPECT_EQ(parsed["device"]["name"], "llvmpipe (LLVM 15.0.6, 256 bits)");
+  EXPECT_EQ(parsed["device"]["driver_info"], "Mesa 22.3.6 (LLVM 15.0.6)");
+  EXPECT_TRUE(parsed["device"].contains("driver_version"));
+  EXPECT_EQ(parsed["environment"]["LP_NUM_THREADS"], "2");
+  const nlohmann::json& settings = parsed["settings"];
   EXPECT_EQ(settings["width"], 640);
   EXPECT_EQ(settings["height"], 360);
   EXPECT_EQ(settings["triangles"], 98304);
@@ -206,24 +206,24 @@ TEST(ProfileReport, JsonIsValidAndComplete) {
   EXPECT_EQ(outline["color"].size(), 3u);
   for (const char* key : {"depth_threshold", "normal_threshold", "grazing", "mask"})
     EXPECT_TRUE(outline.contains(key)) << key;
-  EXPECT_EQ(json["timestamps"]["supported"], true);
+  EXPECT_EQ(parsed["timestamps"]["supported"], true);
   for (const char* name : {"frame", "scene", "readback", "cpu"}) {
     SCOPED_TRACE(name);
-    const nlohmann::json& series = json["timings"][name];
+    const nlohmann::json& series = parsed["timings"][name];
     for (const char* key : {"clock", "count", "min", "median", "p95", "mean", "samples"})
       EXPECT_TRUE(series.contains(key)) << key;
     EXPECT_EQ(series["count"], 3);
     EXPECT_EQ(series["samples"].size(), 3u);
   }
-  EXPECT_EQ(json["timings"]["scene"]["median"], 2.0);
-  EXPECT_EQ(json["timings"]["cpu"]["clock"], "cpu");
+  EXPECT_EQ(parsed["timings"]["scene"]["median"], 2.0);
+  EXPECT_EQ(parsed["timings"]["cpu"]["clock"], "cpu");
 }
 
 TEST(ProfileReport, UnsetThreadCountIsNull) {
   ProfileReport report = sampleReport();
   report.settings.lpNumThreads.clear();
-  const nlohmann::json json = nlohmann::json::parse(profileJson(report));
-  EXPECT_TRUE(json["environment"]["LP_NUM_THREADS"].is_null());
+  const nlohmann::json parsed = nlohmann::json::parse(profileJson(report));
+  EXPECT_TRUE(parsed["environment"]["LP_NUM_THREADS"].is_null());
 }
 
 TEST(ProfileReport, CsvIsValidAndComplete) {
@@ -254,9 +254,9 @@ TEST(ProfileReport, CsvIsValidAndComplete) {
 
 TEST(ProfileReport, WritesWholeFilesOnly) {
   const TempFolder folder;
-  const std::filesystem::path json = folder.path() / "p.json";
-  writeProfile(json, sampleReport());
-  EXPECT_TRUE(nlohmann::json::parse(slurp(json)).is_object());
+  const std::filesystem::path jsonFile = folder.path() / "p.json";
+  writeProfile(jsonFile, sampleReport());
+  EXPECT_TRUE(nlohmann::json::parse(slurp(jsonFile)).is_object());
   const std::filesystem::path csv = folder.path() / "p.csv";
   writeProfile(csv, sampleReport());
   EXPECT_EQ(parseCsv(slurp(csv)).size(), 5u);

@@ -39,8 +39,9 @@ TEST(ToonLookup, StopsGiveEachTexelTheLastStopAtOrBeforeIt) {
   // edges and below 1/256 (where the paper's first band starts at 0+).
   for (float i = 0.01f; i < 1.0f; i += 0.0137f) {
     const float band = std::ceil(i * 4.0f) / 4.0f;
-    if (std::abs(i * 4.0f - std::round(i * 4.0f)) > 0.01f)
+    if (std::abs(i * 4.0f - std::round(i * 4.0f)) > 0.01f) {
       EXPECT_EQ(rampTexel(ramp, i).r, band) << "intensity " << i;
+    }
   }
   // One stop: one colour everywhere; a stop after 0: the first colour below it too.
   EXPECT_EQ(rampTexel(rampFromStops({{0.5f, glm::vec3(0.2f)}}), 0.0f).g, 0.2f);
