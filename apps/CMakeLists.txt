@@ -12,6 +12,7 @@ add_library(celvk_apps STATIC
   common/parse.cpp
   common/process_memory.cpp
   common/process_time.cpp
+  common/progress.cpp
   common/clip_choice.cpp
   common/render_options.cpp
   common/render_profile.cpp

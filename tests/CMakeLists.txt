@@ -98,6 +98,7 @@ add_executable(celvk_unit_tests
   unit/obj_loader_test.cpp
   unit/out_of_memory_test.cpp
   unit/parse_test.cpp
+  unit/progress_test.cpp
   unit/pipeline_cache_file_test.cpp
   unit/render_options_test.cpp
   unit/rig_test.cpp

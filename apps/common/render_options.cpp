@@ -560,6 +560,11 @@ const std::vector<Flag>& renderFlags() {
                             formatNumber(kMaxAnimationTime));
          o.duration = *duration;
        }},
+      {"--quiet", "",
+       "no progress on stderr (by default --sequence reports its frames: one line rewritten "
+       "on a terminal, else a line every tenth)",
+       [](auto& o) { return std::string(o.quiet ? "on" : "off"); },
+       [](RenderOptions& o, const std::string&, const std::string&) { o.quiet = true; }},
       {"--validation", "", "enable the Khronos validation layer (or CELVK_VALIDATION=1)",
        [](auto& o) { return std::string(o.validation ? "on" : "off"); },
        [](RenderOptions& o, const std::string&, const std::string&) { o.validation = true; }},

@@ -66,6 +66,7 @@ struct RenderOptions {
   std::string sequence;           // --sequence DIR: the clip as numbered PNGs
   std::uint32_t fps = 24;         // --fps: frames per second of the sequence
   std::optional<float> duration;  // --duration S of the sequence; absent: the clip's
+  bool quiet = false;             // --quiet: no progress lines on stderr
   bool help = false;
   std::set<std::string> given;  // the flags present on the command line
 };

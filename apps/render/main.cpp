@@ -13,6 +13,7 @@
 
 #include "apps/common/clip_choice.h"
 #include "apps/common/output_path.h"
+#include "apps/common/progress.h"
 #include "apps/common/render_options.h"
 #include "apps/common/render_profile.h"
 #include "apps/common/render_scene.h"
@@ -82,6 +83,7 @@ void renderClip(const celvk::Context& context, const celvk::ShadingPipelines& pi
                 const celvk::RenderOptions& options) {
   using namespace celvk;
   const ClipChoice clips = chooseClips(built.scene, options);
+  Progress progress(std::cerr, progressStyleFor(options.quiet, STDERR_FILENO), "frame");
   const std::uint32_t frames =
       renderSequence(context, pipelines, gpuScene, built.scene, clips,
                      {.shading = built.shading,
@@ -89,8 +91,9 @@ void renderClip(const celvk::Context& context, const celvk::ShadingPipelines& pi
                       .outline = built.outline,
                       .toon = built.toon,
                       .shadows = built.shadows},
-                     options, [](std::uint32_t done) {
+                     options, [&](std::uint32_t done, std::uint32_t total) {
                        stopIfSignalled("after " + std::to_string(done) + " frames of the sequence");
+                       progress.update(done, total);
                      });
   std::cout << std::filesystem::absolute(options.sequence).string() << " (" << frames
             << " frames)\n";

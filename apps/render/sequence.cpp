@@ -33,7 +33,7 @@ void checkSequenceFolder(const RenderOptions& options) {
 std::uint32_t renderSequence(const Context& context, const ShadingPipelines& pipelines,
                              GpuScene& gpuScene, Scene& scene, const ClipChoice& clips,
                              const FrameSettings& settings, const RenderOptions& options,
-                             const std::function<void(std::uint32_t)>& stop) {
+                             const std::function<void(std::uint32_t, std::uint32_t)>& between) {
   const float start = options.time.value_or(0.0f);
   const float duration =
       options.duration.value_or(std::max(chosenDuration(scene, clips) - start, 0.0f));
@@ -50,13 +50,14 @@ std::uint32_t renderSequence(const Context& context, const ShadingPipelines& pip
   try {
     Renderer renderer(context, pipelines, options.size);
     for (std::uint32_t i = 0; i < count; ++i) {
-      stop(i);
+      between(i, count);
       poseClips(scene, clips, start + float(i) / float(options.fps));
       const RgbaImage image = renderer.renderToImage(gpuScene, scene, settings);
       char name[32];
       std::snprintf(name, sizeof(name), "frame_%04u.png", i);
       writePng(partial / name, image);
     }
+    between(count, count);
     std::error_code ignored;
     if (std::filesystem::is_directory(folder, ignored)) std::filesystem::remove(folder);
     std::filesystem::rename(partial, folder);

@@ -187,6 +187,11 @@ TEST_F(RenderCliTest, AnimationFlagsPoseAndWriteSequences) {
   const ProcessResult sequence = runRender(base + "--sequence '" + frames.string() + "' --fps 4");
   ASSERT_EQ(sequence.exitCode, 0) << sequence.err;
   EXPECT_NE(sequence.out.find("(5 frames)"), std::string::npos) << sequence.out;
+  // stderr is a pipe here: a line per frame of the five (fewer than ten), the last without
+  // an estimate; --quiet (below) prints none.
+  EXPECT_NE(sequence.err.find("frame 1/5, "), std::string::npos) << sequence.err;
+  EXPECT_NE(sequence.err.find("frame 5/5, "), std::string::npos) << sequence.err;
+  EXPECT_EQ(sequence.err.find('\r'), std::string::npos) << sequence.err;
   for (const char* name : {"frame_0000.png", "frame_0004.png"})
     EXPECT_TRUE(std::filesystem::exists(frames / name)) << name;
   EXPECT_FALSE(std::filesystem::exists(frames / "frame_0005.png"));
@@ -202,6 +207,11 @@ TEST_F(RenderCliTest, AnimationFlagsPoseAndWriteSequences) {
   for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder_)) ++entries;
   EXPECT_EQ(entries, 3u) << "start.png, end.png and frames/ only";
 
+  std::filesystem::remove_all(frames);
+  const ProcessResult quiet =
+      runRender(base + "--quiet --sequence '" + frames.string() + "' --fps 4");
+  ASSERT_EQ(quiet.exitCode, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("frame "), std::string::npos) << quiet.err;
   std::filesystem::remove_all(frames);
   std::filesystem::remove(start);
   std::filesystem::remove(end);
