@@ -37,9 +37,10 @@ ClipChoice chooseClips(const Scene& scene, const RenderOptions& options) {
                                          : findAnimation(*model.rig, options.animation);
     any = any || clips[m].has_value();
   }
-  // MToon's UV animation moves by the clock alone: --time and --sequence need no clip.
-  if (!any && options.animation.empty() && hasUvAnimation(scene)) {
-    if (!options.sequence.empty() && !options.duration)
+  // MToon's UV animation moves by the clock alone, a turntable's camera by the time: --time
+  // and --sequence need no clip.
+  if (!any && options.animation.empty() && (hasUvAnimation(scene) || options.turntable)) {
+    if (!options.sequence.empty() && !options.duration && !options.turntable)
       throw UsageError(
           "--sequence: the scene has no clip to take the length of (only UV "
           "animation): give --duration");

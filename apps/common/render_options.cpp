@@ -560,6 +560,17 @@ const std::vector<Flag>& renderFlags() {
                             formatNumber(kMaxAnimationTime));
          o.duration = *duration;
        }},
+      {"--turntable", "SECONDS",
+       "orbit the camera once (360 degrees about the up axis) around the framed centre over "
+       "SECONDS: --time sets the angle, --sequence renders one turn by default",
+       [](auto& o) { return o.turntable ? formatNumber(*o.turntable) : std::string("off"); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<float> seconds = parseFloat(value);
+         if (!seconds || !(*seconds > 0.0f && *seconds <= kMaxAnimationTime))
+           throw UsageError(flag + ": '" + value + "' is not a number of seconds in (0, " +
+                            formatNumber(kMaxAnimationTime) + "]");
+         o.turntable = *seconds;
+       }},
       {"--quiet", "",
        "no progress on stderr (by default --sequence reports its frames: one line rewritten "
        "on a terminal, else a line every tenth)",

@@ -67,6 +67,9 @@ struct RenderOptions {
   std::uint32_t fps = 24;         // --fps: frames per second of the sequence
   std::optional<float> duration;  // --duration S of the sequence; absent: the clip's
   bool quiet = false;             // --quiet: no progress lines on stderr
+  // --turntable SECONDS: the camera orbits the framed centre once over that time, so each
+  // time (--time, a --sequence frame's) is a view from another side.
+  std::optional<float> turntable;
   bool help = false;
   std::set<std::string> given;  // the flags present on the command line
 };

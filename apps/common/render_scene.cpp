@@ -4,6 +4,7 @@
 #include "apps/common/render_scene.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "apps/common/clip_choice.h"
 #include "apps/common/usage_error.h"
@@ -67,6 +68,24 @@ void applyToonFiles(const RenderOptions& options, Scene& scene, ToonSettings& to
   }
 }
 
+Camera turntableCamera(const Camera& framed, float seconds, float time) {
+  // The angle from the fraction of a turn, so that whole turns land exactly on the start.
+  const float turns = time / seconds;
+  return orbitAboutUp(framed, 360.0f * (turns - std::floor(turns)));
+}
+
+namespace {
+
+// Keeps the framed camera, then turns the scene's to --time's angle of the turntable.
+void turnTheTable(RenderScene& built, const RenderOptions& options) {
+  built.framedCamera = built.scene.camera;
+  if (options.turntable)
+    built.scene.camera =
+        turntableCamera(built.framedCamera, *options.turntable, options.time.value_or(0.0f));
+}
+
+}  // namespace
+
 RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
   RenderScene result;
   result.shading = options.shading;
@@ -88,6 +107,7 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
     if (options.given.contains("--background")) result.scene.background = options.background;
     applyToonFiles(options, result.scene, result.toon, result.outline,
                    chosenToonOptions(description, options.given));
+    turnTheTable(result, options);
     return result;
   }
 
@@ -128,6 +148,7 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
   }
   result.scene.background = options.background;
   applyToonFiles(options, result.scene, result.toon, result.outline);
+  turnTheTable(result, options);
   return result;
 }
 

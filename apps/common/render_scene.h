@@ -9,6 +9,7 @@
 
 #include "apps/common/render_options.h"
 #include "engine/io/scene_file.h"
+#include "engine/scene/camera.h"
 #include "engine/scene/scene.h"
 
 namespace celvk {
@@ -21,6 +22,7 @@ struct RenderScene {
   ToonSettings toon;
   ShadowSettings shadows;
   std::vector<std::string> warnings;
+  Camera framedCamera;  // the camera as framed, before --turntable turns it (scene.camera)
 };
 
 // What a scene file may choose and the command line override.
@@ -58,7 +60,12 @@ ChosenToonOptions chosenToonOptions(const SceneDescription& description,
 void applyToonFiles(const RenderOptions& options, Scene& scene, ToonSettings& toon,
                     OutlineSettings& outline, const ChosenToonOptions& chosen = {});
 
-// `aspect` is the output's width / height, for framing.
+// The camera of a turntable of `seconds` a turn at `time` seconds: `framed` orbited
+// 360 * time / seconds degrees about its up axis (camera.h's orbitAboutUp).
+Camera turntableCamera(const Camera& framed, float seconds, float time);
+
+// `aspect` is the output's width / height, for framing. With --turntable the camera is
+// turned to --time's angle (turntableCamera).
 RenderScene buildRenderScene(const RenderOptions& options, float aspect);
 
 }  // namespace celvk

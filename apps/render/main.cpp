@@ -85,7 +85,7 @@ void renderClip(const celvk::Context& context, const celvk::ShadingPipelines& pi
   const ClipChoice clips = chooseClips(built.scene, options);
   Progress progress(std::cerr, progressStyleFor(options.quiet, STDERR_FILENO), "frame");
   const std::uint32_t frames =
-      renderSequence(context, pipelines, gpuScene, built.scene, clips,
+      renderSequence(context, pipelines, gpuScene, built.scene, built.framedCamera, clips,
                      {.shading = built.shading,
                       .levels = built.levels,
                       .outline = built.outline,

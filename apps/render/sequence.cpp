@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "apps/common/render_scene.h"
 #include "apps/common/usage_error.h"
 #include "engine/io/image_file.h"
 #include "engine/render/gpu_scene.h"
@@ -31,15 +32,23 @@ void checkSequenceFolder(const RenderOptions& options) {
 }
 
 std::uint32_t renderSequence(const Context& context, const ShadingPipelines& pipelines,
-                             GpuScene& gpuScene, Scene& scene, const ClipChoice& clips,
-                             const FrameSettings& settings, const RenderOptions& options,
+                             GpuScene& gpuScene, Scene& scene, const Camera& framedCamera,
+                             const ClipChoice& clips, const FrameSettings& settings,
+                             const RenderOptions& options,
                              const std::function<void(std::uint32_t, std::uint32_t)>& between) {
   const float start = options.time.value_or(0.0f);
-  const float duration =
-      options.duration.value_or(std::max(chosenDuration(scene, clips) - start, 0.0f));
-  // Frames at start + i / fps up to and including the end (a float's rounding allowed).
+  // A turntable without --duration is one turn that loops: frames at start + i / fps up to,
+  // not including, the turn's end, which would repeat the first. Otherwise frames up to and
+  // including the end (a float's rounding allowed).
+  const bool oneTurn = options.turntable && !options.duration;
+  const float duration = options.duration.value_or(
+      options.turntable ? *options.turntable
+                        : std::max(chosenDuration(scene, clips) - start, 0.0f));
   const auto count =
-      static_cast<std::uint32_t>(std::floor(duration * float(options.fps) + 1e-3f)) + 1;
+      oneTurn ? std::max<std::uint32_t>(
+                    1, static_cast<std::uint32_t>(std::lround(duration * float(options.fps))))
+              : static_cast<std::uint32_t>(std::floor(duration * float(options.fps) + 1e-3f)) + 1;
+
   const std::filesystem::path folder = options.sequence;
   // Written beside the folder under a hidden name, renamed when complete.
   const std::filesystem::path partial =
@@ -51,7 +60,10 @@ std::uint32_t renderSequence(const Context& context, const ShadingPipelines& pip
     Renderer renderer(context, pipelines, options.size);
     for (std::uint32_t i = 0; i < count; ++i) {
       between(i, count);
-      poseClips(scene, clips, start + float(i) / float(options.fps));
+      const float time = start + float(i) / float(options.fps);
+      poseClips(scene, clips, time);
+      // The camera as a still at this time has it (buildRenderScene), to the bit.
+      if (options.turntable) scene.camera = turntableCamera(framedCamera, *options.turntable, time);
       const RgbaImage image = renderer.renderToImage(gpuScene, scene, settings);
       char name[32];
       std::snprintf(name, sizeof(name), "frame_%04u.png", i);

@@ -18,6 +18,14 @@ glm::mat4 Camera::projection(float aspect) const {
   return projection;
 }
 
+Camera orbitAboutUp(const Camera& camera, float degrees) {
+  Camera turned = camera;
+  const glm::vec3 axis = glm::normalize(camera.up);
+  const glm::mat4 rotation = glm::rotate(glm::mat4(1.0f), glm::radians(degrees), axis);
+  turned.eye = camera.target + glm::vec3(rotation * glm::vec4(camera.eye - camera.target, 0.0f));
+  return turned;
+}
+
 glm::vec3 toEyeSpace(const glm::mat4& view, const glm::vec3& worldPosition) {
   return glm::vec3(view * glm::vec4(worldPosition, 1.0f));
 }

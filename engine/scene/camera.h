@@ -20,6 +20,11 @@ struct Camera {
   glm::mat4 projection(float aspect) const;
 };
 
+// `camera` with its eye turned `degrees` about the axis through its target along its up
+// vector (counter-clockwise seen from above: +90 takes an eye on +z to +x), at the same
+// distance and height; target, up and lens unchanged. A turntable's camera at each time.
+Camera orbitAboutUp(const Camera& camera, float degrees);
+
 // A world-space point in eye coordinates.
 glm::vec3 toEyeSpace(const glm::mat4& view, const glm::vec3& worldPosition);
 

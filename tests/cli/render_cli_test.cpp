@@ -222,6 +222,41 @@ TEST_F(RenderCliTest, AnimationFlagsPoseAndWriteSequences) {
   expectUsageError("--time 1 --model builtin:sphere", "--time: the scene has no animation");
 }
 
+// --turntable: the camera goes once round the framed model. A --sequence is one turn that
+// loops (its last frame one step short of the first's view), each frame the still that
+// --time renders, to the byte; it needs no clip, so a built-in turns too.
+TEST_F(RenderCliTest, TurntableSequenceIsOneTurnOfStills) {
+  const std::string base = "--validation --size 48x48 --model builtin:knot ";
+  const std::filesystem::path frames = folder_ / "turn";
+  const ProcessResult turn =
+      runRender(base + "--turntable 2 --fps 4 --quiet --sequence '" + frames.string() + "'");
+  ASSERT_EQ(turn.exitCode, 0) << turn.err;
+  EXPECT_EQ(turn.err.find("validation"), std::string::npos) << turn.err;
+  EXPECT_NE(turn.out.find("(8 frames)"), std::string::npos) << turn.out;
+  EXPECT_FALSE(std::filesystem::exists(frames / "frame_0008.png"));
+
+  const std::filesystem::path plain = folder_ / "plain.png", half = folder_ / "half.png",
+                              last = folder_ / "last.png";
+  ASSERT_EQ(runRender(base + "--out '" + plain.string() + "'").exitCode, 0);
+  ASSERT_EQ(runRender(base + "--turntable 2 --time 1 --out '" + half.string() + "'").exitCode, 0);
+  ASSERT_EQ(runRender(base + "--turntable 2 --time 1.75 --out '" + last.string() + "'").exitCode,
+            0);
+  const auto pixels = [&](const std::string& name) { return readImage(frames / name).pixels; };
+  EXPECT_EQ(pixels("frame_0000.png"), readImage(plain).pixels);  // time 0: no turn yet
+  EXPECT_EQ(pixels("frame_0004.png"), readImage(half).pixels);   // half a turn: from behind
+  EXPECT_EQ(pixels("frame_0007.png"), readImage(last).pixels);
+  EXPECT_NE(pixels("frame_0004.png"), pixels("frame_0000.png"));
+  EXPECT_NE(pixels("frame_0007.png"), pixels("frame_0000.png"));
+  // A whole turn is the start again.
+  const std::filesystem::path whole = folder_ / "whole.png";
+  ASSERT_EQ(runRender(base + "--turntable 2 --time 4 --out '" + whole.string() + "'").exitCode, 0);
+  EXPECT_EQ(readImage(whole).pixels, readImage(plain).pixels);
+
+  std::filesystem::remove_all(frames);
+  for (const auto& file : {plain, half, last, whole}) std::filesystem::remove(file);
+  expectUsageError(base + "--turntable 0", "--turntable: '0' is not a number of seconds");
+}
+
 // A model whose only motion is MToon's UV animation (a texture scrolling half its width a
 // second): --time moves it, --sequence takes --duration, as it has no clip to measure.
 TEST_F(RenderCliTest, TimeAndSequenceDriveMToonsUvAnimation) {

@@ -52,6 +52,26 @@ glm::vec4 clipOf(const Camera& camera, float aspect, const glm::vec3& eyePositio
 // glm::lookAt (right-handed): forward f = normalize(target - eye), right s = normalize(f x up),
 // up u = s x f; eye coordinates are (s . d, u . d, -f . d) with d = world - eye.
 
+// A turntable's camera: the eye goes round the target about the up axis, at the same
+// distance and height, counter-clockwise seen from above; half a turn sees the far side.
+TEST(CameraOrbit, TurnsTheEyeAboutTheUpAxisThroughTheTarget) {
+  const Camera camera{.eye = {1.0f, 1.5f, 5.0f}, .target = {1.0f, 0.5f, 1.0f}};
+  expectNear(orbitAboutUp(camera, 90.0f).eye, {5.0f, 1.5f, 1.0f});    // +z side to +x
+  expectNear(orbitAboutUp(camera, 180.0f).eye, {1.0f, 1.5f, -3.0f});  // from behind
+  expectNear(orbitAboutUp(camera, 360.0f).eye, camera.eye, 1e-4f);
+  const Camera turned = orbitAboutUp(camera, 37.0f);
+  EXPECT_NEAR(glm::length(turned.eye - turned.target), glm::length(camera.eye - camera.target),
+              kTolerance);
+  EXPECT_NEAR(turned.eye.y, camera.eye.y, kTolerance);
+  EXPECT_EQ(turned.target, camera.target);
+  EXPECT_EQ(turned.up, camera.up);
+  EXPECT_EQ(turned.verticalFovDegrees, camera.verticalFovDegrees);
+  // About a tilted up vector the eye stays in the plane across it.
+  const Camera rolled{.eye = {0.0f, 0.0f, 4.0f}, .up = {1.0f, 0.0f, 0.0f}};
+  expectNear(orbitAboutUp(rolled, 180.0f).eye, {0.0f, 0.0f, -4.0f});
+  expectNear(orbitAboutUp(rolled, 90.0f).eye, {0.0f, -4.0f, 0.0f});  // right-handed about +x
+}
+
 TEST(CameraView, LookingDownMinusZIsATranslation) {
   // f = (0,0,-1), s = (0,0,-1) x (0,1,0) = (1,0,0), u = (0,1,0).
   // d = (1,2,3) - (0,0,5) = (1,2,-2) -> (1, 2, -(-1 * -2)) = (1, 2, -2).

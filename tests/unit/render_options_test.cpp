@@ -44,6 +44,19 @@ void expectUsageError(const Arguments& arguments, const std::string& flag,
     EXPECT_NE(message.find(fragment), std::string::npos) << "'" << fragment << "' in " << message;
 }
 
+// --turntable takes a positive number of seconds a turn; --quiet takes nothing.
+TEST(RenderOptions, TurntableAndQuiet) {
+  const RenderOptions options =
+      parseRenderOptions({"--turntable", "6", "--quiet", "--sequence", "turn", "--fps", "10"});
+  ASSERT_TRUE(options.turntable);
+  EXPECT_EQ(*options.turntable, 6.0f);
+  EXPECT_TRUE(options.quiet);
+  EXPECT_FALSE(parseRenderOptions({}).turntable);
+  EXPECT_FALSE(parseRenderOptions({}).quiet);
+  for (const char* bad : {"0", "-2", "abc", "inf", "nan"})
+    expectUsageError({"--turntable", bad}, "--turntable", {"seconds"});
+}
+
 TEST(RenderOptions, Defaults) {
   const RenderOptions options = parseRenderOptions({});
   EXPECT_EQ(options.model, "builtin:knot");
