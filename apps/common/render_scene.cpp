@@ -79,9 +79,9 @@ namespace {
 // Keeps the framed camera, then turns the scene's to --time's angle of the turntable.
 void turnTheTable(RenderScene& built, const RenderOptions& options) {
   built.framedCamera = built.scene.camera;
-  if (options.turntable)
+  if (built.turntable)
     built.scene.camera =
-        turntableCamera(built.framedCamera, *options.turntable, options.time.value_or(0.0f));
+        turntableCamera(built.framedCamera, *built.turntable, options.time.value_or(0.0f));
 }
 
 }  // namespace
@@ -94,9 +94,14 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
   result.toon = options.toon;
   result.shadows = options.shadows;
 
+  result.turntable = options.turntable;
   if (!options.scene.empty()) {
     SceneDescription description = loadSceneFile(options.scene);
-    poseClips(description.scene, chooseClips(description.scene, options),
+    // The file's turntable unless --turntable gives one; the clips are chosen knowing it.
+    if (!result.turntable) result.turntable = description.turntable;
+    RenderOptions withTurntable = options;
+    withTurntable.turntable = result.turntable;
+    poseClips(description.scene, chooseClips(description.scene, withTurntable),
               options.time.value_or(0.0f));
     reframe(description, aspect);
     result.scene = std::move(description.scene);

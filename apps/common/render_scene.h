@@ -22,7 +22,8 @@ struct RenderScene {
   ToonSettings toon;
   ShadowSettings shadows;
   std::vector<std::string> warnings;
-  Camera framedCamera;  // the camera as framed, before --turntable turns it (scene.camera)
+  Camera framedCamera;  // the camera as framed, before the turntable turns it (scene.camera)
+  std::optional<float> turntable;  // --turntable, else the scene file's camera "turntable"
 };
 
 // What a scene file may choose and the command line override.

@@ -82,7 +82,10 @@ void renderClip(const celvk::Context& context, const celvk::ShadingPipelines& pi
                 celvk::GpuScene& gpuScene, celvk::RenderScene& built,
                 const celvk::RenderOptions& options) {
   using namespace celvk;
-  const ClipChoice clips = chooseClips(built.scene, options);
+  // A scene file's turntable counts as --turntable.
+  RenderOptions sequence = options;
+  sequence.turntable = built.turntable;
+  const ClipChoice clips = chooseClips(built.scene, sequence);
   Progress progress(std::cerr, progressStyleFor(options.quiet, STDERR_FILENO), "frame");
   const std::uint32_t frames =
       renderSequence(context, pipelines, gpuScene, built.scene, built.framedCamera, clips,
@@ -91,7 +94,7 @@ void renderClip(const celvk::Context& context, const celvk::ShadingPipelines& pi
                       .outline = built.outline,
                       .toon = built.toon,
                       .shadows = built.shadows},
-                     options, [&](std::uint32_t done, std::uint32_t total) {
+                     sequence, [&](std::uint32_t done, std::uint32_t total) {
                        stopIfSignalled("after " + std::to_string(done) + " frames of the sequence");
                        progress.update(done, total);
                      });

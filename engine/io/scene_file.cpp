@@ -32,6 +32,7 @@ constexpr std::string_view kBuiltinPrefix = "builtin:";
 constexpr std::uint32_t kMaxDetail = 1024;  // as celvk-render's --detail
 // The default viewing direction: slightly from above, as the one-model scene of celvk-render.
 constexpr glm::vec3 kDefaultEye{0.0f, 1.5f, 4.0f};
+constexpr float kMaxTurntableSeconds = 1.0e6f;  // as celvk-render's --turntable
 
 class SceneParser : private JsonReader {
  public:
@@ -454,7 +455,11 @@ class SceneParser : private JsonReader {
     bool frame = true;
     if (root.contains("camera")) {
       const Json& value = root["camera"];
-      checkKeys(value, "camera", {"eye", "target", "up", "fov", "near", "far", "frame"});
+      checkKeys(value, "camera",
+                {"eye", "target", "up", "fov", "near", "far", "frame", "turntable"});
+      if (value.contains("turntable"))
+        result_.turntable =
+            readNumber(value["turntable"], "camera.turntable", 1e-6f, kMaxTurntableSeconds);
       frame = false;
       if (value.contains("frame")) {
         if (!value["frame"].is_boolean()) fail("camera.frame", "expected true or false");

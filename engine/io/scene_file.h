@@ -113,6 +113,7 @@ struct SceneDescription {
   bool toonSaysMToon = false;
   bool toonSaysShade = false;
   std::optional<ShadowSettings> shadows;  // "shadows", when given
+  std::optional<float> turntable;         // "camera"'s "turntable": seconds a turn, when given
   std::vector<std::string> warnings;      // one line each (e.g. a loader's), the caller prints
   bool framed = false;  // the camera was auto-framed (for aspect 1); reframe() adapts it
 };

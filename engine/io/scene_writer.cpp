@@ -296,6 +296,8 @@ std::string sceneFileJson(const SceneFileContents& contents, const std::filesyst
     lights.push_back(lightJson(contents.lights[i], element("lights", i)));
   root["lights"] = std::move(lights);
   root["camera"] = cameraJson(contents.camera);
+  if (contents.turntable)
+    root["camera"].push_back({"turntable", number(*contents.turntable, "camera.turntable")});
   root["background"] = vec3(contents.background, "background");
   root["pipeline"] = std::string(shadingName(contents.shading));
   root["levels"] = contents.levels;

@@ -33,7 +33,8 @@ struct SceneFileContents {
   // the built-in ramp), the X-Toon image whenever given (an X-Toon map has no colour stops).
   ToonLookupSource ramp;
   ToonLookupSource xtoon;
-  std::string description;  // optional free text
+  std::string description;         // optional free text
+  std::optional<float> turntable;  // the camera's "turntable" (seconds a turn), when on
 };
 
 // The JSON text, indented, colours and short objects on one line. Model files and images are

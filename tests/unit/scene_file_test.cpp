@@ -55,6 +55,19 @@ void expectEverythingInView(const Scene& scene) {
     }
 }
 
+// The camera's "turntable": seconds a turn for celvk-render's --turntable; a positive
+// number, or one line naming the key.
+TEST(SceneFile, CameraTurntable) {
+  EXPECT_FALSE(parse(withModel("")).turntable);
+  EXPECT_EQ(parse(withModel(R"(, "camera": {"turntable": 8})")).turntable, 8.0f);
+  EXPECT_EQ(parse(withModel(R"(, "camera": {"frame": true, "turntable": 2.5})")).turntable, 2.5f);
+  for (const char* bad : {"0", "-1", "\"slow\"", "1e9"}) {
+    const std::string message =
+        errorIn(withModel(std::string(R"(, "camera": {"turntable": )") + bad + "}"));
+    EXPECT_EQ(message.rfind("test.json: camera.turntable: ", 0), 0u) << message;
+  }
+}
+
 TEST(SceneFile, MinimalSceneTakesTheDefaults) {
   const SceneDescription description = parse(withModel(""));
   const Scene& scene = description.scene;

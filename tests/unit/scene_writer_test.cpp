@@ -47,6 +47,7 @@ std::vector<Material> tunedMaterials(const std::filesystem::path& file) {
 SceneFileContents everyFieldSet(const std::filesystem::path& xtoonImage) {
   SceneFileContents contents;
   contents.description = "every field set\nsecond line, \"quoted\"";
+  contents.turntable = 6.5f;
   glm::mat4 knot = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f, -1.25f, 2.0f));
   knot = glm::rotate(knot, glm::radians(33.0f), glm::normalize(glm::vec3(1.0f, 2.0f, 0.5f)));
   knot = glm::scale(knot, glm::vec3(1.5f, 0.75f, 2.0f / 3.0f));
@@ -178,6 +179,7 @@ TEST(SceneWriter, RoundTripKeepsEveryFieldExactly) {
   SCOPED_TRACE(json);
 
   EXPECT_EQ(read.description, contents.description);
+  EXPECT_EQ(read.turntable, contents.turntable);
   EXPECT_TRUE(read.warnings.empty());
 
   // Models: where they came from, their placement and their materials.
