@@ -37,6 +37,7 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
     result.sources.models.push_back(std::move(parts));
     result.sources.ramp = description.ramp;
     result.sources.xtoon = description.xtoon;
+    result.sources.turntable = description.turntable;
     result.scene = std::move(description.scene);
     result.warnings = std::move(description.warnings);
     applySceneFileChoices(description, options.given,
@@ -135,6 +136,7 @@ SceneFileContents demoSceneContents(const DemoController& controller, const Demo
   contents.shadows = state.shadows;
   contents.ramp = sources.ramp;
   contents.xtoon = sources.xtoon;
+  contents.turntable = sources.turntable;
   contents.description = "saved by celvk-demo: " + scene.models[state.model].name;
   return contents;
 }

@@ -3,6 +3,7 @@
 // models are parts of one composition) with its own lights and camera.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ struct DemoSources {
   std::vector<std::vector<DemoModelPart>> models;  // one per Scene::models entry
   ToonLookupSource ramp;                           // --ramp, the file's, or one loaded since
   ToonLookupSource xtoon;
+  // The scene file's camera "turntable", kept for Save scene (the live view does not turn).
+  std::optional<float> turntable;
 };
 
 struct DemoScene {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -221,6 +222,16 @@ TEST(DemoScene, ASceneFilesModelsAreAllSavedWithTheirPlacement) {
   }
   EXPECT_EQ(contents.models[0].materials[0].diffuse, original.scene.materials[0].diffuse);
   EXPECT_EQ(contents.models[1].materials[0].diffuse, glm::vec3(0.5f, 0.25f, 1.0f));
+}
+
+// A scene file's turntable survives the demo's Save scene (the live view does not turn).
+TEST(DemoScene, ASceneFilesTurntableIsSavedAgain) {
+  ScratchDir scratch;
+  const std::filesystem::path file = scratch.path() / "turn.json";
+  std::ofstream(file) << R"({"models": [{"source": "builtin:cube"}], "camera": {"turntable": 3}})";
+  Demo demo({"--scene", file.string()});
+  EXPECT_EQ(demo.contents().turntable, 3.0f);
+  EXPECT_FALSE(Demo({"--model", "builtin:cube"}).contents().turntable);
 }
 
 }  // namespace
