@@ -26,7 +26,7 @@ std::string animationList(const Scene& scene) {
 
 }  // namespace
 
-ClipChoice chooseClips(const Scene& scene, const RenderOptions& options) {
+ClipChoice chooseClips(const Scene& scene, const RenderOptions& options, bool turntable) {
   ClipChoice clips(scene.models.size());
   if (options.animation.empty() && !options.time && options.sequence.empty()) return clips;
   bool any = false;
@@ -39,8 +39,8 @@ ClipChoice chooseClips(const Scene& scene, const RenderOptions& options) {
   }
   // MToon's UV animation moves by the clock alone, a turntable's camera by the time: --time
   // and --sequence need no clip.
-  if (!any && options.animation.empty() && (hasUvAnimation(scene) || options.turntable)) {
-    if (!options.sequence.empty() && !options.duration && !options.turntable)
+  if (!any && options.animation.empty() && (hasUvAnimation(scene) || turntable)) {
+    if (!options.sequence.empty() && !options.duration && !turntable)
       throw UsageError(
           "--sequence: the scene has no clip to take the length of (only UV "
           "animation): give --duration");

@@ -18,8 +18,8 @@ using ClipChoice = std::vector<std::optional<std::uint32_t>>;
 // What --animation, --time and --sequence ask of `scene`; every model at rest when none is
 // given. Throws UsageError naming the flag when no model has the animation asked for (a
 // scene whose only motion is MToon's UV animation takes --time and --sequence with
-// --duration: its clock moves it).
-ClipChoice chooseClips(const Scene& scene, const RenderOptions& options);
+// --duration: its clock moves it; so does a `turntable`'s camera, which needs no --duration).
+ClipChoice chooseClips(const Scene& scene, const RenderOptions& options, bool turntable);
 
 // Poses every model of `scene` by `clips` at `time` seconds, and sets its clock to `time`.
 void poseClips(Scene& scene, const ClipChoice& clips, float time);

@@ -68,7 +68,7 @@ void applyToonFiles(const RenderOptions& options, Scene& scene, ToonSettings& to
   }
 }
 
-Camera turntableCamera(const Camera& framed, float seconds, float time) {
+Camera Turntable::at(float time) const {
   // The angle from the fraction of a turn, so that whole turns land exactly on the start.
   const float turns = time / seconds;
   return orbitAboutUp(framed, 360.0f * (turns - std::floor(turns)));
@@ -76,12 +76,12 @@ Camera turntableCamera(const Camera& framed, float seconds, float time) {
 
 namespace {
 
-// Keeps the framed camera, then turns the scene's to --time's angle of the turntable.
-void turnTheTable(RenderScene& built, const RenderOptions& options) {
-  built.framedCamera = built.scene.camera;
-  if (built.turntable)
-    built.scene.camera =
-        turntableCamera(built.framedCamera, *built.turntable, options.time.value_or(0.0f));
+// `seconds` a turn (none: no turntable) from the framed camera, and the scene's camera
+// turned to --time's angle.
+void turnTheTable(RenderScene& built, std::optional<float> seconds, const RenderOptions& options) {
+  if (!seconds) return;
+  built.turntable = Turntable{.framed = built.scene.camera, .seconds = *seconds};
+  built.scene.camera = built.turntable->at(options.time.value_or(0.0f));
 }
 
 }  // namespace
@@ -94,14 +94,12 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
   result.toon = options.toon;
   result.shadows = options.shadows;
 
-  result.turntable = options.turntable;
   if (!options.scene.empty()) {
     SceneDescription description = loadSceneFile(options.scene);
-    // The file's turntable unless --turntable gives one; the clips are chosen knowing it.
-    if (!result.turntable) result.turntable = description.turntable;
-    RenderOptions withTurntable = options;
-    withTurntable.turntable = result.turntable;
-    poseClips(description.scene, chooseClips(description.scene, withTurntable),
+    // The file's turntable unless --turntable gives one.
+    const std::optional<float> turntable =
+        options.turntable ? options.turntable : description.turntable;
+    poseClips(description.scene, chooseClips(description.scene, options, turntable.has_value()),
               options.time.value_or(0.0f));
     reframe(description, aspect);
     result.scene = std::move(description.scene);
@@ -112,7 +110,7 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
     if (options.given.contains("--background")) result.scene.background = options.background;
     applyToonFiles(options, result.scene, result.toon, result.outline,
                    chosenToonOptions(description, options.given));
-    turnTheTable(result, options);
+    turnTheTable(result, turntable, options);
     return result;
   }
 
@@ -131,7 +129,8 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
     std::optional<Mesh> mesh = makeBuiltinMesh(options.model.substr(prefix.size()), options.detail);
     if (!mesh) throw Error("unknown built-in model '" + options.model + "'");
     result.scene = makeSingleModelScene(std::move(*mesh), material, light, aspect);
-    chooseClips(result.scene, options);  // a built-in does not move: the flags are refused
+    // A built-in does not move: the animation flags are refused but with a turntable.
+    chooseClips(result.scene, options, options.turntable.has_value());
   } else {
     LoadedModel model = loadModelFile(options.model);
     result.warnings = std::move(model.warnings);
@@ -140,7 +139,8 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
     std::optional<Material> override;
     if (options.given.contains("--material-diffuse")) override = material;
     addModel(scene, std::move(model), glm::mat4(1.0f), override);
-    poseClips(scene, chooseClips(scene, options), options.time.value_or(0.0f));
+    poseClips(scene, chooseClips(scene, options, options.turntable.has_value()),
+              options.time.value_or(0.0f));
     const Bounds bounds = objectBounds(scene, 0, static_cast<std::uint32_t>(scene.objects.size()));
     // Files come in any unit: unless asked, put the light where (2, 2, 3) is for a
     // built-in, relative to the model's size, so it is never inside the model.
@@ -153,7 +153,7 @@ RenderScene buildRenderScene(const RenderOptions& options, float aspect) {
   }
   result.scene.background = options.background;
   applyToonFiles(options, result.scene, result.toon, result.outline);
-  turnTheTable(result, options);
+  turnTheTable(result, options.turntable, options);
   return result;
 }
 

@@ -4,6 +4,7 @@
 // caller to print; errors are celvk::Error naming the file.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,15 @@
 
 namespace celvk {
 
+// A camera turntable: `framed` (the camera as framed) orbited once every `seconds`.
+struct Turntable {
+  Camera framed;
+  float seconds = 1.0f;
+  // The camera at `time` seconds: `framed` turned 360 * time / seconds degrees about its up
+  // axis (camera.h's orbitAboutUp), whole turns landing exactly on `framed`.
+  Camera at(float time) const;
+};
+
 struct RenderScene {
   Scene scene;
   Shading shading = Shading::Cel;
@@ -22,8 +32,7 @@ struct RenderScene {
   ToonSettings toon;
   ShadowSettings shadows;
   std::vector<std::string> warnings;
-  Camera framedCamera;  // the camera as framed, before the turntable turns it (scene.camera)
-  std::optional<float> turntable;  // --turntable, else the scene file's camera "turntable"
+  std::optional<Turntable> turntable;  // --turntable, else the scene file's camera "turntable"
 };
 
 // What a scene file may choose and the command line override.
@@ -61,12 +70,8 @@ ChosenToonOptions chosenToonOptions(const SceneDescription& description,
 void applyToonFiles(const RenderOptions& options, Scene& scene, ToonSettings& toon,
                     OutlineSettings& outline, const ChosenToonOptions& chosen = {});
 
-// The camera of a turntable of `seconds` a turn at `time` seconds: `framed` orbited
-// 360 * time / seconds degrees about its up axis (camera.h's orbitAboutUp).
-Camera turntableCamera(const Camera& framed, float seconds, float time);
-
 // `aspect` is the output's width / height, for framing. With --turntable the camera is
-// turned to --time's angle (turntableCamera).
+// turned to --time's angle (Turntable::at).
 RenderScene buildRenderScene(const RenderOptions& options, float aspect);
 
 }  // namespace celvk

@@ -82,19 +82,16 @@ void renderClip(const celvk::Context& context, const celvk::ShadingPipelines& pi
                 celvk::GpuScene& gpuScene, celvk::RenderScene& built,
                 const celvk::RenderOptions& options) {
   using namespace celvk;
-  // A scene file's turntable counts as --turntable.
-  RenderOptions sequence = options;
-  sequence.turntable = built.turntable;
-  const ClipChoice clips = chooseClips(built.scene, sequence);
+  const ClipChoice clips = chooseClips(built.scene, options, built.turntable.has_value());
   Progress progress(std::cerr, progressStyleFor(options.quiet, STDERR_FILENO), "frame");
   const std::uint32_t frames =
-      renderSequence(context, pipelines, gpuScene, built.scene, built.framedCamera, clips,
+      renderSequence(context, pipelines, gpuScene, built.scene, built.turntable, clips,
                      {.shading = built.shading,
                       .levels = built.levels,
                       .outline = built.outline,
                       .toon = built.toon,
                       .shadows = built.shadows},
-                     sequence, [&](std::uint32_t done, std::uint32_t total) {
+                     options, [&](std::uint32_t done, std::uint32_t total) {
                        stopIfSignalled("after " + std::to_string(done) + " frames of the sequence");
                        progress.update(done, total);
                      });

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "apps/common/render_scene.h"
 #include "apps/common/usage_error.h"
 #include "engine/io/image_file.h"
 #include "engine/render/gpu_scene.h"
@@ -32,18 +31,17 @@ void checkSequenceFolder(const RenderOptions& options) {
 }
 
 std::uint32_t renderSequence(const Context& context, const ShadingPipelines& pipelines,
-                             GpuScene& gpuScene, Scene& scene, const Camera& framedCamera,
-                             const ClipChoice& clips, const FrameSettings& settings,
-                             const RenderOptions& options,
+                             GpuScene& gpuScene, Scene& scene,
+                             const std::optional<Turntable>& turntable, const ClipChoice& clips,
+                             const FrameSettings& settings, const RenderOptions& options,
                              const std::function<void(std::uint32_t, std::uint32_t)>& between) {
   const float start = options.time.value_or(0.0f);
   // A turntable without --duration is one turn that loops: frames at start + i / fps up to,
   // not including, the turn's end, which would repeat the first. Otherwise frames up to and
   // including the end (a float's rounding allowed).
-  const bool oneTurn = options.turntable && !options.duration;
+  const bool oneTurn = turntable && !options.duration;
   const float duration = options.duration.value_or(
-      options.turntable ? *options.turntable
-                        : std::max(chosenDuration(scene, clips) - start, 0.0f));
+      turntable ? turntable->seconds : std::max(chosenDuration(scene, clips) - start, 0.0f));
   const auto count =
       oneTurn ? std::max<std::uint32_t>(
                     1, static_cast<std::uint32_t>(std::lround(duration * float(options.fps))))
@@ -63,7 +61,7 @@ std::uint32_t renderSequence(const Context& context, const ShadingPipelines& pip
       const float time = start + float(i) / float(options.fps);
       poseClips(scene, clips, time);
       // The camera as a still at this time has it (buildRenderScene), to the bit.
-      if (options.turntable) scene.camera = turntableCamera(framedCamera, *options.turntable, time);
+      if (turntable) scene.camera = turntable->at(time);
       const RgbaImage image = renderer.renderToImage(gpuScene, scene, settings);
       char name[32];
       std::snprintf(name, sizeof(name), "frame_%04u.png", i);

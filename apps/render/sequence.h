@@ -7,6 +7,7 @@
 
 #include "apps/common/clip_choice.h"
 #include "apps/common/render_options.h"
+#include "apps/common/render_scene.h"
 #include "engine/scene/scene.h"
 
 namespace celvk {
@@ -20,16 +21,16 @@ struct FrameSettings;
 // in a writable folder.
 void checkSequenceFolder(const RenderOptions& options);
 
-// Renders --fps frames a second from --time over --duration (else one --turntable turn,
-// its end left out so that it loops, else to the end of the longest clip); with --turntable
-// each frame's camera is `framedCamera` turned to its time into options.sequence as frame_0000.png
-// ...; returns the frame count. `between(done, total)` is called before each frame and after the
-// last, with the frames written so far and the count, and may throw; the folder appears only when
-// every frame is written.
+// Renders --fps frames a second from --time over --duration (else one `turntable` turn, its
+// end left out so that it loops, else to the end of the longest clip) into options.sequence
+// as frame_0000.png ...; returns the frame count. With a turntable each frame's camera is
+// its camera at that frame's time. `between(done, total)` is called before each frame and
+// after the last, with the frames written so far and the count, and may throw; the folder
+// appears only when every frame is written.
 std::uint32_t renderSequence(const Context& context, const ShadingPipelines& pipelines,
-                             GpuScene& gpuScene, Scene& scene, const Camera& framedCamera,
-                             const ClipChoice& clips, const FrameSettings& settings,
-                             const RenderOptions& options,
+                             GpuScene& gpuScene, Scene& scene,
+                             const std::optional<Turntable>& turntable, const ClipChoice& clips,
+                             const FrameSettings& settings, const RenderOptions& options,
                              const std::function<void(std::uint32_t, std::uint32_t)>& between);
 
 }  // namespace celvk

@@ -110,9 +110,10 @@ std::vector<std::string> houseProblems(const fs::path& root) {
     for (const Layer& candidate : layers())
       if (startsWith(name, candidate.folder)) layer = &candidate;
     const bool windowed = startsWith(name, "apps/demo/") || startsWith(name, "tests/demo/");
+    const bool cpp = isCppSource(file);  // GLSL includes beside the stage; scripts have none
     while (std::getline(in, line)) {
       ++number;
-      if (!isCppSource(file)) continue;  // GLSL includes beside the stage; scripts have none
+      if (!cpp) continue;
       const Include include = parseInclude(line);
       const std::string& target = include.target;
       if (target.empty()) continue;
