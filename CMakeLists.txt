@@ -40,6 +40,15 @@ endif()
 if(NOT OpenImageIO_FOUND)
   celvk_missing("pkg-config module OpenImageIO" libopenimageio-dev)
 endif()
+# Animated WebP (io/animated_image.cpp): libwebp's WebPAnimEncoder (libwebpmux) writes it,
+# WebPAnimDecoder (libwebpdemux) reads it back with its frame times, which OpenImageIO 2.4
+# does not report.
+if(PkgConfig_FOUND)
+  pkg_check_modules(webp QUIET IMPORTED_TARGET libwebpmux libwebpdemux)
+endif()
+if(NOT webp_FOUND)
+  celvk_missing("pkg-config modules libwebpmux and libwebpdemux" libwebp-dev)
+endif()
 celvk_require_program(glslang-tools GLSLANG_VALIDATOR glslangValidator)
 celvk_require_program(spirv-tools SPIRV_VAL spirv-val)
 # celvk-demo: GLFW, Xlib and MIT-SHM (apps/demo/x11_present.h), and XRandR, which

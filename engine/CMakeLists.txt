@@ -2,6 +2,7 @@
 # No windowing here: everything runs headless.
 add_library(celvk_engine STATIC
   core/atomic_file.cpp
+  core/file_bytes.cpp
   core/barriers.cpp
   core/check.cpp
   core/context.cpp
@@ -22,6 +23,8 @@ add_library(celvk_engine STATIC
   io/gltf_mtoon.cpp
   io/gltf_primitives.cpp
   io/image_file.cpp
+  io/animated_image.cpp
+  io/oiio_library.cpp
   io/model_file.cpp
   io/obj_loader.cpp
   io/profile_report.cpp
@@ -66,7 +69,8 @@ add_library(celvk_engine STATIC
 target_include_directories(celvk_engine PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(celvk_engine PUBLIC Vulkan::Vulkan glm::glm PRIVATE PNG::PNG ${CMAKE_DL_LIBS}
   nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
-  glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+  glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+  PkgConfig::webp)
 # Debian's glslang is built without RTTI, so its classes have no typeinfo; UBSan's vptr
 # check (the asan preset) would reference it from the compiler's glslang-facing code.
 set_source_files_properties(core/glsl_compiler.cpp PROPERTIES COMPILE_OPTIONS "-fno-rtti")

@@ -15,6 +15,8 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools glslang-dev spirv-tools
   # libraries
   libglm-dev libglfw3-dev libtinygltf-dev libtinyobjloader-dev libopenimageio-dev libpng-dev
+  # animated WebP output (libwebp's WebPAnimEncoder)
+  libwebp-dev
   # Xlib and MIT-SHM for the demo's software present path (apps/demo/x11_present.h);
   # XRandR, which GLFW/glfw3native.h includes (only a Recommends of libglfw3-dev)
   libx11-dev libxext-dev libxrandr-dev

@@ -81,6 +81,7 @@ set(CELVK_TEST_ENVIRONMENT "XDG_CACHE_HOME=${CELVK_TEST_OUTPUT_DIR}/xdg-cache")
 
 add_executable(celvk_unit_tests
   unit/animation_test.cpp
+  unit/animated_image_test.cpp
   unit/gltf_animation_test.cpp
   unit/bench_test.cpp
   unit/builtin_meshes_test.cpp

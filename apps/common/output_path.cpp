@@ -13,6 +13,9 @@ void checkWritableOutput(const std::string& flag, const std::filesystem::path& p
     throw UsageError(flag + ": folder " + folder.string() + " does not exist");
   if (std::filesystem::is_directory(path))
     throw UsageError(flag + ": " + path.string() + " is a folder");
+  if (std::filesystem::exists(path) && !std::filesystem::is_regular_file(path))
+    throw UsageError(flag + ": " + path.string() +
+                     " is not a regular file (a device, pipe or socket)");
   if (::access(folder.c_str(), W_OK) != 0)
     throw UsageError(flag + ": folder " + folder.string() + " is not writable");
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "apps/common/parse.h"
+#include "engine/io/animated_image.h"
 #include "engine/io/profile_report.h"
 #include "engine/render/hull_outline_pass.h"
 #include "engine/scene/builtin_meshes.h"
@@ -535,12 +536,22 @@ const std::vector<Flag>& renderFlags() {
                             formatNumber(kMaxAnimationTime));
          o.time = *time;
        }},
-      {"--sequence", "DIR",
-       "write the animation as DIR/frame_0000.png ... (a new folder, whole or not at all)",
+      {"--sequence", "DIR|FILE.gif|FILE.webp",
+       "write the animation as DIR/frame_0000.png ... (a new folder) or as one animated GIF or "
+       "WebP that loops forever; whole or not at all",
        [](auto& o) { return o.sequence.empty() ? std::string("off") : o.sequence; },
        [](RenderOptions& o, const std::string& flag, const std::string& value) {
-         if (value.empty()) throw UsageError(flag + ": the folder name is empty");
+         if (value.empty()) throw UsageError(flag + ": the name is empty");
          o.sequence = value;
+       }},
+      {"--quality", "Q",
+       "--sequence FILE.webp: lossy at quality Q in 0..100 (smaller files) instead of lossless",
+       [](auto& o) { return o.quality ? formatNumber(*o.quality) : std::string("lossless"); },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         const std::optional<float> quality = parseFloat(value);
+         if (!quality || !(*quality >= 0.0f && *quality <= 100.0f))
+           throw UsageError(flag + ": '" + value + "' is not a number in 0..100");
+         o.quality = *quality;
        }},
       {"--fps", "N", "frames per second of --sequence",
        [](auto& o) { return std::to_string(o.fps); },
@@ -602,16 +613,21 @@ RenderOptions parseRenderOptions(const std::vector<std::string>& arguments) {
       throw UsageError("--size: --compare needs a width of at least 2 pixels");
   }
   if (options.sequence.empty()) {
-    for (const char* needsSequence : {"--fps", "--duration"})
+    for (const char* needsSequence : {"--fps", "--duration", "--quality"})
       if (options.given.contains(needsSequence))
-        throw UsageError(std::string(needsSequence) + ": only with --sequence DIR");
+        throw UsageError(std::string(needsSequence) +
+                         ": only with --sequence DIR|FILE.gif|FILE.webp");
   } else {
     for (const char* conflicting : {"--compare", "--frames", "--warmup", "--profile"})
       if (options.given.contains(conflicting))
         throw UsageError(std::string(conflicting) +
                          ": not used with --sequence (it renders each frame once)");
     if (options.given.contains("--out"))
-      throw UsageError("--out: not used with --sequence (the frames go into its folder)");
+      throw UsageError("--out: not used with --sequence (it names where the frames go)");
+    if (options.quality && animatedImageFormatFor(options.sequence) != AnimatedImageFormat::WebP)
+      throw UsageError(
+          "--quality: only with --sequence FILE.webp (a GIF's palette and PNG frames have no "
+          "quality setting)");
   }
   checkFlagConflicts(options.given);
   return options;

@@ -63,7 +63,8 @@ struct RenderOptions {
   // Animation (scene/rig.h). With neither --animation nor --time, the files' rest poses.
   std::string animation;          // --animation NAME|INDEX; empty: the first
   std::optional<float> time;      // --time SECONDS into the clip
-  std::string sequence;           // --sequence DIR: the clip as numbered PNGs
+  std::string sequence;           // --sequence DIR|FILE.gif|FILE.webp: PNG frames or one file
+  std::optional<float> quality;   // --quality Q: lossy WebP at Q; absent: lossless
   std::uint32_t fps = 24;         // --fps: frames per second of the sequence
   std::optional<float> duration;  // --duration S of the sequence; absent: the clip's
   bool quiet = false;             // --quiet: no progress lines on stderr

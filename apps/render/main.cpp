@@ -24,6 +24,7 @@
 #include "engine/core/out_of_memory.h"
 #include "engine/core/pipeline_cache.h"
 #include "engine/core/shader_module.h"
+#include "engine/io/animated_image.h"
 #include "engine/io/image_file.h"
 #include "engine/render/frame_loop.h"
 #include "engine/render/gpu_scene.h"
@@ -77,7 +78,7 @@ void renderCompare(const celvk::Context& context, const celvk::ShadingPipelines&
   std::cout << std::filesystem::absolute(options.out).string() << "\n";
 }
 
-// --sequence: the clip's frames into a new folder.
+// --sequence: the clip's frames into a new folder or an animated file.
 void renderClip(const celvk::Context& context, const celvk::ShadingPipelines& pipelines,
                 celvk::GpuScene& gpuScene, celvk::RenderScene& built,
                 const celvk::RenderOptions& options) {
@@ -97,20 +98,14 @@ void renderClip(const celvk::Context& context, const celvk::ShadingPipelines& pi
                      });
   std::cout << std::filesystem::absolute(options.sequence).string() << " (" << frames
             << " frames)\n";
-}
-
-// Refuse an unwritable output before spending time on the render.
-void checkWritable(const std::filesystem::path& out) {
-  const std::filesystem::path folder = out.has_parent_path() ? out.parent_path() : ".";
-  if (!std::filesystem::is_directory(folder))
-    throw celvk::UsageError("--out: folder " + folder.string() + " does not exist");
-  if (std::filesystem::is_directory(out))
-    throw celvk::UsageError("--out: " + out.string() + " is a folder");
-  if (std::filesystem::exists(out) && !std::filesystem::is_regular_file(out))
-    throw celvk::UsageError("--out: " + out.string() +
-                            " is not a regular file (a device, pipe or socket)");
-  if (::access(folder.c_str(), W_OK) != 0)
-    throw celvk::UsageError("--out: folder " + folder.string() + " is not writable");
+  if (animatedImageFormatFor(options.sequence) == AnimatedImageFormat::Gif && !options.quiet &&
+      gifFrameDelay(options.fps) * options.fps != 100) {
+    char played[16];
+    std::snprintf(played, sizeof(played), "%.3g", 100.0 / gifFrameDelay(options.fps));
+    std::cerr << "celvk-render: note: a GIF's frame delays are hundredths of a second, so "
+              << options.fps << " fps plays at " << played
+              << " fps (10, 20, 25 and 50 play exactly)\n";
+  }
 }
 
 // The frames of one picture (and the profile's), then the PNG.
@@ -152,10 +147,11 @@ void renderFrames(const celvk::Context& context, const celvk::ShadingPipelines& 
 
 int run(const celvk::RenderOptions& options) {
   using namespace celvk;
+  // An unwritable output is refused before any time goes into the render.
   if (options.sequence.empty())
-    checkWritable(options.out);
+    checkWritableOutput("--out", options.out);
   else
-    checkSequenceFolder(options);
+    checkSequenceTarget(options);
   if (!options.profile.empty()) checkWritableOutput("--profile", options.profile);
 
   ContextOptions contextOptions = defaultContextOptions();

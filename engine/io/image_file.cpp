@@ -5,21 +5,18 @@
 // linked into the process, its 260 libraries cost every run 0.6 s and 130 MiB before main.
 #include "engine/io/image_file.h"
 
-#include <dlfcn.h>
 #include <png.h>
 
 #include <csetjmp>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <iterator>
-#include <mutex>
 #include <string_view>
 
 #include "engine/core/atomic_file.h"
 #include "engine/core/check.h"
+#include "engine/core/file_bytes.h"
 #include "engine/io/gltf_images.h"
-#include "engine/io/oiio_module.h"
+#include "engine/io/oiio_library.h"
 
 namespace celvk {
 namespace {
@@ -67,40 +64,6 @@ bool encodePng(png_structp png, png_infop info, const RgbaImage& image, png_byte
   return true;
 }
 
-std::string fileBytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read image " + path.string() + ": " + std::strerror(errno));
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw Error("cannot read image " + path.string() + ": read error");
-  return bytes;
-}
-
-// OpenImageIO's module, loaded once; null with `why` when it cannot be.
-struct OiioModule {
-  ReadRgba8Function read = nullptr;
-  FreeRgba8Function free = nullptr;
-  std::string why;
-};
-
-const OiioModule& oiioModule() {
-  static OiioModule module;
-  static std::once_flag once;
-  std::call_once(once, [] {
-    void* handle = dlopen(CELVK_OIIO_MODULE, RTLD_NOW | RTLD_LOCAL);
-    if (!handle) {
-      module.why = std::string("cannot load OpenImageIO's module: ") + dlerror();
-      return;
-    }
-    module.read = reinterpret_cast<ReadRgba8Function>(dlsym(handle, kReadRgba8Symbol));
-    module.free = reinterpret_cast<FreeRgba8Function>(dlsym(handle, kFreeRgba8Symbol));
-    if (!module.read || !module.free) {
-      module.read = nullptr;
-      module.why = std::string(CELVK_OIIO_MODULE) + " lacks its entry points";
-    }
-  });
-  return module;
-}
-
 // The format `bytes` start like, among those stb_image reads by signature; null for others
 // (TGA has none).
 const char* stbFormat(std::string_view bytes) {
@@ -117,12 +80,12 @@ const char* stbFormat(std::string_view bytes) {
 }
 
 RgbaImage readWithOpenImageIO(const std::filesystem::path& path) {
-  const OiioModule& module = oiioModule();
-  if (!module.read) throw Error("cannot read image " + path.string() + ": " + module.why);
+  const OiioLibrary& module = oiioLibrary();
+  if (!module.loaded()) throw Error("cannot read image " + path.string() + ": " + module.why);
   Rgba8Result result{};
-  module.read(path.c_str(), &result);
+  module.readRgba8(path.c_str(), &result);
   if (result.error[0] != '\0') {
-    module.free(&result);
+    module.freeRgba8(&result);
     throw Error("cannot read image " + path.string() + ": " + result.error);
   }
   RgbaImage image;
@@ -132,10 +95,10 @@ RgbaImage readWithOpenImageIO(const std::filesystem::path& path) {
     image.pixels.assign(result.pixels,
                         result.pixels + std::size_t(result.width) * result.height * 4);
   } catch (...) {
-    module.free(&result);
+    module.freeRgba8(&result);
     throw;
   }
-  module.free(&result);
+  module.freeRgba8(&result);
   return image;
 }
 
@@ -166,7 +129,7 @@ void writePng(const std::filesystem::path& path, const RgbaImage& image) {
 }
 
 RgbaImage readImage(const std::filesystem::path& path) {
-  const std::string bytes = fileBytes(path);
+  const std::string bytes = readFileBytes(path, "image ");
   const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
   if (bytes.empty()) throw Error("cannot read image " + path.string() + ": the file is empty");
   if (const std::optional<gltf::ImageSize> size = gltf::peekImageSize(data, bytes.size());

@@ -2,6 +2,7 @@
 // output path, and no output file (or leftover temporary) when anything is wrong.
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/io/animated_image.h"
 #include "engine/io/image_file.h"
 #include "tests/support/run_program.h"
 #include "tests/support/test_output.h"
@@ -32,9 +34,12 @@ class RenderCliTest : public ::testing::Test {
   }
 
   // A bad value: exit code 2, one line on stderr naming `flag`, no output file at all.
-  void expectUsageError(const std::string& arguments, const std::string& flag) const {
+  // `arguments` name an output themselves with `ownOutput` (--sequence), else --out is added.
+  void expectUsageError(const std::string& arguments, const std::string& flag,
+                        bool ownOutput = false) const {
     const std::filesystem::path target = folder_ / "never.png";
-    const ProcessResult result = runRender(arguments + " --out '" + target.string() + "'");
+    const ProcessResult result =
+        runRender(ownOutput ? arguments : arguments + " --out '" + target.string() + "'");
     EXPECT_EQ(result.exitCode, 2) << arguments << "\n" << result.err;
     EXPECT_NE(result.err.find(flag), std::string::npos) << result.err;
     EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
@@ -255,6 +260,66 @@ TEST_F(RenderCliTest, TurntableSequenceIsOneTurnOfStills) {
   std::filesystem::remove_all(frames);
   for (const auto& file : {plain, half, last, whole}) std::filesystem::remove(file);
   expectUsageError(base + "--turntable 0", "--turntable: '0' is not a number of seconds");
+}
+
+// --sequence FILE.gif / FILE.webp: the same turn as the PNG frames in one file that loops
+// forever, WebP (lossless) to the byte, GIF within its dithered palette; the file is all
+// that is left in the folder.
+TEST_F(RenderCliTest, TurntableAsGifAndWebpMatchesThePngFrames) {
+  const std::string base =
+      "--validation --size 48x48 --model builtin:knot --turntable 2 "
+      "--fps 4 --quiet --sequence ";
+  const std::filesystem::path frames = folder_ / "turn", gif = folder_ / "turn.gif",
+                              webp = folder_ / "turn.webp";
+  for (const auto& target : {frames, gif, webp}) {
+    const ProcessResult result = runRender(base + "'" + target.string() + "'");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_EQ(result.err, "") << "no note (4 fps is 25 hundredths), no validation message";
+    EXPECT_EQ(result.out, std::filesystem::absolute(target).string() + " (8 frames)\n");
+  }
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder_), {}), 3)
+      << "a temporary file was left beside the outputs";
+  const AnimatedImage fromWebp = readAnimatedImage(webp), fromGif = readAnimatedImage(gif);
+  for (const AnimatedImage* animation : {&fromWebp, &fromGif}) {
+    EXPECT_EQ(animation->width, 48u);
+    EXPECT_EQ(animation->height, 48u);
+    EXPECT_NEAR(animation->fps, 4.0, 1e-6);
+    EXPECT_EQ(animation->loopCount, 0);
+    ASSERT_EQ(animation->frames.size(), 8u);
+  }
+  for (std::uint32_t k = 0; k < 8; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "frame_%04u.png", k);
+    const RgbaImage png = readImage(frames / name);
+    EXPECT_EQ(fromWebp.frames[k].pixels, png.pixels) << "frame " << k;
+    double total = 0.0;
+    for (std::size_t i = 0; i < png.pixels.size(); ++i)
+      total += std::abs(int(fromGif.frames[k].pixels[i]) - int(png.pixels[i]));
+    EXPECT_LT(total / double(png.pixels.size()), 3.0) << "frame " << k;
+  }
+
+  // A note says what rate a GIF really plays at; --quiet drops it.
+  std::filesystem::remove(gif);
+  const ProcessResult thirty =
+      runRender("--size 16x16 --model builtin:knot --turntable 0.1 --fps 30 --sequence '" +
+                gif.string() + "'");
+  ASSERT_EQ(thirty.exitCode, 0) << thirty.err;
+  EXPECT_NE(thirty.err.find("celvk-render: note: a GIF's frame delays are hundredths of a "
+                            "second, so 30 fps plays at 33.3 fps"),
+            std::string::npos)
+      << thirty.err;
+  std::filesystem::remove_all(frames);
+  for (const auto& file : {gif, webp}) std::filesystem::remove(file);
+
+  expectUsageError("--sequence '" + (folder_ / "turn.mp4").string() + "'",
+                   "--sequence: cannot write .mp4 files; name a .gif or .webp file, or a folder",
+                   true);
+  expectUsageError("--quality 50 --sequence '" + gif.string() + "'",
+                   "--quality: only with --sequence FILE.webp", true);
+  expectUsageError("--quality 101 --sequence '" + webp.string() + "'",
+                   "--quality: '101' is not a number in 0..100", true);
+  expectUsageError("--sequence '" + (folder_ / "missing" / "t.gif").string() + "'",
+                   "--sequence: folder ", true);
 }
 
 // A model whose only motion is MToon's UV animation (a texture scrolling half its width a

@@ -1,7 +1,7 @@
 // Faults as a user meets them, through the built celvk-render: no Vulkan driver or device,
 // missing or corrupt SPIR-V, a model beyond the device's limits, an output that cannot be
-// written (read-only folder, a device node, a full disk), running out of memory and
-// SIGINT / SIGTERM mid-render.
+// written (read-only folder, a device node, a full disk, also under an animated GIF),
+// running out of memory and SIGINT / SIGTERM mid-render.
 // Each must give one line on stderr, a non-zero exit code and no output file (nor a
 // leftover temporary file) at all.
 #include <fcntl.h>
@@ -211,6 +211,27 @@ TEST_F(FaultCliTest, FullDisk) {
   const ProcessResult result =
       renderIntoMount(mount, "size=16k", "--size 1024x1024 --out '" + target.string() + "'",
                       listing, folder_.string() + "-full");
+  ASSERT_NE(result.exitCode, 99) << "mounting failed: " << result.err;
+  EXPECT_EQ(result.exitCode, 1) << result.err;
+  EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+  EXPECT_TRUE(contains(result.err, "cannot write " + target.string())) << result.err;
+  EXPECT_EQ(slurp(listing), "") << "the full disk kept a partial or temporary file";
+  EXPECT_EQ(result.out, "") << "printed a path it did not write";
+  std::filesystem::remove(listing);
+}
+
+// An animated GIF that outgrows the disk: its frames are all encoded, the write fails, and
+// neither the file nor a temporary one is left.
+TEST_F(FaultCliTest, FullDiskUnderAnAnimation) {
+  if (!privateMountsAvailable()) GTEST_SKIP() << "unshare --user --mount is not permitted here";
+  const std::filesystem::path mount = folder_ / "mnt";
+  const std::filesystem::path listing = folder_.string() + ".listing";
+  std::filesystem::create_directories(mount);
+  const std::filesystem::path target = mount / "turn.gif";
+  const ProcessResult result = renderIntoMount(
+      mount, "size=16k",
+      "--size 192x192 --turntable 1 --fps 8 --quiet --sequence '" + target.string() + "'", listing,
+      folder_.string() + "-full");
   ASSERT_NE(result.exitCode, 99) << "mounting failed: " << result.err;
   EXPECT_EQ(result.exitCode, 1) << result.err;
   EXPECT_EQ(lineCount(result.err), 1u) << result.err;
