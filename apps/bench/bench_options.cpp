@@ -230,6 +230,11 @@ const std::vector<Flag>& flags() {
        "neither load nor save the pipeline cache in $XDG_CACHE_HOME/celvk (or ~/.cache/celvk)",
        [](const BenchOptions& o) { return std::string(o.pipelineCache ? "off" : "on"); },
        [](BenchOptions& o, auto&, auto&) { o.pipelineCache = false; }},
+      {"--quiet", "",
+       "no progress on stderr (by default one line rewritten on a terminal, else a line every "
+       "tenth of the sweep)",
+       [](const BenchOptions& o) { return std::string(o.quiet ? "on" : "off"); },
+       [](BenchOptions& o, auto&, auto&) { o.quiet = true; }},
       {"--help", "", "print this help and exit", [](auto&) { return std::string(); },
        [](BenchOptions& o, auto&, auto&) { o.help = true; }},
   };

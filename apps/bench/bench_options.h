@@ -62,6 +62,7 @@ struct BenchOptions {
   bool quick = false;
   bool validation = false;
   bool pipelineCache = true;  // false (--no-pipeline-cache): no pipeline cache file
+  bool quiet = false;         // --quiet: no progress on stderr
   bool help = false;
 };
 

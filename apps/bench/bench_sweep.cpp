@@ -99,7 +99,7 @@ const TimingSeries* BenchMeasurement::find(std::string_view name) const {
   return nullptr;
 }
 
-BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
+BenchRun runBench(const BenchOptions& options, std::ostream& messages, ProgressStyle style) {
   BenchRun run;
   run.loadBefore = loadAverage();
   const CpuClock start = CpuClock::now();
@@ -190,7 +190,7 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
     renderOptions.model = file;
     RenderScene built = buildRenderScene(renderOptions, 1.0f);
     for (const std::string& warning : built.warnings)
-      progress << "celvk-bench: warning: " << warning << std::endl;
+      messages << "celvk-bench: warning: " << warning << std::endl;
     MeshSetup& mesh = meshes.emplace_back();
     mesh.label = std::filesystem::path(file).filename().string();
     mesh.family = mesh.label;
@@ -221,6 +221,7 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
   std::vector<Cell> cells(configurations);
   const std::size_t steps = configurations * options.rounds;
   std::size_t step = 0;
+  Progress progress(messages, style, "configuration");
   for (std::uint32_t round = 0; round < options.rounds; ++round) {
     for (std::size_t m = 0; m < meshes.size(); ++m) {
       MeshSetup& mesh = meshes[m];
@@ -245,20 +246,20 @@ BenchRun runBench(const BenchOptions& options, std::ostream& progress) {
           cell.frames.insert(cell.frames.end(), result.frames.begin(), result.frames.end());
           cell.rounds.push_back(timingSeries(result.frames));
 
-          std::ostringstream line;
-          line << "celvk-bench: [" << ++step << "/" << steps << "] ";
-          if (options.rounds > 1) line << "round " << round + 1 << "/" << options.rounds << " ";
-          line << padded(benchPipelineName(variants[v].pipeline), 10) << " "
-               << padded(sizeLabel(size), 9) << " " << mesh.label << " ("
-               << grouped(mesh.gpuScene->triangleCount()) << " triangles)"
-               << (variants[v].outline ? variants[v].outlineMode == OutlineMode::Hull
-                                             ? " + hull outline"
-                                             : " + outline"
-                                       : "")
-               << (variants[v].shadows ? " + shadows" : "");
+          // What was measured, in short: the whole table comes at the end.
+          std::ostringstream detail;
+          if (options.rounds > 1) detail << "round " << round + 1 << "/" << options.rounds << " ";
+          detail << benchPipelineName(variants[v].pipeline) << " " << sizeLabel(size) << " "
+                 << mesh.label
+                 << (variants[v].outline ? variants[v].outlineMode == OutlineMode::Hull
+                                               ? " + hull outline"
+                                               : " + outline"
+                                         : "")
+                 << (variants[v].shadows ? " + shadows" : "");
           for (const TimingSeries& series : cell.rounds.back())
-            line << ", " << series.name << " " << formatNumber(series.summary.median, 3) << " ms";
-          progress << line.str() << std::endl;
+            if (series.name == "frame")
+              detail << ", frame " << formatNumber(series.summary.median, 2) << " ms";
+          progress.update(std::uint32_t(++step), std::uint32_t(steps), detail.str());
         }
       }
     }

@@ -12,6 +12,7 @@
 #include <vulkan/vulkan.h>
 
 #include "apps/bench/bench_options.h"
+#include "apps/common/progress.h"
 #include "engine/core/timing_stats.h"
 #include "engine/render/gpu_profiler.h"
 #include "engine/render/outline_pass.h"
@@ -72,10 +73,10 @@ struct BenchRun {
   std::vector<BenchMeasurement> measurements;
 };
 
-// Runs the sweep; one progress line per configuration and round (and any model file's
-// loader warnings) go to `progress`. Throws celvk::Error when the device or shaders are
-// unusable or a model file does not load.
-BenchRun runBench(const BenchOptions& options, std::ostream& progress);
+// Runs the sweep. Its progress over the configurations and rounds goes to `messages` in
+// `style` (apps/common/progress.h), with any model file's loader warnings. Throws
+// celvk::Error when the device or shaders are unusable or a model file does not load.
+BenchRun runBench(const BenchOptions& options, std::ostream& messages, ProgressStyle style);
 
 // "640x360"
 std::string sizeLabel(const VkExtent2D& size);

@@ -1,5 +1,7 @@
 // celvk-bench: the pipeline sweep. Thin: parse flags, check the outputs are writable, run
 // the sweep (progress on stderr), print the table and conclusions, write CSV and SVG.
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 #include <new>
@@ -22,7 +24,8 @@ int main(int argc, char** argv) {
     if (!options.csv.empty()) celvk::checkWritableOutput("--csv", options.csv);
     if (!options.svg.empty()) celvk::checkWritableOutput("--svg", options.svg);
 
-    const celvk::BenchRun run = celvk::runBench(options, std::cerr);
+    const celvk::BenchRun run =
+        celvk::runBench(options, std::cerr, celvk::progressStyleFor(options.quiet, STDERR_FILENO));
     std::cout << celvk::benchHeader(run) << "\n"
               << celvk::benchTable(run) << "\n"
               << celvk::benchConclusions(run);

@@ -18,7 +18,7 @@ double steadySeconds() {
 }  // namespace
 
 std::string progressLine(const std::string& unit, std::uint32_t done, std::uint32_t total,
-                         double elapsed) {
+                         double elapsed, const std::string& detail) {
   char text[160];
   std::snprintf(text, sizeof(text), "%s %u/%u, %.1f s", unit.c_str(), done, total, elapsed);
   std::string line = text;
@@ -27,6 +27,7 @@ std::string progressLine(const std::string& unit, std::uint32_t done, std::uint3
     std::snprintf(text, sizeof(text), ", about %.0f s left", std::round(left));
     line += text;
   }
+  if (!detail.empty()) line += ": " + detail;
   return line;
 }
 
@@ -47,9 +48,9 @@ Progress::~Progress() {
   if (lineOpen_) out_ << "\n" << std::flush;
 }
 
-void Progress::update(std::uint32_t done, std::uint32_t total) {
+void Progress::update(std::uint32_t done, std::uint32_t total, const std::string& detail) {
   if (style_ == ProgressStyle::Quiet || total == 0 || done == 0) return;
-  const std::string line = progressLine(unit_, done, total, clock_() - start_);
+  const std::string line = progressLine(unit_, done, total, clock_() - start_, detail);
   if (style_ == ProgressStyle::InPlace) {
     out_ << "\r" << line << "\x1b[K" << std::flush;  // carriage return, then clear the rest
     lineOpen_ = done < total;

@@ -1,7 +1,7 @@
 // Progress of a long run, on stderr: on a terminal one line rewritten in place
 // ("frame 37/240, 12.4 s, about 68 s left"), otherwise a line every tenth of the way, and
-// nothing with --quiet. celvk-render's --sequence reports through it. Owns the wording and
-// when a line is due; what counts as a step is the caller's.
+// nothing with --quiet. celvk-render's --sequence and celvk-bench's sweep report through
+// it. Owns the wording and when a line is due; what counts as a step is the caller's.
 #pragma once
 
 #include <cstdint>
@@ -13,9 +13,9 @@ namespace celvk {
 
 // "frame 37/240, 12.4 s, about 68 s left": `done` of `total` `unit`s after `elapsed`
 // seconds, and the time left at the rate so far (none before the first is done, nor after
-// the last).
+// the last); then ": `detail`" when there is one (what the last step was).
 std::string progressLine(const std::string& unit, std::uint32_t done, std::uint32_t total,
-                         double elapsed);
+                         double elapsed, const std::string& detail = "");
 
 enum class ProgressStyle {
   Quiet,    // nothing
@@ -35,8 +35,9 @@ class Progress {
   Progress& operator=(const Progress&) = delete;
   ~Progress();  // ends an in-place line
 
-  // `done` of `total` steps are finished (0 at the start prints nothing).
-  void update(std::uint32_t done, std::uint32_t total);
+  // `done` of `total` steps are finished (0 at the start prints nothing); `detail` says
+  // what the last one was.
+  void update(std::uint32_t done, std::uint32_t total, const std::string& detail = "");
 
  private:
   std::ostream& out_;

@@ -144,9 +144,18 @@ TEST_F(ProfileCliTest, QuickBenchPrintsTableRatiosAndWritesCsvAndSvg) {
       "LP_NUM_THREADS=1");
   ASSERT_EQ(result.exitCode, 0) << result.err;
   EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
-  // Progress, one line per configuration: 2 pipelines x 2 sizes x 2 meshes x outline off, on.
-  EXPECT_NE(result.err.find("[1/16]"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("[16/16]"), std::string::npos) << result.err;
+  // Progress over the 16 configurations (2 pipelines x 2 sizes x 2 meshes x outline off,
+  // on): stderr is a pipe, so a line at each tenth of the way, each saying what it measured.
+  EXPECT_EQ(result.err.find("configuration 1/16,"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("configuration 2/16, "), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("configuration 16/16, "), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("configuration 4/16, "), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find(" left: cel 160x90 knot d=8 + outline, frame "), std::string::npos)
+      << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 10) << result.err;
+  const ProcessResult quiet = run(CELVK_BENCH_EXE, "--quick --quiet --details 8 --sizes 64x64");
+  ASSERT_EQ(quiet.exitCode, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "") << "--quiet prints no progress";
   for (const char* text :
        {"LP_NUM_THREADS 1", "scene/flat", "Each pipeline over flat", "cel within 1.100x of flat",
         "pixels^k", "triangles^k", "Frame with the outline over without it",

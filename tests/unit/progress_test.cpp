@@ -23,6 +23,9 @@ TEST(Progress, TheLineSaysHowFarHowLongAndHowLongIsLeft) {
   EXPECT_EQ(progressLine("frame", 120, 240, 10.0), "frame 120/240, 10.0 s, about 10 s left");
   EXPECT_EQ(progressLine("frame", 240, 240, 20.04), "frame 240/240, 20.0 s");
   EXPECT_EQ(progressLine("frame", 0, 240, 0.0), "frame 0/240, 0.0 s");  // no rate yet
+  // What the last step was, after the times (celvk-bench's configurations).
+  EXPECT_EQ(progressLine("configuration", 3, 4, 3.0, "cel 640x360 knot d=64"),
+            "configuration 3/4, 3.0 s, about 1 s left: cel 640x360 knot d=64");
 }
 
 TEST(Progress, WithoutATerminalALineAtEachTenthOfTheWay) {
