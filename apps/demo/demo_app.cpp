@@ -246,9 +246,10 @@ void DemoApp::handleInput() {
 }
 
 void DemoApp::applyScript() {
-  // A screenshot or capture not yet taken (its look still building) holds the events after it.
+  // A screenshot or capture not yet taken (its look still building), or a recording not yet
+  // written, holds the events after it.
   while (nextScriptEvent_ < script_.size() && script_[nextScriptEvent_].frame <= frame_ &&
-         screenshots_.empty() && captures_.empty()) {
+         screenshots_.empty() && captures_.empty() && !recording_) {
     const ScriptEvent& event = script_[nextScriptEvent_++];
     overlay_.refresh();
     switch (event.kind) {
@@ -276,6 +277,9 @@ void DemoApp::applyScript() {
       case ScriptEvent::Kind::OverlayLayout:
         writeFileAtomically(event.path, overlay_.layoutJson());
         break;
+      case ScriptEvent::Kind::Record:
+        startRecording({.seconds = event.seconds, .fps = event.fps, .path = event.path});
+        break;
       case ScriptEvent::Kind::Quit:
         quit_ = true;
         break;
@@ -298,6 +302,9 @@ void DemoApp::onAction(DemoAction action) {
       break;
     case DemoAction::SaveScene:
       saveScene(overlay_.savePath());
+      break;
+    case DemoAction::Record:
+      startRecording(overlay_.recordRequest());
       break;
     case DemoAction::Screenshot: {
       char name[64];
@@ -457,9 +464,10 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
     views_[i].renderer->recordFrame(commands, gpuScene_, slotIndex, scene.background, settings,
                                     i + 1 == views_.size() ? clock : PassClock{});
   }
-  // Screenshots and captures show the look asked for: they wait (and the script with them,
-  // applyScript) for the frame that draws it.
-  screenshotFrame_ = !looks_.behind() && (!screenshots_.empty() || !captures_.empty());
+  // Screenshots, captures and a recording's frames show the look asked for: they wait (and
+  // the script with them, applyScript) for the frame that draws it.
+  screenshotFrame_ =
+      !looks_.behind() && (!screenshots_.empty() || !captures_.empty() || recording_);
   if (looks_.takeChanged()) lastTitle_ = Clock::time_point{};  // shown in the title at once
   // Screenshots are the picture without the overlay: read back before it is drawn.
   if (screenshotFrame_)
@@ -490,6 +498,7 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
     screenshots_.clear();
     for (const std::string& path : captures_) writeCapture(path);
     captures_.clear();
+    if (recording_) takeRecordingFrame();
   }
 }
 
@@ -633,9 +642,12 @@ int DemoApp::run() {
     buildOverlay();
     prepareViews(presentExtent());
     if (options_.benchmark && frame_ == options_.render.warmup) measureStart = Clock::now();
-    // The clip plays in real time; a long stall (a pipeline build) jumps at most 0.1 s.
+    // The clip plays in real time; a long stall (a pipeline build) jumps at most 0.1 s. A
+    // recording's frame k is at k / fps on its own clock, however long each frame takes.
     const Clock::time_point now = Clock::now();
-    if (lastAdvance)
+    if (recording_)
+      controller_.setClock(float(recording_->taken) / float(recording_->fps));
+    else if (lastAdvance)
       controller_.advance(float(std::min(millisecondsBetween(*lastAdvance, now) / 1000.0, 0.1)));
     lastAdvance = now;
     renderFrame(slot, slotIndex);
@@ -644,11 +656,13 @@ int DemoApp::run() {
     if (frame_ == 1 && (!options_.benchmark || !script_.empty())) prefetchLikelyPipelines();
     updateTitle();
     if (options_.exitAfter > 0 && frame_ >= options_.exitAfter &&
-        nextScriptEvent_ >= script_.size() && screenshots_.empty() && captures_.empty())
+        nextScriptEvent_ >= script_.size() && screenshots_.empty() && captures_.empty() &&
+        !recording_)
       break;
     if (options_.benchmark && frame_ >= benchmarkFrames) break;
   }
   collectAll();
+  if (recording_) abandonRecording("the demo ended");
   if (options_.benchmark) {
     if (frame_ < benchmarkFrames) {
       std::cerr << "celvk-demo: benchmark stopped after " << frame_ << " of " << benchmarkFrames

@@ -1,6 +1,7 @@
 // What the demo shows and writes beside the frame: the tuning overlay's frame and what its
-// buttons ask for, saved scenes, screenshots and captures, the window title, the benchmark
-// report.
+// buttons ask for, saved scenes, screenshots, captures and recordings, the window title,
+// the benchmark report.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -32,10 +33,14 @@ void DemoApp::writeCapture(const std::string& path) {
             << std::flush;
 }
 
-void DemoApp::writeScreenshot(const std::string& path) {
+RgbaImage DemoApp::readbackViews() const {
   RgbaImage image = views_.front().renderer->readbackImage();
   if (views_.size() == 2) image = joinSideBySide(image, views_[1].renderer->readbackImage());
-  writePng(path, image);
+  return image;
+}
+
+void DemoApp::writeScreenshot(const std::string& path) {
+  writePng(path, readbackViews());
   std::cout << "celvk-demo: screenshot " << std::filesystem::absolute(path).string() << "\n"
             << std::flush;
 }
@@ -43,11 +48,98 @@ void DemoApp::writeScreenshot(const std::string& path) {
 void DemoApp::buildOverlay() {
   overlayInfo_.presentPath = presentDescription();
   overlayInfo_.animation = controller_.animationStatus();
+  overlayInfo_.recording = recordingStatus();
   const OverlayRequests requests = overlay_.build(controller_, overlayInfo_, presentExtent());
   materialsEdited_ = materialsEdited_ || requests.materialsChanged;
   if (requests.rampFile) loadToonLookup(*requests.rampFile, true);
   if (requests.xtoonFile) loadToonLookup(*requests.xtoonFile, false);
+  if (requests.record) startRecording(*requests.record);
   if (requests.action) onAction(*requests.action);
+}
+
+// Record starts the clock at 0 (the clip from its start, the turntable from the camera as
+// it is) and writes the state as a scene file beside the recording, so that celvk-render
+// --scene with it renders the same frames (docs/sharing.md).
+void DemoApp::startRecording(const RecordRequest& request) {
+  try {
+    if (recording_)
+      throw Error("record: a recording is running already (" + recordingStatus() + ")");
+    if (!(request.seconds > 0.0f && request.seconds <= 3600.0f))
+      throw Error("record: the length must be in (0, 3600] seconds");
+    if (request.fps < 1 || request.fps > 240)
+      throw Error("record: the frame rate must be in 1..240");
+    std::filesystem::path path = request.path;
+    if (path.empty()) {
+      char name[64];
+      std::snprintf(name, sizeof(name), "celvk-recording-%04u.%s", recordingCount_++,
+                    request.webp ? "webp" : "gif");
+      path = std::filesystem::path(options_.screenshotDir) / name;
+    }
+    if (!animatedImageFormatFor(path))
+      throw Error("record: " + path.string() + " is not a " + animatedImageExtensions() + " file");
+    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+    if (!std::filesystem::is_directory(folder))
+      throw Error("cannot write " + path.string() + ": folder " + folder.string() +
+                  " does not exist");
+    Recording recording{.path = path,
+                        .scene = std::filesystem::path(path).replace_extension(".scene.json"),
+                        .fps = request.fps,
+                        .frames = std::max<std::uint32_t>(
+                            1, std::uint32_t(std::lround(double(request.seconds) * request.fps))),
+                        .taken = 0,
+                        .writer = nullptr};
+    controller_.startClockAt0();
+    writeSceneFile(recording.scene, demoSceneContents(controller_, sources_));
+    overlay_.setRecordMessage("recording " + std::filesystem::absolute(path).string());
+    recording_ = std::move(recording);
+  } catch (const std::exception& error) {
+    std::cerr << "celvk-demo: " << error.what() << "\n" << std::flush;
+    overlay_.setRecordMessage(error.what());
+  }
+}
+
+// The frame just read back (renderFrame waited for it), as a screenshot would be.
+void DemoApp::takeRecordingFrame() {
+  Recording& recording = *recording_;
+  try {
+    const RgbaImage image = readbackViews();
+    if (!recording.writer)
+      recording.writer = std::make_unique<AnimatedImageWriter>(
+          recording.path, *animatedImageFormatFor(recording.path), image.width, image.height,
+          AnimatedImageSettings{.fps = recording.fps});
+    if (image.width != recording.writer->width() || image.height != recording.writer->height())
+      return abandonRecording("the window was resized");
+    recording.writer->add(image);
+    if (++recording.taken < recording.frames) return;
+    recording.writer->finish();
+  } catch (const std::exception& error) {
+    return abandonRecording(error.what());
+  }
+  const std::string written = std::filesystem::absolute(recording.path).string();
+  std::cout << "celvk-demo: recording " << written << " (" << recording.frames << " frames at "
+            << recording.fps << " fps; its scene "
+            << std::filesystem::absolute(recording.scene).string() << ")\n"
+            << std::flush;
+  overlay_.setRecordMessage("recorded " + written);
+  recording_.reset();
+}
+
+void DemoApp::abandonRecording(const std::string& why) {
+  const Recording& recording = *recording_;
+  const std::string line =
+      "recording " + recording.path.string() + " stopped after " + std::to_string(recording.taken) +
+      " of " + std::to_string(recording.frames) + " frames (" + why + "); no file written";
+  std::cerr << "celvk-demo: " << line << "\n" << std::flush;
+  overlay_.setRecordMessage(line);
+  std::error_code ignored;
+  std::filesystem::remove(recording.scene, ignored);  // it belonged to the recording alone
+  recording_.reset();
+}
+
+std::string DemoApp::recordingStatus() const {
+  if (!recording_) return {};
+  return "recording " + std::to_string(recording_->taken) + "/" +
+         std::to_string(recording_->frames) + " frames";
 }
 
 // A ramp or X-Toon image from the overlay's file field, used at once (the band factor

@@ -28,6 +28,7 @@
 #include "apps/demo/view_looks.h"
 #include "apps/demo/x11_present.h"
 #include "engine/core/context.h"
+#include "engine/io/animated_image.h"
 #include "engine/render/frame_loop.h"
 #include "engine/render/gpu_profiler.h"
 #include "engine/render/gpu_scene.h"
@@ -98,6 +99,7 @@ class DemoApp {
   void submitToSwapchain(Slot& slot, const PassClock& clock);
   void submitToShm(Slot& slot, std::uint32_t slotIndex, const PassClock& clock);
   ViewImages viewImages() const;
+  RgbaImage readbackViews() const;  // the views read back this frame, side by side
   void writeScreenshot(const std::string& path);
   void writeCapture(const std::string& path);
   void reloadShaders();
@@ -112,6 +114,12 @@ class DemoApp {
   void buildOverlay();
   void loadToonLookup(const std::string& path, bool ramp);
   void saveScene(const std::string& path);
+  // Record: starts a recording (one at a time), adds the frame just read back to it, and
+  // says when one is left unfinished.
+  void startRecording(const RecordRequest& request);
+  void takeRecordingFrame();
+  void abandonRecording(const std::string& why);
+  std::string recordingStatus() const;
 
   const DemoOptions& options_;
   DemoWindow& window_;
@@ -137,6 +145,19 @@ class DemoApp {
   std::vector<std::string> screenshots_;  // to write from the next frame presented
   std::uint32_t screenshotCount_ = 0;
   std::vector<std::string> captures_;  // the script's window captures, after the next frame
+  // The recording running: the next seconds of the view, one frame every 1 / fps of the
+  // controller's clock (setClock), read back without the overlay like a screenshot. The
+  // writer starts with the first frame, whose size it takes.
+  struct Recording {
+    std::filesystem::path path;
+    std::filesystem::path scene;  // the state it started from, as Save scene writes it
+    std::uint32_t fps = 24;
+    std::uint32_t frames = 0;  // to write
+    std::uint32_t taken = 0;   // written so far
+    std::unique_ptr<AnimatedImageWriter> writer;
+  };
+  std::optional<Recording> recording_;
+  std::uint32_t recordingCount_ = 0;
 
   std::uint64_t frame_ = 0;            // frames submitted
   std::uint64_t completedFrames_ = 0;  // every frame before this one has finished

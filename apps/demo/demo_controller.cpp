@@ -7,6 +7,7 @@
 #include <functional>
 #include <sstream>
 
+#include "apps/common/render_scene.h"
 #include "engine/core/check.h"
 #include "engine/render/gpu_layout.h"
 #include "engine/render/hull_outline_pass.h"
@@ -307,6 +308,13 @@ const std::vector<DemoKeyMap::Entry>& DemoKeyMap::entries() {
                  "camera: centre on the model (keeps the direction)",
                  changed([](C& c) { c.centreOnModel(); })});
     t.push_back({{Key::Home}, "camera: reset", changed([](C& c) { c.resetCamera(); })});
+    t.push_back({{letterKey('T'), false, true},
+                 "camera: turntable on / off (a turn every 8 s, or the scene's)",
+                 changed([](C& c) { c.setTurntable(!c.state_.turntable); })});
+    t.push_back({{letterKey('R'), false, true},
+                 "record the view as the overlay's Record sets it (GIF or WebP beside the "
+                 "screenshots)",
+                 [](C&) { return DemoAction::Record; }});
     for (std::size_t i = 0; i < lightMoves.size(); ++i) {
       const glm::vec3 direction = lightMoves[i].second;
       t.push_back({{lightMoves[i].first, true}, lightMoveHelp[i], changed([direction](C& c) {
@@ -482,6 +490,12 @@ float wrapClipTime(float time, float duration) {
   return wrapped < duration ? wrapped : 0.0f;
 }
 
+bool sameCamera(const Camera& a, const Camera& b) {
+  return a.eye == b.eye && a.target == b.target && a.up == b.up &&
+         a.verticalFovDegrees == b.verticalFovDegrees && a.nearPlane == b.nearPlane &&
+         a.farPlane == b.farPlane;
+}
+
 }  // namespace
 
 const Rig* DemoController::shownRig() const {
@@ -495,12 +509,51 @@ void DemoController::poseShownModel() {
 }
 
 void DemoController::advance(float seconds) {
+  seconds = std::max(seconds, 0.0f);
+  if (state_.turntable) {
+    // A drag, a key or the panel moved the camera since the turntable placed it: the turn
+    // goes on from there.
+    if (!sameCamera(scene_.camera, turntablePlaced_)) setTurntable(true);
+    // Whole turns off, so the time stays small; at() lands whole turns on the start.
+    turntableTime_ += seconds;
+    if (turntableTime_ >= state_.turntableSeconds) turntableTime_ -= state_.turntableSeconds;
+    turnTable(turntableTime_);
+  }
   // The scene's clock (MToon's UV animation) runs with the clip and pauses with it.
-  if (!state_.animationPaused) scene_.seconds += std::max(seconds, 0.0f);
+  if (!state_.animationPaused) scene_.seconds += seconds;
   const Rig* rig = shownRig();
   if (!rig || !state_.animation || state_.animationPaused) return;
   const float duration = rig->animations[*state_.animation].duration;
-  state_.animationTime = wrapClipTime(state_.animationTime + std::max(seconds, 0.0f), duration);
+  state_.animationTime = wrapClipTime(state_.animationTime + seconds, duration);
+  poseShownModel();
+}
+
+void DemoController::turnTable(float time) {
+  scene_.camera = Turntable{.framed = turntableStart_, .seconds = state_.turntableSeconds}.at(time);
+  turntablePlaced_ = scene_.camera;
+}
+
+void DemoController::setTurntable(bool on) {
+  state_.turntable = on;
+  turntableStart_ = turntablePlaced_ = scene_.camera;
+  turntableTime_ = 0.0f;
+}
+
+void DemoController::startClockAt0() {
+  turntableStart_ = turntablePlaced_ = scene_.camera;
+  setClock(0.0f);
+}
+
+void DemoController::setClock(float time) {
+  // Nothing moves the camera off the turn meanwhile: the recording is the turn.
+  if (state_.turntable) {
+    turntableTime_ = time;
+    turnTable(time);
+  }
+  scene_.seconds = time;
+  const Rig* rig = shownRig();
+  if (!rig || !state_.animation) return;
+  state_.animationTime = wrapClipTime(time, rig->animations[*state_.animation].duration);
   poseShownModel();
 }
 

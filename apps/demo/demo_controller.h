@@ -66,9 +66,9 @@ std::optional<KeyChord> parseKeyChord(std::string_view name);
 enum class MouseButton { Left, Right, Middle };
 
 // What the app must do after an event beyond re-reading the state.
-// ToggleOverlay and SaveScene are the app's (demo_app.cpp): the tuning overlay and the
-// scene file are not the controller's state.
-enum class DemoAction { None, Screenshot, Help, Quit, ToggleOverlay, SaveScene };
+// ToggleOverlay, SaveScene and Record are the app's (demo_app.cpp): the tuning overlay, the
+// scene file and the recording are not the controller's state.
+enum class DemoAction { None, Screenshot, Help, Quit, ToggleOverlay, SaveScene, Record };
 
 // A light colour the colour key cycles through.
 struct LightPreset {
@@ -105,6 +105,10 @@ struct DemoState {
   std::optional<std::uint32_t> animation;  // index into the model's Rig::animations
   float animationTime = 0.0f;              // seconds into the clip
   bool animationPaused = false;
+  // The live turntable: the camera orbits its target once about its up axis every
+  // `turntableSeconds`, as celvk-render's --turntable (a scene file's seconds, else 8).
+  bool turntable = false;
+  float turntableSeconds = 8.0f;
 };
 
 // What the step keys move a paused clip by: one frame at 60 frames a second.
@@ -136,8 +140,16 @@ class DemoController {
   // The view's aspect changed (resize, compare mode): the projection follows it.
   void setAspect(float aspect) { aspect_ = aspect; }
   // Plays the shown model's clip on by `seconds` (looping) unless paused, and poses it; the
-  // scene's clock (Scene::seconds) runs on with it.
+  // scene's clock (Scene::seconds) runs on with it. The turntable, when on, turns on by as
+  // much (paused or not) from where the camera was last put.
   void advance(float seconds);
+  // A recording's clock (the demo's Record): `time` seconds after startClockAt0() the
+  // shown clip and the scene's clock are at `time` and the turntable has turned for
+  // `time`, computed as celvk-render computes a --sequence frame, whatever came between.
+  void startClockAt0();
+  void setClock(float time);
+  // Turns the turntable on from the camera as it is, or off where it stands.
+  void setTurntable(bool on);
   // The clip playing, e.g. "Walk 1.25/2.00 s (paused)"; empty when the model has none.
   std::string animationStatus() const;
 
@@ -190,9 +202,16 @@ class DemoController {
   float modelRadius() const;
   glm::vec3 modelCenter() const;
 
+  void turnTable(float time);  // places the camera `time` seconds into the turntable
+
   Scene scene_;
   DemoState state_;
   float aspect_;
+  // The turntable's camera at its time 0 and the time since; a camera moved by anything
+  // else since the turntable last placed it (`turntablePlaced_`) becomes the new start.
+  Camera turntableStart_;
+  float turntableTime_ = 0.0f;
+  Camera turntablePlaced_;
 };
 
 }  // namespace celvk

@@ -38,6 +38,7 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
     result.sources.ramp = description.ramp;
     result.sources.xtoon = description.xtoon;
     result.sources.turntable = description.turntable;
+    if (description.turntable) result.state.turntableSeconds = *description.turntable;
     result.scene = std::move(description.scene);
     result.warnings = std::move(description.warnings);
     applySceneFileChoices(description, options.given,
@@ -136,7 +137,9 @@ SceneFileContents demoSceneContents(const DemoController& controller, const Demo
   contents.shadows = state.shadows;
   contents.ramp = sources.ramp;
   contents.xtoon = sources.xtoon;
-  contents.turntable = sources.turntable;
+  // The live turntable's seconds while it turns; else the file's, kept.
+  contents.turntable =
+      state.turntable ? std::optional<float>(state.turntableSeconds) : sources.turntable;
   contents.description = "saved by celvk-demo: " + scene.models[state.model].name;
   return contents;
 }

@@ -25,7 +25,8 @@ struct DemoSources {
   std::vector<std::vector<DemoModelPart>> models;  // one per Scene::models entry
   ToonLookupSource ramp;                           // --ramp, the file's, or one loaded since
   ToonLookupSource xtoon;
-  // The scene file's camera "turntable", kept for Save scene (the live view does not turn).
+  // The scene file's camera "turntable", kept for Save scene (the live view turns only
+  // when its turntable is switched on, DemoState::turntable).
   std::optional<float> turntable;
 };
 

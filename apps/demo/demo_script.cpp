@@ -7,6 +7,7 @@
 
 #include "apps/common/parse.h"
 #include "engine/core/check.h"
+#include "engine/io/animated_image.h"
 
 namespace celvk {
 
@@ -81,13 +82,30 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
         fail("'" + w[2] + "' is not a size WxH of 1..16384 pixels");
       event.kind = ScriptEvent::Kind::Resize;
       event.size = *size;
+    } else if (kind == "record") {
+      if (w.size() != 4 && w.size() != 5)
+        fail("expected 'FRAME record SECONDS FILE.gif|FILE.webp [FPS]'");
+      const std::optional<float> seconds = parseFloat(w[2]);
+      if (!seconds || !(*seconds > 0.0f && *seconds <= 3600.0f))
+        fail("'" + w[2] + "' is not a number of seconds in (0, 3600]");
+      if (!animatedImageFormatFor(w[3]))
+        fail("'" + w[3] + "' is not a " + animatedImageExtensions() + " file");
+      event.fps = 24;
+      if (w.size() == 5) {
+        const std::optional<std::uint32_t> fps = parseUnsigned(w[4]);
+        if (!fps || *fps < 1 || *fps > 240) fail("'" + w[4] + "' is not a frame rate in 1..240");
+        event.fps = *fps;
+      }
+      event.kind = ScriptEvent::Kind::Record;
+      event.seconds = *seconds;
+      event.path = w[3];
     } else if (kind == "quit") {
       expectWords(2, "FRAME quit");
       event.kind = ScriptEvent::Kind::Quit;
     } else {
       fail("unknown event '" + kind +
            "' (key, screenshot, capture, save-scene, overlay-layout, drag, scroll, "
-           "resize, quit)");
+           "resize, record, quit)");
     }
     events.push_back(event);
   }

@@ -553,6 +553,31 @@ OverlayRequests TuningOverlay::build(DemoController& controller, const OverlayIn
     }
   }
 
+  // Sharing a look: the live turntable, and Record (the next seconds of the view, at a
+  // fixed step per frame, into a GIF or WebP beside the screenshots).
+  if (ImGui::CollapsingHeader("Turntable and recording")) {
+    bool turning = state.turntable;
+    if (ImGui::Checkbox("Turntable (Ctrl+T)", &turning)) controller.setTurntable(turning);
+    mark("Turntable", onOff(state.turntable));
+    ImGui::SliderFloat("Seconds a turn", &state.turntableSeconds, 1.0f, 60.0f, "%.1f s");
+    mark("Seconds a turn");
+    if (ImGui::Button("A turn's length")) record_.seconds = state.turntableSeconds;
+    mark("Record a turn");
+    ImGui::SliderFloat("Record seconds", &record_.seconds, 0.1f, 60.0f, "%.1f s");
+    mark("Record seconds");
+    int fps = int(record_.fps);
+    if (ImGui::SliderInt("Frames a second", &fps, 1, 60)) record_.fps = std::uint32_t(fps);
+    mark("Record fps");
+    std::size_t format = record_.webp ? 1 : 0;
+    static const std::array<std::string_view, 2> formats{"GIF", "WebP (lossless)"};
+    if (comboOver("Format", format, formats)) record_.webp = format == 1;
+    mark("Record format");
+    if (ImGui::Button("Record (Ctrl+R)")) requests.record = record_;
+    mark("Record");
+    if (!info.recording.empty()) ImGui::TextUnformatted(info.recording.c_str());
+    if (!recordMessage_.empty()) ImGui::TextWrapped("%s", recordMessage_.c_str());
+  }
+
   if (ImGui::CollapsingHeader("Timings", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::TextWrapped("%s", info.device.c_str());
     ImGui::TextWrapped("%s; present %s", info.driver.c_str(), info.presentPath.c_str());

@@ -36,6 +36,17 @@ struct OverlayInfo {
   std::string presentPath;                          // "x11-shm (no swapchain)"
   const std::deque<FrameTimes>* history = nullptr;  // the last frames, oldest first
   std::string animation;                            // the clip playing, or empty
+  std::string recording;  // "recording 12/96 frames", or empty when none runs
+};
+
+// What Record writes (the panel's fields, the record key, the script's record event): the
+// next `seconds` of the view at `fps`, into `path` (empty: a new numbered file of `format`
+// in the screenshot folder).
+struct RecordRequest {
+  float seconds = 4.0f;
+  std::uint32_t fps = 24;
+  bool webp = false;  // else GIF, for a numbered file
+  std::string path;
 };
 
 // What the panel asks the app to do this frame.
@@ -44,6 +55,7 @@ struct OverlayRequests {
   bool materialsChanged = false;         // the shown model's material colours were edited
   std::optional<std::string> rampFile;   // "Load" pressed by the ramp's file field
   std::optional<std::string> xtoonFile;  // and by X-Toon's
+  std::optional<RecordRequest> record;   // "Record" pressed
 };
 
 class TuningOverlay {
@@ -83,6 +95,9 @@ class TuningOverlay {
   void setSaveMessage(const std::string& message) { saveMessage_ = message; }
   // The line under the toon lookups' file fields: what loading one did.
   void setToonMessage(const std::string& message) { toonMessage_ = message; }
+  // Record's settings as the panel holds them, and the line under its button.
+  RecordRequest recordRequest() const { return record_; }
+  void setRecordMessage(const std::string& message) { recordMessage_ = message; }
 
   // Every control drawn in the last frame: its label, its rectangle in window pixels and
   // the value it shows, as JSON ({"controls": {LABEL: {"rect": [x0, y0, x1, y1], "value":
@@ -114,6 +129,8 @@ class TuningOverlay {
   std::string saveMessage_;
   std::string rampPath_, xtoonPath_;
   std::string toonMessage_;
+  RecordRequest record_;
+  std::string recordMessage_;
   bool built_ = false;  // a frame was rendered (ImGui's draw data is valid)
   bool refresh_ = true;
   std::uint64_t version_ = 0;  // counts the frames built

@@ -55,6 +55,8 @@ class AnimatedImageWriter {
   void finish();
 
   std::uint32_t frameCount() const { return frames_; }
+  std::uint32_t width() const { return width_; }
+  std::uint32_t height() const { return height_; }
 
   class Encoder;  // GIF or WebP (animated_image.cpp)
 

@@ -1,7 +1,8 @@
 // celvk-demo's tuning overlay end to end under Xvfb: shown by default and hidden by F2, left
 // out of screenshots and in the window's capture on both present paths (split view, resized
 // to 1x1 and back); clicks through the X server on its controls do what the keys do, and
-// keys move its controls; the saved scene renders in celvk-render as the demo's screenshot.
+// keys move its controls; the saved scene renders in celvk-render as the demo's screenshot,
+// and a recording as celvk-render's sequence of the scene written beside it.
 // Validation (with synchronization validation) is on in every run: exit code 0 means zero
 // messages.
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/io/animated_image.h"
 #include "tests/demo/demo_test_fixture.h"
 #include "tests/support/image_compare.h"
 
@@ -206,6 +208,51 @@ TEST_F(OverlayTest, ASavedSceneRendersAsTheScreenshot) {
     EXPECT_LE(reopened.differingFraction, kMaxDifferingFraction)
         << reopened.differingPixels << " pixels differ";
   }
+}
+
+// Record (the script's record event; the panel's button and Ctrl+R make the same request)
+// with the live turntable on (Ctrl+T): a WebP whose frames are, to the pixel budget of the
+// other comparisons, celvk-render's --sequence from the scene file written beside it; a
+// GIF after it, the script held until the first is written.
+TEST_F(OverlayTest, ARecordingIsCelvkRendersSequenceOfItsScene) {
+  const std::string webp = file("turn.webp").string(), gif = file("short.gif").string();
+  writeText("record.txt",
+            "2 key Ctrl+T\n3 record 1 " + webp + " 8\n3 record 0.5 " + gif + " 10\n4 quit\n");
+  ProcessResult result =
+      runDemo("--size 240x180 --model builtin:knot --script '" + file("record.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const std::string scene = file("turn.scene.json").string();
+  EXPECT_NE(result.out.find("celvk-demo: recording " + webp + " (8 frames at 8 fps; its scene " +
+                            scene + ")"),
+            std::string::npos)
+      << result.out;
+  EXPECT_NE(result.out.find("celvk-demo: recording " + gif + " (5 frames at 10 fps"),
+            std::string::npos)
+      << result.out;
+
+  const std::string rendered = file("rendered.webp").string();
+  result = runProgram(CELVK_RENDER_EXE,
+                      "--scene '" + scene + "' --size 240x180 --fps 8 --duration 0.875 --quiet " +
+                          "--sequence '" + rendered + "'",
+                      "CELVK_VALIDATION=1", folder_ / "run");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const AnimatedImage recorded = readAnimatedImage(webp), expected = readAnimatedImage(rendered);
+  ASSERT_EQ(recorded.frames.size(), 8u);
+  ASSERT_EQ(expected.frames.size(), 8u);
+  EXPECT_NEAR(recorded.fps, 8.0, 1e-6);
+  EXPECT_EQ(recorded.loopCount, 0);
+  for (std::size_t k = 0; k < 8; ++k) {
+    const ImageDifference difference = compareImages(expected.frames[k], recorded.frames[k]);
+    EXPECT_LE(difference.differingFraction, kMaxDifferingFraction)
+        << "frame " << k << ": " << difference.differingPixels << " pixels differ";
+  }
+  EXPECT_GT(differingPixels(recorded.frames[0], recorded.frames[4]), 1000u)
+      << "half a second of an 8-second turn moves the knot";
+
+  const AnimatedImage shortGif = readAnimatedImage(gif);
+  EXPECT_EQ(shortGif.frames.size(), 5u);
+  EXPECT_NEAR(shortGif.fps, 10.0, 1e-6);
+  EXPECT_TRUE(std::filesystem::exists(file("short.scene.json")));
 }
 
 TEST_F(OverlayTest, ASceneThatCannotBeWrittenIsOneLineAndNoFile) {

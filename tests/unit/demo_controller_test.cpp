@@ -10,6 +10,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "apps/common/render_scene.h"
 #include "engine/io/model_file.h"
 #include "engine/scene/builtin_meshes.h"
 
@@ -682,6 +683,65 @@ TEST(DemoController, TheScenesClockRunsAndPausesWithTheClip) {
     EXPECT_NEAR(controller.scene().seconds, 1.5f, 1e-6f) << "paused";
     controller.onKey({Key::Period});
     EXPECT_NEAR(controller.scene().seconds, 1.5f + kAnimationStepSeconds, 1e-6f);
+  }
+}
+
+}  // namespace
+}  // namespace celvk
+
+namespace celvk {
+namespace {
+
+// Ctrl+T turns the camera about its target like celvk-render's --turntable: a quarter of the
+// turn's seconds is a quarter turn, a whole one is the start again; a drag meanwhile
+// becomes the new start; off, the camera stays where it is.
+TEST(DemoController, TheTurntableTurnsTheCameraAsCelvkRenderDoes) {
+  DemoController controller = makeController();
+  const Camera start = controller.scene().camera;
+  const float radius = glm::length(start.eye - start.target);
+  EXPECT_EQ(controller.onKey({letterKey('T'), false, true}), DemoAction::None);
+  ASSERT_TRUE(controller.state().turntable);
+  EXPECT_EQ(controller.state().turntableSeconds, 8.0f);
+  controller.advance(2.0f);
+  const Camera quarter = controller.scene().camera;
+  EXPECT_NEAR(glm::length(quarter.eye - quarter.target), radius, 1e-4f);
+  const auto level = [](glm::vec3 v) { return glm::vec3(v.x, 0.0f, v.z); };
+  EXPECT_NEAR(glm::dot(level(quarter.eye - quarter.target), level(start.eye - start.target)), 0.0f,
+              1e-3f)
+      << "a quarter turn in 2 of 8 seconds";
+  EXPECT_EQ(quarter.eye, (Turntable{.framed = start, .seconds = 8.0f}.at(2.0f).eye));
+  controller.advance(6.0f);
+  EXPECT_NEAR(glm::distance(controller.scene().camera.eye, start.eye), 0.0f, 1e-4f);
+
+  controller.onDrag(MouseButton::Left, 40.0, 0.0);
+  const Camera dragged = controller.scene().camera;
+  controller.advance(4.0f);
+  EXPECT_EQ(controller.scene().camera.eye,
+            (Turntable{.framed = dragged, .seconds = 8.0f}.at(4.0f).eye))
+      << "half a turn from where the drag left it";
+
+  controller.onKey({letterKey('T'), false, true});
+  EXPECT_FALSE(controller.state().turntable);
+  const Camera stopped = controller.scene().camera;
+  controller.advance(1.0f);
+  EXPECT_EQ(controller.scene().camera.eye, stopped.eye);
+}
+
+// Record's clock: frame k at k / fps from the state it started in, set rather than summed,
+// so a recording's frame is celvk-render's --sequence frame at that time.
+TEST(DemoController, ARecordingsClockIsSetNotAccumulated) {
+  DemoController controller = makeController();
+  controller.onKey({letterKey('T'), false, true});
+  EXPECT_EQ(controller.onKey({letterKey('R'), false, true}), DemoAction::Record);
+  controller.advance(1.3f);  // the live turn so far is not the recording's start
+  const Camera start = controller.scene().camera;
+  controller.startClockAt0();
+  EXPECT_EQ(controller.scene().seconds, 0.0f);
+  for (const std::uint32_t k : {1u, 7u, 23u}) {
+    controller.setClock(float(k) / 24.0f);
+    EXPECT_EQ(controller.scene().camera.eye,
+              (Turntable{.framed = start, .seconds = 8.0f}.at(float(k) / 24.0f).eye));
+    EXPECT_EQ(controller.scene().seconds, float(k) / 24.0f);
   }
 }
 

@@ -289,3 +289,29 @@ TEST(DemoScript, MissingFileIsOneLine) {
 
 }  // namespace
 }  // namespace celvk
+
+namespace celvk {
+namespace {
+
+// record SECONDS FILE.gif|FILE.webp [FPS]: the frame rate defaults to 24; the file must be
+// one Record can write; each mistake names the line.
+TEST(DemoScript, RecordTakesSecondsAnAnimatedFileAndARate) {
+  const std::vector<ScriptEvent> events =
+      parseScript("4 record 2.5 out/t.webp 12\n5 record 1 out/t.GIF\n", "s.txt");
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].kind, ScriptEvent::Kind::Record);
+  EXPECT_EQ(events[0].seconds, 2.5f);
+  EXPECT_EQ(events[0].path, "out/t.webp");
+  EXPECT_EQ(events[0].fps, 12u);
+  EXPECT_EQ(events[1].fps, 24u);
+  for (const auto& [text, problem] : std::vector<std::pair<std::string, std::string>>{
+           {"3 record 2", "expected 'FRAME record SECONDS FILE.gif|FILE.webp [FPS]'"},
+           {"3 record 0 t.gif", "'0' is not a number of seconds in (0, 3600]"},
+           {"3 record 2 t.mp4", "'t.mp4' is not a .gif or .webp file"},
+           {"3 record 2 t.gif 0", "'0' is not a frame rate in 1..240"}}) {
+    EXPECT_EQ(scriptError(text), "s.txt:1: " + problem);
+  }
+}
+
+}  // namespace
+}  // namespace celvk
