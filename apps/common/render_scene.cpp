@@ -69,9 +69,7 @@ void applyToonFiles(const RenderOptions& options, Scene& scene, ToonSettings& to
 }
 
 Camera Turntable::at(float time) const {
-  // The angle from the fraction of a turn, so that whole turns land exactly on the start.
-  const float turns = time / seconds;
-  return orbitAboutUp(framed, 360.0f * (turns - std::floor(turns)));
+  return turntableCamera(framed, seconds, time);
 }
 
 namespace {

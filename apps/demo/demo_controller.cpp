@@ -7,11 +7,11 @@
 #include <functional>
 #include <sstream>
 
-#include "apps/common/render_scene.h"
 #include "engine/core/check.h"
 #include "engine/render/gpu_layout.h"
 #include "engine/render/hull_outline_pass.h"
 #include "engine/scene/builtin_scene.h"
+#include "engine/scene/camera.h"
 
 namespace celvk {
 namespace {
@@ -529,7 +529,7 @@ void DemoController::advance(float seconds) {
 }
 
 void DemoController::turnTable(float time) {
-  scene_.camera = Turntable{.framed = turntableStart_, .seconds = state_.turntableSeconds}.at(time);
+  scene_.camera = turntableCamera(turntableStart_, state_.turntableSeconds, time);
   turntablePlaced_ = scene_.camera;
 }
 

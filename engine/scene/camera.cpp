@@ -1,6 +1,8 @@
 // View and projection matrices for Vulkan's clip space.
 #include "engine/scene/camera.h"
 
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace celvk {
@@ -24,6 +26,11 @@ Camera orbitAboutUp(const Camera& camera, float degrees) {
   const glm::mat4 rotation = glm::rotate(glm::mat4(1.0f), glm::radians(degrees), axis);
   turned.eye = camera.target + glm::vec3(rotation * glm::vec4(camera.eye - camera.target, 0.0f));
   return turned;
+}
+
+Camera turntableCamera(const Camera& start, float secondsPerTurn, float time) {
+  const float turns = time / secondsPerTurn;
+  return orbitAboutUp(start, 360.0f * (turns - std::floor(turns)));
 }
 
 glm::vec3 toEyeSpace(const glm::mat4& view, const glm::vec3& worldPosition) {

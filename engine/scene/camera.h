@@ -25,6 +25,12 @@ struct Camera {
 // distance and height; target, up and lens unchanged. A turntable's camera at each time.
 Camera orbitAboutUp(const Camera& camera, float degrees);
 
+// A turntable's camera `time` seconds in: `start` turned 360 * time / secondsPerTurn
+// degrees by orbitAboutUp, the angle taken from the fraction of a turn so that whole turns
+// land exactly on `start`. celvk-render's --turntable, the demo's and the golden animation
+// all compute it here, so their frames agree to the bit.
+Camera turntableCamera(const Camera& start, float secondsPerTurn, float time);
+
 // A world-space point in eye coordinates.
 glm::vec3 toEyeSpace(const glm::mat4& view, const glm::vec3& worldPosition);
 

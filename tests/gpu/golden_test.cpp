@@ -1,6 +1,13 @@
-// Every shading pipeline on the built-in sphere and knot at 256x256 against golden PNGs.
+// Every shading pipeline on the built-in sphere and knot at 256x256 against golden PNGs, the
+// toon options beyond the paper, and the README's turntable against a golden animation.
 #include <iostream>
+#include <vector>
 
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/builtin_meshes.h"
+#include "engine/scene/builtin_scene.h"
+#include "engine/scene/camera.h"
 #include "tests/support/gpu_environment.h"
 #include "tests/support/image_compare.h"
 
@@ -110,6 +117,38 @@ INSTANTIATE_TEST_SUITE_P(Toon, ToonGoldenTest, ::testing::ValuesIn(toonCases()),
                              if (c == '-') c = '_';
                            return name;
                          });
+
+// The README's animation: the knot turning once in 3 s at 12 fps in cel-pixel with the toon
+// highlight, the rim and the Sobel outline, each frame's camera turned about its up axis as
+// celvk-render --turntable 3 --fps 12 turns it (camera.h's turntableCamera, at the frame's
+// time), against tests/golden/knot-turntable.webp frame by frame.
+TEST(GoldenAnimation, KnotTurntableMatchesGolden) {
+  GpuEnvironment& environment = gpu();
+  Material material;
+  material.diffuse = {0.25f, 0.55f, 0.9f};
+  Light light;
+  light.position = {2.0f, 2.0f, 3.0f};
+  Scene scene = makeSingleModelScene(*makeBuiltinMesh("knot", 0), material, light);
+  scene.background = {0.05f, 0.05f, 0.08f};
+  GpuScene gpuScene(environment.context, environment.pipelines, scene);
+  Renderer renderer(environment.context, environment.pipelines, {256, 256});
+  FrameSettings settings{
+      .shading = Shading::CelPixel,
+      .levels = 4,
+      .toon = {.specular = {.enabled = true},
+               .rim = {.enabled = true, .width = 0.3f, .color = {0.9f, 0.5f, 0.2f}}}};
+  settings.outline.enabled = true;
+  constexpr std::uint32_t kFps = 12, kFrames = 36;  // 3 s
+  const Camera framed = scene.camera;
+  std::vector<RgbaImage> frames;
+  for (std::uint32_t k = 0; k < kFrames; ++k) {
+    scene.camera = turntableCamera(framed, 3.0f, float(k) / float(kFps));
+    frames.push_back(renderer.renderToImage(gpuScene, scene, settings));
+  }
+  const ::testing::AssertionResult result = matchesGoldenAnimation("knot-turntable", frames, kFps);
+  std::cout << result.message() << "\n";
+  EXPECT_TRUE(result);
+}
 
 }  // namespace
 }  // namespace celvk::test

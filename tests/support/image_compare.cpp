@@ -2,11 +2,13 @@
 #include "tests/support/image_compare.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
 #include "engine/core/check.h"
+#include "engine/io/animated_image.h"
 #include "tests/support/test_output.h"
 
 namespace celvk::test {
@@ -102,6 +104,64 @@ RgbaImage differenceImage(const RgbaImage& actual, const RgbaImage& expected,
            << "-actual.png";
   return ::testing::AssertionFailure()
          << stats.str() << "; wrote " << (output / name).string() << "-actual.png and -diff.png";
+}
+
+namespace {
+
+void writeAnimation(const std::filesystem::path& path, const std::vector<RgbaImage>& frames,
+                    std::uint32_t fps) {
+  AnimatedImageWriter writer(path, AnimatedImageFormat::WebP, frames.front().width,
+                             frames.front().height, {.fps = fps});
+  for (const RgbaImage& frame : frames) writer.add(frame);
+  writer.finish();
+}
+
+}  // namespace
+
+::testing::AssertionResult matchesGoldenAnimation(const std::string& name,
+                                                  const std::vector<RgbaImage>& frames,
+                                                  std::uint32_t fps) {
+  if (frames.empty()) return ::testing::AssertionFailure() << name << ": no frames";
+  const std::filesystem::path golden = std::filesystem::path(CELVK_GOLDEN_DIR) / (name + ".webp");
+  const char* update = std::getenv("CELVK_UPDATE_GOLDENS");
+  if (update && std::string(update) == "1") {
+    writeAnimation(golden, frames, fps);
+    return ::testing::AssertionSuccess() << "updated " << golden.string();
+  }
+  if (!std::filesystem::exists(golden))
+    return ::testing::AssertionFailure()
+           << "no golden " << golden.string()
+           << " (create it with scripts/update-goldens.sh and commit it with a reason)";
+  const AnimatedImage expected = readAnimatedImage(golden);
+  const std::filesystem::path output = testOutputDir();
+  const std::filesystem::path actualFile = output / (name + "-actual.webp");
+  if (expected.frames.size() != frames.size() || std::abs(expected.fps - double(fps)) > 1e-6) {
+    writeAnimation(actualFile, frames, fps);
+    return ::testing::AssertionFailure()
+           << name << ": " << frames.size() << " frames at " << fps << " fps, but the golden has "
+           << expected.frames.size() << " at " << expected.fps << "; wrote " << actualFile.string();
+  }
+  unsigned worstChannel = 0;
+  double worstFraction = 0.0;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const ImageDifference difference = compareImages(frames[k], expected.frames[k]);
+    worstChannel = std::max(worstChannel, difference.maxChannelDifference);
+    worstFraction = std::max(worstFraction, difference.differingFraction);
+    if (!difference.sizesMatch || difference.differingFraction > kMaxDifferingFraction) {
+      writeAnimation(actualFile, frames, fps);
+      writePng(output / (name + "-diff.png"), differenceImage(frames[k], expected.frames[k]));
+      return ::testing::AssertionFailure()
+             << name << ": frame " << k << ": " << difference.differingPixels << " pixels ("
+             << 100.0 * difference.differingFraction << "%) differ by more than "
+             << kChannelTolerance << "/255; allowed " << 100.0 * kMaxDifferingFraction
+             << "%; wrote " << actualFile.string() << " and " << name << "-diff.png";
+    }
+  }
+  return ::testing::AssertionSuccess()
+         << name << ": " << frames.size() << " frames, max channel difference " << worstChannel
+         << "/255, at most " << 100.0 * worstFraction
+         << "% of a frame's pixels differ by more than " << kChannelTolerance << "/255; allowed "
+         << 100.0 * kMaxDifferingFraction << "%";
 }
 
 }  // namespace celvk::test

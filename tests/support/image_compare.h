@@ -3,7 +3,9 @@
 // a difference and the fraction of pixels that differ.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -39,5 +41,12 @@ int distanceToOtherColor(const RgbaImage& image, std::size_t index, int limit);
 // <name>-diff.png into the build's tests/output folder. With CELVK_UPDATE_GOLDENS=1 it
 // writes the golden instead (docs/testing.md: goldens change only with a reason).
 ::testing::AssertionResult matchesGolden(const std::string& name, const RgbaImage& actual);
+
+// The same for an animation: tests/golden/<name>.webp (lossless, `fps` frames a second)
+// frame by frame, each within the tolerance above; on failure writes <name>-actual.webp and
+// the first differing frame's <name>-diff.png. CELVK_UPDATE_GOLDENS=1 writes the golden.
+::testing::AssertionResult matchesGoldenAnimation(const std::string& name,
+                                                  const std::vector<RgbaImage>& frames,
+                                                  std::uint32_t fps);
 
 }  // namespace celvk::test

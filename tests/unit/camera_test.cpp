@@ -72,6 +72,15 @@ TEST(CameraOrbit, TurnsTheEyeAboutTheUpAxisThroughTheTarget) {
   expectNear(orbitAboutUp(rolled, 90.0f).eye, {0.0f, -4.0f, 0.0f});  // right-handed about +x
 }
 
+// Time into a turntable: the fraction of a turn, whole turns exactly the start again.
+TEST(CameraOrbit, ATurntableAtATimeIsThatFractionOfATurn) {
+  const Camera camera{.eye = {1.0f, 1.5f, 5.0f}, .target = {1.0f, 0.5f, 1.0f}};
+  expectNear(turntableCamera(camera, 8.0f, 2.0f).eye, orbitAboutUp(camera, 90.0f).eye);
+  expectNear(turntableCamera(camera, 8.0f, 12.0f).eye, orbitAboutUp(camera, 180.0f).eye);
+  EXPECT_EQ(turntableCamera(camera, 8.0f, 16.0f).eye, turntableCamera(camera, 8.0f, 0.0f).eye);
+  EXPECT_EQ(turntableCamera(camera, 2.5f, 5.0f).eye, turntableCamera(camera, 2.5f, 0.0f).eye);
+}
+
 TEST(CameraView, LookingDownMinusZIsATranslation) {
   // f = (0,0,-1), s = (0,0,-1) x (0,1,0) = (1,0,0), u = (0,1,0).
   // d = (1,2,3) - (0,0,5) = (1,2,-2) -> (1, 2, -(-1 * -2)) = (1, 2, -2).

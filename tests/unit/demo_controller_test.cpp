@@ -10,9 +10,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "apps/common/render_scene.h"
 #include "engine/io/model_file.h"
 #include "engine/scene/builtin_meshes.h"
+#include "engine/scene/camera.h"
 
 namespace celvk {
 namespace {
@@ -709,15 +709,14 @@ TEST(DemoController, TheTurntableTurnsTheCameraAsCelvkRenderDoes) {
   EXPECT_NEAR(glm::dot(level(quarter.eye - quarter.target), level(start.eye - start.target)), 0.0f,
               1e-3f)
       << "a quarter turn in 2 of 8 seconds";
-  EXPECT_EQ(quarter.eye, (Turntable{.framed = start, .seconds = 8.0f}.at(2.0f).eye));
+  EXPECT_EQ(quarter.eye, turntableCamera(start, 8.0f, 2.0f).eye);
   controller.advance(6.0f);
   EXPECT_NEAR(glm::distance(controller.scene().camera.eye, start.eye), 0.0f, 1e-4f);
 
   controller.onDrag(MouseButton::Left, 40.0, 0.0);
   const Camera dragged = controller.scene().camera;
   controller.advance(4.0f);
-  EXPECT_EQ(controller.scene().camera.eye,
-            (Turntable{.framed = dragged, .seconds = 8.0f}.at(4.0f).eye))
+  EXPECT_EQ(controller.scene().camera.eye, turntableCamera(dragged, 8.0f, 4.0f).eye)
       << "half a turn from where the drag left it";
 
   controller.onKey({letterKey('T'), false, true});
@@ -739,8 +738,7 @@ TEST(DemoController, ARecordingsClockIsSetNotAccumulated) {
   EXPECT_EQ(controller.scene().seconds, 0.0f);
   for (const std::uint32_t k : {1u, 7u, 23u}) {
     controller.setClock(float(k) / 24.0f);
-    EXPECT_EQ(controller.scene().camera.eye,
-              (Turntable{.framed = start, .seconds = 8.0f}.at(float(k) / 24.0f).eye));
+    EXPECT_EQ(controller.scene().camera.eye, turntableCamera(start, 8.0f, float(k) / 24.0f).eye);
     EXPECT_EQ(controller.scene().seconds, float(k) / 24.0f);
   }
 }
