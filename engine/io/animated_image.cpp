@@ -254,7 +254,7 @@ AnimatedImage readWebP(const std::filesystem::path& path, const std::string& byt
 }
 
 // Through OpenImageIO's module: GIF and every other format it reads.
-AnimatedImage readWithOpenImageIO(const std::filesystem::path& path) {
+AnimatedImage readAnimationWithOpenImageIO(const std::filesystem::path& path) {
   const OiioLibrary& library = oiioLibrary();
   if (!library.loaded()) throw Error("cannot read " + path.string() + ": " + library.why);
   AnimationResult result{};
@@ -289,7 +289,7 @@ AnimatedImage readAnimatedImage(const std::filesystem::path& path) {
     throw Error("cannot read " + path.string() + ": no such file");
   const std::string bytes = readFileBytes(path);
   if (isWebP(bytes)) return readWebP(path, bytes);
-  return readWithOpenImageIO(path);
+  return readAnimationWithOpenImageIO(path);
 }
 
 }  // namespace celvk

@@ -28,7 +28,6 @@
 namespace celvk {
 namespace {
 
-constexpr std::string_view kBuiltinPrefix = "builtin:";
 constexpr std::uint32_t kMaxDetail = 1024;  // as celvk-render's --detail
 // The default viewing direction: slightly from above, as the one-model scene of celvk-render.
 constexpr glm::vec3 kDefaultEye{0.0f, 1.5f, 4.0f};

@@ -14,14 +14,13 @@
 #include "engine/core/atomic_file.h"
 #include "engine/core/check.h"
 #include "engine/core/out_of_memory.h"
+#include "engine/scene/builtin_meshes.h"
 #include "engine/io/json_reader.h"
 
 namespace celvk {
 namespace {
 
 using Ordered = nlohmann::ordered_json;
-
-constexpr std::string_view kBuiltinPrefix = "builtin:";
 
 // `number` as the double of the shortest decimal that reads back as the same float: the
 // reader parses a double and narrows it, and nlohmann writes a double with the fewest digits

@@ -12,6 +12,9 @@
 
 namespace celvk {
 
+// How scene files and the apps name a built-in mesh as a model source: "builtin:knot".
+inline constexpr std::string_view kBuiltinPrefix = "builtin:";
+
 // Argument policy: tessellation counts are clamped up to the minimum stated per function, so
 // every call yields a valid closed mesh; geometric arguments (radii, p/q) are asserted, since a
 // wrong one is a programming error. Vertex counts must stay below 2^32 (asserted).
