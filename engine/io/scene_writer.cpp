@@ -14,8 +14,8 @@
 #include "engine/core/atomic_file.h"
 #include "engine/core/check.h"
 #include "engine/core/out_of_memory.h"
-#include "engine/scene/builtin_meshes.h"
 #include "engine/io/json_reader.h"
+#include "engine/scene/builtin_meshes.h"
 
 namespace celvk {
 namespace {

@@ -209,7 +209,8 @@ TEST_F(ProfileCliTest, HullOutlineIsProfiledAndSweptBesideSobel) {
                                   "--quick --validation --pipelines flat --sizes 32x32 --details "
                                   "8 --frames 1 --outline on --outline-mode both");
   ASSERT_EQ(bench.exitCode, 0) << bench.err;
-  EXPECT_NE(bench.err.find("configuration 2/2, "), std::string::npos) << "Sobel and hull\n" << bench.err;
+  EXPECT_NE(bench.err.find("configuration 2/2, "), std::string::npos) << "Sobel and hull\n"
+                                                                      << bench.err;
   EXPECT_NE(bench.err.find("+ hull outline"), std::string::npos) << bench.err;
   EXPECT_NE(bench.out.find("Hull outline pass over the Sobel outline pass (same pipeline, size "
                            "and mesh):\n  flat"),
@@ -223,8 +224,9 @@ TEST_F(ProfileCliTest, BenchSweepsModelFilesWithAndWithoutTheOutline) {
       run(CELVK_BENCH_EXE,
           "--quick --pipelines flat --sizes 32x32 --details 8 --frames 1 --model '" + model + "'");
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_NE(result.err.find("configuration 4/4, "), std::string::npos) << "2 meshes x outline off, on\n"
-                                                         << result.err;
+  EXPECT_NE(result.err.find("configuration 4/4, "), std::string::npos)
+      << "2 meshes x outline off, on\n"
+      << result.err;
   EXPECT_NE(result.out.find("hexagon.obj"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("Frame with the outline over without it (same pipeline, size and "
                             "mesh):\n  flat"),

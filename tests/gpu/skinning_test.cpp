@@ -26,7 +26,8 @@ Mesh strip() {
   mesh.name = "strip";
   for (int row = 0; row < 3; ++row)
     for (int column = 0; column < 2; ++column)
-      mesh.vertices.push_back(makeVertex({float(column) - 0.5f, float(row), 0.0f}, {0.0f, 0.0f, 1.0f}));
+      mesh.vertices.push_back(
+          makeVertex({float(column) - 0.5f, float(row), 0.0f}, {0.0f, 0.0f, 1.0f}));
   mesh.indices = {0, 1, 3, 0, 3, 2, 2, 3, 5, 2, 5, 4};
   return mesh;
 }
