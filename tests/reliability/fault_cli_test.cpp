@@ -346,5 +346,23 @@ TEST_F(FaultCliTest, SigtermDuringALongRender) {
   expectCleanStop(folder_, SIGTERM, "SIGTERM");
 }
 
+// Ctrl-C while an animated WebP's frames are encoded (a 1000-second turn at 60 fps): the
+// frames so far are dropped with the encoder, and neither the file nor a temporary is left.
+TEST_F(FaultCliTest, SigintDuringAnAnimation) {
+  const std::filesystem::path target = folder_ / "turn.webp";
+  ProcessResult result;
+  for (int delay = 2000; delay <= 32000; delay *= 2) {
+    result = renderAndSignal({"--size", "64x64", "--turntable", "1000", "--fps", "60", "--quiet",
+                              "--sequence", target.string()},
+                             SIGINT, std::chrono::milliseconds(delay), folder_.string() + "-anim");
+    if (contains(result.err, "of the sequence")) break;  // stopped between frames, as meant
+  }
+  EXPECT_EQ(result.exitCode, 128 + SIGINT) << result.err;
+  EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+  EXPECT_TRUE(contains(result.err, "celvk-render: interrupted by SIGINT after ")) << result.err;
+  EXPECT_TRUE(contains(result.err, " frames of the sequence; no file written")) << result.err;
+  EXPECT_TRUE(std::filesystem::is_empty(folder_)) << "a file was left behind";
+}
+
 }  // namespace
 }  // namespace celvk::test
