@@ -141,6 +141,46 @@ void checkGlbLayout(const std::vector<unsigned char>& bytes) {
   }
 }
 
+// The GLB's BIN chunk: its offset and length in the file; none when it has no BIN chunk.
+struct BinChunk {
+  std::size_t offset = 0;
+  std::size_t length = 0;
+};
+std::optional<BinChunk> glbBinChunk(const std::vector<unsigned char>& bytes) {
+  const std::uint64_t jsonEnd = 20 + std::uint64_t(littleEndian32(&bytes[12]));
+  if (jsonEnd + 8 > bytes.size() || littleEndian32(&bytes[jsonEnd + 4]) != 0x004E4942u)
+    return std::nullopt;  // checkGlbLayout checked the chunk's length
+  return BinChunk{std::size_t(jsonEnd + 8), std::size_t(littleEndian32(&bytes[jsonEnd]))};
+}
+
+// A GLB whose buffer 0 says fewer bytes than its BIN chunk holds, with views past that
+// byteLength but inside the chunk: three.js and three-vrm read the chunk, so avatars that
+// do this are in circulation. Buffer 0 becomes the whole chunk, and each such view is one
+// warning with the byte counts; a view past the chunk stays an accessor error.
+void readPastByteLengthFromTheChunk(const std::vector<unsigned char>& bytes, tinygltf::Model& model,
+                                    std::vector<std::string>& warnings) {
+  const std::optional<BinChunk> chunk = glbBinChunk(bytes);
+  if (!chunk || model.buffers.empty() || !model.buffers[0].uri.empty()) return;
+  std::vector<unsigned char>& data = model.buffers[0].data;
+  const std::size_t declared = data.size();
+  if (chunk->length <= declared) return;
+  bool extend = false;
+  for (std::size_t i = 0; i < model.bufferViews.size(); ++i) {
+    const tinygltf::BufferView& view = model.bufferViews[i];
+    const std::uint64_t end = std::uint64_t(view.byteOffset) + view.byteLength;
+    if (view.buffer != 0 || end <= declared || end > chunk->length) continue;
+    extend = true;
+    warnings.push_back("bufferView " + std::to_string(i) + " (bytes " +
+                       std::to_string(view.byteOffset) + ".." + std::to_string(end) +
+                       ") runs past buffer 0's byteLength of " + std::to_string(declared) +
+                       " but lies inside the " + std::to_string(chunk->length) +
+                       "-byte GLB BIN chunk: read from the chunk");
+  }
+  if (extend)
+    data.assign(bytes.begin() + std::ptrdiff_t(chunk->offset),
+                bytes.begin() + std::ptrdiff_t(chunk->offset + chunk->length));
+}
+
 void checkVersion(const tinygltf::Asset& asset) {
   auto majorIs2 = [](const std::string& version) {
     return version.size() >= 3 && version[0] == '2' && version[1] == '.';
@@ -620,6 +660,7 @@ LoadedModel load(const std::filesystem::path& path) {
     if (!kSupportedExtensions.count(used)) ignored += (ignored.empty() ? "" : ", ") + used;
   if (!ignored.empty()) out.warnings.push_back("ignores the optional extension(s) " + ignored);
 
+  if (binary) readPastByteLengthFromTheChunk(bytes, model, out.warnings);
   SceneBuilder builder(model, images, out);
   builder.build();
   if (out.objects.empty()) throw Error("no triangles to draw" + whyNothingIsDrawn(model, builder));

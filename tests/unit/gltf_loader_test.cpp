@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -58,11 +59,13 @@ void appendU32(std::string& out, std::uint32_t value) {
   out.append(bytes, 4);
 }
 
-// triangle_external.gltf's JSON and .bin packed into a GLB (the buffer loses its uri).
-std::string triangleGlb() {
+// triangle_external.gltf's JSON and .bin packed into a GLB (the buffer loses its uri);
+// `edit` changes the JSON text first.
+std::string triangleGlb(const std::function<void(std::string&)>& edit = {}) {
   std::string json = readText(gltfFile("triangle_external.gltf"));
   const std::string uri = R"(,"uri":"triangle_external.bin")";
   json.erase(json.find(uri), uri.size());
+  if (edit) edit(json);
   while (json.size() % 4) json += ' ';
   std::string bin = readText(gltfFile("triangle_external.bin"));
   while (bin.size() % 4) bin += '\0';
@@ -75,6 +78,43 @@ std::string triangleGlb() {
   appendU32(glb, static_cast<std::uint32_t>(bin.size()));
   appendU32(glb, 0x004E4942u);  // "BIN\0"
   return glb + bin;
+}
+
+void replaceIn(std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
+// A buffer whose byteLength is short of the BIN chunk that holds its views' bytes (avatars
+// in circulation do this; three.js reads the chunk): it loads, with one warning naming the
+// view and the byte counts. Past the chunk it stays an error.
+TEST(GltfLoader, GlbViewsPastTheByteLengthButInsideTheChunkLoad) {
+  const Mesh whole = loadGltf(gltfFile("triangle_external.gltf")).meshes.at(0);
+  ScratchDir dir;
+  const std::filesystem::path shortBuffer =
+      dir.write("short.glb", triangleGlb([](std::string& json) {
+                  replaceIn(json, R"("byteLength":80)", R"("byteLength":72)");
+                }));
+  const LoadedModel model = loadGltf(shortBuffer);
+  ASSERT_EQ(model.meshes.size(), 1u);
+  EXPECT_EQ(model.meshes[0].indices, whole.indices);
+  ASSERT_EQ(model.warnings.size(), 1u);
+  EXPECT_EQ(model.warnings[0],
+            shortBuffer.string() +
+                ": bufferView 2 (bytes 72..78) runs past buffer 0's byteLength of 72 but lies "
+                "inside the 80-byte GLB BIN chunk: read from the chunk");
+
+  const std::filesystem::path pastChunk = dir.write(
+      "past.glb", triangleGlb([](std::string& json) {
+        replaceIn(json, R"("byteLength":80)", R"("byteLength":72)");
+        replaceIn(json, R"("byteOffset":72,"byteLength":6)", R"("byteOffset":76,"byteLength":6)");
+      }));
+  const std::string error = errorOf([&] { loadGltf(pastChunk); });
+  EXPECT_EQ(error.rfind(pastChunk.string() + ": ", 0), 0u) << error;
+  EXPECT_NE(error.find("buffer view 2 (6 bytes at offset 76) lies outside buffer 0"),
+            std::string::npos)
+      << error;
 }
 
 TEST(GltfLoader, EmbeddedTriangle) {
