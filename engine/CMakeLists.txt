@@ -26,6 +26,7 @@ add_library(celvk_engine STATIC
   io/animated_image.cpp
   io/oiio_library.cpp
   io/model_file.cpp
+  io/model_info.cpp
   io/obj_loader.cpp
   io/profile_report.cpp
   io/scene_file.cpp

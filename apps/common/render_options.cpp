@@ -594,6 +594,14 @@ const std::vector<Flag>& renderFlags() {
        "neither load nor save the pipeline cache in $XDG_CACHE_HOME/celvk (or ~/.cache/celvk)",
        [](auto& o) { return std::string(o.pipelineCache ? "off" : "on"); },
        [](RenderOptions& o, const std::string&, const std::string&) { o.pipelineCache = false; }},
+      {"--info", "FILE",
+       "print what a model file holds (meshes, materials, clips, skins; a VRM avatar's meta "
+       "and licence fields, humanoid, expressions, look-at and spring bones) and exit",
+       [](auto& o) { return o.info.empty() ? std::string("off") : o.info; },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": the file name is empty");
+         o.info = value;
+       }},
       {"--help", "", "print this help and exit", [](auto&) { return std::string(); },
        [](RenderOptions& o, const std::string&, const std::string&) { o.help = true; }},
   };
@@ -603,6 +611,11 @@ const std::vector<Flag>& renderFlags() {
 RenderOptions parseRenderOptions(const std::vector<std::string>& arguments) {
   RenderOptions options;
   options.given = applyFlags(renderFlags(), arguments, options);
+  if (!options.info.empty())
+    for (const std::string& flag : options.given)
+      if (flag != "--info" && flag != "--help")
+        throw UsageError("--info: describes the file and renders nothing, so " + flag +
+                         " has no use with it");
   checkOutlineWidth(options);
   if (options.compare) {
     for (const char* conflicting : {"--frames", "--warmup", "--profile"})

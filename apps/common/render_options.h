@@ -71,6 +71,7 @@ struct RenderOptions {
   // --turntable SECONDS: the camera orbits the framed centre once over that time, so each
   // time (--time, a --sequence frame's) is a view from another side.
   std::optional<float> turntable;
+  std::string info;  // --info FILE: describe a model file (model_info.h) instead of rendering
   bool help = false;
   std::set<std::string> given;  // the flags present on the command line
 };

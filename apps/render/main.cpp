@@ -26,6 +26,7 @@
 #include "engine/core/shader_module.h"
 #include "engine/io/animated_image.h"
 #include "engine/io/image_file.h"
+#include "engine/io/model_info.h"
 #include "engine/render/frame_loop.h"
 #include "engine/render/gpu_scene.h"
 #include "engine/render/renderer.h"
@@ -216,6 +217,10 @@ int main(int argc, char** argv) {
         celvk::parseRenderOptions(std::vector<std::string>(argv + 1, argv + argc));
     if (options.help) {
       std::cout << celvk::renderUsage();
+      return 0;
+    }
+    if (!options.info.empty()) {  // no device needed
+      std::cout << celvk::describeModelFile(options.info);
       return 0;
     }
     return run(options);

@@ -322,6 +322,30 @@ TEST_F(RenderCliTest, TurntableAsGifAndWebpMatchesThePngFrames) {
                    "--sequence: folder ", true);
 }
 
+// --info describes a model file on stdout and renders nothing (no device is opened); with
+// other flags it is a usage error, and a file it cannot read is one line naming it.
+TEST_F(RenderCliTest, InfoDescribesAModelFileWithoutRendering) {
+  const std::string model = std::string(CELVK_TEST_DATA_DIR) + "/gltf/triangle_embedded.gltf";
+  const ProcessResult info = runRender(
+      "--info '" + model + "'", "VK_ICD_FILENAMES=/nonexistent VK_DRIVER_FILES=/nonexistent");
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  EXPECT_EQ(info.err, "");
+  EXPECT_EQ(info.out.rfind(model + ": glTF 2.0", 0), 0u) << info.out;
+  EXPECT_NE(info.out.find("\nmeshes: 1 (1 triangle)\n"), std::string::npos) << info.out;
+  EXPECT_TRUE(std::filesystem::is_empty(folder_));
+
+  const ProcessResult withSize = runRender("--info '" + model + "' --size 8x8");
+  EXPECT_EQ(withSize.exitCode, 2);
+  EXPECT_EQ(withSize.err,
+            "celvk-render: --info: describes the file and renders nothing, so --size has no use "
+            "with it\n");
+  const std::string missing = (folder_ / "none.vrm").string();
+  const ProcessResult unread = runRender("--info '" + missing + "'");
+  EXPECT_EQ(unread.exitCode, 1);
+  EXPECT_EQ(std::count(unread.err.begin(), unread.err.end(), '\n'), 1) << unread.err;
+  EXPECT_NE(unread.err.find(missing), std::string::npos) << unread.err;
+}
+
 // A model whose only motion is MToon's UV animation (a texture scrolling half its width a
 // second): --time moves it, --sequence takes --duration, as it has no clip to measure.
 TEST_F(RenderCliTest, TimeAndSequenceDriveMToonsUvAnimation) {

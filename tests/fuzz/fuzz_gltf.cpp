@@ -4,6 +4,7 @@
 // An accepted model that can move is posed too (scene/rig.h): at rest and every clip at a
 // few times, each pose's objects deformed on the CPU, with the rig's indices checked first
 // and every deformed vertex required inside deformedBounds. The work is capped per input.
+// The same input is described as celvk-render --info describes it (io/model_info.h).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/model_info.h"
 #include "engine/scene/rig.h"
 #include "tests/fuzz/fuzz_support.h"
 
@@ -197,5 +199,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::checkRig(model);
     return model;
   });
+  // celvk-render --info reads the same bytes as plain JSON, a VRM's extensions included: it
+  // may refuse them only with one line naming the file.
+  try {
+    const std::string description = describeModelFile(path);
+    if (description.rfind(path.string() + ": ", 0) != 0)
+      fuzz::finding("a description that does not start with the file's name");
+  } catch (const Error& error) {
+    fuzz::checkRefusal(error, path.string() + ": ");
+  } catch (const std::exception& error) {
+    fuzz::finding(std::string("--info: an exception other than celvk::Error: ") + error.what());
+  }
   return 0;
 }

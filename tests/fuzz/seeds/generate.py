@@ -184,9 +184,89 @@ def skinned_morphed_dag():
     return m
 
 
+def vrm1_avatar():
+    """The skinned strip as a VRM 1.0 avatar (VRMC_vrm): meta with its licence fields, two
+    humanoid bones, preset and custom expressions with morph, material colour and texture
+    transform binds and overrides, a bone look-at with range maps, and VRMC_springBone's
+    springs, sphere and capsule colliders, with a node constraint: what celvk-render --info
+    and the VRM parts read."""
+    m = skinned_strip()
+    m.json["materials"] = [{"name": "skin"}]
+    m.json["meshes"][0]["primitives"][0]["material"] = 0
+    m.json["extensionsUsed"] = ["VRMC_vrm", "VRMC_springBone", "VRMC_node_constraint"]
+    m.json["nodes"][1]["extensions"] = {"VRMC_node_constraint": {"specVersion": "1.0",
+        "constraint": {"roll": {"source": 0, "rollAxis": "Y", "weight": 0.5}}}}
+    m.json["extensions"] = {
+        "VRMC_vrm": {
+            "specVersion": "1.0",
+            "meta": {"name": "strip", "version": "1", "authors": ["celvk"],
+                     "licenseUrl": "https://vrm.dev/licenses/1.0/", "avatarPermission": "everyone",
+                     "commercialUsage": "personalProfit", "allowRedistribution": True},
+            "humanoid": {"humanBones": {"hips": {"node": 1}, "head": {"node": 2}}},
+            "expressions": {
+                "preset": {
+                    "happy": {"morphTargetBinds": [{"node": 0, "index": 0, "weight": 1.0}],
+                              "overrideBlink": "block", "isBinary": True},
+                    "blink": {"materialColorBinds": [
+                        {"material": 0, "type": "color", "targetValue": [1, 0, 0, 1]}]}},
+                "custom": {"wink": {"textureTransformBinds": [
+                    {"material": 0, "scale": [2, 2], "offset": [0.5, 0]}],
+                    "overrideMouth": "blend"}}},
+            "lookAt": {"type": "bone", "offsetFromHeadBone": [0, 0.1, 0],
+                       "rangeMapHorizontalInner": {"inputMaxValue": 90, "outputScale": 10}}},
+        "VRMC_springBone": {
+            "specVersion": "1.0",
+            "colliders": [{"node": 1, "shape": {"sphere": {"offset": [0, 0, 0], "radius": 0.2}}},
+                          {"node": 2, "shape": {"capsule": {"offset": [0, 0, 0], "radius": 0.1,
+                                                            "tail": [0, 0.5, 0]}}}],
+            "colliderGroups": [{"colliders": [0, 1]}],
+            "springs": [{"joints": [{"node": 1, "hitRadius": 0.05, "stiffness": 1.0},
+                                    {"node": 2}], "colliderGroups": [0]}]}}
+    return m
+
+
+def vrm0_avatar():
+    """The morphed strip as a VRM 0.x avatar (the VRM extension): meta, humanoid, a
+    blendShapeMaster of a morph bind and a material value bind, firstPerson's look-at degree
+    maps, secondaryAnimation's bone groups and sphere colliders, and MToon's
+    materialProperties."""
+    m = morphed_strip()
+    m.json["materials"] = [{"name": "face"}]
+    m.json["meshes"][0]["primitives"][0]["material"] = 0
+    m.json["extensionsUsed"] = ["VRM"]
+    m.json["extensions"] = {"VRM": {
+        "specVersion": "0.0", "exporterVersion": "celvk seeds",
+        "meta": {"title": "strip", "author": "celvk", "licenseName": "CC0",
+                 "allowedUserName": "Everyone", "commercialUssageName": "Allow"},
+        "humanoid": {"humanBones": [{"bone": "hips", "node": 0}, {"bone": "head", "node": 0}]},
+        "blendShapeMaster": {"blendShapeGroups": [
+            {"name": "Joy", "presetName": "joy", "isBinary": False,
+             "binds": [{"mesh": 0, "index": 0, "weight": 100}]},
+            {"name": "Blink_L", "presetName": "blink_l",
+             "materialValues": [{"materialName": "face", "propertyName": "_Color",
+                                 "targetValue": [1, 0, 0, 1]}]},
+            {"name": "Custom", "presetName": "unknown", "binds": []}]},
+        "firstPerson": {"firstPersonBone": 0, "lookAtTypeName": "BlendShape",
+                        "lookAtHorizontalInner": {"xRange": 90, "yRange": 10}},
+        "secondaryAnimation": {
+            "boneGroups": [{"stiffiness": 1.0, "gravityPower": 0.5, "gravityDir": {"x": 0, "y": -1, "z": 0},
+                            "dragForce": 0.4, "center": -1, "hitRadius": 0.02, "bones": [0],
+                            "colliderGroups": [0]}],
+            "colliderGroups": [{"node": 0, "colliders": [{"offset": {"x": 0, "y": 0, "z": 0},
+                                                          "radius": 0.1}]}]},
+        "materialProperties": [{"name": "face", "shader": "VRM/MToon", "renderQueue": 2000,
+                                "floatProperties": {"_ShadeToony": 0.9, "_ShadeShift": 0.0,
+                                                    "_OutlineWidthMode": 1},
+                                "vectorProperties": {"_Color": [1, 1, 1, 1],
+                                                     "_ShadeColor": [0.5, 0.5, 0.6, 1]},
+                                "textureProperties": {}, "keywordMap": {}, "tagMap": {}}]}}
+    return m
+
+
 def main():
     seeds = {"skinned_strip": skinned_strip(), "morphed_strip": morphed_strip(),
-             "skinned_morphed_dag": skinned_morphed_dag()}
+             "skinned_morphed_dag": skinned_morphed_dag(), "vrm1_avatar": vrm1_avatar(),
+             "vrm0_avatar": vrm0_avatar()}
     for target, extension, encode in (("celvk-fuzz-gltf", ".gltf", Model.gltf),
                                       ("celvk-fuzz-glb", ".glb", Model.glb)):
         folder = os.path.join(HERE, target)
