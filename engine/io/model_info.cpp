@@ -20,6 +20,9 @@
 #include "engine/io/model_file.h"
 
 namespace celvk {
+// A namespace of their own, not only an anonymous one: the unity builds (the asan preset)
+// put this file beside the scene reader and the glTF loader, whose helpers share names.
+namespace model_info {
 namespace {
 
 // Ordered: expressions and other named entries are listed in the file's own order.
@@ -343,6 +346,9 @@ std::string describeObj(const std::filesystem::path& path) {
 }
 
 }  // namespace
+}  // namespace model_info
+
+using model_info::kPresets0x;
 
 std::string vrm1ExpressionFor(const std::string& presetName0x) {
   std::string lower = presetName0x;
@@ -358,10 +364,10 @@ std::string describeModelFile(const std::filesystem::path& path) {
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
   try {
-    if (extension == ".obj") return path.string() + ": " + describeObj(path);
+    if (extension == ".obj") return path.string() + ": " + model_info::describeObj(path);
     if (extension != ".gltf" && extension != ".glb" && extension != ".vrm")
       throw Error("not a model file celvk reads (.gltf, .glb, .vrm or .obj)");
-    return path.string() + ": " + describeGltf(readFileBytes(path));
+    return path.string() + ": " + model_info::describeGltf(readFileBytes(path));
   } catch (const Error& error) {
     const std::string message = error.what();
     // The loaders and readFileBytes name the file themselves.
