@@ -10,7 +10,7 @@ target_compile_definitions(celvk_reliability_cli_tests PRIVATE
   CELVK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
   CELVK_RELIABILITY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(celvk_reliability_cli_tests celvk-render)
-celvk_add_gtest_suite(celvk_reliability_cli_tests cli COST 8)
+celvk_add_gtest_suite(celvk_reliability_cli_tests cli COST 16)
 
 add_executable(celvk_reliability_gpu_tests device_limits_test.cpp)
 target_link_libraries(celvk_reliability_gpu_tests PRIVATE celvk_test_support GTest::gtest_main)
