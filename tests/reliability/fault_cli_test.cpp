@@ -349,6 +349,9 @@ TEST_F(FaultCliTest, SigtermDuringALongRender) {
 // Ctrl-C while an animated WebP's frames are encoded (a 1000-second turn at 60 fps): the
 // frames so far are dropped with the encoder, and neither the file nor a temporary is left.
 TEST_F(FaultCliTest, SigintDuringAnAnimation) {
+  // The handler is the one SigintDuringALongRender checks under ASan too; this needs seconds
+  // of ASan start-up and frames, which the suite's time budget keeps for other tests.
+  if (kAddressSanitizer) GTEST_SKIP() << "the release build checks it";
   const std::filesystem::path target = folder_ / "turn.webp";
   ProcessResult result;
   for (int delay = 2000; delay <= 32000; delay *= 2) {
