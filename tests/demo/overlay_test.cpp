@@ -210,16 +210,19 @@ TEST_F(OverlayTest, ASavedSceneRendersAsTheScreenshot) {
   }
 }
 
-// Record (the script's record event; the panel's button and Ctrl+R make the same request)
+// Record (the script's record event, and Ctrl+R with the panel's settings, which its button
+// makes the same request with)
 // with the live turntable on (Ctrl+T): a WebP whose frames are, to the pixel budget of the
 // other comparisons, celvk-render's --sequence from the scene file written beside it; a
 // GIF after it, the script held until the first is written.
 TEST_F(OverlayTest, ARecordingIsCelvkRendersSequenceOfItsScene) {
   const std::string webp = file("turn.webp").string(), gif = file("short.gif").string();
-  writeText("record.txt",
-            "2 key Ctrl+T\n3 record 1 " + webp + " 8\n3 record 0.5 " + gif + " 10\n4 quit\n");
+  // Ctrl+R last: the panel's settings (4 s at 24 fps, GIF), numbered in --screenshot-dir.
+  writeText("record.txt", "2 key Ctrl+T\n3 record 1 " + webp + " 8\n3 record 0.5 " + gif +
+                              " 10\n3 key Ctrl+R\n4 quit\n");
   ProcessResult result =
-      runDemo("--size 240x180 --model builtin:knot --script '" + file("record.txt").string() + "'");
+      runDemo("--size 240x180 --model builtin:knot --screenshot-dir '" + folder_.string() +
+              "' --script '" + file("record.txt").string() + "'");
   ASSERT_EQ(result.exitCode, 0) << result.err;
   const std::string scene = file("turn.scene.json").string();
   EXPECT_NE(result.out.find("celvk-demo: recording " + webp + " (8 frames at 8 fps; its scene " +
@@ -253,6 +256,11 @@ TEST_F(OverlayTest, ARecordingIsCelvkRendersSequenceOfItsScene) {
   EXPECT_EQ(shortGif.frames.size(), 5u);
   EXPECT_NEAR(shortGif.fps, 10.0, 1e-6);
   EXPECT_TRUE(std::filesystem::exists(file("short.scene.json")));
+
+  const AnimatedImage fromKey = readAnimatedImage(file("celvk-recording-0000.gif"));
+  EXPECT_EQ(fromKey.frames.size(), 96u);
+  EXPECT_NEAR(fromKey.fps, 25.0, 1e-6) << "24 fps as GIF's nearest delay, 4 hundredths";
+  EXPECT_TRUE(std::filesystem::exists(file("celvk-recording-0000.scene.json")));
 }
 
 TEST_F(OverlayTest, ASceneThatCannotBeWrittenIsOneLineAndNoFile) {
