@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "apps/common/output_path.h"
 #include "apps/common/process_memory.h"
 #include "apps/demo/demo_app_private.h"
 #include "engine/core/check.h"
@@ -77,10 +78,7 @@ void DemoApp::startRecording(const RecordRequest& request) {
     }
     if (!animatedImageFormatFor(path))
       throw Error("record: " + path.string() + " is not a " + animatedImageExtensions() + " file");
-    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
-    if (!std::filesystem::is_directory(folder))
-      throw Error("cannot write " + path.string() + ": folder " + folder.string() +
-                  " does not exist");
+    checkWritableOutput("record", path);  // the folder exists and is writable
     Recording recording{.path = path,
                         .scene = std::filesystem::path(path).replace_extension(".scene.json"),
                         .fps = request.fps,

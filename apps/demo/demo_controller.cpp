@@ -490,12 +490,6 @@ float wrapClipTime(float time, float duration) {
   return wrapped < duration ? wrapped : 0.0f;
 }
 
-bool sameCamera(const Camera& a, const Camera& b) {
-  return a.eye == b.eye && a.target == b.target && a.up == b.up &&
-         a.verticalFovDegrees == b.verticalFovDegrees && a.nearPlane == b.nearPlane &&
-         a.farPlane == b.farPlane;
-}
-
 }  // namespace
 
 const Rig* DemoController::shownRig() const {
@@ -513,7 +507,7 @@ void DemoController::advance(float seconds) {
   if (state_.turntable) {
     // A drag, a key or the panel moved the camera since the turntable placed it: the turn
     // goes on from there.
-    if (!sameCamera(scene_.camera, turntablePlaced_)) setTurntable(true);
+    if (scene_.camera != turntablePlaced_) setTurntable(true);
     // Whole turns off, so the time stays small; at() lands whole turns on the start.
     turntableTime_ += seconds;
     if (turntableTime_ >= state_.turntableSeconds) turntableTime_ -= state_.turntableSeconds;

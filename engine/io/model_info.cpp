@@ -17,6 +17,7 @@
 
 #include "engine/core/check.h"
 #include "engine/core/file_bytes.h"
+#include "engine/core/out_of_memory.h"
 #include "engine/io/model_file.h"
 
 namespace celvk {
@@ -75,20 +76,9 @@ std::string joinedStrings(const Json& array) {
   return joined(parts);
 }
 
-// "1,234,567"
-std::string grouped(std::uint64_t value) {
-  const std::string digits = std::to_string(value);
-  std::string result;
-  for (std::size_t i = 0; i < digits.size(); ++i) {
-    if (i > 0 && (digits.size() - i) % 3 == 0) result += ',';
-    result += digits[i];
-  }
-  return result;
-}
-
 // "1 triangle", "31,398 triangles"
 std::string triangleCount(std::uint64_t count) {
-  return grouped(count) + (count == 1 ? " triangle" : " triangles");
+  return formatCount(count) + (count == 1 ? " triangle" : " triangles");
 }
 
 // "1 spring", "3 springs"

@@ -18,6 +18,7 @@ struct Camera {
   glm::mat4 view() const;
   // `aspect` is width / height of the target.
   glm::mat4 projection(float aspect) const;
+  bool operator==(const Camera&) const = default;
 };
 
 // `camera` with its eye turned `degrees` about the axis through its target along its up

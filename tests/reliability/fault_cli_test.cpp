@@ -15,6 +15,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -200,17 +201,17 @@ TEST_F(FaultCliTest, ReadOnlyFolder) {
   std::filesystem::remove(listing);
 }
 
-TEST_F(FaultCliTest, FullDisk) {
-  if (!privateMountsAvailable()) GTEST_SKIP() << "unshare --user --mount is not permitted here";
-  // A 16 KiB tmpfs: the PNG of a 1024x1024 knot (about 55 KiB) cannot fit. (OpenImageIO's
-  // own PNG file output ignored this and left a truncated 16 KiB file with exit code 0.)
-  const std::filesystem::path mount = folder_ / "mnt";
-  const std::filesystem::path listing = folder_.string() + ".listing";
+// celvk-render writing `file` (the output flags are `outputFlags(path)`) into a 16 KiB
+// tmpfs it outgrows: exit code 1, one line naming the file, nothing left on the disk and no
+// path printed.
+void expectFullDiskFault(const std::filesystem::path& folder, const std::string& file,
+                         const std::function<std::string(const std::string&)>& outputFlags) {
+  const std::filesystem::path mount = folder / "mnt";
+  const std::filesystem::path listing = folder.string() + ".listing";
   std::filesystem::create_directories(mount);
-  const std::filesystem::path target = mount / "knot.png";
-  const ProcessResult result =
-      renderIntoMount(mount, "size=16k", "--size 1024x1024 --out '" + target.string() + "'",
-                      listing, folder_.string() + "-full");
+  const std::filesystem::path target = mount / file;
+  const ProcessResult result = renderIntoMount(mount, "size=16k", outputFlags(target.string()),
+                                               listing, folder.string() + "-full");
   ASSERT_NE(result.exitCode, 99) << "mounting failed: " << result.err;
   EXPECT_EQ(result.exitCode, 1) << result.err;
   EXPECT_EQ(lineCount(result.err), 1u) << result.err;
@@ -220,25 +221,22 @@ TEST_F(FaultCliTest, FullDisk) {
   std::filesystem::remove(listing);
 }
 
+TEST_F(FaultCliTest, FullDisk) {
+  if (!privateMountsAvailable()) GTEST_SKIP() << "unshare --user --mount is not permitted here";
+  // The PNG of a 1024x1024 knot (about 55 KiB) cannot fit. (OpenImageIO's own PNG file
+  // output ignored this and left a truncated 16 KiB file with exit code 0.)
+  expectFullDiskFault(folder_, "knot.png", [](const std::string& target) {
+    return "--size 1024x1024 --out '" + target + "'";
+  });
+}
+
 // An animated GIF that outgrows the disk: its frames are all encoded, the write fails, and
 // neither the file nor a temporary one is left.
 TEST_F(FaultCliTest, FullDiskUnderAnAnimation) {
   if (!privateMountsAvailable()) GTEST_SKIP() << "unshare --user --mount is not permitted here";
-  const std::filesystem::path mount = folder_ / "mnt";
-  const std::filesystem::path listing = folder_.string() + ".listing";
-  std::filesystem::create_directories(mount);
-  const std::filesystem::path target = mount / "turn.gif";
-  const ProcessResult result = renderIntoMount(
-      mount, "size=16k",
-      "--size 192x192 --turntable 1 --fps 8 --quiet --sequence '" + target.string() + "'", listing,
-      folder_.string() + "-full");
-  ASSERT_NE(result.exitCode, 99) << "mounting failed: " << result.err;
-  EXPECT_EQ(result.exitCode, 1) << result.err;
-  EXPECT_EQ(lineCount(result.err), 1u) << result.err;
-  EXPECT_TRUE(contains(result.err, "cannot write " + target.string())) << result.err;
-  EXPECT_EQ(slurp(listing), "") << "the full disk kept a partial or temporary file";
-  EXPECT_EQ(result.out, "") << "printed a path it did not write";
-  std::filesystem::remove(listing);
+  expectFullDiskFault(folder_, "turn.gif", [](const std::string& target) {
+    return "--size 192x192 --turntable 1 --fps 8 --quiet --sequence '" + target + "'";
+  });
 }
 
 // Starts celvk-render without a shell (so no shell's signal dispositions get in the way),
