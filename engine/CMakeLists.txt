@@ -46,6 +46,7 @@ add_library(celvk_engine STATIC
   scene/builtin_meshes.cpp
   scene/builtin_scene.cpp
   scene/camera.cpp
+  scene/face_shadow.cpp
   scene/mesh.cpp
   scene/mesh_clusters.cpp
   scene/mesh_processing.cpp

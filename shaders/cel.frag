@@ -26,6 +26,9 @@ void main() {
   vec4 c = inBaseColor * baseTexel;
   float intensity = inIntensity.x;
   vec3 eyePosition = inEyePosition.xyz;
+  // The material index interpolates to itself (all three vertices carry the same) but for
+  // rounding: round() makes it whole again.
+  uint material = uint(round(inEyePosition.w));
 #ifdef CELVK_SHADOWS
   // Per fragment, so the shadow's edge is as sharp as the map, not the triangles.
   float terms[MAX_LIGHTS] = float[MAX_LIGHTS](inLightTerms[0].x, inLightTerms[0].y,
@@ -34,12 +37,11 @@ void main() {
                                               inLightTerms[1].z, inLightTerms[1].w);
   intensity = celShadowedIntensity(terms, eyePosition);
 #endif
+  // A face shadow's verdict is per fragment: its edge follows the map, not the triangles.
+  intensity = faceShadowed(intensity, material, eyePosition, inTexcoord);
   // The highlights need a per-fragment normal: the one the vertex stage passes for the
   // outline (normal_depth.glsl); without TOON_SPECULAR or TOON_RIM they are not compiled.
   vec3 highlights = toonHighlights(eyePosition, inOutlineNormal);
-  // The material index interpolates to itself (all three vertices carry the same) but for
-  // rounding: round() makes it whole again.
-  uint material = uint(round(inEyePosition.w));
   c.a = cutOut(material, c.a);
   vec3 shade = vec3(0.0);
   if (toonFeature(TOON_SHADE) || toonFeature(TOON_MTOON))
@@ -57,4 +59,6 @@ void main() {
   if (toonDebugView() != 0u)
     outColor =
         vec4(toonDebugColor(intensity, eyePosition, inOutlineNormal, frame.shading.x), 1.0);
+  if (toonDebugView() == TOON_DEBUG_FACE_SHADOW)
+    outColor = vec4(faceShadowDebugColor(material, eyePosition, inTexcoord), 1.0);
 }

@@ -24,6 +24,7 @@ void main() {
   vec3 baseColor;
   float intensity;
   celInputs(inEyePosition, inEyeNormal, diffuse.rgb, baseColor, intensity);
+  intensity = faceShadowed(intensity, inMaterial, inEyePosition, inTexcoord);
   // The texels once, outside the branches below (texcoordsOf() says why).
   const vec4 baseTexel = baseColorTexel(inTexcoord);
   const vec3 emission = materialEmissive(inMaterial, inTexcoord);
@@ -50,4 +51,6 @@ void main() {
     outColor.rgb = diffuse.rgb * baseTexel.rgb + emission;
   if (toonDebugView() != 0u)
     outColor = vec4(toonDebugColor(intensity, inEyePosition, inEyeNormal, frame.shading.x), 1.0);
+  if (toonDebugView() == TOON_DEBUG_FACE_SHADOW)
+    outColor = vec4(faceShadowDebugColor(inMaterial, inEyePosition, inTexcoord), 1.0);
 }

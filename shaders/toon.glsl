@@ -6,6 +6,7 @@
 #define CELVK_TOON_GLSL
 
 #include "toon_features.glsl"
+#include "face_shadow.glsl"
 
 layout(set = SET_FRAME, binding = BINDING_TOON_RAMP) uniform sampler2D toonRamp;
 layout(set = SET_FRAME, binding = BINDING_TOON_XTOON) uniform sampler2D xtoonMap;
@@ -153,6 +154,8 @@ vec3 toonColor(vec3 lit, vec3 shade, float intensity, float unshadowedIntensity,
   // In a shadow MToon's band is 0 whatever the shift (MToon multiplies it by the shadow).
   float mtoonBand =
       toonEdge(unshadowedIntensity + shift, -1.0 + toony, 1.0 - toony) * shadowFraction(eyePosition);
+  // A face-shadow material's band is its verdict (`intensity`, shadows in it): no shift.
+  if (faceShadowBuilt() && faceShadowMaterial(material)) mtoonBand = clamp(intensity, 0.0, 1.0);
   band = mix(band, vec3(mtoonBand), isMToon);
   vec3 normal = normalize(eyeNormal);
   vec3 toViewer = normalize(-eyePosition);

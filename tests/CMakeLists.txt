@@ -159,6 +159,7 @@ add_executable(celvk_gpu_tests
   gpu/target_format_test.cpp
   gpu/toon_test.cpp
   gpu/toon_lookup_test.cpp
+  gpu/face_shadow_test.cpp
   gpu/mtoon_test.cpp
   gpu/mipmap_test.cpp)
 target_link_libraries(celvk_gpu_tests PRIVATE celvk_test_support celvk_apps GTest::gtest_main)

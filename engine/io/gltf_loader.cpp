@@ -399,6 +399,7 @@ class SceneBuilder {
         throw Error("node " + std::to_string(i) + " uses skin " + std::to_string(node.skin) +
                     ", which does not exist (" + std::to_string(model_.skins.size()) + " skins)");
       rest.push_back(restNode(model_, node, static_cast<int>(i)));
+      out_.nodes.push_back({.name = node.name});
     }
     if (model_.nodes.empty() && model_.scenes.empty()) {
       // Geometry without placement: draw each mesh once where it stands.
@@ -428,10 +429,13 @@ class SceneBuilder {
       rig_.nodes.back().parent = step.parent;
       posedValues_ += rest[index].weights.size();
       checkPosedValues();
-      if (firstVisit_[index] < 0) firstVisit_[index] = visit;
       const glm::mat4 transform = step.parentTransform * restTransform(rest[index]);
       if (!finite(transform))
         throw Error("node " + std::to_string(step.node) + " has a NaN or infinite world transform");
+      if (firstVisit_[index] < 0) {
+        firstVisit_[index] = visit;
+        out_.nodes[index].rest = out_.nodes[index].world = transform;
+      }
       if (node.mesh >= 0) place(node.mesh, transform, visit, node.skin);
       for (auto child = node.children.rbegin(); child != node.children.rend(); ++child)
         stack.push_back({*child, visit, transform});
@@ -605,6 +609,34 @@ void addSummaryWarnings(const SceneBuilder& builder, std::vector<std::string>& w
                        " JOINTS_1: only the first four joints of each vertex move it");
 }
 
+// The VRM humanoid's head node: VRM 1.0's humanBones.head.node, or the 0.x humanBones entry
+// whose bone is "head"; none when absent or out of range.
+std::optional<std::uint32_t> vrmHeadNode(const tinygltf::Model& model) {
+  static const tinygltf::Value none;
+  // Value::Get(key) asserts an object: a file may hold anything there.
+  auto member = [](const tinygltf::Value& value, const char* key) -> const tinygltf::Value& {
+    return value.IsObject() ? value.Get(key) : none;
+  };
+  auto nodeOf = [&](const tinygltf::Value& entry) -> std::optional<std::uint32_t> {
+    const tinygltf::Value& node = member(entry, "node");
+    if (!node.IsInt() || node.GetNumberAsInt() < 0 ||
+        std::size_t(node.GetNumberAsInt()) >= model.nodes.size())
+      return std::nullopt;
+    return std::uint32_t(node.GetNumberAsInt());
+  };
+  if (const auto vrm1 = model.extensions.find("VRMC_vrm"); vrm1 != model.extensions.end())
+    return nodeOf(member(member(member(vrm1->second, "humanoid"), "humanBones"), "head"));
+  if (const auto vrm0 = model.extensions.find("VRM"); vrm0 != model.extensions.end()) {
+    const tinygltf::Value& bones = member(member(vrm0->second, "humanoid"), "humanBones");
+    for (std::size_t i = 0; i < bones.ArrayLen(); ++i) {
+      const tinygltf::Value& entry = bones.Get(int(i));
+      const tinygltf::Value& bone = member(entry, "bone");
+      if (bone.IsString() && bone.Get<std::string>() == "head") return nodeOf(entry);
+    }
+  }
+  return std::nullopt;
+}
+
 LoadedModel load(const std::filesystem::path& path) {
   const std::vector<unsigned char> bytes = readBytes(path.string());
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
@@ -663,6 +695,7 @@ LoadedModel load(const std::filesystem::path& path) {
   if (binary) readPastByteLengthFromTheChunk(bytes, model, out.warnings);
   SceneBuilder builder(model, images, out);
   builder.build();
+  out.headNode = vrmHeadNode(model);
   if (out.objects.empty()) throw Error("no triangles to draw" + whyNothingIsDrawn(model, builder));
   if (out.materials.empty()) out.materials.push_back(defaultMaterial());  // LoadedModel's promise
   addSummaryWarnings(builder, out.warnings);

@@ -105,7 +105,10 @@ void addModel(Scene& scene, LoadedModel model, const glm::mat4& transform,
                                .firstMaterial = materialOffset,
                                .materialCount = static_cast<std::uint32_t>(model.materials.size()),
                                .placement = transform,
-                               .rig = std::move(model.rig)});
+                               .rig = std::move(model.rig),
+                               .nodes = std::move(model.nodes),
+                               .headNode = model.headNode});
+  for (ModelNode& node : scene.models.back().nodes) node.world = transform * node.rest;
 }
 
 }  // namespace celvk

@@ -14,13 +14,15 @@
 namespace celvk {
 
 struct LoadedModel {
-  std::string name;                   // the file's stem
-  std::vector<Mesh> meshes;           // vertex material indices refer to `materials`
-  std::vector<Material> materials;    // never empty: the default material when none
-  std::vector<Texture> textures;      // Material::textures refer to these
-  std::vector<SceneObject> objects;   // SceneObject::mesh refers to `meshes`, posed at rest
-  std::shared_ptr<const Rig> rig;     // nodes, skins, animations; null when nothing moves
-  std::vector<std::string> warnings;  // one line each, naming the file; the caller prints
+  std::string name;                       // the file's stem
+  std::vector<Mesh> meshes;               // vertex material indices refer to `materials`
+  std::vector<Material> materials;        // never empty: the default material when none
+  std::vector<Texture> textures;          // Material::textures refer to these
+  std::vector<SceneObject> objects;       // SceneObject::mesh refers to `meshes`, posed at rest
+  std::shared_ptr<const Rig> rig;         // nodes, skins, animations; null when nothing moves
+  std::vector<ModelNode> nodes;           // the file's nodes at rest (world: the same)
+  std::optional<std::uint32_t> headNode;  // the VRM humanoid's head, among `nodes`
+  std::vector<std::string> warnings;      // one line each, naming the file; the caller prints
 };
 
 // The material of primitives that name none (glTF) or files without a .mtl (OBJ).

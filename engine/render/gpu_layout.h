@@ -18,7 +18,9 @@ static_assert(offsetof(FrameUniforms, rim) == 176);
 static_assert(offsetof(FrameUniforms, toonShade) == 192);
 static_assert(offsetof(FrameUniforms, xtoon) == 208);
 static_assert(offsetof(FrameUniforms, clock) == 224);
-static_assert(sizeof(FrameUniforms) == 240);
+static_assert(offsetof(FrameUniforms, faceShadows) == 240);
+static_assert(sizeof(FaceShadowHead) == 32);
+static_assert(sizeof(FrameUniforms) == 240 + 32 * MAX_FACE_SHADOWS);
 
 static_assert(offsetof(Light, eyePosition) == 0);
 static_assert(offsetof(Light, eyeDirection) == 16);

@@ -18,6 +18,7 @@
 #include "engine/render/gpu_layout.h"
 #include "engine/render/shading_pipelines.h"
 #include "engine/render/toon_textures.h"
+#include "engine/scene/face_shadow.h"
 #include "engine/scene/mesh_clusters.h"
 #include "engine/scene/mesh_processing.h"
 #include "engine/scene/mesh_topology.h"
@@ -39,7 +40,10 @@ gpu::MaterialUniforms toGpu(const Material& material) {
       (material.texture(MaterialTexture::BaseColor).texture >= 0 ? MATERIAL_FLAG_BASE_COLOR_TEXTURE
                                                                  : 0u) |
       (material.alphaCutoff ? MATERIAL_FLAG_ALPHA_MASK : 0u) |
-      (material.unlit ? MATERIAL_FLAG_UNLIT : 0u) | (material.blend ? MATERIAL_FLAG_BLEND : 0u);
+      (material.unlit ? MATERIAL_FLAG_UNLIT : 0u) | (material.blend ? MATERIAL_FLAG_BLEND : 0u) |
+      (material.faceShadow >= 0 && material.faceShadow < MAX_FACE_SHADOWS
+           ? MATERIAL_FLAG_FACE_SHADOW | uint32_t(material.faceShadow) << MATERIAL_FACE_SHADOW_SHIFT
+           : 0u);
   // The emissive colour fills the fourth components (materialEmissive(), common.glsl).
   return {.ambient = glm::vec4(material.ambient, material.emissive.r),
           .diffuse = glm::vec4(material.diffuse, material.alpha),
@@ -67,9 +71,11 @@ gpu::ToonMaterialUniforms toonToGpu(const Material& material) {
 }
 
 // The textures MToon's UV animation moves: all but the matcap (mapped by the normal) and
-// the mask itself (VRMC_materials_mtoon-1.0, "UV Animation").
+// the mask itself (VRMC_materials_mtoon-1.0, "UV Animation"); the face shadow's map is not
+// MToon's.
 constexpr bool uvAnimated(MaterialTexture slot) {
-  return slot != MaterialTexture::Matcap && slot != MaterialTexture::UvAnimationMask;
+  return slot != MaterialTexture::Matcap && slot != MaterialTexture::UvAnimationMask &&
+         slot != MaterialTexture::FaceShadow;
 }
 
 // How `material` reads its textures (null: the untextured materials' set, identity).
@@ -177,6 +183,10 @@ GpuScene::GpuScene(const Context& context, const ShadingPipelines& pipelines, co
     if (material.texture(MaterialTexture::Emissive).texture >= 0)
       textureSamples_ |= TEXTURE_SAMPLE_EMISSIVE;
   }
+  if (scene.faceShadows.size() > MAX_FACE_SHADOWS)
+    throw Error("the scene has " + std::to_string(scene.faceShadows.size()) +
+                " face shadows; at most " + std::to_string(MAX_FACE_SHADOWS) + " are drawn");
+  if (!scene.faceShadows.empty()) textureSamples_ |= TEXTURE_SAMPLE_FACE_SHADOW;
   const uint32_t setCount = static_cast<uint32_t>(setMaterials.size());
   const std::array<VkDescriptorPoolSize, 2> poolSizes{{
       {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 3 * setCount + 3 * frameSlots},
@@ -479,7 +489,7 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
   const float size = glm::radians(toon.specular.sizeDegrees);
   const float end =
       glm::radians(std::min(toon.specular.sizeDegrees + toon.specular.softnessDegrees, 90.0f));
-  const gpu::FrameUniforms frameUniforms{
+  const gpu::FrameUniforms frameSettings{
       .view = frame.view,
       .projection = frame.projection,
       .shading = glm::uvec4(levels, 0, 0, 0),
@@ -489,6 +499,17 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
       .toonShade = glm::vec4(toon.shade.color, toon.shade.override ? 1.0f : 0.0f),
       .xtoon = xtoonUniforms(toon.xtoon, scene.camera),
       .clock = glm::vec4(std::isfinite(scene.seconds) ? scene.seconds : 0.0f, 0.0f, 0.0f, 0.0f)};
+  gpu::FrameUniforms frameUniforms = frameSettings;
+  // The heads' axes as their nodes stand this frame, turned into eye space.
+  for (std::size_t k = 0; k < scene.faceShadows.size() && k < MAX_FACE_SHADOWS; ++k) {
+    const FaceShadow& face = scene.faceShadows[k];
+    const auto [forward, right] = faceShadowAxes(scene, face);
+    const glm::mat3 toEye(frame.view);
+    const float softness =
+        std::isfinite(face.softness) ? std::clamp(face.softness, 0.0f, 1.0f) : 0.0f;
+    frameUniforms.faceShadows[k] = {.forward = glm::vec4(glm::normalize(toEye * forward), softness),
+                                    .right = glm::vec4(glm::normalize(toEye * right), 0.0f)};
+  }
   gpu::LightsUniforms lights{};
   const std::size_t count = std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS);
   frame.lightCount = static_cast<uint32_t>(count);

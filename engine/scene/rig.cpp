@@ -71,7 +71,8 @@ void applyAnimation(const Rig& rig, const Animation& animation, float time,
 }  // namespace
 
 void poseRig(const Rig& rig, std::optional<std::uint32_t> animation, float time,
-             const glm::mat4& placement, std::span<SceneObject> objects) {
+             const glm::mat4& placement, std::span<SceneObject> objects,
+             std::vector<glm::mat4>* nodeWorld) {
   std::vector<LocalPose> poses;
   poses.reserve(rig.nodes.size());
   for (const RigNode& node : rig.nodes)
@@ -103,14 +104,25 @@ void poseRig(const Rig& rig, std::optional<std::uint32_t> animation, float time,
     for (std::size_t j = 0; j < skin.joints.size(); ++j)
       object.joints[j] = world[skin.joints[j]] * skin.inverseBind[j];
   }
+  if (nodeWorld) *nodeWorld = std::move(world);
 }
 
 void poseModel(Scene& scene, std::uint32_t model, std::optional<std::uint32_t> animation,
                float time) {
-  const Model& entry = scene.models.at(model);
+  Model& entry = scene.models.at(model);
   if (!entry.rig) return;
+  std::vector<glm::mat4> world;
   poseRig(*entry.rig, animation, time, entry.placement,
-          std::span(scene.objects).subspan(entry.firstObject, entry.objectCount));
+          std::span(scene.objects).subspan(entry.firstObject, entry.objectCount),
+          entry.nodes.empty() ? nullptr : &world);
+  // A file node's first visit stands for it, as its rest transform does (ModelNode).
+  std::vector<char> done(entry.nodes.size(), 0);
+  for (std::size_t n = 0; n < world.size(); ++n) {
+    const std::uint32_t source = entry.rig->nodes[n].source;
+    if (source >= entry.nodes.size() || done[source]) continue;
+    done[source] = 1;
+    entry.nodes[source].world = entry.placement * world[n];
+  }
 }
 
 std::optional<std::uint32_t> findAnimation(const Rig& rig, const std::string& name) {

@@ -57,10 +57,13 @@ struct Rig {
 // indexes them): `animation` (an index into rig.animations; none: the rest pose) sampled
 // at `time` seconds, clamped to the clip. Every position ends in world space through
 // `placement` (Model::placement).
+// With `nodeWorld`, it also gets each RigNode's transform in the model's space.
 void poseRig(const Rig& rig, std::optional<std::uint32_t> animation, float time,
-             const glm::mat4& placement, std::span<SceneObject> objects);
+             const glm::mat4& placement, std::span<SceneObject> objects,
+             std::vector<glm::mat4>* nodeWorld = nullptr);
 
-// poseRig for model `model` of `scene`; a model without a rig is left as it is.
+// poseRig for model `model` of `scene`, its ModelNodes' world transforms included; a model
+// without a rig is left as it is.
 void poseModel(Scene& scene, std::uint32_t model, std::optional<std::uint32_t> animation,
                float time);
 

@@ -57,6 +57,7 @@ enum class MaterialTexture : std::uint32_t {
   RimMultiply = MATERIAL_TEXTURE_RIM_MULTIPLY,
   OutlineWidthMultiply = MATERIAL_TEXTURE_OUTLINE_WIDTH,
   UvAnimationMask = MATERIAL_TEXTURE_UV_ANIMATION_MASK,
+  FaceShadow = MATERIAL_TEXTURE_FACE_SHADOW,
 };
 inline constexpr std::size_t kMaterialTextureCount = MATERIAL_TEXTURE_COUNT;
 
@@ -100,6 +101,9 @@ struct Material {
     return false;
   }
   bool doubleSided = false;  // drawn without back-face culling
+  // The face shadow (scene/face_shadow.h) whose threshold map replaces N.L on it: an index
+  // into Scene::faceShadows, -1 for none.
+  std::int32_t faceShadow = -1;
   // Beyond the paper (scene/toon.h): the colour the unlit bands tend to with the shade
   // option (ToonShade), and MToon's parameters; absent, the scene's defaults.
   std::optional<glm::vec3> shadeColor;
@@ -171,6 +175,15 @@ struct SceneObject {
   std::vector<float> morphWeights;
 };
 
+// A node of a model's file (glTF), by the file's index: its name, its rest transform in the
+// model's space (its first visit's, when a node is reached along several paths) and, as the
+// model is posed now, its transform in the world (poseModel keeps it current).
+struct ModelNode {
+  std::string name;
+  glm::mat4 rest{1.0f};
+  glm::mat4 world{1.0f};
+};
+
 // A model as the user sees it: what one file or built-in added (the paper's array of
 // models that the demo cycles through).
 struct Model {
@@ -185,6 +198,26 @@ struct Model {
   // The file's node hierarchy, skins and animations; null for a model that cannot move.
   // Shared: immutable once loaded, so copies of a Scene share it.
   std::shared_ptr<const Rig> rig;
+  // The file's nodes (empty for OBJ files and built-ins), and the VRM humanoid's head among
+  // them, for what follows a node (face shadows).
+  std::vector<ModelNode> nodes;
+  std::optional<std::uint32_t> headNode;
+};
+
+// An SDF face shadow (scene/face_shadow.h has the rule): on its materials, each light's N.L
+// is replaced by a threshold map's verdict for the light's angle about the head. Axes are in
+// the node's space; the GPU gets them in eye space, made unit and orthogonal (faceShadowAxes).
+struct FaceShadow {
+  std::uint32_t model = 0;    // index into Scene::models
+  std::int32_t texture = -1;  // index into Scene::textures: the map (linear data, clamped)
+  std::string source;         // where the map came from (an absolute path), for saving
+  // Index into the model's ModelNode list; none: the model's root (Model::placement).
+  std::optional<std::uint32_t> node;
+  glm::vec3 forward{0.0f, 0.0f, 1.0f};  // F, the way the face looks
+  glm::vec3 right{-1.0f, 0.0f, 0.0f};   // R, the face's own right
+  float softness = 0.0f;                // 0..1: the width of the ramp around t; 0 a step
+  // The model's materials it applies to, as Scene::materials indices.
+  std::vector<std::uint32_t> materials;
 };
 
 struct Scene {
@@ -203,6 +236,9 @@ struct Scene {
   // built-in defaults (toon_lookup.h).
   ToonLookup toonRamp;
   ToonLookup xtoonMap;
+  // The models' face shadows (scene/face_shadow.h), at most MAX_FACE_SHADOWS, one a model;
+  // Material::faceShadow indexes them.
+  std::vector<FaceShadow> faceShadows;
 };
 
 // Whether any material has its own shade colour / MToon data: the apps then turn the

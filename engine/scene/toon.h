@@ -70,9 +70,11 @@ struct XToon {
 // (the outline's edge mask is the outline's own view, OutlineSettings::maskOnly).
 // Shadow: the lights' shadow visibility, white where every light reaches the point, black
 // where none does (weighted like the intensity; white everywhere with shadows off).
-enum class DebugView : std::uint32_t { None = 0, Normals, NDotL, Band, Depth, Shadow };
-inline constexpr std::array<std::string_view, 6> kDebugViewNames{"none", "normals", "n-dot-l",
-                                                                 "band", "depth",   "shadow"};
+// FaceShadow: on face-shadow materials, for the first light, red the threshold map's value,
+// green the threshold t, blue 1 where lit (scene/face_shadow.h); dark grey elsewhere.
+enum class DebugView : std::uint32_t { None = 0, Normals, NDotL, Band, Depth, Shadow, FaceShadow };
+inline constexpr std::array<std::string_view, 7> kDebugViewNames{
+    "none", "normals", "n-dot-l", "band", "depth", "shadow", "face-shadow"};
 std::optional<DebugView> findDebugView(std::string_view name);
 std::string debugViewList();  // "none, normals, ..."
 

@@ -59,7 +59,10 @@ using uint = std::uint32_t;
 #define MATERIAL_TEXTURE_RIM_MULTIPLY 5       // multiplies the rim (parametric and matcap)
 #define MATERIAL_TEXTURE_OUTLINE_WIDTH 6      // g multiplies the hull's width (vertex stage)
 #define MATERIAL_TEXTURE_UV_ANIMATION_MASK 7  // b scales the UV animation
-#define MATERIAL_TEXTURE_COUNT 8
+// The face shadow's threshold map (scene/face_shadow.h): r, linear data, read through
+// TEXCOORD_0 only where MATERIAL_FLAG_FACE_SHADOW is set, by the TEXTURE_SAMPLE_FACE_SHADOW builds.
+#define MATERIAL_TEXTURE_FACE_SHADOW 8
+#define MATERIAL_TEXTURE_COUNT 9
 
 // Vertex input locations.
 #define LOCATION_POSITION 0
@@ -94,11 +97,15 @@ using uint = std::uint32_t;
 #define TOON_DEBUG_BAND 3u     // toonify(intensity): band k of M as grey k / M
 #define TOON_DEBUG_DEPTH 4u    // eye depth, white at the near plane, black at the far
 #define TOON_DEBUG_SHADOW 5u   // the lights' shadow visibility, weighted like the intensity
+// The face shadow of the first light: r the map's value, g the threshold t, b lit (1) or not.
+#define TOON_DEBUG_FACE_SHADOW 6u
 // Specialization constant id of TEXTURE_SAMPLES (common.glsl): the optional material
 // texture samples a pipeline compiles, TEXTURE_SAMPLE_* bits; 0 by default. llvmpipe runs
 // both sides of a branch on a UBO value, so a sample skipped at run time would still cost.
 #define SPEC_TEXTURE_SAMPLES 2
 #define TEXTURE_SAMPLE_EMISSIVE 1u  // the emissive texture (a scene with one uses it)
+// The face shadows' threshold maps (a scene with a face shadow): cel, cel-pixel and their MToon.
+#define TEXTURE_SAMPLE_FACE_SHADOW 2u
 // 256 materials of 64 bytes fill the 16 KiB every Vulkan device allows in one UBO range.
 #define MAX_MATERIALS 256
 
@@ -112,6 +119,19 @@ using uint = std::uint32_t;
 // glTF alphaMode BLEND: it casts a shadow where its alpha is at least 0.5 (a shadow map holds
 // no partial shadow; shadow_cut_out.frag), so a faint glass casts none.
 #define MATERIAL_FLAG_BLEND 8u
+// A face-shadow material (scene/face_shadow.h): each light's N.L is replaced by its threshold
+// map's verdict, the head's axes being FrameUniforms::faceShadows[head], head being the flag
+// bits from MATERIAL_FACE_SHADOW_SHIFT up.
+#define MATERIAL_FLAG_FACE_SHADOW 16u
+#define MATERIAL_FACE_SHADOW_SHIFT 5u
+// Face shadows a scene may have (one per model), so heads the flag bits may name.
+#define MAX_FACE_SHADOWS 4
+
+// One face shadow's head this frame (FrameUniforms::faceShadows).
+struct FaceShadowHead {
+  vec4 forward;  // xyz: the head's forward axis F; w: the softness (0: a hard step)
+  vec4 right;    // xyz: its right axis R, orthogonal to F; w: unused
+};
 
 // Per-frame camera and shading settings (set SET_FRAME, binding BINDING_FRAME_UNIFORMS).
 struct FrameUniforms {
@@ -135,6 +155,9 @@ struct FrameUniforms {
   // x: the scene's clock in seconds (Scene::seconds), which MToon's UV animation reads;
   // y, z, w: unused, zero.
   vec4 clock;
+  // Per face shadow (MATERIAL_FLAG_FACE_SHADOW): its head's axes this frame in eye space,
+  // unit and orthogonal, and its softness.
+  FaceShadowHead faceShadows[MAX_FACE_SHADOWS];
 };
 
 #define XTOON_AXIS_DEPTH 0u

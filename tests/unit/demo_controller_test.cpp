@@ -217,8 +217,9 @@ TEST(DemoController, YTogglesTheShadeColourShiftYMToonAndMCyclesTheBandSource) {
 
 TEST(DemoController, XCyclesTheDebugViews) {
   DemoController controller = makeController();
-  for (const DebugView expected : {DebugView::Normals, DebugView::NDotL, DebugView::Band,
-                                   DebugView::Depth, DebugView::Shadow, DebugView::None}) {
+  for (const DebugView expected :
+       {DebugView::Normals, DebugView::NDotL, DebugView::Band, DebugView::Depth, DebugView::Shadow,
+        DebugView::FaceShadow, DebugView::None}) {
     controller.onKey(key('X'));
     EXPECT_EQ(controller.frameSettings(Shading::Cel).toon.debugView, expected);
     EXPECT_EQ((toonFeatures(controller.state().toon) & TOON_DEBUG_MASK) >> TOON_DEBUG_SHIFT,

@@ -35,8 +35,10 @@ TEST(GpuLayout, MembersAreVec4Sized) {
   EXPECT_EQ(sizeof(gpu::uvec4), 16u);
   EXPECT_EQ(sizeof(gpu::mat4), 64u);
   EXPECT_EQ(sizeof(gpu::mat3x4), 48u);  // three vec4 columns: std140's mat3
-  EXPECT_EQ(sizeof(gpu::FrameUniforms),
-            2 * sizeof(gpu::mat4) + sizeof(gpu::uvec4) + 6 * sizeof(gpu::vec4));
+  EXPECT_EQ(sizeof(gpu::FrameUniforms), 2 * sizeof(gpu::mat4) + sizeof(gpu::uvec4) +
+                                            6 * sizeof(gpu::vec4) +
+                                            MAX_FACE_SHADOWS * sizeof(gpu::FaceShadowHead));
+  EXPECT_EQ(sizeof(gpu::FaceShadowHead), 2 * sizeof(gpu::vec4));
   EXPECT_EQ(sizeof(gpu::Light), 9 * sizeof(gpu::vec4));
   EXPECT_EQ(sizeof(gpu::MaterialUniforms), 4 * sizeof(gpu::vec4));
   EXPECT_EQ(sizeof(gpu::ToonMaterialUniforms), 4 * sizeof(gpu::vec4));

@@ -320,7 +320,7 @@ TEST(SceneFile, ErrorsNameTheKeyPath) {
       {withModel(R"(, "toon": {"rim": {"width": -1}})"), "toon.rim.width: "},
       {withModel(R"(, "toon": {"debug_view": "uv"})"),
        "toon.debug_view: unknown view 'uv' (expected none, normals, n-dot-l, band, depth, "
-       "shadow)"},
+       "shadow, face-shadow)"},
       {withModel(R"(, "toon": {"debug_view": 2})"), "toon.debug_view: expected a string"},
       {withModel(R"(, "toon": {"rim": {"colour": [1, 1, 1]}})"), "toon.rim.colour: unknown key"},
       {withModel(R"(, "sketch": {})"),
