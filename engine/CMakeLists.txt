@@ -61,6 +61,7 @@ add_library(celvk_engine STATIC
   scene/toon_lookup.cpp
   render/toon_textures.cpp
   io/json_reader.cpp
+  io/scene_face_shadow.cpp
   io/scene_toon.cpp
   io/toon_lookup_file.cpp
   render/side_by_side.cpp)

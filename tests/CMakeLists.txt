@@ -113,6 +113,7 @@ add_executable(celvk_unit_tests
   unit/toonify_test.cpp
   unit/toon_lookup_test.cpp
   unit/scene_toon_test.cpp
+  unit/face_shadow_test.cpp
   unit/gltf_mtoon_test.cpp
   unit/image_file_test.cpp
   unit/mipmaps_test.cpp

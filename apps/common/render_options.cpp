@@ -423,6 +423,14 @@ const std::vector<Flag>& renderFlags() {
          o.rampFile = value;
          o.toon.ramp = true;
        }},
+      {"--face-shadow", "FILE",
+       "cel, cel-pixel: SDF face shadow from this threshold map on every model (all its "
+       "materials, the VRM head's axes)",
+       [](auto& o) { return o.faceShadowFile.empty() ? std::string("off") : o.faceShadowFile; },
+       [](RenderOptions& o, const std::string& flag, const std::string& value) {
+         if (value.empty()) throw UsageError(flag + ": expected an image file");
+         o.faceShadowFile = value;
+       }},
       {"--xtoon", "FILE",
        "cel, cel-pixel: band factor from this X-Toon image at (intensity, detail)",
        [](auto& o) { return o.xtoonFile.empty() ? std::string("off") : o.xtoonFile; },

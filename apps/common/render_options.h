@@ -58,6 +58,7 @@ struct RenderOptions {
   ToonSettings toon;                  // --band-aa and the other toon options of the cel pipelines
   std::string rampFile;               // --ramp: read when the scene is built (render_scene.h)
   std::string xtoonFile;              // --xtoon
+  std::string faceShadowFile;         // --face-shadow: every model's threshold map
   ShadowSettings shadows;             // --shadows and its settings
   std::optional<std::array<Shading, 2>> compare;  // --compare A,B: side by side, left A
   // Animation (scene/rig.h). With neither --animation nor --time, the files' rest poses.

@@ -10,6 +10,7 @@
 #include "apps/common/usage_error.h"
 #include "engine/core/check.h"
 #include "engine/io/model_file.h"
+#include "engine/io/scene_face_shadow.h"
 #include "engine/io/scene_file.h"
 #include "engine/io/toon_lookup_file.h"
 #include "engine/scene/builtin_meshes.h"
@@ -53,6 +54,11 @@ void applyToonFiles(const RenderOptions& options, Scene& scene, ToonSettings& to
     if (!options.xtoonFile.empty()) scene.xtoonMap = readXToonFile(options.xtoonFile);
   } catch (const Error& error) {
     throw UsageError(std::string("--xtoon: ") + error.what());
+  }
+  try {
+    if (!options.faceShadowFile.empty()) addFaceShadowMaps(scene, options.faceShadowFile);
+  } catch (const Error& error) {
+    throw UsageError(std::string("--face-shadow: ") + error.what());
   }
   if (!chosen.shade && (hasShadeColors(scene) || hasMToonMaterials(scene)))
     toon.shade.enabled = true;

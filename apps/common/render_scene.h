@@ -62,7 +62,8 @@ struct ChosenToonOptions {
 ChosenToonOptions chosenToonOptions(const SceneDescription& description,
                                     const std::set<std::string>& given);
 
-// Reads --ramp and --xtoon into `scene` (UsageError naming the flag and the file), and turns
+// Reads --ramp, --xtoon and --face-shadow into `scene` (UsageError naming the flag and the
+// file; the face shadow goes on every model, with the defaults of defaultFaceShadow), and turns
 // the shade and MToon options on when the scene's materials carry their own, and the
 // inverted-hull outline when an MToon material asks for an outline and no --outline flag
 // was given (a model's toon materials show without a flag), each unless `chosen` says the

@@ -185,7 +185,8 @@ class SceneParser : private JsonReader {
   }
 
   void readModel(const Json& model, const std::string& path) {
-    checkKeys(model, path, {"source", "detail", "transform", "material", "materials"});
+    checkKeys(model, path,
+              {"source", "detail", "transform", "material", "materials", "face_shadow"});
     if (model.contains("material") && model.contains("materials"))
       fail(child(path, "materials"),
            "not with \"material\" (which replaces all the model's materials by one)");
@@ -257,6 +258,10 @@ class SceneParser : private JsonReader {
     } catch (const Error& error) {
       fail(path, error.what());
     }
+    if (model.contains("face_shadow"))
+      saved.faceShadow =
+          readFaceShadow(*this, model["face_shadow"], child(path, "face_shadow"), baseFolder_,
+                         result_.scene, std::uint32_t(result_.scene.models.size() - 1));
     result_.models.push_back(std::move(saved));
   }
 

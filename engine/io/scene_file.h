@@ -27,6 +27,12 @@
 //                                                    (Model::firstMaterial..); the keys given
 //                                                    replace those values, the rest (textures,
 //                                                    emission, alpha mode, MToon, name) stay
+//         "face_shadow": { "texture": "face.png",    SDF face shadow: the threshold map
+//                          "materials": ["Face", 2], (required), names or indices (default
+//                          "node": "Head",           all), a node name (default the VRM
+//                          "forward": [0, 0, 1],     head, else the root), its axes in that
+//                          "right": [-1, 0, 0],      node's space (default the model's +Z
+//                          "softness": 0 }           and -X), 0..1: io/scene_face_shadow.h
 //       } ],
 //     "lights": [                                    1..MAX_LIGHTS; absent: one default
 //                                                    point light (scene.h's Light{})
@@ -70,6 +76,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/scene_face_shadow.h"
 #include "engine/scene/outline.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/shading.h"
@@ -91,6 +98,7 @@ struct SavedModel {
   // the textures are dropped: the "material" key.
   std::vector<Material> materials;
   bool replacesMaterials = false;
+  std::optional<SavedFaceShadow> faceShadow;  // "face_shadow" (io/scene_face_shadow.h)
 };
 
 struct SceneDescription {

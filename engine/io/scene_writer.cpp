@@ -133,6 +133,21 @@ Ordered modelJson(const SavedModel& model, const std::string& path,
       materials.push_back(materialJson(model.materials[i], element(child(path, "materials"), i)));
     json["materials"] = std::move(materials);
   }
+  if (const std::optional<SavedFaceShadow>& face = model.faceShadow) {
+    const std::string key = child(path, "face_shadow");
+    if (face->texture.empty()) throw Error(child(key, "texture") + ": empty");
+    Ordered shadow = {{"texture", text(pathText(face->texture, folder), child(key, "texture"))}};
+    if (!face->allMaterials) {
+      Ordered materials = Ordered::array();
+      for (const Json& material : face->materials) materials.push_back(Ordered(material));
+      shadow["materials"] = std::move(materials);
+    }
+    if (face->node) shadow["node"] = Ordered(*face->node);
+    shadow["forward"] = vec3(face->forward, child(key, "forward"));
+    shadow["right"] = vec3(face->right, child(key, "right"));
+    shadow["softness"] = number(face->softness, child(key, "softness"));
+    json["face_shadow"] = std::move(shadow);
+  }
   return json;
 }
 

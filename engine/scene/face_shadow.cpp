@@ -47,15 +47,16 @@ float faceShadowLit(float sdf, float t, float softness) {
   return std::clamp((sdf - t) / softness + 0.5f, 0.0f, 1.0f);
 }
 
-std::string faceShadowAxesProblem(glm::vec3 forward, glm::vec3 right) {
+FaceShadowAxesProblem faceShadowAxesProblem(glm::vec3 forward, glm::vec3 right) {
   auto finite = [](glm::vec3 v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
   };
-  if (!finite(forward) || !finite(right)) return "is not finite";
-  if (glm::length(forward) < 1e-6f) return "forward is zero";
-  if (glm::length(right) < 1e-6f) return "right is zero";
+  if (!finite(forward)) return {"forward", "is not finite"};
+  if (!finite(right)) return {"right", "is not finite"};
+  if (glm::length(forward) < 1e-6f) return {"forward", "is zero"};
+  if (glm::length(right) < 1e-6f) return {"right", "is zero"};
   const float sine = glm::length(glm::cross(glm::normalize(forward), glm::normalize(right)));
-  if (sine < 1e-3f) return "right is parallel to forward";
+  if (sine < 1e-3f) return {"right", "is parallel to forward"};
   return {};
 }
 
@@ -64,20 +65,25 @@ std::pair<glm::vec3, glm::vec3> faceShadowAxes(const Scene& scene, const FaceSha
   return orthonormal(basis * shadow.forward, basis * shadow.right);
 }
 
+void useFaceShadowNode(const Scene& scene, FaceShadow& shadow, std::optional<std::uint32_t> node) {
+  const Model& entry = scene.models.at(shadow.model);
+  shadow.node = node && *node < entry.nodes.size() ? node : std::nullopt;
+  shadow.forward = {0.0f, 0.0f, 1.0f};
+  shadow.right = {-1.0f, 0.0f, 0.0f};
+  if (!shadow.node) return;
+  // The model's +Z and -X in the node's space at rest: whatever the bone's own axes.
+  const glm::mat3 toNode = glm::inverse(glm::mat3(entry.nodes[*shadow.node].rest));
+  const auto [forward, right] = orthonormal(toNode * shadow.forward, toNode * shadow.right);
+  if (std::isfinite(forward.x + forward.y + forward.z + right.x + right.y + right.z)) {
+    shadow.forward = forward;
+    shadow.right = right;
+  }
+}
+
 FaceShadow defaultFaceShadow(const Scene& scene, std::uint32_t model) {
   const Model& entry = scene.models.at(model);
   FaceShadow shadow{.model = model};
-  if (entry.headNode && *entry.headNode < entry.nodes.size()) {
-    shadow.node = entry.headNode;
-    // The avatar's +Z and -X in the head's space at rest: whatever the bone's own axes.
-    const glm::mat3 toHead = glm::inverse(glm::mat3(entry.nodes[*entry.headNode].rest));
-    const auto [forward, right] =
-        orthonormal(toHead * glm::vec3(0.0f, 0.0f, 1.0f), toHead * glm::vec3(-1.0f, 0.0f, 0.0f));
-    if (std::isfinite(forward.x + forward.y + forward.z + right.x + right.y + right.z)) {
-      shadow.forward = forward;
-      shadow.right = right;
-    }
-  }
+  useFaceShadowNode(scene, shadow, entry.headNode);
   for (std::uint32_t i = 0; i < entry.materialCount; ++i)
     shadow.materials.push_back(entry.firstMaterial + i);
   return shadow;

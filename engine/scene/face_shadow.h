@@ -34,9 +34,13 @@ FaceShadowThreshold faceShadowThreshold(glm::vec3 forward, glm::vec3 right, glm:
 // linear ramp of width `softness` around t.
 float faceShadowLit(float sdf, float t, float softness);
 
-// Why `forward` and `right` cannot be a head's axes ("is zero", "is parallel to forward"),
-// or empty.
-std::string faceShadowAxesProblem(glm::vec3 forward, glm::vec3 right);
+// Why `forward` and `right` cannot be a head's axes: which of the two ("forward", "right")
+// and what ("is zero", "is parallel to forward"); both empty when they can.
+struct FaceShadowAxesProblem {
+  std::string axis;
+  std::string problem;
+};
+FaceShadowAxesProblem faceShadowAxesProblem(glm::vec3 forward, glm::vec3 right);
 
 // `shadow`'s axes in world space as its node stands now: unit, R orthogonal to F.
 std::pair<glm::vec3, glm::vec3> faceShadowAxes(const Scene& scene, const FaceShadow& shadow);
@@ -46,6 +50,10 @@ std::pair<glm::vec3, glm::vec3> faceShadowAxes(const Scene& scene, const FaceSha
 // their right side towards -X) expressed in that node's space at rest, every material of
 // the model, no softness. Its texture is still to be set.
 FaceShadow defaultFaceShadow(const Scene& scene, std::uint32_t model);
+
+// Makes `shadow` follow node `node` of its model (none: the model's root), with the default
+// axes there: the model's +Z and -X in the node's space at rest.
+void useFaceShadowNode(const Scene& scene, FaceShadow& shadow, std::optional<std::uint32_t> node);
 
 // The threshold map as the face shadows read it: linear data, clamped at the edges.
 Texture faceShadowTexture(std::string name, RgbaImage image);

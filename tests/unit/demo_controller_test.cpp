@@ -227,6 +227,7 @@ TEST(DemoController, XCyclesTheDebugViews) {
   }
   controller.onKey(key('X', true));
   controller.onKey(key('X', true));
+  controller.onKey(key('X', true));
   EXPECT_EQ(controller.state().toon.debugView, DebugView::Depth);
   EXPECT_NE(controller.statusLine("").find("debug-depth"), std::string::npos);
 }
