@@ -4,6 +4,7 @@
 // the light on R's side, where 1 - u >= t on the other, t = (1 - cos angle) / 2. Every pixel
 // away from that column is checked, in cel, cel-pixel and MToon, with the shade colour and
 // with two lights; a golden of a face-like sphere with a painted map holds the rest.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include "engine/render/gpu_scene.h"
 #include "engine/render/renderer.h"
+#include "engine/scene/builtin_meshes.h"
 #include "engine/scene/builtin_scene.h"
 #include "engine/scene/face_shadow.h"
 #include "tests/support/gpu_environment.h"
@@ -186,6 +188,79 @@ TEST_F(GpuTest, FaceShadowSoftnessRampsTheStep) {
   };
   EXPECT_EQ(colours(hard), (std::set<Color>{kLit, kBlack}));
   EXPECT_GE(colours(soft).size(), 6u);
+}
+
+
+// A face-like head: the unit sphere with a nose, its texture coordinates projected from the
+// front (u = (x + 1) / 2, v = (1 - y) / 2), facing +Z. Its normals stay the sphere's: the face
+// shadow does not read them.
+Mesh faceMesh() {
+  Mesh mesh = makeSphere(64, 32);
+  for (Vertex& vertex : mesh.vertices) {
+    const glm::vec3 p = vertex.position;
+    const float nose = p.z > 0.0f ? 0.22f * std::exp(-(p.x * p.x + (p.y + 0.05f) * (p.y + 0.05f)) /
+                                                      0.012f)
+                                  : 0.0f;
+    vertex.position = p * (1.0f + nose);
+    vertex.texcoord = {(p.x + 1.0f) * 0.5f, (1.0f - p.y) * 0.5f};
+  }
+  return mesh;
+}
+
+// A painted map for it, for light from the face's right (the model's -X, the default R): the
+// value falls from the right cheek (u = 0) to the left, and the nose holds its shadow on the
+// far side a little longer than the cheek beside it.
+RgbaImage faceMap() {
+  constexpr std::uint32_t kSide = 128;
+  RgbaImage image{kSide, kSide, std::vector<std::uint8_t>(kSide * kSide * 4, 255)};
+  for (std::uint32_t y = 0; y < kSide; ++y)
+    for (std::uint32_t x = 0; x < kSide; ++x) {
+      const float u = (x + 0.5f) / kSide, v = (y + 0.5f) / kSide;
+      const float du = u - 0.56f, dv = v - 0.55f;
+      const float nose = 0.3f * std::exp(-(du * du / 0.003f + dv * dv / 0.01f));
+      // The edge bows towards the far side over the cheek, back at the brow and the chin.
+      const float cheek = 0.15f * std::sin(3.14159265f * std::clamp(v * 1.2f - 0.1f, 0.0f, 1.0f));
+      const float sdf = std::clamp(1.0f - u - nose + cheek, 0.0f, 1.0f);
+      image.pixels[(std::size_t(y) * kSide + x) * 4] = std::uint8_t(std::lround(sdf * 255.0f));
+    }
+  return image;
+}
+
+// The head at three light angles about it (front right, its right side, behind on its left)
+// and, last, with the shade colour: side by side, one golden.
+TEST_F(GpuTest, FaceShadowGoldenAtThreeLightAnglesAndWithTheShadeColour) {
+  constexpr VkExtent2D kPanel{128, 128};
+  Material skin{.ambient = glm::vec3(0.0f), .diffuse = {1.0f, 0.86f, 0.78f}};
+  skin.shadeColor = glm::vec3(0.72f, 0.45f, 0.5f);
+  Scene scene = makeSingleModelScene(faceMesh(), skin, sun(0.0f));
+  scene.camera = Camera{.eye = {0.0f, 0.0f, 3.6f}, .target = {0.0f, 0.0f, 0.0f}};
+  scene.background = {0.2f, 0.25f, 0.3f};
+  scene.textures.push_back(faceShadowTexture("face", faceMap()));
+  FaceShadow face = defaultFaceShadow(scene, 0);  // the model's root: +Z forward, -X right
+  face.texture = 0;
+  setFaceShadow(scene, face);
+  GpuEnvironment& environment = gpu();
+  GpuScene gpuScene(environment.context, environment.pipelines, scene);
+  Renderer renderer(environment.context, environment.pipelines, kPanel);
+  RgbaImage strip{4 * kPanel.width, kPanel.height,
+                  std::vector<std::uint8_t>(std::size_t(4) * kPanel.width * kPanel.height * 4)};
+  struct Panel {
+    float degrees;
+    bool shade;
+  };
+  const Panel panels[] = {{-75.0f, false}, {-100.0f, false}, {130.0f, false}, {-100.0f, true}};
+  for (std::size_t i = 0; i < std::size(panels); ++i) {
+    scene.lights = {sun(panels[i].degrees)};
+    FrameSettings settings{.shading = Shading::CelPixel};
+    settings.toon.shade.enabled = panels[i].shade;
+    const RgbaImage picture = renderer.renderToImage(gpuScene, scene, settings);
+    for (std::uint32_t y = 0; y < kPanel.height; ++y)
+      std::copy_n(picture.pixel(0, y), kPanel.width * 4,
+                  &strip.pixels[(std::size_t(y) * strip.width + i * kPanel.width) * 4]);
+  }
+  const ::testing::AssertionResult result = matchesGolden("face-shadow", strip);
+  std::cout << result.message() << "\n";
+  EXPECT_TRUE(result);
 }
 
 }  // namespace
