@@ -50,7 +50,8 @@ DemoApp::DemoApp(const DemoOptions& options, DemoWindow& window, DemoScene built
                   float(options.render.size.width) / float(options.render.size.height),
                   built.modelsFromFlags),
       sources_(std::move(built.sources)),
-      gpuScene_(context_, pipelines_, controller_.scene(), kFramesInFlight),
+      gpuScene_(
+          std::make_unique<GpuScene>(context_, pipelines_, controller_.scene(), kFramesInFlight)),
       profiler_(context_, kFramesInFlight),
       overlay_(options.overlayShown()),
       overlayPass_(context_, resolveShaderDirectory(options.render.shaderDir),
@@ -194,7 +195,7 @@ void DemoApp::prefetchLikelyPipelines() {
       for (const ShadingInfo& info : kShadings)
         keys.push_back(ShadingPipelines::key(info.shading, normalDepth, now.wireframe, lightCount,
                                              toonFeatures(now.toon), shadows,
-                                             gpuScene_.textureSamples()));
+                                             gpuScene_->textureSamples()));
   pipelines_.prefetch(keys);
 }
 
@@ -444,24 +445,24 @@ void DemoApp::renderFrame(Slot& slot, std::uint32_t slotIndex) {
   const VkExtent2D firstExtent = views_.front().renderer->extent();
   // The shadow maps are planned over the objects drawn (the model shown), as they cast.
   const FrameSettings frame = controller_.frameSettings(controller_.state().shading);
-  gpuScene_.updateFrame(slotIndex, scene, float(firstExtent.width) / float(firstExtent.height),
-                        frame.levels, frame.toon, frame.shadows, frame.objects);
+  gpuScene_->updateFrame(slotIndex, scene, float(firstExtent.width) / float(firstExtent.height),
+                         frame.levels, frame.toon, frame.shadows, frame.objects);
 
   VkCommandBuffer commands = slot.commands;
   VK_CHECK(vkResetCommandBuffer(commands, 0));
   VK_CHECK(vkBeginCommandBuffer(commands, &kOneTimeSubmit));
   const PassClock clock = profiler_.beginFrame(commands, slotIndex);
   clock.begin(commands, Pass::Frame);
-  if (std::exchange(materialsEdited_, false)) gpuScene_.recordMaterialUpdate(commands, scene);
+  if (std::exchange(materialsEdited_, false)) gpuScene_->recordMaterialUpdate(commands, scene);
   looks_.beginFrame();
   for (std::size_t i = 0; i < views_.size(); ++i) {
     FrameSettings wanted = controller_.frameSettings(views_[i].shading);
     wanted.wireframe = wanted.wireframe && pipelines_.hasWireframe();
     const FrameSettings settings =
-        looks_.drawable(i, wanted, *views_[i].renderer, gpuScene_, slotIndex, pipelines_);
+        looks_.drawable(i, wanted, *views_[i].renderer, *gpuScene_, slotIndex, pipelines_);
     // Each query is written once per frame: in the split view the right-hand view's
     // passes are the ones timed.
-    views_[i].renderer->recordFrame(commands, gpuScene_, slotIndex, scene.background, settings,
+    views_[i].renderer->recordFrame(commands, *gpuScene_, slotIndex, scene.background, settings,
                                     i + 1 == views_.size() ? clock : PassClock{});
   }
   // Screenshots, captures and a recording's frames show the look asked for: they wait (and
@@ -689,7 +690,7 @@ int DemoApp::run() {
                                             : "present (copy or blit to the swapchain)",
                            .frames = measured_},
                           reported, controller_.frameSettings(controller_.state().shading),
-                          gpuScene_.triangleCount()));
+                          gpuScene_->triangleCount()));
     std::cout << std::filesystem::absolute(options_.render.profile).string() << "\n";
   }
   vkQueueWaitIdle(context_.graphicsQueue());

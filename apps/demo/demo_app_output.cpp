@@ -11,6 +11,7 @@
 #include "apps/demo/demo_app_private.h"
 #include "engine/core/check.h"
 #include "engine/io/image_file.h"
+#include "engine/io/scene_face_shadow.h"
 #include "engine/io/scene_writer.h"
 #include "engine/io/toon_lookup_file.h"
 #include "engine/render/side_by_side.h"
@@ -54,6 +55,7 @@ void DemoApp::buildOverlay() {
   materialsEdited_ = materialsEdited_ || requests.materialsChanged;
   if (requests.rampFile) loadToonLookup(*requests.rampFile, true);
   if (requests.xtoonFile) loadToonLookup(*requests.xtoonFile, false);
+  if (requests.faceShadowFile) loadFaceShadow(*requests.faceShadowFile);
   if (requests.record) startRecording(*requests.record);
   if (requests.action) onAction(*requests.action);
 }
@@ -151,7 +153,7 @@ void DemoApp::loadToonLookup(const std::string& path, bool ramp) {
     ToonLookup lookup = ramp ? readRampFile(path) : readXToonFile(path);
     collectAll();
     (ramp ? scene.toonRamp : scene.xtoonMap) = std::move(lookup);
-    gpuScene_.replaceToonLookups(scene);
+    gpuScene_->replaceToonLookups(scene);
     ToonSettings& toon = controller_.editState().toon;
     if (ramp) {
       sources_.ramp = {std::filesystem::absolute(path), {}};
@@ -165,6 +167,31 @@ void DemoApp::loadToonLookup(const std::string& path, bool ramp) {
   } catch (const Error& error) {
     std::cerr << "celvk-demo: " << error.what() << "\n" << std::flush;
     overlay_.setToonMessage(error.what());
+  }
+}
+
+// A face shadow map from the overlay's file field, on the model shown (its materials and axes
+// kept when it has one already, else the defaults). Its material sets change, so the GPU
+// scene is made again with no frame in flight: a stall of one upload, once per map.
+void DemoApp::loadFaceShadow(const std::string& path) {
+  try {
+    if (path.empty()) throw Error("no file given for the face shadow map");
+    const std::uint32_t model = controller_.state().model;
+    if (sources_.models.at(model).size() > 1)
+      throw Error("face shadows of a scene of several models are set in its file");
+    Scene& scene = controller_.editScene();
+    const FaceShadow* had = faceShadowOf(scene, model);
+    Scene edited = scene;
+    addFaceShadowMap(edited, had ? *had : defaultFaceShadow(scene, model), path);
+    collectAll();
+    auto rebuilt = std::make_unique<GpuScene>(context_, pipelines_, edited, kFramesInFlight);
+    scene = std::move(edited);
+    gpuScene_ = std::move(rebuilt);
+    prefetchLikelyPipelines();
+    overlay_.setFaceShadowMessage("loaded the face shadow map " + path);
+  } catch (const Error& error) {
+    std::cerr << "celvk-demo: " << error.what() << "\n" << std::flush;
+    overlay_.setFaceShadowMessage(error.what());
   }
 }
 

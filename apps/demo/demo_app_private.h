@@ -113,6 +113,7 @@ class DemoApp {
   // its buttons ask for.
   void buildOverlay();
   void loadToonLookup(const std::string& path, bool ramp);
+  void loadFaceShadow(const std::string& path);
   void saveScene(const std::string& path);
   // Record: starts a recording (one at a time), adds the frame just read back to it, and
   // says when one is left unfinished.
@@ -128,7 +129,8 @@ class DemoApp {
   ShadingPipelines pipelines_;
   DemoController controller_;
   DemoSources sources_;  // where the models and toon lookups came from, for saving
-  GpuScene gpuScene_;
+  // Made again when a face shadow map is loaded (its material sets change).
+  std::unique_ptr<GpuScene> gpuScene_;
   std::vector<ScriptEvent> script_;
   std::size_t nextScriptEvent_ = 0;
 

@@ -15,7 +15,7 @@ namespace {
 using DemoFlag = FlagSpec<DemoOptions>;
 
 // celvk-render flags that mean the same in the demo (--model, --out and --compare differ).
-constexpr std::array<std::string_view, 45> kSharedFlags{
+constexpr std::array<std::string_view, 46> kSharedFlags{
     "--scene",
     "--detail",
     "--pipeline",
@@ -51,6 +51,7 @@ constexpr std::array<std::string_view, 45> kSharedFlags{
     "--shade-color",
     "--shade-override",
     "--ramp",
+    "--face-shadow",
     "--xtoon",
     "--xtoon-axis",
     "--xtoon-range",

@@ -6,6 +6,7 @@
 #include "apps/common/render_scene.h"
 #include "engine/core/check.h"
 #include "engine/io/model_file.h"
+#include "engine/io/scene_face_shadow.h"
 #include "engine/io/scene_file.h"
 #include "engine/scene/builtin_meshes.h"
 
@@ -46,12 +47,24 @@ DemoScene buildDemoScene(const DemoOptions& options, float aspect) {
                            result.state.toon, result.state.shadows});
     result.modelsFromFlags = false;
     const auto objects = static_cast<std::uint32_t>(result.scene.objects.size());
-    result.scene.models = {
-        {.name = std::filesystem::path(render.scene).stem().string(),
-         .firstObject = 0,
-         .objectCount = objects,
-         .firstMaterial = 0,
-         .materialCount = static_cast<std::uint32_t>(result.scene.materials.size())}};
+    // The file's models become one; their nodes are kept, one list after the other, so that
+    // the face shadows still follow theirs.
+    Model whole{.name = std::filesystem::path(render.scene).stem().string(),
+                .firstObject = 0,
+                .objectCount = objects,
+                .firstMaterial = 0,
+                .materialCount = static_cast<std::uint32_t>(result.scene.materials.size())};
+    std::vector<std::uint32_t> nodeOffsets;
+    for (const Model& model : result.scene.models) {
+      nodeOffsets.push_back(static_cast<std::uint32_t>(whole.nodes.size()));
+      whole.nodes.insert(whole.nodes.end(), model.nodes.begin(), model.nodes.end());
+    }
+    if (result.scene.models.size() == 1) whole.headNode = result.scene.models[0].headNode;
+    for (FaceShadow& face : result.scene.faceShadows) {
+      if (face.node) *face.node += nodeOffsets.at(face.model);
+      face.model = 0;
+    }
+    result.scene.models = {std::move(whole)};
   } else {
     Material material;
     material.diffuse = render.materialDiffuse;
@@ -124,6 +137,13 @@ SceneFileContents demoSceneContents(const DemoController& controller, const Demo
       saved.materials.assign(first, first + std::min<std::uint32_t>(part.materialCount, 1));
     else
       saved.materials.assign(first, first + part.materialCount);
+    // The face shadow as the overlay left it, where the model shown is one file's; a scene of
+    // several keeps each model's own as its file gave it.
+    if (sources.models[state.model].size() == 1) {
+      const FaceShadow* face = faceShadowOf(scene, state.model);
+      saved.faceShadow =
+          face ? std::optional<SavedFaceShadow>(savedFaceShadow(scene, *face)) : std::nullopt;
+    }
     contents.models.push_back(std::move(saved));
   }
   contents.lights = scene.lights;

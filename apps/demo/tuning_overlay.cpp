@@ -13,6 +13,7 @@
 
 #include "engine/core/timing_stats.h"
 #include "engine/render/gpu_layout.h"
+#include "engine/scene/face_shadow.h"
 #include "engine/scene/toon.h"
 
 namespace celvk {
@@ -273,6 +274,60 @@ std::string TuningOverlay::layoutJson() const {
   return layout.dump(2) + "\n";
 }
 
+void TuningOverlay::buildFaceShadow(Scene& scene, const DemoState& state,
+                                    OverlayRequests& requests) {
+  ImGui::InputText("Face shadow map", &faceShadowPath_);
+  mark("Face shadow map");
+  ImGui::SameLine();
+  if (ImGui::Button("Load##faceshadow")) requests.faceShadowFile = faceShadowPath_;
+  mark("Load face shadow");
+  if (!faceShadowMessage_.empty()) ImGui::TextWrapped("%s", faceShadowMessage_.c_str());
+  auto found = std::find_if(scene.faceShadows.begin(), scene.faceShadows.end(),
+                            [&](const FaceShadow& face) { return face.model == state.model; });
+  if (found == scene.faceShadows.end()) {
+    ImGui::TextDisabled("no map on this model");
+    return;
+  }
+  FaceShadow& face = *found;
+  const Model& model = scene.models[state.model];
+  // Axes: the defaults (the VRM head's, else the root's +Z and -X), or the root's with the
+  // right side either way (a map painted for the other side).
+  static constexpr std::array<std::string_view, 3> kPresets{
+      "head's (default)", "root: +Z forward, +X right", "root: +Z forward, -X right"};
+  FaceShadow head = face;
+  useFaceShadowNode(scene, head, model.headNode);
+  std::size_t preset = kPresets.size();
+  if (face.node == head.node && face.forward == head.forward && face.right == head.right)
+    preset = 0;
+  else if (!face.node && face.forward == glm::vec3(0, 0, 1))
+    preset = face.right == glm::vec3(1, 0, 0) ? 1 : face.right == glm::vec3(-1, 0, 0) ? 2 : preset;
+  std::size_t chosen = preset;
+  if (comboOver("Face axes", chosen, kPresets) && chosen != preset) {
+    useFaceShadowNode(scene, face, chosen == 0 ? model.headNode : std::nullopt);
+    if (chosen == 1) face.right = {1.0f, 0.0f, 0.0f};
+  }
+  mark("Face axes", chosen < kPresets.size() ? std::string(kPresets[chosen]) : "custom");
+  ImGui::SliderFloat("Face softness", &face.softness, 0.0f, 1.0f, "%.2f");
+  mark("Face softness");
+  for (std::uint32_t i = 0; i < model.materialCount; ++i) {
+    const std::uint32_t material = model.firstMaterial + i;
+    const std::string& name = scene.materials[material].name;
+    const std::string label =
+        (name.empty() ? "material " + std::to_string(i + 1) : name) + "##face" + std::to_string(i);
+    auto at = std::find(face.materials.begin(), face.materials.end(), material);
+    bool on = at != face.materials.end();
+    if (ImGui::Checkbox(label.c_str(), &on)) {
+      if (on)
+        face.materials.push_back(material);
+      else
+        face.materials.erase(at);
+      markFaceShadowMaterials(scene);
+      requests.materialsChanged = true;
+    }
+    if (i == 0) mark("Face material 1", onOff(on));
+  }
+}
+
 OverlayRequests TuningOverlay::build(DemoController& controller, const OverlayInfo& info,
                                      VkExtent2D size) {
   OverlayRequests requests;
@@ -484,6 +539,9 @@ OverlayRequests TuningOverlay::build(DemoController& controller, const OverlayIn
     ImGui::Checkbox("MToon", &toon.mtoon);
     mark("MToon", onOff(toon.mtoon));
   }
+
+  if (ImGui::CollapsingHeader("Face shadow (cel, cel-pixel)"))
+    buildFaceShadow(scene, state, requests);
 
   if (ImGui::CollapsingHeader("Lights")) {
     std::vector<std::string> names;

@@ -51,11 +51,12 @@ struct RecordRequest {
 
 // What the panel asks the app to do this frame.
 struct OverlayRequests {
-  std::optional<DemoAction> action;      // Screenshot, SaveScene, Help...
-  bool materialsChanged = false;         // the shown model's material colours were edited
-  std::optional<std::string> rampFile;   // "Load" pressed by the ramp's file field
-  std::optional<std::string> xtoonFile;  // and by X-Toon's
-  std::optional<RecordRequest> record;   // "Record" pressed
+  std::optional<DemoAction> action;           // Screenshot, SaveScene, Help...
+  bool materialsChanged = false;              // the shown model's material colours were edited
+  std::optional<std::string> rampFile;        // "Load" pressed by the ramp's file field
+  std::optional<std::string> xtoonFile;       // and by X-Toon's
+  std::optional<std::string> faceShadowFile;  // "Load" pressed by the face shadow map's field
+  std::optional<RecordRequest> record;        // "Record" pressed
 };
 
 class TuningOverlay {
@@ -95,6 +96,8 @@ class TuningOverlay {
   void setSaveMessage(const std::string& message) { saveMessage_ = message; }
   // The line under the toon lookups' file fields: what loading one did.
   void setToonMessage(const std::string& message) { toonMessage_ = message; }
+  // The line under the face shadow map's file field.
+  void setFaceShadowMessage(const std::string& message) { faceShadowMessage_ = message; }
   // Record's settings as the panel holds them, and the line under its button.
   RecordRequest recordRequest() const { return record_; }
   void setRecordMessage(const std::string& message) { recordMessage_ = message; }
@@ -111,6 +114,9 @@ class TuningOverlay {
     float x0, y0, x1, y1;
   };
   void applyQueuedInput();
+  // The face shadow section: the map's file, then for the model shown its materials, axes
+  // and softness (changes to those are material flags and per-frame values only).
+  void buildFaceShadow(Scene& scene, const DemoState& state, OverlayRequests& requests);
   // Notes the last item's rectangle under `label`, with the value it shows.
   void mark(const std::string& label, const std::string& value = {});
 
@@ -129,6 +135,7 @@ class TuningOverlay {
   std::string saveMessage_;
   std::string rampPath_, xtoonPath_;
   std::string toonMessage_;
+  std::string faceShadowPath_, faceShadowMessage_;
   RecordRequest record_;
   std::string recordMessage_;
   bool built_ = false;  // a frame was rendered (ImGui's draw data is valid)

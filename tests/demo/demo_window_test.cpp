@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <set>
 
 #include <unistd.h>
@@ -17,6 +18,8 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "engine/io/image_file.h"
+#include "engine/io/scene_file.h"
 #include "tests/demo/demo_test_fixture.h"
 
 namespace celvk::test {
@@ -380,6 +383,40 @@ TEST_F(DemoWindowTest, WithoutADisplayTheCompareFigureIsWrittenHeadless) {
   ASSERT_EQ(figure.width, 400u);
   EXPECT_GT(statsOf(figure, 0, 200).objectColours, 20u) << "gouraud on the left";
   EXPECT_LE(statsOf(figure, 200, 400).objectColours, 5u) << "cel at M = 4 on the right";
+}
+
+// A face shadow map on a model (--face-shadow, a ramp: red = u): moving the light sweeps the
+// shadow's edge across the face, and Save scene keeps the face shadow for the next run.
+TEST_F(DemoWindowTest, FaceShadowEdgeSweepsWithTheLightAndSavesWithTheScene) {
+  RgbaImage map{64, 1, std::vector<std::uint8_t>(64 * 4, 255)};
+  for (std::uint32_t x = 0; x < 64; ++x) map.pixels[x * 4] = std::uint8_t(x * 4 + 2);
+  writePng(file("ramp.png"), map);
+  const std::string model =
+      std::string(CELVK_SCENES_DIR) + "/../tests/data/gltf/colors_texcoords.gltf";
+  std::string script = "2 screenshot " + file("before.png").string() + "\n";
+  for (int i = 0; i < 12; ++i) script += "3 key Shift+Left\n";
+  script += "6 screenshot " + file("left.png").string() + "\n";
+  for (int i = 0; i < 60; ++i) script += "7 key Shift+Right\n";
+  script += "10 screenshot " + file("right.png").string() + "\n11 save-scene " +
+            file("saved.json").string() + "\n12 quit\n";
+  writeText("script.txt", script);
+  const ProcessResult result =
+      runDemo("--size 240x240 --overlay off --model '" + model + "' --face-shadow '" +
+              file("ramp.png").string() + "' --script '" + file("script.txt").string() + "'");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const std::size_t before = statsOf(screenshot("before.png")).blackPixels;
+  const std::size_t left = statsOf(screenshot("left.png")).blackPixels;
+  const std::size_t right = statsOf(screenshot("right.png")).blackPixels;
+  std::cout << "shadowed pixels: " << before << ", light moved left " << left << ", right " << right
+            << "\n";
+  EXPECT_GT(differingPixels(screenshot("left.png"), screenshot("right.png")), 300u)
+      << "the edge sweeps as the light moves";
+  EXPECT_NE(left, right);
+  const SceneDescription saved = loadSceneFile(file("saved.json"));
+  ASSERT_EQ(saved.scene.faceShadows.size(), 1u);
+  EXPECT_EQ(std::filesystem::path(saved.scene.faceShadows[0].source),
+            std::filesystem::absolute(file("ramp.png")).lexically_normal());
+  EXPECT_EQ(saved.scene.faceShadows[0].materials.size(), saved.scene.materials.size());
 }
 
 TEST_F(DemoWindowTest, BadFlagsAndScriptsFailWithOneLine) {

@@ -190,7 +190,6 @@ TEST_F(GpuTest, FaceShadowSoftnessRampsTheStep) {
   EXPECT_GE(colours(soft).size(), 6u);
 }
 
-
 // A face-like head: the unit sphere with a nose, its texture coordinates projected from the
 // front (u = (x + 1) / 2, v = (1 - y) / 2), facing +Z. Its normals stay the sphere's: the face
 // shadow does not read them.
@@ -198,9 +197,8 @@ Mesh faceMesh() {
   Mesh mesh = makeSphere(64, 32);
   for (Vertex& vertex : mesh.vertices) {
     const glm::vec3 p = vertex.position;
-    const float nose = p.z > 0.0f ? 0.22f * std::exp(-(p.x * p.x + (p.y + 0.05f) * (p.y + 0.05f)) /
-                                                      0.012f)
-                                  : 0.0f;
+    const float nose =
+        p.z > 0.0f ? 0.22f * std::exp(-(p.x * p.x + (p.y + 0.05f) * (p.y + 0.05f)) / 0.012f) : 0.0f;
     vertex.position = p * (1.0f + nose);
     vertex.texcoord = {(p.x + 1.0f) * 0.5f, (1.0f - p.y) * 0.5f};
   }
