@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 #include <new>
+#include <vector>
 
 #include "apps/common/clip_choice.h"
 #include "apps/common/output_path.h"
@@ -170,6 +171,16 @@ int run(const celvk::RenderOptions& options) {
   for (const std::string& warning : built.warnings)
     std::cerr << "celvk-render: warning: " << warning << "\n";
   const Scene& scene = built.scene;
+  // Face shadows are the cel pipelines' (a debug view draws with cel): say where one is not.
+  const std::vector<Shading> drawn =
+      options.compare ? std::vector<Shading>(options.compare->begin(), options.compare->end())
+                      : std::vector<Shading>{built.shading};
+  for (const Shading shading : drawn)
+    if (!scene.faceShadows.empty() && !takesToonOptions(shading) &&
+        built.toon.debugView == DebugView::None && !options.quiet)
+      std::cerr << "celvk-render: note: the " << shadingName(shading)
+                << " pipeline draws faces by their normals; face shadows are drawn by cel and "
+                   "cel-pixel\n";
 
   // A picture draws one or two of the pipelines: each is built when first drawn, but
   // before the first timed frame when --profile runs without warm-up frames (except the

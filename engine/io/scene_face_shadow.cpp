@@ -107,7 +107,9 @@ SavedFaceShadow readFaceShadow(const JsonReader& reader, const Json& value, cons
   const Model& entry = scene.models.at(model);
   FaceShadow shadow = defaultFaceShadow(scene, model);
   std::string problem;
-  if (value.contains("node")) {
+  if (value.contains("node") && value["node"].is_null()) {
+    useFaceShadowNode(scene, shadow, std::nullopt);  // the root, though the model has a head
+  } else if (value.contains("node")) {
     const std::string key = child(path, "node");
     if (entry.nodes.empty())
       reader.fail(key,
@@ -171,6 +173,8 @@ SavedFaceShadow savedFaceShadow(const Scene& scene, const FaceShadow& shadow) {
   saved.allMaterials = shadow.materials.size() == model.materialCount;
   if (shadow.node && *shadow.node < model.nodes.size() && shadow.node != model.headNode)
     saved.node = nameOrIndex(nodeNames(model), *shadow.node);
+  else if (!shadow.node && model.headNode)
+    saved.node = Json(nullptr);  // the root, not the head that is the default
   return saved;
 }
 

@@ -22,7 +22,7 @@ struct SavedFaceShadow {
   std::string texture;
   std::vector<Json> materials;  // names (strings) or indices in the model (numbers)
   bool allMaterials = true;     // no "materials" key: every material of the model
-  std::optional<Json> node;     // its name or index; none: the default
+  std::optional<Json> node;     // its name or index, or null for the root; none: the default
   glm::vec3 forward{0.0f, 0.0f, 1.0f};
   glm::vec3 right{-1.0f, 0.0f, 0.0f};
   float softness = 0.0f;

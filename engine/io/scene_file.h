@@ -29,7 +29,8 @@
 //                                                    emission, alpha mode, MToon, name) stay
 //         "face_shadow": { "texture": "face.png",    SDF face shadow: the threshold map
 //                          "materials": ["Face", 2], (required), names or indices (default
-//                          "node": "Head",           all), a node name (default the VRM
+//                          "node": "Head",           all), a node name or null for the
+//                                                    root (default the VRM
 //                          "forward": [0, 0, 1],     head, else the root), its axes in that
 //                          "right": [-1, 0, 0],      node's space (default the model's +Z
 //                          "softness": 0 }           and -X), 0..1: io/scene_face_shadow.h

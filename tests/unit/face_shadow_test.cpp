@@ -96,6 +96,14 @@ std::string fileText(const std::filesystem::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// A map of width 4 in the scratch folder.
+std::filesystem::path writeMap(const ScratchDir& dir) {
+  RgbaImage map{4, 1, std::vector<std::uint8_t>(16, 255)};
+  const std::filesystem::path file = dir.path() / "face.png";
+  writePng(file, map);
+  return file;
+}
+
 // A VRM 1.0 humanoid's head is the default node (the humanBones "head" of VRMC_vrm).
 TEST(FaceShadow, TheVrmHeadIsTheDefaultNode) {
   const ScratchDir dir;
@@ -106,18 +114,24 @@ TEST(FaceShadow, TheVrmHeadIsTheDefaultNode) {
   Scene scene = sceneOf(dir.write("avatar.gltf", text));
   EXPECT_EQ(scene.models[0].headNode, 1u);
   EXPECT_EQ(defaultFaceShadow(scene, 0).node, 1u);
+  // "node": null is the model's root even so, and a saved file says it again.
+  writeMap(dir);
+  const std::string json = R"({"models": [{"source": "avatar.gltf", "face_shadow": )"
+                           R"({"texture": "face.png", "node": null}}]})";
+  const SceneDescription read = parseSceneJson(json, dir.path(), "test.json");
+  EXPECT_FALSE(read.scene.faceShadows.at(0).node);
+  const SceneDescription again = parseSceneJson(
+      sceneFileJson({.models = read.models, .lights = read.scene.lights}, dir.path()), dir.path(),
+      "saved.json");
+  EXPECT_FALSE(again.scene.faceShadows.at(0).node);
+  const SceneDescription head = parseSceneJson(
+      R"({"models": [{"source": "avatar.gltf", "face_shadow": {"texture": "face.png"}}]})",
+      dir.path(), "test.json");
+  EXPECT_EQ(head.scene.faceShadows.at(0).node, 1u);
   // A malformed humanoid is no head, not a failure.
   text = fileText(testDataDir() / "gltf" / "nodes.gltf");
   text.insert(text.find('{') + 1, R"("extensions": {"VRMC_vrm": {"humanoid": [1, 2]}},)");
   EXPECT_FALSE(sceneOf(dir.write("odd.gltf", text)).models[0].headNode);
-}
-
-// A map of width 4 in the scratch folder.
-std::filesystem::path writeMap(const ScratchDir& dir) {
-  RgbaImage map{4, 1, std::vector<std::uint8_t>(16, 255)};
-  const std::filesystem::path file = dir.path() / "face.png";
-  writePng(file, map);
-  return file;
 }
 
 SceneDescription parseIn(const ScratchDir& dir, const std::string& faceShadow,
