@@ -59,7 +59,7 @@ std::vector<std::string> nodeNames(const Model& model) {
 }
 
 // A name when it tells the entry apart, else its index.
-Json nameOrIndex(const std::vector<std::string>& names, std::uint32_t index) {
+SavedNameOrIndex nameOrIndex(const std::vector<std::string>& names, std::uint32_t index) {
   const std::string& name = names.at(index);
   if (!name.empty() && std::count(names.begin(), names.end(), name) == 1) return name;
   return index;
@@ -174,7 +174,7 @@ SavedFaceShadow savedFaceShadow(const Scene& scene, const FaceShadow& shadow) {
   if (shadow.node && *shadow.node < model.nodes.size() && shadow.node != model.headNode)
     saved.node = nameOrIndex(nodeNames(model), *shadow.node);
   else if (!shadow.node && model.headNode)
-    saved.node = Json(nullptr);  // the root, not the head that is the default
+    saved.nodeIsRoot = true;  // the root, not the head that is the default
   return saved;
 }
 

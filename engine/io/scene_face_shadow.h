@@ -10,23 +10,11 @@
 #include <vector>
 
 #include "engine/io/json_reader.h"
+#include "engine/io/scene_file.h"
 #include "engine/scene/face_shadow.h"
 #include "engine/scene/scene.h"
 
 namespace celvk {
-
-// A face shadow as a scene file says it (io/scene_writer.h writes it): the map's path made
-// absolute, the materials by name (or index in the model where names do not tell them
-// apart), the node by name (or index), the axes in the node's space, the softness.
-struct SavedFaceShadow {
-  std::string texture;
-  std::vector<Json> materials;  // names (strings) or indices in the model (numbers)
-  bool allMaterials = true;     // no "materials" key: every material of the model
-  std::optional<Json> node;     // its name or index, or null for the root; none: the default
-  glm::vec3 forward{0.0f, 0.0f, 1.0f};
-  glm::vec3 right{-1.0f, 0.0f, 0.0f};
-  float softness = 0.0f;
-};
 
 // Reads `value` at key path `path` for model `model` of `scene` (already added); the map is
 // relative to `baseFolder`. Adds the face shadow and its map to the scene and returns what a

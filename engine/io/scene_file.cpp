@@ -20,6 +20,7 @@
 #include "engine/core/check.h"
 #include "engine/io/json_reader.h"
 #include "engine/io/model_file.h"
+#include "engine/io/scene_face_shadow.h"
 #include "engine/io/scene_toon.h"
 #include "engine/scene/builtin_meshes.h"
 #include "engine/scene/builtin_scene.h"

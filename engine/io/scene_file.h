@@ -75,9 +75,9 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "engine/io/scene_face_shadow.h"
 #include "engine/scene/outline.h"
 #include "engine/scene/scene.h"
 #include "engine/scene/shading.h"
@@ -86,6 +86,23 @@
 #include "engine/scene/toon_lookup.h"
 
 namespace celvk {
+
+// A name, or an index where names do not tell the entries apart.
+using SavedNameOrIndex = std::variant<std::string, std::uint32_t>;
+
+// A model's "face_shadow" as a scene file says it (io/scene_face_shadow.h reads it,
+// io/scene_writer.h writes it): the map's path made absolute, the materials, the node, the
+// axes in the node's space, the softness.
+struct SavedFaceShadow {
+  std::string texture;
+  std::vector<SavedNameOrIndex> materials;
+  bool allMaterials = true;              // no "materials" key: every material of the model
+  std::optional<SavedNameOrIndex> node;  // none: the default (or the root, with nodeIsRoot)
+  bool nodeIsRoot = false;               // "node": null, the root though the model has a head
+  glm::vec3 forward{0.0f, 0.0f, 1.0f};
+  glm::vec3 right{-1.0f, 0.0f, 0.0f};
+  float softness = 0.0f;
+};
 
 // One entry of "models" as a file gives it (parsed) or is to give it (io/scene_writer.h).
 struct SavedModel {

@@ -111,6 +111,11 @@ Ordered materialJson(const Material& material, const std::string& path) {
   return json;
 }
 
+Ordered nameOrIndexJson(const SavedNameOrIndex& entry) {
+  if (const std::string* name = std::get_if<std::string>(&entry)) return *name;
+  return std::get<std::uint32_t>(entry);
+}
+
 Ordered modelJson(const SavedModel& model, const std::string& path,
                   const std::filesystem::path& folder) {
   const bool builtin = model.source.starts_with(kBuiltinPrefix);
@@ -139,10 +144,14 @@ Ordered modelJson(const SavedModel& model, const std::string& path,
     Ordered shadow = {{"texture", text(pathText(face->texture, folder), child(key, "texture"))}};
     if (!face->allMaterials) {
       Ordered materials = Ordered::array();
-      for (const Json& material : face->materials) materials.push_back(Ordered(material));
+      for (const SavedNameOrIndex& material : face->materials)
+        materials.push_back(nameOrIndexJson(material));
       shadow["materials"] = std::move(materials);
     }
-    if (face->node) shadow["node"] = Ordered(*face->node);
+    if (face->nodeIsRoot)
+      shadow["node"] = nullptr;
+    else if (face->node)
+      shadow["node"] = nameOrIndexJson(*face->node);
     shadow["forward"] = vec3(face->forward, child(key, "forward"));
     shadow["right"] = vec3(face->right, child(key, "right"));
     shadow["softness"] = number(face->softness, child(key, "softness"));
