@@ -281,6 +281,9 @@ void DemoApp::applyScript() {
       case ScriptEvent::Kind::Record:
         startRecording({.seconds = event.seconds, .fps = event.fps, .path = event.path});
         break;
+      case ScriptEvent::Kind::FaceShadow:
+        loadFaceShadow(event.path);
+        break;
       case ScriptEvent::Kind::Quit:
         quit_ = true;
         break;

@@ -50,6 +50,10 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
       expectWords(3, "FRAME save-scene FILE.json");
       event.kind = ScriptEvent::Kind::SaveScene;
       event.path = w[2];
+    } else if (kind == "face-shadow") {
+      expectWords(3, "FRAME face-shadow FILE");
+      event.kind = ScriptEvent::Kind::FaceShadow;
+      event.path = w[2];
     } else if (kind == "overlay-layout") {
       expectWords(3, "FRAME overlay-layout FILE.json");
       event.kind = ScriptEvent::Kind::OverlayLayout;
@@ -105,7 +109,7 @@ std::vector<ScriptEvent> parseScript(const std::string& text, const std::string&
     } else {
       fail("unknown event '" + kind +
            "' (key, screenshot, capture, save-scene, overlay-layout, drag, scroll, "
-           "resize, record, quit)");
+           "resize, record, face-shadow, quit)");
     }
     events.push_back(event);
   }

@@ -42,12 +42,14 @@ struct ScriptEvent {
     Scroll,
     Resize,
     Record,
+    FaceShadow,  // the overlay's face shadow Load, with path
     Quit
   };
   std::uint32_t frame = 0;
   Kind kind = Kind::Key;
-  KeyChord chord;                          // Key
-  std::string path;                        // Screenshot, Capture, SaveScene, OverlayLayout, Record
+  KeyChord chord;  // Key
+  // Screenshot, Capture, SaveScene, OverlayLayout, Record, FaceShadow
+  std::string path;
   MouseButton button = MouseButton::Left;  // Drag
   double dx = 0.0, dy = 0.0;               // Drag; Scroll uses dy
   VkExtent2D size{};                       // Resize

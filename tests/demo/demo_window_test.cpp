@@ -385,25 +385,31 @@ TEST_F(DemoWindowTest, WithoutADisplayTheCompareFigureIsWrittenHeadless) {
   EXPECT_LE(statsOf(figure, 200, 400).objectColours, 5u) << "cel at M = 4 on the right";
 }
 
-// A face shadow map on a model (--face-shadow, a ramp: red = u): moving the light sweeps the
-// shadow's edge across the face, and Save scene keeps the face shadow for the next run.
+// A face shadow map on a model (a ramp: red = u), loaded as the overlay's Load does (the GPU
+// scene made again while running): moving the light sweeps the shadow's edge across the
+// face, and Save scene keeps the face shadow for the next run. A map that cannot be read is
+// one line and the picture goes on.
 TEST_F(DemoWindowTest, FaceShadowEdgeSweepsWithTheLightAndSavesWithTheScene) {
   RgbaImage map{64, 1, std::vector<std::uint8_t>(64 * 4, 255)};
   for (std::uint32_t x = 0; x < 64; ++x) map.pixels[x * 4] = std::uint8_t(x * 4 + 2);
   writePng(file("ramp.png"), map);
   const std::string model =
       std::string(CELVK_SCENES_DIR) + "/../tests/data/gltf/colors_texcoords.gltf";
-  std::string script = "2 screenshot " + file("before.png").string() + "\n";
-  for (int i = 0; i < 12; ++i) script += "3 key Shift+Left\n";
-  script += "6 screenshot " + file("left.png").string() + "\n";
-  for (int i = 0; i < 60; ++i) script += "7 key Shift+Right\n";
-  script += "10 screenshot " + file("right.png").string() + "\n11 save-scene " +
-            file("saved.json").string() + "\n12 quit\n";
+  std::string script = "2 face-shadow " + file("missing.png").string() + "\n2 screenshot " +
+                       file("plain.png").string() + "\n3 face-shadow " + file("ramp.png").string() +
+                       "\n4 screenshot " + file("before.png").string() + "\n";
+  for (int i = 0; i < 12; ++i) script += "5 key Shift+Left\n";
+  script += "8 screenshot " + file("left.png").string() + "\n";
+  for (int i = 0; i < 60; ++i) script += "9 key Shift+Right\n";
+  script += "12 screenshot " + file("right.png").string() + "\n13 save-scene " +
+            file("saved.json").string() + "\n14 quit\n";
   writeText("script.txt", script);
-  const ProcessResult result =
-      runDemo("--size 240x240 --overlay off --model '" + model + "' --face-shadow '" +
-              file("ramp.png").string() + "' --script '" + file("script.txt").string() + "'");
+  const ProcessResult result = runDemo("--size 240x240 --overlay off --model '" + model +
+                                       "' --script '" + file("script.txt").string() + "'");
   ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("missing.png"), std::string::npos) << result.err;
+  EXPECT_GT(differingPixels(screenshot("plain.png"), screenshot("before.png")), 0u)
+      << "the loaded map changed nothing";
   const std::size_t before = statsOf(screenshot("before.png")).blackPixels;
   const std::size_t left = statsOf(screenshot("left.png")).blackPixels;
   const std::size_t right = statsOf(screenshot("right.png")).blackPixels;

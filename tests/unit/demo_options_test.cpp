@@ -246,6 +246,18 @@ TEST(DemoScript, ParsesSaveSceneOverlayLayoutAndCtrlKeys) {
   EXPECT_EQ(events[3].chord, (KeyChord{Key::F2}));
 }
 
+// face-shadow FILE loads a threshold map as the overlay's Load does; it takes one path.
+TEST(DemoScript, FaceShadowTakesOneMap) {
+  const std::vector<ScriptEvent> events = parseScript("4 face-shadow face.png\n", "s.txt");
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, ScriptEvent::Kind::FaceShadow);
+  EXPECT_EQ(events[0].frame, 4u);
+  EXPECT_EQ(events[0].path, "face.png");
+  EXPECT_NE(scriptError("4 face-shadow").find("FRAME face-shadow FILE"), std::string::npos);
+  EXPECT_NE(scriptError("4 face-shadow a.png b.png").find("FRAME face-shadow FILE"),
+            std::string::npos);
+}
+
 TEST(DemoScript, SaveSceneAndOverlayLayoutNeedOnePath) {
   for (const char* kind : {"save-scene", "overlay-layout"}) {
     SCOPED_TRACE(kind);
