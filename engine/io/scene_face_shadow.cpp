@@ -69,9 +69,7 @@ SavedNameOrIndex nameOrIndex(const std::vector<std::string>& names, std::uint32_
 
 void addFaceShadowMap(Scene& scene, FaceShadow shadow, const std::filesystem::path& file) {
   RgbaImage image = readImage(file);
-  std::error_code noCurrentFolder;
-  const std::filesystem::path absolute = std::filesystem::absolute(file, noCurrentFolder);
-  shadow.source = (noCurrentFolder ? file : absolute.lexically_normal()).string();
+  shadow.source = savedFilePath(file);
   scene.textures.push_back(faceShadowTexture(file.filename().string(), std::move(image)));
   shadow.texture = std::int32_t(scene.textures.size() - 1);
   try {
@@ -128,8 +126,8 @@ SavedFaceShadow readFaceShadow(const JsonReader& reader, const Json& value, cons
     reader.fail(child(path, axes.axis), axes.problem);
   if (value.contains("softness"))
     shadow.softness = reader.readNumber(value["softness"], child(path, "softness"), 0.0f, 1.0f);
-  SavedFaceShadow saved;
-  if (value.contains("materials")) {
+  const bool allMaterials = !value.contains("materials");
+  if (!allMaterials) {
     const std::string key = child(path, "materials");
     const Json& list = value["materials"];
     if (!list.is_array() || list.empty())
@@ -142,7 +140,6 @@ SavedFaceShadow readFaceShadow(const JsonReader& reader, const Json& value, cons
       if (!found) reader.fail(element(key, i), problem);
       shadow.materials.push_back(entry.firstMaterial + *found);
     }
-    saved.allMaterials = false;
   }
   if (!value.contains("texture")) reader.fail(child(path, "texture"), "missing (the map's file)");
   const Json& texture = value["texture"];
@@ -156,7 +153,7 @@ SavedFaceShadow readFaceShadow(const JsonReader& reader, const Json& value, cons
     reader.fail(child(path, "texture"), error.what());
   }
   SavedFaceShadow written = savedFaceShadow(scene, *faceShadowOf(scene, model));
-  written.allMaterials = saved.allMaterials;
+  written.allMaterials = allMaterials;
   return written;
 }
 

@@ -225,10 +225,7 @@ class SceneParser : private JsonReader {
       if (source.empty()) fail(child(path, "source"), "expected a file path or builtin:NAME");
       std::filesystem::path file(source);
       if (file.is_relative()) file = baseFolder_ / file;
-      // Absolute, so a writer can make it relative to wherever the scene is saved again.
-      std::error_code noCurrentFolder;
-      const std::filesystem::path absolute = std::filesystem::absolute(file, noCurrentFolder);
-      saved.source = (noCurrentFolder ? file : absolute.lexically_normal()).string();
+      saved.source = savedFilePath(file);
       try {
         loaded = loadModelFile(file);
       } catch (const Error& error) {
@@ -520,6 +517,12 @@ SceneDescription parseSceneJson(const std::string& text, const std::filesystem::
     // newlines: escaped here, every error stays one line.
     throw Error(escapeControlCharacters(error.what()));
   }
+}
+
+std::string savedFilePath(const std::filesystem::path& file) {
+  std::error_code noCurrentFolder;
+  const std::filesystem::path absolute = std::filesystem::absolute(file, noCurrentFolder);
+  return (noCurrentFolder ? file : absolute.lexically_normal()).string();
 }
 
 SceneDescription loadSceneFile(const std::filesystem::path& path) {

@@ -144,6 +144,10 @@ struct SceneDescription {
   bool framed = false;  // the camera was auto-framed (for aspect 1); reframe() adapts it
 };
 
+// `file` as a saved scene names it: absolute and normal, so that a writer can make it
+// relative to wherever the scene is saved; as given when there is no current folder.
+std::string savedFilePath(const std::filesystem::path& file);
+
 // Re-frames an auto-framed camera for a target of `aspect` (width / height); a camera the
 // file gave explicitly is left alone.
 void reframe(SceneDescription& description, float aspect);

@@ -489,7 +489,7 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
   const float size = glm::radians(toon.specular.sizeDegrees);
   const float end =
       glm::radians(std::min(toon.specular.sizeDegrees + toon.specular.softnessDegrees, 90.0f));
-  const gpu::FrameUniforms frameSettings{
+  gpu::FrameUniforms frameUniforms{
       .view = frame.view,
       .projection = frame.projection,
       .shading = glm::uvec4(levels, 0, 0, 0),
@@ -499,12 +499,11 @@ void GpuScene::updateFrame(uint32_t slot, const Scene& scene, float aspect, uint
       .toonShade = glm::vec4(toon.shade.color, toon.shade.override ? 1.0f : 0.0f),
       .xtoon = xtoonUniforms(toon.xtoon, scene.camera),
       .clock = glm::vec4(std::isfinite(scene.seconds) ? scene.seconds : 0.0f, 0.0f, 0.0f, 0.0f)};
-  gpu::FrameUniforms frameUniforms = frameSettings;
   // The heads' axes as their nodes stand this frame, turned into eye space.
+  const glm::mat3 toEye(frame.view);
   for (std::size_t k = 0; k < scene.faceShadows.size() && k < MAX_FACE_SHADOWS; ++k) {
     const FaceShadow& face = scene.faceShadows[k];
     const auto [forward, right] = faceShadowAxes(scene, face);
-    const glm::mat3 toEye(frame.view);
     const float softness =
         std::isfinite(face.softness) ? std::clamp(face.softness, 0.0f, 1.0f) : 0.0f;
     frameUniforms.faceShadows[k] = {.forward = glm::vec4(glm::normalize(toEye * forward), softness),
